@@ -1,0 +1,26 @@
+# The core library: every pipeline stage. Sources are listed explicitly (no GLOB).
+add_library(quadcraft_core STATIC
+  core/errors.cpp
+  mesh/adjacency.cpp
+  mesh/mesh_facts.cpp
+  io/read_obj.cpp
+  io/read_off.cpp
+  io/read_stl.cpp
+  io/read_ply.cpp
+  io/read_assimp.cpp
+  io/triangulate_polygon.cpp
+  io/repair.cpp
+  io/read_mesh.cpp
+  cgal/pmp_repair.cpp
+  export/atomic_file.cpp
+  export/mesh_info.cpp
+)
+target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(quadcraft_core
+  PUBLIC qc_warnings
+  PRIVATE Eigen3::Eigen CGAL::CGAL assimp::assimp nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)
+# CGAL and assimp headers are third-party: keep their warnings out of -Werror.
+get_target_property(_cgal_inc CGAL::CGAL INTERFACE_INCLUDE_DIRECTORIES)
+if(_cgal_inc)
+  target_include_directories(quadcraft_core SYSTEM PRIVATE ${_cgal_inc})
+endif()

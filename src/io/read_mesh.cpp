@@ -1,0 +1,123 @@
+#include "io/read_mesh.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "core/errors.h"
+#include "io/readers.h"
+
+namespace qc {
+namespace fs = std::filesystem;
+
+std::string read_file_bytes(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw InputError(path + ": no such file");
+  if (fs::is_directory(st)) throw InputError(path + ": is a directory, not a mesh file");
+  // FIFOs and devices could block forever or never end.
+  if (!fs::is_regular_file(st)) throw InputError(path + ": not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open for reading (" + std::strerror(errno) + ")");
+  std::string bytes;
+  const auto size = fs::file_size(path, ec);
+  if (!ec) bytes.reserve(static_cast<std::size_t>(size));
+  bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path + ": read error");
+  return bytes;
+}
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+/// Guesses a format from the first bytes; empty when nothing matches.
+std::string sniff_format(const std::string& bytes) {
+  std::string_view head(bytes.data(), std::min<std::size_t>(bytes.size(), 256));
+  std::size_t i = 0;
+  while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+  head.remove_prefix(i);
+  if (head.substr(0, 4) == "ply\n" || head.substr(0, 5) == "ply\r\n") return "ply";
+  if (head.substr(0, 3) == "OFF" || head.substr(0, 4) == "COFF" || head.substr(0, 4) == "NOFF")
+    return "off";
+  if (head.substr(0, 5) == "solid") return "stl";
+  if (bytes.size() >= 84) {
+    std::uint32_t n = 0;
+    std::memcpy(&n, bytes.data() + 80, 4);
+    if (84 + 50ull * n == bytes.size()) return "stl";
+  }
+  if (head.substr(0, 2) == "v " || head.substr(0, 2) == "# ") return "obj";
+  return {};
+}
+
+}  // namespace
+
+LoadedMesh read_mesh(const std::string& path) {
+  const std::string bytes = read_file_bytes(path);
+  if (bytes.empty()) throw InputError(path + ": empty file");
+  std::string ext = lower(fs::path(path).extension().string());
+  std::string format;
+  if (ext == ".obj" || ext == ".off" || ext == ".stl" || ext == ".ply") {
+    format = ext.substr(1);
+  } else if (!ext.empty() && io_detail::assimp_supports_extension(ext)) {
+    format = "assimp:" + ext.substr(1);
+  } else {
+    format = sniff_format(bytes);
+    if (format.empty())
+      throw InputError(path + ": unknown mesh format" +
+                       (ext.empty() ? std::string(" (no file extension)") : " '" + ext + "'") +
+                       "; supported: .obj .off .stl .ply and the formats assimp reads (.gltf .glb "
+                       ".dae .3ds .fbx ...)");
+  }
+  PolygonSoup soup;
+  if (format == "obj") soup = io_detail::read_obj(path, bytes);
+  else if (format == "off") soup = io_detail::read_off(path, bytes);
+  else if (format == "stl") soup = io_detail::read_stl(path, bytes);
+  else if (format == "ply") soup = io_detail::read_ply(path, bytes);
+  else soup = io_detail::read_with_assimp(path);
+
+  LoadedMesh out;
+  out.input.format = format;
+  out.input.points = static_cast<long long>(soup.points.size());
+  out.input.polygons = static_cast<long long>(soup.polygon_count());
+  if (soup.polygon_count() == 0)
+    throw InputError(path + ": no faces (" + std::to_string(soup.points.size()) + " vertices, 0 faces)");
+
+  RepairedMesh rep = repair_soup(soup);
+  if (rep.mesh.F.empty())
+    throw InputError(path + ": no faces left after repair (all " +
+                     std::to_string(soup.polygon_count()) + " were degenerate or duplicates)");
+
+  // Normalise: bbox centre to the origin, bbox diagonal to 1.
+  Vec3 lo = rep.mesh.V[0], hi = rep.mesh.V[0];
+  for (const Vec3& p : rep.mesh.V)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  const double diag = distance(lo, hi);
+  if (!(diag > 0) || !std::isfinite(diag))
+    throw InputError(path + ": the bounding box has zero or infinite size");
+  out.normalization.center = 0.5 * (lo + hi);
+  out.normalization.scale = 1.0 / diag;
+  for (Vec3& p : rep.mesh.V) p = out.normalization.to_normalized(p);
+
+  out.mesh = std::move(rep.mesh);
+  out.repairs = rep.report;
+  out.face_polygon = std::move(rep.face_polygon);
+  if (!soup.polygon_group.empty()) {
+    out.group_names = soup.group_names;
+    out.face_group.resize(out.face_polygon.size());
+    for (std::size_t f = 0; f < out.face_polygon.size(); ++f)
+      out.face_group[f] = soup.polygon_group[out.face_polygon[f]];
+  }
+  return out;
+}
+
+}  // namespace qc

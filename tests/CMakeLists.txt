@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(quadcraft_tests
+  test_main.cpp
+  fixtures.cpp
+  io_test.cpp
+  mesh_test.cpp
+  cli_test.cpp
+)
+target_link_libraries(quadcraft_tests PRIVATE quadcraft_core GTest::gtest assimp::assimp nlohmann_json::nlohmann_json qc_warnings)
+target_compile_definitions(quadcraft_tests PRIVATE
+  QC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  QC_CLI_PATH="$<TARGET_FILE:quadcraft>")
+add_dependencies(quadcraft_tests quadcraft)
+gtest_discover_tests(quadcraft_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,113 @@
+// The quadcraft program as a user meets it: exit codes, one-line errors, JSON output.
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include "fixtures.h"
+
+namespace qc {
+namespace {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+RunResult run_cli(const std::string& args) {
+  test::TempDir dir;
+  const std::string err_path = dir.path("stderr");
+  const std::string cmd = std::string(QC_CLI_PATH) + " " + args + " 2>" + err_path + " </dev/null";
+  RunResult r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  FILE* e = std::fopen(err_path.c_str(), "rb");
+  if (e) {
+    while ((n = std::fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
+    std::fclose(e);
+  }
+  return r;
+}
+
+int line_count(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, InfoJsonHasTheContractKeysInInputUnits) {
+  test::TempDir dir;
+  Mesh cube = test::unit_cube();
+  for (Vec3& p : cube.V) p = 20.0 * p;  // a 20 mm cube
+  test::write_stl_ascii(dir.path("cube.stl"), cube);
+  const RunResult r = run_cli("info --json " + dir.path("cube.stl"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("vertices"), 8);
+  EXPECT_EQ(j.at("faces"), 12);
+  EXPECT_EQ(j.at("components"), 1);
+  EXPECT_EQ(j.at("boundary_loops"), 0);
+  EXPECT_EQ(j.at("genus"), 0);
+  EXPECT_NEAR(j.at("area").get<double>(), 6 * 400.0, 1e-9);
+  EXPECT_NEAR(j.at("bbox").at("max")[0].get<double>(), 20.0, 1e-12);
+  EXPECT_NEAR(j.at("bbox").at("min")[2].get<double>(), 0.0, 1e-12);
+  EXPECT_GT(j.at("sigma").get<double>(), 0.0);
+  EXPECT_EQ(j.at("repairs").at("merged_vertices"), 36 - 8);
+  EXPECT_EQ(j.at("input").at("points"), 36);
+  EXPECT_EQ(j.at("input").at("polygons"), 12);
+}
+
+TEST(Cli, InfoTextPrintsTheCounts) {
+  test::TempDir dir;
+  test::write_obj(dir.path("t.obj"), test::torus(2, 0.5, 12, 8));
+  const RunResult r = run_cli("info " + dir.path("t.obj"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("genus           1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("faces           192"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("repairs         none"), std::string::npos) << r.out;
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(run_cli("").exit_code, 2);
+  EXPECT_EQ(run_cli("info").exit_code, 2);
+  EXPECT_EQ(run_cli("info --no-such-flag x.obj").exit_code, 2);
+  EXPECT_EQ(run_cli("frobnicate x.obj").exit_code, 2);
+  EXPECT_EQ(run_cli("--help").exit_code, 0);
+}
+
+TEST(Cli, BadInputExitsWithThreeAndOneLineNamingTheFile) {
+  test::TempDir dir;
+  test::write_text(dir.path("bad.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+  test::write_text(dir.path("empty.off"), "");
+  for (const std::string& f : {dir.path("bad.obj"), dir.path("empty.off"), dir.path("missing.stl"),
+                               dir.dir()}) {
+    const RunResult r = run_cli("info --json " + f);
+    EXPECT_EQ(r.exit_code, 3) << f;
+    EXPECT_EQ(line_count(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(f), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << "nothing on stdout on error: " << r.out;
+  }
+}
+
+TEST(Cli, BundledExampleReads) {
+  const RunResult r = run_cli(std::string("info --json ") + QC_EXAMPLES_DIR + "/spot.obj");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("faces"), 5856);
+  EXPECT_EQ(j.at("components"), 1);
+  EXPECT_EQ(j.at("genus"), 0);
+  EXPECT_EQ(j.at("boundary_loops"), 0);
+}
+
+}  // namespace
+}  // namespace qc

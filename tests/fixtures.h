@@ -1,0 +1,46 @@
+#pragma once
+// Analytic meshes generated in code, and small writers that put a mesh into each file format
+// (test-only: the project itself reads these formats, it does not write them).
+
+#include <string>
+
+#include "mesh/mesh.h"
+
+namespace qc::test {
+
+/// A sphere of radius r as a latitude/longitude grid: `rings` latitude bands, `segments`
+/// longitudes; closed, genus 0, outward oriented.
+Mesh uv_sphere(double r, int rings, int segments);
+/// A torus with tube radius r around a circle of radius R; closed, genus 1.
+Mesh torus(double R, double r, int rings, int segments);
+/// An open cylinder x² + y² = r², 0 ≤ z ≤ h, with two boundary loops.
+Mesh open_cylinder(double r, double h, int rings, int segments);
+/// The axis-aligned unit cube [0,1]³ with two triangles per side.
+Mesh unit_cube();
+
+/// A temporary folder removed at destruction.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+};
+
+void write_text(const std::string& path, const std::string& text);
+void write_obj(const std::string& path, const Mesh& m);
+void write_off(const std::string& path, const Mesh& m);
+void write_stl_ascii(const std::string& path, const Mesh& m);
+void write_stl_binary(const std::string& path, const Mesh& m);
+void write_ply_ascii(const std::string& path, const Mesh& m);
+void write_ply_binary(const std::string& path, const Mesh& m, bool big_endian);
+
+/// Surface area by summing triangle areas.
+double mesh_area(const Mesh& m);
+
+}  // namespace qc::test

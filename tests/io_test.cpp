@@ -1,0 +1,407 @@
+// Reading every format, each repair kind, and each kind of bad input.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/errors.h"
+#include "fixtures.h"
+#include "io/read_mesh.h"
+#include "mesh/mesh_facts.h"
+
+namespace qc {
+namespace {
+
+using test::TempDir;
+
+/// Reads `path` and checks it is the sphere fixture: same counts, area, closed, genus 0.
+void expect_sphere(const std::string& path, const Mesh& sphere, double area_tol) {
+  const LoadedMesh m = read_mesh(path);
+  EXPECT_EQ(m.mesh.V.size(), sphere.V.size()) << path;
+  EXPECT_EQ(m.mesh.F.size(), sphere.F.size()) << path;
+  const MeshFacts facts = compute_mesh_facts(m.mesh);
+  EXPECT_NEAR(m.normalization.area_to_input(facts.area), test::mesh_area(sphere), area_tol) << path;
+  EXPECT_EQ(facts.components.size(), 1u);
+  EXPECT_EQ(facts.boundary_loops.size(), 0u);
+  EXPECT_EQ(facts.genus_total(), 0);
+  EXPECT_EQ(m.repairs.reoriented_components, 0);
+  EXPECT_EQ(m.repairs.flipped_faces, 0);
+}
+
+class FormatTest : public ::testing::Test {
+ protected:
+  TempDir dir;
+  Mesh sphere = test::uv_sphere(2.0, 12, 24);
+};
+
+TEST_F(FormatTest, ObjAsciiReadsExactly) {
+  test::write_obj(dir.path("s.obj"), sphere);
+  expect_sphere(dir.path("s.obj"), sphere, 1e-9);
+  EXPECT_EQ(read_mesh(dir.path("s.obj")).repairs.total(), 0);
+}
+
+TEST_F(FormatTest, OffAsciiReadsExactly) {
+  test::write_off(dir.path("s.off"), sphere);
+  expect_sphere(dir.path("s.off"), sphere, 1e-9);
+}
+
+TEST_F(FormatTest, StlAsciiIsWelded) {
+  test::write_stl_ascii(dir.path("s.stl"), sphere);
+  expect_sphere(dir.path("s.stl"), sphere, 1e-9);
+  const LoadedMesh m = read_mesh(dir.path("s.stl"));
+  EXPECT_EQ(m.input.points, static_cast<long long>(3 * sphere.F.size()));
+  EXPECT_EQ(m.repairs.merged_vertices, static_cast<long long>(3 * sphere.F.size() - sphere.V.size()));
+}
+
+TEST_F(FormatTest, StlBinaryStartingWithSolidIsWelded) {
+  test::write_stl_binary(dir.path("s.stl"), sphere);
+  expect_sphere(dir.path("s.stl"), sphere, 1e-5);  // float precision
+  EXPECT_EQ(read_mesh(dir.path("s.stl")).input.format, "stl");
+}
+
+TEST_F(FormatTest, PlyAsciiWithExtraProperties) {
+  test::write_ply_ascii(dir.path("s.ply"), sphere);
+  expect_sphere(dir.path("s.ply"), sphere, 1e-9);
+}
+
+TEST_F(FormatTest, PlyBinaryBothByteOrders) {
+  test::write_ply_binary(dir.path("le.ply"), sphere, false);
+  test::write_ply_binary(dir.path("be.ply"), sphere, true);
+  expect_sphere(dir.path("le.ply"), sphere, 1e-5);
+  expect_sphere(dir.path("be.ply"), sphere, 1e-5);
+}
+
+TEST_F(FormatTest, AssimpFormatsReadThroughAssimp) {
+  // Let assimp itself write the sphere in its other formats, then read them back.
+  test::write_obj(dir.path("src.obj"), sphere);
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(dir.path("src.obj"), aiProcess_JoinIdenticalVertices);
+  ASSERT_NE(scene, nullptr);
+  Assimp::Exporter exporter;
+  // (FBX is left out: assimp 5.2's FBX exporter writes files its own importer rejects.)
+  const std::pair<const char*, const char*> formats[] = {
+      {"glb2", "glb"}, {"gltf2", "gltf"}, {"collada", "dae"}, {"3ds", "3ds"}};
+  for (const auto& [fmt, ext] : formats) {
+    const std::string out = dir.path(std::string("s.") + ext);
+    ASSERT_EQ(exporter.Export(scene, fmt, out), AI_SUCCESS) << fmt << ": " << exporter.GetErrorString();
+    const LoadedMesh m = read_mesh(out);
+    EXPECT_EQ(m.input.format, std::string("assimp:") + ext);
+    EXPECT_EQ(m.mesh.F.size(), sphere.F.size()) << ext;
+    const MeshFacts facts = compute_mesh_facts(m.mesh);
+    EXPECT_NEAR(m.normalization.area_to_input(facts.area), test::mesh_area(sphere), 1e-4) << ext;
+    EXPECT_EQ(facts.boundary_loops.size(), 0u) << ext;
+    EXPECT_EQ(facts.genus_total(), 0) << ext;
+  }
+}
+
+TEST_F(FormatTest, FormatIsSniffedWithoutExtension) {
+  test::write_off(dir.path("noext"), sphere);
+  EXPECT_EQ(read_mesh(dir.path("noext")).input.format, "off");
+  test::write_ply_ascii(dir.path("noext2"), sphere);
+  EXPECT_EQ(read_mesh(dir.path("noext2")).input.format, "ply");
+}
+
+TEST(ObjReader, QuadsConcavePolygonsNegativeIndicesAndGroups) {
+  TempDir dir;
+  //  An L-shaped hexagon (concave at (1,1)) and a quad, in two groups; the quad uses
+  //  negative (relative) indices and v/vt/vn corners.
+  //  5-----4
+  //  |     |
+  //  |  2--3      area 3 (L) + 1 (quad) = 4
+  //  |  |
+  //  0--1
+  test::write_text(dir.path("l.obj"),
+                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 1 0\nv 2 2 0\nv 0 2 0\n"
+                   "g ell\nf 1 2 3 4 5 6\n"
+                   "v 3 0 0\nv 4 0 0\nv 4 1 0\nv 3 1 0\n"
+                   "vt 0 0\nvn 0 0 1\n"
+                   "g square\nf -4/1/1 -3/1/1 -2/1/1 -1/1/1\n");
+  const LoadedMesh m = read_mesh(dir.path("l.obj"));
+  EXPECT_EQ(m.mesh.F.size(), 4u + 2u);
+  EXPECT_EQ(m.repairs.polygons_triangulated, 2);
+  EXPECT_EQ(m.repairs.nonsimple_polygons, 0);
+  const MeshFacts facts = compute_mesh_facts(m.mesh);
+  EXPECT_NEAR(m.normalization.area_to_input(facts.area), 4.0, 1e-12);
+  for (const Vec3& n : facts.face_normal) EXPECT_NEAR(n[2], 1.0, 1e-12);  // none folded over
+  ASSERT_EQ(m.group_names.size(), 2u);
+  EXPECT_EQ(m.group_names[0], "ell");
+  EXPECT_EQ(m.group_names[1], "square");
+  int in_square = 0;
+  for (int g : m.face_group) in_square += g == 1;
+  EXPECT_EQ(in_square, 2);
+}
+
+// ---------------------------------------------------------------- repairs, one kind at a time
+
+TEST(Repair, UnreferencedVerticesAreDropped) {
+  TempDir dir;
+  Mesh cube = test::unit_cube();
+  cube.V.push_back({5, 5, 5});
+  cube.V.push_back({6, 5, 5});
+  test::write_obj(dir.path("c.obj"), cube);
+  const LoadedMesh m = read_mesh(dir.path("c.obj"));
+  EXPECT_EQ(m.repairs.unreferenced_vertices, 2);
+  EXPECT_EQ(m.mesh.V.size(), 8u);
+  EXPECT_EQ(m.input.points, 10);
+}
+
+TEST(Repair, DuplicateFacesInEitherOrientationAreRemoved) {
+  TempDir dir;
+  Mesh cube = test::unit_cube();
+  cube.F.push_back(cube.F[3]);
+  cube.F.push_back({cube.F[5][0], cube.F[5][2], cube.F[5][1]});
+  test::write_off(dir.path("c.off"), cube);
+  const LoadedMesh m = read_mesh(dir.path("c.off"));
+  EXPECT_EQ(m.repairs.duplicate_faces, 2);
+  EXPECT_EQ(m.mesh.F.size(), 12u);
+  EXPECT_EQ(compute_mesh_facts(m.mesh).boundary_loops.size(), 0u);
+}
+
+TEST(Repair, FacesWithRepeatedVertexAreRemoved) {
+  TempDir dir;
+  Mesh cube = test::unit_cube();
+  cube.F.push_back({0, 0, 1});
+  cube.F.push_back({2, 6, 2});
+  test::write_off(dir.path("c.off"), cube);
+  const LoadedMesh m = read_mesh(dir.path("c.off"));
+  EXPECT_EQ(m.repairs.degenerate_faces, 2);
+  EXPECT_EQ(m.mesh.F.size(), 12u);
+}
+
+TEST(Repair, ZeroAreaFaceIsCollapsedAndSurfaceStaysClosed) {
+  //  Face (a,b,c) of the cube is split at m, the midpoint of a-b, and the zero-area
+  //  triangle (a,b,m) closes the gap against the neighbour (b,a,d):
+  //        c                       the mesh stays closed and manifold,
+  //       / \                      but (a,b,m) has zero area
+  //      a-m-b
+  //       \ /
+  //        d
+  TempDir dir;
+  Mesh cube = test::unit_cube();
+  const Tri t = cube.F[0];  // (0, 2, 1)
+  const int a = t[0], b = t[1], c = t[2];
+  const int mid = static_cast<int>(cube.V.size());
+  cube.V.push_back(0.5 * (cube.V[a] + cube.V[b]));
+  cube.F[0] = {a, mid, c};
+  cube.F.push_back({mid, b, c});
+  cube.F.push_back({a, b, mid});
+  test::write_off(dir.path("c.off"), cube);
+  const LoadedMesh m = read_mesh(dir.path("c.off"));
+  EXPECT_GE(m.repairs.degenerate_faces, 1);
+  const MeshFacts facts = compute_mesh_facts(m.mesh);
+  EXPECT_EQ(facts.boundary_loops.size(), 0u);
+  EXPECT_EQ(facts.adjacency.bad_edges, 0);
+  for (double area : facts.face_area) EXPECT_GT(area, 0.0);
+  EXPECT_NEAR(m.normalization.area_to_input(facts.area), 6.0, 1e-12);
+}
+
+TEST(Repair, NonManifoldEdgeIsSplit) {
+  // Three triangles on one edge (0,1): a "fin".
+  TempDir dir;
+  test::write_text(dir.path("fin.obj"),
+                   "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\n"
+                   "f 1 2 3\nf 2 1 4\nf 1 2 5\n");
+  const LoadedMesh m = read_mesh(dir.path("fin.obj"));
+  EXPECT_GE(m.repairs.non_manifold_splits, 1);
+  const MeshFacts facts = compute_mesh_facts(m.mesh);
+  EXPECT_EQ(facts.adjacency.bad_edges, 0);
+  EXPECT_EQ(facts.adjacency.singular_vertices, 0);
+  EXPECT_EQ(m.mesh.F.size(), 3u);
+}
+
+TEST(Repair, NonManifoldVertexIsSplit) {
+  // Two tetrahedra touching at one vertex (a bow tie in 3D).
+  TempDir dir;
+  test::write_text(dir.path("bowtie.obj"),
+                   "v 0 0 0\n"
+                   "v 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                   "v -1 0 0\nv 0 -1 0\nv 0 0 -1\n"
+                   "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+                   "f 1 5 6\nf 1 7 5\nf 1 6 7\nf 5 7 6\n");
+  const LoadedMesh m = read_mesh(dir.path("bowtie.obj"));
+  EXPECT_EQ(m.repairs.non_manifold_splits, 1);
+  const MeshFacts facts = compute_mesh_facts(m.mesh);
+  EXPECT_EQ(facts.adjacency.singular_vertices, 0);
+  EXPECT_EQ(facts.components.size(), 2u);
+  EXPECT_EQ(m.mesh.V.size(), 8u);
+}
+
+TEST(Repair, InconsistentFaceIsFlipped) {
+  TempDir dir;
+  Mesh s = test::uv_sphere(1.0, 8, 12);
+  std::swap(s.F[40][1], s.F[40][2]);
+  test::write_obj(dir.path("s.obj"), s);
+  const LoadedMesh m = read_mesh(dir.path("s.obj"));
+  EXPECT_GE(m.repairs.flipped_faces, 1);
+  const MeshFacts facts = compute_mesh_facts(m.mesh);
+  EXPECT_EQ(facts.adjacency.bad_edges, 0);
+  EXPECT_EQ(facts.boundary_loops.size(), 0u);
+  // And outward: the face normals point away from the centre.
+  for (std::size_t f = 0; f < m.mesh.F.size(); ++f)
+    EXPECT_GT(dot(facts.face_normal[f], facts.face_centroid[f] - Vec3{0, 0, 0}), 0.0);
+}
+
+TEST(Repair, InwardClosedComponentIsTurnedOutward) {
+  TempDir dir;
+  Mesh s = test::uv_sphere(1.0, 8, 12);
+  for (Tri& t : s.F) std::swap(t[1], t[2]);
+  test::write_obj(dir.path("s.obj"), s);
+  const LoadedMesh m = read_mesh(dir.path("s.obj"));
+  EXPECT_EQ(m.repairs.reoriented_components, 1);
+  const MeshFacts facts = compute_mesh_facts(m.mesh);
+  for (std::size_t f = 0; f < m.mesh.F.size(); ++f)
+    EXPECT_GT(dot(facts.face_normal[f], facts.face_centroid[f]), 0.0);
+}
+
+TEST(Normalization, BboxDiagonalIsOneAndTransformRoundTrips) {
+  TempDir dir;
+  Mesh cube = test::unit_cube();
+  for (Vec3& p : cube.V) p = 10.0 * p + Vec3{100, -50, 3};
+  test::write_obj(dir.path("c.obj"), cube);
+  const LoadedMesh m = read_mesh(dir.path("c.obj"));
+  const MeshFacts facts = compute_mesh_facts(m.mesh);
+  EXPECT_NEAR(distance(facts.bbox_min, facts.bbox_max), 1.0, 1e-12);
+  EXPECT_NEAR(m.normalization.center[0], 105.0, 1e-12);
+  EXPECT_NEAR(m.normalization.length_to_input(1.0), 10.0 * std::sqrt(3.0), 1e-12);
+  const Vec3 back = m.normalization.to_input(m.mesh.V[0]);
+  EXPECT_NEAR(distance(back, cube.V[0]), 0.0, 1e-12);
+  EXPECT_NEAR(m.normalization.area_to_input(facts.area), 600.0, 1e-9);
+}
+
+// ---------------------------------------------------------------- bad input
+
+/// Expects read_mesh to throw InputError whose message names the file and contains `what`.
+void expect_input_error(const std::string& path, const std::string& what) {
+  try {
+    read_mesh(path);
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(what), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
+    EXPECT_EQ(e.exit_code(), ExitCode::bad_input);
+  }
+}
+
+TEST(BadInput, MissingFile) { expect_input_error("/nonexistent/none.obj", "no such file"); }
+
+TEST(BadInput, Directory) {
+  TempDir dir;
+  std::filesystem::create_directory(dir.path("d.obj"));
+  expect_input_error(dir.path("d.obj"), "is a directory");
+}
+
+TEST(BadInput, FifoIsRefusedWithoutBlocking) {
+  TempDir dir;
+  ASSERT_EQ(::mkfifo(dir.path("p.obj").c_str(), 0600), 0);
+  expect_input_error(dir.path("p.obj"), "not a regular file");
+}
+
+TEST(BadInput, UnreadableFile) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads files whatever their mode";
+  TempDir dir;
+  test::write_obj(dir.path("u.obj"), test::unit_cube());
+  ::chmod(dir.path("u.obj").c_str(), 0);
+  expect_input_error(dir.path("u.obj"), "cannot open");
+}
+
+TEST(BadInput, UnknownFormat) {
+  TempDir dir;
+  test::write_text(dir.path("m.xyz123"), "hello world\n");
+  expect_input_error(dir.path("m.xyz123"), "unknown mesh format");
+}
+
+TEST(BadInput, EmptyFile) {
+  TempDir dir;
+  test::write_text(dir.path("e.obj"), "");
+  expect_input_error(dir.path("e.obj"), "empty file");
+}
+
+TEST(BadInput, NoFaces) {
+  TempDir dir;
+  test::write_text(dir.path("v.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  expect_input_error(dir.path("v.obj"), "no faces");
+}
+
+TEST(BadInput, ParseErrorsGiveLineNumbers) {
+  TempDir dir;
+  test::write_text(dir.path("a.obj"), "v 0 0 0\nv 1 0 0\nv 0 x 0\nf 1 2 3\n");
+  expect_input_error(dir.path("a.obj"), ":3: bad vertex coordinate 'x'");
+  test::write_text(dir.path("b.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1\n3 0 1 2\n");
+  expect_input_error(dir.path("b.off"), ":5: vertex has fewer than 3 coordinates");
+  test::write_text(dir.path("c.stl"), "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nbogus\n");
+  expect_input_error(dir.path("c.stl"), ":5: unexpected 'bogus'");
+  test::write_text(dir.path("d.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                      "property float y\nproperty float z\nend_header\n0 0 zz\n");
+  expect_input_error(dir.path("d.ply"), ":8: bad number 'zz'");
+  test::write_text(dir.path("e.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty blob x\n");
+  expect_input_error(dir.path("e.ply"), ":4: unknown property type 'blob'");
+}
+
+TEST(BadInput, NonFiniteCoordinates) {
+  TempDir dir;
+  test::write_text(dir.path("n.obj"), "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error(dir.path("n.obj"), ":2: vertex coordinate is NaN or infinite");
+  test::write_text(dir.path("i.off"), "OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n");
+  expect_input_error(dir.path("i.off"), ":4: vertex coordinate is NaN or infinite");
+  Mesh tri;
+  tri.V = {{0, 0, 0}, {1, 0, 0}, {0, std::nan(""), 0}};
+  tri.F = {{0, 1, 2}};
+  test::write_stl_binary(dir.path("n.stl"), tri);
+  expect_input_error(dir.path("n.stl"), "NaN or infinite");
+}
+
+TEST(BadInput, IndexOutOfRange) {
+  TempDir dir;
+  test::write_text(dir.path("o.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+  expect_input_error(dir.path("o.obj"), ":4: face index 4 out of range");
+  test::write_text(dir.path("z.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
+  expect_input_error(dir.path("z.obj"), ":4: face index 0 out of range");
+  test::write_text(dir.path("o.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
+  expect_input_error(dir.path("o.off"), ":6: face index 3 out of range");
+  Mesh tri;
+  tri.V = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  tri.F = {{0, 1, 7}};
+  test::write_ply_binary(dir.path("o.ply"), tri, false);
+  expect_input_error(dir.path("o.ply"), "out of range");
+}
+
+TEST(BadInput, TruncatedBinaryFiles) {
+  TempDir dir;
+  const Mesh s = test::uv_sphere(1, 6, 8);
+  test::write_stl_binary(dir.path("t.stl"), s);
+  std::filesystem::resize_file(dir.path("t.stl"), 84 + 50 * 10 + 7);
+  expect_input_error(dir.path("t.stl"), "binary STL header announces");
+  test::write_ply_binary(dir.path("t.ply"), s, false);
+  std::filesystem::resize_file(dir.path("t.ply"), std::filesystem::file_size(dir.path("t.ply")) - 5);
+  expect_input_error(dir.path("t.ply"), "truncated");
+}
+
+TEST(BadInput, NothingLeftAfterRepair) {
+  TempDir dir;
+  test::write_text(dir.path("d.obj"), "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\nf 1 1 2\n");
+  expect_input_error(dir.path("d.obj"), "no faces left after repair");
+}
+
+TEST(BadInput, AllPointsCoincide) {
+  TempDir dir;
+  test::write_text(dir.path("p.obj"), "v 1 1 1\nv 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\nf 2 3 4\n");
+  expect_input_error(dir.path("p.obj"), "no faces left after repair");
+}
+
+TEST(BadInput, AssimpErrorNamesTheFile) {
+  TempDir dir;
+  test::write_text(dir.path("bad.gltf"), "{ this is not json");
+  expect_input_error(dir.path("bad.gltf"), "bad.gltf");
+}
+
+}  // namespace
+}  // namespace qc
