@@ -22,11 +22,11 @@ std::string read_file_bytes(const std::string& path) {
   if (!fs::is_regular_file(st)) throw InputError(path + ": not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open for reading (" + std::strerror(errno) + ")");
-  std::string bytes;
   const auto size = fs::file_size(path, ec);
-  if (!ec) bytes.reserve(static_cast<std::size_t>(size));
-  bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path + ": read error");
+  if (ec) throw InputError(path + ": cannot read the file size (" + ec.message() + ")");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size)) throw InputError(path + ": read error");
   return bytes;
 }
 
@@ -89,10 +89,13 @@ LoadedMesh read_mesh(const std::string& path) {
   if (soup.polygon_count() == 0)
     throw InputError(path + ": no faces (" + std::to_string(soup.points.size()) + " vertices, 0 faces)");
 
-  RepairedMesh rep = repair_soup(soup);
+  std::vector<int> polygon_group = std::move(soup.polygon_group);
+  std::vector<std::string> group_names = std::move(soup.group_names);
+  const std::size_t polygon_count = soup.polygon_count();
+  RepairedMesh rep = repair_soup(std::move(soup));
   if (rep.mesh.F.empty())
     throw InputError(path + ": no faces left after repair (all " +
-                     std::to_string(soup.polygon_count()) + " were degenerate or duplicates)");
+                     std::to_string(polygon_count) + " were degenerate or duplicates)");
 
   // Normalise: bbox centre to the origin, bbox diagonal to 1.
   Vec3 lo = rep.mesh.V[0], hi = rep.mesh.V[0];
@@ -111,11 +114,11 @@ LoadedMesh read_mesh(const std::string& path) {
   out.mesh = std::move(rep.mesh);
   out.repairs = rep.report;
   out.face_polygon = std::move(rep.face_polygon);
-  if (!soup.polygon_group.empty()) {
-    out.group_names = soup.group_names;
+  if (!polygon_group.empty()) {
+    out.group_names = std::move(group_names);
     out.face_group.resize(out.face_polygon.size());
     for (std::size_t f = 0; f < out.face_polygon.size(); ++f)
-      out.face_group[f] = soup.polygon_group[out.face_polygon[f]];
+      out.face_group[f] = polygon_group[out.face_polygon[f]];
   }
   return out;
 }

@@ -6,10 +6,9 @@
 
 #include <algorithm>
 #include <cstring>
-#include <unordered_map>
 
 #include "cgal/pmp_repair.h"
-#include "mesh/mesh_facts.h"
+#include "mesh/adjacency.h"
 
 namespace qc {
 
@@ -34,60 +33,83 @@ long long RepairReport::total() const {
 
 namespace {
 
-struct PointHash {
-  std::size_t operator()(const Vec3& p) const {
-    std::uint64_t h = 1469598103934665603ull;
-    for (double d : p) {
-      if (d == 0) d = 0;  // +0 and -0 are the same place
-      std::uint64_t u;
-      std::memcpy(&u, &d, 8);
-      h ^= u + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    }
-    return static_cast<std::size_t>(h);
+std::uint64_t hash_point(const Vec3& p) {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (double d : p) {
+    if (d == 0) d = 0;  // +0 and -0 are the same place
+    std::uint64_t u;
+    std::memcpy(&u, &d, 8);
+    h = (h ^ u) * 0xff51afd7ed558ccdull;
+    h ^= h >> 32;
   }
-};
+  return h;
+}
 
-struct PointEqual {
-  bool operator()(const Vec3& a, const Vec3& b) const {
-    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
-  }
-};
-
-/// Merges points at exactly the same position; returns the old->new index map.
+/// Merges points at exactly the same position (first occurrence kept, order preserved);
+/// returns the old->new index map. Open addressing: one flat table, no per-node allocation.
 std::vector<int> weld_points(std::vector<Vec3>& points, long long& merged) {
-  std::unordered_map<Vec3, int, PointHash, PointEqual> first;
-  first.reserve(points.size());
+  std::size_t cap = 16;
+  while (cap < 2 * points.size()) cap <<= 1;
+  std::vector<int> table(cap, -1);  // index into `kept`
   std::vector<int> remap(points.size());
   std::vector<Vec3> kept;
   kept.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    auto [it, inserted] = first.emplace(points[i], static_cast<int>(kept.size()));
-    if (inserted) kept.push_back(points[i]);
-    remap[i] = it->second;
+    const Vec3& p = points[i];
+    std::size_t slot = hash_point(p) & (cap - 1);
+    for (;;) {
+      const int k = table[slot];
+      if (k < 0) {
+        table[slot] = static_cast<int>(kept.size());
+        remap[i] = static_cast<int>(kept.size());
+        kept.push_back(p);
+        break;
+      }
+      const Vec3& q = kept[k];
+      if (q[0] == p[0] && q[1] == p[1] && q[2] == p[2]) {
+        remap[i] = k;
+        break;
+      }
+      slot = (slot + 1) & (cap - 1);
+    }
   }
   merged += static_cast<long long>(points.size() - kept.size());
   points.swap(kept);
   return remap;
 }
 
-/// Removes faces whose vertex set repeats an earlier face's, in either orientation.
+/// Removes faces whose vertex set repeats an earlier face's, in either orientation (the first
+/// is kept). Open addressing on the sorted vertex triple.
 void remove_duplicate_faces(std::vector<Tri>& tris, std::vector<int>& src, long long& removed) {
-  std::vector<std::pair<std::array<int, 3>, int>> keys(tris.size());
-  for (std::size_t i = 0; i < tris.size(); ++i) {
-    std::array<int, 3> k = tris[i];
-    std::sort(k.begin(), k.end());
-    keys[i] = {k, static_cast<int>(i)};
-  }
-  std::sort(keys.begin(), keys.end());
-  std::vector<char> drop(tris.size(), 0);
-  for (std::size_t i = 1; i < keys.size(); ++i)
-    if (keys[i].first == keys[i - 1].first) drop[keys[i].second] = 1;
+  std::size_t cap = 16;
+  while (cap < 2 * tris.size()) cap <<= 1;
+  std::vector<int> table(cap, -1);
+  std::vector<std::array<int, 3>> keys(tris.size());
   std::size_t w = 0;
   for (std::size_t i = 0; i < tris.size(); ++i) {
-    if (drop[i]) {
+    std::array<int, 3> k = tris[i];
+    if (k[0] > k[1]) std::swap(k[0], k[1]);
+    if (k[1] > k[2]) std::swap(k[1], k[2]);
+    if (k[0] > k[1]) std::swap(k[0], k[1]);
+    keys[i] = k;
+    std::uint64_t h = (static_cast<std::uint64_t>(k[0]) * 0x9e3779b97f4a7c15ull) ^
+                      (static_cast<std::uint64_t>(k[1]) * 0xc2b2ae3d27d4eb4full) ^
+                      (static_cast<std::uint64_t>(k[2]) * 0x165667b19e3779f9ull);
+    h ^= h >> 29;
+    std::size_t slot = h & (cap - 1);
+    bool duplicate = false;
+    while (table[slot] >= 0) {
+      if (keys[table[slot]] == k) {
+        duplicate = true;
+        break;
+      }
+      slot = (slot + 1) & (cap - 1);
+    }
+    if (duplicate) {
       ++removed;
       continue;
     }
+    table[slot] = static_cast<int>(i);
     tris[w] = tris[i];
     src[w] = src[i];
     ++w;
@@ -114,33 +136,38 @@ void drop_unreferenced(std::vector<Vec3>& points, std::vector<Tri>& tris, long l
 }
 
 /// Reverses every closed component that encloses negative volume.
-void orient_closed_components_outward(Mesh& m, long long& reoriented) {
-  const MeshFacts facts = compute_mesh_facts(m);
-  const std::size_t nc = facts.components.size();
-  std::vector<double> volume(nc, 0.0);
-  // Signed volume relative to the bounding-box centre keeps the sum well conditioned.
-  const Vec3 o = 0.5 * (facts.bbox_min + facts.bbox_max);
+void orient_closed_components_outward(Mesh& m, const FaceAdjacency& adj, long long& reoriented) {
+  const std::vector<int> comp = face_components(adj);
+  const int nc = comp.empty() ? 0 : 1 + *std::max_element(comp.begin(), comp.end());
+  std::vector<double> volume(static_cast<std::size_t>(nc), 0.0);
+  std::vector<char> closed(static_cast<std::size_t>(nc), 1);
+  // Signed volume relative to a point near the mesh keeps the sum well conditioned.
+  const Vec3 o = m.V.empty() ? Vec3{0, 0, 0} : m.V[0];
   for (std::size_t f = 0; f < m.F.size(); ++f) {
     const Vec3 a = m.V[m.F[f][0]] - o, b = m.V[m.F[f][1]] - o, c = m.V[m.F[f][2]] - o;
-    volume[facts.face_component[f]] += dot(a, cross(b, c)) / 6.0;
+    volume[comp[f]] += dot(a, cross(b, c)) / 6.0;
+    for (int g : adj.across[f])
+      if (g < 0) closed[comp[f]] = 0;
   }
-  for (std::size_t c = 0; c < nc; ++c) {
-    if (facts.components[c].boundary_loops != 0 || volume[c] >= 0) continue;
-    ++reoriented;
-    for (std::size_t f = 0; f < m.F.size(); ++f)
-      if (facts.face_component[f] == static_cast<int>(c)) std::swap(m.F[f][1], m.F[f][2]);
-  }
+  std::vector<char> flip(static_cast<std::size_t>(nc), 0);
+  for (int c = 0; c < nc; ++c)
+    if (closed[c] && volume[c] < 0) {
+      flip[c] = 1;
+      ++reoriented;
+    }
+  for (std::size_t f = 0; f < m.F.size(); ++f)
+    if (flip[comp[f]]) std::swap(m.F[f][1], m.F[f][2]);
 }
 
 }  // namespace
 
-RepairedMesh repair_soup(const PolygonSoup& soup) {
+RepairedMesh repair_soup(PolygonSoup soup) {
   RepairedMesh out;
   RepairReport& rep = out.report;
-  std::vector<Vec3> points = soup.points;
+  std::vector<Vec3> points = std::move(soup.points);
   std::vector<Tri> tris;
   std::vector<int> src;
-  tris.reserve(soup.polygon_count());
+  tris.reserve(soup.corners.size() - 2 * soup.polygon_count());
   src.reserve(soup.polygon_count());
   for (std::size_t p = 0; p < soup.polygon_count(); ++p) {
     const int n = soup.polygon_start[p + 1] - soup.polygon_start[p];
@@ -181,17 +208,22 @@ RepairedMesh repair_soup(const PolygonSoup& soup) {
       needs_cgal = true;
       break;
     }
+  FaceAdjacency adj;
   if (!needs_cgal) {
-    const FaceAdjacency adj = build_face_adjacency(static_cast<int>(points.size()), tris);
+    adj = build_face_adjacency(static_cast<int>(points.size()), tris);
     needs_cgal = adj.bad_edges > 0 || adj.singular_vertices > 0;
   }
-  if (needs_cgal) cgal::repair_triangle_soup(points, tris, src, rep);
+  if (needs_cgal) {
+    cgal::repair_triangle_soup(points, tris, src, rep);
+    adj = build_face_adjacency(static_cast<int>(points.size()), tris);
+  }
 
+  // Renumbering vertices leaves face indices, and so the adjacency, unchanged.
   drop_unreferenced(points, tris, rep.unreferenced_vertices);
   out.mesh.V = std::move(points);
   out.mesh.F = std::move(tris);
   out.face_polygon = std::move(src);
-  orient_closed_components_outward(out.mesh, rep.reoriented_components);
+  orient_closed_components_outward(out.mesh, adj, rep.reoriented_components);
   return out;
 }
 

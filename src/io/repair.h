@@ -43,9 +43,10 @@ struct RepairedMesh {
 /// face are removed; non-manifold edges and vertices are split and the faces oriented
 /// consistently (CGAL Polygon_mesh_processing); each closed component is turned to enclose
 /// positive volume; unused points are dropped.
-/// \param soup points and polygons with valid indices (as returned by the readers)
+/// \param soup points and polygons with valid indices (as returned by the readers); taken by
+///        value so that a caller done with it can move it in and save a copy
 /// \return a mesh satisfying the invariants documented on qc::Mesh. May have no faces.
-RepairedMesh repair_soup(const PolygonSoup& soup);
+RepairedMesh repair_soup(PolygonSoup soup);
 
 /// Splits one polygon (corner indices into `points`) into triangles by ear clipping in the plane
 /// of its Newell normal; appends the triangles to `out`. Returns false when the polygon has no

@@ -26,4 +26,8 @@ struct FaceAdjacency {
 /// \return adjacency plus counts of non-manifold edges and vertices. O(F) time and memory.
 FaceAdjacency build_face_adjacency(int vertex_count, const std::vector<Tri>& F);
 
+/// Connected components of faces linked across edges.
+/// \return #F component index per face; components are numbered in order of their first face.
+std::vector<int> face_components(const FaceAdjacency& adj);
+
 }  // namespace qc

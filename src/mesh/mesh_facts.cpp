@@ -46,25 +46,10 @@ MeshFacts compute_mesh_facts(const Mesh& mesh) {
   out.adjacency = build_face_adjacency(nv, F);
   const auto& across = out.adjacency.across;
 
-  // Components by a breadth-first walk over the face adjacency.
-  out.face_component.assign(F.size(), -1);
-  std::vector<int> queue;
-  queue.reserve(F.size());
-  for (int f0 = 0; f0 < nf; ++f0) {
-    if (out.face_component[f0] >= 0) continue;
-    const int id = static_cast<int>(out.components.size());
-    out.components.emplace_back();
-    out.face_component[f0] = id;
-    queue.clear();
-    queue.push_back(f0);
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      for (int g : across[queue[q]])
-        if (g >= 0 && out.face_component[g] < 0) {
-          out.face_component[g] = id;
-          queue.push_back(g);
-        }
-    }
-  }
+  out.face_component = face_components(out.adjacency);
+  int nc = 0;
+  for (int c : out.face_component) nc = std::max(nc, c + 1);
+  out.components.resize(static_cast<std::size_t>(nc));
 
   // Counts per component. An interior edge is seen from both faces: count it once, from the
   // face with the smaller index. Border edges are counted from their only face.
