@@ -5,6 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <cstdio>
 #include <string>
 
@@ -107,6 +111,75 @@ TEST(Cli, BundledExampleReads) {
   EXPECT_EQ(j.at("components"), 1);
   EXPECT_EQ(j.at("genus"), 0);
   EXPECT_EQ(j.at("boundary_loops"), 0);
+}
+
+}  // namespace
+}  // namespace qc
+
+namespace qc {
+namespace {
+
+/// Point and polygon counts as a file states them: OFF header, binary STL triangle count,
+/// OBJ `v` and `f` lines. Returns false for formats it does not know.
+bool counts_in_file(const std::filesystem::path& p, long long& points, long long& polygons) {
+  std::ifstream in(p, std::ios::binary);
+  const std::string ext = p.extension().string();
+  if (ext == ".off") {
+    std::string magic;
+    in >> magic >> points >> polygons;
+    return true;
+  }
+  if (ext == ".stl") {
+    char header[84] = {};
+    in.read(header, 84);
+    std::uint32_t n = 0;
+    std::memcpy(&n, header + 80, 4);
+    if (84 + 50ull * n == std::filesystem::file_size(p)) {
+      polygons = n;
+    } else {  // ASCII: one "endloop" per facet
+      in.clear();
+      in.seekg(0);
+      polygons = 0;
+      std::string word;
+      while (in >> word) polygons += word == "endloop";
+    }
+    points = 3 * polygons;
+    return true;
+  }
+  if (ext == ".obj") {
+    points = polygons = 0;
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("v ", 0) == 0) ++points;
+      if (line.rfind("f ", 0) == 0) ++polygons;
+    }
+    return true;
+  }
+  return false;
+}
+
+// Every mesh of the shared test set (when it is present beside the clone) reads, its counts
+// match what the file says, and the repaired mesh's Euler characteristic adds up.
+TEST(SharedMeshes, InfoReadsEveryMeshWithCountsMatchingTheFile) {
+  const std::filesystem::path root = QC_SHARED_MESHES_DIR;
+  if (!std::filesystem::is_directory(root)) GTEST_SKIP() << "no shared mesh folder";
+  int checked = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    long long points = 0, polygons = 0;
+    if (!e.is_regular_file() || !counts_in_file(e.path(), points, polygons)) continue;
+    const RunResult r = run_cli("info --json " + e.path().string());
+    ASSERT_EQ(r.exit_code, 0) << e.path() << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("input").at("points").get<long long>(), points) << e.path();
+    EXPECT_EQ(j.at("input").at("polygons").get<long long>(), polygons) << e.path();
+    long long euler = 0;
+    for (const auto& c : j.at("component_details")) euler += c.at("euler").get<long long>();
+    long long edges = 0;
+    for (const auto& c : j.at("component_details")) edges += c.at("edges").get<long long>();
+    EXPECT_EQ(j.at("vertices").get<long long>() - edges + j.at("faces").get<long long>(), euler);
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "core/errors.h"
 #include "fixtures.h"
+#include "export/atomic_file.h"
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
 
@@ -139,6 +140,19 @@ TEST(ObjReader, QuadsConcavePolygonsNegativeIndicesAndGroups) {
 }
 
 // ---------------------------------------------------------------- repairs, one kind at a time
+
+TEST(Repair, SelfIntersectingPolygonIsFannedAndCounted) {
+  //  A "bow tie" quad whose edges 1-2 and 3-0 cross:
+  //  3   2
+  //  | X |
+  //  1   0   (corners in order 0,1,2,3)
+  TempDir dir;
+  test::write_text(dir.path("bow.obj"), "v 1 0 0\nv 0 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const LoadedMesh m = read_mesh(dir.path("bow.obj"));
+  EXPECT_EQ(m.repairs.polygons_triangulated, 1);
+  EXPECT_EQ(m.repairs.nonsimple_polygons, 1);
+  EXPECT_EQ(m.mesh.F.size(), 2u);
+}
 
 TEST(Repair, UnreferencedVerticesAreDropped) {
   TempDir dir;
@@ -401,6 +415,33 @@ TEST(BadInput, AssimpErrorNamesTheFile) {
   TempDir dir;
   test::write_text(dir.path("bad.gltf"), "{ this is not json");
   expect_input_error(dir.path("bad.gltf"), "bad.gltf");
+}
+
+}  // namespace
+}  // namespace qc
+
+namespace qc {
+namespace {
+
+TEST(AtomicFile, WritesWholeFileAndLeavesNoTemporary) {
+  TempDir dir;
+  write_file_atomic(dir.path("a.txt"), "hello\n");
+  EXPECT_EQ(read_file_bytes(dir.path("a.txt")), "hello\n");
+  write_file_atomic(dir.path("a.txt"), "replaced");
+  EXPECT_EQ(read_file_bytes(dir.path("a.txt")), "replaced");
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.dir())) (void)e, ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+TEST(AtomicFile, FailureThrowsOutputErrorAndWritesNothing) {
+  TempDir dir;
+  EXPECT_THROW(write_file_atomic(dir.path("missing/a.txt"), "x"), OutputError);
+  EXPECT_FALSE(std::filesystem::exists(dir.path("missing")));
+  test::write_text(dir.path("file"), "x");
+  EXPECT_THROW(make_output_dir(dir.path("file")), OutputError);
+  make_output_dir(dir.path("out/deeper"));
+  EXPECT_TRUE(std::filesystem::is_directory(dir.path("out/deeper")));
 }
 
 }  // namespace

@@ -177,10 +177,8 @@ RepairedMesh repair_soup(PolygonSoup soup) {
       continue;
     }
     if (n > 3) ++rep.polygons_triangulated;
-    const std::size_t before = tris.size();
     if (!triangulate_polygon(points, c, n, tris)) ++rep.nonsimple_polygons;
     src.resize(tris.size(), static_cast<int>(p));
-    (void)before;
   }
 
   const std::vector<int> remap = weld_points(points, rep.merged_vertices);
