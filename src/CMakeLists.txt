@@ -11,6 +11,14 @@ add_library(quadcraft_core STATIC
   io/triangulate_polygon.cpp
   io/repair.cpp
   io/read_mesh.cpp
+  quadric/quadric.cpp
+  quadric/moments.cpp
+  quadric/fit.cpp
+  quadric/distance.cpp
+  quadric/classify.cpp
+  quadric/chart.cpp
+  quadric/project.cpp
+  quadric/proxy.cpp
   cgal/pmp_repair.cpp
   export/atomic_file.cpp
   export/mesh_info.cpp

@@ -16,6 +16,8 @@ using Vec3 = std::array<double, 3>;
 using Vec2 = std::array<double, 2>;
 /// A triangle as three vertex indices, counter-clockwise seen from outside.
 using Tri = std::array<int, 3>;
+/// A 3x3 matrix, row-major: m[row][col].
+using Mat3 = std::array<std::array<double, 3>, 3>;
 
 inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -30,5 +32,18 @@ inline double distance(const Vec3& a, const Vec3& b) { return norm(a - b); }
 inline bool is_finite(const Vec3& a) {
   return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
 }
+
+/// m · v
+inline Vec3 mul(const Mat3& m, const Vec3& v) {
+  return {dot(m[0], v), dot(m[1], v), dot(m[2], v)};
+}
+/// mᵀ · v
+inline Vec3 mul_transposed(const Mat3& m, const Vec3& v) {
+  return {m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2],
+          m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
+          m[0][2] * v[0] + m[1][2] * v[1] + m[2][2] * v[2]};
+}
+/// Column k of m.
+inline Vec3 column(const Mat3& m, int k) { return {m[0][k], m[1][k], m[2][k]}; }
 
 }  // namespace qc

@@ -1,0 +1,141 @@
+#include "quadric/fit.h"
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+
+#include "core/errors.h"
+
+namespace qc {
+namespace {
+
+using Mat10 = Eigen::Matrix<double, 10, 10>;
+
+constexpr int kMonomial[10][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 0, 0},
+                                  {1, 1, 0}, {1, 0, 1}, {0, 2, 0}, {0, 1, 1}, {0, 0, 2}};
+
+/// U with v(y) = U v(x) for y = (x − t) / h, v the ten monomials: row i holds the
+/// coefficients of monomial i of y expanded in monomials of x.
+Mat10 monomial_change(const Vec3& t, double h) {
+  // A linear polynomial in x as coefficients on (1, x, y, z).
+  auto lin = [&](int k) {
+    std::array<double, 4> p{-t[k] / h, 0, 0, 0};
+    p[1 + k] = 1 / h;
+    return p;
+  };
+  // Index of x_i x_j among the ten monomials.
+  auto quad_index = [](int i, int j) {
+    if (i > j) std::swap(i, j);
+    static const int idx[3][3] = {{4, 5, 6}, {5, 7, 8}, {6, 8, 9}};
+    return idx[i][j];
+  };
+  Mat10 U = Mat10::Zero();
+  U(0, 0) = 1;
+  for (int k = 0; k < 3; ++k) {
+    const auto p = lin(k);
+    for (int a = 0; a < 4; ++a) U(1 + k, a) = p[a];
+  }
+  for (int r = 4; r < 10; ++r) {
+    int i = -1, j = -1;  // monomial r = y_i y_j
+    for (int d = 0; d < 3; ++d)
+      for (int e = 0; e < kMonomial[r][d]; ++e) (i < 0 ? i : j) = d;
+    const auto p = lin(i), q = lin(j);
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        const double v = p[a] * q[b];
+        if (v == 0) continue;
+        int col;
+        if (a == 0 && b == 0) col = 0;
+        else if (a == 0) col = b;
+        else if (b == 0) col = a;
+        else col = quad_index(a - 1, b - 1);
+        U(r, col) += v;
+      }
+  }
+  return U;
+}
+
+}  // namespace
+
+QuadricFit fit_quadric(const Moments& m) {
+  QuadricFit out;
+  const double area = m.area();
+  if (!(area > 0)) return out;
+  std::array<double, 100> Ma, Na;
+  taubin_matrices(m, Ma, Na);
+  const Mat10 Mx = Eigen::Map<const Eigen::Matrix<double, 10, 10, Eigen::RowMajor>>(Ma.data());
+  const Mat10 Nx = Eigen::Map<const Eigen::Matrix<double, 10, 10, Eigen::RowMajor>>(Na.data());
+
+  // Local frame: centroid and RMS radius of the region.
+  const Vec3 t{m(1, 0, 0) / area, m(0, 1, 0) / area, m(0, 0, 1) / area};
+  const double r2 = (m(2, 0, 0) + m(0, 2, 0) + m(0, 0, 2)) / area - dot(t, t);
+  const double h = std::sqrt(std::max(r2, 0.0));
+  if (!(h > 0)) return out;
+  const Mat10 U = monomial_change(t, h);
+  // Region area rescaled to 1 as well (the ratio does not care).
+  const Mat10 My = U * Mx * U.transpose() / area;
+  const Mat10 Ny = U * Nx * U.transpose() * (h * h / area);
+
+  const double m00 = My(0, 0);
+  const Eigen::Matrix<double, 9, 9> Mrr = My.block<9, 9>(1, 1);
+  const Eigen::Matrix<double, 9, 1> Mr0 = My.block<9, 1>(1, 0);
+  const Eigen::Matrix<double, 9, 9> Mschur = Mrr - Mr0 * Mr0.transpose() / m00;
+  const Eigen::Matrix<double, 9, 9> Nrr = Ny.block<9, 9>(1, 1);
+
+  // N_rr is positive semi-definite; it is singular when all gradients of some quadric vanish
+  // on the region (a plane region: the double plane (n·x + d)²). Refuse rather than divide.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> nes(Nrr);
+  const double nmax = nes.eigenvalues().maxCoeff(), nmin = nes.eigenvalues().minCoeff();
+  if (!(nmax > 0) || nmin < 1e-12 * nmax) return out;
+
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> ges(
+      0.5 * (Mschur + Mschur.transpose()), 0.5 * (Nrr + Nrr.transpose()));
+  if (ges.info() != Eigen::Success) return out;
+  const Eigen::Matrix<double, 9, 1> sr = ges.eigenvectors().col(0);
+  Eigen::Matrix<double, 10, 1> sy;
+  sy(0) = -Mr0.dot(sr) / m00;
+  sy.tail<9>() = sr;
+  // f(x) = s_yᵀ v(y) = s_yᵀ U v(x).
+  const Eigen::Matrix<double, 10, 1> sx = U.transpose() * sy;
+  for (int i = 0; i < 10; ++i) out.quadric.c[i] = sx(i);
+  out.quadric = out.quadric.normalized();
+  // λ in the local frame is in units of h²; report it in the frame of the moments.
+  out.lambda = std::max(ges.eigenvalues()(0), 0.0) * h * h;
+  out.valid = true;
+  return out;
+}
+
+PlaneFit fit_plane(const Moments& m) {
+  PlaneFit out;
+  const double area = m.area();
+  QC_CHECK(area > 0, "plane fit of a region with no area");
+  out.point = {m(1, 0, 0) / area, m(0, 1, 0) / area, m(0, 0, 1) / area};
+  const Vec3& c = out.point;
+  Eigen::Matrix3d C;
+  C << m(2, 0, 0) / area - c[0] * c[0], m(1, 1, 0) / area - c[0] * c[1],
+      m(1, 0, 1) / area - c[0] * c[2], 0, m(0, 2, 0) / area - c[1] * c[1],
+      m(0, 1, 1) / area - c[1] * c[2], 0, 0, m(0, 0, 2) / area - c[2] * c[2];
+  C(1, 0) = C(0, 1);
+  C(2, 0) = C(0, 2);
+  C(2, 1) = C(1, 2);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  const Eigen::Vector3d n = es.eigenvectors().col(0), u = es.eigenvectors().col(2);
+  out.normal = {n(0), n(1), n(2)};
+  out.axis_u = {u(0), u(1), u(2)};
+  out.axis_v = cross(out.normal, out.axis_u);
+  out.mean_sq_distance = std::max(es.eigenvalues()(0), 0.0);
+  out.spread = {es.eigenvalues()(2), es.eigenvalues()(1), std::max(es.eigenvalues()(0), 0.0)};
+  return out;
+}
+
+Quadric plane_quadric(const PlaneFit& p) {
+  Quadric q;
+  q.c[0] = -dot(p.normal, p.point);
+  q.c[1] = p.normal[0];
+  q.c[2] = p.normal[1];
+  q.c[3] = p.normal[2];
+  return q;
+}
+
+}  // namespace qc

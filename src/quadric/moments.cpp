@@ -1,0 +1,115 @@
+#include "quadric/moments.h"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+namespace qc {
+namespace {
+
+struct MomentTable {
+  int index[5][5][5];
+  int exps[35][3];
+  MomentTable() {
+    int k = 0;
+    for (int d = 0; d <= 4; ++d)
+      for (int a = d; a >= 0; --a)
+        for (int b = d - a; b >= 0; --b) {
+          const int c = d - a - b;
+          index[a][b][c] = k;
+          exps[k][0] = a;
+          exps[k][1] = b;
+          exps[k][2] = c;
+          ++k;
+        }
+  }
+};
+
+const MomentTable& table() {
+  static const MomentTable t;
+  return t;
+}
+
+// Exponents of the ten monomials of qc::Quadric: 1, x, y, z, x², xy, xz, y², yz, z².
+constexpr int kMonomial[10][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 0, 0},
+                                  {1, 1, 0}, {1, 0, 1}, {0, 2, 0}, {0, 1, 1}, {0, 0, 2}};
+
+}  // namespace
+
+int moment_index(int a, int b, int c) { return table().index[a][b][c]; }
+
+double Moments::operator()(int a, int b, int c) const { return mu[moment_index(a, b, c)]; }
+
+void Moments::add(const Moments& other, double w) {
+  for (int i = 0; i < 35; ++i) mu[i] += w * other.mu[i];
+}
+
+Moments triangle_moments(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+  // Dunavant (1985) degree-4 rule: two orbits of three points, exact for degree ≤ 4.
+  constexpr double w1 = 0.223381589678011466, a1 = 0.445948490915964886;
+  constexpr double w2 = 0.109951743655321868, a2 = 0.091576213509770743;
+  const double area = 0.5 * norm(cross(p1 - p0, p2 - p0));
+  const double bary[6][3] = {{1 - 2 * a1, a1, a1}, {a1, 1 - 2 * a1, a1}, {a1, a1, 1 - 2 * a1},
+                             {1 - 2 * a2, a2, a2}, {a2, 1 - 2 * a2, a2}, {a2, a2, 1 - 2 * a2}};
+  const double weight[6] = {w1, w1, w1, w2, w2, w2};
+  Moments m;
+  const MomentTable& t = table();
+  for (int q = 0; q < 6; ++q) {
+    const Vec3 p = bary[q][0] * p0 + bary[q][1] * p1 + bary[q][2] * p2;
+    double px[5], py[5], pz[5];
+    px[0] = py[0] = pz[0] = 1;
+    for (int e = 1; e <= 4; ++e) {
+      px[e] = px[e - 1] * p[0];
+      py[e] = py[e - 1] * p[1];
+      pz[e] = pz[e - 1] * p[2];
+    }
+    const double w = weight[q] * area;
+    for (int k = 0; k < 35; ++k) m.mu[k] += w * px[t.exps[k][0]] * py[t.exps[k][1]] * pz[t.exps[k][2]];
+  }
+  return m;
+}
+
+std::vector<Moments> face_moments(const Mesh& mesh) {
+  std::vector<Moments> out(mesh.F.size());
+  table();  // build the static table before the parallel loop
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.F.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t f = r.begin(); f != r.end(); ++f) {
+                        const Tri& t = mesh.F[f];
+                        out[f] = triangle_moments(mesh.V[t[0]], mesh.V[t[1]], mesh.V[t[2]]);
+                      }
+                    });
+  return out;
+}
+
+Moments region_moments(const std::vector<Moments>& moments, const std::vector<int>& faces,
+                       const std::vector<double>& weights) {
+  Moments sum;
+  const bool weighted = !weights.empty();
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    sum.add(moments[faces[i]], weighted ? weights[i] : 1.0);
+  return sum;
+}
+
+void taubin_matrices(const Moments& m, std::array<double, 100>& M, std::array<double, 100>& N) {
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      M[i * 10 + j] = m(kMonomial[i][0] + kMonomial[j][0], kMonomial[i][1] + kMonomial[j][1],
+                        kMonomial[i][2] + kMonomial[j][2]);
+  // ∂v/∂x_k as (coefficient, exponent) per monomial: d/dx_k of x^e is e · x^(e - 1_k).
+  N.fill(0);
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 10; ++i) {
+      const int ei = kMonomial[i][k];
+      if (ei == 0) continue;
+      for (int j = 0; j < 10; ++j) {
+        const int ej = kMonomial[j][k];
+        if (ej == 0) continue;
+        int e[3];
+        for (int d = 0; d < 3; ++d) e[d] = kMonomial[i][d] + kMonomial[j][d] - (d == k ? 2 : 0);
+        N[i * 10 + j] += ei * ej * m(e[0], e[1], e[2]);
+      }
+    }
+}
+
+}  // namespace qc

@@ -1,0 +1,43 @@
+#pragma once
+/// \file moments.h
+/// Surface moments ∫ x^a y^b z^c dA of degree ≤ 4: everything a Taubin quadric fit and a plane
+/// fit need, computed once per triangle and summed (with weights) per region.
+
+#include <array>
+#include <vector>
+
+#include "mesh/mesh.h"
+
+namespace qc {
+
+/// The 35 moments μ_abc = ∫ x^a y^b z^c dA with a + b + c ≤ 4, of a triangle or a weighted set
+/// of triangles, in the mesh's frame. Index with `moment_index(a, b, c)`.
+struct Moments {
+  std::array<double, 35> mu{};
+
+  double area() const { return mu[0]; }
+  double operator()(int a, int b, int c) const;
+  /// this += w · other
+  void add(const Moments& other, double w = 1.0);
+};
+
+/// Position of μ_abc in Moments::mu (degree-major, then lexicographic), a + b + c ≤ 4.
+int moment_index(int a, int b, int c);
+
+/// Exact moments of one triangle: the Dunavant degree-4 six-point rule integrates polynomials of
+/// degree ≤ 4 exactly (up to rounding).
+Moments triangle_moments(const Vec3& p0, const Vec3& p1, const Vec3& p2);
+
+/// Moments of every face of a mesh (#F entries), computed in parallel.
+std::vector<Moments> face_moments(const Mesh& mesh);
+
+/// Σ_f w_f · moments[f] over the listed faces; `weights` is empty (all 1) or one per listed face.
+/// The sum is computed in a fixed order, so the result does not depend on thread scheduling.
+Moments region_moments(const std::vector<Moments>& moments, const std::vector<int>& faces,
+                       const std::vector<double>& weights = {});
+
+/// The Taubin fitting matrices of a region (10×10, row-major, monomial order of qc::Quadric):
+/// M = ∫ v vᵀ dA and N = ∫ (v_x v_xᵀ + v_y v_yᵀ + v_z v_zᵀ) dA, from its moments.
+void taubin_matrices(const Moments& m, std::array<double, 100>& M, std::array<double, 100>& N);
+
+}  // namespace qc

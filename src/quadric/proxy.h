@@ -1,0 +1,47 @@
+#pragma once
+/// \file proxy.h
+/// The proxy of a region: a quadric or a plane, chosen with the thesis's plane preference.
+
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "quadric/classify.h"
+#include "quadric/fit.h"
+#include "quadric/moments.h"
+
+namespace qc {
+
+/// Parameters of fit_proxy.
+struct ProxyOptions {
+  /// δ_plane (thesis §3.2.2, default 0.005 as in its chapter 4): the plane is taken whenever its
+  /// RMS distance to the region is below δ_plane, in normalised units (bbox diagonal 1), even if
+  /// the quadric fits better. The thesis leaves the unit open; we read it as a distance (RMS),
+  /// so 0.005 means half a percent of the model size.
+  double delta_plane = 0.005;
+  ClassifyOptions classify;
+};
+
+/// A region's fitted surface.
+struct Proxy {
+  CanonicalQuadric surface;  ///< the chosen surface, in canonical form
+  Quadric quadric;           ///< the same surface as a general quadric
+  bool is_plane = false;     ///< the plane was chosen
+  double error = 0;          ///< E' of the chosen surface: mean squared distance (units²)
+  double quadric_error = 0;  ///< E' of the classified quadric (infinite when there is none)
+  double plane_error = 0;    ///< E' of the plane (exact mean squared distance)
+  QuadricFit fit;            ///< the raw Taubin fit
+  PlaneFit plane;            ///< the least-squares plane
+};
+
+/// Fits a quadric (Taubin, then classified and snapped to its type) and a plane to a region and
+/// keeps the plane when its error E'_plane is no larger than the quadric's or below
+/// δ_plane² (thesis §3.2.2). The quadric is also rejected for the plane when the fit is
+/// singular or its type is degenerate (a pair of planes, a line, a point, empty), which a single
+/// paper piece cannot follow.
+/// \param moments per-face moments of `mesh` (face_moments)
+/// \param faces the region's faces; \param weights empty (all 1) or one weight per face
+Proxy fit_proxy(const Mesh& mesh, const std::vector<Moments>& moments,
+                const std::vector<int>& faces, const std::vector<double>& weights,
+                const ProxyOptions& options = {});
+
+}  // namespace qc
