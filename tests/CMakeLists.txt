@@ -7,6 +7,8 @@ add_executable(quadcraft_tests
   io_test.cpp
   mesh_test.cpp
   cli_test.cpp
+  quadric_fixtures.cpp
+  quadric_test.cpp
 )
 target_link_libraries(quadcraft_tests PRIVATE quadcraft_core GTest::gtest assimp::assimp nlohmann_json::nlohmann_json qc_warnings)
 target_compile_definitions(quadcraft_tests PRIVATE

@@ -58,6 +58,24 @@ std::string sniff_format(const std::string& bytes) {
 
 }  // namespace
 
+Normalization normalize_mesh(Mesh& mesh) {
+  if (mesh.V.empty()) throw InputError("the mesh has no vertices");
+  Vec3 lo = mesh.V[0], hi = mesh.V[0];
+  for (const Vec3& p : mesh.V)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  const double diag = distance(lo, hi);
+  if (!(diag > 0) || !std::isfinite(diag))
+    throw InputError("the bounding box has zero or infinite size");
+  Normalization n;
+  n.center = 0.5 * (lo + hi);
+  n.scale = 1.0 / diag;
+  for (Vec3& p : mesh.V) p = n.to_normalized(p);
+  return n;
+}
+
 LoadedMesh read_mesh(const std::string& path) {
   const std::string bytes = read_file_bytes(path);
   if (bytes.empty()) throw InputError(path + ": empty file");
@@ -97,19 +115,11 @@ LoadedMesh read_mesh(const std::string& path) {
     throw InputError(path + ": no faces left after repair (all " +
                      std::to_string(polygon_count) + " were degenerate or duplicates)");
 
-  // Normalise: bbox centre to the origin, bbox diagonal to 1.
-  Vec3 lo = rep.mesh.V[0], hi = rep.mesh.V[0];
-  for (const Vec3& p : rep.mesh.V)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p[k]);
-      hi[k] = std::max(hi[k], p[k]);
-    }
-  const double diag = distance(lo, hi);
-  if (!(diag > 0) || !std::isfinite(diag))
-    throw InputError(path + ": the bounding box has zero or infinite size");
-  out.normalization.center = 0.5 * (lo + hi);
-  out.normalization.scale = 1.0 / diag;
-  for (Vec3& p : rep.mesh.V) p = out.normalization.to_normalized(p);
+  try {
+    out.normalization = normalize_mesh(rep.mesh);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
 
   out.mesh = std::move(rep.mesh);
   out.repairs = rep.report;

@@ -22,6 +22,11 @@ struct Normalization {
   double area_to_input(double a) const { return a / (scale * scale); }
 };
 
+/// Moves and scales a mesh in place so that its bounding-box centre is the origin and its
+/// bounding-box diagonal is 1; returns the transform.
+/// \throw qc::InputError when the mesh is empty or its bounding box has zero or infinite size
+Normalization normalize_mesh(Mesh& mesh);
+
 /// What a mesh file held before repair.
 struct InputCounts {
   std::string format;      ///< "obj", "off", "stl", "ply", or "assimp:<ext>"

@@ -82,20 +82,24 @@ struct CanonicalQuadric {
 };
 
 /// Tolerances of classify_quadric.
+///
+/// A term of the quadric (an eigenvalue of A, a linear term along a null axis, the constant of
+/// a central quadric) counts as zero when dropping it moves the surface, over the region, by
+/// less than max(relative_tolerance · h, residual_factor · ρ), with h the region's RMS radius
+/// and ρ the fit's own RMS residual (first-order distance). The first term absorbs rounding,
+/// the second noise and faceting: a term that changes the surface by less than the scatter of
+/// the data around it is not supported by the data.
 struct ClassifyOptions {
-  /// A term of the quadric (an eigenvalue of A, a linear term along a null axis, the constant of
-  /// a central quadric) counts as zero when dropping it moves the surface, over the region, by
-  /// less than `relative_tolerance` times the region's RMS radius. 1 % keeps noisy cylinders
-  /// cylinders and noisy cones cones at noise levels well above 1e-4 of the model size.
-  double relative_tolerance = 0.01;
+  double relative_tolerance = 1e-3;
+  double residual_factor = 3.0;
 };
 
 /// Classifies a fitted quadric and puts it in canonical form.
 ///
 /// A = R D Rᵀ, e = Rᵀ b; each eigenvalue d_i is tested for significance by how far the surface
-/// moves over the region if d_i y_i² is dropped (≈ |d_i| σ_i² / g, with σ_i² the region's
-/// variance along axis i and g its RMS gradient norm); likewise linear terms along null axes and
-/// the constant of rank-3 forms. The type then follows from the signs (Eberly's decision table,
+/// moves over the region if d_i y_i² is replaced by its tangent at the region's centroid
+/// (≈ |d_i| σ_i² / g, with σ_i² the region's variance along axis i and g its RMS gradient norm);
+/// likewise linear terms along null axes and the constant of rank-3 forms (ClassifyOptions). The type then follows from the signs (Eberly's decision table,
 /// the thesis's tables corrected): see docs/quadrics.md.
 /// \param q the fitted quadric (in the frame of `region`)
 /// \param region the moments of the region it was fitted to (for the significance tests)
