@@ -8,9 +8,12 @@
 #include <string>
 
 #include "core/errors.h"
+#include "export/fit_report.h"
 #include "export/mesh_info.h"
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
+#include "quadric/moments.h"
+#include "quadric/proxy.h"
 
 namespace {
 
@@ -28,6 +31,24 @@ int run_info(const InfoArgs& a) {
   return 0;
 }
 
+struct FitArgs {
+  std::string mesh;
+  bool json = false;
+  qc::ProxyOptions proxy;
+};
+
+int run_fit(const FitArgs& a) {
+  const qc::LoadedMesh m = qc::read_mesh(a.mesh);
+  const std::vector<qc::Moments> moments = qc::face_moments(m.mesh);
+  std::vector<int> faces(m.mesh.F.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = static_cast<int>(f);
+  const qc::Proxy proxy = qc::fit_proxy(m.mesh, moments, faces, {}, a.proxy);
+  const std::string out = a.json ? qc::fit_report_json(a.mesh, m, proxy, a.proxy)
+                                 : qc::fit_report_text(a.mesh, m, proxy, a.proxy);
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,6 +60,17 @@ int main(int argc, char** argv) {
   CLI::App* info_cmd = app.add_subcommand("info", "Read, check and repair a mesh; print its facts");
   info_cmd->add_option("MESH", info.mesh, "mesh file (OBJ, OFF, STL, PLY, glTF, ...)")->required();
   info_cmd->add_flag("--json", info.json, "print one JSON object instead of text");
+
+  FitArgs fit;
+  CLI::App* fit_cmd =
+      app.add_subcommand("fit", "Fit one quadric or plane to the whole mesh; print its type and frame");
+  fit_cmd->add_option("MESH", fit.mesh, "mesh file")->required();
+  fit_cmd->add_flag("--json", fit.json, "print one JSON object instead of text");
+  fit_cmd->add_option("--delta-plane", fit.proxy.delta_plane,
+                      "δ_plane: take the plane when its RMS distance is below this, as a fraction "
+                      "of the bounding-box diagonal")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
 
   try {
     app.parse(argc, argv);
@@ -55,6 +87,7 @@ int main(int argc, char** argv) {
 
   try {
     if (info_cmd->parsed()) return run_info(info);
+    if (fit_cmd->parsed()) return run_fit(fit);
     return static_cast<int>(qc::ExitCode::usage);
   } catch (const qc::Error& e) {
     std::cerr << "quadcraft: " << e.what() << "\n";

@@ -118,3 +118,4 @@ BENCHMARK(BM_Io_Ply1M_AssimpRead)->Unit(benchmark::kMillisecond)->Iterations(3);
 }  // namespace
 
 BENCHMARK_MAIN();
+

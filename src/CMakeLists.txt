@@ -22,6 +22,7 @@ add_library(quadcraft_core STATIC
   cgal/pmp_repair.cpp
   export/atomic_file.cpp
   export/mesh_info.cpp
+  export/fit_report.cpp
 )
 target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quadcraft_core

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include <string>
 
 #include "fixtures.h"
+#include "quadric/quadric.h"
 
 namespace qc {
 namespace {
@@ -180,6 +182,79 @@ TEST(SharedMeshes, InfoReadsEveryMeshWithCountsMatchingTheFile) {
     ++checked;
   }
   EXPECT_GE(checked, 10);
+}
+
+}  // namespace
+}  // namespace qc
+
+namespace qc {
+namespace {
+
+std::vector<double> sorted_axes(const nlohmann::json& j) {
+  std::vector<double> a = j.at("axes").get<std::vector<double>>();
+  std::sort(a.begin(), a.end());
+  return a;
+}
+
+TEST(CliFit, BundledEllipsoidAndCylinderGiveTheirTypeAndAxes) {
+  // ellipsoid.off has its 162 vertices on x²/0.2² + y²/0.3² + z²/0.5² = 1; its 320 flat faces
+  // lie inside that surface, so the best fit to the faceted surface is ~1 % smaller.
+  RunResult r = run_cli(std::string("fit --json ") + QC_EXAMPLES_DIR + "/ellipsoid.off");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("type"), "ellipsoid");
+  const std::vector<double> want{0.2, 0.3, 0.5};
+  auto got = sorted_axes(j);
+  ASSERT_EQ(got.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], 0.015 * want[i]);
+  EXPECT_EQ(j.at("plane_vs_quadric").at("chosen"), "quadric");
+  for (const char* key : {"center", "axis_directions", "fit_rms", "coefficients"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j.at("coefficients").size(), 10u);
+
+  // cylinder.off: radius 1 about the x axis, from x = 0 to 3.
+  r = run_cli(std::string("fit --json ") + QC_EXAMPLES_DIR + "/cylinder.off");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("type"), "elliptic_cylinder");
+  for (double a : sorted_axes(j)) EXPECT_NEAR(a, 1.0, 0.005);
+  const auto z = j.at("axis_directions")[2].get<std::vector<double>>();
+  EXPECT_NEAR(std::abs(z[0]), 1.0, 1e-6);  // the ruling is the x axis
+}
+
+TEST(CliFit, SphereInInputUnitsWithItsCoefficients) {
+  test::TempDir dir;
+  Mesh s = test::uv_sphere(25.0, 48, 96);
+  for (Vec3& p : s.V) p = p + Vec3{100, 200, -50};
+  test::write_obj(dir.path("ball.obj"), s);
+  const RunResult r = run_cli("fit --json " + dir.path("ball.obj"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("type"), "ellipsoid");
+  for (double a : sorted_axes(j)) EXPECT_NEAR(a, 25.0, 0.01 * 25.0);
+  const auto c = j.at("center").get<std::vector<double>>();
+  EXPECT_NEAR(c[0], 100, 1e-6);
+  EXPECT_NEAR(c[1], 200, 1e-6);
+  EXPECT_NEAR(c[2], -50, 1e-6);
+  // The coefficients evaluate to ~0 on the sphere's vertices, in input coordinates.
+  Quadric q;
+  const auto cc = j.at("coefficients").get<std::vector<double>>();
+  for (int i = 0; i < 10; ++i) q.c[i] = cc[i];
+  for (std::size_t i = 0; i < s.V.size(); i += 97)
+    EXPECT_LT(std::abs(q.value(s.V[i])) / norm(q.gradient(s.V[i])), 0.01 * 25.0);
+  EXPECT_LT(j.at("fit_rms").get<double>(), 0.01 * 25.0);
+}
+
+TEST(CliFit, PlaneIsChosenForAFlatMeshAndBadOptionsAreUsageErrors) {
+  test::TempDir dir;
+  test::write_text(dir.path("sq.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const RunResult r = run_cli("fit --json " + dir.path("sq.obj"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("type"), "plane");
+  EXPECT_EQ(j.at("plane_vs_quadric").at("chosen"), "plane");
+  EXPECT_EQ(run_cli("fit --delta-plane -1 " + dir.path("sq.obj")).exit_code, 2);
+  EXPECT_EQ(run_cli("fit --delta-plane abc " + dir.path("sq.obj")).exit_code, 2);
 }
 
 }  // namespace

@@ -166,21 +166,15 @@ CanonicalQuadric classify_quadric(const Quadric& q_in, const Moments& m,
   C(1, 2) = C(2, 1) = m(0, 1, 1) / area - centroid[1] * centroid[2];
   const double h = std::sqrt(std::max(C.trace(), 0.0));  // RMS radius of the region
 
-  // RMS gradient norm over the region (sᵀ N s / area) and the fit's RMS first-order residual
-  // ρ = √(sᵀ M s / sᵀ N s).
+  // RMS gradient norm over the region: sᵀ N s / area.
   std::array<double, 100> Mm, Nm;
   taubin_matrices(m, Mm, Nm);
-  double f2 = 0, g2 = 0;
+  double g2 = 0;
   for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j) {
-      f2 += q.c[i] * Mm[i * 10 + j] * q.c[j];
-      g2 += q.c[i] * Nm[i * 10 + j] * q.c[j];
-    }
+    for (int j = 0; j < 10; ++j) g2 += q.c[i] * Nm[i * 10 + j] * q.c[j];
   const double g = std::sqrt(std::max(g2 / area, 0.0));
-  const double rho = g2 > 0 ? std::sqrt(std::max(f2 / g2, 0.0)) : 0.0;
-  // |Δf| below tol moves the surface by less than the allowed distance.
-  const double tol =
-      g * std::max(options.relative_tolerance * h, options.residual_factor * rho);
+  // |Δf| below tol moves the surface by less than relative_tolerance · h.
+  const double tol = options.relative_tolerance * h * g;
 
   const Mat3 Aq = q.quadratic_part();
   Eigen::Matrix3d A;

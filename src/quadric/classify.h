@@ -84,14 +84,13 @@ struct CanonicalQuadric {
 /// Tolerances of classify_quadric.
 ///
 /// A term of the quadric (an eigenvalue of A, a linear term along a null axis, the constant of
-/// a central quadric) counts as zero when dropping it moves the surface, over the region, by
-/// less than max(relative_tolerance · h, residual_factor · ρ), with h the region's RMS radius
-/// and ρ the fit's own RMS residual (first-order distance). The first term absorbs rounding,
-/// the second noise and faceting: a term that changes the surface by less than the scatter of
-/// the data around it is not supported by the data.
+/// a central quadric) counts as zero when replacing it by its tangent at the region's centroid
+/// moves the surface, over the region, by less than relative_tolerance · h, with h the region's
+/// RMS radius. The fit's residual is deliberately not used: a region that one quadric fits
+/// poorly (a whole snowman) has a large residual from misfit, not noise, and would lose real
+/// terms. Noise of 1e-4 of the model size moves a term's estimate far less than 1e-3 · h.
 struct ClassifyOptions {
   double relative_tolerance = 1e-3;
-  double residual_factor = 3.0;
 };
 
 /// Classifies a fitted quadric and puts it in canonical form.

@@ -53,18 +53,23 @@ Moments triangle_moments(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
                              {1 - 2 * a2, a2, a2}, {a2, 1 - 2 * a2, a2}, {a2, a2, 1 - 2 * a2}};
   const double weight[6] = {w1, w1, w1, w2, w2, w2};
   Moments m;
-  const MomentTable& t = table();
   for (int q = 0; q < 6; ++q) {
     const Vec3 p = bary[q][0] * p0 + bary[q][1] * p1 + bary[q][2] * p2;
-    double px[5], py[5], pz[5];
-    px[0] = py[0] = pz[0] = 1;
-    for (int e = 1; e <= 4; ++e) {
-      px[e] = px[e - 1] * p[0];
-      py[e] = py[e - 1] * p[1];
-      pz[e] = pz[e - 1] * p[2];
-    }
+    const double x = p[0], y = p[1], z = p[2];
+    // The 35 monomials in moment_index order, degree by degree: the degree-d list is
+    // x · (degree d−1 list), then y · (its x-free tail), then z^d.
+    double v[35];
+    v[0] = 1;
+    v[1] = x, v[2] = y, v[3] = z;
+    v[4] = x * x, v[5] = x * y, v[6] = x * z, v[7] = y * y, v[8] = y * z, v[9] = z * z;
+    for (int i = 0; i < 6; ++i) v[10 + i] = x * v[4 + i];
+    for (int i = 0; i < 3; ++i) v[16 + i] = y * v[7 + i];
+    v[19] = z * v[9];
+    for (int i = 0; i < 10; ++i) v[20 + i] = x * v[10 + i];
+    for (int i = 0; i < 4; ++i) v[30 + i] = y * v[16 + i];
+    v[34] = z * v[19];
     const double w = weight[q] * area;
-    for (int k = 0; k < 35; ++k) m.mu[k] += w * px[t.exps[k][0]] * py[t.exps[k][1]] * pz[t.exps[k][2]];
+    for (int k = 0; k < 35; ++k) m.mu[k] += w * v[k];
   }
   return m;
 }
