@@ -1,22 +1,40 @@
 // quadcraft: mesh in, papercraft kit out. This file only parses the command line and wires the
 // stages together; every algorithm lives in src/<stage>/.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <string>
 
+#include "cgal/sdf_parts.h"
 #include "core/errors.h"
+#include "export/atomic_file.h"
 #include "export/fit_report.h"
 #include "export/mesh_info.h"
+#include "export/segmentation_files.h"
 #include "io/read_mesh.h"
+#include "io/read_parts.h"
 #include "mesh/mesh_facts.h"
 #include "quadric/moments.h"
 #include "quadric/proxy.h"
+#include "segment/segmentation.h"
 
 namespace {
 
+void print(const std::string& s) { std::fwrite(s.data(), 1, s.size(), stdout); }
+
+std::vector<int> all_faces(const qc::Mesh& m) {
+  std::vector<int> f(m.F.size());
+  for (std::size_t i = 0; i < f.size(); ++i) f[i] = static_cast<int>(i);
+  return f;
+}
+
+// ------------------------------------------------------------------ info
 struct InfoArgs {
   std::string mesh;
   bool json = false;
@@ -25,12 +43,11 @@ struct InfoArgs {
 int run_info(const InfoArgs& a) {
   const qc::LoadedMesh m = qc::read_mesh(a.mesh);
   const qc::MeshFacts facts = qc::compute_mesh_facts(m.mesh);
-  const std::string out = a.json ? qc::mesh_info_json(a.mesh, m, facts)
-                                 : qc::mesh_info_text(a.mesh, m, facts);
-  std::fwrite(out.data(), 1, out.size(), stdout);
+  print(a.json ? qc::mesh_info_json(a.mesh, m, facts) : qc::mesh_info_text(a.mesh, m, facts));
   return 0;
 }
 
+// ------------------------------------------------------------------ fit
 struct FitArgs {
   std::string mesh;
   bool json = false;
@@ -40,13 +57,100 @@ struct FitArgs {
 int run_fit(const FitArgs& a) {
   const qc::LoadedMesh m = qc::read_mesh(a.mesh);
   const std::vector<qc::Moments> moments = qc::face_moments(m.mesh);
-  std::vector<int> faces(m.mesh.F.size());
-  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = static_cast<int>(f);
-  const qc::Proxy proxy = qc::fit_proxy(m.mesh, moments, faces, {}, a.proxy);
-  const std::string out = a.json ? qc::fit_report_json(a.mesh, m, proxy, a.proxy)
-                                 : qc::fit_report_text(a.mesh, m, proxy, a.proxy);
-  std::fwrite(out.data(), 1, out.size(), stdout);
+  const qc::Proxy proxy = qc::fit_proxy(m.mesh, moments, all_faces(m.mesh), {}, a.proxy);
+  print(a.json ? qc::fit_report_json(a.mesh, m, proxy, a.proxy)
+               : qc::fit_report_text(a.mesh, m, proxy, a.proxy));
   return 0;
+}
+
+// ------------------------------------------------------------------ segment
+struct SegmentArgs {
+  std::string mesh;
+  std::string out_dir = "out";
+  std::string parts;
+  bool auto_parts = false;
+  bool quiet = false;
+  qc::SegmentOptions options;
+};
+
+/// Runs io + segment and returns what later stages need.
+struct Segmented {
+  qc::LoadedMesh mesh;
+  qc::MeshFacts facts;
+  std::vector<qc::Moments> moments;
+  qc::Segmentation segmentation;
+};
+
+Segmented run_segmentation(SegmentArgs& a) {
+  Segmented s;
+  s.mesh = qc::read_mesh(a.mesh);
+  s.facts = qc::compute_mesh_facts(s.mesh.mesh);
+  s.moments = qc::face_moments(s.mesh.mesh);
+  if (!a.parts.empty() && a.auto_parts)
+    throw qc::InputError("--parts and --auto-parts exclude each other");
+  if (a.parts == "groups") a.options.face_part = qc::part_labels_from_groups(s.mesh, a.mesh);
+  else if (!a.parts.empty()) a.options.face_part = qc::read_part_labels(a.parts, s.mesh);
+  else if (a.auto_parts) a.options.face_part = qc::cgal::sdf_parts(s.mesh.mesh);
+  const bool tty = ::isatty(2);
+  const qc::Normalization norm = s.mesh.normalization;
+  if (!a.quiet)
+    a.options.progress = [tty, norm](const qc::SegmentProgress& p) {
+      std::fprintf(stderr, "%ssegment: iteration %d (%s): %d regions, rms %.4g%s", tty ? "\r" : "",
+                   p.iteration, p.phase.c_str(), p.regions, norm.length_to_input(p.rms),
+                   tty ? "   " : "\n");
+      std::fflush(stderr);
+    };
+  s.segmentation = qc::segment_quadrics(s.mesh.mesh, s.facts, s.moments, a.options);
+  if (!a.quiet && tty) std::fprintf(stderr, "\n");
+  return s;
+}
+
+int run_segment(SegmentArgs& a) {
+  const Segmented s = run_segmentation(a);
+  qc::make_output_dir(a.out_dir);
+  const std::filesystem::path dir(a.out_dir);
+  qc::write_file_atomic((dir / "segments.json").string(),
+                        qc::segments_json(a.mesh, s.mesh, s.segmentation, a.options));
+  qc::write_file_atomic((dir / "segmentation.ply").string(),
+                        qc::segmentation_ply(s.mesh, s.segmentation));
+  if (!a.quiet) {
+    std::fprintf(stderr, "segment: %zu regions, rms %.4g, wrote %s/segments.json and segmentation.ply\n",
+                 s.segmentation.regions.size(),
+                 s.mesh.normalization.length_to_input(std::sqrt(s.segmentation.total_error)),
+                 a.out_dir.c_str());
+  }
+  return 0;
+}
+
+void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
+  cmd->add_option("MESH", a.mesh, "mesh file (OBJ, OFF, STL, PLY, glTF, ...)")->required();
+  cmd->add_option("-o,--output", a.out_dir, "output folder")->capture_default_str();
+  cmd->add_option("--proxies", a.options.proxies,
+                  "number of regions; 0 chooses it from --max-error")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-error", a.options.max_error,
+                  "automatic count: largest RMS distance of a region to its proxy, as a fraction "
+                  "of the bounding-box diagonal")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--iterations", a.options.iterations, "Lloyd iterations per relaxation, at most")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--kappa", a.options.kappa, "fuzzy band width κ in units of σ (0: off)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--plane-tol", a.options.proxy.delta_plane,
+                  "δ_plane: prefer the plane when its RMS distance is below this fraction of "
+                  "the bounding-box diagonal")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--parts", a.parts,
+                  "pre-segmentation: a file with one part label per input face, or 'groups' "
+                  "for the mesh file's groups");
+  cmd->add_flag("--auto-parts", a.auto_parts,
+                "pre-segmentation by CGAL's shape diameter function");
+  cmd->add_flag("--quiet", a.quiet, "no progress on stderr");
 }
 
 }  // namespace
@@ -72,6 +176,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
 
+  SegmentArgs segment;
+  CLI::App* segment_cmd = app.add_subcommand(
+      "segment", "Split the mesh into regions, each fitted by one quadric or plane");
+  add_segment_options(segment_cmd, segment);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -88,6 +197,7 @@ int main(int argc, char** argv) {
   try {
     if (info_cmd->parsed()) return run_info(info);
     if (fit_cmd->parsed()) return run_fit(fit);
+    if (segment_cmd->parsed()) return run_segment(segment);
     return static_cast<int>(qc::ExitCode::usage);
   } catch (const qc::Error& e) {
     std::cerr << "quadcraft: " << e.what() << "\n";

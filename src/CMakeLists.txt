@@ -11,6 +11,7 @@ add_library(quadcraft_core STATIC
   io/triangulate_polygon.cpp
   io/repair.cpp
   io/read_mesh.cpp
+  io/read_parts.cpp
   quadric/quadric.cpp
   quadric/moments.cpp
   quadric/fit.cpp
@@ -19,10 +20,14 @@ add_library(quadcraft_core STATIC
   quadric/chart.cpp
   quadric/project.cpp
   quadric/proxy.cpp
+  segment/fuzzy.cpp
+  segment/segment.cpp
   cgal/pmp_repair.cpp
+  cgal/sdf_parts.cpp
   export/atomic_file.cpp
   export/mesh_info.cpp
   export/fit_report.cpp
+  export/segmentation_files.cpp
 )
 target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quadcraft_core

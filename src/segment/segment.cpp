@@ -1,0 +1,519 @@
+// The Lloyd loop, and the automatic choice of the number of proxies by adding, merging and
+// teleporting them. See docs/segmentation.md for the reasoning behind each step.
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <queue>
+#include <tuple>
+
+#include "core/errors.h"
+#include "quadric/distance.h"
+#include "segment/segmentation.h"
+
+namespace qc {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Context {
+  const Mesh& mesh;
+  const MeshFacts& facts;
+  const std::vector<Moments>& moments;
+  const SegmentOptions& opt;
+  std::vector<int> part;  // #F part label (all 0 without pre-segmentation)
+  std::vector<std::array<char, 3>> sharp;  // #F by 3: the edge is a crease
+  int iterations = 0;
+  std::vector<double> history;
+};
+
+double face_error(const Context& c, const Quadric& q, int f) {
+  const Tri& t = c.mesh.F[f];
+  return triangle_error(q, c.mesh.V[t[0]], c.mesh.V[t[1]], c.mesh.V[t[2]]);
+}
+
+/// RMS distance of one face to q.
+double face_rms(const Context& c, const Quadric& q, int f) {
+  const double a = c.facts.face_area[f];
+  return a > 0 ? std::sqrt(face_error(c, q, f) / a) : 0.0;
+}
+
+/// The state of a segmentation between iterations: labels and one region per proxy.
+struct State {
+  std::vector<int> label;
+  std::vector<Region> regions;
+  double total = kInf;  // mean squared distance over the mesh
+};
+
+/// Measures a region against its proxy: error, worst face, normal outliers, seed.
+void measure(const Context& c, Region& r) {
+  const double cos_limit = std::cos(c.opt.max_normal_angle * 3.14159265358979323846 / 180.0);
+  double err = 0, area = 0, worst = 0, best = kInf, outlier_area = 0;
+  int seed = r.faces.empty() ? -1 : r.faces[0];
+  for (int f : r.faces) {
+    const double e = face_error(c, r.proxy.quadric, f);
+    const double a = c.facts.face_area[f];
+    err += e;
+    area += a;
+    const Vec3 g = r.proxy.quadric.gradient(c.facts.face_centroid[f]);
+    const double gn = norm(g);
+    if (gn > 0 && std::abs(dot(g, c.facts.face_normal[f])) < cos_limit * gn) outlier_area += a;
+    const double per_area = a > 0 ? e / a : 0.0;
+    worst = std::max(worst, std::sqrt(per_area));
+    if (per_area < best) {
+      best = per_area;
+      seed = f;
+    }
+  }
+  r.area = area;
+  r.error = area > 0 ? err / area : 0.0;
+  r.max_face_error = worst;
+  r.normal_outliers = area > 0 ? outlier_area / area : 0.0;
+  double crease_area = 0;
+  for (int f : r.faces)
+    for (int k = 0; k < 3; ++k)
+      if (c.sharp[f][k] &&
+          std::binary_search(r.faces.begin(), r.faces.end(), c.facts.adjacency.across[f][k])) {
+        crease_area += c.facts.face_area[f];
+        break;
+      }
+  r.crease_faces = area > 0 ? crease_area / area : 0.0;
+  r.seed = seed;
+}
+
+/// Fits a region's proxy (with its fuzzy band when `with_fuzzy`), then measures it.
+void fit_region(const Context& c, Region& r, const Quadric* previous) {
+  std::vector<int> faces = r.faces;
+  std::vector<double> weights;
+  if (c.opt.kappa > 0 && previous) {
+    std::vector<int> band;
+    std::vector<double> bw;
+    // Only faces the region's proxy already explains about as well as its own faces join:
+    // twice the region's RMS, within [0.1, 1] · max_error. Across a sharp crease that keeps
+    // just the faces hugging it, so the band cannot bend a proxy towards the other surface.
+    const double tol = std::clamp(2 * std::sqrt(r.error), 0.1 * c.opt.max_error, c.opt.max_error);
+    fuzzy_band(c.mesh, c.facts, r.faces, previous, tol, c.opt, band, bw);
+    if (!band.empty()) {
+      weights.assign(faces.size(), 1.0);
+      faces.insert(faces.end(), band.begin(), band.end());
+      weights.insert(weights.end(), bw.begin(), bw.end());
+    }
+  }
+  r.proxy = fit_proxy(c.mesh, c.moments, faces, weights, c.opt.proxy);
+  measure(c, r);
+}
+
+double total_error(const Context& c, const State& s) {
+  double e = 0;
+  for (const Region& r : s.regions) e += r.error * r.area;
+  return c.facts.area > 0 ? e / c.facts.area : 0.0;
+}
+
+double rms_of(double mean_sq) { return std::sqrt(std::max(mean_sq, 0.0)); }
+
+/// Floods from every region's seed through one global priority queue keyed by d(t, P).
+std::vector<int> flood(const Context& c, const State& s) {
+  const int nf = static_cast<int>(c.mesh.F.size());
+  std::vector<int> label(static_cast<std::size_t>(nf), -1);
+  using Item = std::tuple<double, int, int>;  // error, face, region
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+  const int k = static_cast<int>(s.regions.size());
+  for (int i = 0; i < k; ++i) {
+    const int seed = s.regions[i].seed;
+    QC_CHECK(seed >= 0 && label[seed] < 0, "every region needs its own seed face");
+    label[seed] = i;
+  }
+  auto push_neighbours = [&](int f, int i) {
+    for (int g : c.facts.adjacency.across[f])
+      if (g >= 0 && label[g] < 0 && c.part[g] == c.part[f])
+        pq.push({face_error(c, s.regions[i].proxy.quadric, g) / std::max(c.facts.face_area[g], 1e-300), g, i});
+  };
+  for (int i = 0; i < k; ++i) push_neighbours(s.regions[i].seed, i);
+  while (!pq.empty()) {
+    const auto [e, f, i] = pq.top();
+    pq.pop();
+    if (label[f] >= 0) continue;
+    label[f] = i;
+    push_neighbours(f, i);
+  }
+  for (int f = 0; f < nf; ++f) QC_CHECK(label[f] >= 0, "a face no proxy reached");
+  return label;
+}
+
+/// Moves every region's seed to the face where its proxy beats the proxies of the neighbouring
+/// regions by the widest margin (per-area error, own minus best neighbour). The plain "lowest
+/// error face" is fragile with quadrics: two proxies that cross fit the faces along their
+/// crossing equally well, and a seed there is walled in by the other region's flood.
+void choose_seeds(const Context& c, State& s) {
+  const std::size_t k = s.regions.size();
+  std::vector<std::vector<int>> neighbours(k);
+  for (std::size_t f = 0; f < s.label.size(); ++f)
+    for (int g : c.facts.adjacency.across[f])
+      if (g >= 0 && s.label[g] != s.label[f]) neighbours[s.label[f]].push_back(s.label[g]);
+  tbb::parallel_for(std::size_t(0), k, [&](std::size_t i) {
+    auto& nb = neighbours[i];
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+    Region& r = s.regions[i];
+    if (nb.empty() || r.faces.empty()) return;
+    double best = kInf;
+    for (int f : r.faces) {
+      const double a = c.facts.face_area[f];
+      if (!(a > 0)) continue;
+      double other = kInf;
+      for (int j : nb) other = std::min(other, face_error(c, s.regions[j].proxy.quadric, f) / a);
+      const double margin = face_error(c, r.proxy.quadric, f) / a - other;
+      if (margin < best) {
+        best = margin;
+        r.seed = f;
+      }
+    }
+  });
+}
+
+/// Rebuilds the regions' face lists from labels and refits them all in parallel.
+void refit_all(const Context& c, State& s) {
+  const std::size_t k = s.regions.size();
+  std::vector<std::vector<int>> faces(k);
+  for (std::size_t f = 0; f < s.label.size(); ++f) faces[s.label[f]].push_back(static_cast<int>(f));
+  std::vector<Quadric> previous(k);
+  for (std::size_t i = 0; i < k; ++i) previous[i] = s.regions[i].proxy.quadric;
+  tbb::parallel_for(std::size_t(0), k, [&](std::size_t i) {
+    Region& r = s.regions[i];
+    r.faces = std::move(faces[i]);
+    fit_region(c, r, &previous[i]);
+  });
+  s.total = total_error(c, s);
+  choose_seeds(c, s);
+}
+
+void report(Context& c, const State& s, const char* phase) {
+  c.history.push_back(s.total);
+  if (c.opt.progress) {
+    SegmentProgress p;
+    p.phase = phase;
+    p.iteration = c.iterations;
+    p.regions = static_cast<int>(s.regions.size());
+    p.rms = rms_of(s.total);
+    c.opt.progress(p);
+  }
+}
+
+/// Lloyd iterations until the partition repeats, the error stops dropping, or `max_iter`.
+/// Keeps the best state seen after a refit (the state passed in may be inconsistent: a proxy
+/// just added shares faces with the region it came from).
+void relax(Context& c, State& s, int max_iter, const char* phase = "relax") {
+  State best;
+  double previous = kInf;
+  for (int it = 0; it < max_iter; ++it) {
+    std::vector<int> label = flood(c, s);
+    const bool changed = label != s.label;
+    s.label = std::move(label);
+    refit_all(c, s);
+    ++c.iterations;
+    report(c, s, phase);
+    if (s.total < best.total) best = s;
+    if (!changed) break;
+    if (previous - s.total < 1e-4 * previous) break;
+    previous = s.total;
+  }
+  if (best.total < s.total) s = std::move(best);
+}
+
+bool acceptable(const Context& c, const Region& r) {
+  return rms_of(r.error) <= c.opt.max_error &&
+         r.max_face_error <= c.opt.max_face_error_factor * c.opt.max_error &&
+         r.normal_outliers <= c.opt.max_normal_outliers &&
+         r.crease_faces <= c.opt.max_normal_outliers;
+}
+
+/// Connected pieces of the mesh within one part: each needs a proxy of its own.
+State initial_state(const Context& c) {
+  const int nf = static_cast<int>(c.mesh.F.size());
+  State s;
+  s.label.assign(static_cast<std::size_t>(nf), -1);
+  std::vector<int> queue;
+  for (int f0 = 0; f0 < nf; ++f0) {
+    if (s.label[f0] >= 0) continue;
+    const int id = static_cast<int>(s.regions.size());
+    s.regions.emplace_back();
+    Region& r = s.regions.back();
+    r.part = c.part[f0];
+    queue.assign(1, f0);
+    s.label[f0] = id;
+    for (std::size_t q = 0; q < queue.size(); ++q)
+      for (int g : c.facts.adjacency.across[queue[q]])
+        if (g >= 0 && s.label[g] < 0 && c.part[g] == r.part) {
+          s.label[g] = id;
+          queue.push_back(g);
+        }
+    std::sort(queue.begin(), queue.end());
+    r.faces = queue;
+  }
+  tbb::parallel_for(std::size_t(0), s.regions.size(),
+                    [&](std::size_t i) { fit_region(c, s.regions[i], nullptr); });
+  s.total = total_error(c, s);
+  return s;
+}
+
+/// Splits off a new proxy from region r, on the surface under its worst-fitted face: a small
+/// patch around that face (through faces the old proxy fits badly) is fitted and grown over the
+/// neighbouring faces the patch's own fit explains within max_error, refitting as it grows, so
+/// that the patch settles on one surface. The new seed is the face where the new proxy gains most
+/// over the old one.
+bool add_proxy(const Context& c, State& s, int ri) {
+  const Region& r = s.regions[ri];
+  if (r.faces.size() < 4) return false;
+  std::map<int, double> old_rms;
+  int worst = -1;
+  double worst_rms = -1;
+  for (int f : r.faces) {
+    const double e = face_rms(c, r.proxy.quadric, f);
+    old_rms[f] = e;
+    if (e > worst_rms) worst_rms = e, worst = f;
+  }
+  if (worst < 0 || worst == r.seed) return false;
+
+  // Initial patch: up to 12 faces around the worst one, preferring badly fitted faces.
+  const std::size_t initial = 12;
+  std::vector<int> patch{worst};
+  std::map<int, char> in_patch{{worst, 1}};
+  for (int pass = 0; pass < 2 && patch.size() < initial; ++pass)
+    for (std::size_t q = 0; q < patch.size() && patch.size() < initial; ++q)
+      for (int g : c.facts.adjacency.across[patch[q]]) {
+        if (g < 0 || in_patch.count(g) || !old_rms.count(g)) continue;
+        if (pass == 0 && old_rms[g] < 0.5 * worst_rms) continue;
+        if (patch.size() >= initial) break;
+        in_patch[g] = 1;
+        patch.push_back(g);
+      }
+
+  // Grow over faces the patch's own fit explains, refitting whenever the patch has doubled.
+  ProxyOptions loose = c.opt.proxy;
+  loose.delta_plane = 0;  // a small patch of a curved surface is flat within δ_plane: do not stop there
+  Proxy fit = fit_proxy(c.mesh, c.moments, patch, {}, loose);
+  std::size_t fitted_size = patch.size();
+  for (int round = 0; round < 64; ++round) {
+    bool grew = false;
+    for (std::size_t q = 0; q < patch.size(); ++q)
+      for (int g : c.facts.adjacency.across[patch[q]]) {
+        if (g < 0 || in_patch.count(g) || !old_rms.count(g)) continue;
+        if (face_rms(c, fit.quadric, g) > c.opt.max_error) continue;
+        in_patch[g] = 1;
+        patch.push_back(g);
+        grew = true;
+      }
+    if (!grew) break;
+    if (patch.size() >= 2 * fitted_size || patch.size() == r.faces.size()) {
+      fit = fit_proxy(c.mesh, c.moments, patch, {}, loose);
+      fitted_size = patch.size();
+    }
+  }
+  if (patch.size() >= r.faces.size()) return false;
+  std::sort(patch.begin(), patch.end());
+  Region nr;
+  nr.part = r.part;
+  nr.faces = patch;
+  nr.proxy = fit_proxy(c.mesh, c.moments, nr.faces, {}, c.opt.proxy);
+  measure(c, nr);
+  double best = kInf;
+  for (int f : nr.faces) {
+    const double a = c.facts.face_area[f];
+    if (!(a > 0)) continue;
+    const double margin = (face_error(c, nr.proxy.quadric, f) - face_error(c, r.proxy.quadric, f)) / a;
+    if (margin < best) best = margin, nr.seed = f;
+  }
+  if (nr.seed == r.seed) return false;
+  s.regions.push_back(std::move(nr));
+  return true;
+}
+
+/// The region made of a and b, fitted without fuzzy band.
+Region merged_region(const Context& c, const Region& a, const Region& b) {
+  Region m;
+  m.part = a.part;
+  m.faces.reserve(a.faces.size() + b.faces.size());
+  std::merge(a.faces.begin(), a.faces.end(), b.faces.begin(), b.faces.end(),
+             std::back_inserter(m.faces));
+  m.proxy = fit_proxy(c.mesh, c.moments, m.faces, {}, c.opt.proxy);
+  measure(c, m);
+  return m;
+}
+
+/// Pairs of adjacent regions (in the same part), as (smaller index, larger index).
+std::vector<std::pair<int, int>> adjacent_pairs(const Context& c, const State& s) {
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t f = 0; f < s.label.size(); ++f)
+    for (int g : c.facts.adjacency.across[f]) {
+      if (g < 0) continue;
+      const int a = s.label[f], b = s.label[g];
+      if (a < b && c.part[f] == c.part[g]) pairs.push_back({a, b});
+    }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+/// Replaces regions a and b by m (relabelling faces).
+void apply_merge(State& s, int a, int b, Region m) {
+  if (a > b) std::swap(a, b);
+  s.regions[a] = std::move(m);
+  s.regions.erase(s.regions.begin() + b);
+  for (int& l : s.label) {
+    if (l == b) l = a;
+    else if (l > b) --l;
+  }
+}
+
+/// Greedily merges the adjacent pair whose merged region is acceptable and adds the least
+/// error, until no pair qualifies. Returns whether anything was merged.
+bool merge_pass(Context& c, State& s) {
+  bool any = false;
+  // Cache by the pair's face counts and seeds: a region is identified by (seed, size).
+  std::map<std::tuple<int, std::size_t, int, std::size_t>, std::pair<bool, double>> cache;
+  for (;;) {
+    const auto pairs = adjacent_pairs(c, s);
+    int best_a = -1, best_b = -1;
+    double best_cost = kInf;
+    Region best_region;
+    for (const auto& [a, b] : pairs) {
+      const Region &ra = s.regions[a], &rb = s.regions[b];
+      const auto key = std::make_tuple(ra.seed, ra.faces.size(), rb.seed, rb.faces.size());
+      auto it = cache.find(key);
+      if (it != cache.end() && !it->second.first) continue;
+      if (it != cache.end() && it->second.second >= best_cost) continue;
+      Region m = merged_region(c, ra, rb);
+      const bool ok = acceptable(c, m);
+      const double cost = m.error * m.area - ra.error * ra.area - rb.error * rb.area;
+      cache[key] = {ok, cost};
+      if (ok && cost < best_cost) {
+        best_cost = cost;
+        best_a = a;
+        best_b = b;
+        best_region = std::move(m);
+      }
+    }
+    if (best_a < 0) break;
+    apply_merge(s, best_a, best_b, std::move(best_region));
+    s.total = total_error(c, s);
+    any = true;
+  }
+  return any;
+}
+
+void run_automatic(Context& c, State& s) {
+  relax(c, s, c.opt.iterations);
+  int stale = 0;
+  double best_total = s.total;
+  for (int round = 0; round < 200; ++round) {
+    if (merge_pass(c, s)) relax(c, s, c.opt.iterations, "merge");
+    std::vector<int> bad;
+    for (int i = 0; i < static_cast<int>(s.regions.size()); ++i)
+      if (!acceptable(c, s.regions[i])) bad.push_back(i);
+    if (bad.empty()) break;
+    // Worst first: by the error they carry.
+    std::sort(bad.begin(), bad.end(), [&](int a, int b) {
+      return s.regions[a].error * s.regions[a].area > s.regions[b].error * s.regions[b].area;
+    });
+    int added = 0;
+    for (int ri : bad) {
+      if (static_cast<int>(s.regions.size()) >= c.opt.max_proxies) break;
+      added += add_proxy(c, s, ri);
+    }
+    if (added == 0) break;
+    relax(c, s, c.opt.iterations, "add");
+    if (s.total < best_total * (1 - 1e-3)) {
+      best_total = s.total;
+      stale = 0;
+    } else if (++stale >= 3) {
+      break;
+    }
+  }
+  if (merge_pass(c, s)) relax(c, s, c.opt.iterations, "merge");
+}
+
+void run_fixed(Context& c, State& s, int target) {
+  relax(c, s, std::min(c.opt.iterations, 5));
+  while (static_cast<int>(s.regions.size()) < target) {
+    std::vector<int> order(s.regions.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return s.regions[a].error * s.regions[a].area > s.regions[b].error * s.regions[b].area;
+    });
+    const int want = std::min(target - static_cast<int>(s.regions.size()),
+                              static_cast<int>(s.regions.size()));
+    int added = 0;
+    for (int ri : order) {
+      if (added >= want) break;
+      added += add_proxy(c, s, ri);
+    }
+    if (added == 0) break;
+    relax(c, s, std::min(c.opt.iterations, 5), "add");
+  }
+  relax(c, s, c.opt.iterations);
+  // Teleport: move the least useful proxy (the adjacent pair whose merge costs least) to the
+  // region that carries the most error, while that lowers the total error.
+  for (int round = 0; round < 5 && s.regions.size() >= 3; ++round) {
+    const auto pairs = adjacent_pairs(c, s);
+    int ba = -1, bb = -1;
+    double best_cost = kInf;
+    Region best_region;
+    for (const auto& [a, b] : pairs) {
+      Region m = merged_region(c, s.regions[a], s.regions[b]);
+      const double cost = m.error * m.area - s.regions[a].error * s.regions[a].area -
+                          s.regions[b].error * s.regions[b].area;
+      if (cost < best_cost) best_cost = cost, ba = a, bb = b, best_region = std::move(m);
+    }
+    int worst = 0;
+    for (int i = 1; i < static_cast<int>(s.regions.size()); ++i)
+      if (s.regions[i].error * s.regions[i].area > s.regions[worst].error * s.regions[worst].area)
+        worst = i;
+    const double worst_err = s.regions[worst].error * s.regions[worst].area;
+    if (ba < 0 || ba == worst || bb == worst || best_cost >= 0.5 * worst_err) break;
+    State trial = s;
+    const int worst_after = worst - (worst > std::max(ba, bb) ? 1 : 0);
+    apply_merge(trial, ba, bb, std::move(best_region));
+    if (!add_proxy(c, trial, worst_after)) break;
+    trial.total = total_error(c, trial);
+    relax(c, trial, c.opt.iterations, "teleport");
+    if (trial.total >= s.total) break;
+    s = std::move(trial);
+  }
+}
+
+}  // namespace
+
+Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
+                              const std::vector<Moments>& moments, const SegmentOptions& options) {
+  if (!options.face_part.empty() && options.face_part.size() != mesh.F.size())
+    throw InputError("parts: " + std::to_string(options.face_part.size()) + " labels for " +
+                     std::to_string(mesh.F.size()) + " faces");
+  QC_CHECK(moments.size() == mesh.F.size(), "one moment set per face");
+  Context c{mesh, facts, moments, options, {}, {}, 0, {}};
+  c.part = options.face_part.empty() ? std::vector<int>(mesh.F.size(), 0) : options.face_part;
+  const double cos_crease = std::cos(options.crease_angle * 3.14159265358979323846 / 180.0);
+  c.sharp.assign(mesh.F.size(), {0, 0, 0});
+  for (std::size_t f = 0; f < mesh.F.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int g = facts.adjacency.across[f][k];
+      if (g >= 0 && facts.face_area[f] > 0 && facts.face_area[g] > 0)
+        c.sharp[f][k] = dot(facts.face_normal[f], facts.face_normal[g]) < cos_crease;
+    }
+  State s = initial_state(c);
+  if (options.proxies > 0) run_fixed(c, s, options.proxies);
+  else run_automatic(c, s);
+
+  Segmentation out;
+  out.face_region = s.label;
+  out.regions = std::move(s.regions);
+  out.iterations = c.iterations;
+  out.error_history = std::move(c.history);
+  out.total_error = s.total;
+  return out;
+}
+
+}  // namespace qc

@@ -1,0 +1,113 @@
+#pragma once
+/// \file segmentation.h
+/// Variational quadric segmentation (thesis §3.2–3.3, after Yan et al. 2006 and Cohen-Steiner
+/// et al. 2004): regions of the mesh, each approximated by one quadric or plane.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "mesh/mesh_facts.h"
+#include "quadric/moments.h"
+#include "quadric/proxy.h"
+
+namespace qc {
+
+/// What segment_quadrics reports while it works.
+struct SegmentProgress {
+  std::string phase;     ///< "relax", "add", "merge", "teleport"
+  int iteration = 0;     ///< Lloyd iterations so far (all phases)
+  int regions = 0;
+  double rms = 0;        ///< area-weighted RMS distance of the mesh to its proxies (normalised)
+};
+
+/// Parameters of segment_quadrics. Lengths are in normalised units (bounding-box diagonal 1).
+struct SegmentOptions {
+  /// Number of proxies; 0 chooses the number automatically from `max_error`.
+  int proxies = 0;
+  /// Automatic mode: a region is acceptable when its RMS distance to its proxy is at most
+  /// max_error and no face's RMS distance exceeds max_face_error_factor · max_error. Proxies are
+  /// added where regions are not acceptable and neighbours are merged while the merged region
+  /// stays acceptable. 0.005 is half a percent of the model size.
+  double max_error = 0.005;
+  double max_face_error_factor = 3.0;
+  /// Automatic mode: an acceptable region also has at most `max_normal_outliers` of its area in
+  /// faces whose normal is more than `max_normal_angle` degrees off the proxy's normal. Distance
+  /// alone lets one smooth quadric round over a sharp crease between small features (the
+  /// 2-unit base band and chamfer of a 40-unit pawn are within 0.5 % of one ellipsoid); a paper
+  /// piece cannot, it has to fold there. Faceting of 64-gons turns normals by under 3°.
+  double max_normal_angle = 30.0;
+  double max_normal_outliers = 0.02;
+  /// Automatic mode: an acceptable region also has at most `max_normal_outliers` of its area in
+  /// faces next to a sharp edge inside it (dihedral angle over `crease_angle` degrees between
+  /// two of its faces): a paper piece cannot fold along a crease in its middle, however well a
+  /// quadric rounds it. Facets of a smooth surface meet at far smaller angles (5.6° for 64-gons).
+  double crease_angle = 40.0;
+  /// Automatic mode never uses more proxies than this.
+  int max_proxies = 100;
+  /// Lloyd iterations per relaxation, at most (`--iterations`).
+  int iterations = 30;
+  /// κ (thesis §3.3, default 3): faces outside a region within κσ of it (dual-graph distance,
+  /// σ the mean D_ij) join its fit with weight 1.5 · 0.5^⌈d/σ⌉ (0.75, 0.375, 0.19 for the first
+  /// three σ). 0 turns fuzzy regions off. See docs/segmentation.md for the two safeguards.
+  double kappa = 3.0;
+  /// The fuzzy band of a region weighs at most this fraction of the region's own area.
+  double max_fuzzy_fraction = 0.5;
+  /// δ_plane and the classification tolerance (thesis default δ_plane = 0.005).
+  ProxyOptions proxy;
+  /// Optional pre-segmentation: one part label per face (empty: a single part). Regions never
+  /// cross part boundaries.
+  std::vector<int> face_part;
+  /// Called after every Lloyd iteration (may be empty).
+  std::function<void(const SegmentProgress&)> progress;
+};
+
+/// One region and its proxy.
+struct Region {
+  Proxy proxy;
+  std::vector<int> faces;   ///< sorted face indices
+  int seed = -1;            ///< the face the region grows from: its lowest-error face
+  double area = 0;          ///< normalised units²
+  double error = 0;         ///< E': mean squared distance of its faces to the proxy
+  double max_face_error = 0;  ///< largest per-face RMS distance
+  /// Fraction of the region's area in faces whose normal is more than max_normal_angle off the
+  /// proxy's normal (unsigned) at the face centroid.
+  double normal_outliers = 0;
+  /// Fraction of the region's area in faces next to a sharp edge between two of its faces.
+  double crease_faces = 0;
+  int part = 0;
+};
+
+/// A segmentation of a mesh into connected regions.
+struct Segmentation {
+  std::vector<int> face_region;  ///< #F region index of each face
+  std::vector<Region> regions;
+  int iterations = 0;                 ///< Lloyd iterations run in all
+  /// Area-weighted mean squared distance of the whole mesh to its proxies, after every Lloyd
+  /// iteration (normalised units²).
+  std::vector<double> error_history;
+  double total_error = 0;  ///< the final value of that mean (normalised units²)
+};
+
+/// Segments a mesh into regions approximated by quadrics or planes.
+///
+/// Lloyd iterations: every proxy floods from its seed face through one global priority queue
+/// keyed by d(t, P) (so every region is connected), then every region is refitted in parallel
+/// (plane preference, fuzzy band), and its seed becomes its lowest-error face; a relaxation stops
+/// when the partition repeats, the error stops dropping, or after `iterations`; the best
+/// partition seen is kept. The count of proxies is fixed (`proxies`) or automatic (`max_error`).
+/// \param mesh normalised mesh; \param facts its facts; \param moments face_moments(mesh)
+/// \throw qc::InputError if face_part has the wrong size
+Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
+                              const std::vector<Moments>& moments, const SegmentOptions& options);
+
+/// Faces of each region's fuzzy band and their weights (exposed for tests): the faces outside
+/// `faces` within κσ (dual-graph distance over D_ij), weight 1.5 · 0.5^⌈d/σ⌉, restricted to
+/// faces whose RMS distance to `current` is at most `fit_tolerance` (pass infinity to keep all),
+/// scaled down so that they weigh at most max_fuzzy_fraction of the region's area.
+void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
+                const Quadric* current, double fit_tolerance, const SegmentOptions& options,
+                std::vector<int>& band, std::vector<double>& weights);
+
+}  // namespace qc
