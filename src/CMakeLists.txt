@@ -20,6 +20,7 @@ add_library(quadcraft_core STATIC
   quadric/chart.cpp
   quadric/project.cpp
   quadric/proxy.cpp
+  quadric/intersect.cpp
   segment/fuzzy.cpp
   segment/segment.cpp
   cgal/pmp_repair.cpp

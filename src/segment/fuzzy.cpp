@@ -1,30 +1,38 @@
 // Fuzzy regions (thesis §3.3). The thesis's weight formula is garbled in the OCR copy; we read it
 // as w = 1 inside and w = 1.5 · 0.5^⌈d/σ⌉ in the band (0.75, 0.375, 0.19 for κ = 3), and add two
-// safeguards: only faces the region's current proxy already fits (within a tolerance) join, so
-// that a sharp crease does not drag a proxy towards the neighbouring surface; and the band's
-// total weight is capped relative to the region's area, so that it cannot swamp a small region
-// (the thesis's worst case, where "the number of triangles in this part and in its fuzzy region
-// are nearly equal").
+// safeguards: the band does not cross sharp edges (dihedral angle above crease_angle), because
+// across a crease the neighbouring surface carries no information about this one and would only
+// bend the proxy towards it (and the two proxies meet at a crease anyway); and the band's total
+// weight is set to a fixed fraction of the region's area. The thesis's absolute weights make the
+// band's pull shrink with the mesh resolution (κσ is a few rings of faces whatever their size):
+// on a 60k-face blend of two ellipsoids the halves' fits still missed each other at κ = 3 and
+// needed κ = 6–12 even with weight 1. A band normalised to 25 % of the region's mass made them
+// meet at κ = 1 and 3, at every resolution tried, and it also cannot swamp a small region (the
+// thesis's worst case, where "the number of triangles in this part and in its fuzzy region are
+// nearly equal").
 #include <algorithm>
 #include <cmath>
 #include <queue>
 #include <unordered_map>
 #include <unordered_set>
 
-#include "quadric/distance.h"
 #include "segment/segmentation.h"
 
 namespace qc {
 
 void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
-                const Quadric* current, double fit_tolerance, const SegmentOptions& options,
-                std::vector<int>& band, std::vector<double>& weights) {
+                const SegmentOptions& options, std::vector<int>& band,
+                std::vector<double>& weights) {
   band.clear();
   weights.clear();
   const double sigma = facts.sigma;
   const double radius = options.kappa * sigma;
   if (!(radius > 0) || faces.empty()) return;
   std::unordered_set<int> inside(faces.begin(), faces.end());
+  const double cos_crease = std::cos(options.crease_angle * 3.14159265358979323846 / 180.0);
+  auto smooth = [&](int f, int g) {
+    return dot(facts.face_normal[f], facts.face_normal[g]) >= cos_crease;
+  };
   // Multi-source Dijkstra on the dual graph from the region's faces, D_ij as edge lengths,
   // expanding only outside faces closer than κσ.
   std::unordered_map<int, double> dist;
@@ -39,7 +47,7 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
   for (int f : faces)
     for (int k = 0; k < 3; ++k) {
       const int g = facts.adjacency.across[f][k];
-      if (g < 0 || inside.count(g)) continue;
+      if (g < 0 || inside.count(g) || !smooth(f, g)) continue;
       const double d = dual_length(f, k);
       if (d >= radius) continue;
       auto it = dist.find(g);
@@ -54,7 +62,7 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
     if (d > dist[f]) continue;
     for (int k = 0; k < 3; ++k) {
       const int g = facts.adjacency.across[f][k];
-      if (g < 0 || inside.count(g)) continue;
+      if (g < 0 || inside.count(g) || !smooth(f, g)) continue;
       const double nd = d + dual_length(f, k);
       if (nd >= radius) continue;
       auto it = dist.find(g);
@@ -70,20 +78,13 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
   double region_area = 0, band_area = 0;
   for (int f : faces) region_area += facts.face_area[f];
   for (const auto& [f, d] : found) {
-    if (current) {
-      const Tri& t = mesh.F[f];
-      const double a = facts.face_area[f];
-      const double e = a > 0 ? std::sqrt(triangle_error(*current, mesh.V[t[0]], mesh.V[t[1]], mesh.V[t[2]]) / a) : 0;
-      if (e > fit_tolerance) continue;
-    }
     const double w = 1.5 * std::pow(0.5, std::max(1.0, std::ceil(d / sigma)));
     band.push_back(f);
     weights.push_back(w);
     band_area += w * facts.face_area[f];
   }
-  const double cap = options.max_fuzzy_fraction * region_area;
-  if (band_area > cap && band_area > 0)
-    for (double& w : weights) w *= cap / band_area;
+  if (band_area > 0)
+    for (double& w : weights) w *= options.fuzzy_mass * region_area / band_area;
 }
 
 }  // namespace qc

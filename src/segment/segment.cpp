@@ -85,18 +85,15 @@ void measure(const Context& c, Region& r) {
   r.seed = seed;
 }
 
-/// Fits a region's proxy (with its fuzzy band when `with_fuzzy`), then measures it.
-void fit_region(const Context& c, Region& r, const Quadric* previous) {
+/// Fits a region's proxy (with its fuzzy band when `with_fuzzy`), then measures it on the
+/// region's own faces.
+void fit_region(const Context& c, Region& r, bool with_fuzzy) {
   std::vector<int> faces = r.faces;
   std::vector<double> weights;
-  if (c.opt.kappa > 0 && previous) {
+  if (c.opt.kappa > 0 && with_fuzzy) {
     std::vector<int> band;
     std::vector<double> bw;
-    // Only faces the region's proxy already explains about as well as its own faces join:
-    // twice the region's RMS, within [0.1, 1] · max_error. Across a sharp crease that keeps
-    // just the faces hugging it, so the band cannot bend a proxy towards the other surface.
-    const double tol = std::clamp(2 * std::sqrt(r.error), 0.1 * c.opt.max_error, c.opt.max_error);
-    fuzzy_band(c.mesh, c.facts, r.faces, previous, tol, c.opt, band, bw);
+    fuzzy_band(c.mesh, c.facts, r.faces, c.opt, band, bw);
     if (!band.empty()) {
       weights.assign(faces.size(), 1.0);
       faces.insert(faces.end(), band.begin(), band.end());
@@ -180,12 +177,10 @@ void refit_all(const Context& c, State& s) {
   const std::size_t k = s.regions.size();
   std::vector<std::vector<int>> faces(k);
   for (std::size_t f = 0; f < s.label.size(); ++f) faces[s.label[f]].push_back(static_cast<int>(f));
-  std::vector<Quadric> previous(k);
-  for (std::size_t i = 0; i < k; ++i) previous[i] = s.regions[i].proxy.quadric;
   tbb::parallel_for(std::size_t(0), k, [&](std::size_t i) {
     Region& r = s.regions[i];
     r.faces = std::move(faces[i]);
-    fit_region(c, r, &previous[i]);
+    fit_region(c, r, true);
   });
   s.total = total_error(c, s);
   choose_seeds(c, s);
@@ -255,15 +250,15 @@ State initial_state(const Context& c) {
     r.faces = queue;
   }
   tbb::parallel_for(std::size_t(0), s.regions.size(),
-                    [&](std::size_t i) { fit_region(c, s.regions[i], nullptr); });
+                    [&](std::size_t i) { fit_region(c, s.regions[i], false); });
   s.total = total_error(c, s);
   return s;
 }
 
 /// Splits off a new proxy from region r, on the surface under its worst-fitted face: a small
 /// patch around that face (through faces the old proxy fits badly) is fitted and grown over the
-/// neighbouring faces the patch's own fit explains within max_error, refitting as it grows, so
-/// that the patch settles on one surface. The new seed is the face where the new proxy gains most
+/// neighbouring faces the patch's own fit explains within max_error, never across a sharp edge,
+/// refitting as it grows, so that the patch settles on one surface. The new seed is the face where the new proxy gains most
 /// over the old one.
 bool add_proxy(const Context& c, State& s, int ri) {
   const Region& r = s.regions[ri];
@@ -284,8 +279,9 @@ bool add_proxy(const Context& c, State& s, int ri) {
   std::map<int, char> in_patch{{worst, 1}};
   for (int pass = 0; pass < 2 && patch.size() < initial; ++pass)
     for (std::size_t q = 0; q < patch.size() && patch.size() < initial; ++q)
-      for (int g : c.facts.adjacency.across[patch[q]]) {
-        if (g < 0 || in_patch.count(g) || !old_rms.count(g)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int g = c.facts.adjacency.across[patch[q]][k];
+        if (g < 0 || in_patch.count(g) || !old_rms.count(g) || c.sharp[patch[q]][k]) continue;
         if (pass == 0 && old_rms[g] < 0.5 * worst_rms) continue;
         if (patch.size() >= initial) break;
         in_patch[g] = 1;
@@ -300,8 +296,9 @@ bool add_proxy(const Context& c, State& s, int ri) {
   for (int round = 0; round < 64; ++round) {
     bool grew = false;
     for (std::size_t q = 0; q < patch.size(); ++q)
-      for (int g : c.facts.adjacency.across[patch[q]]) {
-        if (g < 0 || in_patch.count(g) || !old_rms.count(g)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int g = c.facts.adjacency.across[patch[q]][k];
+        if (g < 0 || in_patch.count(g) || !old_rms.count(g) || c.sharp[patch[q]][k]) continue;
         if (face_rms(c, fit.quadric, g) > c.opt.max_error) continue;
         in_patch[g] = 1;
         patch.push_back(g);
@@ -328,6 +325,14 @@ bool add_proxy(const Context& c, State& s, int ri) {
     if (margin < best) best = margin, nr.seed = f;
   }
   if (nr.seed == r.seed) return false;
+  // Hand the patch over, so that seeds are chosen against the new proxy too (choose_seeds).
+  const int new_index = static_cast<int>(s.regions.size());
+  for (int f : nr.faces) s.label[f] = new_index;
+  Region& old = s.regions[ri];
+  std::vector<int> rest;
+  std::set_difference(old.faces.begin(), old.faces.end(), nr.faces.begin(), nr.faces.end(),
+                      std::back_inserter(rest));
+  old.faces = std::move(rest);
   s.regions.push_back(std::move(nr));
   return true;
 }
@@ -425,6 +430,7 @@ void run_automatic(Context& c, State& s) {
       added += add_proxy(c, s, ri);
     }
     if (added == 0) break;
+    choose_seeds(c, s);
     relax(c, s, c.opt.iterations, "add");
     if (s.total < best_total * (1 - 1e-3)) {
       best_total = s.total;
@@ -452,6 +458,7 @@ void run_fixed(Context& c, State& s, int target) {
       added += add_proxy(c, s, ri);
     }
     if (added == 0) break;
+    choose_seeds(c, s);
     relax(c, s, std::min(c.opt.iterations, 5), "add");
   }
   relax(c, s, c.opt.iterations);
@@ -478,7 +485,7 @@ void run_fixed(Context& c, State& s, int target) {
     const int worst_after = worst - (worst > std::max(ba, bb) ? 1 : 0);
     apply_merge(trial, ba, bb, std::move(best_region));
     if (!add_proxy(c, trial, worst_after)) break;
-    trial.total = total_error(c, trial);
+    choose_seeds(c, trial);
     relax(c, trial, c.opt.iterations, "teleport");
     if (trial.total >= s.total) break;
     s = std::move(trial);

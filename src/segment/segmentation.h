@@ -50,10 +50,13 @@ struct SegmentOptions {
   int iterations = 30;
   /// κ (thesis §3.3, default 3): faces outside a region within κσ of it (dual-graph distance,
   /// σ the mean D_ij) join its fit with weight 1.5 · 0.5^⌈d/σ⌉ (0.75, 0.375, 0.19 for the first
-  /// three σ). 0 turns fuzzy regions off. See docs/segmentation.md for the two safeguards.
+  /// three σ). 0 turns fuzzy regions off. The band does not cross edges sharper than
+  /// crease_angle and weighs fuzzy_mass of the region in all (docs/segmentation.md).
   double kappa = 3.0;
-  /// The fuzzy band of a region weighs at most this fraction of the region's own area.
-  double max_fuzzy_fraction = 0.5;
+  /// The total weight of a region's fuzzy band, as a fraction of the region's own area: the
+  /// band's faces keep the thesis's relative weights 1.5 · 0.5^⌈d/σ⌉ and are scaled together
+  /// so that the band pulls as hard on any mesh resolution.
+  double fuzzy_mass = 0.25;
   /// δ_plane and the classification tolerance (thesis default δ_plane = 0.005).
   ProxyOptions proxy;
   /// Optional pre-segmentation: one part label per face (empty: a single part). Regions never
@@ -102,12 +105,12 @@ struct Segmentation {
 Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
                               const std::vector<Moments>& moments, const SegmentOptions& options);
 
-/// Faces of each region's fuzzy band and their weights (exposed for tests): the faces outside
-/// `faces` within κσ (dual-graph distance over D_ij), weight 1.5 · 0.5^⌈d/σ⌉, restricted to
-/// faces whose RMS distance to `current` is at most `fit_tolerance` (pass infinity to keep all),
-/// scaled down so that they weigh at most max_fuzzy_fraction of the region's area.
+/// A region's fuzzy band and its weights (thesis §3.3): the faces outside `faces` within κσ of it
+/// (dual-graph distance over the D_ij, not crossing edges sharper than crease_angle), weighted
+/// 1.5 · 0.5^⌈d/σ⌉ and scaled together so that Σ w·area = fuzzy_mass · (region area). Faces
+/// come out in increasing index order.
 void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
-                const Quadric* current, double fit_tolerance, const SegmentOptions& options,
-                std::vector<int>& band, std::vector<double>& weights);
+                const SegmentOptions& options, std::vector<int>& band,
+                std::vector<double>& weights);
 
 }  // namespace qc
