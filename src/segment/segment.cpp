@@ -10,6 +10,7 @@
 #include <numeric>
 #include <queue>
 #include <tuple>
+#include <unordered_map>
 
 #include "core/errors.h"
 #include "quadric/distance.h"
@@ -49,19 +50,15 @@ struct State {
   double total = kInf;  // mean squared distance over the mesh
 };
 
-/// Measures a region against its proxy: error, worst face, normal outliers, seed.
+/// Measures a region against its proxy: error, worst face, longest crease, seed.
 void measure(const Context& c, Region& r) {
-  const double cos_limit = std::cos(c.opt.max_normal_angle * 3.14159265358979323846 / 180.0);
-  double err = 0, area = 0, worst = 0, best = kInf, outlier_area = 0;
+  double err = 0, area = 0, worst = 0, best = kInf;
   int seed = r.faces.empty() ? -1 : r.faces[0];
   for (int f : r.faces) {
     const double e = face_error(c, r.proxy.quadric, f);
     const double a = c.facts.face_area[f];
     err += e;
     area += a;
-    const Vec3 g = r.proxy.quadric.gradient(c.facts.face_centroid[f]);
-    const double gn = norm(g);
-    if (gn > 0 && std::abs(dot(g, c.facts.face_normal[f])) < cos_limit * gn) outlier_area += a;
     const double per_area = a > 0 ? e / a : 0.0;
     worst = std::max(worst, std::sqrt(per_area));
     if (per_area < best) {
@@ -72,16 +69,33 @@ void measure(const Context& c, Region& r) {
   r.area = area;
   r.error = area > 0 ? err / area : 0.0;
   r.max_face_error = worst;
-  r.normal_outliers = area > 0 ? outlier_area / area : 0.0;
-  double crease_area = 0;
+  // The longest chain of sharp edges inside the region (edges between two of its faces, chained
+  // through shared vertices). Scattered sharp edges are noise; a long chain is a crease.
+  std::unordered_map<int, int> parent;
+  std::unordered_map<int, double> chain_length;
+  auto find = [&](int v) {
+    auto it = parent.find(v);
+    if (it == parent.end()) return parent[v] = v;
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
   for (int f : r.faces)
-    for (int k = 0; k < 3; ++k)
-      if (c.sharp[f][k] &&
-          std::binary_search(r.faces.begin(), r.faces.end(), c.facts.adjacency.across[f][k])) {
-        crease_area += c.facts.face_area[f];
-        break;
+    for (int k = 0; k < 3; ++k) {
+      const int g = c.facts.adjacency.across[f][k];
+      if (!c.sharp[f][k] || g < f || !std::binary_search(r.faces.begin(), r.faces.end(), g)) continue;
+      const int a = c.mesh.F[f][k], b = c.mesh.F[f][(k + 1) % 3];
+      const double len = distance(c.mesh.V[a], c.mesh.V[b]);
+      int ra = find(a), rb = find(b);
+      if (ra != rb) {
+        parent[rb] = ra;
+        chain_length[ra] += chain_length[rb];
+        chain_length.erase(rb);
       }
-  r.crease_faces = area > 0 ? crease_area / area : 0.0;
+      chain_length[ra] += len;
+    }
+  double longest = 0;
+  for (const auto& [root, len] : chain_length) longest = std::max(longest, len);
+  r.crease_length = area > 0 ? longest / std::sqrt(area) : 0.0;
   r.seed = seed;
 }
 
@@ -222,8 +236,7 @@ void relax(Context& c, State& s, int max_iter, const char* phase = "relax") {
 bool acceptable(const Context& c, const Region& r) {
   return rms_of(r.error) <= c.opt.max_error &&
          r.max_face_error <= c.opt.max_face_error_factor * c.opt.max_error &&
-         r.normal_outliers <= c.opt.max_normal_outliers &&
-         r.crease_faces <= c.opt.max_normal_outliers;
+         r.crease_length <= c.opt.max_crease_length;
 }
 
 /// Connected pieces of the mesh within one part: each needs a proxy of its own.

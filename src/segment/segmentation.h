@@ -32,18 +32,14 @@ struct SegmentOptions {
   /// stays acceptable. 0.005 is half a percent of the model size.
   double max_error = 0.005;
   double max_face_error_factor = 3.0;
-  /// Automatic mode: an acceptable region also has at most `max_normal_outliers` of its area in
-  /// faces whose normal is more than `max_normal_angle` degrees off the proxy's normal. Distance
-  /// alone lets one smooth quadric round over a sharp crease between small features (the
-  /// 2-unit base band and chamfer of a 40-unit pawn are within 0.5 % of one ellipsoid); a paper
-  /// piece cannot, it has to fold there. Faceting of 64-gons turns normals by under 3°.
-  double max_normal_angle = 30.0;
-  double max_normal_outliers = 0.02;
-  /// Automatic mode: an acceptable region also has at most `max_normal_outliers` of its area in
-  /// faces next to a sharp edge inside it (dihedral angle over `crease_angle` degrees between
-  /// two of its faces): a paper piece cannot fold along a crease in its middle, however well a
-  /// quadric rounds it. Facets of a smooth surface meet at far smaller angles (5.6° for 64-gons).
+  /// Automatic mode: an acceptable region has no crease inside it: no chain of sharp edges
+  /// (dihedral angle over `crease_angle` degrees, between two of its faces) longer than
+  /// `max_crease_length` times the square root of its area. A paper piece cannot fold along a
+  /// crease in its middle, however well a quadric rounds it; facets of a smooth surface meet at
+  /// far smaller angles (5.6° for 64-gons), and the isolated sharp edges of a scanned surface
+  /// form short chains. The fuzzy band does not cross sharp edges either.
   double crease_angle = 40.0;
+  double max_crease_length = 0.5;
   /// Automatic mode never uses more proxies than this.
   int max_proxies = 100;
   /// Lloyd iterations per relaxation, at most (`--iterations`).
@@ -74,11 +70,8 @@ struct Region {
   double area = 0;          ///< normalised units²
   double error = 0;         ///< E': mean squared distance of its faces to the proxy
   double max_face_error = 0;  ///< largest per-face RMS distance
-  /// Fraction of the region's area in faces whose normal is more than max_normal_angle off the
-  /// proxy's normal (unsigned) at the face centroid.
-  double normal_outliers = 0;
-  /// Fraction of the region's area in faces next to a sharp edge between two of its faces.
-  double crease_faces = 0;
+  /// Length of the longest chain of sharp edges inside the region, over √(region area).
+  double crease_length = 0;
   int part = 0;
 };
 
