@@ -30,6 +30,7 @@ struct Context {
   std::vector<std::array<char, 3>> sharp;  // #F by 3: the edge is a crease
   int iterations = 0;
   std::vector<double> history;
+  std::vector<int> region_history;
 };
 
 double face_error(const Context& c, const Quadric& q, int f) {
@@ -202,6 +203,7 @@ void refit_all(const Context& c, State& s) {
 
 void report(Context& c, const State& s, const char* phase) {
   c.history.push_back(s.total);
+  c.region_history.push_back(static_cast<int>(s.regions.size()));
   if (c.opt.progress) {
     SegmentProgress p;
     p.phase = phase;
@@ -513,7 +515,7 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
     throw InputError("parts: " + std::to_string(options.face_part.size()) + " labels for " +
                      std::to_string(mesh.F.size()) + " faces");
   QC_CHECK(moments.size() == mesh.F.size(), "one moment set per face");
-  Context c{mesh, facts, moments, options, {}, {}, 0, {}};
+  Context c{mesh, facts, moments, options, {}, {}, 0, {}, {}};
   c.part = options.face_part.empty() ? std::vector<int>(mesh.F.size(), 0) : options.face_part;
   const double cos_crease = std::cos(options.crease_angle * 3.14159265358979323846 / 180.0);
   c.sharp.assign(mesh.F.size(), {0, 0, 0});
@@ -532,6 +534,7 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
   out.regions = std::move(s.regions);
   out.iterations = c.iterations;
   out.error_history = std::move(c.history);
+  out.region_history = std::move(c.region_history);
   out.total_error = s.total;
   return out;
 }

@@ -83,6 +83,7 @@ struct Segmentation {
   /// Area-weighted mean squared distance of the whole mesh to its proxies, after every Lloyd
   /// iteration (normalised units²).
   std::vector<double> error_history;
+  std::vector<int> region_history;  ///< the number of regions at each of those iterations
   double total_error = 0;  ///< the final value of that mean (normalised units²)
 };
 

@@ -1,0 +1,289 @@
+// Variational quadric segmentation: CSG models come out as their primitives, organic models as
+// connected regions with falling error, fuzzy bands make neighbouring proxies meet.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <numbers>
+#include <string>
+
+#include "core/errors.h"
+#include "io/read_mesh.h"
+#include "mesh/mesh_facts.h"
+#include "quadric/intersect.h"
+#include "segment/segmentation.h"
+
+namespace qc {
+namespace {
+
+struct Segmented {
+  LoadedMesh mesh;
+  MeshFacts facts;
+  std::vector<Moments> moments;
+  Segmentation seg;
+};
+
+Segmented segment_file(const std::string& path, SegmentOptions options = {}) {
+  Segmented s;
+  s.mesh = read_mesh(path);
+  s.facts = compute_mesh_facts(s.mesh.mesh);
+  s.moments = face_moments(s.mesh.mesh);
+  s.seg = segment_quadrics(s.mesh.mesh, s.facts, s.moments, options);
+  return s;
+}
+
+/// Types of the regions with at least 1 % of the area, sorted.
+std::vector<std::string> big_types(const Segmented& s) {
+  std::vector<std::string> t;
+  for (const Region& r : s.seg.regions)
+    if (r.area >= 0.01 * s.facts.area) t.push_back(to_string(r.proxy.surface.type));
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+/// The region of type t with the largest area (or null).
+const Region* largest_of(const Segmented& s, QuadricType t) {
+  const Region* best = nullptr;
+  for (const Region& r : s.seg.regions)
+    if (r.proxy.surface.type == t && (!best || r.area > best->area)) best = &r;
+  return best;
+}
+
+/// Every region is one edge-connected set of faces, the regions cover the mesh, and the labels
+/// agree with the face lists.
+void expect_connected_partition(const Segmented& s) {
+  const auto& adj = s.facts.adjacency.across;
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < s.seg.regions.size(); ++i) {
+    const auto& faces = s.seg.regions[i].faces;
+    ASSERT_FALSE(faces.empty()) << "region " << i;
+    covered += faces.size();
+    for (int f : faces) ASSERT_EQ(s.seg.face_region[f], static_cast<int>(i));
+    std::vector<int> queue{faces[0]};
+    std::map<int, char> seen{{faces[0], 1}};
+    for (std::size_t q = 0; q < queue.size(); ++q)
+      for (int g : adj[queue[q]])
+        if (g >= 0 && s.seg.face_region[g] == static_cast<int>(i) && !seen.count(g)) {
+          seen[g] = 1;
+          queue.push_back(g);
+        }
+    EXPECT_EQ(queue.size(), faces.size()) << "region " << i << " is not connected";
+  }
+  EXPECT_EQ(covered, s.mesh.mesh.F.size());
+}
+
+std::vector<std::string> sorted(std::vector<std::string> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// ------------------------------------------------------------------ CSG models
+
+TEST(Segment, CsgPawnComesOutAsItsEightSurfaces) {
+  // Base disk, base band, the flat rings at z = 2 and 4, chamfer cone, body cone, collar, head.
+  const Segmented s = segment_file(std::string(QC_EXAMPLES_DIR) + "/pawn.stl");
+  EXPECT_EQ(big_types(s), sorted({"plane", "plane", "plane", "elliptic_cylinder", "elliptic_cone",
+                                  "elliptic_cone", "ellipsoid", "ellipsoid"}));
+  expect_connected_partition(s);
+  const double scale = s.mesh.normalization.scale;
+  // The head is the sphere of radius 5, the band the cylinder of radius 10.
+  bool head = false;
+  for (const Region& r : s.seg.regions)
+    if (r.proxy.surface.type == QuadricType::ellipsoid) {
+      const auto ax = r.proxy.surface.axes_in_units(scale);
+      if (std::abs(ax[0] - 5) < 0.05 && std::abs(ax[1] - 5) < 0.05 && std::abs(ax[2] - 5) < 0.05) head = true;
+    }
+  EXPECT_TRUE(head);
+  const Region* band = largest_of(s, QuadricType::elliptic_cylinder);
+  ASSERT_NE(band, nullptr);
+  EXPECT_NEAR(band->proxy.surface.axes_in_units(scale)[0], 10.0, 0.05);
+}
+
+TEST(Segment, CsgTowerComesOutAsFloorWallRingAndRoof) {
+  const Segmented s = segment_file(std::string(QC_EXAMPLES_DIR) + "/tower.stl");
+  EXPECT_EQ(big_types(s), sorted({"plane", "plane", "elliptic_cylinder", "elliptic_cone"}));
+  const Region* roof = largest_of(s, QuadricType::elliptic_cone);
+  ASSERT_NE(roof, nullptr);
+  // Roof: radius 7.5 over height 10.
+  EXPECT_NEAR(roof->proxy.surface.axes[0], 0.75, 0.01);
+  expect_connected_partition(s);
+}
+
+TEST(Segment, SharedCsgModelsComeOutAsTheirPrimitives) {
+  const std::filesystem::path dir = std::filesystem::path(QC_SHARED_MESHES_DIR) / "scad";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no shared mesh folder";
+  const std::map<std::string, std::vector<std::string>> want = {
+      {"capsule.stl", {"elliptic_cylinder", "ellipsoid", "ellipsoid"}},
+      {"capsule_csg.stl", {"elliptic_cylinder", "ellipsoid", "ellipsoid"}},
+      {"ellipsoid.stl", {"ellipsoid"}},
+      {"snowman.stl", {"ellipsoid", "ellipsoid"}},
+      {"tower.stl", {"elliptic_cone", "elliptic_cylinder", "plane", "plane"}},
+      {"pawn.stl", {"ellipsoid", "ellipsoid", "elliptic_cone", "elliptic_cone", "elliptic_cylinder",
+                    "plane", "plane", "plane"}}};
+  for (const auto& [file, types] : want) {
+    const Segmented s = segment_file((dir / file).string());
+    EXPECT_EQ(big_types(s), sorted(types)) << file;
+  }
+}
+
+// ------------------------------------------------------------------ fixed count, organic
+
+TEST(Segment, OrganicMeshWithTwentyProxiesHasConnectedRegionsAndFallingError) {
+  SegmentOptions o;
+  o.proxies = 20;
+  const Segmented s = segment_file(std::string(QC_EXAMPLES_DIR) + "/spot.obj", o);
+  EXPECT_EQ(s.seg.regions.size(), 20u);
+  expect_connected_partition(s);
+  // Over the iterations run with all twenty proxies, the error falls: the kept result is the
+  // best of them and well below the first.
+  ASSERT_EQ(s.seg.error_history.size(), s.seg.region_history.size());
+  double first = -1, best = 1e300;
+  for (std::size_t i = 0; i < s.seg.error_history.size(); ++i)
+    if (s.seg.region_history[i] == 20) {
+      if (first < 0) first = s.seg.error_history[i];
+      best = std::min(best, s.seg.error_history[i]);
+    }
+  ASSERT_GT(first, 0);
+  EXPECT_LE(s.seg.total_error, best * (1 + 1e-12));
+  EXPECT_LT(s.seg.total_error, 0.8 * first);  // measured: 0.57 of the first
+  EXPECT_LT(s.seg.total_error, 0.5 * s.seg.error_history.front());
+}
+
+TEST(Segment, ResultDoesNotDependOnThreadScheduling) {
+  SegmentOptions o;
+  o.proxies = 8;
+  const Segmented a = segment_file(std::string(QC_EXAMPLES_DIR) + "/spot.obj", o);
+  const Segmented b = segment_file(std::string(QC_EXAMPLES_DIR) + "/spot.obj", o);
+  EXPECT_EQ(a.seg.face_region, b.seg.face_region);
+  EXPECT_EQ(a.seg.total_error, b.seg.total_error);
+}
+
+TEST(Segment, RegionsNeverCrossPartBoundaries) {
+  const LoadedMesh m = read_mesh(std::string(QC_EXAMPLES_DIR) + "/spot.obj");
+  const MeshFacts facts = compute_mesh_facts(m.mesh);
+  SegmentOptions o;
+  o.proxies = 6;
+  o.face_part.resize(m.mesh.F.size());
+  for (std::size_t f = 0; f < m.mesh.F.size(); ++f) o.face_part[f] = facts.face_centroid[f][0] > 0.05;
+  const Segmentation seg = segment_quadrics(m.mesh, facts, face_moments(m.mesh), o);
+  for (const Region& r : seg.regions)
+    for (int f : r.faces) EXPECT_EQ(o.face_part[f], r.part);
+  o.face_part.pop_back();
+  EXPECT_THROW(segment_quadrics(m.mesh, facts, face_moments(m.mesh), o), InputError);
+}
+
+// ------------------------------------------------------------------ fuzzy regions
+
+/// A surface of revolution about z with radius profile rho(z), z in [z0, z1], closed by poles.
+Mesh revolve(const std::function<double(double)>& rho, double z0, double z1, int nz, int nt) {
+  Mesh m;
+  const double pi = std::numbers::pi;
+  m.V.push_back({0, 0, z0});
+  for (int i = 1; i < nz; ++i) {
+    const double z = z0 + (z1 - z0) * i / nz, r = rho(z);
+    for (int j = 0; j < nt; ++j) m.V.push_back({r * std::cos(2 * pi * j / nt), r * std::sin(2 * pi * j / nt), z});
+  }
+  m.V.push_back({0, 0, z1});
+  const int top = static_cast<int>(m.V.size()) - 1;
+  auto id = [&](int i, int j) { return 1 + (i - 1) * nt + (j % nt); };
+  for (int j = 0; j < nt; ++j) m.F.push_back({0, id(1, j + 1), id(1, j)});
+  for (int i = 1; i + 1 < nz; ++i)
+    for (int j = 0; j < nt; ++j) {
+      m.F.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+      m.F.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+    }
+  for (int j = 0; j < nt; ++j) m.F.push_back({top, id(nz - 1, j), id(nz - 1, j + 1)});
+  return m;
+}
+
+TEST(Fuzzy, NeighbouringEllipsoidFitsMeetOnlyWithTheFuzzyBand) {
+  //  Two unit spheres centred 2.2 apart, joined by a smooth neck (a soft maximum of their
+  //  profiles): the fits of the two halves are separate spheres, with a gap at the neck.
+  //     ____        ____
+  //    /    \______/    \   (profile)
+  //    \____/      \____/   .
+  const double d = 1.1, k = 0.6;
+  auto lobe = [&](double z, double s) { const double u = z - s * d; return 1 - u * u; };
+  auto rho = [&](double z) {
+    const double p = lobe(z, 1), q = lobe(z, -1);
+    return std::sqrt(std::max(0.5 * (p + q + std::sqrt((p - q) * (p - q) + k * k)), 0.0));
+  };
+  double zt = d + 1;
+  while (rho(zt) <= 1e-9) zt -= 1e-4;
+  Mesh m = revolve(rho, -zt, zt, 200, 96);
+  normalize_mesh(m);
+  const MeshFacts facts = compute_mesh_facts(m);
+  const auto moments = face_moments(m);
+  std::vector<int> top, bottom;
+  for (std::size_t f = 0; f < m.F.size(); ++f) (facts.face_centroid[f][2] > 0 ? top : bottom).push_back(static_cast<int>(f));
+
+  // How many of the vertices on the shared boundary (the ring z = 0) lead, by Gauss-Newton, to
+  // a point on both proxies near them.
+  auto meeting = [&](const Quadric& a, const Quadric& b) {
+    int n = 0, ring = 0;
+    for (const Vec3& v : m.V)
+      if (std::abs(v[2]) < 1e-9) {
+        ++ring;
+        const IntersectionPoint x = intersect_quadrics(a, b, v);
+        if (x.converged && distance(x.point, v) < 0.05) ++n;
+      }
+    EXPECT_EQ(ring, 96);
+    return n;
+  };
+  const SegmentOptions options;  // κ = 3
+  auto fuzzy_fit = [&](const std::vector<int>& region) {
+    std::vector<int> band;
+    std::vector<double> w;
+    fuzzy_band(m, facts, region, options, band, w);
+    EXPECT_FALSE(band.empty());
+    std::vector<int> faces = region;
+    std::vector<double> weights(region.size(), 1.0);
+    faces.insert(faces.end(), band.begin(), band.end());
+    weights.insert(weights.end(), w.begin(), w.end());
+    return fit_proxy(m, moments, faces, weights);
+  };
+  const Proxy plain_top = fit_proxy(m, moments, top, {}), plain_bottom = fit_proxy(m, moments, bottom, {});
+  EXPECT_EQ(plain_top.surface.type, QuadricType::ellipsoid);
+  EXPECT_EQ(meeting(plain_top.quadric, plain_bottom.quadric), 0);
+  const Proxy fuzzy_top = fuzzy_fit(top), fuzzy_bottom = fuzzy_fit(bottom);
+  EXPECT_EQ(fuzzy_top.surface.type, QuadricType::ellipsoid);
+  EXPECT_EQ(meeting(fuzzy_top.quadric, fuzzy_bottom.quadric), 96);
+}
+
+TEST(Fuzzy, BandWeighsAFixedShareAndStopsAtCreases) {
+  //  A cube: the band of the top face's two triangles stops at the 90° edges.
+  Mesh cube;
+  cube.V = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  cube.F = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+            {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  const MeshFacts cf = compute_mesh_facts(cube);
+  SegmentOptions o;
+  std::vector<int> band;
+  std::vector<double> w;
+  fuzzy_band(cube, cf, {2, 3}, o, band, w);
+  EXPECT_TRUE(band.empty());
+  // On a smooth sphere the band is there and weighs fuzzy_mass of the region.
+  Mesh s = revolve([](double z) { return std::sqrt(std::max(1 - z * z, 0.0)); }, -1, 1, 40, 48);
+  const MeshFacts sf = compute_mesh_facts(s);
+  std::vector<int> cap;
+  double cap_area = 0;
+  for (std::size_t f = 0; f < s.F.size(); ++f)
+    if (sf.face_centroid[f][2] > 0.5) cap.push_back(static_cast<int>(f)), cap_area += sf.face_area[f];
+  fuzzy_band(s, sf, cap, o, band, w);
+  ASSERT_FALSE(band.empty());
+  double band_mass = 0;
+  for (std::size_t i = 0; i < band.size(); ++i) {
+    band_mass += w[i] * sf.face_area[band[i]];
+    EXPECT_LT(sf.face_centroid[band[i]][2], 0.5 + 1e-9);
+  }
+  EXPECT_NEAR(band_mass, o.fuzzy_mass * cap_area, 1e-12);
+  // Weights fall with distance: the faces next to the cap weigh most.
+  const double near = *std::max_element(w.begin(), w.end()), far = *std::min_element(w.begin(), w.end());
+  EXPECT_NEAR(far / near, 0.25, 1e-12);  // 1.5·0.5³ over 1.5·0.5¹ for κ = 3
+}
+
+}  // namespace
+}  // namespace qc
