@@ -14,6 +14,7 @@
 #include <string>
 
 #include "fixtures.h"
+#include "io/read_mesh.h"
 #include "quadric/quadric.h"
 
 namespace qc {
@@ -255,6 +256,85 @@ TEST(CliFit, PlaneIsChosenForAFlatMeshAndBadOptionsAreUsageErrors) {
   EXPECT_EQ(j.at("plane_vs_quadric").at("chosen"), "plane");
   EXPECT_EQ(run_cli("fit --delta-plane -1 " + dir.path("sq.obj")).exit_code, 2);
   EXPECT_EQ(run_cli("fit --delta-plane abc " + dir.path("sq.obj")).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace qc
+
+namespace qc {
+namespace {
+
+TEST(CliSegment, WritesSegmentsJsonAndColouredPly) {
+  test::TempDir dir;
+  const std::string out = dir.path("out");
+  const RunResult r = run_cli(std::string("segment ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("segment: iteration 1"), std::string::npos) << "progress on stderr";
+  std::ifstream in(out + "/segments.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("faces"), 382);
+  EXPECT_GE(j.at("iterations").get<int>(), 1);
+  EXPECT_GE(j.at("total_error").get<double>(), 0.0);
+  const auto& regions = j.at("regions");
+  ASSERT_EQ(regions.size(), 4u);
+  double fraction = 0;
+  int faces = 0;
+  for (const auto& reg : regions) {
+    for (const char* key : {"id", "type", "faces", "area", "area_fraction", "fit_rms", "axes", "coefficients"})
+      EXPECT_TRUE(reg.contains(key)) << key;
+    fraction += reg.at("area_fraction").get<double>();
+    faces += reg.at("faces").get<int>();
+  }
+  EXPECT_NEAR(fraction, 1.0, 1e-12);
+  EXPECT_EQ(faces, 382);
+  // The wall is a cylinder of radius 6 in input units.
+  bool wall = false;
+  for (const auto& reg : regions)
+    if (reg.at("type") == "elliptic_cylinder") wall = std::abs(reg.at("axes")[0].get<double>() - 6.0) < 0.02;
+  EXPECT_TRUE(wall);
+  // segmentation.ply reads back as the same mesh.
+  const LoadedMesh ply = read_mesh(out + "/segmentation.ply");
+  EXPECT_EQ(ply.mesh.F.size(), 382u);
+  EXPECT_EQ(ply.input.format, "ply");
+}
+
+TEST(CliSegment, QuietPartsAndBadPartsFile) {
+  test::TempDir dir;
+  const std::string out = dir.path("out");
+  // One part per face group of an OBJ: two cubes side by side in groups a and b.
+  std::string obj;
+  for (int c = 0; c < 2; ++c)
+    for (int v = 0; v < 8; ++v)
+      obj += "v " + std::to_string((v & 1) + 2 * c) + " " + std::to_string((v >> 1) & 1) + " " +
+             std::to_string((v >> 2) & 1) + "\n";
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (int c = 0; c < 2; ++c) {
+    obj += std::string("g ") + (c ? "b" : "a") + "\n";
+    for (const auto& q : quads) {
+      obj += "f";
+      for (int k = 0; k < 4; ++k) obj += " " + std::to_string(q[k] + 1 + 8 * c);
+      obj += "\n";
+    }
+  }
+  test::write_text(dir.path("cubes.obj"), obj);
+  RunResult r = run_cli("segment --quiet --parts groups " + dir.path("cubes.obj") + " -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  std::ifstream in(out + "/segments.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("regions").size(), 12u);  // six planes per cube
+  // A parts file with the wrong count is bad input, and writes nothing.
+  test::write_text(dir.path("parts.txt"), "0 1 0\n");
+  const std::string out2 = dir.path("out2");
+  r = run_cli("segment --quiet --parts " + dir.path("parts.txt") + " " + dir.path("cubes.obj") + " -o " + out2);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("parts.txt"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out2));
+  // A label per face of the file (12 quads) is accepted.
+  test::write_text(dir.path("parts.txt"), "0 0 0 0 0 0\n1 1 1 1 1 1\n");
+  r = run_cli("segment --quiet --parts " + dir.path("parts.txt") + " " + dir.path("cubes.obj") + " -o " + out2);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(run_cli("segment --proxies -3 " + dir.path("cubes.obj")).exit_code, 2);
 }
 
 }  // namespace

@@ -277,16 +277,17 @@ State initial_state(const Context& c) {
 /// over the old one.
 bool add_proxy(const Context& c, State& s, int ri) {
   const Region& r = s.regions[ri];
-  if (r.faces.size() < 4) return false;
+  if (r.faces.size() < 2) return false;
   std::map<int, double> old_rms;
   int worst = -1;
   double worst_rms = -1;
   for (int f : r.faces) {
+    if (f == r.seed) continue;  // the old region keeps its seed
     const double e = face_rms(c, r.proxy.quadric, f);
     old_rms[f] = e;
     if (e > worst_rms) worst_rms = e, worst = f;
   }
-  if (worst < 0 || worst == r.seed) return false;
+  if (worst < 0) return false;
 
   // Initial patch: up to 12 faces around the worst one, preferring badly fitted faces.
   const std::size_t initial = 12;
@@ -339,7 +340,6 @@ bool add_proxy(const Context& c, State& s, int ri) {
     const double margin = (face_error(c, nr.proxy.quadric, f) - face_error(c, r.proxy.quadric, f)) / a;
     if (margin < best) best = margin, nr.seed = f;
   }
-  if (nr.seed == r.seed) return false;
   // Hand the patch over, so that seeds are chosen against the new proxy too (choose_seeds).
   const int new_index = static_cast<int>(s.regions.size());
   for (int f : nr.faces) s.label[f] = new_index;
