@@ -20,6 +20,7 @@
 #include "io/read_mesh.h"
 #include "io/read_parts.h"
 #include "mesh/mesh_facts.h"
+#include "quadric/distance.h"
 #include "quadric/moments.h"
 #include "quadric/proxy.h"
 #include "segment/segmentation.h"
@@ -57,9 +58,11 @@ struct FitArgs {
 int run_fit(const FitArgs& a) {
   const qc::LoadedMesh m = qc::read_mesh(a.mesh);
   const std::vector<qc::Moments> moments = qc::face_moments(m.mesh);
-  const qc::Proxy proxy = qc::fit_proxy(m.mesh, moments, all_faces(m.mesh), {}, a.proxy);
-  print(a.json ? qc::fit_report_json(a.mesh, m, proxy, a.proxy)
-               : qc::fit_report_text(a.mesh, m, proxy, a.proxy));
+  const std::vector<int> faces = all_faces(m.mesh);
+  const qc::Proxy proxy = qc::fit_proxy(moments, faces, {}, a.proxy);
+  const double error = qc::region_error(m.mesh, proxy.quadric, faces);
+  print(a.json ? qc::fit_report_json(a.mesh, m, proxy, error, a.proxy)
+               : qc::fit_report_text(a.mesh, m, proxy, error, a.proxy));
   return 0;
 }
 

@@ -45,7 +45,7 @@ void BM_Quadric_RegionFit100k(benchmark::State& state) {
   std::vector<int> faces(m.F.size());
   for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = static_cast<int>(f);
   for (auto _ : state) {
-    qc::Proxy p = qc::fit_proxy(m, moments, faces, {});
+    qc::Proxy p = qc::fit_proxy(moments, faces, {});
     benchmark::DoNotOptimize(p.error);
   }
   state.counters["faces"] = static_cast<double>(faces.size());

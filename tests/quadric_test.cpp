@@ -177,7 +177,7 @@ FitCase fit_fixture(QuadricFixture f) {
   FitCase c;
   c.norm = normalize_mesh(f.mesh);
   const auto fm = face_moments(f.mesh);
-  c.proxy = fit_proxy(f.mesh, fm, all_faces(f.mesh), {});
+  c.proxy = fit_proxy(fm, all_faces(f.mesh), {});
   c.fixture = std::move(f);
   return c;
 }
@@ -276,16 +276,17 @@ TEST(Fit, PlanePreferenceTakesAFlatEnoughPatchAsPlane) {
     }
   normalize_mesh(m);
   const auto fm = face_moments(m);
-  const Proxy lenient = fit_proxy(m, fm, all_faces(m), {});
+  const Proxy lenient = fit_proxy(fm, all_faces(m), {});
   EXPECT_TRUE(lenient.is_plane);
   ProxyOptions strict;
   strict.delta_plane = 0;
-  const Proxy picky = fit_proxy(m, fm, all_faces(m), {}, strict);
+  const Proxy picky = fit_proxy(fm, all_faces(m), {}, strict);
   EXPECT_FALSE(picky.is_plane);
   EXPECT_TRUE(picky.surface.type == QuadricType::ellipsoid ||
               picky.surface.type == QuadricType::elliptic_paraboloid)
       << to_string(picky.surface.type);
   EXPECT_LT(picky.error, lenient.error);
+  EXPECT_LT(region_error(m, picky.quadric, all_faces(m)), region_error(m, lenient.quadric, all_faces(m)));
 }
 
 TEST(Fit, TwoPlanesAtAnAngleAreIntersectingPlanesAndTheProxyFallsBackToAPlane) {
@@ -309,7 +310,7 @@ TEST(Fit, TwoPlanesAtAnAngleAreIntersectingPlanesAndTheProxyFallsBackToAPlane) {
   const QuadricFit fit = fit_quadric(mo);
   ASSERT_TRUE(fit.valid);
   EXPECT_EQ(classify_quadric(fit.quadric, mo).type, QuadricType::intersecting_planes);
-  EXPECT_TRUE(fit_proxy(m, fm, all_faces(m), {}).is_plane);
+  EXPECT_TRUE(fit_proxy(fm, all_faces(m), {}).is_plane);
 }
 
 TEST(Classify, EveryTypeHasADistinctName) {

@@ -243,9 +243,9 @@ TEST(Fuzzy, NeighbouringEllipsoidFitsMeetOnlyWithTheFuzzyBand) {
     std::vector<double> weights(region.size(), 1.0);
     faces.insert(faces.end(), band.begin(), band.end());
     weights.insert(weights.end(), w.begin(), w.end());
-    return fit_proxy(m, moments, faces, weights);
+    return fit_proxy(moments, faces, weights);
   };
-  const Proxy plain_top = fit_proxy(m, moments, top, {}), plain_bottom = fit_proxy(m, moments, bottom, {});
+  const Proxy plain_top = fit_proxy(moments, top, {}), plain_bottom = fit_proxy(moments, bottom, {});
   EXPECT_EQ(plain_top.surface.type, QuadricType::ellipsoid);
   EXPECT_EQ(meeting(plain_top.quadric, plain_bottom.quadric), 0);
   const Proxy fuzzy_top = fuzzy_fit(top), fuzzy_bottom = fuzzy_fit(bottom);

@@ -25,14 +25,14 @@ struct Facts {
   Quadric coefficients;
 };
 
-Facts facts_of(const LoadedMesh& m, const Proxy& p) {
+Facts facts_of(const LoadedMesh& m, const Proxy& p, double region_error) {
   const Normalization& n = m.normalization;
   Facts f;
   f.type = to_string(p.surface.type);
   f.axes = p.surface.axes_in_units(n.scale);
   f.center = n.to_input(p.surface.center);
   for (int k = 0; k < 3; ++k) f.dirs[k] = column(p.surface.rotation, k);
-  f.fit_rms = n.length_to_input(std::sqrt(p.error));
+  f.fit_rms = n.length_to_input(std::sqrt(region_error));
   f.plane_rms = n.length_to_input(std::sqrt(p.plane_error));
   f.quadric_rms = std::isfinite(p.quadric_error) ? n.length_to_input(std::sqrt(p.quadric_error)) : -1;
   f.coefficients = quadric_in_input_units(p.quadric, n);
@@ -42,8 +42,8 @@ Facts facts_of(const LoadedMesh& m, const Proxy& p) {
 }  // namespace
 
 std::string fit_report_json(const std::string& path, const LoadedMesh& m, const Proxy& p,
-                            const ProxyOptions& options) {
-  const Facts f = facts_of(m, p);
+                            double region_error, const ProxyOptions& options) {
+  const Facts f = facts_of(m, p, region_error);
   nlohmann::ordered_json j;
   j["file"] = path;
   j["type"] = f.type;
@@ -68,8 +68,8 @@ std::string fit_report_json(const std::string& path, const LoadedMesh& m, const 
 }
 
 std::string fit_report_text(const std::string& path, const LoadedMesh& m, const Proxy& p,
-                            const ProxyOptions& options) {
-  const Facts f = facts_of(m, p);
+                            double region_error, const ProxyOptions& options) {
+  const Facts f = facts_of(m, p, region_error);
   std::ostringstream o;
   char buf[512];
   o << "file            " << path << " (" << m.mesh.F.size() << " faces)\n";

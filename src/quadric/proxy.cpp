@@ -1,23 +1,40 @@
 #include "quadric/proxy.h"
 
+#include <algorithm>
+#include <array>
 #include <limits>
 
 #include "core/errors.h"
 #include "quadric/chart.h"
-#include "quadric/distance.h"
 
 namespace qc {
 
-Proxy fit_proxy(const Mesh& mesh, const std::vector<Moments>& moments,
-                const std::vector<int>& faces, const std::vector<double>& weights,
-                const ProxyOptions& options) {
+namespace {
+
+/// ∫ f² / ∫ |∇f|² over the region, from its moments.
+double first_order_error(const Quadric& q, const Moments& m) {
+  std::array<double, 100> M, N;
+  taubin_matrices(m, M, N);
+  double f2 = 0, g2 = 0;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      f2 += q.c[i] * M[i * 10 + j] * q.c[j];
+      g2 += q.c[i] * N[i * 10 + j] * q.c[j];
+    }
+  return g2 > 0 ? std::max(f2, 0.0) / g2 : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+Proxy fit_proxy(const std::vector<Moments>& moments, const std::vector<int>& faces,
+                const std::vector<double>& weights, const ProxyOptions& options) {
   QC_CHECK(weights.empty() || weights.size() == faces.size(), "one weight per face");
   Proxy out;
   const Moments m = region_moments(moments, faces, weights);
   if (!(m.area() > 0)) throw SolverError("fit_proxy: the region has no area");
   out.plane = fit_plane(m);
   const Quadric plane_q = plane_quadric(out.plane);
-  out.plane_error = region_error(mesh, plane_q, faces, weights);
+  out.plane_error = out.plane.mean_sq_distance;
 
   out.fit = fit_quadric(m);
   CanonicalQuadric cq;
@@ -25,7 +42,7 @@ Proxy fit_proxy(const Mesh& mesh, const std::vector<Moments>& moments,
   if (out.fit.valid) {
     cq = classify_quadric(out.fit.quadric, m, options.classify);
     if (has_chart(cq.type) && cq.type != QuadricType::plane)
-      out.quadric_error = region_error(mesh, cq.to_quadric(), faces, weights);
+      out.quadric_error = first_order_error(cq.to_quadric(), m);
   }
   const double dp2 = options.delta_plane * options.delta_plane;
   out.is_plane = out.plane_error <= out.quadric_error || out.plane_error < dp2;

@@ -26,22 +26,26 @@ struct Proxy {
   CanonicalQuadric surface;  ///< the chosen surface, in canonical form
   Quadric quadric;           ///< the same surface as a general quadric
   bool is_plane = false;     ///< the plane was chosen
-  double error = 0;          ///< E' of the chosen surface: mean squared distance (units²)
-  double quadric_error = 0;  ///< E' of the classified quadric (infinite when there is none)
-  double plane_error = 0;    ///< E' of the plane (exact mean squared distance)
+  /// The fitting error of the chosen surface: the weighted mean squared first-order distance
+  /// ∫ f² / ∫ |∇f|² over the region (units²), from the moments.
+  double error = 0;
+  double quadric_error = 0;  ///< that error for the classified quadric (infinite when there is none)
+  double plane_error = 0;    ///< that error for the plane: its exact mean squared distance
   QuadricFit fit;            ///< the raw Taubin fit
   PlaneFit plane;            ///< the least-squares plane
 };
 
 /// Fits a quadric (Taubin, then classified and snapped to its type) and a plane to a region and
-/// keeps the plane when its error E'_plane is no larger than the quadric's or below
-/// δ_plane² (thesis §3.2.2). The quadric is also rejected for the plane when the fit is
-/// singular or its type is degenerate (a pair of planes, a line, a point, empty), which a single
-/// paper piece cannot follow.
-/// \param moments per-face moments of `mesh` (face_moments)
+/// keeps the plane when its error is no larger than the quadric's or below δ_plane²
+/// (thesis §3.2.2). Both errors are the first-order mean squared distance ∫f²/∫|∇f|², which the
+/// moments give exactly and in constant time (for the plane it is the exact distance), so a fit
+/// costs one pass over the faces' moments. The quadric is also rejected for the plane when the
+/// fit is singular or its type is degenerate (a pair of planes, a line, a point, empty), which a
+/// single paper piece cannot follow.
+/// \param moments per-face moments of the mesh (face_moments)
 /// \param faces the region's faces; \param weights empty (all 1) or one weight per face
-Proxy fit_proxy(const Mesh& mesh, const std::vector<Moments>& moments,
-                const std::vector<int>& faces, const std::vector<double>& weights,
-                const ProxyOptions& options = {});
+/// \throw qc::SolverError if the faces have no area
+Proxy fit_proxy(const std::vector<Moments>& moments, const std::vector<int>& faces,
+                const std::vector<double>& weights, const ProxyOptions& options = {});
 
 }  // namespace qc

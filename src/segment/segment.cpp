@@ -9,7 +9,6 @@
 #include <map>
 #include <numeric>
 #include <queue>
-#include <tuple>
 #include <unordered_map>
 
 #include "core/errors.h"
@@ -55,12 +54,15 @@ struct State {
 void measure(const Context& c, Region& r) {
   double err = 0, area = 0, worst = 0, best = kInf;
   int seed = r.faces.empty() ? -1 : r.faces[0];
-  for (int f : r.faces) {
+  r.face_error.resize(r.faces.size());
+  for (std::size_t i = 0; i < r.faces.size(); ++i) {
+    const int f = r.faces[i];
     const double e = face_error(c, r.proxy.quadric, f);
     const double a = c.facts.face_area[f];
     err += e;
     area += a;
     const double per_area = a > 0 ? e / a : 0.0;
+    r.face_error[i] = per_area;
     worst = std::max(worst, std::sqrt(per_area));
     if (per_area < best) {
       best = per_area;
@@ -115,7 +117,7 @@ void fit_region(const Context& c, Region& r, bool with_fuzzy) {
       weights.insert(weights.end(), bw.begin(), bw.end());
     }
   }
-  r.proxy = fit_proxy(c.mesh, c.moments, faces, weights, c.opt.proxy);
+  r.proxy = fit_proxy(c.moments, faces, weights, c.opt.proxy);
   measure(c, r);
 }
 
@@ -127,30 +129,78 @@ double total_error(const Context& c, const State& s) {
 
 double rms_of(double mean_sq) { return std::sqrt(std::max(mean_sq, 0.0)); }
 
-/// Floods from every region's seed through one global priority queue keyed by d(t, P).
+/// Floods from every region's seed through one global priority queue keyed by d(t, P) / A_t:
+/// the mean squared distance of the face to the proxy (see docs/segmentation.md for why per
+/// area).
 std::vector<int> flood(const Context& c, const State& s) {
   const int nf = static_cast<int>(c.mesh.F.size());
-  std::vector<int> label(static_cast<std::size_t>(nf), -1);
-  using Item = std::tuple<double, int, int>;  // error, face, region
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
   const int k = static_cast<int>(s.regions.size());
+  // The errors the flood will ask for, computed in parallel beforehand: each face against the
+  // proxy of its previous region and of its neighbours' (a region moves by a few faces per
+  // iteration, so these are nearly all). Others are computed on demand.
+  constexpr int kSlots = 4;
+  std::vector<std::array<int, kSlots>> slot_region(static_cast<std::size_t>(nf));
+  std::vector<std::array<double, kSlots>> slot_error(static_cast<std::size_t>(nf));
+  tbb::parallel_for(tbb::blocked_range<int>(0, nf, 2048), [&](const tbb::blocked_range<int>& range) {
+    for (int f = range.begin(); f != range.end(); ++f) {
+      auto& regions = slot_region[f];
+      regions.fill(-1);
+      int n = 0;
+      auto add = [&](int r) {
+        if (r < 0 || r >= k) return;
+        for (int q = 0; q < n; ++q)
+          if (regions[q] == r) return;
+        if (n < kSlots) {
+          regions[n] = r;
+          slot_error[f][n] = face_error(c, s.regions[r].proxy.quadric, f) /
+                             std::max(c.facts.face_area[f], 1e-300);
+          ++n;
+        }
+      };
+      add(s.label[f]);
+      for (int g : c.facts.adjacency.across[f])
+        if (g >= 0) add(s.label[g]);
+    }
+  });
+  auto error_of = [&](int f, int i) {
+    for (int q = 0; q < kSlots; ++q)
+      if (slot_region[f][q] == i) return slot_error[f][q];
+    return face_error(c, s.regions[i].proxy.quadric, f) / std::max(c.facts.face_area[f], 1e-300);
+  };
+
+  std::vector<int> label(static_cast<std::size_t>(nf), -1);
+  // A face is labelled by the first entry popped for it, so an entry that is not better than
+  // one already queued for the same face can never win: it is not pushed.
+  std::vector<double> queued(static_cast<std::size_t>(nf), kInf);
+  struct Item {
+    double error;
+    int face, region;
+    bool operator>(const Item& o) const {
+      return error != o.error ? error > o.error : face != o.face ? face > o.face : region > o.region;
+    }
+  };
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
   for (int i = 0; i < k; ++i) {
     const int seed = s.regions[i].seed;
     QC_CHECK(seed >= 0 && label[seed] < 0, "every region needs its own seed face");
     label[seed] = i;
   }
   auto push_neighbours = [&](int f, int i) {
-    for (int g : c.facts.adjacency.across[f])
-      if (g >= 0 && label[g] < 0 && c.part[g] == c.part[f])
-        pq.push({face_error(c, s.regions[i].proxy.quadric, g) / std::max(c.facts.face_area[g], 1e-300), g, i});
+    for (int g : c.facts.adjacency.across[f]) {
+      if (g < 0 || label[g] >= 0 || c.part[g] != c.part[f]) continue;
+      const double e = error_of(g, i);
+      if (e >= queued[g]) continue;
+      queued[g] = e;
+      pq.push({e, g, i});
+    }
   };
   for (int i = 0; i < k; ++i) push_neighbours(s.regions[i].seed, i);
   while (!pq.empty()) {
-    const auto [e, f, i] = pq.top();
+    const Item top = pq.top();
     pq.pop();
-    if (label[f] >= 0) continue;
-    label[f] = i;
-    push_neighbours(f, i);
+    if (label[top.face] >= 0) continue;
+    label[top.face] = top.region;
+    push_neighbours(top.face, top.region);
   }
   for (int f = 0; f < nf; ++f) QC_CHECK(label[f] >= 0, "a face no proxy reached");
   return label;
@@ -172,15 +222,22 @@ void choose_seeds(const Context& c, State& s) {
     nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
     Region& r = s.regions[i];
     if (nb.empty() || r.faces.empty()) return;
+    // Candidates: the faces the region's own proxy fits best (an eighth of them, at least 16);
+    // among those, the one with the widest margin over the neighbours.
+    std::vector<std::pair<double, int>> own;
+    own.reserve(r.faces.size());
+    for (std::size_t q = 0; q < r.faces.size(); ++q)
+      if (c.facts.face_area[r.faces[q]] > 0) own.push_back({r.face_error[q], r.faces[q]});
+    const std::size_t keep = std::min(own.size(), std::max<std::size_t>(16, own.size() / 8));
+    std::partial_sort(own.begin(), own.begin() + static_cast<std::ptrdiff_t>(keep), own.end());
     double best = kInf;
-    for (int f : r.faces) {
+    for (std::size_t q = 0; q < keep; ++q) {
+      const auto [e, f] = own[q];
       const double a = c.facts.face_area[f];
-      if (!(a > 0)) continue;
       double other = kInf;
       for (int j : nb) other = std::min(other, face_error(c, s.regions[j].proxy.quadric, f) / a);
-      const double margin = face_error(c, r.proxy.quadric, f) / a - other;
-      if (margin < best) {
-        best = margin;
+      if (e - other < best) {
+        best = e - other;
         r.seed = f;
       }
     }
@@ -307,7 +364,7 @@ bool add_proxy(const Context& c, State& s, int ri) {
   // Grow over faces the patch's own fit explains, refitting whenever the patch has doubled.
   ProxyOptions loose = c.opt.proxy;
   loose.delta_plane = 0;  // a small patch of a curved surface is flat within δ_plane: do not stop there
-  Proxy fit = fit_proxy(c.mesh, c.moments, patch, {}, loose);
+  Proxy fit = fit_proxy(c.moments, patch, {}, loose);
   std::size_t fitted_size = patch.size();
   for (int round = 0; round < 64; ++round) {
     bool grew = false;
@@ -322,7 +379,7 @@ bool add_proxy(const Context& c, State& s, int ri) {
       }
     if (!grew) break;
     if (patch.size() >= 2 * fitted_size || patch.size() == r.faces.size()) {
-      fit = fit_proxy(c.mesh, c.moments, patch, {}, loose);
+      fit = fit_proxy(c.moments, patch, {}, loose);
       fitted_size = patch.size();
     }
   }
@@ -331,7 +388,7 @@ bool add_proxy(const Context& c, State& s, int ri) {
   Region nr;
   nr.part = r.part;
   nr.faces = patch;
-  nr.proxy = fit_proxy(c.mesh, c.moments, nr.faces, {}, c.opt.proxy);
+  nr.proxy = fit_proxy(c.moments, nr.faces, {}, c.opt.proxy);
   measure(c, nr);
   double best = kInf;
   for (int f : nr.faces) {
@@ -359,7 +416,7 @@ Region merged_region(const Context& c, const Region& a, const Region& b) {
   m.faces.reserve(a.faces.size() + b.faces.size());
   std::merge(a.faces.begin(), a.faces.end(), b.faces.begin(), b.faces.end(),
              std::back_inserter(m.faces));
-  m.proxy = fit_proxy(c.mesh, c.moments, m.faces, {}, c.opt.proxy);
+  m.proxy = fit_proxy(c.moments, m.faces, {}, c.opt.proxy);
   measure(c, m);
   return m;
 }

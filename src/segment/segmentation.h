@@ -72,6 +72,8 @@ struct Region {
   double max_face_error = 0;  ///< largest per-face RMS distance
   /// Length of the longest chain of sharp edges inside the region, over √(region area).
   double crease_length = 0;
+  /// Per face (aligned with `faces`): its mean squared distance to the proxy, d(t, P) / A_t.
+  std::vector<double> face_error;
   int part = 0;
 };
 
