@@ -3,6 +3,7 @@
 //   quadcraft_bench --benchmark_filter=Segment
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <map>
 #include <string>
 
@@ -52,15 +53,18 @@ void BM_Segment_Quadcraft20(benchmark::State& state) {
   o.proxies = 20;
   o.iterations = 20;
   int iterations = 0;
+  double seconds = 0;
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     qc::Segmentation s = qc::segment_quadrics(m, facts, moments, o);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     iterations = s.iterations;
     benchmark::DoNotOptimize(s.total_error);
   }
   state.counters["faces"] = static_cast<double>(m.F.size());
   state.counters["lloyd_iterations"] = iterations;
-  state.counters["ms_per_iteration"] = benchmark::Counter(
-      iterations * 1e-3 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Everything (seeding by splits, relaxations, teleports) divided by the Lloyd iterations run.
+  state.counters["ms_per_iteration"] = 1e3 * seconds / iterations;
 }
 
 void BM_Segment_CgalVsaPlanar20(benchmark::State& state) {

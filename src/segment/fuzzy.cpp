@@ -14,7 +14,6 @@
 #include <cmath>
 #include <queue>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "segment/segmentation.h"
 
@@ -23,12 +22,19 @@ namespace qc {
 void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
                 const SegmentOptions& options, std::vector<int>& band,
                 std::vector<double>& weights) {
+  std::vector<char> member(mesh.F.size(), 0);
+  for (int f : faces) member[f] = 1;
+  fuzzy_band(mesh, facts, faces, [&](int f) { return member[f] != 0; }, options, band, weights);
+}
+
+void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
+                const std::function<bool(int)>& is_inside, const SegmentOptions& options,
+                std::vector<int>& band, std::vector<double>& weights) {
   band.clear();
   weights.clear();
   const double sigma = facts.sigma;
   const double radius = options.kappa * sigma;
   if (!(radius > 0) || faces.empty()) return;
-  std::unordered_set<int> inside(faces.begin(), faces.end());
   const double cos_crease = std::cos(options.crease_angle * 3.14159265358979323846 / 180.0);
   auto smooth = [&](int f, int g) {
     return dot(facts.face_normal[f], facts.face_normal[g]) >= cos_crease;
@@ -47,7 +53,7 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
   for (int f : faces)
     for (int k = 0; k < 3; ++k) {
       const int g = facts.adjacency.across[f][k];
-      if (g < 0 || inside.count(g) || !smooth(f, g)) continue;
+      if (g < 0 || is_inside(g) || !smooth(f, g)) continue;
       const double d = dual_length(f, k);
       if (d >= radius) continue;
       auto it = dist.find(g);
@@ -62,7 +68,7 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
     if (d > dist[f]) continue;
     for (int k = 0; k < 3; ++k) {
       const int g = facts.adjacency.across[f][k];
-      if (g < 0 || inside.count(g) || !smooth(f, g)) continue;
+      if (g < 0 || is_inside(g) || !smooth(f, g)) continue;
       const double nd = d + dual_length(f, k);
       if (nd >= radius) continue;
       auto it = dist.find(g);

@@ -104,13 +104,17 @@ void measure(const Context& c, Region& r) {
 
 /// Fits a region's proxy (with its fuzzy band when `with_fuzzy`), then measures it on the
 /// region's own faces.
-void fit_region(const Context& c, Region& r, bool with_fuzzy) {
+void fit_region(const Context& c, Region& r, bool with_fuzzy, const std::vector<int>* label = nullptr,
+                int index = -1) {
   std::vector<int> faces = r.faces;
   std::vector<double> weights;
   if (c.opt.kappa > 0 && with_fuzzy) {
     std::vector<int> band;
     std::vector<double> bw;
-    fuzzy_band(c.mesh, c.facts, r.faces, c.opt, band, bw);
+    if (label)
+      fuzzy_band(c.mesh, c.facts, r.faces, [&](int f) { return (*label)[f] == index; }, c.opt, band, bw);
+    else
+      fuzzy_band(c.mesh, c.facts, r.faces, c.opt, band, bw);
     if (!band.empty()) {
       weights.assign(faces.size(), 1.0);
       faces.insert(faces.end(), band.begin(), band.end());
@@ -129,6 +133,53 @@ double total_error(const Context& c, const State& s) {
 
 double rms_of(double mean_sq) { return std::sqrt(std::max(mean_sq, 0.0)); }
 
+/// A 4-ary min-heap of (error, face, region): half the depth of a binary heap, so half the
+/// unpredictable comparisons per operation, which is what a flood over 10⁵ faces spends its
+/// time on. Ties break by face then region, so the result does not depend on push order.
+class FloodQueue {
+ public:
+  struct Item {
+    double error;
+    int face, region;
+  };
+  bool empty() const { return heap_.empty(); }
+  void push(const Item& it) {
+    std::size_t i = heap_.size();
+    heap_.push_back(it);
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 4;
+      if (!less(heap_[i], heap_[parent])) break;
+      std::swap(heap_[i], heap_[parent]);
+      i = parent;
+    }
+  }
+  Item pop() {
+    const Item top = heap_.front();
+    heap_.front() = heap_.back();
+    heap_.pop_back();
+    const std::size_t n = heap_.size();
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t first = 4 * i + 1;
+      if (first >= n) break;
+      std::size_t best = first;
+      const std::size_t last = std::min(first + 4, n);
+      for (std::size_t c = first + 1; c < last; ++c)
+        if (less(heap_[c], heap_[best])) best = c;
+      if (!less(heap_[best], heap_[i])) break;
+      std::swap(heap_[i], heap_[best]);
+      i = best;
+    }
+    return top;
+  }
+
+ private:
+  static bool less(const Item& a, const Item& b) {
+    return a.error != b.error ? a.error < b.error : a.face != b.face ? a.face < b.face : a.region < b.region;
+  }
+  std::vector<Item> heap_;
+};
+
 /// Floods from every region's seed through one global priority queue keyed by d(t, P) / A_t:
 /// the mean squared distance of the face to the proxy (see docs/segmentation.md for why per
 /// area).
@@ -141,11 +192,24 @@ std::vector<int> flood(const Context& c, const State& s) {
   constexpr int kSlots = 4;
   std::vector<std::array<int, kSlots>> slot_region(static_cast<std::size_t>(nf));
   std::vector<std::array<double, kSlots>> slot_error(static_cast<std::size_t>(nf));
+  // Each region already holds its faces' errors to its proxy (measure): reuse them.
+  std::vector<double> own_error(static_cast<std::size_t>(nf), -1.0);
+  for (int i = 0; i < k; ++i) {
+    const Region& r = s.regions[i];
+    if (r.face_error.size() != r.faces.size()) continue;
+    for (std::size_t q = 0; q < r.faces.size(); ++q)
+      if (s.label[r.faces[q]] == i) own_error[r.faces[q]] = r.face_error[q];
+  }
   tbb::parallel_for(tbb::blocked_range<int>(0, nf, 2048), [&](const tbb::blocked_range<int>& range) {
     for (int f = range.begin(); f != range.end(); ++f) {
       auto& regions = slot_region[f];
       regions.fill(-1);
       int n = 0;
+      if (own_error[f] >= 0 && s.label[f] >= 0 && s.label[f] < k) {
+        regions[0] = s.label[f];
+        slot_error[f][0] = own_error[f];
+        n = 1;
+      }
       auto add = [&](int r) {
         if (r < 0 || r >= k) return;
         for (int q = 0; q < n; ++q)
@@ -172,14 +236,7 @@ std::vector<int> flood(const Context& c, const State& s) {
   // A face is labelled by the first entry popped for it, so an entry that is not better than
   // one already queued for the same face can never win: it is not pushed.
   std::vector<double> queued(static_cast<std::size_t>(nf), kInf);
-  struct Item {
-    double error;
-    int face, region;
-    bool operator>(const Item& o) const {
-      return error != o.error ? error > o.error : face != o.face ? face > o.face : region > o.region;
-    }
-  };
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+  FloodQueue pq;
   for (int i = 0; i < k; ++i) {
     const int seed = s.regions[i].seed;
     QC_CHECK(seed >= 0 && label[seed] < 0, "every region needs its own seed face");
@@ -196,8 +253,7 @@ std::vector<int> flood(const Context& c, const State& s) {
   };
   for (int i = 0; i < k; ++i) push_neighbours(s.regions[i].seed, i);
   while (!pq.empty()) {
-    const Item top = pq.top();
-    pq.pop();
+    const FloodQueue::Item top = pq.pop();
     if (label[top.face] >= 0) continue;
     label[top.face] = top.region;
     push_neighbours(top.face, top.region);
@@ -252,7 +308,7 @@ void refit_all(const Context& c, State& s) {
   tbb::parallel_for(std::size_t(0), k, [&](std::size_t i) {
     Region& r = s.regions[i];
     r.faces = std::move(faces[i]);
-    fit_region(c, r, true);
+    fit_region(c, r, true, &s.label, static_cast<int>(i));
   });
   s.total = total_error(c, s);
   choose_seeds(c, s);

@@ -109,4 +109,9 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
                 const SegmentOptions& options, std::vector<int>& band,
                 std::vector<double>& weights);
 
+/// The same, with membership of the region given as a predicate (O(1) per test).
+void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
+                const std::function<bool(int)>& is_inside, const SegmentOptions& options,
+                std::vector<int>& band, std::vector<double>& weights);
+
 }  // namespace qc
