@@ -287,3 +287,26 @@ TEST(Fuzzy, BandWeighsAFixedShareAndStopsAtCreases) {
 
 }  // namespace
 }  // namespace qc
+
+#include "cgal/sdf_parts.h"
+
+namespace qc {
+namespace {
+
+TEST(Segment, ShapeDiameterPartsSplitSpotAndRegionsRespectThem) {
+  const LoadedMesh m = read_mesh(std::string(QC_EXAMPLES_DIR) + "/spot.obj");
+  const std::vector<int> parts = cgal::sdf_parts(m.mesh);
+  ASSERT_EQ(parts.size(), m.mesh.F.size());
+  const int count = 1 + *std::max_element(parts.begin(), parts.end());
+  EXPECT_GE(count, 2);  // body, legs, head, ... differ in thickness
+  EXPECT_GE(*std::min_element(parts.begin(), parts.end()), 0);
+  SegmentOptions o;
+  o.face_part = parts;
+  const MeshFacts facts = compute_mesh_facts(m.mesh);
+  const Segmentation seg = segment_quadrics(m.mesh, facts, face_moments(m.mesh), o);
+  for (const Region& r : seg.regions)
+    for (int f : r.faces) ASSERT_EQ(parts[f], r.part);
+}
+
+}  // namespace
+}  // namespace qc
