@@ -16,6 +16,7 @@
 #include "export/atomic_file.h"
 #include "export/fit_report.h"
 #include "export/mesh_info.h"
+#include "export/seam_files.h"
 #include "export/segmentation_files.h"
 #include "io/read_mesh.h"
 #include "io/read_parts.h"
@@ -23,6 +24,7 @@
 #include "quadric/distance.h"
 #include "quadric/moments.h"
 #include "quadric/proxy.h"
+#include "seams/seam_graph.h"
 #include "segment/segmentation.h"
 
 namespace {
@@ -108,19 +110,51 @@ Segmented run_segmentation(SegmentArgs& a) {
   return s;
 }
 
-int run_segment(SegmentArgs& a) {
-  const Segmented s = run_segmentation(a);
+void write_segment_files(const SegmentArgs& a, const Segmented& s) {
   qc::make_output_dir(a.out_dir);
   const std::filesystem::path dir(a.out_dir);
   qc::write_file_atomic((dir / "segments.json").string(),
                         qc::segments_json(a.mesh, s.mesh, s.segmentation, a.options));
   qc::write_file_atomic((dir / "segmentation.ply").string(),
                         qc::segmentation_ply(s.mesh, s.segmentation));
+}
+
+int run_segment(SegmentArgs& a) {
+  const Segmented s = run_segmentation(a);
+  write_segment_files(a, s);
   if (!a.quiet) {
     std::fprintf(stderr, "segment: %zu regions, rms %.4g, wrote %s/segments.json and segmentation.ply\n",
                  s.segmentation.regions.size(),
                  s.mesh.normalization.length_to_input(std::sqrt(s.segmentation.total_error)),
                  a.out_dir.c_str());
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------ seams
+struct SeamArgs {
+  SegmentArgs segment;
+  std::string method = "projection";
+  qc::SeamOptions options;
+};
+
+int run_seams(SeamArgs& a) {
+  const Segmented s = run_segmentation(a.segment);
+  std::vector<qc::CanonicalQuadric> surfaces;
+  for (const qc::Region& r : s.segmentation.regions) surfaces.push_back(r.proxy.surface);
+  qc::SeamGraph graph = qc::build_seam_graph(s.mesh.mesh, s.facts, s.segmentation.face_region,
+                                             static_cast<int>(s.segmentation.regions.size()));
+  a.options.marching = a.method == "marching";
+  qc::compute_seam_curves(graph, s.mesh.mesh, s.facts, surfaces, a.options);
+  write_segment_files(a.segment, s);
+  const std::filesystem::path dir(a.segment.out_dir);
+  qc::write_file_atomic((dir / "seams.json").string(), qc::seams_json(s.mesh, graph));
+  qc::write_file_atomic((dir / "seams.obj").string(), qc::seams_obj(s.mesh, graph));
+  if (!a.segment.quiet) {
+    int fallbacks = 0;
+    for (const qc::Seam& seam : graph.seams) fallbacks += seam.method == qc::SeamMethod::fallback;
+    std::fprintf(stderr, "seams: %zu seams, %zu junctions, %d fallbacks, wrote %s/seams.json and seams.obj\n",
+                 graph.seams.size(), graph.junctions.size(), fallbacks, a.segment.out_dir.c_str());
   }
   return 0;
 }
@@ -184,6 +218,18 @@ int main(int argc, char** argv) {
       "segment", "Split the mesh into regions, each fitted by one quadric or plane");
   add_segment_options(segment_cmd, segment);
 
+  SeamArgs seams;
+  CLI::App* seams_cmd = app.add_subcommand(
+      "seams", "Segment, then compute the curves where neighbouring regions' surfaces meet");
+  add_segment_options(seams_cmd, seams.segment);
+  seams_cmd->add_option("--seams", seams.method, "seam method: projection (robust) or marching (the thesis's)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"projection", "marching"}));
+  seams_cmd->add_option("--seam-spacing", seams.options.spacing,
+                        "spacing of seam points, as a fraction of the bounding-box diagonal")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -201,6 +247,7 @@ int main(int argc, char** argv) {
     if (info_cmd->parsed()) return run_info(info);
     if (fit_cmd->parsed()) return run_fit(fit);
     if (segment_cmd->parsed()) return run_segment(segment);
+    if (seams_cmd->parsed()) return run_seams(seams);
     return static_cast<int>(qc::ExitCode::usage);
   } catch (const qc::Error& e) {
     std::cerr << "quadcraft: " << e.what() << "\n";

@@ -23,12 +23,15 @@ add_library(quadcraft_core STATIC
   quadric/intersect.cpp
   segment/fuzzy.cpp
   segment/segment.cpp
+  seams/seam_graph.cpp
+  seams/seam_curves.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
   export/atomic_file.cpp
   export/mesh_info.cpp
   export/fit_report.cpp
   export/segmentation_files.cpp
+  export/seam_files.cpp
 )
 target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quadcraft_core

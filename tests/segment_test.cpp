@@ -310,3 +310,24 @@ TEST(Segment, ShapeDiameterPartsSplitSpotAndRegionsRespectThem) {
 
 }  // namespace
 }  // namespace qc
+
+namespace qc {
+namespace {
+
+TEST(Segment, SharedArmadilloWithTwentyProxiesHasConnectedRegionsAndFallingError) {
+  const std::filesystem::path file = std::filesystem::path(QC_SHARED_MESHES_DIR) / "cgal" / "armadillo.off";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared mesh folder";
+  SegmentOptions o;
+  o.proxies = 20;
+  const Segmented s = segment_file(file.string(), o);
+  EXPECT_EQ(s.seg.regions.size(), 20u);
+  expect_connected_partition(s);
+  double first = -1;
+  for (std::size_t i = 0; i < s.seg.error_history.size(); ++i)
+    if (s.seg.region_history[i] == 20 && first < 0) first = s.seg.error_history[i];
+  ASSERT_GT(first, 0);
+  EXPECT_LT(s.seg.total_error, first);
+}
+
+}  // namespace
+}  // namespace qc

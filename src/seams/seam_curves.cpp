@@ -1,0 +1,222 @@
+// Seam geometry: junction corners by Gauss–Newton on all their surfaces, seam points by
+// min-norm Gauss–Newton onto both surfaces from samples of the shared mesh chain, fallback to a
+// curve near the chain where the surfaces are tangent or miss each other.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Dense>
+
+#include "quadric/intersect.h"
+#include "quadric/project.h"
+#include "seams/seam_graph.h"
+
+namespace qc {
+namespace {
+
+/// Points at equal arc length along a polyline (closed: the last point is not repeated), with
+/// spacing close to `spacing` and at least `min_segments` segments.
+std::vector<Vec3> resample(const std::vector<Vec3>& line, bool closed, double spacing,
+                           int min_segments) {
+  std::vector<Vec3> pts = line;
+  if (closed) pts.push_back(line.front());
+  std::vector<double> s(pts.size(), 0.0);
+  for (std::size_t i = 1; i < pts.size(); ++i) s[i] = s[i - 1] + distance(pts[i - 1], pts[i]);
+  const double total = s.back();
+  int n = std::max(min_segments, static_cast<int>(std::ceil(total / spacing)));
+  std::vector<Vec3> out;
+  std::size_t seg = 0;
+  const int count = closed ? n : n + 1;
+  for (int k = 0; k < count; ++k) {
+    const double t = total * k / n;
+    while (seg + 2 < pts.size() && s[seg + 1] < t) ++seg;
+    const double len = s[seg + 1] - s[seg];
+    const double a = len > 0 ? std::clamp((t - s[seg]) / len, 0.0, 1.0) : 0.0;
+    out.push_back((1 - a) * pts[seg] + a * pts[seg + 1]);
+  }
+  if (!closed) out.back() = line.back();
+  return out;
+}
+
+double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double l2 = dot(ab, ab);
+  const double t = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return distance(p, a + t * ab);
+}
+
+/// Largest distance from the points to the polyline (closed or open).
+double deviation_from(const std::vector<Vec3>& points, const std::vector<Vec3>& line, bool closed) {
+  double worst = 0;
+  const std::size_t m = line.size();
+  for (const Vec3& p : points) {
+    double best = std::numeric_limits<double>::infinity();
+    if (m == 1) best = distance(p, line[0]);
+    for (std::size_t i = 0; i + 1 < m; ++i) best = std::min(best, point_segment_distance(p, line[i], line[i + 1]));
+    if (closed && m > 1) best = std::min(best, point_segment_distance(p, line.back(), line.front()));
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+/// Gauss–Newton on several surfaces at once (least squares with unit gradients).
+IntersectionPoint solve_corner(const std::vector<Quadric>& fs, const Vec3& x0, double tolerance,
+                               double max_step) {
+  IntersectionPoint out;
+  Vec3 x = x0;
+  const int m = static_cast<int>(fs.size());
+  auto eval = [&](const Vec3& y, Eigen::MatrixXd& J, Eigen::VectorXd& F) {
+    J.resize(m, 3);
+    F.resize(m);
+    for (int i = 0; i < m; ++i) {
+      const Vec3 g = fs[i].gradient(y);
+      const double l = norm(g);
+      if (!(l > 0)) return false;
+      F(i) = fs[i].value(y) / l;
+      for (int k = 0; k < 3; ++k) J(i, k) = g[k] / l;
+    }
+    return true;
+  };
+  Eigen::MatrixXd J;
+  Eigen::VectorXd F;
+  bool ok = eval(x, J, F);
+  for (int it = 0; it < 60 && ok; ++it) {
+    if (F.cwiseAbs().maxCoeff() <= tolerance) break;
+    const Eigen::Vector3d step = -J.completeOrthogonalDecomposition().solve(F);
+    Vec3 d{step(0), step(1), step(2)};
+    const double len = norm(d);
+    if (!(len > 0) || !std::isfinite(len)) break;
+    if (len > max_step) d = (max_step / len) * d;
+    bool improved = false;
+    for (int k = 0; k < 40; ++k) {
+      Eigen::MatrixXd Jn;
+      Eigen::VectorXd Fn;
+      const Vec3 xn = x + d;
+      if (eval(xn, Jn, Fn) && Fn.norm() < F.norm()) {
+        x = xn, J = Jn, F = Fn;
+        improved = true;
+        break;
+      }
+      d = 0.5 * d;
+    }
+    out.iterations = it + 1;
+    if (!improved) break;
+  }
+  out.point = x;
+  out.residual = ok ? F.cwiseAbs().maxCoeff() : std::numeric_limits<double>::infinity();
+  out.converged = ok && out.residual <= tolerance;
+  return out;
+}
+
+double surface_distance(const CanonicalQuadric& q, const Vec3& p) {
+  return distance(p, project_to_quadric(q, p));
+}
+
+}  // namespace
+
+void compute_seam_curves(SeamGraph& graph, const Mesh& mesh, const MeshFacts& facts,
+                         const std::vector<CanonicalQuadric>& surfaces, const SeamOptions& opt) {
+  (void)facts;
+  std::vector<Quadric> quadrics;
+  for (const CanonicalQuadric& s : surfaces) quadrics.push_back(s.to_quadric().normalized());
+
+  for (Junction& j : graph.junctions) {
+    std::vector<int> regions;
+    for (int r : j.regions)
+      if (r >= 0) regions.push_back(r);
+    const Vec3 v = mesh.V[j.mesh_vertex];
+    IntersectionPoint x;
+    if (regions.size() >= 3) {
+      std::vector<Quadric> fs;
+      for (int r : regions) fs.push_back(quadrics[r]);
+      x = solve_corner(fs, v, opt.tolerance, opt.max_move);
+    } else if (regions.size() == 2) {
+      x = intersect_quadrics(quadrics[regions[0]], quadrics[regions[1]], v, opt.tolerance, opt.max_move);
+    } else {
+      x.point = project_to_quadric(surfaces[regions[0]], v);
+      x.converged = true;
+    }
+    j.solved = x.converged && distance(x.point, v) <= opt.max_move;
+    if (j.solved) {
+      j.point = x.point;
+    } else {
+      // The surfaces miss each other here: the average of the vertex's feet on them.
+      Vec3 sum{0, 0, 0};
+      for (int r : regions) sum = sum + project_to_quadric(surfaces[r], v);
+      j.point = (1.0 / static_cast<double>(regions.size())) * sum;
+    }
+    j.residual = 0;
+    for (int r : regions) j.residual = std::max(j.residual, surface_distance(surfaces[r], j.point));
+  }
+
+  for (Seam& s : graph.seams) {
+    std::vector<Vec3> chain;
+    for (int v : s.chain) chain.push_back(mesh.V[v]);
+    const int a = s.regions[0], b = s.regions[1];
+    std::vector<Vec3> pts = resample(chain, s.closed, opt.spacing, s.closed ? 6 : 2);
+    const bool open = !s.closed;
+    auto fix_ends = [&](std::vector<Vec3>& p) {
+      if (!open) return;
+      if (s.junctions[0] >= 0) p.front() = graph.junctions[s.junctions[0]].point;
+      if (s.junctions[1] >= 0) p.back() = graph.junctions[s.junctions[1]].point;
+    };
+    auto interior = [&](std::size_t i, std::size_t n) { return !open || (i > 0 && i + 1 < n); };
+    if (b < 0) {
+      // Border seam: the region's own surface along the mesh border.
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        if (interior(i, pts.size())) pts[i] = project_to_quadric(surfaces[a], pts[i]);
+      fix_ends(pts);
+      s.method = SeamMethod::projection;
+    } else {
+      auto project_all = [&](std::vector<Vec3>& p) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          if (!interior(i, p.size())) continue;
+          const IntersectionPoint x = intersect_quadrics(quadrics[a], quadrics[b], p[i], opt.tolerance, opt.max_move);
+          if (!x.converged || x.conditioning < opt.min_conditioning || distance(x.point, p[i]) > opt.max_move)
+            return false;
+          p[i] = x.point;
+        }
+        return true;
+      };
+      std::vector<Vec3> projected = pts;
+      bool ok = project_all(projected);
+      if (ok) {
+        // Even out the spacing along the projected curve, then project once more.
+        fix_ends(projected);
+        std::vector<Vec3> even = resample(projected, s.closed, opt.spacing, s.closed ? 6 : 2);
+        ok = project_all(even);
+        if (ok) projected = std::move(even);
+      }
+      bool ends_ok = true;
+      for (int jn : s.junctions)
+        if (jn >= 0 && !graph.junctions[jn].solved) ends_ok = false;
+      if (ok && ends_ok) {
+        pts = std::move(projected);
+        fix_ends(pts);
+        s.method = surfaces[a].type == QuadricType::plane && surfaces[b].type == QuadricType::plane
+                       ? SeamMethod::exact
+                       : SeamMethod::projection;
+      } else {
+        // Tangent or missing surfaces: the midpoint of each sample's feet on the two surfaces,
+        // which stays within the surfaces' gap of the mesh chain.
+        for (std::size_t i = 0; i < pts.size(); ++i)
+          if (interior(i, pts.size()))
+            pts[i] = 0.5 * (project_to_quadric(surfaces[a], pts[i]) + project_to_quadric(surfaces[b], pts[i]));
+        fix_ends(pts);
+        s.method = SeamMethod::fallback;
+      }
+    }
+    s.points = std::move(pts);
+    s.max_residual = 0;
+    for (const Vec3& p : s.points) {
+      s.max_residual = std::max(s.max_residual, surface_distance(surfaces[a], p));
+      if (b >= 0) s.max_residual = std::max(s.max_residual, surface_distance(surfaces[b], p));
+    }
+    s.max_deviation = deviation_from(s.points, chain, s.closed);
+    s.length = 0;
+    for (std::size_t i = 0; i + 1 < s.points.size(); ++i) s.length += distance(s.points[i], s.points[i + 1]);
+    if (s.closed && s.points.size() > 1) s.length += distance(s.points.back(), s.points.front());
+  }
+}
+
+}  // namespace qc
