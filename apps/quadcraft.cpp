@@ -141,11 +141,15 @@ struct SeamArgs {
 int run_seams(SeamArgs& a) {
   const Segmented s = run_segmentation(a.segment);
   std::vector<qc::CanonicalQuadric> surfaces;
-  for (const qc::Region& r : s.segmentation.regions) surfaces.push_back(r.proxy.surface);
+  std::vector<double> reach;
+  for (const qc::Region& r : s.segmentation.regions) {
+    surfaces.push_back(r.proxy.surface);
+    reach.push_back(2 * r.max_face_error);
+  }
   qc::SeamGraph graph = qc::build_seam_graph(s.mesh.mesh, s.facts, s.segmentation.face_region,
                                              static_cast<int>(s.segmentation.regions.size()));
   a.options.marching = a.method == "marching";
-  qc::compute_seam_curves(graph, s.mesh.mesh, s.facts, surfaces, a.options);
+  qc::compute_seam_curves(graph, s.mesh.mesh, surfaces, reach, a.options);
   write_segment_files(a.segment, s);
   const std::filesystem::path dir(a.segment.out_dir);
   qc::write_file_atomic((dir / "seams.json").string(), qc::seams_json(s.mesh, graph));

@@ -114,9 +114,15 @@ double surface_distance(const CanonicalQuadric& q, const Vec3& p) {
 
 }  // namespace
 
-void compute_seam_curves(SeamGraph& graph, const Mesh& mesh, const MeshFacts& facts,
-                         const std::vector<CanonicalQuadric>& surfaces, const SeamOptions& opt) {
-  (void)facts;
+void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
+                         const std::vector<CanonicalQuadric>& surfaces,
+                         const std::vector<double>& reach, const SeamOptions& opt) {
+  auto allowed_move = [&](const std::vector<int>& regions) {
+    double m = opt.max_move;
+    for (int r : regions)
+      if (r >= 0 && static_cast<std::size_t>(r) < reach.size()) m = std::max(m, reach[r]);
+    return m;
+  };
   std::vector<Quadric> quadrics;
   for (const CanonicalQuadric& s : surfaces) quadrics.push_back(s.to_quadric().normalized());
 
@@ -125,18 +131,19 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh, const MeshFacts& fa
     for (int r : j.regions)
       if (r >= 0) regions.push_back(r);
     const Vec3 v = mesh.V[j.mesh_vertex];
+    const double move = allowed_move(regions);
     IntersectionPoint x;
     if (regions.size() >= 3) {
       std::vector<Quadric> fs;
       for (int r : regions) fs.push_back(quadrics[r]);
-      x = solve_corner(fs, v, opt.tolerance, opt.max_move);
+      x = solve_corner(fs, v, opt.tolerance, move);
     } else if (regions.size() == 2) {
-      x = intersect_quadrics(quadrics[regions[0]], quadrics[regions[1]], v, opt.tolerance, opt.max_move);
+      x = intersect_quadrics(quadrics[regions[0]], quadrics[regions[1]], v, opt.tolerance, move);
     } else {
       x.point = project_to_quadric(surfaces[regions[0]], v);
       x.converged = true;
     }
-    j.solved = x.converged && distance(x.point, v) <= opt.max_move;
+    j.solved = x.converged && distance(x.point, v) <= move;
     if (j.solved) {
       j.point = x.point;
     } else {
@@ -153,6 +160,7 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh, const MeshFacts& fa
     std::vector<Vec3> chain;
     for (int v : s.chain) chain.push_back(mesh.V[v]);
     const int a = s.regions[0], b = s.regions[1];
+    const double move = allowed_move({a, b});
     std::vector<Vec3> pts = resample(chain, s.closed, opt.spacing, s.closed ? 6 : 2);
     const bool open = !s.closed;
     auto fix_ends = [&](std::vector<Vec3>& p) {
@@ -171,8 +179,8 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh, const MeshFacts& fa
       auto project_all = [&](std::vector<Vec3>& p) {
         for (std::size_t i = 0; i < p.size(); ++i) {
           if (!interior(i, p.size())) continue;
-          const IntersectionPoint x = intersect_quadrics(quadrics[a], quadrics[b], p[i], opt.tolerance, opt.max_move);
-          if (!x.converged || x.conditioning < opt.min_conditioning || distance(x.point, p[i]) > opt.max_move)
+          const IntersectionPoint x = intersect_quadrics(quadrics[a], quadrics[b], p[i], opt.tolerance, move);
+          if (!x.converged || x.conditioning < opt.min_conditioning || distance(x.point, p[i]) > move)
             return false;
           p[i] = x.point;
         }
@@ -187,10 +195,8 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh, const MeshFacts& fa
         ok = project_all(even);
         if (ok) projected = std::move(even);
       }
-      bool ends_ok = true;
-      for (int jn : s.junctions)
-        if (jn >= 0 && !graph.junctions[jn].solved) ends_ok = false;
-      if (ok && ends_ok) {
+      // (An unsolved junction only moves the seam's end: it is flagged on the junction.)
+      if (ok) {
         pts = std::move(projected);
         fix_ends(pts);
         s.method = surfaces[a].type == QuadricType::plane && surfaces[b].type == QuadricType::plane

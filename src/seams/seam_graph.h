@@ -77,18 +77,24 @@ SeamGraph build_seam_graph(const Mesh& mesh, const MeshFacts& facts,
 /// Parameters of compute_seam_curves. Lengths in normalised units (bbox diagonal 1).
 struct SeamOptions {
   double spacing = 0.005;   ///< arc-length spacing of seam points
-  /// Below this sine of the angle between the two surfaces (≈ 5°) their intersection is
-  /// ill-conditioned: the seam falls back.
-  double min_conditioning = 0.087;
-  /// A projected point may move at most this far from its mesh sample (else: fallback).
-  double max_move = 0.02;
+  /// Below this sine of the angle between the two surfaces (≈ 2°) their intersection is too
+  /// ill-conditioned to follow: the seam falls back.
+  double min_conditioning = 0.035;
+  /// A projected point may move at most this far from its mesh sample (else: fallback): the
+  /// intersection must lie near the mesh boundary, within 1 % of the model size, or within the
+  /// two regions' reach (compute_seam_curves) where their proxies fit less tightly.
+  double max_move = 0.01;
   double tolerance = 1e-12;  ///< Gauss–Newton residual target
   bool marching = false;     ///< use the thesis's marching instead of projection
 };
 
 /// Computes every junction point and seam curve from the regions' proxies.
 /// \param surfaces one canonical proxy surface per region (normalised frame)
-void compute_seam_curves(SeamGraph& graph, const Mesh& mesh, const MeshFacts& facts,
-                         const std::vector<CanonicalQuadric>& surfaces, const SeamOptions& options);
+/// \param reach per region, how far from the mesh its proxy may be expected to stray: twice its
+///        worst face's RMS distance (empty: max_move only). A seam's points may move
+///        max(max_move, reach of either region) from the mesh chain.
+void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
+                         const std::vector<CanonicalQuadric>& surfaces,
+                         const std::vector<double>& reach, const SeamOptions& options);
 
 }  // namespace qc
