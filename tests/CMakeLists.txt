@@ -10,6 +10,7 @@ add_executable(quadcraft_tests
   quadric_fixtures.cpp
   quadric_test.cpp
   segment_test.cpp
+  seams_test.cpp
 )
 target_link_libraries(quadcraft_tests PRIVATE quadcraft_core GTest::gtest assimp::assimp nlohmann_json::nlohmann_json qc_warnings)
 target_compile_definitions(quadcraft_tests PRIVATE

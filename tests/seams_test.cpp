@@ -1,0 +1,248 @@
+// Seam curves: shared by both sides, on both surfaces, near the mesh; junctions at corners.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fixtures.h"
+#include "io/read_mesh.h"
+#include "mesh/mesh_facts.h"
+#include "quadric/project.h"
+#include "seams/seam_graph.h"
+#include "segment/segmentation.h"
+
+namespace qc {
+namespace {
+
+const Mat3 kIdentity{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+
+CanonicalQuadric sphere(const Vec3& c, double r) {
+  CanonicalQuadric q;
+  q.type = QuadricType::ellipsoid;
+  q.axes = {r, r, r};
+  q.rotation = kIdentity;
+  q.center = c;
+  return q;
+}
+
+CanonicalQuadric plane(const Vec3& point, const Vec3& normal) {
+  PlaneFit p;
+  p.point = point;
+  p.normal = (1.0 / norm(normal)) * normal;
+  p.axis_u = norm(cross(p.normal, {0, 0, 1})) > 1e-6 ? cross(p.normal, {0, 0, 1}) : Vec3{1, 0, 0};
+  p.axis_u = (1.0 / norm(p.axis_u)) * p.axis_u;
+  p.axis_v = cross(p.normal, p.axis_u);
+  return canonical_plane(p);
+}
+
+/// Seams of a labelled mesh with given proxies. These meshes are a few units across (not
+/// normalised), so a sample may move up to 0.1 (a face or two) to reach the intersection.
+SeamGraph seams_of(const Mesh& m, const std::vector<int>& label, const std::vector<CanonicalQuadric>& s) {
+  const MeshFacts facts = compute_mesh_facts(m);
+  SeamGraph g = build_seam_graph(m, facts, label, static_cast<int>(s.size()));
+  SeamOptions o;
+  o.max_move = 0.1;
+  compute_seam_curves(g, m, s, {}, o);
+  return g;
+}
+
+/// Every region's loops are closed chains: each seam ends where the next starts.
+void expect_closed_loops(const SeamGraph& g) {
+  for (const RegionBoundary& rb : g.regions)
+    for (const auto& loop : rb.loops) {
+      std::vector<std::pair<int, int>> ends;
+      for (const SeamRef& r : loop) {
+        const Seam& s = g.seams[r.seam];
+        if (s.closed) {
+          EXPECT_EQ(loop.size(), 1u) << "a closed seam is a loop by itself";
+          continue;
+        }
+        ends.push_back(r.reversed ? std::make_pair(s.junctions[1], s.junctions[0])
+                                  : std::make_pair(s.junctions[0], s.junctions[1]));
+      }
+      for (std::size_t i = 0; i < ends.size(); ++i) EXPECT_EQ(ends[i].second, ends[(i + 1) % ends.size()].first);
+    }
+}
+
+TEST(Seams, TwoSpheresMeetInACircleSharedByBoth) {
+  // A sphere mesh split at its equator; the two proxies are spheres through the unit circle
+  // z = 0 with centres ±0.3 on z.
+  Mesh m = test::uv_sphere(1.0, 24, 48);
+  const MeshFacts facts = compute_mesh_facts(m);
+  std::vector<int> label(m.F.size());
+  for (std::size_t f = 0; f < m.F.size(); ++f) label[f] = facts.face_centroid[f][2] > 0 ? 0 : 1;
+  const double r = std::sqrt(1 + 0.09);
+  const SeamGraph g = seams_of(m, label, {sphere({0, 0, 0.3}, r), sphere({0, 0, -0.3}, r)});
+  ASSERT_EQ(g.seams.size(), 1u);
+  const Seam& s = g.seams[0];
+  EXPECT_TRUE(s.closed);
+  EXPECT_EQ(s.regions, (std::array<int, 2>{0, 1}));
+  EXPECT_EQ(s.method, SeamMethod::projection);
+  for (const Vec3& p : s.points) {
+    EXPECT_NEAR(p[2], 0.0, 1e-10);
+    EXPECT_NEAR(std::hypot(p[0], p[1]), 1.0, 1e-10);
+  }
+  EXPECT_LT(s.max_residual, 1e-10);
+  EXPECT_NEAR(s.length, 2 * std::numbers::pi, 2e-3);  // a 1257-gon at spacing 0.005
+  // Both regions walk the same seam, in opposite directions.
+  ASSERT_EQ(g.regions[0].loops.size(), 1u);
+  ASSERT_EQ(g.regions[1].loops.size(), 1u);
+  EXPECT_NE(g.regions[0].loops[0][0].reversed, g.regions[1].loops[0][0].reversed);
+  expect_closed_loops(g);
+}
+
+TEST(Seams, CylinderMeetsTiltedPlaneInAnEllipseAndOpenEndsAreBorderSeams) {
+  // An open cylinder x² + y² = 1, 0 ≤ z ≤ 2, split by the plane z = 1 + 0.3x; the lower part's
+  // proxy is the cylinder, the upper part's the plane.
+  Mesh m = test::open_cylinder(1.0, 2.0, 40, 64);
+  const MeshFacts facts = compute_mesh_facts(m);
+  std::vector<int> label(m.F.size());
+  for (std::size_t f = 0; f < m.F.size(); ++f) {
+    const Vec3& c = facts.face_centroid[f];
+    label[f] = c[2] > 1 + 0.3 * c[0] ? 1 : 0;
+  }
+  CanonicalQuadric cyl;
+  cyl.type = QuadricType::elliptic_cylinder;
+  cyl.axes = {1, 1};
+  cyl.rotation = kIdentity;
+  cyl.center = {0, 0, 1};
+  const SeamGraph g = seams_of(m, label, {cyl, plane({0, 0, 1}, {-0.3, 0, 1})});
+  int shared = 0, border = 0;
+  for (const Seam& s : g.seams) {
+    EXPECT_TRUE(s.closed);
+    if (s.regions[1] >= 0) {
+      ++shared;
+      EXPECT_EQ(s.method, SeamMethod::projection);
+      for (const Vec3& p : s.points) {
+        EXPECT_NEAR(std::hypot(p[0], p[1]), 1.0, 1e-10);  // on the cylinder
+        EXPECT_NEAR(p[2], 1 + 0.3 * p[0], 1e-10);         // and on the plane: an ellipse
+      }
+      EXPECT_LT(s.max_deviation, 0.05);
+    } else {
+      ++border;
+      for (const Vec3& p : s.points) {
+        // The border rings at z = 0 (lower region, cylinder) and z = 2 (upper region, plane).
+        if (s.regions[0] == 0) EXPECT_NEAR(std::hypot(p[0], p[1]), 1.0, 1e-10);
+        else EXPECT_NEAR(p[2], 1 + 0.3 * p[0], 1e-10);
+      }
+    }
+  }
+  EXPECT_EQ(shared, 1);
+  EXPECT_EQ(border, 2);
+  EXPECT_TRUE(g.junctions.empty());
+  expect_closed_loops(g);
+}
+
+TEST(Seams, ThreePlanesOfACubeCornerMeetAtAJunction) {
+  //  The unit cube, one region (and one plane proxy) per side: 8 corners where three regions
+  //  meet, 12 straight seams, each region bounded by one loop of four seams.
+  const Mesh m = test::unit_cube();
+  std::vector<int> label(m.F.size());
+  for (std::size_t f = 0; f < m.F.size(); ++f) label[f] = static_cast<int>(f / 2);
+  const Vec3 normals[6] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
+  const Vec3 points[6] = {{0, 0, 0}, {0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}};
+  std::vector<CanonicalQuadric> planes;
+  for (int i = 0; i < 6; ++i) planes.push_back(plane(points[i], normals[i]));
+  const SeamGraph g = seams_of(m, label, planes);
+  ASSERT_EQ(g.junctions.size(), 8u);
+  for (const Junction& j : g.junctions) {
+    EXPECT_EQ(j.regions.size(), 3u);
+    EXPECT_TRUE(j.solved);
+    EXPECT_LT(distance(j.point, m.V[j.mesh_vertex]), 1e-12);  // exactly the cube corner
+  }
+  ASSERT_EQ(g.seams.size(), 12u);
+  for (const Seam& s : g.seams) {
+    EXPECT_FALSE(s.closed);
+    EXPECT_EQ(s.method, SeamMethod::exact);
+    EXPECT_NEAR(s.length, 1.0, 1e-12);
+    EXPECT_LT(s.max_residual, 1e-12);
+    EXPECT_LT(s.max_deviation, 1e-12);
+  }
+  for (const RegionBoundary& rb : g.regions) {
+    ASSERT_EQ(rb.loops.size(), 1u);
+    EXPECT_EQ(rb.loops[0].size(), 4u);
+  }
+  expect_closed_loops(g);
+}
+
+TEST(Seams, CapsuleSeamsAreTwoCirclesFromTheFullPipeline) {
+  // Cylinder r = 5, length 20, two hemispheres: segmented, then seamed. The cylinder and the
+  // spheres are tangent along the circles, so the curves are the documented tangent fallback.
+  const double pi = std::numbers::pi;
+  Mesh m;
+  const int nt = 64, nz = 80;
+  auto profile = [&](int i, double& rho, double& z) {
+    const double t = -pi / 2 + pi * i / nz;  // the arc from the bottom pole to the top pole
+    const double zc = t < 0 ? -10 : 10;       // lower half: bottom hemisphere; upper: top
+    rho = 5 * std::cos(t);
+    z = zc + 5 * std::sin(t);
+  };
+  m.V.push_back({0, 0, -15});
+  std::vector<double> zs;
+  for (int i = 1; i < nz; ++i) {
+    double rho, z;
+    profile(i, rho, z);
+    if (i == nz / 2) {  // the equator ring duplicates into the cylinder's two end rings
+      for (double zz : {-10.0, -5.0, 0.0, 5.0, 10.0}) {
+        zs.push_back(zz);
+        for (int j = 0; j < nt; ++j) m.V.push_back({5 * std::cos(2 * pi * j / nt), 5 * std::sin(2 * pi * j / nt), zz});
+      }
+      continue;
+    }
+    zs.push_back(z);
+    for (int j = 0; j < nt; ++j) m.V.push_back({rho * std::cos(2 * pi * j / nt), rho * std::sin(2 * pi * j / nt), z});
+  }
+  m.V.push_back({0, 0, 15});
+  const int rings = static_cast<int>(zs.size()), top = static_cast<int>(m.V.size()) - 1;
+  auto id = [&](int i, int j) { return 1 + i * nt + (j % nt); };
+  for (int j = 0; j < nt; ++j) m.F.push_back({0, id(0, j + 1), id(0, j)});
+  for (int i = 0; i + 1 < rings; ++i)
+    for (int j = 0; j < nt; ++j) {
+      m.F.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+      m.F.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+    }
+  for (int j = 0; j < nt; ++j) m.F.push_back({top, id(rings - 1, j), id(rings - 1, j + 1)});
+  const Normalization n = normalize_mesh(m);
+  const MeshFacts facts = compute_mesh_facts(m);
+  const auto moments = face_moments(m);
+  const Segmentation seg = segment_quadrics(m, facts, moments, SegmentOptions{});
+  ASSERT_EQ(seg.regions.size(), 3u);
+  std::vector<CanonicalQuadric> surfaces;
+  for (const Region& r : seg.regions) surfaces.push_back(r.proxy.surface);
+  SeamGraph g = build_seam_graph(m, facts, seg.face_region, 3);
+  compute_seam_curves(g, m, surfaces, {}, SeamOptions{});
+  ASSERT_EQ(g.seams.size(), 2u);
+  for (const Seam& s : g.seams) {
+    EXPECT_TRUE(s.closed);
+    for (const Vec3& q : s.points) {
+      const Vec3 p = n.to_input(q);
+      EXPECT_NEAR(std::abs(p[2]), 10.0, 0.05);
+      EXPECT_NEAR(std::hypot(p[0], p[1]), 5.0, 0.05);
+    }
+  }
+  expect_closed_loops(g);
+}
+
+TEST(Seams, OrganicRegionsAreBoundedByClosedChainsOfSeams) {
+  const LoadedMesh lm = read_mesh(std::string(QC_EXAMPLES_DIR) + "/spot.obj");
+  const MeshFacts facts = compute_mesh_facts(lm.mesh);
+  SegmentOptions o;
+  o.proxies = 20;
+  const Segmentation seg = segment_quadrics(lm.mesh, facts, face_moments(lm.mesh), o);
+  std::vector<CanonicalQuadric> surfaces;
+  std::vector<double> reach;
+  for (const Region& r : seg.regions) surfaces.push_back(r.proxy.surface), reach.push_back(2 * r.max_face_error);
+  SeamGraph g = build_seam_graph(lm.mesh, facts, seg.face_region, 20);
+  compute_seam_curves(g, lm.mesh, surfaces, reach, SeamOptions{});
+  for (const RegionBoundary& rb : g.regions) EXPECT_GE(rb.loops.size(), 1u);
+  expect_closed_loops(g);
+  // Every seam's curve starts and ends at its junctions' points: both pieces share them.
+  for (const Seam& s : g.seams) {
+    if (s.closed) continue;
+    EXPECT_EQ(s.points.front(), g.junctions[s.junctions[0]].point);
+    EXPECT_EQ(s.points.back(), g.junctions[s.junctions[1]].point);
+  }
+}
+
+}  // namespace
+}  // namespace qc
