@@ -149,7 +149,7 @@ int run_seams(SeamArgs& a) {
   qc::SeamGraph graph = qc::build_seam_graph(s.mesh.mesh, s.facts, s.segmentation.face_region,
                                              static_cast<int>(s.segmentation.regions.size()));
   a.options.marching = a.method == "marching";
-  qc::compute_seam_curves(graph, s.mesh.mesh, surfaces, reach, a.options);
+  qc::compute_seam_curves(graph, s.mesh.mesh, surfaces, reach, a.options, s.segmentation.face_region);
   write_segment_files(a.segment, s);
   const std::filesystem::path dir(a.segment.out_dir);
   qc::write_file_atomic((dir / "seams.json").string(), qc::seams_json(s.mesh, graph));

@@ -25,6 +25,7 @@ add_library(quadcraft_core STATIC
   segment/segment.cpp
   seams/seam_graph.cpp
   seams/seam_curves.cpp
+  seams/marching.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
   export/atomic_file.cpp

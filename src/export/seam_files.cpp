@@ -27,6 +27,7 @@ std::string seams_json(const LoadedMesh& m, const SeamGraph& g) {
     js["max_deviation"] = n.length_to_input(s.max_deviation);
     js["method"] = to_string(s.method);
     js["junctions"] = {s.junctions[0], s.junctions[1]};
+    if (!s.failure.empty()) js["failure"] = s.failure;
     nlohmann::ordered_json pts = nlohmann::ordered_json::array();
     for (const Vec3& p : s.points) pts.push_back(point(p));
     js["points"] = pts;

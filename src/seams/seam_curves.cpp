@@ -9,6 +9,7 @@
 
 #include "quadric/intersect.h"
 #include "quadric/project.h"
+#include "seams/marching.h"
 #include "seams/seam_graph.h"
 
 namespace qc {
@@ -116,7 +117,16 @@ double surface_distance(const CanonicalQuadric& q, const Vec3& p) {
 
 void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
                          const std::vector<CanonicalQuadric>& surfaces,
-                         const std::vector<double>& reach, const SeamOptions& opt) {
+                         const std::vector<double>& reach, const SeamOptions& opt,
+                         const std::vector<int>& face_region) {
+  // Region boxes for the marching method's branch test (thesis: OBB scaled by 1.2).
+  std::vector<OrientedBox> boxes;
+  if (opt.marching) {
+    std::vector<std::vector<Vec3>> pts(surfaces.size());
+    for (std::size_t f = 0; f < face_region.size(); ++f)
+      for (int v : mesh.F[f]) pts[face_region[f]].push_back(mesh.V[v]);
+    for (const auto& p : pts) boxes.push_back(oriented_box(p, 1.2));
+  }
   auto allowed_move = [&](const std::vector<int>& regions) {
     double m = opt.max_move;
     for (int r : regions)
@@ -186,23 +196,42 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
         }
         return true;
       };
-      std::vector<Vec3> projected = pts;
-      bool ok = project_all(projected);
-      if (ok) {
+      std::vector<Vec3> curve = pts;
+      bool ok = false;
+      if (opt.marching && !boxes.empty()) {
+        double chain_length = 0;
+        for (std::size_t i = 0; i + 1 < chain.size(); ++i) chain_length += distance(chain[i], chain[i + 1]);
+        const int max_steps = static_cast<int>(8 * (chain_length + 1) / opt.spacing) + 100;
+        const MarchResult mr = march_intersection(surfaces[a], surfaces[b], chain.front(), opt.spacing,
+                                                  max_steps, boxes[a], boxes[b], opt.marching_ratio);
+        if (mr.ok) {
+          // The traced loop covers the whole intersection: keep its points nearest the chain.
+          for (std::size_t i = 0; i < curve.size(); ++i) {
+            double best = std::numeric_limits<double>::infinity();
+            for (const Vec3& q : mr.curve)
+              if (distance(q, pts[i]) < best) best = distance(q, pts[i]), curve[i] = q;
+          }
+          s.method = SeamMethod::marching;
+          ok = true;
+        } else {
+          s.failure = mr.failure;
+        }
+      } else if (project_all(curve)) {
         // Even out the spacing along the projected curve, then project once more.
-        fix_ends(projected);
-        std::vector<Vec3> even = resample(projected, s.closed, opt.spacing, s.closed ? 6 : 2);
+        fix_ends(curve);
+        std::vector<Vec3> even = resample(curve, s.closed, opt.spacing, s.closed ? 6 : 2);
         ok = project_all(even);
-        if (ok) projected = std::move(even);
-      }
-      // (An unsolved junction only moves the seam's end: it is flagged on the junction.)
-      if (ok) {
-        pts = std::move(projected);
-        fix_ends(pts);
+        if (ok) curve = std::move(even);
         s.method = surfaces[a].type == QuadricType::plane && surfaces[b].type == QuadricType::plane
                        ? SeamMethod::exact
                        : SeamMethod::projection;
+      }
+      // (An unsolved junction only moves the seam's end: it is flagged on the junction.)
+      if (ok) {
+        pts = std::move(curve);
+        fix_ends(pts);
       } else {
+        if (s.failure.empty()) s.failure = "no well-conditioned intersection near the chain";
         // Tangent or missing surfaces: the midpoint of each sample's feet on the two surfaces,
         // which stays within the surfaces' gap of the mesh chain.
         for (std::size_t i = 0; i < pts.size(); ++i)

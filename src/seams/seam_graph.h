@@ -38,6 +38,7 @@ struct Seam {
   double max_residual = 0;   ///< largest distance of a point from either surface
   double max_deviation = 0;  ///< largest distance of a point from the mesh chain
   double length = 0;         ///< polyline length of `points`
+  std::string failure;       ///< why the seam fell back (empty otherwise)
 };
 
 /// A point where three or more regions meet, or two regions meet the mesh border.
@@ -86,6 +87,7 @@ struct SeamOptions {
   double max_move = 0.01;
   double tolerance = 1e-12;  ///< Gauss–Newton residual target
   bool marching = false;     ///< use the thesis's marching instead of projection
+  double marching_ratio = 0.5;  ///< δ_r: share of the traced curve inside each region's box
 };
 
 /// Computes every junction point and seam curve from the regions' proxies.
@@ -93,8 +95,11 @@ struct SeamOptions {
 /// \param reach per region, how far from the mesh its proxy may be expected to stray: twice its
 ///        worst face's RMS distance (empty: max_move only). A seam's points may move
 ///        max(max_move, reach of either region) from the mesh chain.
+/// \param face_region #F region per face (used by the marching method's region boxes; may be
+///        empty otherwise)
 void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
                          const std::vector<CanonicalQuadric>& surfaces,
-                         const std::vector<double>& reach, const SeamOptions& options);
+                         const std::vector<double>& reach, const SeamOptions& options,
+                         const std::vector<int>& face_region = {});
 
 }  // namespace qc
