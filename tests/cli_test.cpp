@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -335,6 +336,46 @@ TEST(CliSegment, QuietPartsAndBadPartsFile) {
   r = run_cli("segment --quiet --parts " + dir.path("parts.txt") + " " + dir.path("cubes.obj") + " -o " + out2);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(run_cli("segment --proxies -3 " + dir.path("cubes.obj")).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace qc
+
+namespace qc {
+namespace {
+
+TEST(CliSeams, WritesSeamsJsonAndObjForTheTower) {
+  test::TempDir dir;
+  const std::string out = dir.path("out");
+  const RunResult r = run_cli(std::string("seams --quiet ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out + "/seams.json");
+  const auto j = nlohmann::json::parse(in);
+  const double diag = std::sqrt(15.0 * 15.0 + 15.0 * 15.0 + 30.0 * 30.0);
+  ASSERT_EQ(j.at("seams").size(), 3u);  // floor-wall, wall-ring, ring-roof
+  for (const auto& s : j.at("seams")) {
+    for (const char* key : {"id", "regions", "closed", "length", "max_residual", "max_deviation", "method"})
+      EXPECT_TRUE(s.contains(key)) << key;
+    EXPECT_EQ(s.at("method"), "projection");
+    EXPECT_TRUE(s.at("closed").get<bool>());
+    EXPECT_LE(s.at("max_residual").get<double>(), 1e-6 * diag);
+    EXPECT_LE(s.at("max_deviation").get<double>(), 0.01 * diag);
+  }
+  EXPECT_TRUE(j.at("junctions").empty());
+  ASSERT_EQ(j.at("regions").size(), 4u);
+  for (const auto& reg : j.at("regions")) EXPECT_GE(reg.at("loops").size(), 1u);
+  // seams.obj: one object per seam with its polyline.
+  std::ifstream obj(out + "/seams.obj");
+  std::string line;
+  int objects = 0, polylines = 0;
+  while (std::getline(obj, line)) {
+    objects += line.rfind("o seam-", 0) == 0;
+    polylines += line.rfind("l ", 0) == 0;
+  }
+  EXPECT_EQ(objects, 3);
+  EXPECT_EQ(polylines, 3);
+  EXPECT_TRUE(std::filesystem::exists(out + "/segments.json"));
+  EXPECT_EQ(run_cli(std::string("seams --seams bogus ") + QC_EXAMPLES_DIR + "/tower.stl").exit_code, 2);
 }
 
 }  // namespace
