@@ -380,3 +380,22 @@ TEST(CliSeams, WritesSeamsJsonAndObjForTheTower) {
 
 }  // namespace
 }  // namespace qc
+
+namespace qc {
+namespace {
+
+TEST(CliOutput, UnwritableOutputFolderExitsWithFourAndLeavesNoFile) {
+  test::TempDir dir;
+  test::write_text(dir.path("blocker"), "a file where the output folder should be");
+  const RunResult r = run_cli(std::string("segment --quiet ") + QC_EXAMPLES_DIR + "/tower.stl -o " +
+                              dir.path("blocker"));
+  EXPECT_EQ(r.exit_code, 4);
+  EXPECT_NE(r.err.find("blocker"), std::string::npos) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  const RunResult s = run_cli(std::string("segment --quiet ") + QC_EXAMPLES_DIR + "/tower.stl -o " +
+                              dir.path("blocker/sub"));
+  EXPECT_EQ(s.exit_code, 4);
+}
+
+}  // namespace
+}  // namespace qc

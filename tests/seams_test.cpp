@@ -246,3 +246,50 @@ TEST(Seams, OrganicRegionsAreBoundedByClosedChainsOfSeams) {
 
 }  // namespace
 }  // namespace qc
+
+#include <filesystem>
+
+namespace qc {
+namespace {
+
+/// The whole pipeline up to seams, in the normalised frame (bounding-box diagonal 1).
+SeamGraph pipeline_seams(const std::string& path, int proxies) {
+  const LoadedMesh lm = read_mesh(path);
+  const MeshFacts facts = compute_mesh_facts(lm.mesh);
+  SegmentOptions o;
+  o.proxies = proxies;
+  const Segmentation seg = segment_quadrics(lm.mesh, facts, face_moments(lm.mesh), o);
+  std::vector<CanonicalQuadric> surfaces;
+  std::vector<double> reach;
+  for (const Region& r : seg.regions) surfaces.push_back(r.proxy.surface), reach.push_back(2 * r.max_face_error);
+  SeamGraph g = build_seam_graph(lm.mesh, facts, seg.face_region, static_cast<int>(seg.regions.size()));
+  compute_seam_curves(g, lm.mesh, surfaces, reach, SeamOptions{}, seg.face_region);
+  return g;
+}
+
+TEST(Seams, SharedCsgModelsHaveExactSeamsNearTheMesh) {
+  const std::filesystem::path dir = std::filesystem::path(QC_SHARED_MESHES_DIR) / "scad";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no shared mesh folder";
+  // (capsule.stl is left out: its proxies are tangent, see docs/seams.md.)
+  for (const char* file : {"capsule_csg.stl", "ellipsoid.stl", "snowman.stl", "tower.stl", "pawn.stl"}) {
+    const SeamGraph g = pipeline_seams((dir / file).string(), 0);
+    for (const Seam& s : g.seams) {
+      EXPECT_NE(s.method, SeamMethod::fallback) << file;
+      EXPECT_LE(s.max_residual, 1e-6) << file;   // of the diagonal
+      EXPECT_LE(s.max_deviation, 0.01) << file;
+    }
+    for (const Junction& j : g.junctions) EXPECT_TRUE(j.solved) << file;
+    expect_closed_loops(g);
+  }
+}
+
+TEST(Seams, SharedArmadilloRegionsAreBoundedByClosedChainsOfSeams) {
+  const std::filesystem::path file = std::filesystem::path(QC_SHARED_MESHES_DIR) / "cgal" / "armadillo.off";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared mesh folder";
+  const SeamGraph g = pipeline_seams(file.string(), 20);
+  for (const RegionBoundary& rb : g.regions) EXPECT_GE(rb.loops.size(), 1u);
+  expect_closed_loops(g);
+}
+
+}  // namespace
+}  // namespace qc
