@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <set>
@@ -28,6 +29,23 @@ std::vector<int> all_faces(const Mesh& m) {
   std::vector<int> f(m.F.size());
   for (std::size_t i = 0; i < f.size(); ++i) f[i] = static_cast<int>(i);
   return f;
+}
+
+/// z = h(x, y) over the square [−s/2, s/2]², on an nx × ny grid of quads split in two.
+Mesh height_field(int nx, int ny, double s, const std::function<double(double, double)>& h) {
+  Mesh m;
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= ny; ++j) {
+      const double x = s * (-0.5 + 1.0 * i / nx), y = s * (-0.5 + 1.0 * j / ny);
+      m.V.push_back({x, y, h(x, y)});
+    }
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const int a = i * (ny + 1) + j;
+      m.F.push_back({a, a + ny + 1, a + ny + 2});
+      m.F.push_back({a, a + ny + 2, a + 1});
+    }
+  return m;
 }
 
 // ------------------------------------------------------------------ representation
@@ -260,20 +278,8 @@ TEST(Fit, PlanePreferenceTakesAFlatEnoughPatchAsPlane) {
   // A very shallow spherical cap (radius 50, 2 units wide): RMS off-plane 0.002 of the
   // diagonal, under δ_plane = 0.005; with δ_plane = 0 the curved fit wins. (So shallow a cap
   // differs from its osculating paraboloid by 1e-6 of its size: either type is supported.)
-  Mesh m;
   const double R = 50;
-  const int n = 20;
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j) {
-      const double x = -1 + 2.0 * i / n, y = -1 + 2.0 * j / n;
-      m.V.push_back({x, y, std::sqrt(R * R - x * x - y * y) - R});
-    }
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j;
-      m.F.push_back({a, a + n + 1, a + n + 2});
-      m.F.push_back({a, a + n + 2, a + 1});
-    }
+  Mesh m = height_field(20, 20, 2.0, [&](double x, double y) { return std::sqrt(R * R - x * x - y * y) - R; });
   normalize_mesh(m);
   const auto fm = face_moments(m);
   const Proxy lenient = fit_proxy(fm, all_faces(m), {});
@@ -291,19 +297,7 @@ TEST(Fit, PlanePreferenceTakesAFlatEnoughPatchAsPlane) {
 
 TEST(Fit, TwoPlanesAtAnAngleAreIntersectingPlanesAndTheProxyFallsBackToAPlane) {
   //   A "V" of two half-planes meeting along the y axis.
-  Mesh m;
-  const int n = 10;
-  for (int i = 0; i <= 2 * n; ++i)
-    for (int j = 0; j <= n; ++j) {
-      const double x = -1 + 1.0 * i / n, y = -1 + 2.0 * j / n;
-      m.V.push_back({x, y, 0.7 * std::abs(x)});
-    }
-  for (int i = 0; i < 2 * n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j;
-      m.F.push_back({a, a + n + 1, a + n + 2});
-      m.F.push_back({a, a + n + 2, a + 1});
-    }
+  Mesh m = height_field(20, 10, 2.0, [](double x, double) { return 0.7 * std::abs(x); });
   normalize_mesh(m);
   const auto fm = face_moments(m);
   const Moments mo = region_moments(fm, all_faces(m));
