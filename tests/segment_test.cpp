@@ -331,3 +331,31 @@ TEST(Segment, SharedArmadilloWithTwentyProxiesHasConnectedRegionsAndFallingError
 
 }  // namespace
 }  // namespace qc
+
+namespace qc {
+namespace {
+
+// Two CSG models that were not used to choose any default (written after the defaults were set).
+TEST(Segment, CsgBottleComesOutAsItsFiveSurfaces) {
+  const Segmented s = segment_file(std::string(QC_EXAMPLES_DIR) + "/bottle.stl");
+  EXPECT_EQ(big_types(s), sorted({"plane", "plane", "elliptic_cylinder", "elliptic_cylinder", "elliptic_cone"}));
+  const Region* shoulder = largest_of(s, QuadricType::elliptic_cone);
+  ASSERT_NE(shoulder, nullptr);
+  EXPECT_NEAR(shoulder->proxy.surface.axes[0], 4.0 / 6.0, 0.01);  // radius 6 → 2 over height 6
+}
+
+TEST(Segment, CsgRocketBodyAndNoseAreACylinderAndACone) {
+  const Segmented s = segment_file(std::string(QC_EXAMPLES_DIR) + "/rocket.stl");
+  const Region* body = largest_of(s, QuadricType::elliptic_cylinder);
+  const Region* nose = largest_of(s, QuadricType::elliptic_cone);
+  ASSERT_NE(body, nullptr);
+  ASSERT_NE(nose, nullptr);
+  EXPECT_NEAR(body->proxy.surface.axes_in_units(s.mesh.normalization.scale)[0], 4.0, 0.02);
+  EXPECT_NEAR(nose->proxy.surface.axes[0], 0.4, 0.01);
+  EXPECT_GT(body->area, 0.6 * s.facts.area);
+  for (const std::string& t : big_types(s))
+    EXPECT_TRUE(t == "plane" || t == "elliptic_cylinder" || t == "elliptic_cone") << t;
+}
+
+}  // namespace
+}  // namespace qc

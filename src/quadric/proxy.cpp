@@ -9,9 +9,6 @@
 
 namespace qc {
 
-namespace {
-
-/// ∫ f² / ∫ |∇f|² over the region, from its moments.
 double first_order_error(const Quadric& q, const Moments& m) {
   std::array<double, 100> M, N;
   taubin_matrices(m, M, N);
@@ -23,8 +20,6 @@ double first_order_error(const Quadric& q, const Moments& m) {
     }
   return g2 > 0 ? std::max(f2, 0.0) / g2 : std::numeric_limits<double>::infinity();
 }
-
-}  // namespace
 
 Proxy fit_proxy(const std::vector<Moments>& moments, const std::vector<int>& faces,
                 const std::vector<double>& weights, const ProxyOptions& options) {

@@ -106,8 +106,7 @@ void measure(const Context& c, Region& r) {
 /// region's own faces.
 void fit_region(const Context& c, Region& r, bool with_fuzzy, const std::vector<int>* label = nullptr,
                 int index = -1) {
-  std::vector<int> faces = r.faces;
-  std::vector<double> weights;
+  r.proxy = fit_proxy(c.moments, r.faces, {}, c.opt.proxy);
   if (c.opt.kappa > 0 && with_fuzzy) {
     std::vector<int> band;
     std::vector<double> bw;
@@ -116,12 +115,21 @@ void fit_region(const Context& c, Region& r, bool with_fuzzy, const std::vector<
     else
       fuzzy_band(c.mesh, c.facts, r.faces, c.opt, band, bw);
     if (!band.empty()) {
-      weights.assign(faces.size(), 1.0);
+      std::vector<int> faces = r.faces;
+      std::vector<double> weights(faces.size(), 1.0);
       faces.insert(faces.end(), band.begin(), band.end());
       weights.insert(weights.end(), bw.begin(), bw.end());
+      const Proxy fuzzy = fit_proxy(c.moments, faces, weights, c.opt.proxy);
+      // The band may make the proxy "fatter" (thesis §3.3), but not much worse on the region's
+      // own faces: at most twice the plain fit's error, or a quarter of the target. Across a
+      // mild crease (a 22° cone on a cylinder) the band would otherwise bend both proxies.
+      const Moments own = region_moments(c.moments, r.faces);
+      const double plain_error = first_order_error(r.proxy.quadric, own);
+      const double fuzzy_error = first_order_error(fuzzy.quadric, own);
+      const double allowance = 0.25 * c.opt.max_error * c.opt.max_error;
+      if (fuzzy_error <= std::max(2 * plain_error, allowance)) r.proxy = fuzzy;
     }
   }
-  r.proxy = fit_proxy(c.moments, faces, weights, c.opt.proxy);
   measure(c, r);
 }
 
@@ -383,8 +391,37 @@ State initial_state(const Context& c) {
   return s;
 }
 
-/// Splits off a new proxy from region r, on the surface under its worst-fitted face: a small
-/// patch around that face (through faces the old proxy fits badly) is fitted and grown over the
+/// Makes `patch` (faces of region ri, not its seed) a new region with its own proxy, seeded
+/// where the new proxy gains most over the old one, and hands the patch over.
+bool split_off(const Context& c, State& s, int ri, std::vector<int> patch) {
+  std::sort(patch.begin(), patch.end());
+  Region nr;
+  nr.part = s.regions[ri].part;
+  nr.faces = std::move(patch);
+  nr.proxy = fit_proxy(c.moments, nr.faces, {}, c.opt.proxy);
+  measure(c, nr);
+  const Region& r = s.regions[ri];
+  double best = kInf;
+  for (int f : nr.faces) {
+    const double a = c.facts.face_area[f];
+    if (!(a > 0)) continue;
+    const double margin = (face_error(c, nr.proxy.quadric, f) - face_error(c, r.proxy.quadric, f)) / a;
+    if (margin < best) best = margin, nr.seed = f;
+  }
+  const int new_index = static_cast<int>(s.regions.size());
+  for (int f : nr.faces) s.label[f] = new_index;
+  Region& old = s.regions[ri];
+  std::vector<int> rest;
+  std::set_difference(old.faces.begin(), old.faces.end(), nr.faces.begin(), nr.faces.end(),
+                      std::back_inserter(rest));
+  old.faces = std::move(rest);
+  s.regions.push_back(std::move(nr));
+  return true;
+}
+
+/// Splits off a new proxy from region r, on the surface under its worst-fitted face. When a
+/// crease separates that face from the old seed, the new region is the smooth piece around it
+/// (faces reached without crossing a sharp edge). Otherwise a small patch around that face (through faces the old proxy fits badly) is fitted and grown over the
 /// neighbouring faces the patch's own fit explains within max_error, never across a sharp edge,
 /// refitting as it grows, so that the patch settles on one surface. The new seed is the face where the new proxy gains most
 /// over the old one.
@@ -401,6 +438,25 @@ bool add_proxy(const Context& c, State& s, int ri) {
     if (e > worst_rms) worst_rms = e, worst = f;
   }
   if (worst < 0) return false;
+
+  // If a crease separates the worst face from the old seed, the surface under the worst face is
+  // the smooth piece around it (faces reached without crossing a sharp edge): take it whole.
+  {
+    std::vector<int> smooth{worst};
+    std::map<int, char> seen{{worst, 1}};
+    bool has_seed = false;
+    for (std::size_t q = 0; q < smooth.size(); ++q)
+      for (int k = 0; k < 3; ++k) {
+        const int g = c.facts.adjacency.across[smooth[q]][k];
+        if (g < 0 || seen.count(g) || c.sharp[smooth[q]][k]) continue;
+        if (g == r.seed) has_seed = true;
+        if (!old_rms.count(g)) continue;
+        seen[g] = 1;
+        smooth.push_back(g);
+      }
+    if (!has_seed && smooth.size() + 1 < r.faces.size())
+      return split_off(c, s, ri, std::move(smooth));
+  }
 
   // Initial patch: up to 12 faces around the worst one, preferring badly fitted faces.
   const std::size_t initial = 12;
@@ -440,29 +496,7 @@ bool add_proxy(const Context& c, State& s, int ri) {
     }
   }
   if (patch.size() >= r.faces.size()) return false;
-  std::sort(patch.begin(), patch.end());
-  Region nr;
-  nr.part = r.part;
-  nr.faces = patch;
-  nr.proxy = fit_proxy(c.moments, nr.faces, {}, c.opt.proxy);
-  measure(c, nr);
-  double best = kInf;
-  for (int f : nr.faces) {
-    const double a = c.facts.face_area[f];
-    if (!(a > 0)) continue;
-    const double margin = (face_error(c, nr.proxy.quadric, f) - face_error(c, r.proxy.quadric, f)) / a;
-    if (margin < best) best = margin, nr.seed = f;
-  }
-  // Hand the patch over, so that seeds are chosen against the new proxy too (choose_seeds).
-  const int new_index = static_cast<int>(s.regions.size());
-  for (int f : nr.faces) s.label[f] = new_index;
-  Region& old = s.regions[ri];
-  std::vector<int> rest;
-  std::set_difference(old.faces.begin(), old.faces.end(), nr.faces.begin(), nr.faces.end(),
-                      std::back_inserter(rest));
-  old.faces = std::move(rest);
-  s.regions.push_back(std::move(nr));
-  return true;
+  return split_off(c, s, ri, std::move(patch));
 }
 
 /// The region made of a and b, fitted without fuzzy band.
@@ -540,14 +574,21 @@ bool merge_pass(Context& c, State& s) {
 
 void run_automatic(Context& c, State& s) {
   relax(c, s, c.opt.iterations);
+  // Progress is a lower total error or fewer unacceptable regions (splitting off a small crease
+  // piece barely moves the total).
   int stale = 0;
   double best_total = s.total;
+  std::size_t fewest_bad = s.regions.size() + 1;
   for (int round = 0; round < 200; ++round) {
     if (merge_pass(c, s)) relax(c, s, c.opt.iterations, "merge");
     std::vector<int> bad;
     for (int i = 0; i < static_cast<int>(s.regions.size()); ++i)
       if (!acceptable(c, s.regions[i])) bad.push_back(i);
     if (bad.empty()) break;
+    if (bad.size() < fewest_bad) {
+      fewest_bad = bad.size();
+      stale = 0;
+    }
     // Worst first: by the error they carry.
     std::sort(bad.begin(), bad.end(), [&](int a, int b) {
       return s.regions[a].error * s.regions[a].area > s.regions[b].error * s.regions[b].area;

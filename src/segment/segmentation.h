@@ -36,9 +36,9 @@ struct SegmentOptions {
   /// (dihedral angle over `crease_angle` degrees, between two of its faces) longer than
   /// `max_crease_length` times the square root of its area. A paper piece cannot fold along a
   /// crease in its middle, however well a quadric rounds it; facets of a smooth surface meet at
-  /// far smaller angles (5.6° for 64-gons), and the isolated sharp edges of a scanned surface
-  /// form short chains. The fuzzy band does not cross sharp edges either.
-  double crease_angle = 40.0;
+  /// far smaller angles (5.6° for 64-gons, 15° for 24-gons), and the isolated sharp edges of a
+  /// scanned surface form short chains. The fuzzy band does not cross sharp edges either.
+  double crease_angle = 30.0;
   double max_crease_length = 0.5;
   /// Automatic mode never uses more proxies than this.
   int max_proxies = 100;
