@@ -24,8 +24,11 @@ double first_order_error(const Quadric& q, const Moments& m) {
 Proxy fit_proxy(const std::vector<Moments>& moments, const std::vector<int>& faces,
                 const std::vector<double>& weights, const ProxyOptions& options) {
   QC_CHECK(weights.empty() || weights.size() == faces.size(), "one weight per face");
+  return fit_proxy(region_moments(moments, faces, weights), options);
+}
+
+Proxy fit_proxy(const Moments& m, const ProxyOptions& options) {
   Proxy out;
-  const Moments m = region_moments(moments, faces, weights);
   if (!(m.area() > 0)) throw SolverError("fit_proxy: the region has no area");
   out.plane = fit_plane(m);
   const Quadric plane_q = plane_quadric(out.plane);

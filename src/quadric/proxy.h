@@ -48,6 +48,10 @@ struct Proxy {
 Proxy fit_proxy(const std::vector<Moments>& moments, const std::vector<int>& faces,
                 const std::vector<double>& weights, const ProxyOptions& options = {});
 
+/// The same from the region's (weighted) moments directly.
+/// \throw qc::SolverError if the moments have no area
+Proxy fit_proxy(const Moments& region, const ProxyOptions& options = {});
+
 /// ∫ f² / ∫ |∇f|² of a quadric over a region, from the region's moments: the mean squared
 /// first-order distance (exact for a plane). Infinite if ∇f vanishes on the region.
 double first_order_error(const Quadric& q, const Moments& m);

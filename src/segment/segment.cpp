@@ -106,7 +106,8 @@ void measure(const Context& c, Region& r) {
 /// region's own faces.
 void fit_region(const Context& c, Region& r, bool with_fuzzy, const std::vector<int>* label = nullptr,
                 int index = -1) {
-  r.proxy = fit_proxy(c.moments, r.faces, {}, c.opt.proxy);
+  const Moments own = region_moments(c.moments, r.faces);
+  r.proxy = fit_proxy(own, c.opt.proxy);
   if (c.opt.kappa > 0 && with_fuzzy) {
     std::vector<int> band;
     std::vector<double> bw;
@@ -115,15 +116,12 @@ void fit_region(const Context& c, Region& r, bool with_fuzzy, const std::vector<
     else
       fuzzy_band(c.mesh, c.facts, r.faces, c.opt, band, bw);
     if (!band.empty()) {
-      std::vector<int> faces = r.faces;
-      std::vector<double> weights(faces.size(), 1.0);
-      faces.insert(faces.end(), band.begin(), band.end());
-      weights.insert(weights.end(), bw.begin(), bw.end());
-      const Proxy fuzzy = fit_proxy(c.moments, faces, weights, c.opt.proxy);
+      Moments with_band = own;
+      with_band.add(region_moments(c.moments, band, bw));
+      const Proxy fuzzy = fit_proxy(with_band, c.opt.proxy);
       // The band may make the proxy "fatter" (thesis §3.3), but not much worse on the region's
       // own faces: at most twice the plain fit's error, or a quarter of the target. Across a
       // mild crease (a 22° cone on a cylinder) the band would otherwise bend both proxies.
-      const Moments own = region_moments(c.moments, r.faces);
       const double plain_error = first_order_error(r.proxy.quadric, own);
       const double fuzzy_error = first_order_error(fuzzy.quadric, own);
       const double allowance = 0.25 * c.opt.max_error * c.opt.max_error;
