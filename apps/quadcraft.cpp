@@ -24,7 +24,7 @@
 #include "quadric/distance.h"
 #include "quadric/moments.h"
 #include "quadric/proxy.h"
-#include "seams/seam_graph.h"
+#include "seams/seams.h"
 #include "segment/segmentation.h"
 
 namespace {
@@ -140,16 +140,9 @@ struct SeamArgs {
 
 int run_seams(SeamArgs& a) {
   const Segmented s = run_segmentation(a.segment);
-  std::vector<qc::CanonicalQuadric> surfaces;
-  std::vector<double> reach;
-  for (const qc::Region& r : s.segmentation.regions) {
-    surfaces.push_back(r.proxy.surface);
-    reach.push_back(2 * r.max_face_error);
-  }
-  qc::SeamGraph graph = qc::build_seam_graph(s.mesh.mesh, s.facts, s.segmentation.face_region,
-                                             static_cast<int>(s.segmentation.regions.size()));
   a.options.marching = a.method == "marching";
-  qc::compute_seam_curves(graph, s.mesh.mesh, surfaces, reach, a.options, s.segmentation.face_region);
+  const qc::SeamNetwork net = qc::compute_seams(s.mesh.mesh, s.facts, s.moments, s.segmentation, a.options);
+  const qc::SeamGraph& graph = net.graph;
   write_segment_files(a.segment, s);
   const std::filesystem::path dir(a.segment.out_dir);
   qc::write_file_atomic((dir / "seams.json").string(), qc::seams_json(s.mesh, graph));

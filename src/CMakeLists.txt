@@ -26,6 +26,7 @@ add_library(quadcraft_core STATIC
   seams/seam_graph.cpp
   seams/seam_curves.cpp
   seams/marching.cpp
+  seams/seams.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
   export/atomic_file.cpp

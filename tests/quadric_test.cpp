@@ -17,6 +17,7 @@
 #include "quadric/moments.h"
 #include "quadric/project.h"
 #include "quadric/proxy.h"
+#include "fixtures.h"
 #include "quadric_fixtures.h"
 
 namespace qc {
@@ -262,6 +263,43 @@ TEST(Fit, CentreAndAxisDirectionsOfAnEllipsoid) {
   const Vec3 z_true = column(f.rotation, 2), x_true = column(f.rotation, 0);
   EXPECT_NEAR(std::abs(dot(column(c.proxy.surface.rotation, 2), z_true)), 1.0, 1e-6);
   EXPECT_NEAR(std::abs(dot(column(c.proxy.surface.rotation, 0), x_true)), 1.0, 1e-6);
+}
+
+TEST(Fit, ConstrainedFitPassesExactlyThroughACircleOffTheSurface) {
+  // A unit sphere mesh, constrained through the circle of radius 1.02 at z = 0.3: the best
+  // quadric containing that circle is an ellipsoid of revolution close to the sphere, and every
+  // point lies on it to rounding.
+  const Mesh m = test::uv_sphere(1.0, 40, 80);
+  const Moments mom = region_moments(face_moments(m), [&] {
+    std::vector<int> f(m.F.size());
+    for (std::size_t i = 0; i < f.size(); ++i) f[i] = static_cast<int>(i);
+    return f;
+  }());
+  std::vector<Vec3> circle;
+  for (int k = 0; k < 50; ++k) {
+    const double t = 2 * std::numbers::pi * k / 50;
+    circle.push_back({1.02 * std::cos(t), 1.02 * std::sin(t), 0.3});
+  }
+  const QuadricFit fit = fit_quadric_through(mom, circle);
+  ASSERT_TRUE(fit.valid);
+  for (const Vec3& p : circle) EXPECT_LT(std::abs(fit.quadric.value(p)) / norm(fit.quadric.gradient(p)), 1e-12);
+  const CanonicalQuadric c = classify_quadric(fit.quadric, mom);
+  EXPECT_EQ(c.type, QuadricType::ellipsoid);
+  EXPECT_NEAR(c.axes[1] / c.axes[0], 1.0, 1e-9);  // still round about z
+  // (1.02, 0.3) is 0.024 off the sphere; the best sphere through the circle (centre on z at
+  // the origin) is 0.084 off everywhere: the refit bends less than that.
+  EXPECT_LT(std::sqrt(fit.lambda), 0.05);
+  // Unconstrained it is the plain fit.
+  const QuadricFit free_fit = fit_quadric_through(mom, {});
+  ASSERT_TRUE(free_fit.valid);
+  EXPECT_NEAR(free_fit.lambda, fit_quadric(mom).lambda, 1e-12);
+  // Points on no common quadric (a generic space curve) leave no solution.
+  std::vector<Vec3> curve;
+  for (int k = 0; k < 40; ++k) {
+    const double t = 0.1 * k;
+    curve.push_back({t, t * t * t, std::sin(3 * t) + t * t * t * t});
+  }
+  EXPECT_FALSE(fit_quadric_through(mom, curve).valid);
 }
 
 TEST(Fit, PlaneRegionIsSingularForTheQuadricAndChosenAsPlane) {

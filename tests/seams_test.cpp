@@ -8,7 +8,7 @@
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
 #include "quadric/project.h"
-#include "seams/seam_graph.h"
+#include "seams/seams.h"
 #include "segment/segmentation.h"
 
 namespace qc {
@@ -167,7 +167,8 @@ TEST(Seams, ThreePlanesOfACubeCornerMeetAtAJunction) {
 
 TEST(Seams, CapsuleSeamsAreTwoCirclesFromTheFullPipeline) {
   // Cylinder r = 5, length 20, two hemispheres: segmented, then seamed. The cylinder and the
-  // spheres are tangent along the circles, so the curves are the documented tangent fallback.
+  // spheres are tangent along the circles: the hemispheres are refitted through the circles on
+  // the cylinder, so both surfaces contain the seam exactly.
   const double pi = std::numbers::pi;
   Mesh m;
   const int nt = 64, nz = 80;
@@ -207,13 +208,14 @@ TEST(Seams, CapsuleSeamsAreTwoCirclesFromTheFullPipeline) {
   const auto moments = face_moments(m);
   const Segmentation seg = segment_quadrics(m, facts, moments, SegmentOptions{});
   ASSERT_EQ(seg.regions.size(), 3u);
-  std::vector<CanonicalQuadric> surfaces;
-  for (const Region& r : seg.regions) surfaces.push_back(r.proxy.surface);
-  SeamGraph g = build_seam_graph(m, facts, seg.face_region, 3);
-  compute_seam_curves(g, m, surfaces, {}, SeamOptions{});
+  const SeamNetwork net = compute_seams(m, facts, moments, seg);
+  const SeamGraph& g = net.graph;
   ASSERT_EQ(g.seams.size(), 2u);
   for (const Seam& s : g.seams) {
     EXPECT_TRUE(s.closed);
+    EXPECT_TRUE(s.tangent);
+    EXPECT_NE(s.method, SeamMethod::fallback);
+    EXPECT_LT(s.max_residual, 1e-9);
     for (const Vec3& q : s.points) {
       const Vec3 p = n.to_input(q);
       EXPECT_NEAR(std::abs(p[2]), 10.0, 0.05);
@@ -228,12 +230,9 @@ TEST(Seams, OrganicRegionsAreBoundedByClosedChainsOfSeams) {
   const MeshFacts facts = compute_mesh_facts(lm.mesh);
   SegmentOptions o;
   o.proxies = 20;
-  const Segmentation seg = segment_quadrics(lm.mesh, facts, face_moments(lm.mesh), o);
-  std::vector<CanonicalQuadric> surfaces;
-  std::vector<double> reach;
-  for (const Region& r : seg.regions) surfaces.push_back(r.proxy.surface), reach.push_back(2 * r.max_face_error);
-  SeamGraph g = build_seam_graph(lm.mesh, facts, seg.face_region, 20);
-  compute_seam_curves(g, lm.mesh, surfaces, reach, SeamOptions{});
+  const auto moments = face_moments(lm.mesh);
+  const Segmentation seg = segment_quadrics(lm.mesh, facts, moments, o);
+  const SeamGraph g = compute_seams(lm.mesh, facts, moments, seg).graph;
   for (const RegionBoundary& rb : g.regions) EXPECT_GE(rb.loops.size(), 1u);
   expect_closed_loops(g);
   // Every seam's curve starts and ends at its junctions' points: both pieces share them.
@@ -258,20 +257,15 @@ SeamGraph pipeline_seams(const std::string& path, int proxies) {
   const MeshFacts facts = compute_mesh_facts(lm.mesh);
   SegmentOptions o;
   o.proxies = proxies;
-  const Segmentation seg = segment_quadrics(lm.mesh, facts, face_moments(lm.mesh), o);
-  std::vector<CanonicalQuadric> surfaces;
-  std::vector<double> reach;
-  for (const Region& r : seg.regions) surfaces.push_back(r.proxy.surface), reach.push_back(2 * r.max_face_error);
-  SeamGraph g = build_seam_graph(lm.mesh, facts, seg.face_region, static_cast<int>(seg.regions.size()));
-  compute_seam_curves(g, lm.mesh, surfaces, reach, SeamOptions{}, seg.face_region);
-  return g;
+  const auto moments = face_moments(lm.mesh);
+  const Segmentation seg = segment_quadrics(lm.mesh, facts, moments, o);
+  return compute_seams(lm.mesh, facts, moments, seg).graph;
 }
 
 TEST(Seams, SharedCsgModelsHaveExactSeamsNearTheMesh) {
   const std::filesystem::path dir = std::filesystem::path(QC_SHARED_MESHES_DIR) / "scad";
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no shared mesh folder";
-  // (capsule.stl is left out: its proxies are tangent, see docs/seams.md.)
-  for (const char* file : {"capsule_csg.stl", "ellipsoid.stl", "snowman.stl", "tower.stl", "pawn.stl"}) {
+  for (const char* file : {"capsule.stl", "capsule_csg.stl", "ellipsoid.stl", "snowman.stl", "tower.stl", "pawn.stl"}) {
     const SeamGraph g = pipeline_seams((dir / file).string(), 0);
     for (const Seam& s : g.seams) {
       EXPECT_NE(s.method, SeamMethod::fallback) << file;

@@ -27,6 +27,7 @@ std::string seams_json(const LoadedMesh& m, const SeamGraph& g) {
     js["max_deviation"] = n.length_to_input(s.max_deviation);
     js["method"] = to_string(s.method);
     js["junctions"] = {s.junctions[0], s.junctions[1]};
+    js["tangent"] = s.tangent;
     if (!s.failure.empty()) js["failure"] = s.failure;
     nlohmann::ordered_json pts = nlohmann::ordered_json::array();
     for (const Vec3& p : s.points) pts.push_back(point(p));
@@ -55,7 +56,7 @@ std::string seams_json(const LoadedMesh& m, const SeamGraph& g) {
       for (const SeamRef& r : loop) jl.push_back({{"seam", r.seam}, {"reversed", r.reversed}});
       loops.push_back(jl);
     }
-    regions.push_back({{"id", i}, {"loops", loops}});
+    regions.push_back({{"id", i}, {"loops", loops}, {"surface_refit", g.regions[i].surface_refit}});
   }
   j["regions"] = regions;
   j["summary"] = {{"seams", g.seams.size()},

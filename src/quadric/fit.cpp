@@ -106,6 +106,75 @@ QuadricFit fit_quadric(const Moments& m) {
   return out;
 }
 
+QuadricFit fit_quadric_through(const Moments& m, const std::vector<Vec3>& points, double tolerance) {
+  QuadricFit out;
+  const double area = m.area();
+  if (!(area > 0)) return out;
+  std::array<double, 100> Ma, Na;
+  taubin_matrices(m, Ma, Na);
+  const Mat10 Mx = Eigen::Map<const Eigen::Matrix<double, 10, 10, Eigen::RowMajor>>(Ma.data());
+  const Mat10 Nx = Eigen::Map<const Eigen::Matrix<double, 10, 10, Eigen::RowMajor>>(Na.data());
+  const Vec3 t{m(1, 0, 0) / area, m(0, 1, 0) / area, m(0, 0, 1) / area};
+  const double r2 = (m(2, 0, 0) + m(0, 2, 0) + m(0, 0, 2)) / area - dot(t, t);
+  const double h = std::sqrt(std::max(r2, 0.0));
+  if (!(h > 0)) return out;
+  const Mat10 U = monomial_change(t, h);
+  const Mat10 My = U * Mx * U.transpose() / area;
+  const Mat10 Ny = U * Nx * U.transpose() * (h * h / area);
+
+  // Constraint rows: the monomials of each point in the local frame.
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(points.size()), 10);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vec3 y = (1.0 / h) * (points[k] - t);
+    const double v[10] = {1, y[0], y[1], y[2], y[0] * y[0], y[0] * y[1], y[0] * y[2], y[1] * y[1], y[1] * y[2], y[2] * y[2]};
+    for (int i = 0; i < 10; ++i) A(static_cast<Eigen::Index>(k), i) = v[i];
+  }
+  Eigen::MatrixXd Z;  // basis of the admissible coefficient vectors (local frame)
+  if (points.empty()) {
+    Z = Mat10::Identity();
+  } else {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+    const auto& sv = svd.singularValues();
+    int rank = 0;
+    for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv(i) > tolerance * sv(0);
+    if (rank >= 10) return out;
+    Z = svd.matrixV().rightCols(10 - rank);
+  }
+  const Eigen::MatrixXd Mz = Z.transpose() * My * Z, Nz = Z.transpose() * Ny * Z;
+  // N vanishes on the constants (and on whatever else has no gradient on the region): split the
+  // admissible space into N's range W and null space K, and eliminate K by minimising the
+  // energy over it (the Schur complement, as fit_quadric does for c0).
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> nes(0.5 * (Nz + Nz.transpose()));
+  const double nmax = nes.eigenvalues().maxCoeff();
+  if (!(nmax > 0)) return out;
+  int null_dim = 0;
+  while (null_dim < nes.eigenvalues().size() && nes.eigenvalues()(null_dim) < 1e-10 * nmax) ++null_dim;
+  const Eigen::Index dim = Z.cols();
+  const Eigen::MatrixXd K = nes.eigenvectors().leftCols(null_dim);
+  const Eigen::MatrixXd W = nes.eigenvectors().rightCols(dim - null_dim);
+  Eigen::MatrixXd Mw = W.transpose() * Mz * W;
+  Eigen::MatrixXd elim = Eigen::MatrixXd::Zero(null_dim, dim - null_dim);  // b = elim · a
+  if (null_dim > 0) {
+    const Eigen::MatrixXd Mkk = K.transpose() * Mz * K, Mkw = K.transpose() * Mz * W;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> kes(0.5 * (Mkk + Mkk.transpose()));
+    if (!(kes.eigenvalues().minCoeff() > 1e-14 * std::max(1.0, kes.eigenvalues().maxCoeff()))) return out;
+    elim = -Mkk.ldlt().solve(Mkw);
+    Mw += Mkw.transpose() * elim;
+  }
+  const Eigen::MatrixXd Nw = W.transpose() * Nz * W;
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(0.5 * (Mw + Mw.transpose()),
+                                                                0.5 * (Nw + Nw.transpose()));
+  if (ges.info() != Eigen::Success) return out;
+  const Eigen::VectorXd a = ges.eigenvectors().col(0);
+  const Eigen::Matrix<double, 10, 1> sy = Z * (W * a + K * (elim * a));
+  const Eigen::Matrix<double, 10, 1> sx = U.transpose() * sy;
+  for (int i = 0; i < 10; ++i) out.quadric.c[i] = sx(i);
+  out.quadric = out.quadric.normalized();
+  out.lambda = std::max(ges.eigenvalues()(0), 0.0) * h * h;
+  out.valid = true;
+  return out;
+}
+
 PlaneFit fit_plane(const Moments& m) {
   PlaneFit out;
   const double area = m.area();

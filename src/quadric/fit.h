@@ -2,6 +2,8 @@
 /// \file fit.h
 /// Taubin's quadric fit and the least-squares plane, both from a region's moments.
 
+#include <vector>
+
 #include "quadric/moments.h"
 #include "quadric/quadric.h"
 
@@ -25,6 +27,19 @@ struct QuadricFit {
 /// `valid` is false instead.
 /// \param m moments of the region (area > 0)
 QuadricFit fit_quadric(const Moments& m);
+
+/// Taubin's fit constrained to pass through given points: the quadric minimising sᵀMs / sᵀNs
+/// among those with f(p_k) = 0 for every listed point (up to `tolerance` relative to the
+/// constraint matrix's largest singular value; directions below it count as satisfied).
+///
+/// Used where two neighbouring regions are tangent along their seam (a capsule's hemisphere and
+/// cylinder): the second surface is refitted through the seam points on the first, so the two
+/// surfaces really share the curve. `valid` is false when the constrained problem has no
+/// non-trivial solution or N is singular on it.
+/// \param m moments of the region (area > 0)
+/// \param points the points the quadric must contain, in the frame of the moments
+QuadricFit fit_quadric_through(const Moments& m, const std::vector<Vec3>& points,
+                               double tolerance = 1e-9);
 
 /// The area-weighted least-squares plane of a region.
 struct PlaneFit {

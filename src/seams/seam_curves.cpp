@@ -7,7 +7,9 @@
 
 #include <Eigen/Dense>
 
+#include "quadric/fit.h"
 #include "quadric/intersect.h"
+#include "quadric/proxy.h"
 #include "quadric/project.h"
 #include "seams/marching.h"
 #include "seams/seam_graph.h"
@@ -113,7 +115,95 @@ double surface_distance(const CanonicalQuadric& q, const Vec3& p) {
   return distance(p, project_to_quadric(q, p));
 }
 
+/// Unit normal of a canonical surface at a point on (or near) it.
+Vec3 surface_normal(const Quadric& q, const Vec3& p) {
+  const Vec3 g = q.gradient(p);
+  const double l = norm(g);
+  return l > 0 ? (1.0 / l) * g : Vec3{0, 0, 0};
+}
+
 }  // namespace
+
+int refit_tangent_surfaces(SeamGraph& graph, const Mesh& mesh, const std::vector<Moments>& region_moments,
+                           std::vector<CanonicalQuadric>& surfaces, const std::vector<double>& reach,
+                           const SeamOptions& opt, const ClassifyOptions& classify) {
+  const int n_regions = static_cast<int>(surfaces.size());
+  std::vector<Quadric> quadrics;
+  for (const CanonicalQuadric& s : surfaces) quadrics.push_back(s.to_quadric().normalized());
+  auto is_plane = [&](int r) { return surfaces[r].type == QuadricType::plane; };
+
+  struct Candidate {
+    int seam, keep, refit;
+    std::vector<Vec3> points;  // resampled chain, interior points on the kept surface
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t si = 0; si < graph.seams.size(); ++si) {
+    const Seam& s = graph.seams[si];
+    const int a = s.regions[0], b = s.regions[1];
+    if (b < 0 || (is_plane(a) && is_plane(b))) continue;
+    double move = opt.max_move;
+    for (int r : {a, b})
+      if (static_cast<std::size_t>(r) < reach.size()) move = std::max(move, reach[r]);
+    std::vector<Vec3> chain;
+    for (int v : s.chain) chain.push_back(mesh.V[v]);
+    std::vector<Vec3> pts = resample(chain, s.closed, opt.spacing, s.closed ? 6 : 2);
+    const std::size_t first = s.closed ? 0 : 1, last = s.closed ? pts.size() : pts.size() - 1;
+    if (last <= first) continue;
+    std::vector<double> sines;
+    bool near = true;
+    for (std::size_t i = first; i < last && near; ++i) {
+      const Vec3 fa = project_to_quadric(surfaces[a], pts[i]), fb = project_to_quadric(surfaces[b], pts[i]);
+      near = distance(fa, pts[i]) <= move && distance(fb, pts[i]) <= move;
+      sines.push_back(norm(cross(surface_normal(quadrics[a], fa), surface_normal(quadrics[b], fb))));
+    }
+    if (!near) continue;
+    std::nth_element(sines.begin(), sines.begin() + sines.size() / 2, sines.end());
+    if (sines[sines.size() / 2] >= opt.min_conditioning) continue;
+    Candidate c{static_cast<int>(si), a, b, {}};
+    if (is_plane(b) || (!is_plane(a) && region_moments[b].area() > region_moments[a].area()))
+      std::swap(c.keep, c.refit);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      pts[i] = project_to_quadric(surfaces[c.keep], pts[i]);
+    c.points = std::move(pts);
+    candidates.push_back(std::move(c));
+  }
+
+  std::vector<char> kept(n_regions, 0);
+  for (const Candidate& c : candidates) kept[c.keep] = 1;
+  std::vector<std::vector<int>> by_region(n_regions);
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (!kept[candidates[i].refit]) by_region[candidates[i].refit].push_back(static_cast<int>(i));
+
+  int made = 0;
+  for (int r = 0; r < n_regions; ++r) {
+    if (by_region[r].empty()) continue;
+    std::vector<Vec3> constraints;
+    for (int ci : by_region[r]) {
+      const Candidate& c = candidates[ci];
+      const Seam& s = graph.seams[c.seam];
+      const std::size_t first = s.closed ? 0 : 1, last = s.closed ? c.points.size() : c.points.size() - 1;
+      constraints.insert(constraints.end(), c.points.begin() + first, c.points.begin() + last);
+    }
+    const QuadricFit fit = fit_quadric_through(region_moments[r], constraints);
+    if (!fit.valid) continue;
+    const CanonicalQuadric refit = classify_quadric(fit.quadric, region_moments[r], classify);
+    const double old_error = first_order_error(quadrics[r], region_moments[r]);
+    const double new_error = first_order_error(refit.to_quadric().normalized(), region_moments[r]);
+    if (!(new_error <= 2 * old_error + 1e-6)) continue;
+    bool on_surface = true;
+    for (const Vec3& p : constraints) on_surface = on_surface && surface_distance(refit, p) <= 1e-9;
+    if (!on_surface) continue;
+    surfaces[r] = refit;
+    graph.regions[r].surface_refit = true;
+    for (int ci : by_region[r]) {
+      Seam& s = graph.seams[candidates[ci].seam];
+      s.tangent = true;
+      s.points = candidates[ci].points;
+      ++made;
+    }
+  }
+  return made;
+}
 
 void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
                          const std::vector<CanonicalQuadric>& surfaces,
@@ -179,7 +269,12 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
       if (s.junctions[1] >= 0) p.back() = graph.junctions[s.junctions[1]].point;
     };
     auto interior = [&](std::size_t i, std::size_t n) { return !open || (i > 0 && i + 1 < n); };
-    if (b < 0) {
+    if (s.tangent && b >= 0) {
+      // Points set by refit_tangent_surfaces: already on both surfaces.
+      pts = s.points;
+      fix_ends(pts);
+      s.method = SeamMethod::projection;
+    } else if (b < 0) {
       // Border seam: the region's own surface along the mesh border.
       for (std::size_t i = 0; i < pts.size(); ++i)
         if (interior(i, pts.size())) pts[i] = project_to_quadric(surfaces[a], pts[i]);

@@ -10,6 +10,7 @@
 #include "mesh/mesh.h"
 #include "mesh/mesh_facts.h"
 #include "quadric/classify.h"
+#include "quadric/moments.h"
 #include "quadric/quadric.h"
 
 namespace qc {
@@ -39,6 +40,9 @@ struct Seam {
   double max_deviation = 0;  ///< largest distance of a point from the mesh chain
   double length = 0;         ///< polyline length of `points`
   std::string failure;       ///< why the seam fell back (empty otherwise)
+  /// The two surfaces touch tangentially along this seam and one was refitted through the
+  /// other's curve (refit_tangent_surfaces): `points` were set there and lie on both.
+  bool tangent = false;
 };
 
 /// A point where three or more regions meet, or two regions meet the mesh border.
@@ -60,6 +64,7 @@ struct SeamRef {
 /// The first loop is the longest (the outer one, for a region that is a disk with holes).
 struct RegionBoundary {
   std::vector<std::vector<SeamRef>> loops;
+  bool surface_refit = false;  ///< its surface was refitted through a tangent neighbour's seam
 };
 
 /// The curve network of a segmentation.
@@ -89,6 +94,26 @@ struct SeamOptions {
   bool marching = false;     ///< use the thesis's marching instead of projection
   double marching_ratio = 0.5;  ///< δ_r: share of the traced curve inside each region's box
 };
+
+/// Makes tangent neighbours share their seam exactly.
+///
+/// Where two regions' surfaces touch tangentially along their shared chain (a capsule's
+/// hemisphere on its cylinder, a fillet on a face), their intersection is ill-conditioned or
+/// empty: fitted separately, the sphere lies a hair inside the cylinder. For each such seam
+/// (median sine of the angle between the surfaces along the chain below min_conditioning, and
+/// the surfaces within the allowed move of each other) the chain samples are projected onto the
+/// kept surface (a plane, else the larger region's), and the other region's quadric is refitted
+/// through all of them (fit_quadric_through), then classified again. The refit is kept only if
+/// the points lie on the new surface (1e-9) and the region's first-order error stays within
+/// twice its old value (plus 1e-6); the seam then gets those points (`tangent`). A region
+/// that is kept for one tangent seam is never refitted for another.
+/// \param region_moments moments of each region's faces
+/// \param surfaces one canonical surface per region; refitted ones are replaced
+/// \return the number of tangent seams made exact
+int refit_tangent_surfaces(SeamGraph& graph, const Mesh& mesh,
+                           const std::vector<Moments>& region_moments,
+                           std::vector<CanonicalQuadric>& surfaces, const std::vector<double>& reach,
+                           const SeamOptions& options, const ClassifyOptions& classify = {});
 
 /// Computes every junction point and seam curve from the regions' proxies.
 /// \param surfaces one canonical proxy surface per region (normalised frame)
