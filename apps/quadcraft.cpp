@@ -16,6 +16,7 @@
 #include "export/atomic_file.h"
 #include "export/fit_report.h"
 #include "export/mesh_info.h"
+#include "export/piece_files.h"
 #include "export/seam_files.h"
 #include "export/segmentation_files.h"
 #include "io/read_mesh.h"
@@ -24,6 +25,7 @@
 #include "quadric/distance.h"
 #include "quadric/moments.h"
 #include "quadric/proxy.h"
+#include "cut/pieces.h"
 #include "seams/seams.h"
 #include "segment/segmentation.h"
 
@@ -156,6 +158,48 @@ int run_seams(SeamArgs& a) {
   return 0;
 }
 
+// ------------------------------------------------------------------ cut
+struct CutArgs {
+  SeamArgs seams;
+  qc::CutOptions options;
+};
+
+int run_cut(CutArgs& a) {
+  const Segmented s = run_segmentation(a.seams.segment);
+  const qc::SeamNetwork net = qc::compute_seams(s.mesh.mesh, s.facts, s.moments, s.segmentation, a.seams.options);
+  const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.options);
+  write_segment_files(a.seams.segment, s);
+  const std::filesystem::path dir(a.seams.segment.out_dir);
+  qc::write_file_atomic((dir / "seams.json").string(), qc::seams_json(s.mesh, net.graph));
+  qc::write_file_atomic((dir / "seams.obj").string(), qc::seams_obj(s.mesh, net.graph));
+  qc::write_file_atomic((dir / "pieces3d.obj").string(), qc::pieces3d_obj(s.mesh, pieces));
+  qc::write_file_atomic((dir / "report.json").string(), qc::pieces_report(s.mesh, pieces).dump(1) + "\n");
+  if (!a.seams.segment.quiet) {
+    std::size_t triangles = 0, not_disks = 0;
+    for (const qc::Piece& p : pieces.pieces) triangles += p.mesh.F.size(), not_disks += !p.notes.empty();
+    std::fprintf(stderr, "cut: %zu regions -> %zu pieces (%zu cuts, %zu triangles, %zu not disks), wrote %s/pieces3d.obj and report.json\n",
+                 s.segmentation.regions.size(), pieces.pieces.size(), pieces.cuts.size(), triangles, not_disks,
+                 a.seams.segment.out_dir.c_str());
+  }
+  return 0;
+}
+
+void add_cut_options(CLI::App* cmd, qc::CutOptions& o) {
+  cmd->add_option("--gore-angle", o.gore_angle, "ellipsoids: a meridian cut every this many degrees")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 360.0));
+  cmd->add_option("--bridge", o.bridge, "ellipsoids: share of each meridian cut left uncut so the gores stay joined")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--min-vspacing", o.min_vspacing,
+                  "hyperboloids and paraboloids: δ_vs, least spacing of level cuts (fraction of the bounding-box diagonal)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--edge-length", o.edge_length, "largest triangle edge of the pieces (fraction of the bounding-box diagonal)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-4, 0.5));
+}
+
 void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
   cmd->add_option("MESH", a.mesh, "mesh file (OBJ, OFF, STL, PLY, glTF, ...)")->required();
   cmd->add_option("-o,--output", a.out_dir, "output folder")->capture_default_str();
@@ -227,6 +271,12 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
 
+  CutArgs cut;
+  CLI::App* cut_cmd = app.add_subcommand(
+      "cut", "Segment, seam, then cut every region into paper pieces on its quadric");
+  add_segment_options(cut_cmd, cut.seams.segment);
+  add_cut_options(cut_cmd, cut.options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -245,6 +295,7 @@ int main(int argc, char** argv) {
     if (fit_cmd->parsed()) return run_fit(fit);
     if (segment_cmd->parsed()) return run_segment(segment);
     if (seams_cmd->parsed()) return run_seams(seams);
+    if (cut_cmd->parsed()) return run_cut(cut);
     return static_cast<int>(qc::ExitCode::usage);
   } catch (const qc::Error& e) {
     std::cerr << "quadcraft: " << e.what() << "\n";

@@ -27,13 +27,17 @@ add_library(quadcraft_core STATIC
   seams/seam_curves.cpp
   seams/marching.cpp
   seams/seams.cpp
+  cut/split_mesh.cpp
+  cut/cut_pieces.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
+  cgal/triangulate_domain.cpp
   export/atomic_file.cpp
   export/mesh_info.cpp
   export/fit_report.cpp
   export/segmentation_files.cpp
   export/seam_files.cpp
+  export/piece_files.cpp
 )
 target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quadcraft_core

@@ -1,0 +1,925 @@
+// Regions → paper pieces: planar charts, the thesis's cutting rules, Mesh_2 triangulation,
+// lifting, splitting along the cuts.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <set>
+#include <string>
+
+#include "cgal/triangulate_domain.h"
+#include "core/errors.h"
+#include "cut/pieces.h"
+#include "cut/split_mesh.h"
+#include "quadric/chart.h"
+#include "quadric/project.h"
+
+namespace qc {
+
+const char* to_string(EdgeKind k) {
+  switch (k) {
+    case EdgeKind::seam: return "seam";
+    case EdgeKind::cut: return "cut";
+    case EdgeKind::border: return "border";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Vec2 sub2(const Vec2& a, const Vec2& b) { return {a[0] - b[0], a[1] - b[1]}; }
+double cross2(const Vec2& a, const Vec2& b) { return a[0] * b[1] - a[1] * b[0]; }
+double dist2d(const Vec2& a, const Vec2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+
+std::vector<double> poles_of(QuadricType t) {
+  switch (t) {
+    case QuadricType::ellipsoid: return {kPi / 2, -kPi / 2};
+    case QuadricType::hyperboloid2:
+    case QuadricType::elliptic_cone:
+    case QuadricType::elliptic_paraboloid: return {0.0};
+    default: return {};
+  }
+}
+
+bool gets_level_cuts(QuadricType t) {
+  return t == QuadricType::hyperboloid1 || t == QuadricType::hyperboloid2 ||
+         t == QuadricType::elliptic_paraboloid || t == QuadricType::hyperbolic_paraboloid;
+}
+
+/// A planar chart of a quadric: (u, v) ↔ plane point (s, t).
+struct PlaneChart {
+  const CanonicalQuadric* q = nullptr;
+  enum Kind { plain, polar, exponential } kind = plain;
+  double su = 1, sv = 1;             // plain: (s, t) = (su u, sv v)
+  double vc = 0, L = 1, dir = 1;     // polar: g = L dir (v − vc)
+  double R = 1, k = 1, vm = 0;       // exponential: g = R exp(k (v − vm))
+
+  double g(double v) const { return kind == polar ? L * dir * (v - vc) : R * std::exp(k * (v - vm)); }
+  double v_of(double g) const { return kind == polar ? vc + dir * g / L : vm + std::log(std::max(g, 1e-300) / R) / k; }
+  Vec2 to_plane(const Vec2& uv) const {
+    if (kind == plain) return {su * uv[0], sv * uv[1]};
+    const double r = g(uv[1]);
+    return {r * std::cos(uv[0]), r * std::sin(uv[0])};
+  }
+  Vec2 to_param(const Vec2& st) const {
+    if (kind == plain) return {st[0] / su, st[1] / sv};
+    return {std::atan2(st[1], st[0]), v_of(std::hypot(st[0], st[1]))};
+  }
+  Vec3 lift(const Vec2& st) const { return from_uv(*q, to_param(st)); }
+};
+
+/// Label of a domain boundary edge.
+struct EdgeLabel {
+  EdgeKind kind = EdgeKind::seam;
+  int id = -1, side = 0;
+  bool rim = false;  // the circle a far pole maps to (collapses to the pole)
+};
+
+struct Loop {
+  std::vector<Vec3> points;       // 3D, exactly the seam points
+  std::vector<EdgeLabel> labels;  // edge i → i+1 (cyclic)
+};
+
+/// A crossing of a cut polyline with a boundary loop edge.
+struct Crossing {
+  double s;  // arc length along the cut polyline
+  int loop, edge;
+  double lambda;  // position on the boundary edge
+};
+
+/// The points of the domain's boundary, by loop, in the plane.
+struct PlaneLoops {
+  std::vector<std::vector<Vec2>> pts;
+  std::vector<std::vector<int>> index;  // domain point index per loop point
+};
+
+bool inside(const PlaneLoops& loops, const Vec2& p) {
+  bool in = false;
+  for (const auto& L : loops.pts)
+    for (std::size_t i = 0, n = L.size(); i < n; ++i) {
+      const Vec2& a = L[i];
+      const Vec2& b = L[(i + 1) % n];
+      if ((a[1] > p[1]) != (b[1] > p[1])) {
+        const double x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+        if (x > p[0]) in = !in;
+      }
+    }
+  return in;
+}
+
+std::vector<Crossing> crossings(const PlaneLoops& loops, const std::vector<Vec2>& line) {
+  std::vector<Crossing> out;
+  double s0 = 0;
+  for (std::size_t j = 0; j + 1 < line.size(); ++j) {
+    const Vec2 p = line[j], r = sub2(line[j + 1], line[j]);
+    const double seg = std::hypot(r[0], r[1]);
+    for (std::size_t l = 0; l < loops.pts.size(); ++l) {
+      const auto& L = loops.pts[l];
+      for (std::size_t i = 0, n = L.size(); i < n; ++i) {
+        const Vec2 q = L[i], e = sub2(L[(i + 1) % n], L[i]);
+        const double den = cross2(r, e);
+        if (std::abs(den) < 1e-300) continue;
+        const Vec2 qp = sub2(q, p);
+        const double t = cross2(qp, e) / den, lam = cross2(qp, r) / den;
+        // Closed tolerances: a line through a loop vertex meets one of its two edges at least
+        // (the duplicates are merged below).
+        const double eps = 1e-9;
+        if (t >= -eps && t <= 1 + eps && lam >= -eps && lam <= 1 + eps)
+          out.push_back({s0 + std::clamp(t, 0.0, 1.0) * seg, static_cast<int>(l), static_cast<int>(i), std::clamp(lam, 0.0, 1.0)});
+      }
+    }
+    s0 += seg;
+  }
+  std::sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) { return a.s < b.s; });
+  std::vector<Crossing> unique;
+  for (const Crossing& c : out)
+    if (unique.empty() || c.s - unique.back().s > 1e-9 * (1 + std::abs(c.s))) unique.push_back(c);
+  return unique;
+}
+
+/// Point at arc length s along a polyline.
+Vec2 at_length(const std::vector<Vec2>& line, double s) {
+  double acc = 0;
+  for (std::size_t j = 0; j + 1 < line.size(); ++j) {
+    const double seg = dist2d(line[j], line[j + 1]);
+    if (acc + seg >= s || j + 2 == line.size()) {
+      const double a = seg > 0 ? std::clamp((s - acc) / seg, 0.0, 1.0) : 0.0;
+      return {line[j][0] + a * (line[j + 1][0] - line[j][0]), line[j][1] + a * (line[j + 1][1] - line[j][1])};
+    }
+    acc += seg;
+  }
+  return line.back();
+}
+
+double polyline_length(const std::vector<Vec2>& line) {
+  double s = 0;
+  for (std::size_t j = 0; j + 1 < line.size(); ++j) s += dist2d(line[j], line[j + 1]);
+  return s;
+}
+
+/// One inside interval of a cut line: [s0, s1] with the loop edge each end crosses (-1: the
+/// end lies inside the domain, e.g. at the chart's centre pole).
+struct Interval {
+  double s0, s1;
+  const Crossing* c0;
+  const Crossing* c1;
+};
+
+std::vector<Interval> inside_intervals(const PlaneLoops& loops, const std::vector<Vec2>& line,
+                                       const std::vector<Crossing>& xs) {
+  std::vector<double> cuts{0.0};
+  for (const Crossing& c : xs) cuts.push_back(c.s);
+  cuts.push_back(polyline_length(line));
+  std::vector<Interval> out;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    if (cuts[i + 1] - cuts[i] <= 1e-12) continue;
+    if (!inside(loops, at_length(line, 0.5 * (cuts[i] + cuts[i + 1])))) continue;
+    out.push_back({cuts[i], cuts[i + 1], i > 0 ? &xs[i - 1] : nullptr, i < xs.size() ? &xs[i] : nullptr});
+  }
+  return out;
+}
+
+/// Surface length of the chart polyline between arc lengths s0 and s1.
+double surface_length(const PlaneChart& chart, const std::vector<Vec2>& line, double s0, double s1, int samples = 32) {
+  double len = 0;
+  Vec3 prev = chart.lift(at_length(line, s0));
+  for (int i = 1; i <= samples; ++i) {
+    const Vec3 p = chart.lift(at_length(line, s0 + (s1 - s0) * i / samples));
+    len += distance(prev, p);
+    prev = p;
+  }
+  return len;
+}
+
+/// |∂X/∂u| and |∂X/∂v| at (u, v), by central differences.
+std::array<double, 2> chart_speeds(const CanonicalQuadric& q, const Vec2& uv) {
+  const double h = 1e-6;
+  const Vec3 du = from_uv(q, {uv[0] + h, uv[1]}) - from_uv(q, {uv[0] - h, uv[1]});
+  const Vec3 dv = from_uv(q, {uv[0], uv[1] + h}) - from_uv(q, {uv[0], uv[1] - h});
+  return {norm(du) / (2 * h), norm(dv) / (2 * h)};
+}
+
+/// The cut polylines of a region, in the plane, before clipping to the domain.
+struct CutCandidate {
+  std::string rule;
+  double parameter;
+  std::vector<Vec2> line;
+  bool bridged;  // gore: leave `bridge` uncut at the end nearer the chart centre
+  bool is_ray = false;  // a meridian: line = g (cos u, sin u), g = g0 + arc length
+  double g0 = 0;
+  /// The point at arc length s, computed from the formula for rays (so that points a ray
+  /// shares with a level circle are bit-identical).
+  Vec2 at(double s) const {
+    if (!is_ray) return at_length(line, s);
+    const double g = g0 + s;
+    return {g * std::cos(parameter), g * std::sin(parameter)};
+  }
+};
+
+struct RegionCutter {
+  const Mesh& mesh;
+  const Segmentation& seg;
+  const SeamNetwork& net;
+  const CutOptions& opt;
+  PieceSet& out;
+
+  void note(int r, const std::string& s) { out.notes.push_back("region " + std::to_string(r) + ": " + s); }
+
+  std::vector<Loop> region_loops(int r) const {
+    std::vector<Loop> loops;
+    for (const auto& refs : net.graph.regions[r].loops) {
+      Loop L;
+      for (const SeamRef& ref : refs) {
+        const Seam& s = net.graph.seams[ref.seam];
+        std::vector<Vec3> pts = s.points;
+        if (ref.reversed) std::reverse(pts.begin(), pts.end());
+        EdgeLabel lab;
+        lab.kind = s.regions[1] < 0 ? EdgeKind::border : EdgeKind::seam;
+        lab.id = ref.seam;
+        lab.side = s.regions[0] == r ? 0 : 1;
+        const std::size_t n = s.closed ? pts.size() : pts.size() - 1;
+        for (std::size_t i = 0; i < n; ++i) {
+          L.points.push_back(pts[i]);
+          L.labels.push_back(lab);
+        }
+      }
+      // Consecutive repeats (a degenerate seam) would make zero-length constraints.
+      Loop clean;
+      for (std::size_t i = 0; i < L.points.size(); ++i) {
+        const Vec3& nxt = L.points[(i + 1) % L.points.size()];
+        if (distance(L.points[i], nxt) <= 1e-14) continue;
+        clean.points.push_back(L.points[i]);
+        clean.labels.push_back(L.labels[i]);
+      }
+      if (clean.points.size() >= 3) loops.push_back(std::move(clean));
+    }
+    return loops;
+  }
+
+  /// Whether the pole point (0, v) of the surface lies within the region: the nearest mesh vertex
+  /// belongs to it and is close.
+  bool pole_in_region(int r, const CanonicalQuadric& q, double v, const std::vector<std::vector<int>>& vertex_faces) const {
+    const Vec3 p = from_uv(q, {0.0, v});
+    double best = kInf;
+    int bv = -1;
+    for (std::size_t i = 0; i < mesh.V.size(); ++i) {
+      const double d = distance(mesh.V[i], p);
+      if (d < best) best = d, bv = static_cast<int>(i);
+    }
+    if (bv < 0 || best > std::max(0.02, 4 * seg.regions[r].max_face_error)) return false;
+    int mine = 0;
+    for (int f : vertex_faces[bv]) mine += seg.face_region[f] == r;
+    return 2 * mine > static_cast<int>(vertex_faces[bv].size());
+  }
+
+  void cut_region(int r, const std::vector<std::vector<int>>& vertex_faces);
+};
+
+void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex_faces) {
+  const CanonicalQuadric& q = net.surfaces[r];
+  const Region& region = seg.regions[r];
+  if (!has_chart(q.type)) {
+    note(r, std::string("no chart for a ") + to_string(q.type) + "; region skipped");
+    return;
+  }
+  std::vector<Loop> loops = region_loops(r);
+
+  // The region's middle in (u, v): from its faces' centroids on the surface.
+  const bool periodic = chart_info(q).periodic_u;
+  double su = 0, cu = 0, mv = 0, mu = 0;
+  std::vector<double> region_v;
+  for (int f : region.faces) {
+    const Tri& t = mesh.F[f];
+    const Vec3 c = (1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]);
+    const Vec2 uv = to_uv(q, project_to_quadric(q, c));
+    su += std::sin(uv[0]), cu += std::cos(uv[0]), mu += uv[0], mv += uv[1];
+    region_v.push_back(uv[1]);
+  }
+  const double nf = static_cast<double>(std::max<std::size_t>(region.faces.size(), 1));
+  mv /= nf;
+  mu = periodic ? std::atan2(su, cu) : mu / nf;
+
+  // Windings of the loops about the axis.
+  std::vector<int> winding(loops.size(), 0);
+  int winding_loops = 0;
+  double winding_mean_v = 0;
+  for (std::size_t l = 0; l < loops.size() && periodic; ++l) {
+    double total = 0, vsum = 0;
+    const auto& P = loops[l].points;
+    std::vector<Vec2> uv;
+    for (const Vec3& p : P) uv.push_back(to_uv(q, p));
+    for (std::size_t i = 0; i < uv.size(); ++i) {
+      total += wrap_angle(uv[(i + 1) % uv.size()][0] - uv[i][0]);
+      vsum += uv[i][1];
+    }
+    winding[l] = static_cast<int>(std::lround(total / (2 * kPi)));
+    if (winding[l] != 0) ++winding_loops, winding_mean_v = vsum / static_cast<double>(uv.size());
+  }
+
+  // Which poles the region contains.
+  std::vector<double> poles_inside;
+  if (periodic) {
+    const std::vector<double> poles = poles_of(q.type);
+    if (winding_loops == 1 && !poles.empty()) {
+      if (poles.size() == 2) poles_inside.push_back(mv > winding_mean_v ? poles[0] : poles[1]);
+      else poles_inside.push_back(poles[0]);
+    } else if (winding_loops == 0) {
+      for (double v : poles)
+        if (loops.empty() || pole_in_region(r, q, v, vertex_faces)) poles_inside.push_back(v);
+      if (poles.size() == 2 && poles_inside.size() == 1) poles_inside.clear();  // not a consistent topology
+    }
+    if (winding_loops > 2) note(r, "its boundary winds about the axis " + std::to_string(winding_loops) + " times");
+  }
+
+  // The chart.
+  PlaneChart chart;
+  chart.q = &q;
+  const auto speed = chart_speeds(q, {mu, mv});
+  double v_lo = kInf, v_hi = -kInf;
+  for (const Loop& L : loops)
+    for (const Vec3& p : L.points) {
+      const double v = to_uv(q, p)[1];
+      v_lo = std::min(v_lo, v), v_hi = std::max(v_hi, v);
+    }
+  for (double v : region_v) v_lo = std::min(v_lo, v), v_hi = std::max(v_hi, v);
+  for (double v : poles_inside) v_lo = std::min(v_lo, v), v_hi = std::max(v_hi, v);
+  if (!periodic) {
+    chart.kind = PlaneChart::plain;
+    chart.su = std::max(speed[0], 1e-9);
+    chart.sv = std::max(speed[1], 1e-9);
+  } else if (!poles_inside.empty()) {
+    chart.kind = PlaneChart::polar;
+    chart.vc = poles_inside.size() == 2 ? kPi / 2 : poles_inside[0];
+    chart.dir = mv >= chart.vc ? 1.0 : -1.0;
+    chart.L = std::max(speed[1], 1e-9);
+  } else {
+    chart.kind = PlaneChart::exponential;
+    chart.vm = mv;
+    chart.R = std::max(speed[0], 1e-9);
+    chart.k = std::max(speed[1], 1e-9) / chart.R;
+    // Keep the chart's radius ratio bounded over the region (long thin bands).
+    const double span = std::max(v_hi - v_lo, 1e-12);
+    if (chart.k * span > 8) chart.k = 8 / span;
+  }
+  const bool far_pole = poles_inside.size() == 2;
+  const double rim_v = -kPi / 2;
+
+  // Domain points: loops first, then the rim, then cut points.
+  cgal::Domain dom;
+  std::vector<Vec3> exact;      // per domain point: 3D position if fixed (seam point), else NaN
+  std::vector<char> is_rim;
+  std::map<std::pair<int, int>, EdgeLabel> boundary_label;  // directed (i, j) domain points
+  PlaneLoops plane;
+  const Vec3 nan3{std::nan(""), 0, 0};
+  for (const Loop& L : loops) {
+    std::vector<Vec2> pts;
+    std::vector<int> idx;
+    for (const Vec3& p : L.points) {
+      idx.push_back(static_cast<int>(dom.points.size()));
+      const Vec2 st = chart.to_plane(to_uv(q, p));
+      dom.points.push_back(st);
+      pts.push_back(st);
+      exact.push_back(p);
+      is_rim.push_back(0);
+    }
+    for (std::size_t i = 0; i < idx.size(); ++i) {
+      const int a = idx[i], b = idx[(i + 1) % idx.size()];
+      dom.segments.push_back({a, b});
+      dom.is_boundary.push_back(1);
+      boundary_label[{a, b}] = L.labels[i];
+    }
+    plane.pts.push_back(pts);
+    plane.index.push_back(idx);
+  }
+  if (far_pole) {
+    const double g = chart.g(rim_v);
+    const int n = std::max(64, static_cast<int>(std::ceil(2 * kPi * g / opt.edge_length)));
+    std::vector<Vec2> pts;
+    std::vector<int> idx;
+    const Vec3 pole = from_uv(q, {0.0, rim_v});
+    for (int i = 0; i < n; ++i) {
+      const double a = -kPi + 2 * kPi * (i + 0.5) / n;  // off the gore meridians
+      idx.push_back(static_cast<int>(dom.points.size()));
+      dom.points.push_back({g * std::cos(a), g * std::sin(a)});
+      pts.push_back(dom.points.back());
+      exact.push_back(pole);
+      is_rim.push_back(1);
+    }
+    for (int i = 0; i < n; ++i) {
+      const int a = idx[i], b = idx[(i + 1) % n];
+      dom.segments.push_back({a, b});
+      dom.is_boundary.push_back(1);
+      EdgeLabel lab;
+      lab.rim = true;
+      boundary_label[{a, b}] = lab;
+    }
+    plane.pts.push_back(pts);
+    plane.index.push_back(idx);
+  }
+  if (plane.pts.empty()) {
+    note(r, "no boundary and no chart that closes it; region skipped");
+    return;
+  }
+
+  // Extent of the domain in the plane.
+  double gmin = kInf, gmax = 0;
+  Vec2 lo{kInf, kInf}, hi{-kInf, -kInf};
+  for (const auto& L : plane.pts)
+    for (const Vec2& p : L) {
+      const double g = std::hypot(p[0], p[1]);
+      gmin = std::min(gmin, g), gmax = std::max(gmax, g);
+      lo = {std::min(lo[0], p[0]), std::min(lo[1], p[1])};
+      hi = {std::max(hi[0], p[0]), std::max(hi[1], p[1])};
+    }
+  const double step = 0.5 * opt.edge_length;
+  const double ray_g0 = chart.kind == PlaneChart::polar ? 0.0 : 0.9 * gmin;
+  auto ray = [&](double u) {
+    const double g0 = ray_g0;
+    const double g1 = 1.05 * gmax + step;
+    const int n = std::max(8, static_cast<int>(std::ceil((g1 - g0) / step)));
+    std::vector<Vec2> line;
+    for (int i = 0; i <= n; ++i) {
+      const double g = g0 + (g1 - g0) * i / n;
+      line.push_back({g * std::cos(u), g * std::sin(u)});
+    }
+    return line;
+  };
+
+  // Cut candidates by the rules.
+  std::vector<CutCandidate> cands;
+  const bool band = periodic && winding_loops == 2;
+  const bool ellipsoid = q.type == QuadricType::ellipsoid;
+  std::vector<double> levels;
+  if (gets_level_cuts(q.type)) {
+    // H: the surface length of the v-line across the region's v range, at the middle u.
+    double H = 0;
+    Vec3 prev = from_uv(q, {mu, v_lo});
+    for (int i = 1; i <= 64; ++i) {
+      const Vec3 p = from_uv(q, {mu, v_lo + (v_hi - v_lo) * i / 64});
+      H += distance(prev, p);
+      prev = p;
+    }
+    const int nh = std::max(0, static_cast<int>(std::ceil(H / opt.min_vspacing)) - 1);
+    for (int j = 1; j <= nh; ++j) levels.push_back(v_lo + (v_hi - v_lo) * j / (nh + 1));
+  }
+  // Level circles about the axis that meet no boundary are whole rings.
+  auto level_circle = [&](double v, double a0) {
+    std::vector<Vec2> line;
+    const double g = chart.g(v);
+    const int n = std::max(64, static_cast<int>(std::ceil(2 * kPi * g / step)));
+    for (int i = 0; i <= n; ++i) line.push_back({g * std::cos(a0 + 2 * kPi * i / n), g * std::sin(a0 + 2 * kPi * i / n)});
+    line.back() = line.front();
+    return line;
+  };
+  bool level_rings = false;
+  double inner_ring_g = kInf;
+  if (periodic)
+    for (double v : levels) {
+      const std::vector<Vec2> c = level_circle(v, -kPi);
+      if (crossings(plane, c).empty() && inside(plane, c.front())) level_rings = true, inner_ring_g = std::min(inner_ring_g, chart.g(v));
+    }
+  std::vector<double> gore_u;
+  if (ellipsoid) {
+    const int n = std::max(1, static_cast<int>(std::lround(360.0 / opt.gore_angle)));
+    for (int k = 0; k < n; ++k) gore_u.push_back(-kPi + 2 * kPi * k / n);
+  }
+  // A closed band, or rings made by level cuts around the axis, needs one opening cut along
+  // the shortest ruling (for an ellipsoid, the shortest of its gore meridians).
+  double band_u = kInf;
+  if (band || level_rings) {
+    std::vector<double> candidates = gore_u;
+    if (candidates.empty())
+      for (int k = 0; k < 72; ++k) candidates.push_back(-kPi + 2 * kPi * k / 72);
+    double best = kInf;
+    for (double u : candidates) {
+      const std::vector<Vec2> line = ray(u);
+      double len = 0;
+      for (const Interval& iv : inside_intervals(plane, line, crossings(plane, line)))
+        len += surface_length(chart, line, iv.s0, iv.s1, 8);
+      if (len > 0 && len < best) best = len, band_u = u;
+    }
+  }
+  for (double u : gore_u)
+    if (u != band_u) cands.push_back({"gore", u, ray(u), true, true, ray_g0});
+  if (std::isfinite(band_u)) cands.push_back({"band", band_u, ray(band_u), false, true, ray_g0});
+  for (double v : levels) {
+    std::vector<Vec2> line;
+    if (periodic) {
+      line = level_circle(v, std::isfinite(band_u) ? band_u : -kPi);
+    } else {
+      const double t = chart.sv * v, s0 = lo[0] - step, s1 = hi[0] + step;
+      const int n = std::max(8, static_cast<int>(std::ceil((s1 - s0) / step)));
+      for (int i = 0; i <= n; ++i) line.push_back({s0 + (s1 - s0) * i / n, t});
+    }
+    cands.push_back({"level", v, line, false});
+  }
+
+  // Clip the candidates to the domain and add them as constraints.
+  struct CutPath {
+    int cut = -1;
+    std::vector<int> points;  // domain point indices, in the cut's direction
+  };
+  std::vector<CutPath> paths;
+  std::set<int> used_ends;
+  std::map<std::pair<long long, long long>, int> point_at;  // shared points of crossing cuts
+  auto add_point = [&](const Vec2& p) {
+    const std::pair<long long, long long> key{std::llround(p[0] * 1e12), std::llround(p[1] * 1e12)};
+    auto it = point_at.find(key);
+    if (it != point_at.end()) return it->second;
+    const int id = static_cast<int>(dom.points.size());
+    dom.points.push_back(p);
+    exact.push_back(nan3);
+    is_rim.push_back(0);
+    point_at[key] = id;
+    return id;
+  };
+  auto snap = [&](const Crossing& c) {
+    const auto& idx = plane.index[c.loop];
+    return c.lambda < 0.5 ? idx[c.edge] : idx[(c.edge + 1) % idx.size()];
+  };
+  const double min_cut = opt.min_cut_edges * opt.edge_length;
+  for (const CutCandidate& cand : cands) {
+    const std::vector<Crossing> xs = crossings(plane, cand.line);
+    const bool closed_line = cand.rule == "level" && periodic;
+    std::vector<Interval> ivs = inside_intervals(plane, cand.line, xs);
+    for (const Interval& iv0 : ivs) {
+      Interval iv = iv0;
+      if (cand.rule == "band" && !band && iv.c0 == nullptr) {
+        // Rings around a pole: the opening cut starts at the innermost level circle.
+        iv.s0 = std::max(iv.s0, inner_ring_g - cand.g0);
+      }
+      double s0 = iv.s0, s1 = iv.s1;
+      const Crossing* start = iv.c0;
+      const Crossing* end = iv.c1;
+      if (cand.bridged) {
+        // Leave the bridge at the end nearer the chart's centre (the start of the ray).
+        s0 += opt.bridge * (s1 - s0);
+        start = nullptr;
+      }
+      if (closed_line && xs.empty()) {
+        s0 = 0, s1 = polyline_length(cand.line);
+      }
+      const double len3d = surface_length(chart, cand.line, s0, s1);
+      if (len3d < min_cut) {
+        note(r, cand.rule + " cut at " + std::to_string(cand.parameter) + " dropped: " + std::to_string(len3d) +
+                    " long, it would leave a sliver");
+        continue;
+      }
+      CutPath path;
+      if (start) {
+        const int e = snap(*start);
+        if (used_ends.count(e)) {
+          note(r, cand.rule + " cut dropped: it would meet another cut on the boundary");
+          continue;
+        }
+        path.points.push_back(e);
+      }
+      // Samples along the cut, plus (for a ray) the exact points where level circles cross it.
+      const int n = std::max(2, static_cast<int>(std::ceil((s1 - s0) / step)));
+      std::vector<double> at_s;
+      for (int i = start ? 1 : 0; i <= (end ? n - 1 : n); ++i) at_s.push_back(s0 + (s1 - s0) * i / n);
+      if (cand.is_ray && cand.rule == "band")
+        for (double v : levels) {
+          const double sl = chart.g(v) - cand.g0;
+          if (sl > s0 && sl < s1) at_s.push_back(sl);
+        }
+      std::sort(at_s.begin(), at_s.end());
+      std::vector<double> kept;
+      for (double x : at_s) {
+        bool level_point = false;
+        for (double v : levels) level_point = level_point || (cand.is_ray && cand.rule == "band" && x == chart.g(v) - cand.g0);
+        if (!kept.empty() && x - kept.back() < 0.25 * step && !level_point) continue;
+        if (!kept.empty() && x - kept.back() < 0.25 * step && level_point) kept.back() = x;
+        else kept.push_back(x);
+      }
+      for (double x : kept) path.points.push_back(add_point(cand.at(x)));
+      if (end) {
+        const int e = snap(*end);
+        if (used_ends.count(e) || (start && e == path.points.front())) {
+          note(r, cand.rule + " cut dropped: it would meet another cut on the boundary");
+          continue;
+        }
+        path.points.push_back(e);
+      }
+      if (closed_line && xs.empty() && path.points.size() > 2 && path.points.back() != path.points.front()) {
+        path.points.back() = path.points.front();  // the ring closes on itself
+      }
+      if (start) used_ends.insert(path.points.front());
+      if (end) used_ends.insert(path.points.back());
+      CutLine cl;
+      cl.region = r;
+      cl.rule = cand.rule;
+      cl.parameter = cand.parameter;
+      cl.length = len3d;
+      path.cut = static_cast<int>(out.cuts.size());
+      out.cuts.push_back(cl);
+      for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
+        if (path.points[i] == path.points[i + 1]) continue;
+        dom.segments.push_back({path.points[i], path.points[i + 1]});
+        dom.is_boundary.push_back(0);
+      }
+      paths.push_back(std::move(path));
+    }
+  }
+
+  // A domain with holes is not a disk: connect the boundary loops (the far pole's rim aside,
+  // which collapses to a point) by straight cuts between their nearest points, as few as there
+  // are loops left unconnected by the rule cuts.
+  {
+    const int nloops = static_cast<int>(loops.size());
+    std::map<int, int> loop_of;
+    for (int l = 0; l < nloops; ++l)
+      for (int id : plane.index[l]) loop_of[id] = l;
+    std::vector<int> comp(nloops);
+    for (int l = 0; l < nloops; ++l) comp[l] = l;
+    std::function<int(int)> find = [&](int x) { return comp[x] == x ? x : comp[x] = find(comp[x]); };
+    for (const CutPath& p : paths) {
+      auto a = loop_of.find(p.points.front()), b = loop_of.find(p.points.back());
+      if (a != loop_of.end() && b != loop_of.end()) comp[find(a->second)] = find(b->second);
+    }
+    auto crosses_boundary = [&](const Vec2& a, const Vec2& b, int ia, int ib) {
+      for (std::size_t l = 0; l < plane.pts.size(); ++l) {
+        const auto& L = plane.pts[l];
+        const auto& I = plane.index[l];
+        for (std::size_t i = 0, n = L.size(); i < n; ++i) {
+          const int j0 = I[i], j1 = I[(i + 1) % n];
+          if (j0 == ia || j1 == ia || j0 == ib || j1 == ib) continue;
+          const Vec2 dir = sub2(b, a), e = sub2(L[(i + 1) % n], L[i]), qp = sub2(L[i], a);
+          const double den = cross2(dir, e);
+          if (std::abs(den) < 1e-300) continue;
+          const double t = cross2(qp, e) / den, lam = cross2(qp, dir) / den;
+          if (t >= 0 && t <= 1 && lam >= 0 && lam <= 1) return true;
+        }
+      }
+      return !inside(plane, {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])});
+    };
+    for (int round = 0; round < nloops; ++round) {
+      std::set<int> roots;
+      for (int l = 0; l < nloops; ++l) roots.insert(find(l));
+      if (roots.size() <= 1) break;
+      // The nearest pair of free boundary points on loops of different components.
+      struct Pair {
+        double d;
+        int a, b;
+      };
+      std::vector<Pair> pairs;
+      for (int la = 0; la < nloops; ++la)
+        for (int ia : plane.index[la]) {
+          if (used_ends.count(ia)) continue;
+          Pair best{kInf, -1, -1};
+          for (int lb = 0; lb < nloops; ++lb) {
+            if (find(lb) == find(la)) continue;
+            for (int ib : plane.index[lb]) {
+              if (used_ends.count(ib)) continue;
+              const double d = dist2d(dom.points[ia], dom.points[ib]);
+              if (d < best.d) best = {d, ia, ib};
+            }
+          }
+          if (best.a >= 0) pairs.push_back(best);
+        }
+      std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.d < y.d || (x.d == y.d && x.a < y.a); });
+      bool joined = false;
+      for (const Pair& pr : pairs) {
+        const Vec2 a = dom.points[pr.a], b = dom.points[pr.b];
+        if (crosses_boundary(a, b, pr.a, pr.b)) continue;
+        CutPath path;
+        path.points.push_back(pr.a);
+        const int n = std::max(1, static_cast<int>(std::ceil(pr.d / step)));
+        for (int i = 1; i < n; ++i)
+          path.points.push_back(add_point({a[0] + (b[0] - a[0]) * i / n, a[1] + (b[1] - a[1]) * i / n}));
+        path.points.push_back(pr.b);
+        used_ends.insert(pr.a), used_ends.insert(pr.b);
+        CutLine cl;
+        cl.region = r;
+        cl.rule = "disk";
+        std::vector<Vec2> seg{a, b};
+        cl.length = surface_length(chart, seg, 0, pr.d);
+        path.cut = static_cast<int>(out.cuts.size());
+        out.cuts.push_back(cl);
+        for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
+          dom.segments.push_back({path.points[i], path.points[i + 1]});
+          dom.is_boundary.push_back(0);
+        }
+        comp[find(loop_of[pr.a])] = find(loop_of[pr.b]);
+        paths.push_back(std::move(path));
+        note(r, "a cut joins two of its boundary loops so that the piece is a disk");
+        joined = true;
+        break;
+      }
+      if (!joined) {
+        note(r, "its boundary loops could not be joined by a straight cut");
+        break;
+      }
+    }
+  }
+
+  // Triangulate and lift.
+  const std::function<Vec3(const Vec2&)> lift = [&](const Vec2& st) { return chart.lift(st); };
+  cgal::RefineCriteria crit;
+  crit.max_edge = opt.edge_length;
+  crit.shape_bound = opt.shape_bound;
+  const cgal::DomainTriangulation tri = cgal::triangulate_domain(dom, lift, crit);
+  if (tri.triangles.empty()) {
+    note(r, "its domain has no area in the chart; region skipped");
+    return;
+  }
+  const int nv = static_cast<int>(tri.points.size());
+  auto vid = [&](int input) { return tri.input_vertex[input]; };
+  std::vector<Vec3> X(nv);
+  std::vector<Vec2> UV(nv);
+  std::vector<char> rim_vertex(nv, 0);
+  for (int i = 0; i < nv; ++i) {
+    UV[i] = chart.to_param(tri.points[i]);
+    X[i] = from_uv(q, UV[i]);
+  }
+  for (std::size_t i = 0; i < dom.points.size(); ++i) {
+    const int v = vid(static_cast<int>(i));
+    if (!std::isnan(exact[i][0])) {
+      X[v] = exact[i];
+      if (!is_rim[i]) UV[v] = to_uv(q, exact[i]);
+    }
+    if (is_rim[i]) rim_vertex[v] = 1;
+  }
+  std::map<std::pair<int, int>, EdgeLabel> label;  // on triangulation vertices, directed
+  for (const auto& [e, lab] : boundary_label) label[{vid(e.first), vid(e.second)}] = lab;
+  std::map<std::pair<int, int>, std::pair<int, bool>> cut_edge;  // undirected → (cut, forward?)
+  for (const CutPath& p : paths)
+    for (std::size_t i = 0; i + 1 < p.points.size(); ++i) {
+      const int a = vid(p.points[i]), b = vid(p.points[i + 1]);
+      if (a == b) continue;
+      cut_edge[{std::min(a, b), std::max(a, b)}] = {p.cut, a < b};
+    }
+
+  // Orientation: the lifted triangles must face like the region's mesh faces.
+  std::vector<Tri> T = tri.triangles;
+  {
+    const Quadric f = q.to_quadric();
+    double region_sign = 0, chart_sign = 0;
+    for (int face : region.faces) {
+      const Tri& t = mesh.F[face];
+      const Vec3 c = (1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]);
+      region_sign += dot(cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]), f.gradient(c));
+    }
+    for (const Tri& t : T) {
+      const Vec3 c = (1.0 / 3) * (X[t[0]] + X[t[1]] + X[t[2]]);
+      chart_sign += dot(cross(X[t[1]] - X[t[0]], X[t[2]] - X[t[0]]), f.gradient(c));
+    }
+    if ((region_sign < 0) != (chart_sign < 0))
+      for (Tri& t : T) std::swap(t[1], t[2]);
+  }
+
+  // Split along the cuts, collapse the far pole's rim, separate the pieces.
+  SplitMesh split = split_along_edges(T, nv, [&](int a, int b) {
+    return cut_edge.count({std::min(a, b), std::max(a, b)}) > 0;
+  });
+  std::vector<int> merged(split.origin.size());
+  for (std::size_t i = 0; i < merged.size(); ++i) merged[i] = static_cast<int>(i);
+  if (far_pole) {
+    std::function<int(int)> find = [&](int x) { return merged[x] == x ? x : merged[x] = find(merged[x]); };
+    for (const Tri& t : split.F)
+      for (int k = 0; k < 3; ++k) {
+        const int a = t[k], b = t[(k + 1) % 3];
+        const int oa = split.origin[a], ob = split.origin[b];
+        if (!rim_vertex[oa] || !rim_vertex[ob]) continue;
+        auto it = label.find({oa, ob});
+        if (it == label.end()) it = label.find({ob, oa});
+        if (it != label.end() && it->second.rim) {
+          const int ra = find(a), rb = find(b);
+          if (ra != rb) merged[std::max(ra, rb)] = std::min(ra, rb);
+        }
+      }
+    for (std::size_t i = 0; i < merged.size(); ++i) merged[i] = find(static_cast<int>(i));
+  }
+  std::vector<Tri> F2;
+  for (const Tri& t : split.F) {
+    const Tri m{merged[t[0]], merged[t[1]], merged[t[2]]};
+    if (m[0] == m[1] || m[1] == m[2] || m[2] == m[0]) continue;
+    F2.push_back(m);
+  }
+  int ncomp = 0;
+  const std::vector<int> comp = triangle_components(F2, ncomp);
+
+  const int first_piece = static_cast<int>(out.pieces.size());
+  for (int c = 0; c < ncomp; ++c) {
+    Piece piece;
+    piece.region = r;
+    piece.surface = q;
+    std::map<int, int> local;
+    for (std::size_t f = 0; f < F2.size(); ++f) {
+      if (comp[f] != c) continue;
+      Tri t;
+      for (int k = 0; k < 3; ++k) {
+        auto it = local.find(F2[f][k]);
+        if (it == local.end()) {
+          it = local.emplace(F2[f][k], static_cast<int>(piece.mesh.V.size())).first;
+          const int orig = split.origin[F2[f][k]];
+          piece.mesh.V.push_back(X[orig]);
+          piece.uv.push_back(UV[orig]);
+        }
+        t[k] = it->second;
+      }
+      piece.mesh.F.push_back(t);
+    }
+    std::vector<int> orig_of(piece.mesh.V.size());
+    for (const auto& [g, l] : local) orig_of[l] = split.origin[g];
+    // Boundary: directed edges without their reverse, chained into loops.
+    std::set<std::pair<int, int>> directed;
+    for (const Tri& t : piece.mesh.F)
+      for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
+    std::multimap<int, PieceEdge> outgoing;
+    for (const auto& [a, b] : directed) {
+      if (directed.count({b, a})) continue;
+      PieceEdge e;
+      e.from = a, e.to = b;
+      const int oa = orig_of[a], ob = orig_of[b];
+      auto ce = cut_edge.find({std::min(oa, ob), std::max(oa, ob)});
+      if (ce != cut_edge.end()) {
+        e.kind = EdgeKind::cut;
+        e.id = ce->second.first;
+        e.side = ((oa < ob) == ce->second.second) ? 0 : 1;
+      } else {
+        auto it = label.find({oa, ob});
+        if (it == label.end()) it = label.find({ob, oa});
+        if (it != label.end()) {
+          e.kind = it->second.kind, e.id = it->second.id, e.side = it->second.side;
+        } else {
+          e.kind = EdgeKind::border, e.id = -1;  // an edge made where boundary segments crossed
+        }
+      }
+      outgoing.insert({a, e});
+    }
+    while (!outgoing.empty()) {
+      std::vector<PieceEdge> loop;
+      auto it = outgoing.begin();
+      const int start = it->first;
+      while (it != outgoing.end()) {
+        const PieceEdge e = it->second;
+        outgoing.erase(it);
+        loop.push_back(e);
+        if (e.to == start) break;
+        it = outgoing.find(e.to);
+      }
+      piece.boundary.push_back(std::move(loop));
+    }
+    // Unwrap u within the piece (breadth-first over its edges).
+    if (periodic && !piece.uv.empty()) {
+      std::vector<std::vector<int>> nb(piece.mesh.V.size());
+      for (const Tri& t : piece.mesh.F)
+        for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
+      std::vector<char> seen(piece.uv.size(), 0);
+      std::vector<int> queue{0};
+      seen[0] = 1;
+      for (std::size_t h = 0; h < queue.size(); ++h) {
+        const int a = queue[h];
+        for (int b : nb[a])
+          if (!seen[b]) {
+            seen[b] = 1;
+            piece.uv[b][0] = piece.uv[a][0] + wrap_angle(piece.uv[b][0] - piece.uv[a][0]);
+            queue.push_back(b);
+          }
+      }
+    }
+    const long long E = (3 * static_cast<long long>(piece.mesh.F.size()) + [&] {
+      long long nb = 0;
+      for (const auto& l : piece.boundary) nb += static_cast<long long>(l.size());
+      return nb;
+    }()) / 2;
+    const long long chi = static_cast<long long>(piece.mesh.V.size()) - E + static_cast<long long>(piece.mesh.F.size());
+    if (chi != 1 || piece.boundary.size() != 1)
+      piece.notes.push_back("not a disk: Euler characteristic " + std::to_string(chi) + ", " +
+                            std::to_string(piece.boundary.size()) + " boundary loops");
+    std::set<int> cuts;
+    for (const auto& l : piece.boundary)
+      for (const PieceEdge& e : l)
+        if (e.kind == EdgeKind::cut) cuts.insert(e.id);
+    piece.cuts.assign(cuts.begin(), cuts.end());
+    const int pid = static_cast<int>(out.pieces.size());
+    for (const auto& l : piece.boundary)
+      for (const PieceEdge& e : l)
+        if (e.kind == EdgeKind::cut) out.cuts[e.id].pieces[e.side] = pid;
+    out.pieces.push_back(std::move(piece));
+  }
+  (void)first_piece;
+}
+
+}  // namespace
+
+PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
+                    const CutOptions& options) {
+  QC_CHECK(network.surfaces.size() == segmentation.regions.size(), "one surface per region");
+  QC_CHECK(options.edge_length > 0 && options.gore_angle > 0 && options.min_vspacing > 0,
+           "cut parameters must be positive");
+  PieceSet out;
+  std::vector<std::vector<int>> vertex_faces(mesh.V.size());
+  for (std::size_t f = 0; f < mesh.F.size(); ++f)
+    for (int v : mesh.F[f]) vertex_faces[v].push_back(static_cast<int>(f));
+  RegionCutter cutter{mesh, segmentation, network, options, out};
+  for (std::size_t r = 0; r < segmentation.regions.size(); ++r) cutter.cut_region(static_cast<int>(r), vertex_faces);
+  return out;
+}
+
+}  // namespace qc

@@ -1,0 +1,101 @@
+#pragma once
+/// \file pieces.h
+/// Paper pieces (thesis §3.5–3.6): each region's seam loops mapped into a planar chart of its
+/// quadric, cut by the thesis's rules, triangulated (CGAL Mesh_2) and lifted back onto the
+/// quadric. Every piece is a topological disk whose boundary edges know what they glue to.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "quadric/classify.h"
+#include "seams/seams.h"
+#include "segment/segmentation.h"
+
+namespace qc {
+
+/// Parameters of cut_pieces (thesis §3.5.3 names and defaults). Lengths in normalised units
+/// (bounding-box diagonal 1).
+struct CutOptions {
+  double gore_angle = 30;    ///< ellipsoids: a meridian cut every gore_angle degrees ("banana peel")
+  /// Ellipsoids: share of each meridian cut segment (between two consecutive crossings with the
+  /// boundary, or a boundary and a pole) left uncut, at its end nearer the chart's centre pole,
+  /// so the gores stay joined.
+  double bridge = 0.10;
+  /// δ_vs for hyperboloids and paraboloids: N_H level cuts v = const, N_H the largest integer
+  /// with δ_vs · N_H < H, H the region's height measured on the surface along v (the length of
+  /// the v-line across its (u, v) box at the middle u), as a fraction of the bounding-box diagonal.
+  double min_vspacing = 0.4;
+  double edge_length = 0.01;  ///< largest triangle edge on the surface
+  double shape_bound = 0.125; ///< Mesh_2's bound on sin² of the smallest angle (≈ 20.7°)
+  /// A cut segment shorter than this many edge lengths on the surface is dropped (it would only
+  /// leave a sliver).
+  double min_cut_edges = 3;
+};
+
+/// What a piece's boundary edge glues to.
+enum class EdgeKind {
+  seam,    ///< a seam to another region's piece
+  cut,     ///< a cut: the other side is another edge of this or a sibling piece
+  border,  ///< the mesh's open border: glues to nothing
+};
+const char* to_string(EdgeKind k);
+
+/// A boundary edge of a piece, from `from` to `to` (piece vertex indices), with the piece on
+/// its left seen from outside.
+struct PieceEdge {
+  int from = -1, to = -1;
+  EdgeKind kind = EdgeKind::seam;
+  int id = -1;    ///< seam id (seam, border) or cut id (cut)
+  /// seam: 0 if the piece's region is the seam's regions[0], 1 if regions[1]. cut: 0 on the
+  /// side that runs along the cut's own direction, 1 on the other.
+  int side = 0;
+};
+
+/// One paper piece.
+struct Piece {
+  int region = -1;
+  CanonicalQuadric surface;  ///< the quadric the piece lies on (normalised frame)
+  Mesh mesh;                 ///< 3D triangles on the surface, normalised frame, outward orientation
+  std::vector<Vec2> uv;      ///< #V the quadric's (u, v) per vertex, u unwrapped within the piece
+  /// The boundary as one closed loop (two or more when the piece is not a disk, which
+  /// `notes` then says), each loop in order.
+  std::vector<std::vector<PieceEdge>> boundary;
+  std::vector<int> cuts;            ///< ids of the cuts on its boundary
+  std::vector<std::string> notes;   ///< rule adjustments and anything unusual
+};
+
+/// A cut line: both of its sides are piece edges.
+struct CutLine {
+  int region = -1;
+  std::string rule;  ///< "band" (opens a closed band), "gore" (ellipsoid meridian), "level" (v = const)
+  double parameter = 0;  ///< u of a band or gore cut, v of a level cut
+  std::array<int, 2> pieces{-1, -1};  ///< the piece on side 0 and on side 1
+  double length = 0;  ///< on the surface, normalised units
+};
+
+/// All pieces of a model.
+struct PieceSet {
+  std::vector<Piece> pieces;
+  std::vector<CutLine> cuts;
+  std::vector<std::string> notes;  ///< per-region notes ("region 3: ...")
+};
+
+/// Cuts every region into pieces.
+///
+/// Per region: the seam loops (their points exactly as the seams hold them) are mapped into a
+/// planar chart of the region's surface — for surfaces of revolution an angular chart
+/// g(v)·(cos u, sin u), which has no u seam, is regular at a pole the region contains
+/// (g = L·|v − v_pole|) and conformal for bands (g = R·exp(L(v − v_m)/R)); for the others the
+/// scaled (u, v) plane. The thesis's rules add cut lines (CutOptions); a closed band gets one cut
+/// along its shortest ruling. The domain is triangulated with the seam points as fixed boundary
+/// vertices, the size measured on the surface, and lifted by the inverse chart: interior and cut
+/// vertices lie on the quadric, seam vertices are the seam's own points, so both sides of a seam
+/// have identical vertices. Then the mesh is split along the cuts into pieces.
+/// \param mesh the normalised mesh; \param segmentation its regions
+/// \param network the seams and the surfaces they lie on (compute_seams)
+PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
+                    const CutOptions& options = {});
+
+}  // namespace qc

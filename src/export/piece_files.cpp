@@ -1,0 +1,67 @@
+#include "export/piece_files.h"
+
+#include <cstdio>
+
+namespace qc {
+
+std::string pieces3d_obj(const LoadedMesh& m, const PieceSet& ps) {
+  std::string out = "# quadcraft pieces: 3D on their quadrics (input units); vt = the quadric's (u, v)\n";
+  char buf[160];
+  std::size_t base = 1;
+  for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
+    const Piece& p = ps.pieces[i];
+    out += "o piece-" + std::to_string(i) + "\n";
+    for (const Vec3& v : p.mesh.V) {
+      const Vec3 q = m.normalization.to_input(v);
+      std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", q[0], q[1], q[2]);
+      out += buf;
+    }
+    for (const Vec2& t : p.uv) {
+      std::snprintf(buf, sizeof buf, "vt %.17g %.17g\n", t[0], t[1]);
+      out += buf;
+    }
+    for (const Tri& t : p.mesh.F) {
+      const std::size_t a = base + t[0], b = base + t[1], c = base + t[2];
+      std::snprintf(buf, sizeof buf, "f %zu/%zu %zu/%zu %zu/%zu\n", a, a, b, b, c, c);
+      out += buf;
+    }
+    base += p.mesh.V.size();
+  }
+  return out;
+}
+
+nlohmann::ordered_json pieces_report(const LoadedMesh& m, const PieceSet& ps) {
+  const Normalization& n = m.normalization;
+  nlohmann::ordered_json j;
+  nlohmann::ordered_json pieces = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
+    const Piece& p = ps.pieces[i];
+    double area = 0;
+    for (const Tri& t : p.mesh.F) area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
+    pieces.push_back({{"id", i},
+                      {"region", p.region},
+                      {"type", to_string(p.surface.type)},
+                      {"triangles", p.mesh.F.size()},
+                      {"vertices", p.mesh.V.size()},
+                      {"cuts", p.cuts},
+                      {"boundary_loops", p.boundary.size()},
+                      {"area", n.area_to_input(area)},
+                      {"notes", p.notes}});
+  }
+  j["pieces"] = pieces;
+  nlohmann::ordered_json cuts = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < ps.cuts.size(); ++i) {
+    const CutLine& c = ps.cuts[i];
+    cuts.push_back({{"id", i},
+                    {"region", c.region},
+                    {"rule", c.rule},
+                    {"parameter", c.parameter},
+                    {"pieces", {c.pieces[0], c.pieces[1]}},
+                    {"length", n.length_to_input(c.length)}});
+  }
+  j["cuts"] = cuts;
+  j["cut_notes"] = ps.notes;
+  return j;
+}
+
+}  // namespace qc

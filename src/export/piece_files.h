@@ -1,0 +1,24 @@
+#pragma once
+/// \file piece_files.h
+/// The files `quadcraft cut` adds: pieces3d.obj and the pieces in report.json.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cut/pieces.h"
+#include "io/read_mesh.h"
+
+namespace qc {
+
+/// pieces3d.obj: one `o piece-<id>` per piece, `v` its 3D vertices in input units, `vt` the
+/// quadric's (u, v) of each vertex, `f v/vt` triangles (outward orientation).
+std::string pieces3d_obj(const LoadedMesh& mesh, const PieceSet& pieces);
+
+/// The pieces and cuts as report.json entries: {"pieces": [{"id", "region", "type",
+/// "triangles", "vertices", "cuts": [cut ids], "boundary_loops", "area", "notes"}],
+/// "cuts": [{"id", "region", "rule", "parameter", "pieces", "length"}], "cut_notes": [...]}.
+/// Lengths and areas in input units.
+nlohmann::ordered_json pieces_report(const LoadedMesh& mesh, const PieceSet& pieces);
+
+}  // namespace qc
