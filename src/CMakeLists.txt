@@ -3,6 +3,8 @@ add_library(quadcraft_core STATIC
   core/errors.cpp
   mesh/adjacency.cpp
   mesh/mesh_facts.cpp
+  mesh/triangle_grid.cpp
+  mesh/mesh_distance.cpp
   io/read_obj.cpp
   io/read_off.cpp
   io/read_stl.cpp

@@ -85,7 +85,7 @@ class LiftedCriteria : public CGAL::Delaunay_mesh_size_criteria_2<CDT> {
 }  // namespace
 
 DomainTriangulation triangulate_domain(const Domain& domain, const std::function<Vec3(const Vec2&)>& lift,
-                                       const RefineCriteria& criteria) {
+                                       const RefineCriteria& criteria, const ComponentFilter& filter) {
   CDT cdt;
   std::vector<CDT::Vertex_handle> handles;
   handles.reserve(domain.points.size());
@@ -146,13 +146,12 @@ DomainTriangulation triangulate_domain(const Domain& domain, const std::function
     }
     next.clear();
   }
-  // One seed per inside component (components are bounded by every constraint).
+  // One seed per meshed component (components are bounded by every constraint).
   std::vector<Point> seeds;
   std::set<CDT::Face_handle> seen;
   for (CDT::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if (seen.count(f) || parity[f] != 1) continue;
-    seeds.push_back(CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()));
-    std::vector<CDT::Face_handle> st{f};
+    if (seen.count(f)) continue;
+    std::vector<CDT::Face_handle> component{f}, st{f};
     seen.insert(f);
     while (!st.empty()) {
       CDT::Face_handle g = st.back();
@@ -162,8 +161,27 @@ DomainTriangulation triangulate_domain(const Domain& domain, const std::function
         if (cdt.is_infinite(h) || seen.count(h) || cdt.is_constrained({g, k})) continue;
         seen.insert(h);
         st.push_back(h);
+        component.push_back(h);
       }
     }
+    // Nesting by area majority (a component's faces all have the same parity unless crossing
+    // segments confused the walk).
+    double odd = 0, even = 0;
+    std::vector<std::pair<double, Point>> by_area;
+    for (CDT::Face_handle g : component) {
+      const double a = std::abs(CGAL::area(g->vertex(0)->point(), g->vertex(1)->point(), g->vertex(2)->point()));
+      (parity[g] == 1 ? odd : even) += a;
+      by_area.push_back({a, CGAL::centroid(g->vertex(0)->point(), g->vertex(1)->point(), g->vertex(2)->point())});
+    }
+    std::sort(by_area.begin(), by_area.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    const bool nesting = odd > even;
+    bool mesh_it = nesting;
+    if (filter) {
+      std::vector<Vec2> samples;
+      for (std::size_t i = 0; i < by_area.size() && i < 16; ++i) samples.push_back({by_area[i].second.x(), by_area[i].second.y()});
+      mesh_it = filter(samples, nesting);
+    }
+    if (mesh_it) seeds.push_back(by_area.front().second);
   }
   CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, LiftedCriteria> mesher(
       cdt, LiftedCriteria(criteria.shape_bound, criteria.max_edge, &lift));

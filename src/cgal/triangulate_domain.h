@@ -46,8 +46,13 @@ struct RefineCriteria {
 /// refinement), so every input segment is an edge of the output, and Steiner points lie
 /// strictly inside the meshed components. Crossing input segments are split at their crossing
 /// (the new vertex is a Steiner point).
+/// Decides whether a component of the unrefined triangulation (bounded by any segments) is
+/// meshed, from sample points inside it (centroids of its largest triangles) and its even–odd
+/// nesting by the boundary segments. Empty: the nesting decides.
+using ComponentFilter = std::function<bool(const std::vector<Vec2>& samples, bool odd_nesting)>;
+
 /// \param lift maps a plane point to the surface the size criterion is measured on
 DomainTriangulation triangulate_domain(const Domain& domain, const std::function<Vec3(const Vec2&)>& lift,
-                                       const RefineCriteria& criteria);
+                                       const RefineCriteria& criteria, const ComponentFilter& filter = {});
 
 }  // namespace qc::cgal

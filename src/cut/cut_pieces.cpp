@@ -12,7 +12,10 @@
 #include "core/errors.h"
 #include "cut/pieces.h"
 #include "cut/split_mesh.h"
+#include "mesh/triangle_grid.h"
 #include "quadric/chart.h"
+#include "quadric/fit.h"
+#include "quadric/moments.h"
 #include "quadric/project.h"
 
 namespace qc {
@@ -53,7 +56,8 @@ bool gets_level_cuts(QuadricType t) {
 /// A planar chart of a quadric: (u, v) ↔ plane point (s, t).
 struct PlaneChart {
   const CanonicalQuadric* q = nullptr;
-  enum Kind { plain, polar, exponential } kind = plain;
+  enum Kind { plain, polar, exponential, projected } kind = plain;
+  Vec3 o{}, e1{1, 0, 0}, e2{0, 1, 0};  // projected: the region's best plane
   double su = 1, sv = 1;             // plain: (s, t) = (su u, sv v)
   double vc = 0, L = 1, dir = 1;     // polar: g = L dir (v − vc)
   double R = 1, k = 1, vm = 0;       // exponential: g = R exp(k (v − vm))
@@ -67,9 +71,18 @@ struct PlaneChart {
   }
   Vec2 to_param(const Vec2& st) const {
     if (kind == plain) return {st[0] / su, st[1] / sv};
+    if (kind == projected) return to_uv(*q, lift(st));
     return {std::atan2(st[1], st[0]), v_of(std::hypot(st[0], st[1]))};
   }
-  Vec3 lift(const Vec2& st) const { return from_uv(*q, to_param(st)); }
+  Vec3 lift(const Vec2& st) const {
+    if (kind == projected) return project_to_quadric(*q, o + st[0] * e1 + st[1] * e2);
+    return from_uv(*q, to_param(st));
+  }
+  /// The plane point of a surface point.
+  Vec2 plane_of(const Vec3& p) const {
+    if (kind == projected) return {dot(p - o, e1), dot(p - o, e2)};
+    return to_plane(to_uv(*q, p));
+  }
 };
 
 /// Label of a domain boundary edge.
@@ -221,11 +234,12 @@ struct CutCandidate {
 };
 
 struct RegionCutter {
+  const TriangleGrid& grid;
   const Mesh& mesh;
   const Segmentation& seg;
   const SeamNetwork& net;
   const CutOptions& opt;
-  PieceSet& out;
+  PieceSet out;  // the current attempt's pieces (cut ids local to it)
 
   void note(int r, const std::string& s) { out.notes.push_back("region " + std::to_string(r) + ": " + s); }
 
@@ -276,10 +290,10 @@ struct RegionCutter {
     return 2 * mine > static_cast<int>(vertex_faces[bv].size());
   }
 
-  void cut_region(int r, const std::vector<std::vector<int>>& vertex_faces);
+  void cut_region(int r, const std::vector<std::vector<int>>& vertex_faces, bool projected);
 };
 
-void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex_faces) {
+void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex_faces, bool projected) {
   const CanonicalQuadric& q = net.surfaces[r];
   const Region& region = seg.regions[r];
   if (!has_chart(q.type)) {
@@ -289,7 +303,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   std::vector<Loop> loops = region_loops(r);
 
   // The region's middle in (u, v): from its faces' centroids on the surface.
-  const bool periodic = chart_info(q).periodic_u;
+  const bool periodic = !projected && chart_info(q).periodic_u;
   double su = 0, cu = 0, mv = 0, mu = 0;
   std::vector<double> region_v;
   for (int f : region.faces) {
@@ -333,6 +347,13 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
       if (poles.size() == 2 && poles_inside.size() == 1) poles_inside.clear();  // not a consistent topology
     }
     if (winding_loops > 2) note(r, "its boundary winds about the axis " + std::to_string(winding_loops) + " times");
+    if (winding_loops == 1 && poles_inside.empty()) {
+      // One loop about an axis with no pole inside: the surface does not close there, so the
+      // region is not a band or a cap of it: cut it in its best plane instead.
+      cut_region(r, vertex_faces, true);
+      note(r, "one boundary loop winds about the axis of a surface with no pole there: cut in its best plane");
+      return;
+    }
   }
 
   // The chart.
@@ -347,7 +368,16 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     }
   for (double v : region_v) v_lo = std::min(v_lo, v), v_hi = std::max(v_hi, v);
   for (double v : poles_inside) v_lo = std::min(v_lo, v), v_hi = std::max(v_hi, v);
-  if (!periodic) {
+  if (projected) {
+    Moments m;
+    for (int f : region.faces) {
+      const Tri& t = mesh.F[f];
+      m.add(triangle_moments(mesh.V[t[0]], mesh.V[t[1]], mesh.V[t[2]]));
+    }
+    const PlaneFit pf = fit_plane(m);
+    chart.kind = PlaneChart::projected;
+    chart.o = pf.point, chart.e1 = pf.axis_u, chart.e2 = pf.axis_v;
+  } else if (!periodic) {
     chart.kind = PlaneChart::plain;
     chart.su = std::max(speed[0], 1e-9);
     chart.sv = std::max(speed[1], 1e-9);
@@ -380,7 +410,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     std::vector<int> idx;
     for (const Vec3& p : L.points) {
       idx.push_back(static_cast<int>(dom.points.size()));
-      const Vec2 st = chart.to_plane(to_uv(q, p));
+      const Vec2 st = chart.plane_of(p);
       dom.points.push_back(st);
       pts.push_back(st);
       exact.push_back(p);
@@ -454,7 +484,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   const bool band = periodic && winding_loops == 2;
   const bool ellipsoid = q.type == QuadricType::ellipsoid;
   std::vector<double> levels;
-  if (gets_level_cuts(q.type)) {
+  if (gets_level_cuts(q.type) && !projected) {
     // H: the surface length of the v-line across the region's v range, at the middle u.
     double H = 0;
     Vec3 prev = from_uv(q, {mu, v_lo});
@@ -483,7 +513,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
       if (crossings(plane, c).empty() && inside(plane, c.front())) level_rings = true, inner_ring_g = std::min(inner_ring_g, chart.g(v));
     }
   std::vector<double> gore_u;
-  if (ellipsoid) {
+  if (ellipsoid && !projected) {
     const int n = std::max(1, static_cast<int>(std::lround(360.0 / opt.gore_angle)));
     for (int k = 0; k < n; ++k) gore_u.push_back(-kPi + 2 * kPi * k / n);
   }
@@ -722,7 +752,24 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   cgal::RefineCriteria crit;
   crit.max_edge = opt.edge_length;
   crit.shape_bound = opt.shape_bound;
-  const cgal::DomainTriangulation tri = cgal::triangulate_domain(dom, lift, crit);
+  // A domain that maps to far more surface than the region has is a broken chart: stop early.
+  crit.max_points = static_cast<std::size_t>(20 * region.area / (0.433 * opt.edge_length * opt.edge_length)) + 20000 +
+                    dom.points.size();
+  // Which components of the domain are the region: where the lifted surface lies over the
+  // region's own faces (robust to boundary loops that cross themselves in the chart, as
+  // fallback seams on organic models can).
+  const double near = std::max({0.03, 4 * region.max_face_error, 3 * opt.edge_length});
+  const cgal::ComponentFilter filter = [&](const std::vector<Vec2>& samples, bool nesting) {
+    int mine = 0, other = 0;
+    for (const Vec2& p : samples) {
+      double d = 0;
+      const int f = grid.nearest(chart.lift(p), near, d);
+      (f >= 0 && seg.face_region[f] == r ? mine : other) += 1;
+    }
+    // The nesting is right unless the loops cross themselves: overrule it only clearly.
+    return nesting ? 2 * mine >= other : mine > 2 * other;
+  };
+  const cgal::DomainTriangulation tri = cgal::triangulate_domain(dom, lift, crit, filter);
   if (tri.triangles.empty()) {
     note(r, "its domain has no area in the chart; region skipped");
     return;
@@ -917,8 +964,87 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
   std::vector<std::vector<int>> vertex_faces(mesh.V.size());
   for (std::size_t f = 0; f < mesh.F.size(); ++f)
     for (int v : mesh.F[f]) vertex_faces[v].push_back(static_cast<int>(f));
-  RegionCutter cutter{mesh, segmentation, network, options, out};
-  for (std::size_t r = 0; r < segmentation.regions.size(); ++r) cutter.cut_region(static_cast<int>(r), vertex_faces);
+  const TriangleGrid grid(mesh, 0.02);
+  RegionCutter cutter{grid, mesh, segmentation, network, options, {}};
+  for (std::size_t r = 0; r < segmentation.regions.size(); ++r) {
+    const Region& region = segmentation.regions[r];
+    // A chart is accepted when its pieces cover about the region's area, are disks, and are no
+    // more than the level cuts make.
+    // Slivers made where boundary loops cross themselves in the chart are dropped.
+    auto drop_slivers = [&](PieceSet& ps) {
+      std::vector<Piece> kept;
+      for (Piece& p : ps.pieces) {
+        double a = 0;
+        for (const Tri& t : p.mesh.F) a += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
+        if (a < 0.005 * region.area && p.mesh.F.size() < 50) continue;
+        kept.push_back(std::move(p));
+      }
+      if (kept.size() < ps.pieces.size()) {
+        ps.notes.push_back("region " + std::to_string(r) + ": " + std::to_string(ps.pieces.size() - kept.size()) +
+                           " sliver pieces dropped (its boundary crosses itself in the chart)");
+        // Piece ids in the cut records refer to the old list: rebuild them.
+        for (CutLine& c : ps.cuts) c.pieces = {-1, -1};
+        for (std::size_t i = 0; i < kept.size(); ++i)
+          for (const auto& loop : kept[i].boundary)
+            for (const PieceEdge& e : loop)
+              if (e.kind == EdgeKind::cut) ps.cuts[e.id].pieces[e.side] = static_cast<int>(i);
+      }
+      ps.pieces = std::move(kept);
+    };
+    auto area_ratio = [&](const PieceSet& ps) {
+      double area = 0;
+      for (const Piece& p : ps.pieces)
+        for (const Tri& t : p.mesh.F) area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
+      return std::isfinite(area) && area > 0 ? std::abs(std::log(area / region.area)) : kInf;
+    };
+    auto acceptable = [&](const PieceSet& ps) {
+      if (ps.pieces.empty()) return false;
+      double area = 0;
+      int levels = 0;
+      for (const CutLine& c : ps.cuts) levels += c.rule == "level";
+      for (const Piece& p : ps.pieces) {
+        if (!p.notes.empty()) return false;
+        for (const Tri& t : p.mesh.F) {
+          const double a = 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
+          if (!std::isfinite(a)) return false;
+          area += a;
+        }
+      }
+      return area >= 0.75 * region.area && area <= 1.33 * region.area &&
+             static_cast<int>(ps.pieces.size()) <= 1 + levels;
+    };
+    cutter.out = {};
+    cutter.cut_region(static_cast<int>(r), vertex_faces, false);
+    drop_slivers(cutter.out);
+    if (!acceptable(cutter.out)) {
+      PieceSet first = std::move(cutter.out);
+      cutter.out = {};
+      cutter.cut_region(static_cast<int>(r), vertex_faces, true);
+      drop_slivers(cutter.out);
+      if (acceptable(cutter.out) || area_ratio(cutter.out) < area_ratio(first)) {
+        cutter.note(static_cast<int>(r), std::string(acceptable(cutter.out) ? "" : "no chart fits it well; ") +
+                                             "cut in the projection onto its best plane, without the type's rule cuts");
+      } else {
+        cutter.out = std::move(first);
+        cutter.note(static_cast<int>(r), "its pieces do not match the region (area or topology); kept as they are");
+      }
+    }
+    // Merge with ids offset.
+    const int cut_base = static_cast<int>(out.cuts.size()), piece_base = static_cast<int>(out.pieces.size());
+    for (Piece& p : cutter.out.pieces) {
+      for (auto& loop : p.boundary)
+        for (PieceEdge& e : loop)
+          if (e.kind == EdgeKind::cut) e.id += cut_base;
+      for (int& c : p.cuts) c += cut_base;
+      out.pieces.push_back(std::move(p));
+    }
+    for (CutLine& c : cutter.out.cuts) {
+      for (int& p : c.pieces)
+        if (p >= 0) p += piece_base;
+      out.cuts.push_back(c);
+    }
+    for (std::string& n : cutter.out.notes) out.notes.push_back(std::move(n));
+  }
   return out;
 }
 

@@ -1,0 +1,16 @@
+#pragma once
+/// \file mesh_distance.h
+/// Sampled Hausdorff distances between triangle meshes.
+
+#include "mesh/mesh.h"
+
+namespace qc {
+
+/// One-sided Hausdorff distance from `from` to `to`: the largest distance from a sample of
+/// `from` to the nearest point of `to` (exact point–triangle distances). Samples: every vertex
+/// and a triangular lattice on every face with spacing at most `spacing`, so the result is
+/// at most spacing/√3 below the true distance (distance to a mesh is 1-Lipschitz). Units of the meshes. A sample farther
+/// than `max_distance` from `to` counts as max_distance (the search stops there).
+double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, double max_distance);
+
+}  // namespace qc
