@@ -27,6 +27,9 @@ add_library(quadcraft_core STATIC
   seams/seam_curves.cpp
   seams/marching.cpp
   seams/seams.cpp
+  unfold/method.cpp
+  unfold/piece.cpp
+  unfold/sparse_solver.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
   export/atomic_file.cpp
@@ -43,4 +46,17 @@ target_link_libraries(quadcraft_core
 get_target_property(_cgal_inc CGAL::CGAL INTERFACE_INCLUDE_DIRECTORIES)
 if(_cgal_inc)
   target_include_directories(quadcraft_core SYSTEM PRIVATE ${_cgal_inc})
+endif()
+
+# Sparse Cholesky for the unfolding methods: SuiteSparse CHOLMOD when present (Debian
+# libsuitesparse-dev), else Eigen's SimplicialLDLT. Only unfold/sparse_solver.cpp includes it.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  message(STATUS "unfold: sparse Cholesky by CHOLMOD (${CHOLMOD_LIBRARY})")
+  set_source_files_properties(unfold/sparse_solver.cpp PROPERTIES COMPILE_DEFINITIONS QC_HAVE_CHOLMOD)
+  target_include_directories(quadcraft_core SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(quadcraft_core PRIVATE ${CHOLMOD_LIBRARY})
+else()
+  message(STATUS "unfold: CHOLMOD not found, sparse Cholesky by Eigen::SimplicialLDLT")
 endif()

@@ -1,0 +1,129 @@
+#include "unfold/piece.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/errors.h"
+#include "mesh/adjacency.h"
+
+namespace qc::unfold_detail {
+
+DiskPiece make_disk_piece(const Mesh& mesh) {
+  const int nv = static_cast<int>(mesh.V.size());
+  const int nf = static_cast<int>(mesh.F.size());
+  if (nf == 0) throw SolverError("unfold: the piece has no faces");
+  for (const Tri& t : mesh.F)
+    for (int v : t)
+      if (v < 0 || v >= nv) throw SolverError("unfold: a face refers to a missing vertex");
+
+  const FaceAdjacency adj = build_face_adjacency(nv, mesh.F);
+  if (adj.bad_edges > 0 || adj.singular_vertices > 0)
+    throw SolverError("unfold: the piece is not a consistently oriented manifold (" +
+                      std::to_string(adj.bad_edges) + " bad edges, " +
+                      std::to_string(adj.singular_vertices) + " pinched vertices)");
+
+  for (int c : face_components(adj))
+    if (c != 0) throw SolverError("unfold: the piece has more than one connected component");
+
+  DiskPiece p;
+  p.vertex_count = nv;
+  std::vector<int> used(nv, 0);
+  for (const Tri& t : mesh.F)
+    for (int v : t) used[v] = 1;
+  for (int v = 0; v < nv; ++v)
+    if (!used[v]) throw SolverError("unfold: vertex " + std::to_string(v) + " is in no face");
+
+  // Border half-edges a -> b (face on the left). On a manifold piece each border vertex starts
+  // exactly one of them.
+  std::vector<int> next(nv, -1);
+  int border_edges = 0, first = -1;
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k)
+      if (adj.across[f][k] < 0) {
+        const int a = mesh.F[f][k], b = mesh.F[f][(k + 1) % 3];
+        if (next[a] >= 0) throw SolverError("unfold: a vertex starts two border edges");
+        next[a] = b;
+        ++border_edges;
+        if (first < 0) first = a;
+      }
+  if (border_edges < 3) throw SolverError("unfold: the piece has no boundary (it is closed)");
+  const long long edges = (3LL * nf + border_edges) / 2;
+  const long long euler = static_cast<long long>(nv) - edges + nf;
+  if (euler != 1)
+    throw SolverError("unfold: the piece is not a disk (Euler characteristic " +
+                      std::to_string(euler) + ")");
+  p.boundary_index.assign(nv, -1);
+  for (int v = first;;) {
+    p.boundary_index[v] = static_cast<int>(p.boundary.size());
+    p.boundary.push_back(v);
+    v = next[v];
+    if (v < 0) throw SolverError("unfold: the boundary does not close");
+    if (v == first) break;
+    if (p.boundary_index[v] >= 0) throw SolverError("unfold: the boundary loop is pinched");
+  }
+  if (static_cast<int>(p.boundary.size()) != border_edges)
+    throw SolverError("unfold: the piece has more than one boundary loop");
+
+  p.angle.resize(nf);
+  p.cot.resize(nf);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& o = mesh.V[mesh.F[f][k]];
+      const Vec3 a = mesh.V[mesh.F[f][(k + 1) % 3]] - o;
+      const Vec3 b = mesh.V[mesh.F[f][(k + 2) % 3]] - o;
+      const double s = norm(cross(a, b)), c = dot(a, b);
+      if (!(s > 0) || !std::isfinite(s) || !std::isfinite(c))
+        throw SolverError("unfold: face " + std::to_string(f) + " has zero area");
+      p.angle[f][k] = std::atan2(s, c);
+      p.cot[f][k] = c / s;
+    }
+  return p;
+}
+
+double boundary_length_3d(const Mesh& mesh, const DiskPiece& piece) {
+  const std::size_t n = piece.boundary.size();
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    sum += distance(mesh.V[piece.boundary[i]], mesh.V[piece.boundary[(i + 1) % n]]);
+  return sum;
+}
+
+double boundary_length_2d(const std::vector<Vec2>& uv, const DiskPiece& piece) {
+  const std::size_t n = piece.boundary.size();
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = uv[piece.boundary[i]];
+    const Vec2& b = uv[piece.boundary[(i + 1) % n]];
+    sum += std::hypot(b[0] - a[0], b[1] - a[1]);
+  }
+  return sum;
+}
+
+void scale_to_boundary_length(std::vector<Vec2>& uv, const Mesh& mesh, const DiskPiece& piece) {
+  const double l2 = boundary_length_2d(uv, piece);
+  if (!(l2 > 0) || !std::isfinite(l2)) throw SolverError("unfold: the map collapses the boundary");
+  const double s = boundary_length_3d(mesh, piece) / l2;
+  for (Vec2& p : uv) p = {s * p[0], s * p[1]};
+}
+
+void align_rigidly(std::vector<Vec2>& uv) {
+  if (uv.empty()) return;
+  double cx = 0, cy = 0;
+  for (const Vec2& p : uv) cx += p[0], cy += p[1];
+  cx /= static_cast<double>(uv.size());
+  cy /= static_cast<double>(uv.size());
+  double sxx = 0, syy = 0, sxy = 0;
+  for (const Vec2& p : uv) {
+    const double x = p[0] - cx, y = p[1] - cy;
+    sxx += x * x, syy += y * y, sxy += x * y;
+  }
+  // The principal axis is at angle θ = ½ atan2(2 sxy, sxx − syy); turn it onto x.
+  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  const double c = std::cos(theta), s = std::sin(theta);
+  for (Vec2& p : uv) {
+    const double x = p[0] - cx, y = p[1] - cy;
+    p = {c * x + s * y, -s * x + c * y};
+  }
+}
+
+}  // namespace qc::unfold_detail
