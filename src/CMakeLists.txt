@@ -30,6 +30,12 @@ add_library(quadcraft_core STATIC
   unfold/method.cpp
   unfold/piece.cpp
   unfold/sparse_solver.cpp
+  unfold/lscm.cpp
+  unfold/abf.cpp
+  unfold/bff.cpp
+  unfold/arap.cpp
+  unfold/measure.cpp
+  unfold/choose.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
   export/atomic_file.cpp

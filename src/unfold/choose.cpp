@@ -1,0 +1,113 @@
+#include "unfold/choose.h"
+
+#include <chrono>
+
+#include "core/errors.h"
+#include "unfold/lscm.h"
+
+namespace qc {
+
+namespace {
+
+struct Run {
+  std::vector<UnfoldCandidate> candidates;
+  std::vector<std::vector<Vec2>> maps;  ///< one per candidate (empty when it failed)
+};
+
+template <typename Method>
+void attempt(Run& run, const Mesh& mesh, UnfoldMethod m, Method&& method) {
+  UnfoldCandidate c;
+  c.method = m;
+  std::vector<Vec2> uv;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    uv = method();
+    c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    c.quality = measure_unfolding(mesh, uv);
+    c.ok = true;
+  } catch (const SolverError& e) {
+    c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    c.error = e.what();
+    uv.clear();
+  }
+  run.candidates.push_back(std::move(c));
+  run.maps.push_back(std::move(uv));
+}
+
+/// The three conformal maps, measured.
+Run conformal_candidates(const Mesh& mesh, const UnfoldOptions& o) {
+  Run run;
+  attempt(run, mesh, UnfoldMethod::lscm, [&] { return lscm(mesh); });
+  attempt(run, mesh, UnfoldMethod::abf, [&] { return abf_plus_plus(mesh, o.abf); });
+  attempt(run, mesh, UnfoldMethod::bff, [&] { return bff(mesh, o.bff); });
+  return run;
+}
+
+[[noreturn]] void all_failed(const Run& run) {
+  std::string why = "unfold: every method failed:";
+  for (const UnfoldCandidate& c : run.candidates)
+    why += std::string(" ") + to_string(c.method) + ": " + c.error + ";";
+  throw SolverError(why);
+}
+
+/// Adds the ARAP candidate started from the best conformal one.
+void add_arap(Run& run, const Mesh& mesh, const UnfoldOptions& o) {
+  const int start = pick_unfolding(run.candidates, o.boundary_tie);
+  if (start < 0) all_failed(run);
+  const std::vector<Vec2>& initial = run.maps[start];
+  attempt(run, mesh, UnfoldMethod::arap, [&] { return arap(mesh, initial, o.arap); });
+}
+
+}  // namespace
+
+int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double boundary_tie) {
+  bool any_valid = false;
+  for (const UnfoldCandidate& c : candidates) any_valid |= c.ok && c.quality.valid();
+  auto eligible = [&](const UnfoldCandidate& c) { return c.ok && (!any_valid || c.quality.valid()); };
+  double least = 0;
+  bool found = false;
+  for (const UnfoldCandidate& c : candidates)
+    if (eligible(c) && (!found || c.quality.boundary_error < least)) {
+      least = c.quality.boundary_error;
+      found = true;
+    }
+  if (!found) return -1;
+  int best = -1;
+  for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
+    const UnfoldCandidate& c = candidates[i];
+    if (!eligible(c) || !(c.quality.boundary_error <= least + boundary_tie)) continue;
+    if (best < 0 || c.quality.mean_stretch < candidates[best].quality.mean_stretch) best = i;
+  }
+  return best;
+}
+
+UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options) {
+  Run run = conformal_candidates(mesh, options);
+  add_arap(run, mesh, options);
+  const int best = pick_unfolding(run.candidates, options.boundary_tie);
+  if (best < 0) all_failed(run);
+  UnfoldChoice choice;
+  choice.method = run.candidates[best].method;
+  choice.quality = run.candidates[best].quality;
+  choice.uv = std::move(run.maps[best]);
+  choice.candidates = std::move(run.candidates);
+  return choice;
+}
+
+std::vector<Vec2> unfold(const Mesh& mesh, UnfoldMethod method, const UnfoldOptions& options) {
+  switch (method) {
+    case UnfoldMethod::lscm: return lscm(mesh);
+    case UnfoldMethod::abf: return abf_plus_plus(mesh, options.abf);
+    case UnfoldMethod::bff: return bff(mesh, options.bff);
+    case UnfoldMethod::arap: {
+      Run run = conformal_candidates(mesh, options);
+      add_arap(run, mesh, options);
+      if (!run.candidates.back().ok) throw SolverError(run.candidates.back().error);
+      return std::move(run.maps.back());
+    }
+    case UnfoldMethod::best: return choose_unfolding(mesh, options).uv;
+  }
+  throw InternalError("unfold: unknown method");
+}
+
+}  // namespace qc

@@ -1,0 +1,429 @@
+// Unfolding methods: isometric on developable pieces, exact boundary lengths for BFF, ABF++
+// better than LSCM on a gore, the measures against hand-computed values, the overlap detector.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "core/errors.h"
+#include "unfold/abf.h"
+#include "unfold/arap.h"
+#include "unfold/bff.h"
+#include "unfold/choose.h"
+#include "unfold/lscm.h"
+#include "unfold/measure.h"
+#include "unfold/method.h"
+
+namespace qc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+using Surface = std::function<Vec3(double, double)>;
+
+/// A (nu × nv)-quad grid over [0,1]² mapped by `f`, two triangles per quad, counter-clockwise
+/// in (s, t).
+Mesh grid_surface(int nu, int nv, const Surface& f) {
+  Mesh m;
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i) m.V.push_back(f(static_cast<double>(i) / nu, static_cast<double>(j) / nv));
+  auto id = [&](int i, int j) { return j * (nu + 1) + i; };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      m.F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+/// A disk of `rings` concentric rings (ring k has 6k vertices) around a centre vertex, mapped
+/// by `f(ρ, φ)` with ρ ∈ [0, 1] the ring radius and φ the angle. Well-shaped triangles.
+Mesh disk_surface(int rings, const Surface& f) {
+  Mesh m;
+  m.V.push_back(f(0, 0));
+  std::vector<int> first{0}, count{1};
+  for (int k = 1; k <= rings; ++k) {
+    first.push_back(static_cast<int>(m.V.size()));
+    count.push_back(6 * k);
+    for (int j = 0; j < 6 * k; ++j)
+      m.V.push_back(f(static_cast<double>(k) / rings, 2 * kPi * j / (6 * k)));
+  }
+  for (int k = 1; k <= rings; ++k) {
+    const int na = count[k - 1], nb = count[k];
+    auto a = [&](int i) { return first[k - 1] + i % na; };
+    auto b = [&](int j) { return first[k] + j % nb; };
+    int i = 0, j = 0;
+    while (i < na || j < nb) {
+      // Advance on the inner ring when its next vertex comes first by angle.
+      const bool inner = k > 1 && i < na && (j == nb || (i + 1) * nb < (j + 1) * na);
+      if (inner) {
+        m.F.push_back({a(i), b(j), a(i + 1)});
+        ++i;
+      } else {
+        m.F.push_back({a(i), b(j), b(j + 1)});
+        ++j;
+        if (k == 1) i = na;  // the centre is one vertex
+      }
+    }
+  }
+  return m;
+}
+
+/// A flat piece: a 2 × 1 rectangle with jittered inner vertices, turned and moved in space.
+Mesh plane_piece() {
+  Mesh m = grid_surface(20, 10, [](double s, double t) { return Vec3{2 * s, t, 0}; });
+  for (std::size_t v = 0; v < m.V.size(); ++v) {
+    const double x = m.V[v][0], y = m.V[v][1];
+    if (x <= 0 || x >= 2 || y <= 0 || y >= 1) continue;
+    // Deterministic jitter of up to 0.3 of a cell.
+    m.V[v][0] += 0.03 * std::sin(12.9898 * static_cast<double>(v));
+    m.V[v][1] += 0.03 * std::cos(78.233 * static_cast<double>(v));
+  }
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  for (Vec3& p : m.V) p = {c * p[0] - s * p[2] + 3, p[1] + 1, s * p[0] + c * p[2] - 2};
+  return m;
+}
+
+/// A cylinder of radius 1.5 cut open along a generator: 270° of it, height 2.
+Mesh cylinder_patch() {
+  return grid_surface(36, 12, [](double s, double t) {
+    const double a = 1.5 * kPi * s;
+    return Vec3{1.5 * std::cos(a), 1.5 * std::sin(a), 2 * t};
+  });
+}
+
+/// A cone of half-angle 30° between 0.5 and 2 from its apex along the generators, 270° of it.
+Mesh cone_patch() {
+  const double half = kPi / 6;
+  return grid_surface(36, 12, [&](double s, double t) {
+    const double a = 1.5 * kPi * s, r = 0.5 + 1.5 * t;
+    return Vec3{r * std::sin(half) * std::cos(a), r * std::sin(half) * std::sin(a), r * std::cos(half)};
+  });
+}
+
+/// The upper half of a sphere of radius 2 (boundary on the equator).
+Mesh hemisphere_cap() {
+  return disk_surface(16, [](double rho, double phi) {
+    const double th = 0.5 * kPi * rho;
+    return Vec3{2 * std::sin(th) * std::cos(phi), 2 * std::sin(th) * std::sin(phi), 2 * std::cos(th)};
+  });
+}
+
+/// A 30° lune of the ellipsoid with semi-axes (1, 0.7, 0.5) from 5° to 175° of polar angle.
+Mesh ellipsoid_gore() {
+  return grid_surface(8, 60, [](double s, double t) {
+    const double ph = kPi / 6 * s, th = kPi / 36 + (kPi - kPi / 18) * t;
+    return Vec3{std::sin(th) * std::cos(ph), 0.7 * std::sin(th) * std::sin(ph), 0.5 * std::cos(th)};
+  });
+}
+
+/// The saddle z = 0.4 (x² − y²) over the unit disk.
+Mesh saddle() {
+  return disk_surface(14, [](double rho, double phi) {
+    const double x = rho * std::cos(phi), y = rho * std::sin(phi);
+    return Vec3{x, y, 0.4 * (x * x - y * y)};
+  });
+}
+
+void expect_isometric(const Mesh& m, const std::vector<Vec2>& uv, const char* what) {
+  const UnfoldQuality q = measure_unfolding(m, uv);
+  EXPECT_LE(q.max_stretch, 1e-6) << what;
+  EXPECT_LE(q.max_boundary_error, 1e-6) << what;
+  EXPECT_EQ(q.flipped, 0) << what;
+  EXPECT_FALSE(q.overlap) << what;
+}
+
+TEST(UnfoldMethodNames, RoundTrip) {
+  for (UnfoldMethod m : all_unfold_methods()) {
+    const auto parsed = parse_unfold_method(to_string(m));
+    ASSERT_TRUE(parsed.has_value());
+    EXPECT_EQ(*parsed, m);
+  }
+  EXPECT_EQ(all_unfold_methods().size(), 5u);
+  EXPECT_STREQ(to_string(UnfoldMethod::abf), "abf");
+  EXPECT_FALSE(parse_unfold_method("ABF").has_value());
+  EXPECT_FALSE(parse_unfold_method("").has_value());
+}
+
+TEST(UnfoldMeasure, StretchedTriangleByHand) {
+  Mesh m;
+  m.V = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.F = {{0, 1, 2}};
+  // x stretched by 2, y squeezed to 1/2: σ = (2, ½).
+  const UnfoldQuality q = measure_unfolding(m, {{0, 0}, {2, 0}, {0, 0.5}});
+  EXPECT_NEAR(q.max_stretch, 1.0, 1e-14);  // max(2, 1/½) − 1
+  EXPECT_NEAR(q.mean_stretch, 1.0, 1e-14);
+  EXPECT_NEAR(q.mean_conformal, 3.0, 1e-14);  // σ1/σ2 − 1
+  EXPECT_NEAR(q.mean_area, 0.0, 1e-14);       // σ1σ2 = 1
+  EXPECT_NEAR(q.area_ratio, 1.0, 1e-14);
+  const double r2 = std::sqrt(2.0), d = std::sqrt(4.25);
+  EXPECT_NEAR(q.boundary_length_3d, 2 + r2, 1e-14);
+  EXPECT_NEAR(q.boundary_length_2d, 2.5 + d, 1e-14);
+  EXPECT_NEAR(q.boundary_error, (1 + (d - r2) + 0.5) / (2 + r2), 1e-14);
+  EXPECT_NEAR(q.max_boundary_error, 1.0, 1e-14);  // the edge of length 1 became 2
+  const double s = (2 + r2) / (2.5 + d);
+  EXPECT_NEAR(q.D, std::abs(2 * s - 1) + std::abs(d * s - r2) + std::abs(0.5 * s - 1), 1e-14);
+  EXPECT_NEAR(q.D_mean, (std::abs(2 * s - 1) + std::abs(d * s / r2 - 1) + std::abs(0.5 * s - 1)) / 3, 1e-14);
+  EXPECT_EQ(q.flipped, 0);
+  EXPECT_FALSE(q.overlap);
+  EXPECT_TRUE(q.valid());
+}
+
+TEST(UnfoldMeasure, ShearedAndFlippedTriangles) {
+  Mesh m;
+  m.V = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.F = {{0, 1, 2}};
+  // A shear [[1, 1], [0, 1]]: σ1 = golden ratio, σ2 = its inverse.
+  const double golden = (1 + std::sqrt(5.0)) / 2;
+  const UnfoldQuality sheared = measure_unfolding(m, {{0, 0}, {1, 0}, {1, 1}});
+  EXPECT_NEAR(sheared.max_stretch, golden - 1, 1e-14);
+  EXPECT_NEAR(sheared.mean_conformal, golden * golden - 1, 1e-13);
+  EXPECT_NEAR(sheared.area_ratio, 1.0, 1e-14);
+  // A mirror image is an isometry but flipped.
+  const UnfoldQuality mirrored = measure_unfolding(m, {{0, 0}, {0, 1}, {1, 0}});
+  EXPECT_NEAR(mirrored.max_stretch, 0.0, 1e-14);
+  EXPECT_EQ(mirrored.flipped, 1);
+  EXPECT_NEAR(mirrored.area_ratio, -1.0, 1e-14);
+  EXPECT_FALSE(mirrored.valid());
+}
+
+/// A straight strip of `n` quads, 3D, and a 2D map of it along the spiral r = 1 + bθ.
+std::pair<Mesh, std::vector<Vec2>> spiral_strip(double b, double turns, int n, double width) {
+  Mesh m;
+  std::vector<Vec2> uv;
+  for (int i = 0; i <= n; ++i) {
+    const double th = 2 * kPi * turns * i / n, r = 1 + b * th;
+    for (int side = 0; side < 2; ++side) {
+      const double rr = r + (side == 0 ? 0.5 : -0.5) * width;
+      uv.push_back({rr * std::cos(th), rr * std::sin(th)});
+      m.V.push_back({static_cast<double>(i) * 0.1, side * width, 0});
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const int a = 2 * i, c = 2 * i + 2;
+    // Side 1 is on the left of the strip in 3D; on the counter-clockwise spiral that is inside.
+    m.F.push_back({a, c, c + 1});
+    m.F.push_back({a, c + 1, a + 1});
+  }
+  return {m, uv};
+}
+
+TEST(UnfoldMeasure, OverlapDetectorFlagsSpiralStrip) {
+  // Turns 2πb = 0.31 apart, strip 0.4 wide: every turn covers part of the previous one.
+  auto [m, uv] = spiral_strip(0.05, 3, 600, 0.4);
+  const UnfoldQuality q = measure_unfolding(m, uv);
+  EXPECT_EQ(q.flipped, 0);
+  EXPECT_TRUE(q.overlap);
+  // The turns' outlines run side by side; they cross where the strip starts and ends.
+  EXPECT_GE(q.boundary_crossings, 2);
+  EXPECT_FALSE(q.valid());
+  // Turns 0.63 apart: clean.
+  auto [m2, uv2] = spiral_strip(0.1, 3, 600, 0.4);
+  const UnfoldQuality q2 = measure_unfolding(m2, uv2);
+  EXPECT_EQ(q2.flipped, 0);
+  EXPECT_FALSE(q2.overlap);
+  EXPECT_EQ(q2.boundary_crossings, 0);
+  EXPECT_TRUE(q2.valid());
+}
+
+TEST(UnfoldMeasure, PolygonCrossingsByHand) {
+  EXPECT_EQ(count_polygon_crossings({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), 0);
+  // A bow tie: its two long edges cross once.
+  EXPECT_EQ(count_polygon_crossings({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), 1);
+  // A spike that folds straight back along itself.
+  EXPECT_EQ(count_polygon_crossings({{0, 0}, {2, 0}, {1, 0}, {1, 1}}), 2);
+}
+
+TEST(UnfoldDisk, RejectsPiecesThatAreNotDisks) {
+  Mesh tetra;
+  tetra.V = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tetra.F = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  EXPECT_THROW(lscm(tetra), SolverError);
+  // An open cylinder has two boundary loops.
+  Mesh tube = grid_surface(12, 3, [](double s, double t) {
+    return Vec3{std::cos(2 * kPi * s), std::sin(2 * kPi * s), t};
+  });
+  // Weld the seam s = 1 onto s = 0.
+  for (Tri& f : tube.F)
+    for (int& v : f)
+      if (v % 13 == 12) v -= 12;
+  Mesh welded;
+  std::vector<int> remap(tube.V.size(), -1);
+  for (std::size_t v = 0; v < tube.V.size(); ++v)
+    if (v % 13 != 12) remap[v] = static_cast<int>(welded.V.size()), welded.V.push_back(tube.V[v]);
+  for (Tri f : tube.F) welded.F.push_back({remap[f[0]], remap[f[1]], remap[f[2]]});
+  EXPECT_THROW(bff(welded), SolverError);
+  EXPECT_THROW(measure_unfolding(welded, std::vector<Vec2>(welded.V.size())), SolverError);
+}
+
+TEST(UnfoldPlane, EveryMethodIsAnIsometry) {
+  const Mesh m = plane_piece();
+  expect_isometric(m, lscm(m), "lscm");
+  AbfReport r;
+  expect_isometric(m, abf_plus_plus(m, {}, &r), "abf");
+  EXPECT_TRUE(r.converged);
+  expect_isometric(m, bff(m), "bff");
+  expect_isometric(m, arap(m, lscm(m)), "arap");
+}
+
+TEST(UnfoldDevelopable, CylinderPatchUnrollsExactly) {
+  const Mesh m = cylinder_patch();
+  const std::vector<Vec2> uv = lscm(m);
+  expect_isometric(m, uv, "lscm");
+  expect_isometric(m, abf_plus_plus(m), "abf");
+  expect_isometric(m, bff(m), "bff");
+  expect_isometric(m, arap(m, uv), "arap");
+  // The unrolled patch is a rectangle: perimeter 2 (arc + height) at true size.
+  const UnfoldQuality q = measure_unfolding(m, uv);
+  const double chord_arc = 36 * 2 * 1.5 * std::sin(1.5 * kPi / 36 / 2);
+  EXPECT_NEAR(q.boundary_length_2d, 2 * (chord_arc + 2), 1e-9);
+  EXPECT_NEAR(q.area_ratio, 1.0, 1e-9);
+}
+
+TEST(UnfoldDevelopable, ConePatchUnrollsExactly) {
+  const Mesh m = cone_patch();
+  const std::vector<Vec2> uv = bff(m);
+  expect_isometric(m, uv, "bff");
+  expect_isometric(m, lscm(m), "lscm");
+  expect_isometric(m, abf_plus_plus(m), "abf");
+  expect_isometric(m, arap(m, uv), "arap");
+}
+
+TEST(UnfoldDevelopable, ArapFromADistortedStartFindsTheIsometry) {
+  // Start ARAP from a warped copy of the cylinder's grid coordinates (not an affine image of
+  // the unrolled patch, which a single global step would straighten).
+  const Mesh m = cylinder_patch();
+  std::vector<Vec2> start;
+  for (int j = 0; j <= 12; ++j)
+    for (int i = 0; i <= 36; ++i) {
+      const double s = i / 36.0, t = j / 12.0;
+      start.push_back({s + 0.15 * t * t, t + 0.1 * std::sin(3 * s)});
+    }
+  ArapOptions o;
+  o.max_iterations = 500;
+  o.relative_tolerance = 1e-14;
+  ArapReport r;
+  const std::vector<Vec2> uv = arap(m, start, o, &r);
+  EXPECT_GT(r.iterations, 1);
+  EXPECT_LT(r.energy, 1e-12 * r.initial_energy);
+  expect_isometric(m, uv, "arap from a grid");
+}
+
+void expect_exact_boundary(const Mesh& m, const char* what) {
+  const UnfoldQuality q = measure_unfolding(m, bff(m));
+  EXPECT_LE(q.max_boundary_error, 1e-6) << what;
+  EXPECT_LE(q.boundary_error, 1e-9) << what;
+  EXPECT_EQ(q.flipped, 0) << what;
+  EXPECT_FALSE(q.overlap) << what;
+  EXPECT_GT(q.mean_stretch, 1e-3) << what << ": a curved piece cannot flatten isometrically";
+}
+
+TEST(UnfoldBff, KeepsEveryBoundaryLengthOnCurvedPieces) {
+  expect_exact_boundary(hemisphere_cap(), "hemisphere");
+  expect_exact_boundary(ellipsoid_gore(), "gore");
+  expect_exact_boundary(saddle(), "saddle");
+}
+
+TEST(UnfoldBff, InteriorIsNearlyConformal) {
+  // The conformal distortion of BFF's map is small compared with its area change.
+  const Mesh m = hemisphere_cap();
+  const UnfoldQuality q = measure_unfolding(m, bff(m));
+  EXPECT_LT(q.mean_conformal, 0.05);
+  EXPECT_GT(q.mean_area, 0.2);  // a hemisphere onto a disk of the same rim: half the area
+  EXPECT_NEAR(q.area_ratio, 0.5, 0.02);
+}
+
+TEST(UnfoldAbf, BeatsLscmOnBoundaryDistortionOfAGore) {
+  const Mesh m = ellipsoid_gore();
+  AbfReport r;
+  const UnfoldQuality abf = measure_unfolding(m, abf_plus_plus(m, {}, &r));
+  const UnfoldQuality ls = measure_unfolding(m, lscm(m));
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.residual, 1e-9);
+  EXPECT_LE(r.iterations, 10);
+  EXPECT_LT(abf.D, 0.8 * ls.D);
+  EXPECT_LT(abf.D_mean, ls.D_mean);
+  EXPECT_EQ(abf.flipped, 0);
+  EXPECT_EQ(ls.flipped, 0);
+  EXPECT_FALSE(abf.overlap);
+  // Both are scaled to the 3D boundary length.
+  EXPECT_NEAR(abf.boundary_length_2d, abf.boundary_length_3d, 1e-9 * abf.boundary_length_3d);
+  EXPECT_NEAR(ls.boundary_length_2d, ls.boundary_length_3d, 1e-9 * ls.boundary_length_3d);
+}
+
+TEST(UnfoldAbf, NoFlipsOnCurvedPieces) {
+  for (const Mesh& m : {hemisphere_cap(), saddle()}) {
+    AbfReport r;
+    const UnfoldQuality q = measure_unfolding(m, abf_plus_plus(m, {}, &r));
+    EXPECT_TRUE(r.converged);
+    EXPECT_EQ(q.flipped, 0);
+    EXPECT_FALSE(q.overlap);
+  }
+}
+
+TEST(UnfoldArap, LowersStretchOfTheConformalStart) {
+  for (const Mesh& m : {hemisphere_cap(), ellipsoid_gore(), saddle()}) {
+    const std::vector<Vec2> start = lscm(m);
+    ArapReport r;
+    const UnfoldQuality a = measure_unfolding(m, arap(m, start, {}, &r));
+    const UnfoldQuality l = measure_unfolding(m, start);
+    EXPECT_LT(r.energy, r.initial_energy);
+    EXPECT_LE(r.iterations, ArapOptions{}.max_iterations);
+    EXPECT_LT(a.mean_stretch, l.mean_stretch);
+    EXPECT_EQ(a.flipped, 0);
+    EXPECT_FALSE(a.overlap);
+  }
+}
+
+TEST(UnfoldChoose, RunsEveryMethodAndPicksByTheRule) {
+  const Mesh m = ellipsoid_gore();
+  const UnfoldChoice c = choose_unfolding(m);
+  ASSERT_EQ(c.candidates.size(), 4u);
+  const UnfoldMethod order[] = {UnfoldMethod::lscm, UnfoldMethod::abf, UnfoldMethod::bff,
+                                UnfoldMethod::arap};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(c.candidates[i].method, order[i]);
+    EXPECT_TRUE(c.candidates[i].ok) << c.candidates[i].error;
+  }
+  // On a curved piece only BFF keeps the boundary: it wins.
+  EXPECT_EQ(c.method, UnfoldMethod::bff);
+  EXPECT_TRUE(c.quality.valid());
+  EXPECT_EQ(c.uv.size(), m.V.size());
+  EXPECT_EQ(measure_unfolding(m, c.uv).boundary_error, c.quality.boundary_error);
+  EXPECT_EQ(unfold(m, UnfoldMethod::best), c.uv);
+}
+
+TEST(UnfoldChoose, RuleOrder) {
+  auto cand = [](UnfoldMethod m, int flips, double boundary, double stretch) {
+    UnfoldCandidate c;
+    c.method = m;
+    c.ok = true;
+    c.quality.flipped = flips;
+    c.quality.boundary_error = boundary;
+    c.quality.mean_stretch = stretch;
+    return c;
+  };
+  // A flipped map loses even with the best boundary.
+  EXPECT_EQ(pick_unfolding({cand(UnfoldMethod::lscm, 0, 0.2, 0.1), cand(UnfoldMethod::bff, 3, 0.0, 0.1)}, 1e-4), 0);
+  // Smaller boundary error wins over smaller stretch...
+  EXPECT_EQ(pick_unfolding({cand(UnfoldMethod::arap, 0, 0.01, 0.01), cand(UnfoldMethod::bff, 0, 0.0, 0.1)}, 1e-4), 1);
+  // ...unless within the tie, where stretch decides.
+  EXPECT_EQ(pick_unfolding({cand(UnfoldMethod::arap, 0, 5e-5, 0.01), cand(UnfoldMethod::bff, 0, 0.0, 0.1)}, 1e-4), 0);
+  // All invalid: the same rule among them; failed runs never win.
+  UnfoldCandidate failed = cand(UnfoldMethod::abf, 0, 0, 0);
+  failed.ok = false;
+  EXPECT_EQ(pick_unfolding({failed, cand(UnfoldMethod::lscm, 2, 0.3, 0.2), cand(UnfoldMethod::bff, 1, 0.1, 0.5)}, 1e-4), 2);
+  EXPECT_EQ(pick_unfolding({failed}, 1e-4), -1);
+}
+
+TEST(UnfoldChoose, DevelopablePieceTiesOnBoundaryAndEveryMethodIsExact) {
+  const UnfoldChoice c = choose_unfolding(cone_patch());
+  for (const UnfoldCandidate& k : c.candidates) {
+    EXPECT_TRUE(k.ok);
+    EXPECT_LE(k.quality.max_stretch, 1e-6) << to_string(k.method);
+  }
+  EXPECT_LE(c.quality.max_stretch, 1e-6);
+}
+
+}  // namespace
+}  // namespace qc
