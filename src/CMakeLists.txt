@@ -54,15 +54,20 @@ if(_cgal_inc)
   target_include_directories(quadcraft_core SYSTEM PRIVATE ${_cgal_inc})
 endif()
 
-# Sparse Cholesky for the unfolding methods: SuiteSparse CHOLMOD when present (Debian
-# libsuitesparse-dev), else Eigen's SimplicialLDLT. Only unfold/sparse_solver.cpp includes it.
+# Sparse Cholesky for the unfolding methods (only unfold/sparse_solver.cpp sees it): SuiteSparse
+# CHOLMOD (Debian libsuitesparse-dev) when found, else Eigen's SimplicialLDLT. QC_UNFOLD_SOLVER=eigen
+# picks Eigen's even when CHOLMOD is there (docs/unfold.md compares the two).
+set(QC_UNFOLD_SOLVER "cholmod" CACHE STRING "Sparse Cholesky of the unfolding methods: cholmod or eigen")
+set_property(CACHE QC_UNFOLD_SOLVER PROPERTY STRINGS cholmod eigen)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 find_library(CHOLMOD_LIBRARY cholmod)
-if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+if(QC_UNFOLD_SOLVER STREQUAL "cholmod" AND CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
   message(STATUS "unfold: sparse Cholesky by CHOLMOD (${CHOLMOD_LIBRARY})")
   set_source_files_properties(unfold/sparse_solver.cpp PROPERTIES COMPILE_DEFINITIONS QC_HAVE_CHOLMOD)
   target_include_directories(quadcraft_core SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
   target_link_libraries(quadcraft_core PRIVATE ${CHOLMOD_LIBRARY})
-else()
+elseif(QC_UNFOLD_SOLVER STREQUAL "cholmod")
   message(STATUS "unfold: CHOLMOD not found, sparse Cholesky by Eigen::SimplicialLDLT")
+else()
+  message(STATUS "unfold: sparse Cholesky by Eigen::SimplicialLDLT (QC_UNFOLD_SOLVER=${QC_UNFOLD_SOLVER})")
 endif()

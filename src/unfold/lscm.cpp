@@ -46,7 +46,7 @@ std::vector<Vec2> conformal_map(const Mesh& mesh, const DiskPiece& piece,
   // (L_ij = −w_ij, w_ij = ½ Σ cot of the opposite angles) and B_ij = 1, B_ji = −1 for each
   // boundary edge i -> j, so that ½ uᵀ B v is the signed area enclosed by the boundary.
   Triplets t;
-  t.reserve(static_cast<std::size_t>(mesh.F.size()) * 12 + piece.boundary.size() * 2);
+  t.reserve(mesh.F.size() * 18 + piece.boundary.size() * 4);
   std::vector<double> rhs(static_cast<std::size_t>(2) * n, 0.0);
   // Adds a to L_C at (variable c of vertex i, variable e of vertex j), c, e ∈ {0 = u, 1 = v};
   // only called with the pair ordered so each symmetric entry is added once.

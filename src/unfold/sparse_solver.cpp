@@ -29,12 +29,13 @@ struct SpdSolver::Impl {
 
 SpdSolver::SpdSolver() : impl_(std::make_unique<Impl>()) {
 #ifdef QC_HAVE_CHOLMOD
-  // Let CHOLMOD pick simplicial or supernodal; one AMD ordering (no METIS trials, which cost
-  // more than they save on the planar-graph matrices of a flat piece).
+  // Simplicial LLᵀ: the supernodal path runs on BLAS, and with Debian's reference BLAS it was
+  // 1.5–2× slower on these matrices (docs/unfold.md). One AMD ordering: METIS or nested
+  // dissection cost 10–20× more to compute than they save in one factorisation of a flat piece.
+  impl_->solver.setMode(Eigen::CholmodSimplicialLLt);
   cholmod_common& c = impl_->solver.cholmod();
   c.nmethods = 1;
   c.method[0].ordering = CHOLMOD_AMD;
-  c.postorder = 1;
 #endif
 }
 
@@ -43,25 +44,41 @@ SpdSolver::~SpdSolver() = default;
 void SpdSolver::analyze(int n, const std::vector<int>& rows, const std::vector<int>& cols) {
   QC_CHECK(rows.size() == cols.size(), "one row and one column per entry");
   Impl& m = *impl_;
-  std::vector<Eigen::Triplet<double, int>> t;
-  t.reserve(rows.size());
-  for (std::size_t k = 0; k < rows.size(); ++k) {
+  const std::size_t count = rows.size();
+  // Compressed columns of the lower triangle, built directly: bucket the entries by column,
+  // sort each column's rows, merge repeats, and remember where every entry went.
+  std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
+  for (std::size_t k = 0; k < count; ++k) {
     const int r = std::max(rows[k], cols[k]), c = std::min(rows[k], cols[k]);
     QC_CHECK(c >= 0 && r < n, "entry inside the matrix");
-    t.emplace_back(r, c, 0.0);
+    ++start[c + 1];
   }
-  m.lower.resize(n, n);
-  m.lower.setFromTriplets(t.begin(), t.end());
-  m.lower.makeCompressed();
-  // Where each entry landed: its row within its column's sorted row indices.
-  m.slot.resize(rows.size());
-  const int* outer = m.lower.outerIndexPtr();
-  const int* inner = m.lower.innerIndexPtr();
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const int r = std::max(rows[k], cols[k]), c = std::min(rows[k], cols[k]);
-    const int* at = std::lower_bound(inner + outer[c], inner + outer[c + 1], r);
-    m.slot[k] = static_cast<int>(at - inner);
+  for (int c = 0; c < n; ++c) start[c + 1] += start[c];
+  std::vector<std::pair<int, int>> bucket(count);  // (row, entry) by column
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < count; ++k) {
+      const int r = std::max(rows[k], cols[k]), c = std::min(rows[k], cols[k]);
+      bucket[fill[c]++] = {r, static_cast<int>(k)};
+    }
   }
+  m.slot.resize(count);
+  std::vector<int> outer(static_cast<std::size_t>(n) + 1, 0), inner;
+  inner.reserve(count);
+  for (int c = 0; c < n; ++c) {
+    std::sort(bucket.begin() + start[c], bucket.begin() + start[c + 1]);
+    for (int s = start[c]; s < start[c + 1]; ++s) {
+      if (s == start[c] || bucket[s].first != bucket[s - 1].first)
+        inner.push_back(bucket[s].first);
+      m.slot[bucket[s].second] = static_cast<int>(inner.size()) - 1;
+    }
+    outer[c + 1] = static_cast<int>(inner.size());
+  }
+  m.lower = SparseMatrix(n, n);
+  m.lower.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), m.lower.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), m.lower.innerIndexPtr());
+  std::fill(m.lower.valuePtr(), m.lower.valuePtr() + inner.size(), 0.0);
   m.solver.analyzePattern(m.lower);
   if (m.solver.info() != Eigen::Success) throw SolverError("sparse solver: analysis failed");
   m.analyzed = true;
