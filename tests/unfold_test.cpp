@@ -339,7 +339,8 @@ TEST(UnfoldAbf, BeatsLscmOnBoundaryDistortionOfAGore) {
   const UnfoldQuality abf = measure_unfolding(m, abf_plus_plus(m, {}, &r));
   const UnfoldQuality ls = measure_unfolding(m, lscm(m));
   EXPECT_TRUE(r.converged);
-  EXPECT_LE(r.residual, 1e-9);
+  EXPECT_LE(r.residual, AbfOptions{}.tolerance);
+  EXPECT_LE(r.factorizations, r.iterations);
   EXPECT_LE(r.iterations, 10);
   EXPECT_LT(abf.D, 0.8 * ls.D);
   EXPECT_LT(abf.D_mean, ls.D_mean);

@@ -125,7 +125,16 @@ std::vector<Vec2> abf_plus_plus(const Mesh& mesh, const AbfOptions& options, Abf
   rep.residual = evaluate();
   std::vector<double> q(nc), y(nc), z(nc), d_alpha(nc), d_tri(nf), mu(nf), inv_sum(nf);
   std::vector<double> rhs(static_cast<std::size_t>(2) * ni);
+  // The reduced matrix changes little once the angles are close: after a step with a fresh
+  // factorisation the next one reuses it (a simplified Newton step), and reuse goes on while
+  // each such step cuts the residual by at least `kReuseContraction`; otherwise the next step
+  // factorises anew.
+  constexpr double kReuseContraction = 0.25;
+  double contraction = 1;
+  bool fresh = false;  // the last step had its own factorisation
   while (rep.residual > options.tolerance && rep.iterations < options.max_iterations) {
+    const bool refactor = rep.factorizations == 0 || (!fresh && contraction > kReuseContraction);
+    fresh = refactor;
     // KKT step: [Λ J1ᵀ J2ᵀ; J1 0 0; J2 0 0] (δα, δλ1, δλ2) = (−∇L, −C_tri, −C_vert).
     // δα = Λ⁻¹(b1 − J1ᵀδλ1 − J2ᵀδλ2); Λ* = J1Λ⁻¹J1ᵀ is diagonal (per triangle). What remains
     // is (J2 P J2ᵀ) δλ2 = J2 y − b3 with P = Λ⁻¹ − Λ⁻¹J1ᵀΛ*⁻¹J1Λ⁻¹, block diagonal per triangle.
@@ -158,6 +167,8 @@ std::vector<Vec2> abf_plus_plus(const Mesh& mesh, const AbfOptions& options, Abf
         ad[a] = A[a][0] * dinv[0] + A[a][1] * dinv[1] + A[a][2] * dinv[2];
         if (r[a] >= 0) rhs[r[a]] += A[a][0] * y[3 * f] + A[a][1] * y[3 * f + 1] + A[a][2] * y[3 * f + 2];
       }
+      if (!refactor) continue;
+      if (!refactor) continue;
       for (int a = 0; a < 6; ++a)
         for (int b = 0; b <= a; ++b)
           if (r[a] >= 0 && r[b] >= 0)
@@ -166,7 +177,10 @@ std::vector<Vec2> abf_plus_plus(const Mesh& mesh, const AbfOptions& options, Abf
     }
     if (ni > 0) {
       for (std::size_t i = 0; i < rhs.size(); ++i) rhs[i] += c_vert[i];  // − b3
-      solver.factorize(values);
+      if (refactor) {
+        solver.factorize(values);
+        ++rep.factorizations;
+      }
       solver.solve(rhs);
     }
     // Back substitution: z = Λ⁻¹ J2ᵀ δλ2, δλ1 = Λ*⁻¹(J1(q − z) − b2), δα = q − Λ⁻¹J1ᵀδλ1 − z.
@@ -205,13 +219,27 @@ std::vector<Vec2> abf_plus_plus(const Mesh& mesh, const AbfOptions& options, Abf
     for (int f = 0; f < nf; ++f) lam_tri[f] += tau * d_tri[f];
     for (std::size_t i = 0; i < lam_vert.size(); ++i) lam_vert[i] += tau * rhs[i];
     ++rep.iterations;
+    const double before = rep.residual;
     rep.residual = evaluate();
+    contraction = rep.residual / before;
     if (!std::isfinite(rep.residual)) throw SolverError("abf: Newton's method diverged");
   }
   rep.converged = rep.residual <= options.tolerance;
 
+  // Lay out real triangles: each triangle's angles moved to sum to π exactly, by the change of
+  // least weighted norm (a no-op to the tolerance once converged). A layout system built from
+  // angles that do not form triangles need not be positive definite.
   std::vector<std::array<double, 3>> cot3(nf);
-  for (int f = 0; f < nf; ++f) cot3[f] = {cot[3 * f], cot[3 * f + 1], cot[3 * f + 2]};
+  for (int f = 0; f < nf; ++f) {
+    const double b2 = beta[3 * f] * beta[3 * f] + beta[3 * f + 1] * beta[3 * f + 1] +
+                      beta[3 * f + 2] * beta[3 * f + 2];
+    for (int k = 0; k < 3; ++k) {
+      const int c = 3 * f + k;
+      const double a = alpha[c] - c_tri[f] * beta[c] * beta[c] / b2;
+      if (!(a > 0 && a < kPi)) throw SolverError("abf: an angle left (0, π)");
+      cot3[f][k] = 1.0 / std::tan(a);
+    }
+  }
   std::vector<Vec2> uv = unfold_detail::conformal_map(mesh, piece, cot3);
   unfold_detail::scale_to_boundary_length(uv, mesh, piece);
   unfold_detail::align_rigidly(uv);
