@@ -1,9 +1,12 @@
 find_package(benchmark REQUIRED)
-add_executable(quadcraft_bench io_bench.cpp quadric_bench.cpp segment_bench.cpp cgal_vsa.cpp)
+add_executable(quadcraft_bench io_bench.cpp quadric_bench.cpp segment_bench.cpp cgal_vsa.cpp
+               unfold_bench.cpp cgal_param.cpp)
 target_link_libraries(quadcraft_bench PRIVATE quadcraft_core benchmark::benchmark assimp::assimp
-                      CGAL::CGAL qc_warnings)
+                      CGAL::CGAL Eigen3::Eigen qc_warnings)
 target_compile_definitions(quadcraft_bench PRIVATE QC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 get_target_property(_cgal_inc CGAL::CGAL INTERFACE_INCLUDE_DIRECTORIES)
 if(_cgal_inc)
   target_include_directories(quadcraft_bench SYSTEM PRIVATE ${_cgal_inc})
 endif()
+# CGAL's parameterisation solves with Eigen.
+set_source_files_properties(cgal_param.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
