@@ -11,6 +11,7 @@ add_executable(quadcraft_tests
   quadric_test.cpp
   segment_test.cpp
   seams_test.cpp
+  cut_test.cpp
   unfold_test.cpp
 )
 target_link_libraries(quadcraft_tests PRIVATE quadcraft_core GTest::gtest assimp::assimp nlohmann_json::nlohmann_json qc_warnings)

@@ -550,8 +550,8 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
 
   // Clip the candidates to the domain and add them as constraints.
   struct CutPath {
-    int cut = -1;
-    std::vector<int> points;  // domain point indices, in the cut's direction
+    std::vector<int> points;    // domain point indices, in the cut's direction
+    std::vector<int> edge_cut;  // cut id of each edge points[i] → points[i + 1]
   };
   std::vector<CutPath> paths;
   std::set<int> used_ends;
@@ -626,7 +626,12 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
         if (!kept.empty() && x - kept.back() < 0.25 * step && level_point) kept.back() = x;
         else kept.push_back(x);
       }
-      for (double x : kept) path.points.push_back(add_point(cand.at(x)));
+      std::set<int> level_points;  // where a band cut crosses level rings: its records split there
+      for (double x : kept) {
+        path.points.push_back(add_point(cand.at(x)));
+        for (double v : levels)
+          if (cand.is_ray && cand.rule == "band" && x == chart.g(v) - cand.g0) level_points.insert(path.points.back());
+      }
       if (end) {
         const int e = snap(*end);
         if (used_ends.count(e) || (start && e == path.points.front())) {
@@ -644,14 +649,19 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
       cl.region = r;
       cl.rule = cand.rule;
       cl.parameter = cand.parameter;
-      cl.length = len3d;
-      path.cut = static_cast<int>(out.cuts.size());
-      out.cuts.push_back(cl);
+      int current = -1;
       for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
+        if (current < 0 || level_points.count(path.points[i])) {
+          current = static_cast<int>(out.cuts.size());
+          out.cuts.push_back(cl);
+        }
+        path.edge_cut.push_back(current);
+        out.cuts[current].length += distance(chart.lift(dom.points[path.points[i]]), chart.lift(dom.points[path.points[i + 1]]));
         if (path.points[i] == path.points[i + 1]) continue;
         dom.segments.push_back({path.points[i], path.points[i + 1]});
         dom.is_boundary.push_back(0);
       }
+      (void)len3d;
       paths.push_back(std::move(path));
     }
   }
@@ -728,7 +738,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
         cl.rule = "disk";
         std::vector<Vec2> seg{a, b};
         cl.length = surface_length(chart, seg, 0, pr.d);
-        path.cut = static_cast<int>(out.cuts.size());
+        path.edge_cut.assign(path.points.size() - 1, static_cast<int>(out.cuts.size()));
         out.cuts.push_back(cl);
         for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
           dom.segments.push_back({path.points[i], path.points[i + 1]});
@@ -798,7 +808,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     for (std::size_t i = 0; i + 1 < p.points.size(); ++i) {
       const int a = vid(p.points[i]), b = vid(p.points[i + 1]);
       if (a == b) continue;
-      cut_edge[{std::min(a, b), std::max(a, b)}] = {p.cut, a < b};
+      cut_edge[{std::min(a, b), std::max(a, b)}] = {p.edge_cut[i], a < b};
     }
 
   // Orientation: the lifted triangles must face like the region's mesh faces.

@@ -1,0 +1,269 @@
+// Pieces: every region cut by the thesis's rules into disks that lie on their quadrics and whose
+// seam edges match their neighbours' exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include "cut/pieces.h"
+#include "fixtures.h"
+#include "io/read_mesh.h"
+#include "mesh/mesh_distance.h"
+#include "mesh/mesh_facts.h"
+#include "quadric/moments.h"
+#include "quadric/project.h"
+#include "seams/seams.h"
+#include "segment/segmentation.h"
+
+namespace qc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct CutRun {
+  Mesh mesh;  // normalised
+  Normalization norm;
+  Segmentation seg;
+  SeamNetwork net;
+  PieceSet pieces;
+};
+
+CutRun run_pipeline(Mesh mesh, const CutOptions& options = {}, int proxies = 0) {
+  CutRun r;
+  r.norm = normalize_mesh(mesh);
+  r.mesh = std::move(mesh);
+  const MeshFacts facts = compute_mesh_facts(r.mesh);
+  const auto moments = face_moments(r.mesh);
+  SegmentOptions so;
+  so.proxies = proxies;
+  r.seg = segment_quadrics(r.mesh, facts, moments, so);
+  r.net = compute_seams(r.mesh, facts, moments, r.seg);
+  r.pieces = cut_pieces(r.mesh, r.seg, r.net, options);
+  return r;
+}
+
+CutRun run_file(const std::string& path, const CutOptions& options = {}) {
+  LoadedMesh lm = read_mesh(path);
+  CutRun r;
+  r.norm = lm.normalization;
+  r.mesh = lm.mesh;
+  const MeshFacts facts = compute_mesh_facts(r.mesh);
+  const auto moments = face_moments(r.mesh);
+  r.seg = segment_quadrics(r.mesh, facts, moments, SegmentOptions{});
+  r.net = compute_seams(r.mesh, facts, moments, r.seg);
+  r.pieces = cut_pieces(r.mesh, r.seg, r.net, options);
+  return r;
+}
+
+/// χ = V − E + F and the number of boundary loops, counted from the triangles alone.
+void expect_disk(const Piece& p, const std::string& what) {
+  std::set<std::pair<int, int>> directed;
+  for (const Tri& t : p.mesh.F)
+    for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
+  std::map<int, int> next;
+  long long boundary = 0;
+  for (const auto& [a, b] : directed)
+    if (!directed.count({b, a})) ++boundary, next[a] = b;
+  const long long E = (3 * static_cast<long long>(p.mesh.F.size()) + boundary) / 2;
+  const long long chi = static_cast<long long>(p.mesh.V.size()) - E + static_cast<long long>(p.mesh.F.size());
+  EXPECT_EQ(chi, 1) << what;
+  // One loop: following `next` from any boundary vertex visits every boundary edge.
+  ASSERT_FALSE(next.empty()) << what;
+  int v = next.begin()->first;
+  long long steps = 0;
+  do {
+    v = next[v];
+    ++steps;
+  } while (v != next.begin()->first && steps <= boundary);
+  EXPECT_EQ(steps, boundary) << what;
+  EXPECT_EQ(p.boundary.size(), 1u) << what;
+  EXPECT_TRUE(p.notes.empty()) << what;
+}
+
+/// Every vertex not on a seam lies on the piece's quadric; seam vertices are the seam's points.
+void expect_on_quadrics(const CutRun& r, double tol, const std::string& what) {
+  for (const Piece& p : r.pieces.pieces) {
+    std::set<int> on_seam;
+    for (const auto& loop : p.boundary)
+      for (const PieceEdge& e : loop)
+        if (e.kind != EdgeKind::cut) on_seam.insert(e.from), on_seam.insert(e.to);
+    double worst = 0;
+    for (std::size_t i = 0; i < p.mesh.V.size(); ++i) {
+      const double d = distance(p.mesh.V[i], project_to_quadric(p.surface, p.mesh.V[i]));
+      if (!on_seam.count(static_cast<int>(i))) worst = std::max(worst, d);
+    }
+    EXPECT_LE(worst, tol) << what << " piece of region " << p.region;
+  }
+}
+
+/// Both sides of every seam between two regions have the very same vertex positions.
+void expect_matching_seams(const CutRun& r, const std::string& what) {
+  std::map<int, std::array<std::multiset<Vec3>, 2>> sides;
+  for (const Piece& p : r.pieces.pieces)
+    for (const auto& loop : p.boundary)
+      for (const PieceEdge& e : loop)
+        if (e.kind == EdgeKind::seam) {
+          sides[e.id][e.side].insert(p.mesh.V[e.from]);
+          sides[e.id][e.side].insert(p.mesh.V[e.to]);
+        }
+  int seams = 0;
+  for (const Seam& s : r.net.graph.seams) seams += s.regions[1] >= 0;
+  EXPECT_EQ(static_cast<int>(sides.size()), seams) << what;
+  for (const auto& [id, two] : sides) {
+    EXPECT_FALSE(two[0].empty()) << what << " seam " << id;
+    EXPECT_EQ(two[0], two[1]) << what << " seam " << id;
+  }
+}
+
+int count_rule(const PieceSet& ps, const std::string& rule) {
+  int n = 0;
+  for (const CutLine& c : ps.cuts) n += c.rule == rule;
+  return n;
+}
+
+TEST(Cut, EllipsoidBecomesOnePieceWithTwelveJoinedGores) {
+  Mesh m = test::uv_sphere(1.0, 60, 120);
+  for (Vec3& v : m.V) v = {3 * v[0], 2 * v[1], 1.4 * v[2]};
+  const CutRun r = run_pipeline(m);
+  ASSERT_EQ(r.seg.regions.size(), 1u);
+  ASSERT_EQ(r.pieces.pieces.size(), 1u);
+  EXPECT_EQ(r.pieces.pieces[0].surface.type, QuadricType::ellipsoid);
+  EXPECT_EQ(count_rule(r.pieces, "gore"), 12);
+  EXPECT_EQ(r.pieces.cuts.size(), 12u);
+  for (const CutLine& c : r.pieces.cuts) EXPECT_EQ(c.pieces, (std::array<int, 2>{0, 0}));
+  expect_disk(r.pieces.pieces[0], "ellipsoid");
+  expect_on_quadrics(r, 1e-9, "ellipsoid");
+  // The gores are 30° apart and the bridge keeps 10 % of each meridian.
+  std::set<double> us;
+  for (const CutLine& c : r.pieces.cuts) us.insert(std::round(c.parameter * 180 / kPi));
+  EXPECT_EQ(us, (std::set<double>{-180, -150, -120, -90, -60, -30, 0, 30, 60, 90, 120, 150}));
+}
+
+TEST(Cut, CylinderBandGetsExactlyOneCut) {
+  const CutRun r = run_pipeline(test::open_cylinder(1.0, 3.0, 30, 96));
+  ASSERT_EQ(r.seg.regions.size(), 1u);
+  ASSERT_EQ(r.pieces.pieces.size(), 1u);
+  EXPECT_EQ(r.pieces.pieces[0].surface.type, QuadricType::elliptic_cylinder);
+  ASSERT_EQ(r.pieces.cuts.size(), 1u);
+  EXPECT_EQ(r.pieces.cuts[0].rule, "band");
+  EXPECT_EQ(r.pieces.cuts[0].pieces, (std::array<int, 2>{0, 0}));
+  // The shortest ruling: the band's height.
+  // (Its ends snap to the nearest seam points of the two border loops: a small kink.)
+  EXPECT_NEAR(r.norm.length_to_input(r.pieces.cuts[0].length), 3.0, 0.01);
+  expect_disk(r.pieces.pieces[0], "cylinder");
+  expect_on_quadrics(r, 1e-9, "cylinder");
+  // Both border loops are mesh border: every non-cut boundary edge says so.
+  for (const PieceEdge& e : r.pieces.pieces[0].boundary[0]) EXPECT_NE(e.kind, EdgeKind::seam);
+}
+
+TEST(Cut, HyperboloidBandGetsNHLevelCuts) {
+  // x² + y² − z²/c² = 1 for |z| ≤ 2, c = 1.5: an open band.
+  const double c = 1.5;
+  Mesh m;
+  const int rings = 60, seg = 120;
+  for (int i = 0; i <= rings; ++i) {
+    const double z = -2 + 4.0 * i / rings, rho = std::sqrt(1 + z * z / (c * c));
+    for (int j = 0; j < seg; ++j) m.V.push_back({rho * std::cos(2 * kPi * j / seg), rho * std::sin(2 * kPi * j / seg), z});
+  }
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < seg; ++j) {
+      const int a = i * seg + j, b = i * seg + (j + 1) % seg, d = (i + 1) * seg + j, e = (i + 1) * seg + (j + 1) % seg;
+      m.F.push_back({a, b, e});
+      m.F.push_back({a, e, d});
+    }
+  // H: the meridian's length from z = −2 to 2, in normalised units.
+  double H = 0;
+  for (int i = 0; i < 4000; ++i) {
+    auto rho = [&](double z) { return std::sqrt(1 + z * z / (c * c)); };
+    const double z0 = -2 + 4.0 * i / 4000, z1 = -2 + 4.0 * (i + 1) / 4000;
+    H += std::hypot(z1 - z0, rho(z1) - rho(z0));
+  }
+  Mesh probe = m;
+  const double diag_scale = normalize_mesh(probe).scale;
+  H *= diag_scale;
+  CutOptions o;
+  o.min_vspacing = H / 2.5;  // N_H = 2: the largest integer with δ_vs · N_H < H
+  const CutRun r = run_pipeline(m, o);
+  ASSERT_EQ(r.seg.regions.size(), 1u);
+  EXPECT_EQ(r.net.surfaces[0].type, QuadricType::hyperboloid1);
+  EXPECT_EQ(count_rule(r.pieces, "level"), 2);
+  // Two level cuts make three rings, each opened by the band cut.
+  ASSERT_EQ(r.pieces.pieces.size(), 3u);
+  EXPECT_EQ(count_rule(r.pieces, "band"), 3);
+  for (const Piece& p : r.pieces.pieces) expect_disk(p, "hyperboloid ring");
+  expect_on_quadrics(r, 1e-9, "hyperboloid");
+  // Three rings evenly spaced in v = asinh(z / c).
+  for (const Piece& p : r.pieces.pieces) {
+    double lo = 1e9, hi = -1e9;
+    for (const Vec3& v : p.mesh.V) lo = std::min(lo, r.norm.to_input(v)[2]), hi = std::max(hi, r.norm.to_input(v)[2]);
+    EXPECT_NEAR(std::asinh(hi / c) - std::asinh(lo / c), 2 * std::asinh(2 / c) / 3, 0.02);
+  }
+}
+
+TEST(Cut, SmallerGoreAngleMakesMoreGores) {
+  const CutRun r = run_pipeline(test::uv_sphere(1.0, 40, 80), [] {
+    CutOptions o;
+    o.gore_angle = 45;
+    return o;
+  }());
+  ASSERT_EQ(r.pieces.pieces.size(), 1u);
+  EXPECT_EQ(count_rule(r.pieces, "gore"), 8);
+  expect_disk(r.pieces.pieces[0], "sphere");
+}
+
+TEST(Cut, BundledCsgModelsGiveDisksOnTheirQuadricsWithMatchingSeams) {
+  for (const char* name : {"pawn.stl", "tower.stl", "bottle.stl", "rocket.stl"}) {
+    const CutRun r = run_file(std::string(QC_EXAMPLES_DIR) + "/" + name);
+    ASSERT_FALSE(r.pieces.pieces.empty()) << name;
+    for (const Piece& p : r.pieces.pieces) expect_disk(p, name);
+    expect_on_quadrics(r, 1e-9, name);
+    expect_matching_seams(r, name);
+    // Cut edges: both sides of every cut are found on the pieces, and have equal length.
+    std::map<int, std::array<double, 2>> len;
+    for (const Piece& p : r.pieces.pieces)
+      for (const PieceEdge& e : p.boundary[0])
+        if (e.kind == EdgeKind::cut) len[e.id][e.side] += distance(p.mesh.V[e.from], p.mesh.V[e.to]);
+    EXPECT_EQ(len.size(), r.pieces.cuts.size()) << name;
+    for (const auto& [id, l] : len) EXPECT_NEAR(l[0], l[1], 1e-12) << name << " cut " << id;
+  }
+}
+
+TEST(Cut, SharedCsgModelsAreCoveredWithin1PercentOfTheDiagonal) {
+  const std::filesystem::path dir = std::filesystem::path(QC_SHARED_MESHES_DIR) / "scad";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no shared mesh folder";
+  for (const char* name : {"capsule.stl", "capsule_csg.stl", "ellipsoid.stl", "snowman.stl", "tower.stl", "pawn.stl"}) {
+    const CutRun r = run_file((dir / name).string());
+    Mesh all;
+    for (const Piece& p : r.pieces.pieces) {
+      const int base = static_cast<int>(all.V.size());
+      all.V.insert(all.V.end(), p.mesh.V.begin(), p.mesh.V.end());
+      for (const Tri& t : p.mesh.F) all.F.push_back({t[0] + base, t[1] + base, t[2] + base});
+      expect_disk(p, name);
+    }
+    expect_matching_seams(r, name);
+    const double h = std::max(sampled_hausdorff(all, r.mesh, 0.004, 0.1), sampled_hausdorff(r.mesh, all, 0.004, 0.1));
+    EXPECT_LE(h, 0.01) << name;  // the mesh is normalised: diagonal 1
+  }
+}
+
+TEST(MeshDistance, SampledHausdorffOfTwoParallelSquares) {
+  Mesh a, b;
+  a.V = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  a.F = {{0, 1, 2}, {0, 2, 3}};
+  b = a;
+  for (Vec3& v : b.V) v[2] = 0.25;
+  EXPECT_NEAR(sampled_hausdorff(a, b, 0.1, 1.0), 0.25, 1e-12);
+  // A smaller square inside: from the big one the farthest point is a corner.
+  Mesh c;
+  c.V = {{0.25, 0.25, 0}, {0.75, 0.25, 0}, {0.75, 0.75, 0}, {0.25, 0.75, 0}};
+  c.F = {{0, 1, 2}, {0, 2, 3}};
+  EXPECT_NEAR(sampled_hausdorff(a, c, 0.05, 1.0), std::sqrt(2 * 0.25 * 0.25), 1e-12);
+  EXPECT_NEAR(sampled_hausdorff(c, a, 0.05, 1.0), 0.0, 1e-12);
+  EXPECT_NEAR(sampled_hausdorff(a, b, 0.1, 0.1), 0.1, 1e-12);  // capped at the search radius
+}
+
+}  // namespace
+}  // namespace qc
