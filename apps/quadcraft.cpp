@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <new>
@@ -29,6 +30,7 @@
 
 #include "mesh/mesh_distance.h"
 #include "cut/pieces.h"
+#include "unfold/flatten_pieces.h"
 #include "seams/seams.h"
 #include "segment/segmentation.h"
 
@@ -218,6 +220,72 @@ void add_cut_options(CLI::App* cmd, qc::CutOptions& o) {
       ->check(CLI::Range(1e-4, 0.5));
 }
 
+// ------------------------------------------------------------------ unfold
+struct UnfoldArgs {
+  CutArgs cut;
+  std::string method = "best";
+  double size_mm = 150;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+int run_unfold(UnfoldArgs& a) {
+  SegmentArgs& sa = a.cut.seams.segment;
+  nlohmann::ordered_json timings;
+  auto t0 = std::chrono::steady_clock::now();
+  const Segmented s = run_segmentation(sa);
+  timings["load_and_segment"] = seconds_since(t0);
+  auto t1 = std::chrono::steady_clock::now();
+  const qc::SeamNetwork net = qc::compute_seams(s.mesh.mesh, s.facts, s.moments, s.segmentation, a.cut.seams.options);
+  timings["seams"] = seconds_since(t1);
+  t1 = std::chrono::steady_clock::now();
+  const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.cut.options);
+  timings["cut"] = seconds_since(t1);
+  t1 = std::chrono::steady_clock::now();
+  qc::FlattenOptions fo;
+  fo.method = *qc::parse_unfold_method(a.method);
+  const qc::FlatSet flat = qc::flatten_pieces(pieces, fo);
+  timings["unfold"] = seconds_since(t1);
+  // True size: the model's largest extent (input units) prints as size_mm.
+  const qc::Vec3 ext = qc::operator-(s.facts.bbox_max, s.facts.bbox_min);
+  const double extent_input = s.mesh.normalization.length_to_input(std::max({ext[0], ext[1], ext[2]}));
+  const double mm_per_input_unit = a.size_mm / extent_input;
+  const double mm_per_normalised = mm_per_input_unit / s.mesh.normalization.scale;
+
+  t1 = std::chrono::steady_clock::now();
+  write_segment_files(sa, s);
+  const std::filesystem::path dir(sa.out_dir);
+  qc::write_file_atomic((dir / "seams.json").string(), qc::seams_json(s.mesh, net.graph));
+  qc::write_file_atomic((dir / "seams.obj").string(), qc::seams_obj(s.mesh, net.graph));
+  qc::write_file_atomic((dir / "pieces3d.obj").string(), qc::pieces3d_obj(s.mesh, flat.pieces));
+  qc::write_file_atomic((dir / "pieces.obj").string(), qc::pieces_obj(s.mesh, flat, mm_per_normalised));
+  nlohmann::ordered_json report = qc::flat_pieces_report(s.mesh, flat, mm_per_normalised);
+  report["scale_mm_per_unit"] = mm_per_input_unit;
+  report["size_mm"] = a.size_mm;
+  report["unfold_method"] = a.method;
+  timings["write"] = seconds_since(t1);
+  timings["total"] = seconds_since(t0);
+  report["timings_s"] = timings;
+  qc::write_file_atomic((dir / "report.json").string(), report.dump(1) + "\n");
+  if (!sa.quiet) {
+    double worst = 0, worst_boundary = 0;
+    int bad = 0;
+    for (const qc::FlatPiece& f : flat.flat) {
+      worst = std::max(worst, f.quality.max_stretch);
+      worst_boundary = std::max(worst_boundary, f.quality.boundary_error);
+      bad += !f.quality.valid();
+    }
+    std::fprintf(stderr,
+                 "unfold: %zu pieces, largest stretch %.3g, largest boundary-length error %.2g %%, %d with flips or "
+                 "overlaps, %.2f mm per unit, %.1f s; wrote %s/pieces.obj and report.json\n",
+                 flat.pieces.pieces.size(), worst, 100 * worst_boundary, bad, mm_per_input_unit,
+                 seconds_since(t0), sa.out_dir.c_str());
+  }
+  return 0;
+}
+
 void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
   cmd->add_option("MESH", a.mesh, "mesh file (OBJ, OFF, STL, PLY, glTF, ...)")->required();
   cmd->add_option("-o,--output", a.out_dir, "output folder")->capture_default_str();
@@ -295,6 +363,18 @@ int main(int argc, char** argv) {
   add_segment_options(cut_cmd, cut.seams.segment);
   add_cut_options(cut_cmd, cut.options);
 
+  UnfoldArgs unfold;
+  CLI::App* unfold_cmd = app.add_subcommand(
+      "unfold", "The whole pipeline: segment, seam, cut and flatten every piece at true size");
+  add_segment_options(unfold_cmd, unfold.cut.seams.segment);
+  add_cut_options(unfold_cmd, unfold.cut.options);
+  unfold_cmd->add_option("--unfold", unfold.method, "flattening: best (all, chosen by rule), lscm, abf, bff or arap")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"best", "lscm", "abf", "bff", "arap"}));
+  unfold_cmd->add_option("--size", unfold.size_mm, "the model's largest extent on paper, in mm")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 100000.0));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -314,6 +394,7 @@ int main(int argc, char** argv) {
     if (segment_cmd->parsed()) return run_segment(segment);
     if (seams_cmd->parsed()) return run_seams(seams);
     if (cut_cmd->parsed()) return run_cut(cut);
+    if (unfold_cmd->parsed()) return run_unfold(unfold);
     return static_cast<int>(qc::ExitCode::usage);
   } catch (const qc::Error& e) {
     std::cerr << "quadcraft: " << e.what() << "\n";

@@ -40,6 +40,7 @@ add_library(quadcraft_core STATIC
   unfold/arap.cpp
   unfold/measure.cpp
   unfold/choose.cpp
+  unfold/flatten_pieces.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
   cgal/triangulate_domain.cpp

@@ -64,4 +64,50 @@ nlohmann::ordered_json pieces_report(const LoadedMesh& m, const PieceSet& ps) {
   return j;
 }
 
+std::string pieces_obj(const LoadedMesh& m, const FlatSet& fs, double mm) {
+  std::string out = "# quadcraft pieces: v = 3D (input units), vt = flat on paper (mm, true size)\n";
+  char buf[160];
+  std::size_t base = 1;
+  for (std::size_t i = 0; i < fs.pieces.pieces.size(); ++i) {
+    const Piece& p = fs.pieces.pieces[i];
+    out += "o piece-" + std::to_string(i) + "\n";
+    for (const Vec3& v : p.mesh.V) {
+      const Vec3 q = m.normalization.to_input(v);
+      std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", q[0], q[1], q[2]);
+      out += buf;
+    }
+    for (const Vec2& t : fs.flat[i].uv) {
+      std::snprintf(buf, sizeof buf, "vt %.17g %.17g\n", mm * t[0], mm * t[1]);
+      out += buf;
+    }
+    for (const Tri& t : p.mesh.F) {
+      const std::size_t a = base + t[0], b = base + t[1], c = base + t[2];
+      std::snprintf(buf, sizeof buf, "f %zu/%zu %zu/%zu %zu/%zu\n", a, a, b, b, c, c);
+      out += buf;
+    }
+    base += p.mesh.V.size();
+  }
+  return out;
+}
+
+nlohmann::ordered_json flat_pieces_report(const LoadedMesh& m, const FlatSet& fs, double mm) {
+  nlohmann::ordered_json j = pieces_report(m, fs.pieces);
+  for (std::size_t i = 0; i < fs.flat.size(); ++i) {
+    const FlatPiece& f = fs.flat[i];
+    auto& jp = j["pieces"][i];
+    jp["method"] = to_string(f.method);
+    jp["stretch_max"] = f.quality.max_stretch;
+    jp["stretch_mean"] = f.quality.mean_stretch;
+    jp["boundary_error"] = f.quality.boundary_error;
+    jp["D"] = mm * f.quality.D;
+    jp["splits"] = f.splits;
+    jp["original_piece"] = f.original;
+    jp["max_boundary_error"] = f.quality.max_boundary_error;
+    jp["flipped"] = f.quality.flipped;
+    jp["overlap"] = f.quality.overlap;
+    jp["area_ratio"] = f.quality.area_ratio;
+  }
+  return j;
+}
+
 }  // namespace qc

@@ -8,6 +8,7 @@
 
 #include "cut/pieces.h"
 #include "io/read_mesh.h"
+#include "unfold/flatten_pieces.h"
 
 namespace qc {
 
@@ -20,5 +21,14 @@ std::string pieces3d_obj(const LoadedMesh& mesh, const PieceSet& pieces);
 /// "cuts": [{"id", "region", "rule", "parameter", "pieces", "length"}], "cut_notes": [...]}.
 /// Lengths and areas in input units.
 nlohmann::ordered_json pieces_report(const LoadedMesh& mesh, const PieceSet& pieces);
+
+/// pieces.obj: one `o piece-<id>` per piece, `v` its 3D vertices in input units, `vt` the same
+/// vertices flat on paper in millimetres (`mm_per_unit` millimetres per normalised unit),
+/// `f v/vt` triangles.
+std::string pieces_obj(const LoadedMesh& mesh, const FlatSet& flat, double mm_per_unit);
+
+/// The unfolding's entries of report.json: per piece {"id", "region", "type", "method",
+/// "stretch_max", "stretch_mean", "boundary_error", "D", "splits", ...} (D in millimetres).
+nlohmann::ordered_json flat_pieces_report(const LoadedMesh& mesh, const FlatSet& flat, double mm_per_unit);
 
 }  // namespace qc
