@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <cstdio>
 #include <string>
 
@@ -383,6 +384,97 @@ TEST(CliSeams, WritesSeamsJsonAndObjForTheTower) {
 
 namespace qc {
 namespace {
+
+/// Counts `o piece-` objects, `v`, `vt` and `f` lines of an OBJ.
+std::array<int, 4> obj_counts(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::array<int, 4> n{0, 0, 0, 0};
+  while (std::getline(in, line)) {
+    n[0] += line.rfind("o piece-", 0) == 0;
+    n[1] += line.rfind("v ", 0) == 0;
+    n[2] += line.rfind("vt ", 0) == 0;
+    n[3] += line.rfind("f ", 0) == 0;
+  }
+  return n;
+}
+
+TEST(CliCut, WritesPieces3dObjAndTheirReport) {
+  test::TempDir dir;
+  const std::string out = dir.path("out");
+  const RunResult r = run_cli(std::string("cut --quiet ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out + "/report.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j.at("pieces").size(), 4u);  // floor, wall (one band cut), cone roof, ring
+  std::size_t triangles = 0;
+  for (const auto& p : j.at("pieces")) {
+    for (const char* key : {"id", "region", "type", "triangles", "cuts"}) EXPECT_TRUE(p.contains(key)) << key;
+    triangles += p.at("triangles").get<std::size_t>();
+  }
+  EXPECT_LE(j.at("coverage").at("hausdorff_relative").get<double>(), 0.01);
+  const auto n = obj_counts(out + "/pieces3d.obj");
+  EXPECT_EQ(n[0], 4);
+  EXPECT_EQ(n[1], n[2]);  // one vt per v
+  EXPECT_EQ(static_cast<std::size_t>(n[3]), triangles);
+  for (const char* f : {"segments.json", "seams.json", "seams.obj"}) EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  EXPECT_EQ(run_cli(std::string("cut --gore-angle 0 ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out).exit_code, 2);
+}
+
+TEST(CliUnfold, WritesTrueSizePiecesAndTheReportContract) {
+  test::TempDir dir;
+  const std::string out = dir.path("out");
+  const RunResult r = run_cli(std::string("unfold --quiet --size 120 ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out + "/report.json");
+  const auto j = nlohmann::json::parse(in);
+  // tower.stl is 15 × 15 × 30 (input units): 120 mm over 30 units.
+  EXPECT_NEAR(j.at("scale_mm_per_unit").get<double>(), 4.0, 1e-9);
+  for (const char* stage : {"load_and_segment", "seams", "cut", "unfold", "total"})
+    EXPECT_TRUE(j.at("timings_s").contains(stage)) << stage;
+  for (const auto& p : j.at("pieces")) {
+    for (const char* key : {"id", "region", "type", "method", "stretch_max", "stretch_mean", "boundary_error", "D", "splits"})
+      EXPECT_TRUE(p.contains(key)) << key;
+    EXPECT_FALSE(p.at("flipped").get<int>());
+    EXPECT_FALSE(p.at("overlap").get<bool>());
+    EXPECT_LE(p.at("boundary_error").get<double>(), 1e-3);
+  }
+  // pieces.obj: the flat wall (a developable band) has the wall's true size in mm: its area is
+  // 2π · 7.5 · 28 units² minus nothing (the wall is 28 high between floor and ring) — checked
+  // loosely through the total flat area against the 3D area at 4 mm per unit.
+  std::ifstream obj(out + "/pieces.obj");
+  std::vector<Vec3> v;
+  std::vector<Vec2> vt;
+  double area3d = 0, area2d = 0;
+  std::string line;
+  while (std::getline(obj, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "v") {
+      Vec3 p;
+      ls >> p[0] >> p[1] >> p[2];
+      v.push_back(p);
+    } else if (tag == "vt") {
+      Vec2 t;
+      ls >> t[0] >> t[1];
+      vt.push_back(t);
+    } else if (tag == "f") {
+      std::array<int, 3> idx;
+      for (int& i : idx) {
+        std::string w;
+        ls >> w;
+        i = std::stoi(w.substr(0, w.find('/'))) - 1;
+      }
+      area3d += 0.5 * norm(cross(v[idx[1]] - v[idx[0]], v[idx[2]] - v[idx[0]]));
+      area2d += 0.5 * std::abs((vt[idx[1]][0] - vt[idx[0]][0]) * (vt[idx[2]][1] - vt[idx[0]][1]) -
+                               (vt[idx[2]][0] - vt[idx[0]][0]) * (vt[idx[1]][1] - vt[idx[0]][1]));
+    }
+  }
+  ASSERT_GT(area3d, 0);
+  EXPECT_NEAR(area2d / (area3d * 16.0), 1.0, 0.02);  // mm² = 16 × units²; the cone stretches a little
+  EXPECT_EQ(run_cli(std::string("unfold --unfold bogus ") + QC_EXAMPLES_DIR + "/tower.stl").exit_code, 2);
+}
 
 TEST(CliOutput, UnwritableOutputFolderExitsWithFourAndLeavesNoFile) {
   test::TempDir dir;

@@ -519,8 +519,11 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   }
   // A closed band, or rings made by level cuts around the axis, needs one opening cut along
   // the shortest ruling (for an ellipsoid, the shortest of its gore meridians).
+  // A cone cap holds the apex, where all the curvature is: like a band it opens along its
+  // shortest ruling, from the apex to the boundary.
+  const bool apex = q.type == QuadricType::elliptic_cone && !poles_inside.empty();
   double band_u = kInf;
-  if (band || level_rings) {
+  if (band || level_rings || apex) {
     std::vector<double> candidates = gore_u;
     if (candidates.empty())
       for (int k = 0; k < 72; ++k) candidates.push_back(-kPi + 2 * kPi * k / 72);
@@ -578,7 +581,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     std::vector<Interval> ivs = inside_intervals(plane, cand.line, xs);
     for (const Interval& iv0 : ivs) {
       Interval iv = iv0;
-      if (cand.rule == "band" && !band && iv.c0 == nullptr) {
+      if (cand.rule == "band" && level_rings && !band && iv.c0 == nullptr) {
         // Rings around a pole: the opening cut starts at the innermost level circle.
         iv.s0 = std::max(iv.s0, inner_ring_g - cand.g0);
       }
