@@ -169,6 +169,26 @@ struct CutArgs {
   qc::CutOptions options;
 };
 
+/// report["coverage"]: how closely the pieces cover the input, as the two-sided Hausdorff
+/// distance sampled every 0.004 of the diagonal (searched up to 0.2 of it). Returns it relative
+/// to the diagonal.
+double add_coverage(nlohmann::ordered_json& report, const qc::LoadedMesh& mesh, const qc::PieceSet& pieces) {
+  qc::Mesh all;
+  for (const qc::Piece& p : pieces.pieces) {
+    const int base = static_cast<int>(all.V.size());
+    all.V.insert(all.V.end(), p.mesh.V.begin(), p.mesh.V.end());
+    for (const qc::Tri& t : p.mesh.F) all.F.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  const double to_input = qc::sampled_hausdorff(all, mesh.mesh, 0.004, 0.2);
+  const double to_pieces = qc::sampled_hausdorff(mesh.mesh, all, 0.004, 0.2);
+  const double h = std::max(to_input, to_pieces);
+  report["coverage"] = {{"hausdorff", mesh.normalization.length_to_input(h)},
+                        {"hausdorff_relative", h},
+                        {"pieces_to_input_relative", to_input},
+                        {"input_to_pieces_relative", to_pieces}};
+  return h;
+}
+
 int run_cut(CutArgs& a) {
   const Segmented s = run_segmentation(a.seams.segment);
   const qc::SeamNetwork net = qc::compute_seams(s.mesh.mesh, s.facts, s.moments, s.segmentation, a.seams.options);
@@ -179,27 +199,14 @@ int run_cut(CutArgs& a) {
   qc::write_file_atomic((dir / "seams.obj").string(), qc::seams_obj(s.mesh, net.graph));
   qc::write_file_atomic((dir / "pieces3d.obj").string(), qc::pieces3d_obj(s.mesh, pieces));
   nlohmann::ordered_json report = qc::pieces_report(s.mesh, pieces);
-  // How closely the pieces cover the input: two-sided Hausdorff distance, sampled every 0.004
-  // of the diagonal, searched up to 0.2 of it.
-  qc::Mesh all;
-  for (const qc::Piece& p : pieces.pieces) {
-    const int base = static_cast<int>(all.V.size());
-    all.V.insert(all.V.end(), p.mesh.V.begin(), p.mesh.V.end());
-    for (const qc::Tri& t : p.mesh.F) all.F.push_back({t[0] + base, t[1] + base, t[2] + base});
-  }
-  const double to_input = qc::sampled_hausdorff(all, s.mesh.mesh, 0.004, 0.2);
-  const double to_pieces = qc::sampled_hausdorff(s.mesh.mesh, all, 0.004, 0.2);
-  report["coverage"] = {{"hausdorff", s.mesh.normalization.length_to_input(std::max(to_input, to_pieces))},
-                        {"hausdorff_relative", std::max(to_input, to_pieces)},
-                        {"pieces_to_input_relative", to_input},
-                        {"input_to_pieces_relative", to_pieces}};
+  const double coverage = add_coverage(report, s.mesh, pieces);
   qc::write_file_atomic((dir / "report.json").string(), report.dump(1) + "\n");
   if (!a.seams.segment.quiet) {
     std::size_t triangles = 0, not_disks = 0;
     for (const qc::Piece& p : pieces.pieces) triangles += p.mesh.F.size(), not_disks += !p.notes.empty();
     std::fprintf(stderr, "cut: %zu regions -> %zu pieces (%zu cuts, %zu triangles, %zu not disks), Hausdorff %.2g of the diagonal, wrote %s/pieces3d.obj and report.json\n",
                  s.segmentation.regions.size(), pieces.pieces.size(), pieces.cuts.size(), triangles, not_disks,
-                 std::max(to_input, to_pieces), a.seams.segment.out_dir.c_str());
+                 coverage, a.seams.segment.out_dir.c_str());
   }
   return 0;
 }
@@ -267,6 +274,9 @@ int run_unfold(UnfoldArgs& a) {
   report["unfold_method"] = a.method;
   timings["write"] = seconds_since(t1);
   timings["total"] = seconds_since(t0);
+  t1 = std::chrono::steady_clock::now();
+  add_coverage(report, s.mesh, flat.pieces);
+  timings["coverage"] = seconds_since(t1);
   report["timings_s"] = timings;
   qc::write_file_atomic((dir / "report.json").string(), report.dump(1) + "\n");
   if (!sa.quiet) {

@@ -977,7 +977,10 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
   std::vector<std::vector<int>> vertex_faces(mesh.V.size());
   for (std::size_t f = 0; f < mesh.F.size(); ++f)
     for (int v : mesh.F[f]) vertex_faces[v].push_back(static_cast<int>(f));
-  const TriangleGrid grid(mesh, 0.02);
+  double edge_sum = 0;
+  for (const Tri& t : mesh.F) edge_sum += distance(mesh.V[t[0]], mesh.V[t[1]]);
+  const double mean_edge = mesh.F.empty() ? 0.01 : edge_sum / static_cast<double>(mesh.F.size());
+  const TriangleGrid grid(mesh, std::clamp(2 * mean_edge, 0.005, 0.05));
   RegionCutter cutter{grid, mesh, segmentation, network, options, {}};
   for (std::size_t r = 0; r < segmentation.regions.size(); ++r) {
     const Region& region = segmentation.regions[r];

@@ -13,31 +13,48 @@ namespace qc {
 double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, double max_distance) {
   if (from.F.empty()) return 0;
   if (to.F.empty()) return max_distance;
-  const TriangleGrid grid(to, std::max(spacing, 0.005));
+  // Cells about twice the target's mean edge: a few triangles per cell.
+  double edge_sum = 0;
+  for (const Tri& t : to.F) edge_sum += distance(to.V[t[0]], to.V[t[1]]);
+  const double mean_edge = edge_sum / static_cast<double>(to.F.size());
+  const TriangleGrid grid(to, std::max({2 * mean_edge, spacing, 1e-9}));
+  auto dist = [&](const Vec3& p) {
+    double d = 0;
+    grid.nearest(p, max_distance, d);
+    return d;
+  };
+  // Every vertex once, then lattice points of the faces larger than the spacing.
+  auto worst_vertices = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, from.V.size()), 0.0,
+      [&](const tbb::blocked_range<std::size_t>& r, double acc) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) acc = std::max(acc, dist(from.V[i]));
+        return acc;
+      },
+      [](double x, double y) { return std::max(x, y); });
   auto worst_on_face = [&](std::size_t f) {
     const Tri& t = from.F[f];
     const Vec3 &a = from.V[t[0]], &b = from.V[t[1]], &c = from.V[t[2]];
     const double longest = std::max({distance(a, b), distance(b, c), distance(c, a)});
-    const int n = std::max(1, static_cast<int>(std::ceil(longest / spacing)));
+    const int n = static_cast<int>(std::ceil(longest / spacing));
     double worst = 0;
+    if (n <= 1) return worst;
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) {
+        if ((i == 0 && j == 0) || (i == n) || (j == n)) continue;  // the corners are vertices
         const double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n;
-        const Vec3 p = a + u * (b - a) + v * (c - a);
-        double d = 0;
-        grid.nearest(p, max_distance, d);
-        worst = std::max(worst, d);
+        worst = std::max(worst, dist(a + u * (b - a) + v * (c - a)));
       }
     return worst;
   };
-  // The maximum does not depend on how the range is split: deterministic.
-  return tbb::parallel_reduce(
+  // The maximum does not depend on how the ranges are split: deterministic.
+  const double worst_faces = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, from.F.size()), 0.0,
       [&](const tbb::blocked_range<std::size_t>& r, double acc) {
         for (std::size_t f = r.begin(); f != r.end(); ++f) acc = std::max(acc, worst_on_face(f));
         return acc;
       },
       [](double x, double y) { return std::max(x, y); });
+  return std::max(worst_vertices, worst_faces);
 }
 
 }  // namespace qc
