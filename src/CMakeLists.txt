@@ -31,6 +31,7 @@ add_library(quadcraft_core STATIC
   seams/seams.cpp
   cut/split_mesh.cpp
   cut/cut_pieces.cpp
+  cut/piece_split.cpp
   unfold/method.cpp
   unfold/piece.cpp
   unfold/sparse_solver.cpp

@@ -11,6 +11,7 @@
 #include "cgal/triangulate_domain.h"
 #include "core/errors.h"
 #include "cut/pieces.h"
+#include "cut/piece_split.h"
 #include "cut/split_mesh.h"
 #include "mesh/triangle_grid.h"
 #include "quadric/chart.h"
@@ -291,7 +292,143 @@ struct RegionCutter {
   }
 
   void cut_region(int r, const std::vector<std::vector<int>>& vertex_faces, bool projected);
+  void mesh_region(int r);
 };
+
+/// The last resort for a region no chart fits (organic models whose fallback seams wander): the
+/// region's own mesh faces as its piece, its boundary edges tagged by the seam chains they
+/// follow, boundary loops joined by shortest interior paths so that the piece is a disk. Its
+/// seam edges are the mesh's chain edges, not the seam curves.
+void RegionCutter::mesh_region(int r) {
+  const Region& region = seg.regions[r];
+  const CanonicalQuadric& q = net.surfaces[r];
+  Piece p;
+  p.region = r;
+  p.surface = q;
+  std::map<int, int> local;
+  std::vector<int> orig;
+  for (int f : region.faces) {
+    Tri t;
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.F[f][k];
+      auto it = local.find(v);
+      if (it == local.end()) {
+        it = local.emplace(v, static_cast<int>(p.mesh.V.size())).first;
+        p.mesh.V.push_back(mesh.V[v]);
+        p.uv.push_back(to_uv(q, project_to_quadric(q, mesh.V[v])));
+        orig.push_back(v);
+      }
+      t[k] = it->second;
+    }
+    p.mesh.F.push_back(t);
+  }
+  std::map<std::pair<int, int>, EdgeLabel> chain_label;
+  for (std::size_t si = 0; si < net.graph.seams.size(); ++si) {
+    const Seam& sm = net.graph.seams[si];
+    if (sm.regions[0] != r && sm.regions[1] != r) continue;
+    EdgeLabel lab;
+    lab.kind = sm.regions[1] < 0 ? EdgeKind::border : EdgeKind::seam;
+    lab.id = static_cast<int>(si);
+    lab.side = sm.regions[0] == r ? 0 : 1;
+    const std::size_t n = sm.chain.size();
+    for (std::size_t i = 0; i + 1 < n + (sm.closed ? 1 : 0); ++i) {
+      const int a = sm.chain[i], b = sm.chain[(i + 1) % n];
+      chain_label[{std::min(a, b), std::max(a, b)}] = lab;
+    }
+  }
+  std::set<std::pair<int, int>> directed;
+  for (const Tri& t : p.mesh.F)
+    for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
+  std::multimap<int, PieceEdge> outgoing;
+  for (const auto& [a, b] : directed) {
+    if (directed.count({b, a})) continue;
+    PieceEdge e;
+    e.from = a, e.to = b;
+    auto it = chain_label.find({std::min(orig[a], orig[b]), std::max(orig[a], orig[b])});
+    if (it != chain_label.end()) e.kind = it->second.kind, e.id = it->second.id, e.side = it->second.side;
+    else e.kind = EdgeKind::border;
+    outgoing.insert({a, e});
+  }
+  while (!outgoing.empty()) {
+    std::vector<PieceEdge> loop;
+    auto it = outgoing.begin();
+    const int start = it->first;
+    while (it != outgoing.end()) {
+      const PieceEdge e = it->second;
+      outgoing.erase(it);
+      loop.push_back(e);
+      if (e.to == start) break;
+      it = outgoing.find(e.to);
+    }
+    p.boundary.push_back(std::move(loop));
+  }
+  // Join the loops: shortest interior path from loop 0 to any other loop, cut open, repeat.
+  for (int round = 0; p.boundary.size() > 1 && round < 64; ++round) {
+    const int nv = static_cast<int>(p.mesh.V.size());
+    std::vector<int> loop_of(nv, -1);
+    for (std::size_t l = 0; l < p.boundary.size(); ++l)
+      for (const PieceEdge& e : p.boundary[l]) loop_of[e.from] = static_cast<int>(l);
+    std::set<std::pair<int, int>> bedges;
+    for (const auto& l : p.boundary)
+      for (const PieceEdge& e : l) bedges.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
+    std::vector<std::vector<int>> nb(nv);
+    for (const Tri& t : p.mesh.F)
+      for (int k = 0; k < 3; ++k) {
+        const int a = t[k], b = t[(k + 1) % 3];
+        if (a < b && !bedges.count({a, b})) nb[a].push_back(b), nb[b].push_back(a);
+      }
+    std::vector<double> dist(nv, kInf);
+    std::vector<int> prev(nv, -1);
+    std::vector<std::pair<double, int>> heap;
+    auto cmp = [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second > y.second); };
+    for (int v = 0; v < nv; ++v)
+      if (loop_of[v] == 0) dist[v] = 0, heap.push_back({0.0, v});
+    std::make_heap(heap.begin(), heap.end(), cmp);
+    int hit = -1;
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), cmp);
+      const auto [d, a] = heap.back();
+      heap.pop_back();
+      if (d > dist[a]) continue;
+      if (loop_of[a] > 0) {
+        hit = a;
+        break;
+      }
+      if (loop_of[a] == 0 && d > 0) continue;
+      for (int b : nb[a]) {
+        const double nd = d + distance(p.mesh.V[a], p.mesh.V[b]);
+        if (nd < dist[b]) dist[b] = nd, prev[b] = a, heap.push_back({nd, b}), std::push_heap(heap.begin(), heap.end(), cmp);
+      }
+    }
+    if (hit < 0) break;
+    std::vector<int> path;
+    for (int v = hit; v >= 0; v = prev[v]) path.push_back(v);
+    std::reverse(path.begin(), path.end());
+    CutLine cl;
+    cl.region = r;
+    cl.rule = "disk";
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) cl.length += distance(p.mesh.V[path[i]], p.mesh.V[path[i + 1]]);
+    const int cid = static_cast<int>(out.cuts.size());
+    out.cuts.push_back(cl);
+    std::vector<Piece> parts = split_piece(p, path, cid);
+    if (parts.size() != 1) break;
+    p = std::move(parts[0]);
+  }
+  long long nb_edges = 0;
+  for (const auto& l : p.boundary) nb_edges += static_cast<long long>(l.size());
+  const long long E = (3 * static_cast<long long>(p.mesh.F.size()) + nb_edges) / 2;
+  const long long chi = static_cast<long long>(p.mesh.V.size()) - E + static_cast<long long>(p.mesh.F.size());
+  p.notes.clear();
+  if (chi != 1 || p.boundary.size() != 1)
+    p.notes.push_back("not a disk: Euler characteristic " + std::to_string(chi) + ", " +
+                      std::to_string(p.boundary.size()) + " boundary loops");
+  std::set<int> cuts;
+  for (const auto& l : p.boundary)
+    for (const PieceEdge& e : l)
+      if (e.kind == EdgeKind::cut) cuts.insert(e.id), out.cuts[e.id].pieces[e.side] = static_cast<int>(out.pieces.size());
+  p.cuts.assign(cuts.begin(), cuts.end());
+  out.pieces.push_back(std::move(p));
+}
 
 void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex_faces, bool projected) {
   const CanonicalQuadric& q = net.surfaces[r];
@@ -1020,13 +1157,23 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
       for (const CutLine& c : ps.cuts) levels += c.rule == "level";
       for (const Piece& p : ps.pieces) {
         if (!p.notes.empty()) return false;
+        // Folded: lifted triangles facing against the rest (a chart that maps onto the surface
+        // twice).
+        const Quadric f = p.surface.to_quadric();
+        int with = 0, against = 0;
+        for (const Tri& t : p.mesh.F) {
+          const Vec3 c = (1.0 / 3) * (p.mesh.V[t[0]] + p.mesh.V[t[1]] + p.mesh.V[t[2]]);
+          const double d = dot(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]), f.gradient(c));
+          (d >= 0 ? with : against) += 1;
+        }
+        if (std::min(with, against) > 0.005 * static_cast<double>(p.mesh.F.size())) return false;
         for (const Tri& t : p.mesh.F) {
           const double a = 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
           if (!std::isfinite(a)) return false;
           area += a;
         }
       }
-      return area >= 0.75 * region.area && area <= 1.33 * region.area &&
+      return area >= 0.5 * region.area && area <= 2.0 * region.area &&
              static_cast<int>(ps.pieces.size()) <= 1 + levels;
     };
     cutter.out = {};
@@ -1041,8 +1188,11 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
         cutter.note(static_cast<int>(r), std::string(acceptable(cutter.out) ? "" : "no chart fits it well; ") +
                                              "cut in the projection onto its best plane, without the type's rule cuts");
       } else {
-        cutter.out = std::move(first);
-        cutter.note(static_cast<int>(r), "its pieces do not match the region (area or topology); kept as they are");
+        cutter.out = {};
+        cutter.mesh_region(static_cast<int>(r));
+        cutter.note(static_cast<int>(r), "no chart fits it (pieces off its area or not disks): its own mesh faces are "
+                                         "its piece, flat-faceted, its seams along the mesh chains");
+        (void)first;
       }
     }
     // Merge with ids offset.

@@ -11,17 +11,19 @@
 #include <tbb/parallel_for.h>
 
 #include "core/errors.h"
-#include "cut/split_mesh.h"
+#include "cut/piece_split.h"
 
 namespace qc {
 namespace {
 
-/// Shortest path along interior edges between two boundary vertices of a piece (Dijkstra, 3D
-/// edge lengths); empty if there is none.
-std::vector<int> shortest_cross_path(const Piece& p, int from, int to, const std::vector<char>& on_boundary,
-                                     double& length) {
-  const int n = static_cast<int>(p.mesh.V.size());
-  std::vector<std::vector<int>> nb(n);
+/// Shortest path along interior edges from a boundary vertex to another boundary vertex that is
+/// at least a quarter of the loop away along the boundary (Dijkstra, 3D edge lengths), through
+/// interior vertices only; empty if there is none.
+/// \param position per vertex, its index along the boundary loop (−1 inside); n the loop length
+std::vector<int> shortest_cross_path(const Piece& p, int from, const std::vector<int>& position, int n,
+                                     const std::vector<char>& on_boundary, double& length) {
+  const int nv = static_cast<int>(p.mesh.V.size());
+  std::vector<std::vector<int>> nb(nv);
   std::set<std::pair<int, int>> boundary_edges;
   for (const auto& loop : p.boundary)
     for (const PieceEdge& e : loop) boundary_edges.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
@@ -30,25 +32,34 @@ std::vector<int> shortest_cross_path(const Piece& p, int from, int to, const std
       const int a = t[k], b = t[(k + 1) % 3];
       if (a < b && !boundary_edges.count({a, b})) nb[a].push_back(b), nb[b].push_back(a);
     }
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<int> prev(n, -1);
+  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
+  std::vector<int> prev(nv, -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   dist[from] = 0;
   queue.push({0, from});
+  int to = -1;
+  auto far_enough = [&](int v) {
+    if (position[v] < 0) return false;
+    const int d = std::abs(position[v] - position[from]);
+    return std::min(d, n - d) >= n / 4;
+  };
   while (!queue.empty()) {
     const auto [d, a] = queue.top();
     queue.pop();
     if (d > dist[a]) continue;
-    if (a == to) break;
+    if (a != from && far_enough(a)) {
+      to = a;
+      break;
+    }
     if (a != from && on_boundary[a]) continue;  // the path stays inside
     for (int b : nb[a]) {
       const double nd = d + distance(p.mesh.V[a], p.mesh.V[b]);
       if (nd < dist[b]) dist[b] = nd, prev[b] = a, queue.push({nd, b});
     }
   }
+  if (to < 0) return {};
   length = dist[to];
-  if (!std::isfinite(length)) return {};
   std::vector<int> path;
   for (int v = to; v >= 0; v = prev[v]) path.push_back(v);
   std::reverse(path.begin(), path.end());
@@ -56,7 +67,7 @@ std::vector<int> shortest_cross_path(const Piece& p, int from, int to, const std
 }
 
 /// The split path of a piece: among eight evenly spread starting points on its boundary, the
-/// shortest interior path to the boundary point half the boundary away.
+/// shortest interior path to a boundary point at least a quarter of the boundary away.
 std::vector<int> split_path(const Piece& p) {
   if (p.boundary.empty()) return {};
   const auto& loop = p.boundary[0];
@@ -64,12 +75,14 @@ std::vector<int> split_path(const Piece& p) {
   std::vector<char> on_boundary(p.mesh.V.size(), 0);
   for (const auto& l : p.boundary)
     for (const PieceEdge& e : l) on_boundary[e.from] = 1;
+  std::vector<int> position(p.mesh.V.size(), -1);
+  for (int i = 0; i < n; ++i) position[loop[i].from] = i;
   std::vector<int> best;
   double best_len = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 8 && n >= 4; ++k) {
-    const int i = k * n / 8, j = (i + n / 2) % n;
+    const int i = k * n / 8;
     double len = 0;
-    std::vector<int> path = shortest_cross_path(p, loop[i].from, loop[j].from, on_boundary, len);
+    std::vector<int> path = shortest_cross_path(p, loop[i].from, position, n, on_boundary, len);
     if (path.size() >= 2 && len < best_len) best_len = len, best = std::move(path);
   }
   return best;
@@ -82,87 +95,6 @@ struct Work {
 };
 
 }  // namespace
-
-std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path, int cut_id) {
-  std::map<std::pair<int, int>, bool> on_path;  // undirected → runs along the path's direction
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const int a = path[i], b = path[i + 1];
-    on_path[{std::min(a, b), std::max(a, b)}] = a < b;
-  }
-  std::map<std::pair<int, int>, PieceEdge> old_boundary;
-  for (const auto& loop : piece.boundary)
-    for (const PieceEdge& e : loop) old_boundary[{e.from, e.to}] = e;
-  const SplitMesh split = split_along_edges(piece.mesh.F, static_cast<int>(piece.mesh.V.size()), [&](int a, int b) {
-    return on_path.count({std::min(a, b), std::max(a, b)}) > 0;
-  });
-  int count = 0;
-  const std::vector<int> comp = triangle_components(split.F, count);
-  std::vector<Piece> out;
-  for (int c = 0; c < count; ++c) {
-    Piece p;
-    p.region = piece.region;
-    p.surface = piece.surface;
-    p.notes = piece.notes;
-    std::map<int, int> local;
-    std::vector<int> orig;
-    for (std::size_t f = 0; f < split.F.size(); ++f) {
-      if (comp[f] != c) continue;
-      Tri t;
-      for (int k = 0; k < 3; ++k) {
-        auto it = local.find(split.F[f][k]);
-        if (it == local.end()) {
-          it = local.emplace(split.F[f][k], static_cast<int>(p.mesh.V.size())).first;
-          const int o = split.origin[split.F[f][k]];
-          orig.push_back(o);
-          p.mesh.V.push_back(piece.mesh.V[o]);
-          p.uv.push_back(piece.uv[o]);
-        }
-        t[k] = it->second;
-      }
-      p.mesh.F.push_back(t);
-    }
-    std::set<std::pair<int, int>> directed;
-    for (const Tri& t : p.mesh.F)
-      for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
-    std::multimap<int, PieceEdge> outgoing;
-    for (const auto& [a, b] : directed) {
-      if (directed.count({b, a})) continue;
-      PieceEdge e;
-      const int oa = orig[a], ob = orig[b];
-      auto it = old_boundary.find({oa, ob});
-      if (it != old_boundary.end()) {
-        e = it->second;
-      } else {
-        auto pe = on_path.find({std::min(oa, ob), std::max(oa, ob)});
-        e.kind = EdgeKind::cut;
-        e.id = cut_id;
-        e.side = pe != on_path.end() && ((oa < ob) == pe->second) ? 0 : 1;
-      }
-      e.from = a, e.to = b;
-      outgoing.insert({a, e});
-    }
-    while (!outgoing.empty()) {
-      std::vector<PieceEdge> loop;
-      auto it = outgoing.begin();
-      const int start = it->first;
-      while (it != outgoing.end()) {
-        const PieceEdge e = it->second;
-        outgoing.erase(it);
-        loop.push_back(e);
-        if (e.to == start) break;
-        it = outgoing.find(e.to);
-      }
-      p.boundary.push_back(std::move(loop));
-    }
-    std::set<int> cuts;
-    for (const auto& l : p.boundary)
-      for (const PieceEdge& e : l)
-        if (e.kind == EdgeKind::cut) cuts.insert(e.id);
-    p.cuts.assign(cuts.begin(), cuts.end());
-    out.push_back(std::move(p));
-  }
-  return out;
-}
 
 FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
   FlatSet out;
@@ -201,7 +133,9 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
       } catch (const SolverError& e) {
         w.piece.notes.push_back(std::string("unfolding failed: ") + e.what());
       }
-      if (ok && !fp.quality.valid() && splits_done < opt.max_splits) {
+      // Good: one-to-one, and glues (boundary lengths kept to 0.1 %).
+      const bool good = ok && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error;
+      if (ok && !good && splits_done < opt.max_splits) {
         const std::vector<int> path = split_path(w.piece);
         if (!path.empty()) {
           std::vector<Piece> halves = split_piece(w.piece, path, kLocal + splits_done);
@@ -210,10 +144,15 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
             for (Piece& h : halves) todo.push_back({std::move(h), w.original, w.splits + 1});
             continue;
           }
+          w.piece.notes.push_back("a split gave " + std::to_string(halves.size()) + " parts");
+        } else {
+          w.piece.notes.push_back("no split path across it");
         }
       }
       if (ok && !fp.quality.valid())
         w.piece.notes.push_back(fp.quality.flipped ? "flipped triangles remain" : "its outline overlaps itself");
+      else if (ok && !good)
+        w.piece.notes.push_back("boundary lengths are not kept to " + std::to_string(100 * opt.max_boundary_error) + " %");
       if (!ok) fp.uv.assign(w.piece.mesh.V.size(), Vec2{0, 0});
       res.pieces.push_back(std::move(w.piece));
       res.flat.push_back(std::move(fp));

@@ -17,6 +17,9 @@ struct FlattenOptions {
   UnfoldMethod method = UnfoldMethod::best;
   UnfoldOptions unfold;
   int max_splits = 8;  ///< per original piece; beyond this the overlap is reported, not fixed
+  /// A flattening whose relative boundary-length error exceeds this is split too (its edges
+  /// would not glue to their partners).
+  double max_boundary_error = 1e-3;
 };
 
 /// The flattening of one piece.
@@ -38,16 +41,10 @@ struct FlatSet {
 };
 
 /// Flattens every piece with the chosen method; a piece whose flattening has a flipped
-/// triangle or a self-overlapping outline is split in two along the shortest path of its edges
-/// between two boundary points half its boundary apart (a new cut, rule "split", both sides
+/// triangle, a self-overlapping outline, or a boundary-length error above max_boundary_error is split in two along the shortest path of its edges
+/// between two boundary points at least a quarter of its boundary apart (a new cut, rule "split", both sides
 /// tagged) and each half is flattened again, up to max_splits times. Pieces are independent,
 /// so they run in parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
-
-/// Splits a disk piece along a path of its vertices from one boundary vertex to another
-/// (consecutive path vertices joined by mesh edges). The new edges become a cut with id
-/// `cut_id` (side 0 where the piece walks the path in its direction). Returns the pieces (two
-/// for a path that crosses the piece).
-std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path, int cut_id);
 
 }  // namespace qc
