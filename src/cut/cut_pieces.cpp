@@ -336,32 +336,13 @@ void RegionCutter::mesh_region(int r) {
       chain_label[{std::min(a, b), std::max(a, b)}] = lab;
     }
   }
-  std::set<std::pair<int, int>> directed;
-  for (const Tri& t : p.mesh.F)
-    for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
-  std::multimap<int, PieceEdge> outgoing;
-  for (const auto& [a, b] : directed) {
-    if (directed.count({b, a})) continue;
+  p.boundary = labelled_boundary(p.mesh.F, [&](int a, int b) {
     PieceEdge e;
-    e.from = a, e.to = b;
     auto it = chain_label.find({std::min(orig[a], orig[b]), std::max(orig[a], orig[b])});
     if (it != chain_label.end()) e.kind = it->second.kind, e.id = it->second.id, e.side = it->second.side;
     else e.kind = EdgeKind::border;
-    outgoing.insert({a, e});
-  }
-  while (!outgoing.empty()) {
-    std::vector<PieceEdge> loop;
-    auto it = outgoing.begin();
-    const int start = it->first;
-    while (it != outgoing.end()) {
-      const PieceEdge e = it->second;
-      outgoing.erase(it);
-      loop.push_back(e);
-      if (e.to == start) break;
-      it = outgoing.find(e.to);
-    }
-    p.boundary.push_back(std::move(loop));
-  }
+    return e;
+  });
   // Join the loops: shortest interior path from loop 0 to any other loop, cut open, repeat.
   for (int round = 0; p.boundary.size() > 1 && round < 64; ++round) {
     const int nv = static_cast<int>(p.mesh.V.size());
@@ -414,19 +395,15 @@ void RegionCutter::mesh_region(int r) {
     if (parts.size() != 1) break;
     p = std::move(parts[0]);
   }
-  long long nb_edges = 0;
-  for (const auto& l : p.boundary) nb_edges += static_cast<long long>(l.size());
-  const long long E = (3 * static_cast<long long>(p.mesh.F.size()) + nb_edges) / 2;
-  const long long chi = static_cast<long long>(p.mesh.V.size()) - E + static_cast<long long>(p.mesh.F.size());
+  const long long chi = euler_characteristic(p);
   p.notes.clear();
   if (chi != 1 || p.boundary.size() != 1)
     p.notes.push_back("not a disk: Euler characteristic " + std::to_string(chi) + ", " +
                       std::to_string(p.boundary.size()) + " boundary loops");
-  std::set<int> cuts;
   for (const auto& l : p.boundary)
     for (const PieceEdge& e : l)
-      if (e.kind == EdgeKind::cut) cuts.insert(e.id), out.cuts[e.id].pieces[e.side] = static_cast<int>(out.pieces.size());
-  p.cuts.assign(cuts.begin(), cuts.end());
+      if (e.kind == EdgeKind::cut) out.cuts[e.id].pieces[e.side] = static_cast<int>(out.pieces.size());
+  p.cuts = boundary_cuts(p);
   out.pieces.push_back(std::move(p));
 }
 
@@ -1023,15 +1000,9 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     }
     std::vector<int> orig_of(piece.mesh.V.size());
     for (const auto& [g, l] : local) orig_of[l] = split.origin[g];
-    // Boundary: directed edges without their reverse, chained into loops.
-    std::set<std::pair<int, int>> directed;
-    for (const Tri& t : piece.mesh.F)
-      for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
-    std::multimap<int, PieceEdge> outgoing;
-    for (const auto& [a, b] : directed) {
-      if (directed.count({b, a})) continue;
+    // Boundary: directed edges without their reverse, chained into loops, tagged.
+    piece.boundary = labelled_boundary(piece.mesh.F, [&](int a, int b) {
       PieceEdge e;
-      e.from = a, e.to = b;
       const int oa = orig_of[a], ob = orig_of[b];
       auto ce = cut_edge.find({std::min(oa, ob), std::max(oa, ob)});
       if (ce != cut_edge.end()) {
@@ -1047,21 +1018,8 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
           e.kind = EdgeKind::border, e.id = -1;  // an edge made where boundary segments crossed
         }
       }
-      outgoing.insert({a, e});
-    }
-    while (!outgoing.empty()) {
-      std::vector<PieceEdge> loop;
-      auto it = outgoing.begin();
-      const int start = it->first;
-      while (it != outgoing.end()) {
-        const PieceEdge e = it->second;
-        outgoing.erase(it);
-        loop.push_back(e);
-        if (e.to == start) break;
-        it = outgoing.find(e.to);
-      }
-      piece.boundary.push_back(std::move(loop));
-    }
+      return e;
+    });
     // Unwrap u within the piece (breadth-first over its edges).
     if (periodic && !piece.uv.empty()) {
       std::vector<std::vector<int>> nb(piece.mesh.V.size());
@@ -1080,20 +1038,11 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
           }
       }
     }
-    const long long E = (3 * static_cast<long long>(piece.mesh.F.size()) + [&] {
-      long long nb = 0;
-      for (const auto& l : piece.boundary) nb += static_cast<long long>(l.size());
-      return nb;
-    }()) / 2;
-    const long long chi = static_cast<long long>(piece.mesh.V.size()) - E + static_cast<long long>(piece.mesh.F.size());
+    const long long chi = euler_characteristic(piece);
     if (chi != 1 || piece.boundary.size() != 1)
       piece.notes.push_back("not a disk: Euler characteristic " + std::to_string(chi) + ", " +
                             std::to_string(piece.boundary.size()) + " boundary loops");
-    std::set<int> cuts;
-    for (const auto& l : piece.boundary)
-      for (const PieceEdge& e : l)
-        if (e.kind == EdgeKind::cut) cuts.insert(e.id);
-    piece.cuts.assign(cuts.begin(), cuts.end());
+    piece.cuts = boundary_cuts(piece);
     const int pid = static_cast<int>(out.pieces.size());
     for (const auto& l : piece.boundary)
       for (const PieceEdge& e : l)

@@ -45,12 +45,7 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
       }
       p.mesh.F.push_back(t);
     }
-    std::set<std::pair<int, int>> directed;
-    for (const Tri& t : p.mesh.F)
-      for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
-    std::multimap<int, PieceEdge> outgoing;
-    for (const auto& [a, b] : directed) {
-      if (directed.count({b, a})) continue;
+    p.boundary = labelled_boundary(p.mesh.F, [&](int a, int b) {
       PieceEdge e;
       const int oa = orig[a], ob = orig[b];
       auto it = old_boundary.find({oa, ob});
@@ -62,30 +57,56 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
         e.id = cut_id;
         e.side = pe != on_path.end() && ((oa < ob) == pe->second) ? 0 : 1;
       }
-      e.from = a, e.to = b;
-      outgoing.insert({a, e});
-    }
-    while (!outgoing.empty()) {
-      std::vector<PieceEdge> loop;
-      auto it = outgoing.begin();
-      const int start = it->first;
-      while (it != outgoing.end()) {
-        const PieceEdge e = it->second;
-        outgoing.erase(it);
-        loop.push_back(e);
-        if (e.to == start) break;
-        it = outgoing.find(e.to);
-      }
-      p.boundary.push_back(std::move(loop));
-    }
-    std::set<int> cuts;
-    for (const auto& l : p.boundary)
-      for (const PieceEdge& e : l)
-        if (e.kind == EdgeKind::cut) cuts.insert(e.id);
-    p.cuts.assign(cuts.begin(), cuts.end());
+      return e;
+    });
+    p.cuts = boundary_cuts(p);
     out.push_back(std::move(p));
   }
   return out;
+}
+
+std::vector<std::vector<PieceEdge>> labelled_boundary(const std::vector<Tri>& F,
+                                                      const std::function<PieceEdge(int, int)>& label) {
+  std::set<std::pair<int, int>> directed;
+  for (const Tri& t : F)
+    for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
+  std::multimap<int, PieceEdge> outgoing;
+  for (const auto& [a, b] : directed) {
+    if (directed.count({b, a})) continue;
+    PieceEdge e = label(a, b);
+    e.from = a, e.to = b;
+    outgoing.insert({a, e});
+  }
+  std::vector<std::vector<PieceEdge>> loops;
+  while (!outgoing.empty()) {
+    std::vector<PieceEdge> loop;
+    auto it = outgoing.begin();
+    const int start = it->first;
+    while (it != outgoing.end()) {
+      const PieceEdge e = it->second;
+      outgoing.erase(it);
+      loop.push_back(e);
+      if (e.to == start) break;
+      it = outgoing.find(e.to);
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+long long euler_characteristic(const Piece& p) {
+  long long boundary = 0;
+  for (const auto& l : p.boundary) boundary += static_cast<long long>(l.size());
+  const long long faces = static_cast<long long>(p.mesh.F.size());
+  return static_cast<long long>(p.mesh.V.size()) - (3 * faces + boundary) / 2 + faces;
+}
+
+std::vector<int> boundary_cuts(const Piece& p) {
+  std::set<int> cuts;
+  for (const auto& l : p.boundary)
+    for (const PieceEdge& e : l)
+      if (e.kind == EdgeKind::cut) cuts.insert(e.id);
+  return {cuts.begin(), cuts.end()};
 }
 
 }  // namespace qc

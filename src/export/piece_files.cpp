@@ -1,11 +1,16 @@
 #include "export/piece_files.h"
 
 #include <cstdio>
+#include <functional>
 
 namespace qc {
+namespace {
 
-std::string pieces3d_obj(const LoadedMesh& m, const PieceSet& ps) {
-  std::string out = "# quadcraft pieces: 3D on their quadrics (input units); vt = the quadric's (u, v)\n";
+/// One `o piece-<id>` per piece: `v` in input units, `vt` from `uv_of(piece index)` scaled by
+/// `uv_scale`, `f v/vt`.
+std::string pieces_as_obj(const LoadedMesh& m, const PieceSet& ps, const std::string& header,
+                          const std::function<const std::vector<Vec2>&(std::size_t)>& uv_of, double uv_scale) {
+  std::string out = header;
   char buf[160];
   std::size_t base = 1;
   for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
@@ -16,8 +21,8 @@ std::string pieces3d_obj(const LoadedMesh& m, const PieceSet& ps) {
       std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", q[0], q[1], q[2]);
       out += buf;
     }
-    for (const Vec2& t : p.uv) {
-      std::snprintf(buf, sizeof buf, "vt %.17g %.17g\n", t[0], t[1]);
+    for (const Vec2& t : uv_of(i)) {
+      std::snprintf(buf, sizeof buf, "vt %.17g %.17g\n", uv_scale * t[0], uv_scale * t[1]);
       out += buf;
     }
     for (const Tri& t : p.mesh.F) {
@@ -28,6 +33,13 @@ std::string pieces3d_obj(const LoadedMesh& m, const PieceSet& ps) {
     base += p.mesh.V.size();
   }
   return out;
+}
+
+}  // namespace
+
+std::string pieces3d_obj(const LoadedMesh& m, const PieceSet& ps) {
+  return pieces_as_obj(m, ps, "# quadcraft pieces: 3D on their quadrics (input units); vt = the quadric's (u, v)\n",
+                       [&](std::size_t i) -> const std::vector<Vec2>& { return ps.pieces[i].uv; }, 1.0);
 }
 
 nlohmann::ordered_json pieces_report(const LoadedMesh& m, const PieceSet& ps) {
@@ -65,29 +77,8 @@ nlohmann::ordered_json pieces_report(const LoadedMesh& m, const PieceSet& ps) {
 }
 
 std::string pieces_obj(const LoadedMesh& m, const FlatSet& fs, double mm) {
-  std::string out = "# quadcraft pieces: v = 3D (input units), vt = flat on paper (mm, true size)\n";
-  char buf[160];
-  std::size_t base = 1;
-  for (std::size_t i = 0; i < fs.pieces.pieces.size(); ++i) {
-    const Piece& p = fs.pieces.pieces[i];
-    out += "o piece-" + std::to_string(i) + "\n";
-    for (const Vec3& v : p.mesh.V) {
-      const Vec3 q = m.normalization.to_input(v);
-      std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", q[0], q[1], q[2]);
-      out += buf;
-    }
-    for (const Vec2& t : fs.flat[i].uv) {
-      std::snprintf(buf, sizeof buf, "vt %.17g %.17g\n", mm * t[0], mm * t[1]);
-      out += buf;
-    }
-    for (const Tri& t : p.mesh.F) {
-      const std::size_t a = base + t[0], b = base + t[1], c = base + t[2];
-      std::snprintf(buf, sizeof buf, "f %zu/%zu %zu/%zu %zu/%zu\n", a, a, b, b, c, c);
-      out += buf;
-    }
-    base += p.mesh.V.size();
-  }
-  return out;
+  return pieces_as_obj(m, fs.pieces, "# quadcraft pieces: v = 3D (input units), vt = flat on paper (mm, true size)\n",
+                       [&](std::size_t i) -> const std::vector<Vec2>& { return fs.flat[i].uv; }, mm);
 }
 
 nlohmann::ordered_json flat_pieces_report(const LoadedMesh& m, const FlatSet& fs, double mm) {

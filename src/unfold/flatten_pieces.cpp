@@ -181,11 +181,7 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
           }
           out.pieces.cuts[e.id].pieces[e.side] = pid;
         }
-      std::set<int> cuts;
-      for (const auto& l : p.boundary)
-        for (const PieceEdge& e : l)
-          if (e.kind == EdgeKind::cut) cuts.insert(e.id);
-      p.cuts.assign(cuts.begin(), cuts.end());
+      p.cuts = boundary_cuts(p);
       out.pieces.pieces.push_back(std::move(p));
       out.flat.push_back(std::move(res.flat[k]));
     }

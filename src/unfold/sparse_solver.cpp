@@ -36,6 +36,9 @@ SpdSolver::SpdSolver() : impl_(std::make_unique<Impl>()) {
   cholmod_common& c = impl_->solver.cholmod();
   c.nmethods = 1;
   c.method[0].ordering = CHOLMOD_AMD;
+  // A matrix that is not positive definite is reported through info() and handled by the
+  // caller; CHOLMOD's own warning on stderr would only confuse users.
+  c.print = 0;
 #endif
 }
 
