@@ -56,26 +56,45 @@ Mat10 monomial_change(const Vec3& t, double h) {
   return U;
 }
 
-}  // namespace
+/// The Taubin matrices of a region in its local frame y = (x − t) / h (t its centroid, h its RMS
+/// radius), with the area scaled to 1; ok is false for a region with no area or no extent.
+struct LocalTaubin {
+  bool ok = false;
+  Vec3 t{};
+  double h = 0;
+  Mat10 U, My, Ny;
+};
 
-QuadricFit fit_quadric(const Moments& m) {
-  QuadricFit out;
+LocalTaubin local_taubin(const Moments& m) {
+  LocalTaubin L;
   const double area = m.area();
-  if (!(area > 0)) return out;
+  if (!(area > 0)) return L;
   std::array<double, 100> Ma, Na;
   taubin_matrices(m, Ma, Na);
   const Mat10 Mx = Eigen::Map<const Eigen::Matrix<double, 10, 10, Eigen::RowMajor>>(Ma.data());
   const Mat10 Nx = Eigen::Map<const Eigen::Matrix<double, 10, 10, Eigen::RowMajor>>(Na.data());
-
-  // Local frame: centroid and RMS radius of the region.
-  const Vec3 t{m(1, 0, 0) / area, m(0, 1, 0) / area, m(0, 0, 1) / area};
-  const double r2 = (m(2, 0, 0) + m(0, 2, 0) + m(0, 0, 2)) / area - dot(t, t);
-  const double h = std::sqrt(std::max(r2, 0.0));
-  if (!(h > 0)) return out;
-  const Mat10 U = monomial_change(t, h);
+  L.t = {m(1, 0, 0) / area, m(0, 1, 0) / area, m(0, 0, 1) / area};
+  const double r2 = (m(2, 0, 0) + m(0, 2, 0) + m(0, 0, 2)) / area - dot(L.t, L.t);
+  L.h = std::sqrt(std::max(r2, 0.0));
+  if (!(L.h > 0)) return L;
+  L.U = monomial_change(L.t, L.h);
   // Region area rescaled to 1 as well (the ratio does not care).
-  const Mat10 My = U * Mx * U.transpose() / area;
-  const Mat10 Ny = U * Nx * U.transpose() * (h * h / area);
+  L.My = L.U * Mx * L.U.transpose() / area;
+  L.Ny = L.U * Nx * L.U.transpose() * (L.h * L.h / area);
+  L.ok = true;
+  return L;
+}
+
+}  // namespace
+
+QuadricFit fit_quadric(const Moments& m) {
+  QuadricFit out;
+  const LocalTaubin L = local_taubin(m);
+  if (!L.ok) return out;
+  const Mat10& U = L.U;
+  const Mat10& My = L.My;
+  const Mat10& Ny = L.Ny;
+  const double h = L.h;
 
   const double m00 = My(0, 0);
   const Eigen::Matrix<double, 9, 9> Mrr = My.block<9, 9>(1, 1);
@@ -108,19 +127,13 @@ QuadricFit fit_quadric(const Moments& m) {
 
 QuadricFit fit_quadric_through(const Moments& m, const std::vector<Vec3>& points, double tolerance) {
   QuadricFit out;
-  const double area = m.area();
-  if (!(area > 0)) return out;
-  std::array<double, 100> Ma, Na;
-  taubin_matrices(m, Ma, Na);
-  const Mat10 Mx = Eigen::Map<const Eigen::Matrix<double, 10, 10, Eigen::RowMajor>>(Ma.data());
-  const Mat10 Nx = Eigen::Map<const Eigen::Matrix<double, 10, 10, Eigen::RowMajor>>(Na.data());
-  const Vec3 t{m(1, 0, 0) / area, m(0, 1, 0) / area, m(0, 0, 1) / area};
-  const double r2 = (m(2, 0, 0) + m(0, 2, 0) + m(0, 0, 2)) / area - dot(t, t);
-  const double h = std::sqrt(std::max(r2, 0.0));
-  if (!(h > 0)) return out;
-  const Mat10 U = monomial_change(t, h);
-  const Mat10 My = U * Mx * U.transpose() / area;
-  const Mat10 Ny = U * Nx * U.transpose() * (h * h / area);
+  const LocalTaubin L = local_taubin(m);
+  if (!L.ok) return out;
+  const Mat10& U = L.U;
+  const Mat10& My = L.My;
+  const Mat10& Ny = L.Ny;
+  const double h = L.h;
+  const Vec3& t = L.t;
 
   // Constraint rows: the monomials of each point in the local frame.
   Eigen::MatrixXd A(static_cast<Eigen::Index>(points.size()), 10);
