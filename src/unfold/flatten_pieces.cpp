@@ -139,14 +139,20 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
         const std::vector<int> path = split_path(w.piece);
         if (!path.empty()) {
           std::vector<Piece> halves = split_piece(w.piece, path, kLocal + splits_done);
-          if (halves.size() == 2) {
+          if (halves.size() >= 2) {
             ++splits_done;
             for (Piece& h : halves) todo.push_back({std::move(h), w.original, w.splits + 1});
             continue;
           }
           w.piece.notes.push_back("a split gave " + std::to_string(halves.size()) + " parts");
         } else {
-          w.piece.notes.push_back("no split path across it");
+          int interior = 0;
+          std::vector<char> ob(w.piece.mesh.V.size(), 0);
+          for (const auto& l : w.piece.boundary)
+            for (const PieceEdge& e : l) ob[e.from] = 1;
+          for (char c : ob) interior += !c;
+          w.piece.notes.push_back("no split path across it (" + std::to_string(interior) + " interior vertices, boundary " +
+                                  std::to_string(w.piece.boundary.empty() ? 0 : w.piece.boundary[0].size()) + ")");
         }
       }
       if (ok && !fp.quality.valid())

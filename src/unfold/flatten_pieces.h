@@ -16,7 +16,7 @@ namespace qc {
 struct FlattenOptions {
   UnfoldMethod method = UnfoldMethod::best;
   UnfoldOptions unfold;
-  int max_splits = 8;  ///< per original piece; beyond this the overlap is reported, not fixed
+  int max_splits = 24;  ///< per original piece; beyond this the overlap is reported, not fixed
   /// A flattening whose relative boundary-length error exceeds this is split too (its edges
   /// would not glue to their partners).
   double max_boundary_error = 1e-3;
