@@ -7,6 +7,13 @@
 #include <numbers>
 
 #include "core/errors.h"
+#include "cut/piece_split.h"
+#include "io/read_mesh.h"
+#include "mesh/mesh_facts.h"
+#include "quadric/moments.h"
+#include "seams/seams.h"
+#include "segment/segmentation.h"
+#include "unfold/flatten_pieces.h"
 #include "unfold/abf.h"
 #include "unfold/arap.h"
 #include "unfold/bff.h"
@@ -424,6 +431,71 @@ TEST(UnfoldChoose, DevelopablePieceTiesOnBoundaryAndEveryMethodIsExact) {
     EXPECT_LE(k.quality.max_stretch, 1e-6) << to_string(k.method);
   }
   EXPECT_LE(c.quality.max_stretch, 1e-6);
+}
+
+}  // namespace
+}  // namespace qc
+
+// ---------------------------------------------------------------- pieces of a model, in the pipeline
+
+namespace qc {
+namespace {
+
+TEST(UnfoldPieces, SplitPieceCutsADiskIntoTwoDisksWithBothSidesTagged) {
+  // A 6 × 6 grid of the unit square, cut along the column x = 0.5 from bottom to top.
+  Piece p;
+  const int n = 6;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) p.mesh.V.push_back({double(i) / n, double(j) / n, 0}), p.uv.push_back({0, 0});
+  auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      p.mesh.F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      p.mesh.F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  p.boundary = labelled_boundary(p.mesh.F, [](int, int) {
+    PieceEdge e;
+    e.kind = EdgeKind::border;
+    return e;
+  });
+  ASSERT_EQ(p.boundary.size(), 1u);
+  std::vector<int> path;
+  for (int j = 0; j <= n; ++j) path.push_back(id(3, j));
+  const std::vector<Piece> parts = split_piece(p, path, 7);
+  ASSERT_EQ(parts.size(), 2u);
+  std::array<double, 2> cut_length{0, 0};
+  for (const Piece& q : parts) {
+    EXPECT_EQ(euler_characteristic(q), 1);
+    ASSERT_EQ(q.boundary.size(), 1u);
+    EXPECT_EQ(q.cuts, std::vector<int>{7});
+    EXPECT_EQ(q.mesh.F.size(), p.mesh.F.size() / 2);
+    for (const PieceEdge& e : q.boundary[0])
+      if (e.kind == EdgeKind::cut) cut_length[e.side] += distance(q.mesh.V[e.from], q.mesh.V[e.to]);
+  }
+  EXPECT_NEAR(cut_length[0], 1.0, 1e-12);  // each side of the cut once, full length
+  EXPECT_NEAR(cut_length[1], 1.0, 1e-12);
+}
+
+TEST(UnfoldPieces, BundledCsgModelsFlattenWithoutFlipsOverlapsOrLengthErrors) {
+  for (const char* name : {"pawn.stl", "tower.stl", "bottle.stl", "rocket.stl"}) {
+    const LoadedMesh lm = read_mesh(std::string(QC_EXAMPLES_DIR) + "/" + name);
+    const MeshFacts facts = compute_mesh_facts(lm.mesh);
+    const auto moments = face_moments(lm.mesh);
+    const Segmentation seg = segment_quadrics(lm.mesh, facts, moments, SegmentOptions{});
+    const SeamNetwork net = compute_seams(lm.mesh, facts, moments, seg);
+    const FlatSet flat = flatten_pieces(cut_pieces(lm.mesh, seg, net));
+    ASSERT_EQ(flat.flat.size(), flat.pieces.pieces.size()) << name;
+    for (const FlatPiece& f : flat.flat) {
+      EXPECT_TRUE(f.quality.valid()) << name;
+      EXPECT_LE(f.quality.boundary_error, 1e-3) << name;
+      EXPECT_EQ(f.uv.size(), flat.pieces.pieces[&f - flat.flat.data()].mesh.V.size()) << name;
+    }
+    // Every cut is glued on both sides by some piece.
+    for (const CutLine& c : flat.pieces.cuts) {
+      EXPECT_GE(c.pieces[0], 0) << name;
+      EXPECT_GE(c.pieces[1], 0) << name;
+    }
+  }
 }
 
 }  // namespace
