@@ -778,7 +778,6 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
         dom.segments.push_back({path.points[i], path.points[i + 1]});
         dom.is_boundary.push_back(0);
       }
-      (void)len3d;
       paths.push_back(std::move(path));
     }
   }
@@ -947,7 +946,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   }
 
   // Split along the cuts, collapse the far pole's rim, separate the pieces.
-  SplitMesh split = split_along_edges(T, nv, [&](int a, int b) {
+  SplitMesh split = split_along_edges(T, [&](int a, int b) {
     return cut_edge.count({std::min(a, b), std::max(a, b)}) > 0;
   });
   std::vector<int> merged(split.origin.size());
@@ -977,7 +976,6 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   int ncomp = 0;
   const std::vector<int> comp = triangle_components(F2, ncomp);
 
-  const int first_piece = static_cast<int>(out.pieces.size());
   for (int c = 0; c < ncomp; ++c) {
     Piece piece;
     piece.region = r;
@@ -1049,7 +1047,6 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
         if (e.kind == EdgeKind::cut) out.cuts[e.id].pieces[e.side] = pid;
     out.pieces.push_back(std::move(piece));
   }
-  (void)first_piece;
 }
 
 }  // namespace
@@ -1093,12 +1090,6 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
       }
       ps.pieces = std::move(kept);
     };
-    auto area_ratio = [&](const PieceSet& ps) {
-      double area = 0;
-      for (const Piece& p : ps.pieces)
-        for (const Tri& t : p.mesh.F) area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
-      return std::isfinite(area) && area > 0 ? std::abs(std::log(area / region.area)) : kInf;
-    };
     auto acceptable = [&](const PieceSet& ps) {
       if (ps.pieces.empty()) return false;
       double area = 0;
@@ -1129,19 +1120,17 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     cutter.cut_region(static_cast<int>(r), vertex_faces, false);
     drop_slivers(cutter.out);
     if (!acceptable(cutter.out)) {
-      PieceSet first = std::move(cutter.out);
       cutter.out = {};
       cutter.cut_region(static_cast<int>(r), vertex_faces, true);
       drop_slivers(cutter.out);
-      if (acceptable(cutter.out) || area_ratio(cutter.out) < area_ratio(first)) {
-        cutter.note(static_cast<int>(r), std::string(acceptable(cutter.out) ? "" : "no chart fits it well; ") +
-                                             "cut in the projection onto its best plane, without the type's rule cuts");
+      if (acceptable(cutter.out)) {
+        cutter.note(static_cast<int>(r), "cut in the projection onto its best plane, without the type's rule cuts "
+                                         "(its own chart's pieces were off its area, folded or not disks)");
       } else {
         cutter.out = {};
         cutter.mesh_region(static_cast<int>(r));
-        cutter.note(static_cast<int>(r), "no chart fits it (pieces off its area or not disks): its own mesh faces are "
-                                         "its piece, flat-faceted, its seams along the mesh chains");
-        (void)first;
+        cutter.note(static_cast<int>(r), "no chart fits it (pieces off its area, folded or not disks): its own mesh "
+                                         "faces are its piece, flat-faceted, its seams along the mesh chains");
       }
     }
     // Merge with ids offset.

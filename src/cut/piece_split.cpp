@@ -16,7 +16,7 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
   std::map<std::pair<int, int>, PieceEdge> old_boundary;
   for (const auto& loop : piece.boundary)
     for (const PieceEdge& e : loop) old_boundary[{e.from, e.to}] = e;
-  const SplitMesh split = split_along_edges(piece.mesh.F, static_cast<int>(piece.mesh.V.size()), [&](int a, int b) {
+  const SplitMesh split = split_along_edges(piece.mesh.F, [&](int a, int b) {
     return on_path.count({std::min(a, b), std::max(a, b)}) > 0;
   });
   int count = 0;

@@ -33,21 +33,18 @@ std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> edge_uses(const 
 
 }  // namespace
 
-SplitMesh split_along_edges(const std::vector<Tri>& F, int vertex_count,
-                            const std::function<bool(int, int)>& is_cut) {
+SplitMesh split_along_edges(const std::vector<Tri>& F, const std::function<bool(int, int)>& is_cut) {
   // Corners are (triangle, k) → 3f + k; corners of the same vertex across an uncut edge unite.
   UnionFind uf(static_cast<int>(3 * F.size()));
   for (const auto& [edge, list] : edge_uses(F)) {
     if (list.size() != 2 || is_cut(edge.first, edge.second)) continue;
-    const auto [f0, k0] = list[0];
-    const auto [f1, k1] = list[1];
+    const int f0 = list[0].first, f1 = list[1].first;
     // Corner of vertex x in triangle f.
     auto corner = [&](int f, int x) {
       for (int k = 0; k < 3; ++k)
         if (F[f][k] == x) return 3 * f + k;
       return -1;
     };
-    (void)k0, (void)k1;
     for (int x : {edge.first, edge.second}) uf.unite(corner(f0, x), corner(f1, x));
   }
   SplitMesh out;
@@ -63,7 +60,6 @@ SplitMesh split_along_edges(const std::vector<Tri>& F, int vertex_count,
       }
       out.F[f][k] = it->second;
     }
-  (void)vertex_count;
   return out;
 }
 

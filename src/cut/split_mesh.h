@@ -19,10 +19,9 @@ struct SplitMesh {
 /// are grouped into fans that meet across unmarked edges, and each fan gets its own copy of the
 /// vertex. A slit's interior end (one marked edge) is not split; both sides of a marked edge end
 /// up as boundary. O(F α(F)).
-/// \param F the triangles; \param vertex_count number of vertices
+/// \param F the triangles
 /// \param is_cut (a, b) → true if the edge between vertices a and b is to be cut (symmetric)
-SplitMesh split_along_edges(const std::vector<Tri>& F, int vertex_count,
-                            const std::function<bool(int, int)>& is_cut);
+SplitMesh split_along_edges(const std::vector<Tri>& F, const std::function<bool(int, int)>& is_cut);
 
 /// Connected components of triangles (through shared edges): component id per triangle, and
 /// the number of components.
