@@ -145,15 +145,24 @@ struct SeamArgs {
   qc::SeamOptions options;
 };
 
-int run_seams(SeamArgs& a) {
-  const Segmented s = run_segmentation(a.segment);
+qc::SeamNetwork run_seam_stage(SeamArgs& a, const Segmented& s) {
   a.options.marching = a.method == "marching";
-  const qc::SeamNetwork net = qc::compute_seams(s.mesh.mesh, s.facts, s.moments, s.segmentation, a.options);
-  const qc::SeamGraph& graph = net.graph;
+  return qc::compute_seams(s.mesh.mesh, s.facts, s.moments, s.segmentation, a.options);
+}
+
+/// Everything `seams` writes: the segment files, seams.json and seams.obj.
+void write_seam_files(const SeamArgs& a, const Segmented& s, const qc::SeamGraph& graph) {
   write_segment_files(a.segment, s);
   const std::filesystem::path dir(a.segment.out_dir);
   qc::write_file_atomic((dir / "seams.json").string(), qc::seams_json(s.mesh, graph));
   qc::write_file_atomic((dir / "seams.obj").string(), qc::seams_obj(s.mesh, graph));
+}
+
+int run_seams(SeamArgs& a) {
+  const Segmented s = run_segmentation(a.segment);
+  const qc::SeamNetwork net = run_seam_stage(a, s);
+  const qc::SeamGraph& graph = net.graph;
+  write_seam_files(a, s, graph);
   if (!a.segment.quiet) {
     int fallbacks = 0;
     for (const qc::Seam& seam : graph.seams) fallbacks += seam.method == qc::SeamMethod::fallback;
@@ -191,12 +200,10 @@ double add_coverage(nlohmann::ordered_json& report, const qc::LoadedMesh& mesh, 
 
 int run_cut(CutArgs& a) {
   const Segmented s = run_segmentation(a.seams.segment);
-  const qc::SeamNetwork net = qc::compute_seams(s.mesh.mesh, s.facts, s.moments, s.segmentation, a.seams.options);
+  const qc::SeamNetwork net = run_seam_stage(a.seams, s);
   const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.options);
-  write_segment_files(a.seams.segment, s);
+  write_seam_files(a.seams, s, net.graph);
   const std::filesystem::path dir(a.seams.segment.out_dir);
-  qc::write_file_atomic((dir / "seams.json").string(), qc::seams_json(s.mesh, net.graph));
-  qc::write_file_atomic((dir / "seams.obj").string(), qc::seams_obj(s.mesh, net.graph));
   qc::write_file_atomic((dir / "pieces3d.obj").string(), qc::pieces3d_obj(s.mesh, pieces));
   nlohmann::ordered_json report = qc::pieces_report(s.mesh, pieces);
   const double coverage = add_coverage(report, s.mesh, pieces);
@@ -245,7 +252,7 @@ int run_unfold(UnfoldArgs& a) {
   const Segmented s = run_segmentation(sa);
   timings["load_and_segment"] = seconds_since(t0);
   auto t1 = std::chrono::steady_clock::now();
-  const qc::SeamNetwork net = qc::compute_seams(s.mesh.mesh, s.facts, s.moments, s.segmentation, a.cut.seams.options);
+  const qc::SeamNetwork net = run_seam_stage(a.cut.seams, s);
   timings["seams"] = seconds_since(t1);
   t1 = std::chrono::steady_clock::now();
   const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.cut.options);
@@ -262,10 +269,8 @@ int run_unfold(UnfoldArgs& a) {
   const double mm_per_normalised = mm_per_input_unit / s.mesh.normalization.scale;
 
   t1 = std::chrono::steady_clock::now();
-  write_segment_files(sa, s);
+  write_seam_files(a.cut.seams, s, net.graph);
   const std::filesystem::path dir(sa.out_dir);
-  qc::write_file_atomic((dir / "seams.json").string(), qc::seams_json(s.mesh, net.graph));
-  qc::write_file_atomic((dir / "seams.obj").string(), qc::seams_obj(s.mesh, net.graph));
   qc::write_file_atomic((dir / "pieces3d.obj").string(), qc::pieces3d_obj(s.mesh, flat.pieces));
   qc::write_file_atomic((dir / "pieces.obj").string(), qc::pieces_obj(s.mesh, flat, mm_per_normalised));
   nlohmann::ordered_json report = qc::flat_pieces_report(s.mesh, flat, mm_per_normalised);
@@ -327,6 +332,17 @@ void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
   cmd->add_flag("--quiet", a.quiet, "no progress on stderr");
 }
 
+/// The segment options, then the seam options (seams, cut and unfold share them).
+void add_seam_options(CLI::App* cmd, SeamArgs& a) {
+  add_segment_options(cmd, a.segment);
+  cmd->add_option("--seams", a.method, "seam method: projection (robust) or marching (the thesis's)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"projection", "marching"}));
+  cmd->add_option("--seam-spacing", a.options.spacing, "spacing of seam points, as a fraction of the bounding-box diagonal")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -358,25 +374,18 @@ int main(int argc, char** argv) {
   SeamArgs seams;
   CLI::App* seams_cmd = app.add_subcommand(
       "seams", "Segment, then compute the curves where neighbouring regions' surfaces meet");
-  add_segment_options(seams_cmd, seams.segment);
-  seams_cmd->add_option("--seams", seams.method, "seam method: projection (robust) or marching (the thesis's)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"projection", "marching"}));
-  seams_cmd->add_option("--seam-spacing", seams.options.spacing,
-                        "spacing of seam points, as a fraction of the bounding-box diagonal")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  add_seam_options(seams_cmd, seams);
 
   CutArgs cut;
   CLI::App* cut_cmd = app.add_subcommand(
       "cut", "Segment, seam, then cut every region into paper pieces on its quadric");
-  add_segment_options(cut_cmd, cut.seams.segment);
+  add_seam_options(cut_cmd, cut.seams);
   add_cut_options(cut_cmd, cut.options);
 
   UnfoldArgs unfold;
   CLI::App* unfold_cmd = app.add_subcommand(
       "unfold", "The whole pipeline: segment, seam, cut and flatten every piece at true size");
-  add_segment_options(unfold_cmd, unfold.cut.seams.segment);
+  add_seam_options(unfold_cmd, unfold.cut.seams);
   add_cut_options(unfold_cmd, unfold.cut.options);
   unfold_cmd->add_option("--unfold", unfold.method, "flattening: best (all, chosen by rule), lscm, abf, bff or arap")
       ->capture_default_str()
