@@ -476,6 +476,85 @@ TEST(UnfoldPieces, SplitPieceCutsADiskIntoTwoDisksWithBothSidesTagged) {
   EXPECT_NEAR(cut_length[1], 1.0, 1e-12);
 }
 
+/// A piece on `mesh` whose whole boundary is a border.
+Piece border_piece(Mesh mesh) {
+  Piece p;
+  p.mesh = std::move(mesh);
+  p.uv.assign(p.mesh.V.size(), Vec2{0, 0});
+  p.boundary = labelled_boundary(p.mesh.F, [](int, int) {
+    PieceEdge e;
+    e.kind = EdgeKind::border;
+    return e;
+  });
+  return p;
+}
+
+TEST(UnfoldPieces, ConeCapOpensWithOneDartAndThenUnrollsExactly) {
+  // The cone of half-angle 30° around its apex, out to slant 2: 24 generators, 8 rings, every
+  // quad between two generators planar, so the piece is developable except at the apex, where
+  // it lacks 2π (1 − sin 30°) = π of angle. No flattening of the whole cap keeps its boundary
+  // and its area; one cut from the boundary to the apex makes it exactly developable.
+  const int n = 24, rings = 8;
+  const double sa = std::sin(kPi / 6), ca = std::cos(kPi / 6);
+  Mesh m;
+  m.V.push_back({0, 0, 0});
+  for (int k = 1; k <= rings; ++k)
+    for (int i = 0; i < n; ++i) {
+      const double r = 2.0 * k / rings, a = 2 * kPi * i / n;
+      m.V.push_back({r * sa * std::cos(a), r * sa * std::sin(a), r * ca});
+    }
+  auto id = [&](int k, int i) { return k == 0 ? 0 : 1 + (k - 1) * n + (i % n); };
+  for (int i = 0; i < n; ++i) m.F.push_back({0, id(1, i), id(1, i + 1)});
+  for (int k = 1; k < rings; ++k)
+    for (int i = 0; i < n; ++i) {
+      m.F.push_back({id(k, i), id(k + 1, i), id(k + 1, i + 1)});
+      m.F.push_back({id(k, i), id(k + 1, i + 1), id(k, i + 1)});
+    }
+  PieceSet ps;
+  ps.pieces.push_back(border_piece(m));
+  const FlatSet flat = flatten_pieces(ps);
+  ASSERT_EQ(flat.pieces.pieces.size(), 1u);
+  ASSERT_EQ(flat.pieces.cuts.size(), 1u);
+  EXPECT_EQ(flat.pieces.cuts[0].rule, "dart");
+  EXPECT_EQ(flat.pieces.cuts[0].pieces[0], 0);
+  EXPECT_EQ(flat.pieces.cuts[0].pieces[1], 0);
+  EXPECT_NEAR(flat.pieces.cuts[0].length, 2.0, 1e-9);  // apex to rim along a generator
+  const FlatPiece& f = flat.flat[0];
+  EXPECT_EQ(f.splits, 1);
+  EXPECT_TRUE(f.quality.valid());
+  EXPECT_LE(f.quality.max_stretch, 1e-6);
+  EXPECT_LE(f.quality.boundary_error, 1e-9);
+}
+
+TEST(UnfoldPieces, StrongSaddleIsCutUntilEveryPieceIsOneToOneAndKeepsItsLengths) {
+  // z = 1.5 (x² − y²) over the unit disk: far more boundary than a flat disk of its area, so
+  // any flattening keeping the boundary lengths must wave, and does overlap itself.
+  PieceSet ps;
+  ps.pieces.push_back(border_piece(disk_surface(14, [](double rho, double phi) {
+    const double x = rho * std::cos(phi), y = rho * std::sin(phi);
+    return Vec3{x, y, 1.5 * (x * x - y * y)};
+  })));
+  const UnfoldChoice whole = choose_unfolding(ps.pieces[0].mesh);
+  EXPECT_FALSE(whole.quality.valid() && whole.quality.boundary_error <= 1e-3 &&
+               whole.quality.mean_stretch <= FlattenOptions{}.max_mean_stretch);
+  const FlatSet flat = flatten_pieces(ps);
+  EXPECT_GE(flat.pieces.cuts.size(), 1u);
+  double area = 0;
+  for (const FlatPiece& f : flat.flat) {
+    EXPECT_TRUE(f.quality.valid());
+    EXPECT_LE(f.quality.boundary_error, 1e-3);
+    EXPECT_LE(f.quality.mean_stretch, FlattenOptions{}.max_mean_stretch);
+  }
+  for (const Piece& p : flat.pieces.pieces)
+    for (const Tri& t : p.mesh.F) area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
+  double area0 = 0;
+  for (const Tri& t : ps.pieces[0].mesh.F)
+    area0 += 0.5 * norm(cross(ps.pieces[0].mesh.V[t[1]] - ps.pieces[0].mesh.V[t[0]], ps.pieces[0].mesh.V[t[2]] - ps.pieces[0].mesh.V[t[0]]));
+  EXPECT_NEAR(area, area0, 1e-9 * area0);  // cutting loses nothing
+  // Both sides of every new cut are on some piece.
+  for (const CutLine& c : flat.pieces.cuts) EXPECT_TRUE(c.pieces[0] >= 0 && c.pieces[1] >= 0);
+}
+
 TEST(UnfoldPieces, BundledCsgModelsFlattenWithoutFlipsOverlapsOrLengthErrors) {
   for (const char* name : {"pawn.stl", "tower.stl", "bottle.stl", "rocket.stl"}) {
     const LoadedMesh lm = read_mesh(std::string(QC_EXAMPLES_DIR) + "/" + name);

@@ -11,56 +11,91 @@ namespace qc {
 
 using unfold_detail::DiskPiece;
 
-std::vector<Vec2> bff(const Mesh& mesh, const BffOptions& options) {
-  const DiskPiece piece = unfold_detail::make_disk_piece(mesh);
-  const int nv = piece.vertex_count;
-  const int nb = static_cast<int>(piece.boundary.size());
-  const double pi = std::numbers::pi;
+namespace {
 
+struct Coupling {
+  int interior, boundary;
+  double w;
+};
+
+/// The first step of BFF: the interior log scale factors of the conformal flattening with
+/// u = 0 on the boundary, and what the later steps reuse.
+struct ScaleFactors {
+  std::vector<int> index;         ///< #V: interior unknown of a vertex, −1 on the boundary
+  int ni = 0;                     ///< number of interior vertices
+  std::vector<double> angle_sum;  ///< #V: Σ of the 3D corner angles
+  std::vector<Coupling> coupling; ///< L_IB as a list
+  std::vector<double> u;          ///< ni interior scale factors
+};
+
+ScaleFactors solve_scale_factors(const Mesh& mesh, const DiskPiece& piece, unfold_detail::SpdSolver& solver) {
+  const int nv = piece.vertex_count;
+  const double pi = std::numbers::pi;
+  ScaleFactors sf;
   // Interior unknowns, numbered in vertex order.
-  std::vector<int> index(nv, -1);
-  int ni = 0;
+  sf.index.assign(nv, -1);
   for (int v = 0; v < nv; ++v)
-    if (piece.boundary_index[v] < 0) index[v] = ni++;
+    if (piece.boundary_index[v] < 0) sf.index[v] = sf.ni++;
 
   // Angle sums; the discrete curvature is 2π − Σθ inside and π − Σθ on the boundary.
-  std::vector<double> angle_sum(nv, 0.0);
+  sf.angle_sum.assign(nv, 0.0);
   for (std::size_t f = 0; f < mesh.F.size(); ++f)
-    for (int k = 0; k < 3; ++k) angle_sum[mesh.F[f][k]] += piece.angle[f][k];
+    for (int k = 0; k < 3; ++k) sf.angle_sum[mesh.F[f][k]] += piece.angle[f][k];
 
   // L_II (cotangent Laplacian, positive semidefinite sign) and the coupling L_IB as a list.
   unfold_detail::Triplets t;
   t.reserve(mesh.F.size() * 9);
-  struct Coupling {
-    int interior, boundary;
-    double w;
-  };
-  std::vector<Coupling> coupling;
   for (std::size_t f = 0; f < mesh.F.size(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int i = mesh.F[f][(k + 1) % 3], j = mesh.F[f][(k + 2) % 3];
       const double w = 0.5 * piece.cot[f][k];
-      const int ri = index[i], rj = index[j];
+      const int ri = sf.index[i], rj = sf.index[j];
       if (ri >= 0) t.add(ri, ri, w);
       if (rj >= 0) t.add(rj, rj, w);
       if (ri >= 0 && rj >= 0) {
         t.add(ri, rj, -w);
       } else if (ri >= 0) {
-        coupling.push_back({ri, j, w});
+        sf.coupling.push_back({ri, j, w});
       } else if (rj >= 0) {
-        coupling.push_back({rj, i, w});
+        sf.coupling.push_back({rj, i, w});
       }
     }
 
-  unfold_detail::SpdSolver solver;
-  std::vector<double> u(ni, 0.0);
-  if (ni > 0) {
-    solver.compute(ni, t.rows, t.cols, t.values);
+  sf.u.assign(sf.ni, 0.0);
+  if (sf.ni > 0) {
+    solver.compute(sf.ni, t.rows, t.cols, t.values);
     // Flat target: K̃ = K + L u = 0 inside, with u = 0 on the boundary.
     for (int v = 0; v < nv; ++v)
-      if (index[v] >= 0) u[index[v]] = -(2 * pi - angle_sum[v]);
-    solver.solve(u);
+      if (sf.index[v] >= 0) sf.u[sf.index[v]] = -(2 * pi - sf.angle_sum[v]);
+    solver.solve(sf.u);
   }
+  return sf;
+}
+
+}  // namespace
+
+std::vector<double> bff_scale_factors(const Mesh& mesh) {
+  const DiskPiece piece = unfold_detail::make_disk_piece(mesh);
+  unfold_detail::SpdSolver solver;
+  const ScaleFactors sf = solve_scale_factors(mesh, piece, solver);
+  std::vector<double> u(piece.vertex_count, 0.0);
+  for (int v = 0; v < piece.vertex_count; ++v)
+    if (sf.index[v] >= 0) u[v] = sf.u[sf.index[v]];
+  return u;
+}
+
+std::vector<Vec2> bff(const Mesh& mesh, const BffOptions& options) {
+  const DiskPiece piece = unfold_detail::make_disk_piece(mesh);
+  const int nv = piece.vertex_count;
+  const int nb = static_cast<int>(piece.boundary.size());
+  const double pi = std::numbers::pi;
+  unfold_detail::SpdSolver solver;
+  const ScaleFactors sf = solve_scale_factors(mesh, piece, solver);
+  const std::vector<int>& index = sf.index;
+  const int ni = sf.ni;
+  const std::vector<double>& angle_sum = sf.angle_sum;
+  const std::vector<Coupling>& coupling = sf.coupling;
+  const std::vector<double>& u = sf.u;
 
   // Target turning angles k̃_b = k_b + (L u)_b; with u_B = 0 only the interior neighbours count:
   // (L u)_b = −Σ_j w_bj u_j.

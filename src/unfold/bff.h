@@ -34,4 +34,13 @@ struct BffOptions {
 /// \throws SolverError if the mesh is not a disk or the boundary curve cannot be closed
 std::vector<Vec2> bff(const Mesh& mesh, const BffOptions& options = {});
 
+/// The log scale factors u of the conformal flattening whose boundary keeps its 3D lengths
+/// (the first step of `bff`: L_II u_I = −K_I, u = 0 on the boundary). A length near a vertex
+/// is multiplied by about e^u on paper, so the interior vertex of largest |u| is where the
+/// piece's curvature makes its flattening stretch most: the place a dart should reach.
+/// \param mesh a topological disk, #V positions, #F triangles
+/// \return #V values, 0 on the boundary
+/// \throws SolverError if the mesh is not a disk or the system is singular
+std::vector<double> bff_scale_factors(const Mesh& mesh);
+
 }  // namespace qc

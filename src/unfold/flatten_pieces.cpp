@@ -12,6 +12,8 @@
 
 #include "core/errors.h"
 #include "cut/piece_split.h"
+#include "unfold/bff.h"
+#include "unfold/measure.h"
 
 namespace qc {
 namespace {
@@ -88,6 +90,130 @@ std::vector<int> split_path(const Piece& p) {
   return best;
 }
 
+/// Dijkstra on 3D edge lengths from `sources` to the nearest vertex with `is_target`, along
+/// edges that are not on the boundary and through interior vertices only (a source may be on
+/// the boundary); the path runs source … target, empty if no target is reachable.
+std::vector<int> shortest_path_to(const Piece& p, const std::vector<char>& on_boundary, const std::vector<int>& sources,
+                                  const std::function<bool(int)>& is_target) {
+  const int nv = static_cast<int>(p.mesh.V.size());
+  std::set<std::pair<int, int>> boundary_edges;
+  for (const auto& loop : p.boundary)
+    for (const PieceEdge& e : loop) boundary_edges.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
+  std::vector<std::vector<int>> nb(nv);
+  for (const Tri& t : p.mesh.F)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a < b && !boundary_edges.count({a, b})) nb[a].push_back(b), nb[b].push_back(a);
+    }
+  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
+  std::vector<int> prev(nv, -1);
+  std::vector<char> source(nv, 0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (int s : sources) dist[s] = 0, source[s] = 1, queue.push({0, s});
+  int to = -1;
+  while (!queue.empty()) {
+    const auto [d, a] = queue.top();
+    queue.pop();
+    if (d > dist[a]) continue;
+    if (!source[a] && is_target(a)) {
+      to = a;
+      break;
+    }
+    if (!source[a] && on_boundary[a]) continue;  // the path stays inside
+    for (int b : nb[a]) {
+      const double nd = d + distance(p.mesh.V[a], p.mesh.V[b]);
+      if (nd < dist[b]) dist[b] = nd, prev[b] = a, queue.push({nd, b});
+    }
+  }
+  if (to < 0) return {};
+  std::vector<int> path;
+  for (int v = to; v >= 0; v = prev[v]) path.push_back(v);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+std::vector<char> boundary_flags(const Piece& p) {
+  std::vector<char> on_boundary(p.mesh.V.size(), 0);
+  for (const auto& l : p.boundary)
+    for (const PieceEdge& e : l) on_boundary[e.from] = 1;
+  return on_boundary;
+}
+
+/// A path that separates two crossing edges of the flattened outline, so that the parts
+/// that collide on paper become different pieces: from the arc of the outline between the two
+/// edges (the shorter one, away from its ends) across the piece to the other arc, at least as
+/// far from the crossing edges as the first arc is long. Empty if the outline is simple or no
+/// such path exists.
+std::vector<int> separating_path(const Piece& p, const std::vector<Vec2>& uv) {
+  if (p.boundary.size() != 1) return {};
+  const auto& loop = p.boundary[0];
+  const int n = static_cast<int>(loop.size());
+  std::vector<Vec2> outline(n);
+  for (int i = 0; i < n; ++i) outline[i] = uv[loop[i].from];
+  const std::vector<std::array<int, 2>> crossings = polygon_crossings(outline);
+  if (crossings.empty()) return {};
+  // The most local crossing: the one whose shorter arc is shortest.
+  int best = 0, best_arc = n;
+  for (int c = 0; c < static_cast<int>(crossings.size()); ++c) {
+    const int d = crossings[c][1] - crossings[c][0];
+    const int arc = std::min(d, n - d);
+    if (arc < best_arc) best_arc = arc, best = c;
+  }
+  int i = crossings[best][0], j = crossings[best][1];
+  if (n - (j - i) < j - i) std::swap(i, j), j += n;  // arc A = positions i+1 … j (mod n) is the shorter
+  const int a_len = j - i, b_len = n - a_len;
+  const int a_margin = (a_len - 1) / 4;
+  std::vector<int> position(p.mesh.V.size(), -1);
+  for (int k = 0; k < n; ++k) position[loop[k].from] = k;
+  std::vector<int> sources;
+  for (int k = a_margin; k <= a_len - 1 - a_margin; ++k) sources.push_back(loop[(i + 1 + k) % n].from);
+  const std::vector<char> on_boundary = boundary_flags(p);
+  // Far from the crossing first, so that neither part is a sliver; nearer if nothing is found.
+  for (const int reach : {std::max(a_len, n / 16), a_len, 1}) {
+    const int b_margin = std::max(1, std::min(reach, (b_len - 1) / 4));
+    auto is_target = [&](int v) {
+      if (position[v] < 0) return false;
+      const int k = ((position[v] - (j + 1)) % n + n) % n;  // offset into arc B
+      return k < b_len && k >= b_margin && k <= b_len - 1 - b_margin;
+    };
+    std::vector<int> path = shortest_path_to(p, on_boundary, sources, is_target);
+    if (!path.empty()) return path;
+  }
+  return {};
+}
+
+/// A dart: the shortest path from the boundary to the interior vertex where the piece's
+/// flattening stretches most (largest |u| of the boundary-fixed conformal map; among the
+/// vertices of flipped triangles when there are any). Cutting it lets the piece open there and
+/// stay one piece. Empty if the piece has no interior vertex.
+std::vector<int> dart_path(const Piece& p, const std::vector<Vec2>& uv) {
+  const std::vector<char> on_boundary = boundary_flags(p);
+  std::vector<double> u;
+  try {
+    u = bff_scale_factors(p.mesh);
+  } catch (const SolverError&) {
+    return {};
+  }
+  std::vector<char> candidate(p.mesh.V.size(), 0);
+  bool any_flipped = false;
+  for (const Tri& t : p.mesh.F) {
+    const Vec2 &a = uv[t[0]], &b = uv[t[1]], &c = uv[t[2]];
+    if ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) > 0) continue;
+    for (int v : t)
+      if (!on_boundary[v]) candidate[v] = 1, any_flipped = true;
+  }
+  int worst = -1;
+  for (int v = 0; v < static_cast<int>(p.mesh.V.size()); ++v) {
+    if (on_boundary[v] || (any_flipped && !candidate[v])) continue;
+    if (worst < 0 || std::abs(u[v]) > std::abs(u[worst])) worst = v;
+  }
+  if (worst < 0) return {};
+  std::vector<int> path = shortest_path_to(p, on_boundary, {worst}, [&](int v) { return on_boundary[v] != 0; });
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
 struct Work {
   Piece piece;
   int original;
@@ -104,13 +230,14 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
   struct Result {
     std::vector<Piece> pieces;
     std::vector<FlatPiece> flat;
-    std::vector<std::array<int, 2>> split_cuts;  // (local piece on side 0, side 1) per split
+    std::vector<std::string> split_rules;  // per split cut: "dart" or "split"
   };
   std::vector<Result> results(input.pieces.size());
   tbb::parallel_for(std::size_t(0), input.pieces.size(), [&](std::size_t i) {
     Result& res = results[i];
     std::vector<Work> todo{{input.pieces[i], static_cast<int>(i), 0}};
     int splits_done = 0;
+    const int budget = opt.max_splits + static_cast<int>(input.pieces[i].mesh.F.size()) / std::max(1, opt.splits_per_triangles);
     // Split cuts are numbered locally from a large base, then renumbered.
     constexpr int kLocal = 1 << 28;
     while (!todo.empty()) {
@@ -134,45 +261,55 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
         w.piece.notes.push_back(std::string("unfolding failed: ") + e.what());
       }
       // Good: one-to-one, and glues (boundary lengths kept to 0.1 %).
-      const bool good = ok && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error;
-      if (ok && !good && splits_done < opt.max_splits) {
-        const std::vector<int> path = split_path(w.piece);
+      const bool good = ok && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error &&
+                        fp.quality.mean_stretch <= opt.max_mean_stretch;
+      // Stretch alone may use half the budget: the rest is kept for what would not glue.
+      const bool must = !ok || !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error;
+      if (ok && !good && splits_done < (must ? budget : budget / 2)) {
+        // An outline that runs into itself is separated where it does; flips and boundary
+        // lengths that do not keep are the piece's curvature: a dart to where it stretches
+        // most; failing both, a cut across the piece.
+        std::vector<int> path;
+        bool dart = false;
+        if (fp.quality.overlap) path = separating_path(w.piece, fp.uv);
+        if (path.empty() && !fp.quality.overlap) dart = !(path = dart_path(w.piece, fp.uv)).empty();
+        if (path.empty()) path = split_path(w.piece);
         if (!path.empty()) {
-          std::vector<Piece> halves = split_piece(w.piece, path, kLocal + splits_done);
-          if (halves.size() >= 2) {
+          std::vector<Piece> parts = split_piece(w.piece, path, kLocal + splits_done);
+          const bool opened = dart && parts.size() == 1 && parts[0].boundary.size() == 1;
+          if (parts.size() >= 2 || opened) {
             ++splits_done;
-            for (Piece& h : halves) todo.push_back({std::move(h), w.original, w.splits + 1});
+            res.split_rules.push_back(opened ? "dart" : "split");
+            for (Piece& h : parts) todo.push_back({std::move(h), w.original, w.splits + 1});
             continue;
           }
-          w.piece.notes.push_back("a split gave " + std::to_string(halves.size()) + " parts");
+          w.piece.notes.push_back("a split gave " + std::to_string(parts.size()) + " parts");
         } else {
           int interior = 0;
-          std::vector<char> ob(w.piece.mesh.V.size(), 0);
-          for (const auto& l : w.piece.boundary)
-            for (const PieceEdge& e : l) ob[e.from] = 1;
-          for (char c : ob) interior += !c;
+          for (char c : boundary_flags(w.piece)) interior += !c;
           w.piece.notes.push_back("no split path across it (" + std::to_string(interior) + " interior vertices, boundary " +
                                   std::to_string(w.piece.boundary.empty() ? 0 : w.piece.boundary[0].size()) + ")");
         }
       }
       if (ok && !fp.quality.valid())
         w.piece.notes.push_back(fp.quality.flipped ? "flipped triangles remain" : "its outline overlaps itself");
-      else if (ok && !good)
+      else if (ok && fp.quality.boundary_error > opt.max_boundary_error)
         w.piece.notes.push_back("boundary lengths are not kept to " + std::to_string(100 * opt.max_boundary_error) + " %");
+      else if (ok && !good)
+        w.piece.notes.push_back("mean stretch above " + std::to_string(opt.max_mean_stretch));
       if (!ok) fp.uv.assign(w.piece.mesh.V.size(), Vec2{0, 0});
       res.pieces.push_back(std::move(w.piece));
       res.flat.push_back(std::move(fp));
     }
-    res.split_cuts.assign(splits_done, {-1, -1});
   });
   for (std::size_t i = 0; i < results.size(); ++i) {
     Result& res = results[i];
     const int base_piece = static_cast<int>(out.pieces.pieces.size());
     const int base_cut = static_cast<int>(out.pieces.cuts.size());
-    for (std::size_t s = 0; s < res.split_cuts.size(); ++s) {
+    for (const std::string& rule : res.split_rules) {
       CutLine cl;
       cl.region = input.pieces[i].region;
-      cl.rule = "split";
+      cl.rule = rule;
       out.pieces.cuts.push_back(cl);
     }
     for (std::size_t k = 0; k < res.pieces.size(); ++k) {

@@ -16,10 +16,17 @@ namespace qc {
 struct FlattenOptions {
   UnfoldMethod method = UnfoldMethod::best;
   UnfoldOptions unfold;
-  int max_splits = 24;  ///< per original piece; beyond this the overlap is reported, not fixed
+  /// Cuts per input piece: max_splits plus one per splits_per_triangles of its triangles (a
+  /// big organic piece needs more); beyond that a failure is reported, not fixed.
+  int max_splits = 24;
+  int splits_per_triangles = 1000;
   /// A flattening whose relative boundary-length error exceeds this is split too (its edges
   /// would not glue to their partners).
   double max_boundary_error = 1e-3;
+  /// A flattening whose area-weighted mean stretch (UnfoldQuality::mean_stretch) exceeds this
+  /// gets a dart too: paper does not stretch, so such a piece would not close up in 3D however
+  /// well its edges glue.
+  double max_mean_stretch = 0.05;
 };
 
 /// The flattening of one piece.
@@ -40,11 +47,18 @@ struct FlatSet {
   std::vector<FlatPiece> flat;
 };
 
-/// Flattens every piece with the chosen method; a piece whose flattening has a flipped
-/// triangle, a self-overlapping outline, or a boundary-length error above max_boundary_error is split in two along the shortest path of its edges
-/// between two boundary points at least a quarter of its boundary apart (a new cut, rule "split", both sides
-/// tagged) and each half is flattened again, up to max_splits times. Pieces are independent,
-/// so they run in parallel; results do not depend on the thread count.
+/// Flattens every piece with the chosen method and cuts the ones that fail, up to the cut budget
+/// of each input piece (max_splits, splits_per_triangles), flattening the parts again:
+/// - an outline that overlaps itself is split where it does: along the shortest path from the
+///   outline between two crossing edges to the other side of the piece (rule "split");
+/// - flipped triangles, a boundary-length error above max_boundary_error or a mean stretch
+///   above max_mean_stretch get a dart (rule "dart"): the shortest path from the boundary to
+///   the interior vertex of largest |u| in bff_scale_factors (among the vertices of flipped
+///   triangles if any), so the piece opens where its curvature is and stays one piece;
+/// - where neither exists, the piece is split along the shortest path between two boundary
+///   points at least a quarter of its boundary apart.
+/// Both sides of every new cut are tagged. Pieces are independent, so they run in parallel;
+/// results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
 
 }  // namespace qc

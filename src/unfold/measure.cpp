@@ -33,8 +33,13 @@ bool segments_meet(const Vec2& p1, const Vec2& p2, const Vec2& p3, const Vec2& p
 }  // namespace
 
 int count_polygon_crossings(const std::vector<Vec2>& loop) {
+  return static_cast<int>(polygon_crossings(loop).size());
+}
+
+std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop) {
   const int n = static_cast<int>(loop.size());
-  if (n < 3) return 0;
+  std::vector<std::array<int, 2>> crossings;
+  if (n < 3) return crossings;
   auto at = [&](int i) -> const Vec2& { return loop[i % n]; };
   double x0 = loop[0][0], x1 = x0, y0 = loop[0][1], y1 = y0, perimeter = 0;
   for (int i = 0; i < n; ++i) {
@@ -68,7 +73,6 @@ int count_polygon_crossings(const std::vector<Vec2>& loop) {
       for (int iy = cy(box[i].y0); iy <= cy(box[i].y1); ++iy)
         for (int ix = cx(box[i].x0); ix <= cx(box[i].x1); ++ix) cell_edges[fill[iy * gx + ix]++] = i;
   }
-  int crossings = 0;
   for (int iy = 0; iy < gy; ++iy)
     for (int ix = 0; ix < gx; ++ix) {
       const int c = iy * gx + ix;
@@ -90,9 +94,10 @@ int count_polygon_crossings(const std::vector<Vec2>& loop) {
           } else {
             meet = segments_meet(at(i), at(i + 1), at(j), at(j + 1));
           }
-          crossings += meet;
+          if (meet) crossings.push_back({i, j});
         }
     }
+  std::sort(crossings.begin(), crossings.end());
   return crossings;
 }
 

@@ -2,6 +2,7 @@
 /// \file measure.h
 /// How good a flattening is: stretch, boundary lengths, flips, overlap.
 
+#include <array>
 #include <vector>
 
 #include "core/types.h"
@@ -57,5 +58,9 @@ UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv);
 /// overlap along a segment. A uniform grid of about #loop cells: O(n) for outlines whose
 /// edges have similar lengths, never all pairs.
 int count_polygon_crossings(const std::vector<Vec2>& loop);
+
+/// The crossing pairs themselves: (i, j) with i < j for each pair of edges counted by
+/// count_polygon_crossings, sorted.
+std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop);
 
 }  // namespace qc
