@@ -16,6 +16,7 @@
 #include "core/errors.h"
 #include "export/atomic_file.h"
 #include "export/fit_report.h"
+#include "export/kit_files.h"
 #include "export/mesh_info.h"
 #include "export/piece_files.h"
 #include "export/seam_files.h"
@@ -28,6 +29,7 @@
 #include "quadric/proxy.h"
 #include <nlohmann/json.hpp>
 
+#include "layout/layout.h"
 #include "mesh/mesh_distance.h"
 #include "cut/pieces.h"
 #include "unfold/flatten_pieces.h"
@@ -239,29 +241,70 @@ struct UnfoldArgs {
   CutArgs cut;
   std::string method = "best";
   double size_mm = 150;
+  std::string paper = "A4";
+  bool landscape = false;
+  double margin_mm = 10;
+  double tab_width_mm = 6;
+  std::string tabs = "one";
+  bool legend = false;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+/// Stage progress on stderr: a bar on a terminal, one plain line per stage otherwise.
+class StageProgress {
+ public:
+  StageProgress(bool quiet, int stages) : quiet_(quiet), tty_(::isatty(2) != 0), stages_(stages) {}
+  void start(const char* name) {
+    ++done_;
+    if (quiet_) return;
+    if (tty_) {
+      const int width = 24, filled = width * (done_ - 1) / stages_;
+      std::fprintf(stderr, "\r[%s%s] %d/%d %-12s", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), done_, stages_, name);
+      std::fprintf(stderr, "\n");
+    } else {
+      std::fprintf(stderr, "quadcraft: stage %d/%d: %s\n", done_, stages_, name);
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  bool quiet_, tty_;
+  int stages_, done_ = 0;
+};
+
 int run_unfold(UnfoldArgs& a) {
   SegmentArgs& sa = a.cut.seams.segment;
+  qc::LayoutOptions lo;
+  {
+    const auto paper = qc::parse_paper(a.paper);
+    if (!paper) throw qc::UsageError("--paper " + a.paper + ": expected A4, A3, Letter, Legal or WxH in mm (e.g. 300x450)");
+    lo.paper = *paper;
+    lo.paper.margin_mm = a.margin_mm;
+    lo.landscape = a.landscape;
+    lo.tab_width_mm = a.tab_width_mm;
+    lo.tabs = *qc::parse_tab_mode(a.tabs);
+    const auto area = qc::printable_area(lo);
+    if (area[0] < 20 || area[1] < 20)
+      throw qc::UsageError("--margin " + std::to_string(a.margin_mm) + " leaves less than 20 mm of the paper to print on");
+  }
+  StageProgress progress(sa.quiet, 6);
   nlohmann::ordered_json timings;
   auto t0 = std::chrono::steady_clock::now();
+  progress.start("segment");
   const Segmented s = run_segmentation(sa);
   timings["load_and_segment"] = seconds_since(t0);
   auto t1 = std::chrono::steady_clock::now();
+  progress.start("seams");
   const qc::SeamNetwork net = run_seam_stage(a.cut.seams, s);
   timings["seams"] = seconds_since(t1);
   t1 = std::chrono::steady_clock::now();
+  progress.start("cut");
   const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.cut.options);
   timings["cut"] = seconds_since(t1);
-  t1 = std::chrono::steady_clock::now();
-  qc::FlattenOptions fo;
-  fo.method = *qc::parse_unfold_method(a.method);
-  const qc::FlatSet flat = qc::flatten_pieces(pieces, fo);
-  timings["unfold"] = seconds_since(t1);
   // True size: the model's largest extent (input units) prints as size_mm.
   const qc::Vec3 ext = qc::operator-(s.facts.bbox_max, s.facts.bbox_min);
   const double extent_input = s.mesh.normalization.length_to_input(std::max({ext[0], ext[1], ext[2]}));
@@ -269,14 +312,54 @@ int run_unfold(UnfoldArgs& a) {
   const double mm_per_normalised = mm_per_input_unit / s.mesh.normalization.scale;
 
   t1 = std::chrono::steady_clock::now();
+  progress.start("unfold");
+  qc::FlattenOptions fo;
+  fo.method = *qc::parse_unfold_method(a.method);
+  {
+    // Every piece must fit the printable area with room for its tabs and the packing gap.
+    const auto area = qc::printable_area(lo);
+    const double room = 2 * (lo.tabs == qc::TabMode::none ? 0.0 : lo.tab_width_mm) + lo.gap_mm;
+    fo.max_width = std::max(1.0, area[0] - room) / mm_per_normalised;
+    fo.max_height = std::max(1.0, area[1] - room) / mm_per_normalised;
+  }
+  const qc::FlatSet flat = qc::flatten_pieces(pieces, fo);
+  timings["unfold"] = seconds_since(t1);
+
+  t1 = std::chrono::steady_clock::now();
+  progress.start("layout");
+  const qc::Layout layout = qc::layout_pieces(flat, mm_per_normalised, lo);
+  timings["layout"] = seconds_since(t1);
+
+  t1 = std::chrono::steady_clock::now();
+  progress.start("write");
   write_seam_files(a.cut.seams, s, net.graph);
   const std::filesystem::path dir(sa.out_dir);
   qc::write_file_atomic((dir / "pieces3d.obj").string(), qc::pieces3d_obj(s.mesh, flat.pieces));
-  qc::write_file_atomic((dir / "pieces.obj").string(), qc::pieces_obj(s.mesh, flat, mm_per_normalised));
+  std::vector<std::vector<qc::Vec2>> page_uv;
+  for (const qc::PlacedPiece& p : layout.pieces) page_uv.push_back(p.uv);
+  qc::write_file_atomic((dir / "pieces.obj").string(), qc::pieces_on_pages_obj(s.mesh, flat.pieces, page_uv));
+  for (int page = 0; page < layout.pages; ++page) {
+    char name[32];
+    std::snprintf(name, sizeof name, "page-%02d.svg", page + 1);
+    qc::write_file_atomic((dir / name).string(), qc::page_svg(layout, page));
+  }
+  // Pages of an earlier, longer kit in the same folder would mislead: remove them.
+  for (int page = layout.pages + 1;; ++page) {
+    char name[32];
+    std::snprintf(name, sizeof name, "page-%02d.svg", page);
+    std::error_code ec;
+    if (!std::filesystem::remove(dir / name, ec)) break;
+  }
+  const std::vector<std::string> legend = a.legend ? qc::legend_lines(layout, flat.pieces) : std::vector<std::string>{};
+  qc::write_file_atomic((dir / "patterns.pdf").string(), qc::patterns_pdf(layout, legend));
+  if (layout.pages > 0) qc::write_file_atomic((dir / "preview.png").string(), qc::page_png(layout, 0, 4.0));
+  qc::write_file_atomic((dir / "assembled.obj").string(), qc::assembled_obj(s.mesh, flat.pieces, "assembled.mtl"));
+  qc::write_file_atomic((dir / "assembled.mtl").string(), qc::assembled_mtl(flat.pieces.pieces.size()));
   nlohmann::ordered_json report = qc::flat_pieces_report(s.mesh, flat, mm_per_normalised);
   report["scale_mm_per_unit"] = mm_per_input_unit;
   report["size_mm"] = a.size_mm;
   report["unfold_method"] = a.method;
+  qc::add_layout_report(report, layout);
   timings["write"] = seconds_since(t1);
   timings["total"] = seconds_since(t0);
   t1 = std::chrono::steady_clock::now();
@@ -293,10 +376,11 @@ int run_unfold(UnfoldArgs& a) {
       bad += !f.quality.valid();
     }
     std::fprintf(stderr,
-                 "unfold: %zu pieces, largest stretch %.3g, largest boundary-length error %.2g %%, %d with flips or "
-                 "overlaps, %.2f mm per unit, %.1f s; wrote %s/pieces.obj and report.json\n",
-                 flat.pieces.pieces.size(), worst, 100 * worst_boundary, bad, mm_per_input_unit,
-                 seconds_since(t0), sa.out_dir.c_str());
+                 "unfold: %zu pieces on %d %s pages (%.0f %% used), largest stretch %.3g, largest boundary-length error "
+                 "%.2g %%, %d with flips or overlaps, %.2f mm per unit, %.1f s; wrote %s/patterns.pdf, page-*.svg, "
+                 "pieces.obj and report.json\n",
+                 flat.pieces.pieces.size(), layout.pages, a.paper.c_str(), 100 * layout.utilisation, worst,
+                 100 * worst_boundary, bad, mm_per_input_unit, seconds_since(t0), sa.out_dir.c_str());
   }
   return 0;
 }
@@ -384,7 +468,7 @@ int main(int argc, char** argv) {
 
   UnfoldArgs unfold;
   CLI::App* unfold_cmd = app.add_subcommand(
-      "unfold", "The whole pipeline: segment, seam, cut and flatten every piece at true size");
+      "unfold", "The whole job: segment, seam, cut, flatten at true size, add tabs and labels, lay out on pages");
   add_seam_options(unfold_cmd, unfold.cut.seams);
   add_cut_options(unfold_cmd, unfold.cut.options);
   unfold_cmd->add_option("--unfold", unfold.method, "flattening: best (all, chosen by rule), lscm, abf, bff or arap")
@@ -393,6 +477,19 @@ int main(int argc, char** argv) {
   unfold_cmd->add_option("--size", unfold.size_mm, "the model's largest extent on paper, in mm")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 100000.0));
+  unfold_cmd->add_option("--paper", unfold.paper, "A4, A3, Letter, Legal or WxH in mm")->capture_default_str();
+  unfold_cmd->add_flag("--landscape", unfold.landscape, "turn the paper to landscape");
+  unfold_cmd->add_option("--margin", unfold.margin_mm, "nothing printed closer than this to a paper edge, mm")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 200.0));
+  unfold_cmd->add_option("--tab-width", unfold.tab_width_mm, "width of the glue tabs, mm")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 50.0));
+  unfold_cmd->add_option("--tabs", unfold.tabs, "glue tabs on one side of each glued pair, both, or none")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"none", "one", "both"}));
+  unfold_cmd->add_flag("--legend", unfold.legend,
+                       "add a page listing the pieces, their surface types and the build order to patterns.pdf");
 
   try {
     app.parse(argc, argv);

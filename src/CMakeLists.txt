@@ -42,6 +42,9 @@ add_library(quadcraft_core STATIC
   unfold/measure.cpp
   unfold/choose.cpp
   unfold/flatten_pieces.cpp
+  core/polygon2d.cpp
+  layout/pack.cpp
+  layout/layout.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
   cgal/triangulate_domain.cpp
@@ -51,8 +54,13 @@ add_library(quadcraft_core STATIC
   export/segmentation_files.cpp
   export/seam_files.cpp
   export/piece_files.cpp
+  export/kit_files.cpp
 )
 target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Cairo draws the PDF pages and the PNG preview (export/kit_files.cpp only).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(quadcraft_core PRIVATE PkgConfig::CAIRO)
 target_link_libraries(quadcraft_core
   PUBLIC qc_warnings
   PRIVATE Eigen3::Eigen CGAL::CGAL assimp::assimp nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)

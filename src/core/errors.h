@@ -34,6 +34,14 @@ class InputError : public Error {
   ExitCode exit_code() const override { return ExitCode::bad_input; }
 };
 
+/// A command-line value that parses but makes no sense (an unknown paper size, margins that
+/// leave nothing to print on).
+class UsageError : public Error {
+ public:
+  using Error::Error;
+  ExitCode exit_code() const override { return ExitCode::usage; }
+};
+
 /// An output file could not be written.
 class OutputError : public Error {
  public:

@@ -81,6 +81,13 @@ std::string pieces_obj(const LoadedMesh& m, const FlatSet& fs, double mm) {
                        [&](std::size_t i) -> const std::vector<Vec2>& { return fs.flat[i].uv; }, mm);
 }
 
+std::string pieces_on_pages_obj(const LoadedMesh& m, const PieceSet& ps, const std::vector<std::vector<Vec2>>& page_uv) {
+  return pieces_as_obj(m, ps,
+                       "# quadcraft pieces: v = 3D (input units), vt = on the piece's page (mm, true size, origin at "
+                       "the page's top-left, y down)\n",
+                       [&](std::size_t i) -> const std::vector<Vec2>& { return page_uv[i]; }, 1.0);
+}
+
 nlohmann::ordered_json flat_pieces_report(const LoadedMesh& m, const FlatSet& fs, double mm) {
   nlohmann::ordered_json j = pieces_report(m, fs.pieces);
   for (std::size_t i = 0; i < fs.flat.size(); ++i) {

@@ -27,6 +27,11 @@ nlohmann::ordered_json pieces_report(const LoadedMesh& mesh, const PieceSet& pie
 /// `f v/vt` triangles.
 std::string pieces_obj(const LoadedMesh& mesh, const FlatSet& flat, double mm_per_unit);
 
+/// pieces.obj of the kit: as pieces_obj, but `vt` = each piece's position on its page in mm
+/// (origin at the page's top-left corner, y down), `page_uv[i]` for piece i.
+std::string pieces_on_pages_obj(const LoadedMesh& mesh, const PieceSet& pieces,
+                                const std::vector<std::vector<Vec2>>& page_uv);
+
 /// The unfolding's entries of report.json: per piece {"id", "region", "type", "method",
 /// "stretch_max", "stretch_mean", "boundary_error", "D", "splits", ...} (D in millimetres).
 nlohmann::ordered_json flat_pieces_report(const LoadedMesh& mesh, const FlatSet& flat, double mm_per_unit);

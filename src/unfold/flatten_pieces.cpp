@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/errors.h"
+#include "core/polygon2d.h"
 #include "cut/piece_split.h"
 #include "unfold/bff.h"
 #include "unfold/measure.h"
@@ -261,10 +262,15 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
         w.piece.notes.push_back(std::string("unfolding failed: ") + e.what());
       }
       // Good: one-to-one, and glues (boundary lengths kept to 0.1 %).
+      bool fits = true;
+      if (ok && std::isfinite(opt.max_width + opt.max_height)) {
+        RotatedBox box;
+        fits = fitting_box(fp.uv, opt.max_width, opt.max_height, box);
+      }
       const bool good = ok && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error &&
-                        fp.quality.mean_stretch <= opt.max_mean_stretch;
+                        fp.quality.mean_stretch <= opt.max_mean_stretch && fits;
       // Stretch alone may use half the budget: the rest is kept for what would not glue.
-      const bool must = !ok || !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error;
+      const bool must = !ok || !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error || !fits;
       if (ok && !good && splits_done < (must ? budget : budget / 2)) {
         // An outline that runs into itself is separated where it does; flips and boundary
         // lengths that do not keep are the piece's curvature: a dart to where it stretches
@@ -272,7 +278,9 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
         std::vector<int> path;
         bool dart = false;
         if (fp.quality.overlap) path = separating_path(w.piece, fp.uv);
-        if (path.empty() && !fp.quality.overlap) dart = !(path = dart_path(w.piece, fp.uv)).empty();
+        const bool curvature = !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error ||
+                               fp.quality.mean_stretch > opt.max_mean_stretch;
+        if (path.empty() && !fp.quality.overlap && curvature) dart = !(path = dart_path(w.piece, fp.uv)).empty();
         if (path.empty()) path = split_path(w.piece);
         if (!path.empty()) {
           std::vector<Piece> parts = split_piece(w.piece, path, kLocal + splits_done);
@@ -295,6 +303,8 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
         w.piece.notes.push_back(fp.quality.flipped ? "flipped triangles remain" : "its outline overlaps itself");
       else if (ok && fp.quality.boundary_error > opt.max_boundary_error)
         w.piece.notes.push_back("boundary lengths are not kept to " + std::to_string(100 * opt.max_boundary_error) + " %");
+      else if (ok && !fits)
+        w.piece.notes.push_back("larger than the page");
       else if (ok && !good)
         w.piece.notes.push_back("mean stretch above " + std::to_string(opt.max_mean_stretch));
       if (!ok) fp.uv.assign(w.piece.mesh.V.size(), Vec2{0, 0});

@@ -3,6 +3,7 @@
 /// Every piece of a model flattened at true size, with no flips and no overlaps: pieces whose
 /// best flattening still overlaps are split along a short cut and flattened again.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,11 @@ struct FlattenOptions {
   /// gets a dart too: paper does not stretch, so such a piece would not close up in 3D however
   /// well its edges glue.
   double max_mean_stretch = 0.05;
+  /// A flattening that fits in no turn of a max_width × max_height box (normalised units: the
+  /// printable area less room for tabs, at the print scale) is split too, so that every piece
+  /// fits on a page at true size. Infinite: no limit.
+  double max_width = std::numeric_limits<double>::infinity();
+  double max_height = std::numeric_limits<double>::infinity();
 };
 
 /// The flattening of one piece.
@@ -55,6 +61,7 @@ struct FlatSet {
 ///   above max_mean_stretch get a dart (rule "dart"): the shortest path from the boundary to
 ///   the interior vertex of largest |u| in bff_scale_factors (among the vertices of flipped
 ///   triangles if any), so the piece opens where its curvature is and stays one piece;
+/// - a piece too large for the page (max_width, max_height) is split as below;
 /// - where neither exists, the piece is split along the shortest path between two boundary
 ///   points at least a quarter of its boundary apart.
 /// Both sides of every new cut are tagged. Pieces are independent, so they run in parallel;

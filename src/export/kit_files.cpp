@@ -1,0 +1,308 @@
+#include "export/kit_files.h"
+
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <queue>
+
+#include "core/errors.h"
+
+namespace qc {
+namespace {
+
+constexpr double kPtPerMm = 72.0 / 25.4;
+/// Font size per mm of capital-letter height (sans-serif capitals are about 0.72 em).
+constexpr double kEmPerCap = 1 / 0.72;
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", x);
+  std::string s = buf;
+  if (s == "-0.000") s = "0.000";
+  return s;
+}
+
+std::string path_d(const std::vector<Vec2>& p, bool closed) {
+  std::string d;
+  for (std::size_t i = 0; i < p.size(); ++i) d += (i ? " L" : "M") + num(p[i][0]) + " " + num(p[i][1]);
+  if (closed) d += " Z";
+  return d;
+}
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+/// Draws one page in mm units onto a Cairo context.
+void draw_page(cairo_t* cr, const Layout& layout, int page, bool shade) {
+  if (shade) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+  }
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (const PlacedPiece& p : layout.pieces) {
+    if (p.page != page) continue;
+    if (shade) {
+      for (const Tab& t : p.tabs) {
+        for (std::size_t i = 0; i < t.outline.size(); ++i)
+          (i ? cairo_line_to : cairo_move_to)(cr, t.outline[i][0], t.outline[i][1]);
+        cairo_close_path(cr);
+      }
+      cairo_set_source_rgb(cr, 0.93, 0.93, 0.88);
+      cairo_fill(cr);
+      for (const auto& line : p.cut_lines) {
+        for (std::size_t i = 0; i < line.size(); ++i) (i ? cairo_line_to : cairo_move_to)(cr, line[i][0], line[i][1]);
+        cairo_close_path(cr);
+      }
+      cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+      cairo_set_source_rgb(cr, 0.86, 0.91, 0.97);
+      cairo_fill(cr);
+    }
+    cairo_set_line_width(cr, 0.25);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_source_rgb(cr, 1, 0, 0);
+    for (const auto& line : p.cut_lines) {
+      for (std::size_t i = 0; i < line.size(); ++i) (i ? cairo_line_to : cairo_move_to)(cr, line[i][0], line[i][1]);
+      cairo_close_path(cr);
+    }
+    cairo_stroke(cr);
+    const double dash[2] = {1.0, 1.0};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_source_rgb(cr, 0, 0, 1);
+    for (const Tab& t : p.tabs) {
+      for (int i = 0; i < t.base_points; ++i) (i ? cairo_line_to : cairo_move_to)(cr, t.outline[i][0], t.outline[i][1]);
+    }
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    for (const Label& l : p.labels) {
+      cairo_save(cr);
+      cairo_set_font_size(cr, l.size_mm * kEmPerCap);
+      cairo_text_extents_t ext;
+      cairo_text_extents(cr, l.text.c_str(), &ext);
+      cairo_translate(cr, l.at[0], l.at[1]);
+      cairo_rotate(cr, l.angle);
+      cairo_move_to(cr, -(ext.x_bearing + 0.5 * ext.width), -(ext.y_bearing + 0.5 * ext.height));
+      cairo_show_text(cr, l.text.c_str());
+      cairo_restore(cr);
+    }
+  }
+}
+
+void check(cairo_surface_t* s, const char* what) {
+  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS)
+    throw OutputError(std::string(what) + ": " + cairo_status_to_string(cairo_surface_status(s)));
+}
+
+}  // namespace
+
+std::string page_svg(const Layout& layout, int page) {
+  const double w = layout.paper.width_mm, h = layout.paper.height_mm;
+  std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w) + "mm\" height=\"" + num(h) +
+       "mm\" viewBox=\"0 0 " + num(w) + " " + num(h) + "\">\n";
+  s += "<title>quadcraft page " + std::to_string(page + 1) + " of " + std::to_string(layout.pages) + "</title>\n";
+  s += "<g id=\"cut\" fill=\"none\" stroke=\"#ff0000\" stroke-width=\"0.25\" stroke-linejoin=\"round\">\n";
+  for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
+    const PlacedPiece& p = layout.pieces[i];
+    if (p.page != page) continue;
+    for (const auto& line : p.cut_lines) s += "<path id=\"" + p.name + "\" d=\"" + path_d(line, true) + "\"/>\n";
+  }
+  s += "</g>\n<g id=\"score\" fill=\"none\" stroke=\"#0000ff\" stroke-width=\"0.25\" stroke-dasharray=\"1 1\">\n";
+  for (const PlacedPiece& p : layout.pieces) {
+    if (p.page != page) continue;
+    for (const Tab& t : p.tabs)
+      s += "<path d=\"" + path_d(std::vector<Vec2>(t.outline.begin(), t.outline.begin() + t.base_points), false) + "\"/>\n";
+  }
+  s += "</g>\n<g id=\"labels\" font-family=\"sans-serif\" fill=\"#000000\" text-anchor=\"middle\">\n";
+  for (const PlacedPiece& p : layout.pieces) {
+    if (p.page != page) continue;
+    for (const Label& l : p.labels) {
+      const double deg = l.angle * 180 / std::numbers::pi;
+      s += "<text x=\"" + num(l.at[0]) + "\" y=\"" + num(l.at[1]) + "\" font-size=\"" + num(l.size_mm * kEmPerCap) +
+           "\" dominant-baseline=\"central\" transform=\"rotate(" + num(deg) + " " + num(l.at[0]) + " " +
+           num(l.at[1]) + ")\">" + l.text + "</text>\n";
+    }
+  }
+  s += "</g>\n</svg>\n";
+  return s;
+}
+
+std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& legend) {
+  std::string out;
+  const double w = layout.paper.width_mm, h = layout.paper.height_mm;
+  cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append_to_string, &out, w * kPtPerMm, h * kPtPerMm);
+  check(surface, "patterns.pdf");
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, "quadcraft patterns");
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "quadcraft");
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, kPtPerMm, kPtPerMm);
+  for (int page = 0; page < layout.pages; ++page) {
+    draw_page(cr, layout, page, false);
+    cairo_show_page(cr);
+  }
+  if (!legend.empty()) {
+    const double line = 5, top = layout.paper.margin_mm + 5;
+    const int per_page = std::max(1, static_cast<int>((h - 2 * layout.paper.margin_mm - 5) / line));
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 3.2 * kEmPerCap);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    for (std::size_t i = 0; i < legend.size(); ++i) {
+      const int row = static_cast<int>(i % per_page);
+      cairo_move_to(cr, layout.paper.margin_mm, top + row * line);
+      cairo_show_text(cr, legend[i].c_str());
+      if (row == per_page - 1 || i + 1 == legend.size()) cairo_show_page(cr);
+    }
+  }
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  check(surface, "patterns.pdf");
+  cairo_surface_destroy(surface);
+  return out;
+}
+
+std::string page_png(const Layout& layout, int page, double px_per_mm) {
+  const int w = static_cast<int>(std::ceil(layout.paper.width_mm * px_per_mm));
+  const int h = static_cast<int>(std::ceil(layout.paper.height_mm * px_per_mm));
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  check(surface, "preview.png");
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, px_per_mm, px_per_mm);
+  draw_page(cr, layout, page, true);
+  cairo_destroy(cr);
+  std::string out;
+  cairo_surface_write_to_png_stream(surface, append_to_string, &out);
+  check(surface, "preview.png");
+  cairo_surface_destroy(surface);
+  return out;
+}
+
+std::string assembled_obj(const LoadedMesh& m, const PieceSet& ps, const std::string& mtl_name) {
+  std::string out = "# quadcraft: the pieces assembled, input units, one colour each\nmtllib " + mtl_name + "\n";
+  char buf[160];
+  std::size_t base = 1;
+  for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
+    const Piece& p = ps.pieces[i];
+    out += "o piece-" + std::to_string(i) + "\nusemtl piece-" + std::to_string(i) + "\n";
+    for (const Vec3& v : p.mesh.V) {
+      const Vec3 q = m.normalization.to_input(v);
+      std::snprintf(buf, sizeof buf, "v %.9g %.9g %.9g\n", q[0], q[1], q[2]);
+      out += buf;
+    }
+    for (const Tri& t : p.mesh.F) {
+      std::snprintf(buf, sizeof buf, "f %zu %zu %zu\n", base + t[0], base + t[1], base + t[2]);
+      out += buf;
+    }
+    base += p.mesh.V.size();
+  }
+  return out;
+}
+
+std::string assembled_mtl(std::size_t pieces) {
+  std::string out = "# quadcraft: one colour per piece\n";
+  char buf[160];
+  for (std::size_t i = 0; i < pieces; ++i) {
+    // Hues spread by the golden ratio, soft saturation.
+    const double hue = std::fmod(0.618033988749895 * static_cast<double>(i), 1.0) * 6;
+    const double s = 0.45, v = 0.95, c = v * s;
+    const double x = c * (1 - std::abs(std::fmod(hue, 2.0) - 1));
+    double r = 0, g = 0, b = 0;
+    switch (static_cast<int>(hue)) {
+      case 0: r = c, g = x; break;
+      case 1: r = x, g = c; break;
+      case 2: g = c, b = x; break;
+      case 3: g = x, b = c; break;
+      case 4: r = x, b = c; break;
+      default: r = c, b = x; break;
+    }
+    const double mn = v - c;
+    std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd %.4f %.4f %.4f\nKa 0 0 0\nKs 0 0 0\n", i, r + mn, g + mn, b + mn);
+    out += buf;
+  }
+  return out;
+}
+
+std::vector<int> build_order(const Layout& layout) {
+  const int n = static_cast<int>(layout.pieces.size());
+  std::vector<std::map<int, double>> shared(n);
+  for (const GlueEdge& g : layout.glue) {
+    const int a = g.pieces[0], b = g.pieces[1];
+    if (a < 0 || b < 0 || a == b) continue;
+    shared[a][b] += g.length_mm[0];
+    shared[b][a] += g.length_mm[1];
+  }
+  std::vector<char> seen(n, 0);
+  std::vector<int> order;
+  while (static_cast<int>(order.size()) < n) {
+    int start = -1;
+    for (int i = 0; i < n; ++i)
+      if (!seen[i] && (start < 0 || layout.pieces[i].area_mm2 > layout.pieces[start].area_mm2)) start = i;
+    std::queue<int> q;
+    q.push(start);
+    seen[start] = 1;
+    while (!q.empty()) {
+      const int a = q.front();
+      q.pop();
+      order.push_back(a);
+      std::vector<std::pair<double, int>> next;
+      for (const auto& [b, len] : shared[a])
+        if (!seen[b]) next.push_back({-len, b});
+      std::sort(next.begin(), next.end());
+      for (const auto& [len, b] : next) seen[b] = 1, q.push(b);
+    }
+  }
+  return order;
+}
+
+std::vector<std::string> legend_lines(const Layout& layout, const PieceSet& ps) {
+  std::vector<std::string> lines{"quadcraft kit: " + std::to_string(layout.pieces.size()) + " pieces on " +
+                                     std::to_string(layout.pages) + " pages",
+                                 ""};
+  char buf[200];
+  for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%-6s page %-3d %-14s %8.0f mm2", layout.pieces[i].name.c_str(),
+                  layout.pieces[i].page + 1, to_string(ps.pieces[i].surface.type), layout.pieces[i].area_mm2);
+    lines.push_back(buf);
+  }
+  lines.push_back("");
+  lines.push_back("Build order (each piece glues to one before it):");
+  std::string row;
+  for (int p : build_order(layout)) {
+    const std::string item = layout.pieces[p].name + " ";
+    if (row.size() + item.size() > 80) lines.push_back(row), row.clear();
+    row += item;
+  }
+  if (!row.empty()) lines.push_back(row);
+  return lines;
+}
+
+void add_layout_report(nlohmann::ordered_json& report, const Layout& layout) {
+  report["pages"] = layout.pages;
+  report["paper"] = {{"width_mm", layout.paper.width_mm},
+                     {"height_mm", layout.paper.height_mm},
+                     {"margin_mm", layout.paper.margin_mm}};
+  report["utilisation"] = layout.utilisation;
+  for (std::size_t i = 0; i < layout.pieces.size() && i < report["pieces"].size(); ++i) {
+    report["pieces"][i]["page"] = layout.pieces[i].page + 1;
+    report["pieces"][i]["name"] = layout.pieces[i].name;
+  }
+  nlohmann::ordered_json seams = nlohmann::ordered_json::array();
+  for (const GlueEdge& g : layout.glue)
+    seams.push_back({{"id", g.id},
+                     {"kind", to_string(g.kind)},
+                     {"label", g.label},
+                     {"pieces", {g.pieces[0], g.pieces[1]}},
+                     {"tabs", {g.tabs[0], g.tabs[1]}},
+                     {"length_mm", {g.length_mm[0], g.length_mm[1]}}});
+  report["seams"] = seams;
+  report["layout_notes"] = layout.notes;
+}
+
+}  // namespace qc

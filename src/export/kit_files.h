@@ -1,0 +1,50 @@
+#pragma once
+/// \file kit_files.h
+/// The printable kit as files: pattern pages (SVG per page, one PDF, a PNG preview), the
+/// assembled model (OBJ + MTL), and the layout's part of report.json.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cut/pieces.h"
+#include "io/read_mesh.h"
+#include "layout/layout.h"
+
+namespace qc {
+
+/// One page as SVG in mm (viewBox = the page), for printing and cutting machines: group
+/// `cut` (red: outlines of pieces with their tabs), group `score` (blue, dashed: tab fold
+/// lines), group `labels` (black text). Numbers printed to 0.001 mm, so the file depends only
+/// on the layout.
+/// \param page 0-based
+std::string page_svg(const Layout& layout, int page);
+
+/// Every page in one vector PDF (Cairo), and after them, when `legend` is not empty, a page
+/// listing its lines.
+std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& legend);
+
+/// One page as a PNG image at `px_per_mm`, pieces shaded.
+std::string page_png(const Layout& layout, int page, double px_per_mm);
+
+/// The pieces in 3D (input units), one object and one material per piece, to view the
+/// assembled model; `mtl_name` is the MTL file it refers to.
+std::string assembled_obj(const LoadedMesh& mesh, const PieceSet& pieces, const std::string& mtl_name);
+/// The materials of assembled_obj: one distinct colour per piece.
+std::string assembled_mtl(std::size_t pieces);
+
+/// The order to build the model in: from the largest piece, neighbour by neighbour (breadth
+/// first over glued pairs, longer shared edges first).
+std::vector<int> build_order(const Layout& layout);
+
+/// The legend page's lines: pieces with their quadric types and pages, then the build order.
+std::vector<std::string> legend_lines(const Layout& layout, const PieceSet& pieces);
+
+/// Adds to `report`: "pages", "paper" {"width_mm", "height_mm", "margin_mm"}, "utilisation",
+/// each piece's "page" (1-based, as in page-NN.svg) and "name", "seams" [{"id", "kind",
+/// "label", "pieces", "tabs", "length_mm"}] (every glued pair, seams and cuts) and
+/// "layout_notes".
+void add_layout_report(nlohmann::ordered_json& report, const Layout& layout);
+
+}  // namespace qc

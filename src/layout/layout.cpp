@@ -1,0 +1,589 @@
+#include "layout/layout.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "layout/pack.h"
+#include "core/polygon2d.h"
+#include "unfold/measure.h"
+
+namespace qc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Vec2 operator+(const Vec2& a, const Vec2& b) { return {a[0] + b[0], a[1] + b[1]}; }
+Vec2 operator-(const Vec2& a, const Vec2& b) { return {a[0] - b[0], a[1] - b[1]}; }
+Vec2 operator*(double s, const Vec2& a) { return {s * a[0], s * a[1]}; }
+double length(const Vec2& a) { return std::hypot(a[0], a[1]); }
+Vec2 unit(const Vec2& a) {
+  const double l = length(a);
+  return l > 0 ? Vec2{a[0] / l, a[1] / l} : Vec2{1, 0};
+}
+/// Outward normal of an edge running along d: the piece lies on the left of its boundary.
+Vec2 outward(const Vec2& d) {
+  const Vec2 u = unit(d);
+  return {u[1], -u[0]};
+}
+
+/// A run of one glue line (seam or cut, one side) along one boundary loop of one piece.
+struct Segment {
+  int piece = -1, loop = -1, start = 0, count = 0;
+  EdgeKind kind = EdgeKind::seam;
+  int id = -1, side = 0;
+  bool closed = false;  ///< the whole loop, no end points
+};
+
+using GlueKey = std::pair<int, int>;  // (kind, id)
+
+bool same_run(const PieceEdge& a, const PieceEdge& b) {
+  return a.kind == b.kind && a.id == b.id && a.side == b.side;
+}
+
+/// Maximal runs of equal (kind, id, side) along every loop of every piece; borders left out.
+std::vector<Segment> glue_runs(const PieceSet& ps) {
+  std::vector<Segment> runs;
+  for (int i = 0; i < static_cast<int>(ps.pieces.size()); ++i) {
+    const auto& loops = ps.pieces[i].boundary;
+    for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
+      const auto& loop = loops[l];
+      const int n = static_cast<int>(loop.size());
+      if (n == 0) continue;
+      int s0 = -1;
+      for (int k = 0; k < n && s0 < 0; ++k)
+        if (!same_run(loop[(k + n - 1) % n], loop[k])) s0 = k;
+      if (s0 < 0) {
+        if (loop[0].kind != EdgeKind::border)
+          runs.push_back({i, l, 0, n, loop[0].kind, loop[0].id, loop[0].side, true});
+        continue;
+      }
+      for (int k = 0; k < n;) {
+        const PieceEdge& e = loop[(s0 + k) % n];
+        int c = 1;
+        while (k + c < n && same_run(loop[(s0 + k + c) % n], e)) ++c;
+        if (e.kind != EdgeKind::border) runs.push_back({i, l, (s0 + k) % n, c, e.kind, e.id, e.side, false});
+        k += c;
+      }
+    }
+  }
+  return runs;
+}
+
+const PieceEdge& edge_at(const PieceSet& ps, const Segment& s, int k) {
+  const auto& loop = ps.pieces[s.piece].boundary[s.loop];
+  return loop[(s.start + k) % loop.size()];
+}
+const Vec3& point3(const PieceSet& ps, int piece, int v) { return ps.pieces[piece].mesh.V[v]; }
+
+/// Splits runs where another run of the same glue line starts or ends (in 3D), so that every
+/// part has exactly one partner across the glue line.
+std::vector<Segment> split_at_breakpoints(const PieceSet& ps, const std::vector<Segment>& runs) {
+  std::map<GlueKey, std::vector<Vec3>> breaks;
+  for (const Segment& s : runs) {
+    if (s.closed) continue;
+    auto& b = breaks[{static_cast<int>(s.kind), s.id}];
+    b.push_back(point3(ps, s.piece, edge_at(ps, s, 0).from));
+    b.push_back(point3(ps, s.piece, edge_at(ps, s, s.count - 1).to));
+  }
+  for (auto& [k, b] : breaks) {
+    std::sort(b.begin(), b.end());
+    b.erase(std::unique(b.begin(), b.end()), b.end());
+  }
+  std::vector<Segment> out;
+  for (Segment s : runs) {
+    const auto it = breaks.find({static_cast<int>(s.kind), s.id});
+    auto is_break = [&](const Vec3& p) {
+      return it != breaks.end() && std::binary_search(it->second.begin(), it->second.end(), p);
+    };
+    if (s.closed) {
+      int first = -1;
+      for (int k = 0; k < s.count && first < 0; ++k)
+        if (is_break(point3(ps, s.piece, edge_at(ps, s, k).from))) first = k;
+      if (first < 0) {
+        out.push_back(s);
+        continue;
+      }
+      s.start = (s.start + first) % s.count;
+      s.closed = false;
+    }
+    int begin = 0;
+    for (int k = 0; k < s.count; ++k) {
+      const bool last = k == s.count - 1;
+      if (last || is_break(point3(ps, s.piece, edge_at(ps, s, k).to))) {
+        Segment part = s;
+        const int n = static_cast<int>(ps.pieces[s.piece].boundary[s.loop].size());
+        part.start = (s.start + begin) % n;
+        part.count = k - begin + 1;
+        out.push_back(part);
+        begin = k + 1;
+      }
+    }
+  }
+  return out;
+}
+
+/// The segment's points in order (count + 1 of them; the last equals the first when closed).
+std::vector<int> segment_vertices(const PieceSet& ps, const Segment& s) {
+  std::vector<int> v;
+  for (int k = 0; k < s.count; ++k) v.push_back(edge_at(ps, s, k).from);
+  v.push_back(edge_at(ps, s, s.count - 1).to);
+  return v;
+}
+
+double polyline_length(const std::vector<Vec2>& p) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) l += length(p[i + 1] - p[i]);
+  return l;
+}
+
+/// The point at arc length s along p, and the direction of the edge it is on.
+std::pair<Vec2, Vec2> at_length(const std::vector<Vec2>& p, double s) {
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const double l = length(p[i + 1] - p[i]);
+    if (s <= l || i + 2 == p.size()) {
+      const double t = l > 0 ? std::clamp(s / l, 0.0, 1.0) : 0.0;
+      return {p[i] + t * (p[i + 1] - p[i]), p[i + 1] - p[i]};
+    }
+    s -= l;
+  }
+  return {p.empty() ? Vec2{0, 0} : p[0], Vec2{1, 0}};
+}
+
+/// Everything about one piece before it is placed, in its own flat frame (mm).
+struct Draft {
+  std::vector<Vec2> uv;                         // #V
+  std::vector<std::vector<Vec2>> loops;         // outline per boundary loop
+  std::vector<Tab> tabs;
+  std::vector<std::pair<int, int>> tab_span;    // per tab: (loop, first edge index); base runs from there
+  std::vector<Label> labels;
+};
+
+/// The tab's edges that are not its base, with the two end edges shortened at the base so
+/// that touching the piece (or a neighbouring tab) where they start does not count.
+std::vector<std::array<Vec2, 2>> free_edges(const Tab& t) {
+  std::vector<std::array<Vec2, 2>> e;
+  const auto& o = t.outline;
+  const int n = static_cast<int>(o.size()), b = t.base_points;
+  auto shorten = [](const Vec2& from, const Vec2& to) { return from + 0.02 * (to - from); };
+  e.push_back({shorten(o[b - 1], o[b]), o[b]});
+  for (int k = b; k + 1 < n; ++k) e.push_back({o[k], o[k + 1]});
+  e.push_back({o[n - 1], shorten(o[0], o[n - 1])});
+  return e;
+}
+
+bool tab_fits(const Tab& t, const Draft& d) {
+  if (count_polygon_crossings(t.outline) > 0) return false;
+  const std::vector<std::array<Vec2, 2>> mine = free_edges(t);
+  double x0 = t.outline[0][0], x1 = x0, y0 = t.outline[0][1], y1 = y0;
+  for (const Vec2& p : t.outline)
+    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+  auto near_box = [&](const Vec2& a, const Vec2& b) {
+    return !(std::max(a[0], b[0]) < x0 || std::min(a[0], b[0]) > x1 || std::max(a[1], b[1]) < y0 ||
+             std::min(a[1], b[1]) > y1);
+  };
+  for (const auto& loop : d.loops)
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const Vec2 &a = loop[i], &b = loop[(i + 1) % loop.size()];
+      if (!near_box(a, b)) continue;
+      for (const auto& e : mine)
+        if (segments_intersect(a, b, e[0], e[1])) return false;
+    }
+  for (const Tab& other : d.tabs) {
+    const std::vector<std::array<Vec2, 2>> theirs = free_edges(other);
+    for (const auto& f : theirs) {
+      if (!near_box(f[0], f[1])) continue;
+      for (const auto& e : mine)
+        if (segments_intersect(f[0], f[1], e[0], e[1])) return false;
+    }
+    if (point_in_polygon(t.outline[t.base_points], other.outline) ||
+        point_in_polygon(other.outline[other.base_points], t.outline))
+      return false;
+  }
+  return true;
+}
+
+/// A tab along base points q (in loop order, piece on their left) of width w with 45° ends.
+Tab make_tab(const std::vector<Vec2>& q, double w) {
+  Tab t;
+  t.outline = q;
+  t.base_points = static_cast<int>(q.size());
+  const double L = polyline_length(q);
+  const double e = w;  // 45° ends
+  std::vector<double> s(q.size(), 0.0);
+  for (std::size_t i = 1; i < q.size(); ++i) s[i] = s[i - 1] + length(q[i] - q[i - 1]);
+  auto normal_at_vertex = [&](std::size_t i) {
+    const Vec2 a = i > 0 ? outward(q[i] - q[i - 1]) : outward(q[1] - q[0]);
+    const Vec2 b = i + 1 < q.size() ? outward(q[i + 1] - q[i]) : a;
+    const Vec2 m = unit(a + b);
+    // Keep the strip's width across a bend (miter), bounded.
+    const double c = std::max(0.5, m[0] * a[0] + m[1] * a[1]);
+    return (1.0 / c) * m;
+  };
+  std::vector<Vec2> outer;
+  {
+    auto [p, dir] = at_length(q, e);
+    outer.push_back(p + w * outward(dir));
+  }
+  for (std::size_t i = 1; i + 1 < q.size(); ++i)
+    if (s[i] > e && s[i] < L - e) outer.push_back(q[i] + w * normal_at_vertex(i));
+  {
+    auto [p, dir] = at_length(q, L - e);
+    outer.push_back(p + w * outward(dir));
+  }
+  for (auto it = outer.rbegin(); it != outer.rend(); ++it) t.outline.push_back(*it);
+  return t;
+}
+
+/// Tabs along one segment's polyline, notched at sharp bends and every max_run; each tries
+/// the full width, then half; returns the length covered.
+double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edge, const LayoutOptions& o,
+                int& placed) {
+  const double cos_notch = std::cos(o.notch_angle_deg * kPi / 180);
+  double covered = 0;
+  std::size_t i0 = 0;
+  double run = 0;
+  for (std::size_t i = 1; i < poly.size(); ++i) {
+    run += length(poly[i] - poly[i - 1]);
+    bool cut_here = i + 1 == poly.size() || run >= o.max_tab_run_mm;
+    if (!cut_here) {
+      const Vec2 a = unit(poly[i] - poly[i - 1]), b = unit(poly[i + 1] - poly[i]);
+      cut_here = a[0] * b[0] + a[1] * b[1] < cos_notch;
+    }
+    if (!cut_here) continue;
+    // Full width, narrower, then the run in two halves, each narrower again.
+    const auto try_run = [&](std::size_t a, std::size_t b) {
+      const std::vector<Vec2> q(poly.begin() + static_cast<long>(a), poly.begin() + static_cast<long>(b) + 1);
+      const double L = polyline_length(q);
+      if (L < 1.5) return false;
+      const double w0 = std::min(o.tab_width_mm, 0.4 * L);
+      for (const double w : {w0, 0.5 * w0, 0.25 * w0}) {
+        if (w < 1.0 && w != w0) break;
+        Tab t = make_tab(q, w);
+        if (tab_fits(t, d)) {
+          d.tabs.push_back(std::move(t));
+          d.tab_span.push_back({loop, first_edge + static_cast<int>(a)});
+          covered += L;
+          ++placed;
+          return true;
+        }
+      }
+      return false;
+    };
+    if (!try_run(i0, i) && i - i0 >= 2) {
+      const std::size_t mid = (i0 + i) / 2;
+      try_run(i0, mid);
+      try_run(mid, i);
+    }
+    i0 = i;
+    run = 0;
+  }
+  return covered;
+}
+
+/// The label of a segment: centred at its middle, inside the piece, along it.
+Label edge_label(const std::vector<Vec2>& poly, const std::string& text, double size) {
+  const double L = polyline_length(poly);
+  auto [p, dir] = at_length(poly, 0.5 * L);
+  const Vec2 inward = -1.0 * outward(dir);
+  Label l;
+  l.text = text;
+  l.size_mm = size;
+  l.at = p + (0.5 * size + 0.8) * inward;
+  l.angle = std::atan2(dir[1], dir[0]);
+  return l;
+}
+
+/// The piece's vertex farthest from its outline (approximately: sampled), for its name.
+Vec2 name_position(const Draft& d) {
+  std::vector<Vec2> outline;
+  for (const auto& l : d.loops) outline.insert(outline.end(), l.begin(), l.end());
+  const std::size_t so = std::max<std::size_t>(1, outline.size() / 600);
+  const std::size_t sv = std::max<std::size_t>(1, d.uv.size() / 300);
+  Vec2 best = d.uv.empty() ? Vec2{0, 0} : d.uv[0];
+  double best_d = -1;
+  for (std::size_t v = 0; v < d.uv.size(); v += sv) {
+    double m = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < outline.size(); k += so) m = std::min(m, length(d.uv[v] - outline[k]));
+    if (m > best_d) best_d = m, best = d.uv[v];
+  }
+  return best;
+}
+
+double normalised_angle(double a) {
+  while (a > kPi / 2) a -= kPi;
+  while (a <= -kPi / 2) a += kPi;
+  return a;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
+
+std::optional<Paper> parse_paper(const std::string& name) {
+  const std::string n = lower(name);
+  if (n == "a4") return Paper{210, 297, 10};
+  if (n == "a3") return Paper{297, 420, 10};
+  if (n == "letter") return Paper{215.9, 279.4, 10};
+  if (n == "legal") return Paper{215.9, 355.6, 10};
+  const std::size_t x = n.find('x');
+  if (x == std::string::npos) return std::nullopt;
+  try {
+    std::size_t used = 0;
+    const double w = std::stod(n.substr(0, x), &used);
+    if (used != x) return std::nullopt;
+    const std::string rest = n.substr(x + 1);
+    const double h = std::stod(rest, &used);
+    if (used != rest.size() || !(w >= 20 && h >= 20 && w <= 10000 && h <= 10000)) return std::nullopt;
+    return Paper{w, h, 10};
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<TabMode> parse_tab_mode(const std::string& name) {
+  if (name == "none") return TabMode::none;
+  if (name == "one") return TabMode::one;
+  if (name == "both") return TabMode::both;
+  return std::nullopt;
+}
+
+std::array<double, 2> printable_area(const LayoutOptions& o) {
+  double w = o.paper.width_mm, h = o.paper.height_mm;
+  if (o.landscape) std::swap(w, h);
+  return {w - 2 * o.paper.margin_mm, h - 2 * o.paper.margin_mm};
+}
+
+Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
+  const PieceSet& ps = flat.pieces;
+  const int np = static_cast<int>(ps.pieces.size());
+  Layout out;
+  out.paper = o.paper;
+  if (o.landscape) std::swap(out.paper.width_mm, out.paper.height_mm);
+
+  std::vector<Draft> drafts(np);
+  for (int i = 0; i < np; ++i) {
+    Draft& d = drafts[i];
+    for (const Vec2& p : flat.flat[i].uv) d.uv.push_back(mm * p);
+    for (const auto& loop : ps.pieces[i].boundary) {
+      std::vector<Vec2> l;
+      for (const PieceEdge& e : loop) l.push_back(d.uv[e.from]);
+      d.loops.push_back(std::move(l));
+    }
+  }
+
+  // Glue pairs: matched through their shared 3D end points.
+  const std::vector<Segment> segments = split_at_breakpoints(ps, glue_runs(ps));
+  struct Group {
+    std::vector<int> side[2];
+  };
+  std::map<std::tuple<int, int, Vec3, Vec3, bool>, Group> groups;
+  std::vector<std::tuple<int, int, Vec3, Vec3, bool>> group_order;
+  for (int s = 0; s < static_cast<int>(segments.size()); ++s) {
+    const Segment& g = segments[s];
+    Vec3 a = point3(ps, g.piece, edge_at(ps, g, 0).from), b = point3(ps, g.piece, edge_at(ps, g, g.count - 1).to);
+    if (g.closed) a = b = Vec3{0, 0, 0};
+    if (b < a) std::swap(a, b);
+    const auto key = std::make_tuple(static_cast<int>(g.kind), g.id, a, b, g.closed);
+    auto [it, fresh] = groups.try_emplace(key);
+    if (fresh) group_order.push_back(key);
+    it->second.side[std::clamp(g.side, 0, 1)].push_back(s);
+  }
+  // Pairs in a stable order: by glue line, then by first appearance.
+  std::stable_sort(group_order.begin(), group_order.end(), [](const auto& x, const auto& y) {
+    return std::make_pair(std::get<0>(x), std::get<1>(x)) < std::make_pair(std::get<0>(y), std::get<1>(y));
+  });
+  struct Pair {
+    int seg[2] = {-1, -1};
+  };
+  std::vector<Pair> pairs;
+  for (const auto& key : group_order) {
+    const Group& g = groups[key];
+    const std::size_t n = std::max(g.side[0].size(), g.side[1].size());
+    for (std::size_t k = 0; k < n; ++k) {
+      Pair p;
+      if (k < g.side[0].size()) p.seg[0] = g.side[0][k];
+      if (k < g.side[1].size()) p.seg[1] = g.side[1][k];
+      pairs.push_back(p);
+    }
+  }
+  std::map<GlueKey, int> parts_of;
+  for (const Pair& p : pairs) {
+    const Segment& s = segments[p.seg[0] >= 0 ? p.seg[0] : p.seg[1]];
+    ++parts_of[{static_cast<int>(s.kind), s.id}];
+  }
+  std::map<GlueKey, int> part_no;
+  int open = 0;
+  for (const Pair& p : pairs) {
+    const Segment& s = segments[p.seg[0] >= 0 ? p.seg[0] : p.seg[1]];
+    const GlueKey k{static_cast<int>(s.kind), s.id};
+    GlueEdge ge;
+    ge.kind = s.kind;
+    ge.id = s.id;
+    ge.label = (s.kind == EdgeKind::seam ? "S" : "C") + std::to_string(s.id);
+    if (parts_of[k] > 1) ge.label += "." + std::to_string(++part_no[k]);
+    open += p.seg[0] < 0 || p.seg[1] < 0;
+    std::vector<Vec2> poly[2];
+    for (int side = 0; side < 2; ++side) {
+      if (p.seg[side] < 0) continue;
+      const Segment& g = segments[p.seg[side]];
+      ge.pieces[side] = g.piece;
+      for (int v : segment_vertices(ps, g)) poly[side].push_back(drafts[g.piece].uv[v]);
+      ge.length_mm[side] = polyline_length(poly[side]);
+      drafts[g.piece].labels.push_back(edge_label(poly[side], ge.label, o.text_mm));
+    }
+    // Tabs.
+    if (o.tabs != TabMode::none) {
+      auto try_side = [&](int side) {
+        const Segment& g = segments[p.seg[side]];
+        return add_tabs(drafts[g.piece], poly[side], g.loop, g.start, o, ge.tabs[side]);
+      };
+      const int first = p.seg[0] >= 0 ? 0 : 1;
+      const double L = ge.length_mm[first];
+      const std::size_t before = drafts[ge.pieces[first]].tabs.size();
+      const double got = try_side(first);
+      const int other = 1 - first;
+      if (p.seg[other] >= 0) {
+        if (o.tabs == TabMode::both) {
+          try_side(other);
+        } else if (got < 0.5 * L) {
+          // Mostly blocked on this side: the partner's side, if it holds more.
+          Draft& d0 = drafts[ge.pieces[first]];
+          std::vector<Tab> saved(d0.tabs.begin() + static_cast<long>(before), d0.tabs.end());
+          auto saved_span = std::vector<std::pair<int, int>>(d0.tab_span.begin() + static_cast<long>(before), d0.tab_span.end());
+          const int saved_count = ge.tabs[first];
+          d0.tabs.resize(before);
+          d0.tab_span.resize(before);
+          ge.tabs[first] = 0;
+          const std::size_t before_other = drafts[ge.pieces[other]].tabs.size();
+          const double got_other = try_side(other);
+          if (got_other <= got) {
+            Draft& d1 = drafts[ge.pieces[other]];
+            d1.tabs.resize(before_other);
+            d1.tab_span.resize(before_other);
+            ge.tabs[other] = 0;
+            d0.tabs.insert(d0.tabs.end(), saved.begin(), saved.end());
+            d0.tab_span.insert(d0.tab_span.end(), saved_span.begin(), saved_span.end());
+            ge.tabs[first] = saved_count;
+          }
+        }
+      }
+    }
+    out.glue.push_back(ge);
+  }
+  if (open > 0) out.notes.push_back(std::to_string(open) + " glued edge parts have no partner edge (open seams)");
+
+  // Names.
+  for (int i = 0; i < np; ++i) {
+    Label name;
+    name.text = "P" + std::to_string(i);
+    name.size_mm = 1.5 * o.text_mm;
+    name.at = name_position(drafts[i]);
+    drafts[i].labels.insert(drafts[i].labels.begin(), name);
+  }
+
+  // Turn each piece to its smallest box (with tabs) and pack the boxes.
+  const std::array<double, 2> area = printable_area(o);
+  std::vector<RotatedBox> boxes(np);
+  std::vector<double> bw(np), bh(np);
+  std::vector<char> too_big(np, 0);
+  for (int i = 0; i < np; ++i) {
+    std::vector<Vec2> pts;
+    for (const auto& l : drafts[i].loops) pts.insert(pts.end(), l.begin(), l.end());
+    for (const Tab& t : drafts[i].tabs) pts.insert(pts.end(), t.outline.begin(), t.outline.end());
+    const std::vector<RotatedBox> all = hull_edge_boxes(pts);
+    RotatedBox b = all.empty() ? RotatedBox{} : all[0];
+    const bool fits = (b.width + o.gap_mm <= area[0] && b.height + o.gap_mm <= area[1]) ||
+                      (b.height + o.gap_mm <= area[0] && b.width + o.gap_mm <= area[1]);
+    if (!fits && !fitting_box(pts, area[0] - o.gap_mm, area[1] - o.gap_mm, b)) {
+      too_big[i] = 1;
+      out.notes.push_back("piece " + std::to_string(i) + " is larger than the printable area; it is alone on its page");
+    }
+    boxes[i] = b;
+    bw[i] = b.width + o.gap_mm;
+    bh[i] = b.height + o.gap_mm;
+  }
+  std::vector<PackedRect> placed = pack_rectangles(bw, bh, area[0], area[1]);
+  int pages = 0;
+  for (const PackedRect& r : placed) pages = std::max(pages, r.page + 1);
+  for (int i = 0; i < np; ++i)
+    if (placed[i].page < 0) placed[i] = {pages++, 0, 0, false};
+
+  out.pages = pages;
+  out.pieces.resize(np);
+  const double page_h = out.paper.height_mm, margin = o.paper.margin_mm;
+  double total_area = 0;
+  for (int i = 0; i < np; ++i) {
+    const RotatedBox& b = boxes[i];
+    const PackedRect& r = placed[i];
+    auto to_page = [&](const Vec2& p) {
+      Vec2 q = rotate(p, b.angle) - b.min;
+      if (r.turned) q = {b.height - q[1], q[0]};
+      const double x = margin + r.x + 0.5 * o.gap_mm + q[0];
+      const double y_up = margin + r.y + 0.5 * o.gap_mm + q[1];
+      return Vec2{x, page_h - y_up};
+    };
+    Draft& d = drafts[i];
+    PlacedPiece& pp = out.pieces[i];
+    pp.page = r.page;
+    pp.name = "P" + std::to_string(i);
+    for (const Vec2& p : d.uv) pp.uv.push_back(to_page(p));
+    for (Tab& t : d.tabs)
+      for (Vec2& p : t.outline) p = to_page(p);
+    for (Label& l : d.labels) {
+      const Vec2 dir{std::cos(l.angle), std::sin(l.angle)};
+      const Vec2 a = to_page(l.at), c = to_page(l.at + dir);
+      l.at = a;
+      l.angle = normalised_angle(std::atan2(c[1] - a[1], c[0] - a[0]));
+    }
+    // Cutting lines: each loop with the tabs' outer edges in place of their bases.
+    const auto& loops = ps.pieces[i].boundary;
+    std::map<std::pair<int, int>, int> tab_at;  // (loop, first edge) → tab
+    for (int t = 0; t < static_cast<int>(d.tabs.size()); ++t) {
+      const auto [l, first] = d.tab_span[t];
+      tab_at[{l, first % static_cast<int>(loops[l].size())}] = t;
+    }
+    for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
+      const int n = static_cast<int>(loops[l].size());
+      // Start at a tab's base if there is one, so the walk never begins inside a base.
+      int k0 = 0;
+      for (const auto& [span, t] : tab_at)
+        if (span.first == l) {
+          k0 = span.second;
+          break;
+        }
+      std::vector<Vec2> line;
+      for (int k = 0; k < n;) {
+        const int e = (k0 + k) % n;
+        const auto it = tab_at.find({l, e});
+        if (it != tab_at.end()) {
+          const Tab& t = d.tabs[it->second];
+          line.push_back(t.outline[0]);
+          for (std::size_t m = t.base_points; m < t.outline.size(); ++m) line.push_back(t.outline[m]);
+          k += t.base_points - 1;
+          // Reversed outer edge ends next to the base's start: walk it the other way round.
+          std::reverse(line.end() - static_cast<long>(t.outline.size() - t.base_points), line.end());
+          continue;
+        }
+        line.push_back(pp.uv[loops[l][e].from]);
+        ++k;
+      }
+      pp.cut_lines.push_back(std::move(line));
+    }
+    pp.tabs = std::move(d.tabs);
+    pp.labels = std::move(d.labels);
+    double a2 = 0;
+    for (const auto& loop : d.loops) a2 += signed_area(loop);
+    pp.area_mm2 = std::abs(a2);
+    total_area += pp.area_mm2;
+  }
+  out.utilisation = pages > 0 ? total_area / (pages * area[0] * area[1]) : 0;
+  return out;
+}
+
+}  // namespace qc

@@ -1,0 +1,110 @@
+#pragma once
+/// \file layout.h
+/// The kit: every flattened piece at true size with glue tabs and matching labels, packed
+/// onto pages. Lengths in millimetres; page coordinates have their origin at the page's
+/// top-left corner with y pointing down (as SVG, PDF viewers and cutting machines show them).
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "cut/pieces.h"
+#include "unfold/flatten_pieces.h"
+
+namespace qc {
+
+/// A sheet of paper, portrait as named.
+struct Paper {
+  double width_mm = 210;
+  double height_mm = 297;
+  double margin_mm = 10;  ///< nothing is printed closer than this to an edge
+};
+
+/// "A4", "A3", "Letter", "Legal" (any case) or "WxH" in mm (e.g. "300x450"); nullopt if
+/// neither. The margin is left at its default.
+std::optional<Paper> parse_paper(const std::string& name);
+
+/// Which edges of a glued pair get a tab.
+enum class TabMode { none, one, both };
+/// "none", "one", "both"; nullopt otherwise.
+std::optional<TabMode> parse_tab_mode(const std::string& name);
+
+/// Parameters of layout_pieces.
+struct LayoutOptions {
+  Paper paper;
+  bool landscape = false;
+  double tab_width_mm = 6;
+  TabMode tabs = TabMode::one;
+  double text_mm = 3;         ///< height of the edge labels (piece names are 1.5× this)
+  double gap_mm = 2;          ///< least distance between two pieces' outlines with their tabs
+  /// A tab is notched (split in two, each with its own angled ends) where its edge turns by
+  /// more than this, and at least every max_tab_run_mm, so it folds along a curved edge.
+  double notch_angle_deg = 25;
+  double max_tab_run_mm = 30;
+};
+
+/// One glue tab: a strip along part of a piece's edge, outside the piece.
+struct Tab {
+  /// Closed polygon on the page: the base (fold line) first, `base_points` points along the
+  /// piece's edge, then the outer edge back.
+  std::vector<Vec2> outline;
+  int base_points = 0;
+};
+
+/// Text printed on a piece.
+struct Label {
+  std::string text;
+  Vec2 at{0, 0};       ///< centre of the text on the page
+  double angle = 0;    ///< radians, of the text's baseline on the page (y down), in (−π/2, π/2]
+  double size_mm = 3;  ///< text height
+};
+
+/// One pair of edges that glue together (a seam's or a cut's two sides, or the part of them
+/// between two of their pieces), with the label printed on both.
+struct GlueEdge {
+  EdgeKind kind = EdgeKind::seam;
+  int id = -1;                    ///< seam or cut id
+  std::string label;              ///< printed on both edges
+  std::array<int, 2> pieces{-1, -1};  ///< the piece holding each side (−1: open, no partner)
+  std::array<int, 2> tabs{0, 0};      ///< tabs placed on each side
+  double length_mm[2] = {0, 0};       ///< each side's length on paper
+};
+
+/// One piece on its page.
+struct PlacedPiece {
+  int page = -1;            ///< 0-based
+  std::string name;         ///< printed inside it ("P<id>")
+  std::vector<Vec2> uv;     ///< #V flat positions on the page, mm
+  /// The cutting line: the piece's outline with the tabs' outer edges spliced in, one closed
+  /// polygon per boundary loop.
+  std::vector<std::vector<Vec2>> cut_lines;
+  std::vector<Tab> tabs;
+  std::vector<Label> labels;  ///< its name first, then one per glued edge part
+  double area_mm2 = 0;        ///< of the piece itself, without tabs
+};
+
+/// The whole kit.
+struct Layout {
+  Paper paper;   ///< as printed (landscape already applied)
+  int pages = 0;
+  std::vector<PlacedPiece> pieces;  ///< same order as the FlatSet's pieces
+  std::vector<GlueEdge> glue;
+  double utilisation = 0;           ///< Σ piece area / (pages × printable area)
+  std::vector<std::string> notes;
+};
+
+/// The printable area of a paper in mm (width, height) after the margins and orientation.
+std::array<double, 2> printable_area(const LayoutOptions& options);
+
+/// Lays the pieces out: true size at `mm_per_unit` (paper mm per normalised unit), a label on
+/// both edges of every glued pair (edges are matched through their shared 3D points, so a
+/// seam split between several pieces gets one label per part), tabs on one side of each pair
+/// (or both, or none) that overlap neither their own piece nor its other tabs, each piece
+/// turned to its smallest bounding box and packed (MaxRects) inside the margins with gap_mm
+/// between pieces. Pieces that do not fit the printable area in any turn are noted and put
+/// alone on a page (flatten_pieces with page limits prevents this).
+Layout layout_pieces(const FlatSet& flat, double mm_per_unit, const LayoutOptions& options);
+
+}  // namespace qc
