@@ -13,6 +13,7 @@ add_executable(quadcraft_tests
   seams_test.cpp
   cut_test.cpp
   unfold_test.cpp
+  layout_test.cpp
 )
 target_link_libraries(quadcraft_tests PRIVATE quadcraft_core GTest::gtest assimp::assimp nlohmann_json::nlohmann_json qc_warnings)
 target_compile_definitions(quadcraft_tests PRIVATE

@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <iterator>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -474,6 +476,51 @@ TEST(CliUnfold, WritesTrueSizePiecesAndTheReportContract) {
   ASSERT_GT(area3d, 0);
   EXPECT_NEAR(area2d / (area3d * 16.0), 1.0, 0.02);  // mm² = 16 × units²; the cone stretches a little
   EXPECT_EQ(run_cli(std::string("unfold --unfold bogus ") + QC_EXAMPLES_DIR + "/tower.stl").exit_code, 2);
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(CliKit, OneCommandWritesTheKitAndTwoRunsAreIdentical) {
+  test::TempDir dir;
+  const std::string a = dir.path("a"), b = dir.path("b");
+  const std::string args = std::string("unfold --quiet --size 100 --paper A5x ") + QC_EXAMPLES_DIR + "/tower.stl -o ";
+  EXPECT_EQ(run_cli(args + a).exit_code, 2);  // an unknown paper is a usage error
+  const std::string good = std::string("unfold --quiet --size 100 --paper A4 --landscape --legend ") + QC_EXAMPLES_DIR +
+                           "/tower.stl -o ";
+  const RunResult r = run_cli(good + a);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(run_cli(good + b).exit_code, 0);
+  std::ifstream in(a + "/report.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_GE(j.at("pages").get<int>(), 1);
+  EXPECT_EQ(j.at("paper").at("width_mm").get<double>(), 297);
+  EXPECT_EQ(j.at("paper").at("height_mm").get<double>(), 210);
+  EXPECT_EQ(j.at("paper").at("margin_mm").get<double>(), 10);
+  for (const auto& p : j.at("pieces")) EXPECT_GE(p.at("page").get<int>(), 1);
+  ASSERT_FALSE(j.at("seams").empty());
+  for (const auto& s : j.at("seams"))
+    for (const char* key : {"id", "label", "pieces"}) EXPECT_TRUE(s.contains(key)) << key;
+  for (const char* f : {"patterns.pdf", "page-01.svg", "preview.png", "assembled.obj", "assembled.mtl", "pieces.obj"})
+    EXPECT_TRUE(std::filesystem::exists(a + "/" + f)) << f;
+  EXPECT_EQ(file_bytes(a + "/patterns.pdf").substr(0, 5), "%PDF-");
+  EXPECT_EQ(file_bytes(a + "/preview.png").substr(1, 3), "PNG");
+  // Deterministic: the same command gives the same pieces and pages.
+  EXPECT_EQ(file_bytes(a + "/pieces.obj"), file_bytes(b + "/pieces.obj"));
+  for (int page = 1; page <= j.at("pages").get<int>(); ++page) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/page-%02d.svg", page);
+    EXPECT_EQ(file_bytes(a + name), file_bytes(b + name)) << name;
+  }
+  // The PDF and SVG are valid for the tools a user prints or cuts with, where they are installed.
+  if (std::system("command -v qpdf >/dev/null 2>&1") == 0) {
+    EXPECT_EQ(std::system(("qpdf --check " + a + "/patterns.pdf >/dev/null 2>&1").c_str()), 0);
+  }
+  if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
+    EXPECT_EQ(std::system(("rsvg-convert -o " + a + "/page.png " + a + "/page-01.svg").c_str()), 0);
+  }
 }
 
 TEST(CliOutput, UnwritableOutputFolderExitsWithFourAndLeavesNoFile) {

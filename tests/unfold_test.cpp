@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/errors.h"
+#include "core/polygon2d.h"
 #include "cut/piece_split.h"
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
@@ -553,6 +554,24 @@ TEST(UnfoldPieces, StrongSaddleIsCutUntilEveryPieceIsOneToOneAndKeepsItsLengths)
   EXPECT_NEAR(area, area0, 1e-9 * area0);  // cutting loses nothing
   // Both sides of every new cut are on some piece.
   for (const CutLine& c : flat.pieces.cuts) EXPECT_TRUE(c.pieces[0] >= 0 && c.pieces[1] >= 0);
+}
+
+TEST(UnfoldPieces, PieceLargerThanThePageIsSplitUntilEveryPartFits) {
+  // The flat 2 × 1 rectangle, with a page box of 0.9 × 0.8: at least three parts.
+  PieceSet ps;
+  ps.pieces.push_back(border_piece(plane_piece()));
+  FlattenOptions fo;
+  fo.max_width = 0.9;
+  fo.max_height = 0.8;
+  const FlatSet flat = flatten_pieces(ps, fo);
+  EXPECT_GE(flat.pieces.pieces.size(), 3u);
+  for (const FlatPiece& f : flat.flat) {
+    RotatedBox box;
+    EXPECT_TRUE(fitting_box(f.uv, 0.9, 0.8, box));
+    EXPECT_TRUE(f.quality.valid());
+    EXPECT_LE(f.quality.max_stretch, 1e-6);  // flat paper stays flat
+  }
+  for (const CutLine& c : flat.pieces.cuts) EXPECT_EQ(c.rule, "split");
 }
 
 TEST(UnfoldPieces, BundledCsgModelsFlattenWithoutFlipsOverlapsOrLengthErrors) {

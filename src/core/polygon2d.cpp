@@ -34,6 +34,15 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
   std::sort(p.begin(), p.end());
   p.erase(std::unique(p.begin(), p.end()), p.end());
   if (p.size() < 3) return p;
+  // Points within rounding of a hull edge's line count as on it (a turned straight side stays
+  // one edge).
+  const double span = std::hypot(p.back()[0] - p.front()[0], p.back()[1] - p.front()[1]) +
+                      std::abs(p.back()[1] - p.front()[1]);
+  const double eps = 1e-12 * span * span;
+  auto cross3 = [eps](const Vec2& o, const Vec2& a, const Vec2& b) {
+    const double c = (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    return std::abs(c) <= eps ? 0.0 : c;
+  };
   std::vector<Vec2> h(2 * p.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {

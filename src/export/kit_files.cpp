@@ -113,7 +113,9 @@ std::string page_svg(const Layout& layout, int page) {
   for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
     const PlacedPiece& p = layout.pieces[i];
     if (p.page != page) continue;
-    for (const auto& line : p.cut_lines) s += "<path id=\"" + p.name + "\" d=\"" + path_d(line, true) + "\"/>\n";
+    for (std::size_t l = 0; l < p.cut_lines.size(); ++l)
+      s += "<path id=\"" + p.name + (l ? "-" + std::to_string(l) : std::string()) + "\" d=\"" +
+           path_d(p.cut_lines[l], true) + "\"/>\n";
   }
   s += "</g>\n<g id=\"score\" fill=\"none\" stroke=\"#0000ff\" stroke-width=\"0.25\" stroke-dasharray=\"1 1\">\n";
   for (const PlacedPiece& p : layout.pieces) {

@@ -174,8 +174,24 @@ std::vector<std::array<Vec2, 2>> free_edges(const Tab& t) {
   return e;
 }
 
+/// Inside the piece's material: an odd number of its loops around p.
+bool inside_material(const Vec2& p, const std::vector<std::vector<Vec2>>& loops) {
+  int around = 0;
+  for (const auto& l : loops) around += point_in_polygon(p, l);
+  return around % 2 == 1;
+}
+
 bool tab_fits(const Tab& t, const Draft& d) {
   if (count_polygon_crossings(t.outline) > 0) return false;
+  // Halfway between each outer point and the base: outside the piece. (This catches a tab on
+  // one side of a cut whose two sides lie on each other in the plane, which no edge crossing
+  // shows.)
+  for (std::size_t k = t.base_points; k < t.outline.size(); ++k) {
+    Vec2 nearest = t.outline[0];
+    for (int b = 0; b < t.base_points; ++b)
+      if (length(t.outline[b] - t.outline[k]) < length(nearest - t.outline[k])) nearest = t.outline[b];
+    if (inside_material(0.5 * (t.outline[k] + nearest), d.loops)) return false;
+  }
   const std::vector<std::array<Vec2, 2>> mine = free_edges(t);
   double x0 = t.outline[0][0], x1 = x0, y0 = t.outline[0][1], y1 = y0;
   for (const Vec2& p : t.outline)
@@ -378,7 +394,7 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   }
 
   // Glue pairs: matched through their shared 3D end points.
-  const std::vector<Segment> segments = split_at_breakpoints(ps, glue_runs(ps));
+  std::vector<Segment> segments = split_at_breakpoints(ps, glue_runs(ps));
   struct Group {
     std::vector<int> side[2];
   };
@@ -402,16 +418,102 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
     int seg[2] = {-1, -1};
   };
   std::vector<Pair> pairs;
+  std::map<GlueKey, std::array<std::vector<int>, 2>> leftover;
   for (const auto& key : group_order) {
     const Group& g = groups[key];
-    const std::size_t n = std::max(g.side[0].size(), g.side[1].size());
-    for (std::size_t k = 0; k < n; ++k) {
-      Pair p;
-      if (k < g.side[0].size()) p.seg[0] = g.side[0][k];
-      if (k < g.side[1].size()) p.seg[1] = g.side[1][k];
-      pairs.push_back(p);
-    }
+    const std::size_t n = std::min(g.side[0].size(), g.side[1].size());
+    for (std::size_t k = 0; k < n; ++k) pairs.push_back({{g.side[0][k], g.side[1][k]}});
+    for (int side = 0; side < 2; ++side)
+      for (std::size_t k = n; k < g.side[side].size(); ++k)
+        leftover[{std::get<0>(key), std::get<1>(key)}][side].push_back(g.side[side][k]);
   }
+  // Parts whose ends do not meet exactly (a region kept on its own mesh faces follows the mesh,
+  // not the seam curve): split at the other side's ends and pair by nearest ends.
+  for (auto& [key, sides] : leftover) {
+    if (sides[0].empty() || sides[1].empty()) {
+      for (int side = 0; side < 2; ++side)
+        for (int sg : sides[side]) {
+          Pair p;
+          p.seg[side] = sg;
+          pairs.push_back(p);
+        }
+      continue;
+    }
+    const double tol = o.match_tolerance;
+    auto ends = [&](const Segment& g) {
+      return std::array<Vec3, 2>{point3(ps, g.piece, edge_at(ps, g, 0).from),
+                                 point3(ps, g.piece, edge_at(ps, g, g.count - 1).to)};
+    };
+    std::array<std::vector<int>, 2> parts;
+    for (int side = 0; side < 2; ++side) {
+      std::vector<Vec3> other_ends;
+      for (int sg : sides[1 - side])
+        if (!segments[sg].closed)
+          for (const Vec3& e : ends(segments[sg])) other_ends.push_back(e);
+      for (int sg : sides[side]) {
+        const Segment g = segments[sg];
+        std::vector<char> cut_after(g.count, 0);
+        const std::array<Vec3, 2> own = ends(g);
+        for (const Vec3& e : other_ends) {
+          if (!g.closed && (distance(e, own[0]) <= tol || distance(e, own[1]) <= tol)) continue;
+          int best = -1;
+          double bd = tol;
+          for (int k = 0; k + 1 < g.count; ++k) {
+            const double dk = distance(point3(ps, g.piece, edge_at(ps, g, k).to), e);
+            if (dk <= bd) bd = dk, best = k;
+          }
+          if (best >= 0) cut_after[best] = 1;
+        }
+        const int n = static_cast<int>(ps.pieces[g.piece].boundary[g.loop].size());
+        int begin = 0;
+        for (int k = 0; k < g.count; ++k) {
+          if (k + 1 < g.count && !cut_after[k]) continue;
+          Segment part = g;
+          part.start = (g.start + begin) % n;
+          part.count = k - begin + 1;
+          part.closed = g.closed && begin == 0 && k + 1 == g.count;
+          segments.push_back(part);
+          parts[side].push_back(static_cast<int>(segments.size()) - 1);
+          begin = k + 1;
+        }
+      }
+    }
+    struct Candidate {
+      double cost;
+      int a, b;
+    };
+    std::vector<Candidate> cand;
+    for (int a : parts[0])
+      for (int b : parts[1]) {
+        const Segment &ga = segments[a], &gb = segments[b];
+        if (ga.closed != gb.closed) continue;
+        const auto ea = ends(ga), eb = ends(gb);
+        const double cost = ga.closed ? 0.0
+                                      : std::min(distance(ea[0], eb[1]) + distance(ea[1], eb[0]),
+                                                 distance(ea[0], eb[0]) + distance(ea[1], eb[1]));
+        if (cost <= 2 * tol) cand.push_back({cost, a, b});
+      }
+    std::stable_sort(cand.begin(), cand.end(), [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
+    std::map<int, char> used;
+    for (const Candidate& c : cand) {
+      if (used[c.a] || used[c.b]) continue;
+      used[c.a] = used[c.b] = 1;
+      pairs.push_back({{c.a, c.b}});
+    }
+    for (int side = 0; side < 2; ++side)
+      for (int sg : parts[side])
+        if (!used[sg]) {
+          Pair p;
+          p.seg[side] = sg;
+          pairs.push_back(p);
+        }
+  }
+  // Labels in a stable order: by glue line, then as found.
+  std::stable_sort(pairs.begin(), pairs.end(), [&](const Pair& x, const Pair& y) {
+    const Segment& a = segments[x.seg[0] >= 0 ? x.seg[0] : x.seg[1]];
+    const Segment& b = segments[y.seg[0] >= 0 ? y.seg[0] : y.seg[1]];
+    return std::make_pair(static_cast<int>(a.kind), a.id) < std::make_pair(static_cast<int>(b.kind), b.id);
+  });
   std::map<GlueKey, int> parts_of;
   for (const Pair& p : pairs) {
     const Segment& s = segments[p.seg[0] >= 0 ? p.seg[0] : p.seg[1]];
@@ -435,10 +537,14 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
       ge.pieces[side] = g.piece;
       for (int v : segment_vertices(ps, g)) poly[side].push_back(drafts[g.piece].uv[v]);
       ge.length_mm[side] = polyline_length(poly[side]);
-      drafts[g.piece].labels.push_back(edge_label(poly[side], ge.label, o.text_mm));
     }
+    // An edge with no partner glues to nothing: it gets neither a label nor a tab.
+    const bool glued = p.seg[0] >= 0 && p.seg[1] >= 0;
+    if (glued)
+      for (int side = 0; side < 2; ++side)
+        drafts[ge.pieces[side]].labels.push_back(edge_label(poly[side], ge.label, o.text_mm));
     // Tabs.
-    if (o.tabs != TabMode::none) {
+    if (glued && o.tabs != TabMode::none) {
       auto try_side = [&](int side) {
         const Segment& g = segments[p.seg[side]];
         return add_tabs(drafts[g.piece], poly[side], g.loop, g.start, o, ge.tabs[side]);
@@ -476,7 +582,8 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
     }
     out.glue.push_back(ge);
   }
-  if (open > 0) out.notes.push_back(std::to_string(open) + " glued edge parts have no partner edge (open seams)");
+  if (open > 0)
+    out.notes.push_back(std::to_string(open) + " edge parts of seams or cuts have no partner edge (open seams): no label, no tab");
 
   // Names.
   for (int i = 0; i < np; ++i) {

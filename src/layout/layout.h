@@ -43,6 +43,10 @@ struct LayoutOptions {
   /// more than this, and at least every max_tab_run_mm, so it folds along a curved edge.
   double notch_angle_deg = 25;
   double max_tab_run_mm = 30;
+  /// Two edge parts of a seam whose ends do not meet exactly (a region kept on its own mesh
+  /// faces follows the mesh, not the seam curve) are still partners when their ends are this
+  /// close in 3D (normalised units, bounding-box diagonal 1).
+  double match_tolerance = 0.02;
 };
 
 /// One glue tab: a strip along part of a piece's edge, outside the piece.

@@ -1,0 +1,216 @@
+// Tests of src/layout (and core/polygon2d): packing, tabs, labels, pages.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "core/polygon2d.h"
+#include "export/kit_files.h"
+#include "io/read_mesh.h"
+#include "layout/layout.h"
+#include "layout/pack.h"
+#include "mesh/mesh_facts.h"
+#include "quadric/moments.h"
+#include "seams/seams.h"
+#include "segment/segmentation.h"
+#include "unfold/flatten_pieces.h"
+#include "unfold/measure.h"
+
+namespace qc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(Polygon2d, SmallestBoxOfATurnedRectangleIsTheRectangle) {
+  // A 40 × 10 rectangle turned by 30°, with points along its sides.
+  std::vector<Vec2> pts;
+  for (int i = 0; i <= 8; ++i)
+    for (const Vec2 p : {Vec2{5.0 * i, 0}, Vec2{5.0 * i, 10}, Vec2{0, 1.25 * i}, Vec2{40, 1.25 * i}})
+      pts.push_back(rotate(p, kPi / 6));
+  EXPECT_EQ(convex_hull(pts).size(), 4u);
+  const std::vector<RotatedBox> boxes = hull_edge_boxes(pts);
+  ASSERT_FALSE(boxes.empty());
+  EXPECT_NEAR(boxes[0].width * boxes[0].height, 400, 1e-9);
+  RotatedBox fit;
+  // Fits a 12 × 45 box only standing up: the quarter turn is found.
+  ASSERT_TRUE(fitting_box(pts, 12, 45, fit));
+  EXPECT_NEAR(fit.width, 10, 1e-9);
+  EXPECT_NEAR(fit.height, 40, 1e-9);
+  for (const Vec2& p : pts) {
+    const Vec2 q = rotate(p, fit.angle);
+    EXPECT_GE(q[0] - fit.min[0], -1e-9);
+    EXPECT_LE(q[0] - fit.min[0], 10 + 1e-9);
+    EXPECT_GE(q[1] - fit.min[1], -1e-9);
+    EXPECT_LE(q[1] - fit.min[1], 40 + 1e-9);
+  }
+  EXPECT_FALSE(fitting_box(pts, 9, 45, fit));
+}
+
+TEST(Polygon2d, OverlapTests) {
+  const std::vector<Vec2> a{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  const std::vector<Vec2> inside{{0.5, 0.5}, {1, 0.5}, {1, 1}};
+  const std::vector<Vec2> apart{{3, 0}, {4, 0}, {4, 1}};
+  const std::vector<Vec2> crossing{{1, 1}, {3, 1}, {3, 3}};
+  EXPECT_TRUE(polygons_overlap(a, inside));
+  EXPECT_TRUE(polygons_overlap(inside, a));
+  EXPECT_FALSE(polygons_overlap(a, apart));
+  EXPECT_TRUE(polygons_overlap(a, crossing));
+  EXPECT_NEAR(signed_area(a), 4, 1e-12);
+}
+
+TEST(Pack, RectanglesStayOnTheirPagesAndNeverOverlap) {
+  std::vector<double> w, h;
+  for (int i = 0; i < 60; ++i) {
+    w.push_back(10 + std::fmod(37.0 * i, 80));
+    h.push_back(5 + std::fmod(53.0 * i, 120));
+  }
+  w.push_back(300), h.push_back(10);  // fits no page in either turn
+  const double pw = 190, ph = 277;
+  const std::vector<PackedRect> r = pack_rectangles(w, h, pw, ph);
+  ASSERT_EQ(r.size(), w.size());
+  EXPECT_EQ(r.back().page, -1);
+  double area = 0;
+  int pages = 0;
+  for (std::size_t i = 0; i + 1 < r.size(); ++i) {
+    ASSERT_GE(r[i].page, 0);
+    pages = std::max(pages, r[i].page + 1);
+    const double wi = r[i].turned ? h[i] : w[i], hi = r[i].turned ? w[i] : h[i];
+    EXPECT_GE(r[i].x, 0);
+    EXPECT_GE(r[i].y, 0);
+    EXPECT_LE(r[i].x + wi, pw + 1e-9);
+    EXPECT_LE(r[i].y + hi, ph + 1e-9);
+    area += w[i] * h[i];
+    for (std::size_t k = 0; k < i; ++k) {
+      if (r[k].page != r[i].page) continue;
+      const double wk = r[k].turned ? h[k] : w[k], hk = r[k].turned ? w[k] : h[k];
+      const bool apart = r[i].x + wi <= r[k].x || r[k].x + wk <= r[i].x || r[i].y + hi <= r[k].y || r[k].y + hk <= r[i].y;
+      EXPECT_TRUE(apart) << i << " and " << k;
+    }
+  }
+  // No worse than twice the pages the area alone would need, plus one.
+  EXPECT_LE(pages, 2 * static_cast<int>(std::ceil(area / (pw * ph))) + 1);
+}
+
+TEST(Paper, NamesSizesAndTabModes) {
+  EXPECT_NEAR(parse_paper("A4")->width_mm, 210, 0);
+  EXPECT_NEAR(parse_paper("a3")->height_mm, 420, 0);
+  EXPECT_NEAR(parse_paper("Letter")->width_mm, 215.9, 1e-12);
+  EXPECT_NEAR(parse_paper("Legal")->height_mm, 355.6, 1e-12);
+  const auto custom = parse_paper("300x450");
+  ASSERT_TRUE(custom);
+  EXPECT_EQ(custom->width_mm, 300);
+  EXPECT_EQ(custom->height_mm, 450);
+  EXPECT_FALSE(parse_paper("A5x"));
+  EXPECT_FALSE(parse_paper("0x10"));
+  EXPECT_FALSE(parse_paper("B4"));
+  EXPECT_EQ(*parse_tab_mode("both"), TabMode::both);
+  EXPECT_FALSE(parse_tab_mode("some"));
+  LayoutOptions o;
+  o.landscape = true;
+  const auto area = printable_area(o);
+  EXPECT_EQ(area[0], 277);
+  EXPECT_EQ(area[1], 190);
+}
+
+/// The pawn through the whole pipeline, flattened to fit A4 with tabs, laid out.
+struct PawnKit {
+  FlatSet flat;
+  Layout layout;
+  LayoutOptions options;
+};
+
+const PawnKit& pawn_kit() {
+  static const PawnKit kit = [] {
+    PawnKit k;
+    const LoadedMesh lm = read_mesh(std::string(QC_EXAMPLES_DIR) + "/pawn.stl");
+    const MeshFacts facts = compute_mesh_facts(lm.mesh);
+    const auto moments = face_moments(lm.mesh);
+    const Segmentation seg = segment_quadrics(lm.mesh, facts, moments, SegmentOptions{});
+    const SeamNetwork net = compute_seams(lm.mesh, facts, moments, seg);
+    const double mm = 400;  // 400 mm per normalised unit: the pawn's pieces need several pages
+    const auto area = printable_area(k.options);
+    FlattenOptions fo;
+    fo.max_width = (area[0] - 2 * k.options.tab_width_mm - k.options.gap_mm) / mm;
+    fo.max_height = (area[1] - 2 * k.options.tab_width_mm - k.options.gap_mm) / mm;
+    k.flat = flatten_pieces(cut_pieces(lm.mesh, seg, net), fo);
+    k.layout = layout_pieces(k.flat, mm, k.options);
+    return k;
+  }();
+  return kit;
+}
+
+TEST(Layout, PawnKitLiesInsideTheMarginsWithoutOverlaps) {
+  const PawnKit& k = pawn_kit();
+  const Layout& L = k.layout;
+  ASSERT_EQ(L.pieces.size(), k.flat.pieces.pieces.size());
+  EXPECT_GE(L.pages, 1);
+  EXPECT_TRUE(L.notes.empty()) << L.notes[0];
+  const double m = k.options.paper.margin_mm;
+  for (const PlacedPiece& p : L.pieces) {
+    ASSERT_GE(p.page, 0);
+    ASSERT_LT(p.page, L.pages);
+    auto inside = [&](const Vec2& q) {
+      return q[0] >= m - 1e-9 && q[0] <= L.paper.width_mm - m + 1e-9 && q[1] >= m - 1e-9 &&
+             q[1] <= L.paper.height_mm - m + 1e-9;
+    };
+    for (const Vec2& q : p.uv) EXPECT_TRUE(inside(q));
+    for (const Tab& t : p.tabs)
+      for (const Vec2& q : t.outline) EXPECT_TRUE(inside(q));
+  }
+  // No two pieces (with their tabs: the cutting lines) on a page overlap.
+  for (std::size_t a = 0; a < L.pieces.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b) {
+      if (L.pieces[a].page != L.pieces[b].page) continue;
+      for (const auto& la : L.pieces[a].cut_lines)
+        for (const auto& lb : L.pieces[b].cut_lines) EXPECT_FALSE(polygons_overlap(la, lb)) << a << " " << b;
+    }
+  // No tab overlaps its own piece or another tab of it: every cutting line is a simple polygon.
+  for (const PlacedPiece& p : L.pieces)
+    for (const auto& line : p.cut_lines) EXPECT_EQ(count_polygon_crossings(line), 0) << p.name;
+  EXPECT_GT(L.utilisation, 0.1);
+  EXPECT_LE(L.utilisation, 1.0);
+}
+
+TEST(Layout, EveryGluedPairHasOneLabelOnEachOfItsTwoEdgesOfEqualLength) {
+  const PawnKit& k = pawn_kit();
+  std::map<std::string, int> printed;
+  for (const PlacedPiece& p : k.layout.pieces)
+    for (std::size_t i = 1; i < p.labels.size(); ++i) ++printed[p.labels[i].text];  // [0] is the name
+  std::map<std::string, int> seen;
+  int tabs = 0;
+  for (const GlueEdge& g : k.layout.glue) {
+    EXPECT_EQ(++seen[g.label], 1) << "label used twice: " << g.label;
+    ASSERT_GE(g.pieces[0], 0) << g.label;  // the pawn is closed: every edge has a partner
+    ASSERT_GE(g.pieces[1], 0) << g.label;
+    EXPECT_EQ(printed[g.label], 2) << g.label;
+    // The two edges that glue have the same length on paper (true size, boundary kept).
+    EXPECT_NEAR(g.length_mm[0], g.length_mm[1], 1e-3 * std::max(g.length_mm[0], 1.0)) << g.label;
+    // tabs = one: never on both sides.
+    EXPECT_TRUE(g.tabs[0] == 0 || g.tabs[1] == 0) << g.label;
+    tabs += g.tabs[0] + g.tabs[1] > 0;
+  }
+  // Nearly every pair gets a tab (narrow gore slots may leave a few without).
+  EXPECT_GE(tabs, static_cast<int>(0.9 * k.layout.glue.size()));
+  // The build order visits every piece once.
+  std::vector<int> order = build_order(k.layout);
+  std::sort(order.begin(), order.end());
+  ASSERT_EQ(order.size(), k.layout.pieces.size());
+  for (std::size_t i = 0; i < order.size(); ++i) EXPECT_EQ(order[i], static_cast<int>(i));
+}
+
+TEST(Layout, TabsNoneGivesNoTabsAndTheSameLabels) {
+  const PawnKit& k = pawn_kit();
+  LayoutOptions o = k.options;
+  o.tabs = TabMode::none;
+  const Layout none = layout_pieces(k.flat, 400, o);
+  ASSERT_EQ(none.glue.size(), k.layout.glue.size());
+  for (std::size_t i = 0; i < none.glue.size(); ++i) {
+    EXPECT_EQ(none.glue[i].label, k.layout.glue[i].label);
+    EXPECT_EQ(none.glue[i].tabs[0] + none.glue[i].tabs[1], 0);
+  }
+  for (const PlacedPiece& p : none.pieces) EXPECT_TRUE(p.tabs.empty());
+}
+
+}  // namespace
+}  // namespace qc
