@@ -355,6 +355,7 @@ int run_unfold(UnfoldArgs& a) {
   if (layout.pages > 0) qc::write_file_atomic((dir / "preview.png").string(), qc::page_png(layout, 0, 4.0));
   qc::write_file_atomic((dir / "assembled.obj").string(), qc::assembled_obj(s.mesh, flat.pieces, "assembled.mtl"));
   qc::write_file_atomic((dir / "assembled.mtl").string(), qc::assembled_mtl(flat.pieces.pieces.size()));
+  qc::write_file_atomic((dir / "assembled.png").string(), qc::assembled_png(flat.pieces, 800));
   nlohmann::ordered_json report = qc::flat_pieces_report(s.mesh, flat, mm_per_normalised);
   report["scale_mm_per_unit"] = mm_per_input_unit;
   report["size_mm"] = a.size_mm;

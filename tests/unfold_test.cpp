@@ -571,7 +571,7 @@ TEST(UnfoldPieces, PieceLargerThanThePageIsSplitUntilEveryPartFits) {
     EXPECT_TRUE(f.quality.valid());
     EXPECT_LE(f.quality.max_stretch, 1e-6);  // flat paper stays flat
   }
-  for (const CutLine& c : flat.pieces.cuts) EXPECT_EQ(c.rule, "split");
+  for (const CutLine& c : flat.pieces.cuts) EXPECT_EQ(c.rule, "page");
 }
 
 TEST(UnfoldPieces, BundledCsgModelsFlattenWithoutFlipsOverlapsOrLengthErrors) {

@@ -70,8 +70,9 @@ struct Piece {
 struct CutLine {
   int region = -1;
   /// "band" (opens a closed band), "gore" (ellipsoid meridian), "level" (v = const), "disk"
-  /// (joins two boundary loops); added by flattening: "split" (across a piece) and "dart"
-  /// (from the boundary to an interior point; both sides on the same piece).
+  /// (joins two boundary loops); added by flattening: "split" (across a piece), "page" (across
+  /// a piece larger than the page) and "dart" (from the boundary to an interior point; both
+  /// sides on the same piece).
   std::string rule;
   double parameter = 0;  ///< u of a band or gore cut, v of a level cut
   std::array<int, 2> pieces{-1, -1};  ///< the piece on side 0 and on side 1

@@ -4,6 +4,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -207,11 +208,9 @@ std::string assembled_obj(const LoadedMesh& m, const PieceSet& ps, const std::st
   return out;
 }
 
-std::string assembled_mtl(std::size_t pieces) {
-  std::string out = "# quadcraft: one colour per piece\n";
-  char buf[160];
-  for (std::size_t i = 0; i < pieces; ++i) {
-    // Hues spread by the golden ratio, soft saturation.
+/// The colour of piece i: hues spread by the golden ratio, soft saturation.
+static std::array<double, 3> piece_colour(std::size_t i) {
+  {
     const double hue = std::fmod(0.618033988749895 * static_cast<double>(i), 1.0) * 6;
     const double s = 0.45, v = 0.95, c = v * s;
     const double x = c * (1 - std::abs(std::fmod(hue, 2.0) - 1));
@@ -225,9 +224,94 @@ std::string assembled_mtl(std::size_t pieces) {
       default: r = c, b = x; break;
     }
     const double mn = v - c;
-    std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd %.4f %.4f %.4f\nKa 0 0 0\nKs 0 0 0\n", i, r + mn, g + mn, b + mn);
+    return {r + mn, g + mn, b + mn};
+  }
+}
+
+std::string assembled_mtl(std::size_t pieces) {
+  std::string out = "# quadcraft: one colour per piece\n";
+  char buf[160];
+  for (std::size_t i = 0; i < pieces; ++i) {
+    const auto c = piece_colour(i);
+    std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd %.4f %.4f %.4f\nKa 0 0 0\nKs 0 0 0\n", i, c[0], c[1], c[2]);
     out += buf;
   }
+  return out;
+}
+
+std::string assembled_png(const PieceSet& ps, int size_px) {
+  // A three-quarter view from the front right and above (z up), orthographic, painted back
+  // to front, each piece in its colour shaded by a light over the viewer's shoulder.
+  const Vec3 view = [] {
+    const Vec3 v{1.0, -1.4, 0.9};
+    return (1 / norm(v)) * v;
+  }();
+  const Vec3 right = [&] {
+    const Vec3 r = cross(Vec3{0, 0, 1}, view);
+    return (1 / norm(r)) * r;
+  }();
+  const Vec3 up = cross(view, right);
+  const Vec3 light = [&] {
+    const Vec3 l = view + 0.5 * up + 0.3 * right;
+    return (1 / norm(l)) * l;
+  }();
+  struct Face {
+    double depth;
+    std::size_t piece;
+    std::array<Vec2, 3> p;
+    double shade;
+  };
+  std::vector<Face> faces;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
+    const Mesh& m = ps.pieces[i].mesh;
+    for (const Tri& t : m.F) {
+      Face f;
+      f.piece = i;
+      f.depth = 0;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& q = m.V[t[k]];
+        f.p[k] = {dot(q, right), -dot(q, up)};
+        f.depth += dot(q, view);
+        x0 = std::min(x0, f.p[k][0]), x1 = std::max(x1, f.p[k][0]);
+        y0 = std::min(y0, f.p[k][1]), y1 = std::max(y1, f.p[k][1]);
+      }
+      const Vec3 n = cross(m.V[t[1]] - m.V[t[0]], m.V[t[2]] - m.V[t[0]]);
+      const double len = norm(n);
+      f.shade = len > 0 ? std::abs(dot(n, light)) / len : 0;
+      faces.push_back(f);
+    }
+  }
+  std::stable_sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.depth < b.depth; });
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, size_px, size_px);
+  check(surface, "assembled.png");
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  if (!faces.empty()) {
+    const double span = std::max({x1 - x0, y1 - y0, 1e-12});
+    const double scale = 0.9 * size_px / span;
+    cairo_translate(cr, 0.5 * size_px - scale * 0.5 * (x0 + x1), 0.5 * size_px - scale * 0.5 * (y0 + y1));
+    cairo_scale(cr, scale, scale);
+    cairo_set_line_width(cr, 0.6 / scale);  // covers the hairline gaps between triangles
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    for (const Face& f : faces) {
+      const auto c = piece_colour(f.piece);
+      const double k = 0.3 + 0.7 * f.shade;
+      cairo_move_to(cr, f.p[0][0], f.p[0][1]);
+      cairo_line_to(cr, f.p[1][0], f.p[1][1]);
+      cairo_line_to(cr, f.p[2][0], f.p[2][1]);
+      cairo_close_path(cr);
+      cairo_set_source_rgb(cr, k * c[0], k * c[1], k * c[2]);
+      cairo_fill_preserve(cr);
+      cairo_stroke(cr);
+    }
+  }
+  cairo_destroy(cr);
+  std::string out;
+  cairo_surface_write_to_png_stream(surface, append_to_string, &out);
+  check(surface, "assembled.png");
+  cairo_surface_destroy(surface);
   return out;
 }
 

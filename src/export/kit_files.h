@@ -34,6 +34,10 @@ std::string assembled_obj(const LoadedMesh& mesh, const PieceSet& pieces, const 
 /// The materials of assembled_obj: one distinct colour per piece.
 std::string assembled_mtl(std::size_t pieces);
 
+/// A PNG picture of the assembled model, size_px square: a three-quarter view (z up), each
+/// piece in its assembled_mtl colour.
+std::string assembled_png(const PieceSet& pieces, int size_px);
+
 /// The order to build the model in: from the largest piece, neighbour by neighbour (breadth
 /// first over glued pairs, longer shared edges first).
 std::vector<int> build_order(const Layout& layout);

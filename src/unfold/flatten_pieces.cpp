@@ -287,7 +287,11 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
           const bool opened = dart && parts.size() == 1 && parts[0].boundary.size() == 1;
           if (parts.size() >= 2 || opened) {
             ++splits_done;
-            res.split_rules.push_back(opened ? "dart" : "split");
+            // "page": cut only because it was larger than the page.
+            const bool only_size = fits == false && fp.quality.valid() &&
+                                   fp.quality.boundary_error <= opt.max_boundary_error &&
+                                   fp.quality.mean_stretch <= opt.max_mean_stretch;
+            res.split_rules.push_back(opened ? "dart" : only_size ? "page" : "split");
             for (Piece& h : parts) todo.push_back({std::move(h), w.original, w.splits + 1});
             continue;
           }

@@ -61,9 +61,9 @@ struct FlatSet {
 ///   above max_mean_stretch get a dart (rule "dart"): the shortest path from the boundary to
 ///   the interior vertex of largest |u| in bff_scale_factors (among the vertices of flipped
 ///   triangles if any), so the piece opens where its curvature is and stays one piece;
-/// - a piece too large for the page (max_width, max_height) is split as below;
-/// - where neither exists, the piece is split along the shortest path between two boundary
-///   points at least a quarter of its boundary apart.
+/// - a piece too large for the page (max_width, max_height), and one where neither path above
+///   exists, is split along the shortest path between two boundary points at least a quarter
+///   of its boundary apart (rule "page" when size was the only reason, else "split").
 /// Both sides of every new cut are tagged. Pieces are independent, so they run in parallel;
 /// results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
