@@ -13,8 +13,10 @@
 #include <string>
 
 #include "cgal/sdf_parts.h"
+#include "core/deadline.h"
 #include "core/errors.h"
 #include "export/atomic_file.h"
+#include "evaluate/evaluate_kit.h"
 #include "export/fit_report.h"
 #include "export/kit_files.h"
 #include "export/mesh_info.h"
@@ -84,6 +86,7 @@ struct SegmentArgs {
   std::string parts;
   bool auto_parts = false;
   bool quiet = false;
+  double time_limit_s = 0;
   qc::SegmentOptions options;
 };
 
@@ -96,6 +99,7 @@ struct Segmented {
 };
 
 Segmented run_segmentation(SegmentArgs& a) {
+  qc::set_time_limit(a.time_limit_s);
   Segmented s;
   s.mesh = qc::read_mesh(a.mesh);
   s.facts = qc::compute_mesh_facts(s.mesh.mesh);
@@ -204,11 +208,12 @@ int run_cut(CutArgs& a) {
   const Segmented s = run_segmentation(a.seams.segment);
   const qc::SeamNetwork net = run_seam_stage(a.seams, s);
   const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.options);
+  nlohmann::ordered_json report = qc::pieces_report(s.mesh, pieces);
+  const double coverage = add_coverage(report, s.mesh, pieces);
+  qc::check_deadline("coverage");
   write_seam_files(a.seams, s, net.graph);
   const std::filesystem::path dir(a.seams.segment.out_dir);
   qc::write_file_atomic((dir / "pieces3d.obj").string(), qc::pieces3d_obj(s.mesh, pieces));
-  nlohmann::ordered_json report = qc::pieces_report(s.mesh, pieces);
-  const double coverage = add_coverage(report, s.mesh, pieces);
   qc::write_file_atomic((dir / "report.json").string(), report.dump(1) + "\n");
   if (!a.seams.segment.quiet) {
     std::size_t triangles = 0, not_disks = 0;
@@ -330,6 +335,18 @@ int run_unfold(UnfoldArgs& a) {
   const qc::Layout layout = qc::layout_pieces(flat, mm_per_normalised, lo);
   timings["layout"] = seconds_since(t1);
 
+  // Everything that can fail or run out of time comes before the first file is written.
+  nlohmann::ordered_json report = qc::flat_pieces_report(s.mesh, flat, mm_per_normalised);
+  report["scale_mm_per_unit"] = mm_per_input_unit;
+  report["size_mm"] = a.size_mm;
+  report["unfold_method"] = a.method;
+  qc::add_layout_report(report, layout);
+  t1 = std::chrono::steady_clock::now();
+  qc::check_deadline("coverage");
+  add_coverage(report, s.mesh, flat.pieces);
+  timings["coverage"] = seconds_since(t1);
+  qc::check_deadline("coverage");
+
   t1 = std::chrono::steady_clock::now();
   progress.start("write");
   write_seam_files(a.cut.seams, s, net.graph);
@@ -356,16 +373,8 @@ int run_unfold(UnfoldArgs& a) {
   qc::write_file_atomic((dir / "assembled.obj").string(), qc::assembled_obj(s.mesh, flat.pieces, "assembled.mtl"));
   qc::write_file_atomic((dir / "assembled.mtl").string(), qc::assembled_mtl(flat.pieces.pieces.size()));
   qc::write_file_atomic((dir / "assembled.png").string(), qc::assembled_png(flat.pieces, 800));
-  nlohmann::ordered_json report = qc::flat_pieces_report(s.mesh, flat, mm_per_normalised);
-  report["scale_mm_per_unit"] = mm_per_input_unit;
-  report["size_mm"] = a.size_mm;
-  report["unfold_method"] = a.method;
-  qc::add_layout_report(report, layout);
   timings["write"] = seconds_since(t1);
   timings["total"] = seconds_since(t0);
-  t1 = std::chrono::steady_clock::now();
-  add_coverage(report, s.mesh, flat.pieces);
-  timings["coverage"] = seconds_since(t1);
   report["timings_s"] = timings;
   qc::write_file_atomic((dir / "report.json").string(), report.dump(1) + "\n");
   if (!sa.quiet) {
@@ -382,6 +391,27 @@ int run_unfold(UnfoldArgs& a) {
                  "pieces.obj and report.json\n",
                  flat.pieces.pieces.size(), layout.pages, a.paper.c_str(), 100 * layout.utilisation, worst,
                  100 * worst_boundary, bad, mm_per_input_unit, seconds_since(t0), sa.out_dir.c_str());
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------ evaluate
+struct EvaluateArgs {
+  std::string dir;
+  std::string input;
+  bool json = false;
+  bool strict = false;
+};
+
+int run_evaluate(const EvaluateArgs& a) {
+  const qc::LoadedMesh input = qc::read_mesh(a.input);
+  const qc::KitEvaluation e = qc::evaluate_kit(a.dir, input);
+  print(a.json ? qc::evaluation_json(e) : qc::evaluation_text(e));
+  if (a.strict && !qc::kit_passes(e)) {
+    std::fprintf(stderr, "quadcraft: %s: the kit fails the strict check (%d overlaps, %d flipped triangles, largest "
+                 "glued-edge mismatch %.3g %% > 0.5 %%)\n",
+                 a.dir.c_str(), e.overlaps, e.flipped, 100 * e.max_mismatch);
+    return static_cast<int>(qc::ExitCode::check_failed);
   }
   return 0;
 }
@@ -415,6 +445,10 @@ void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
   cmd->add_flag("--auto-parts", a.auto_parts,
                 "pre-segmentation by CGAL's shape diameter function");
   cmd->add_flag("--quiet", a.quiet, "no progress on stderr");
+  cmd->add_option("--time-limit", a.time_limit_s,
+                  "stop cleanly (exit code 6, nothing written) when the job takes longer than this many seconds; 0: no limit")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
 }
 
 /// The segment options, then the seam options (seams, cut and unfold share them).
@@ -492,6 +526,15 @@ int main(int argc, char** argv) {
   unfold_cmd->add_flag("--legend", unfold.legend,
                        "add a page listing the pieces, their surface types and the build order to patterns.pdf");
 
+  EvaluateArgs evaluate;
+  CLI::App* evaluate_cmd = app.add_subcommand(
+      "evaluate", "Measure a kit written by unfold against its input: distance, stretch, glued lengths, overlaps");
+  evaluate_cmd->add_option("DIR", evaluate.dir, "the folder quadcraft unfold wrote")->required();
+  evaluate_cmd->add_option("--input", evaluate.input, "the input mesh the kit was made from")->required();
+  evaluate_cmd->add_flag("--json", evaluate.json, "print one JSON object instead of a table");
+  evaluate_cmd->add_flag("--strict", evaluate.strict,
+                         "exit with code 5 when any piece overlaps or any glued-edge mismatch exceeds 0.5 %");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -512,6 +555,7 @@ int main(int argc, char** argv) {
     if (seams_cmd->parsed()) return run_seams(seams);
     if (cut_cmd->parsed()) return run_cut(cut);
     if (unfold_cmd->parsed()) return run_unfold(unfold);
+    if (evaluate_cmd->parsed()) return run_evaluate(evaluate);
     return static_cast<int>(qc::ExitCode::usage);
   } catch (const qc::Error& e) {
     std::cerr << "quadcraft: " << e.what() << "\n";

@@ -43,8 +43,10 @@ add_library(quadcraft_core STATIC
   unfold/choose.cpp
   unfold/flatten_pieces.cpp
   core/polygon2d.cpp
+  core/deadline.cpp
   layout/pack.cpp
   layout/layout.cpp
+  evaluate/evaluate_kit.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
   cgal/triangulate_domain.cpp

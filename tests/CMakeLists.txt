@@ -14,6 +14,8 @@ add_executable(quadcraft_tests
   cut_test.cpp
   unfold_test.cpp
   layout_test.cpp
+  evaluate_test.cpp
+  bad_input_test.cpp
 )
 target_link_libraries(quadcraft_tests PRIVATE quadcraft_core GTest::gtest assimp::assimp nlohmann_json::nlohmann_json qc_warnings)
 target_compile_definitions(quadcraft_tests PRIVATE

@@ -24,31 +24,8 @@
 namespace qc {
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-RunResult run_cli(const std::string& args) {
-  test::TempDir dir;
-  const std::string err_path = dir.path("stderr");
-  const std::string cmd = std::string(QC_CLI_PATH) + " " + args + " 2>" + err_path + " </dev/null";
-  RunResult r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  FILE* e = std::fopen(err_path.c_str(), "rb");
-  if (e) {
-    while ((n = std::fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
-    std::fclose(e);
-  }
-  return r;
-}
+using test::run_cli;
+using test::RunResult;
 
 int line_count(const std::string& s) {
   int n = 0;

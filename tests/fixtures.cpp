@@ -1,6 +1,10 @@
 #include "fixtures.h"
 
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <array>
+#include <cstdio>
 
 #include <cmath>
 #include <cstdint>
@@ -192,6 +196,26 @@ double mesh_area(const Mesh& m) {
   double a = 0;
   for (const Tri& t : m.F) a += 0.5 * norm(cross(m.V[t[1]] - m.V[t[0]], m.V[t[2]] - m.V[t[0]]));
   return a;
+}
+
+RunResult run_cli(const std::string& args) {
+  TempDir dir;
+  const std::string err_path = dir.path("stderr");
+  const std::string cmd = std::string(QC_CLI_PATH) + " " + args + " 2>" + err_path + " </dev/null";
+  RunResult r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  FILE* e = std::fopen(err_path.c_str(), "rb");
+  if (e) {
+    while ((n = std::fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
+    std::fclose(e);
+  }
+  return r;
 }
 
 }  // namespace qc::test

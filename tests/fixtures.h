@@ -18,6 +18,15 @@ Mesh open_cylinder(double r, double h, int rings, int segments);
 /// The axis-aligned unit cube [0,1]³ with two triangles per side.
 Mesh unit_cube();
 
+/// What one run of the quadcraft program gave.
+struct RunResult {
+  int exit_code = -1;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+/// Runs `quadcraft ARGS` (the built program) with stdin from /dev/null.
+RunResult run_cli(const std::string& args);
+
 /// A temporary folder removed at destruction.
 class TempDir {
  public:

@@ -17,6 +17,8 @@ enum class ExitCode : int {
   usage = 2,           ///< bad command line
   bad_input = 3,       ///< the input file is missing, unreadable, malformed or empty
   output_error = 4,    ///< an output file or folder could not be written
+  check_failed = 5,    ///< `evaluate --strict`: the kit overlaps or its glued edges do not match
+  time_limit = 6,      ///< `--time-limit` reached: the job stopped, nothing was written
 };
 
 /// Base of every error the project throws on purpose.

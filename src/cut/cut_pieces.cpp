@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "core/deadline.h"
 #include "cgal/triangulate_domain.h"
 #include "core/errors.h"
 #include "cut/pieces.h"
@@ -1066,6 +1067,7 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
   const TriangleGrid grid(mesh, std::clamp(2 * mean_edge, 0.005, 0.05));
   RegionCutter cutter{grid, mesh, segmentation, network, options, {}};
   for (std::size_t r = 0; r < segmentation.regions.size(); ++r) {
+    check_deadline("cut");
     const Region& region = segmentation.regions[r];
     // A chart is accepted when its pieces cover about the region's area, are disks, and are no
     // more than the level cuts make.

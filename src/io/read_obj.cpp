@@ -50,6 +50,21 @@ PolygonSoup read_obj(const std::string& name, std::string_view text) {
         long long idx = 0;
         if (!parse_leading_int(tok, idx))
           fail_at(name, ln, "bad face index '" + std::string(tok) + "'");
+        // A corner is v, v/vt, v//vn or v/vt/vn: at most two slashes, integers between them.
+        {
+          int slashes = 0;
+          bool ok = true;
+          std::size_t start = 0;
+          for (std::size_t k = 0; k <= tok.size() && ok; ++k) {
+            if (k < tok.size() && tok[k] != '/') continue;
+            const std::string_view part = tok.substr(start, k - start);
+            long long unused = 0;
+            ok = (part.empty() && start > 0) || parse_int(part, unused);
+            if (k < tok.size()) ++slashes;
+            start = k + 1;
+          }
+          if (!ok || slashes > 2) fail_at(name, ln, "bad face corner '" + std::string(tok) + "' (expected v, v/vt, v//vn or v/vt/vn)");
+        }
         const long long n = static_cast<long long>(soup.points.size());
         long long zero_based = idx > 0 ? idx - 1 : n + idx;
         if (idx == 0 || zero_based < 0 || zero_based >= n)

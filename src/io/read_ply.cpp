@@ -227,6 +227,17 @@ PolygonSoup read_ply(const std::string& name, std::string_view bytes) {
   if (!have_format) fail(name, "PLY header has no format line");
   if (!ended) fail(name, "PLY header has no end_header");
   std::string_view body = bytes.substr(lines.offset());
+  // Every property of every element takes at least one byte (binary) or two characters (a
+  // number and a separator), so counts the data cannot hold are rejected before anything is
+  // allocated for them.
+  {
+    const double per_value = enc == Encoding::ascii ? 2.0 : 1.0;
+    double least = 0;
+    for (const Element& el : elements) least += static_cast<double>(el.count) * static_cast<double>(el.props.size()) * per_value;
+    if (least > static_cast<double>(body.size()) + 1)
+      fail(name, "the header's element counts need at least " + std::to_string(static_cast<long long>(least)) +
+                     " bytes of data but the file holds " + std::to_string(body.size()) + " (truncated file or bad header)");
+  }
   PolygonSoup soup;
   if (enc == Encoding::ascii) {
     AsciiCursor cur(name, body, lines.line_number() + 1);

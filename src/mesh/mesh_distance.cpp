@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include "mesh/triangle_grid.h"
@@ -55,6 +57,44 @@ double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, doubl
       },
       [](double x, double y) { return std::max(x, y); });
   return std::max(worst_vertices, worst_faces);
+}
+
+double sampled_mean_distance(const Mesh& from, const Mesh& to, double spacing, double max_distance) {
+  if (from.F.empty()) return 0;
+  if (to.F.empty()) return max_distance;
+  double edge_sum = 0;
+  for (const Tri& t : to.F) edge_sum += distance(to.V[t[0]], to.V[t[1]]);
+  const double mean_edge = edge_sum / static_cast<double>(to.F.size());
+  const TriangleGrid grid(to, std::max({2 * mean_edge, spacing, 1e-9}));
+  std::vector<double> weighted(from.F.size(), 0.0), area(from.F.size(), 0.0);
+  tbb::parallel_for(std::size_t(0), from.F.size(), [&](std::size_t f) {
+    const Tri& t = from.F[f];
+    const Vec3 &a = from.V[t[0]], &b = from.V[t[1]], &c = from.V[t[2]];
+    const double longest = std::max({distance(a, b), distance(b, c), distance(c, a)});
+    const int n = std::max(1, static_cast<int>(std::ceil(longest / spacing)));
+    double sum = 0;
+    int count = 0;
+    auto add = [&](const Vec3& p) {
+      double d = 0;
+      grid.nearest(p, max_distance, d);
+      sum += d;
+      ++count;
+    };
+    if (n == 1) {
+      add((1.0 / 3) * (a + b + c));
+    } else {
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; i + j <= n; ++j) {
+          const double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n;
+          add(a + u * (b - a) + v * (c - a));
+        }
+    }
+    area[f] = 0.5 * norm(cross(b - a, c - a));
+    weighted[f] = area[f] * sum / count;
+  });
+  double total = 0, w = 0;
+  for (std::size_t f = 0; f < from.F.size(); ++f) total += area[f], w += weighted[f];
+  return total > 0 ? w / total : 0;
 }
 
 }  // namespace qc

@@ -13,4 +13,10 @@ namespace qc {
 /// than `max_distance` from `to` counts as max_distance (the search stops there).
 double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, double max_distance);
 
+/// Area-weighted mean distance from `from` to `to`: on every face of `from`, the mean distance
+/// of the same lattice points (spacing at most `spacing`; the centroid for small faces),
+/// weighted by the face's area. Capped at max_distance like sampled_hausdorff. Summed in face
+/// order, so the result does not depend on the thread count.
+double sampled_mean_distance(const Mesh& from, const Mesh& to, double spacing, double max_distance);
+
 }  // namespace qc

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/deadline.h"
 #include "quadric/fit.h"
 #include "quadric/intersect.h"
 #include "quadric/proxy.h"
@@ -257,6 +258,7 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
   }
 
   for (Seam& s : graph.seams) {
+    check_deadline("seams");
     std::vector<Vec3> chain;
     for (int v : s.chain) chain.push_back(mesh.V[v]);
     const int a = s.regions[0], b = s.regions[1];

@@ -11,6 +11,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include "core/deadline.h"
 #include "core/errors.h"
 #include "quadric/distance.h"
 #include "segment/segmentation.h"
@@ -340,6 +341,7 @@ void relax(Context& c, State& s, int max_iter, const char* phase = "relax") {
   State best;
   double previous = kInf;
   for (int it = 0; it < max_iter; ++it) {
+    check_deadline("segment");
     std::vector<int> label = flood(c, s);
     const bool changed = label != s.label;
     s.label = std::move(label);

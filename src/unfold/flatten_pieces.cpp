@@ -10,6 +10,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/deadline.h"
 #include "core/errors.h"
 #include "core/polygon2d.h"
 #include "cut/piece_split.h"
@@ -242,6 +243,7 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
     // Split cuts are numbered locally from a large base, then renumbered.
     constexpr int kLocal = 1 << 28;
     while (!todo.empty()) {
+      check_deadline("unfold");
       Work w = std::move(todo.back());
       todo.pop_back();
       FlatPiece fp;

@@ -1,0 +1,67 @@
+#pragma once
+/// \file evaluate_kit.h
+/// An independent check of a kit from its files alone (pieces.obj, report.json, page-NN.svg)
+/// and the input mesh: how close the assembled pieces are to the input, how much the paper
+/// stretches, whether glued edges have equal lengths, and whether anything overlaps.
+
+#include <string>
+#include <vector>
+
+#include "io/read_mesh.h"
+
+namespace qc {
+
+/// One pair of pieces that glue along edges shared in 3D.
+struct GluedPair {
+  int pieces[2] = {-1, -1};
+  int edges = 0;             ///< shared boundary edges
+  double paper_mm[2] = {0, 0};  ///< Σ length on paper of the shared edges, each piece's side
+  double model_mm = 0;          ///< Σ 3D length at the print scale
+  /// |paper_mm[0] − paper_mm[1]| / model_mm: how much the two edges that glue differ.
+  double mismatch = 0;
+  /// max over both sides of |paper_mm − model_mm| / model_mm.
+  double error_vs_3d = 0;
+};
+
+/// Everything evaluate_kit measures. Distances relative to the input's bounding-box diagonal.
+struct KitEvaluation {
+  int pieces = 0;
+  int pages = 0;
+  double hausdorff = 0;           ///< two-sided, relative
+  double mean_distance = 0;       ///< mean of the two one-sided area-weighted means, relative
+  /// |σ − 1| over both singular values of every triangle's 3D → paper map at the print scale.
+  double stretch_mean = 0;        ///< area-weighted
+  double stretch_p95 = 0;         ///< area-weighted 95th percentile
+  double stretch_max = 0;
+  int flipped = 0;                ///< triangles turned over on paper (or of zero area)
+  int overlaps = 0;               ///< pairs of cutting outlines on a page that overlap, plus self-crossing outlines
+  int open_edges = 0;             ///< piece boundary edges with no partner edge in 3D
+  double open_length_mm = 0;
+  std::vector<GluedPair> glued;
+  double max_mismatch = 0;        ///< over glued pairs
+  double max_error_vs_3d = 0;
+  double scale_mm_per_unit = 0;
+};
+
+/// Parameters of evaluate_kit.
+struct EvaluateOptions {
+  double sample_spacing = 0.004;   ///< of the diagonal, for the distances
+  double max_distance = 0.2;       ///< of the diagonal: farther samples count as this
+};
+
+/// Reads DIR/pieces.obj (one `o` per piece, `v` in input units, `vt` in mm on its page),
+/// DIR/report.json ("scale_mm_per_unit", "pieces"[i]["page"], "pages") and the cutting paths
+/// of DIR/page-NN.svg (group `cut`), and measures the kit against `input`.
+/// \throws InputError naming the file when one is missing or malformed
+KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, const EvaluateOptions& options = {});
+
+/// Whether a kit passes the strict check: no overlap, no flipped triangle, every glued
+/// pair's mismatch at most `max_mismatch` (0.5 % by default).
+bool kit_passes(const KitEvaluation& e, double max_mismatch = 0.005);
+
+/// A table for people.
+std::string evaluation_text(const KitEvaluation& e);
+/// The same as JSON.
+std::string evaluation_json(const KitEvaluation& e);
+
+}  // namespace qc

@@ -1,0 +1,150 @@
+// Tests of src/evaluate: a hand-built cube kit with known answers, and broken copies of it.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "evaluate/evaluate_kit.h"
+#include "fixtures.h"
+#include "io/read_mesh.h"
+
+namespace qc {
+namespace {
+
+/// The unit cube's six faces as quads, counter-clockwise seen from outside.
+const std::array<std::array<Vec3, 4>, 6>& cube_faces() {
+  static const std::array<std::array<Vec3, 4>, 6> f{{
+      {{{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}},  // z = 0
+      {{{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}},  // z = 1
+      {{{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}},  // y = 0
+      {{{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}}},  // y = 1
+      {{{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}},  // x = 0
+      {{{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}},  // x = 1
+  }};
+  return f;
+}
+
+/// Writes a kit of the unit cube: six square pieces at 10 mm per unit on one A4 page, each
+/// at its own place, counter-clockwise on paper as seen from outside. `stretch` scales piece 0
+/// on paper; `overlap` puts piece 1 on top of piece 0.
+void write_cube_kit(const std::string& dir, double stretch, bool overlap) {
+  std::string obj = "# cube kit\n", svg;
+  svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"210mm\" height=\"297mm\" viewBox=\"0 0 210 297\">\n"
+        "<g id=\"cut\" fill=\"none\" stroke=\"#ff0000\">\n";
+  const std::array<Vec2, 4> square{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}};
+  char buf[200];
+  for (int i = 0; i < 6; ++i) {
+    obj += "o piece-" + std::to_string(i) + "\n";
+    const Vec2 at{20.0 + 30 * (overlap && i == 1 ? 0 : i), 20};
+    const double s = i == 0 ? stretch : 1.0;
+    std::string d;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3& p = cube_faces()[i][k];
+      std::snprintf(buf, sizeof buf, "v %g %g %g\n", p[0], p[1], p[2]);
+      obj += buf;
+      // Page y points down: mirror y so the square stays counter-clockwise as seen.
+      const double x = at[0] + s * square[k][0], y = at[1] + 10 - s * square[k][1];
+      std::snprintf(buf, sizeof buf, "vt %g %g\n", x, y);
+      obj += buf;
+      std::snprintf(buf, sizeof buf, "%s%g %g", k ? " L" : "M", x, y);
+      d += buf;
+    }
+    const int b = 4 * i + 1;
+    std::snprintf(buf, sizeof buf, "f %d/%d %d/%d %d/%d\nf %d/%d %d/%d %d/%d\n", b, b, b + 1, b + 1, b + 2, b + 2, b, b,
+                  b + 2, b + 2, b + 3, b + 3);
+    obj += buf;
+    svg += "<path d=\"" + d + " Z\"/>\n";
+  }
+  svg += "</g>\n</svg>\n";
+  test::write_text(dir + "/pieces.obj", obj);
+  test::write_text(dir + "/page-01.svg", svg);
+  std::string report = "{\"scale_mm_per_unit\": 10, \"pages\": 1, \"pieces\": [";
+  for (int i = 0; i < 6; ++i) report += std::string(i ? ", " : "") + "{\"id\": " + std::to_string(i) + ", \"page\": 1}";
+  test::write_text(dir + "/report.json", report + "]}\n");
+}
+
+LoadedMesh cube_input(const test::TempDir& dir) {
+  std::string off = "OFF\n8 6 0\n";
+  for (int i = 0; i < 8; ++i) off += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + "\n";
+  // The same faces by corner index (x + 2y + 4z).
+  for (const auto& f : cube_faces()) {
+    off += "4";
+    for (const Vec3& p : f) off += " " + std::to_string(int(p[0]) + 2 * int(p[1]) + 4 * int(p[2]));
+    off += "\n";
+  }
+  test::write_text(dir.path("cube.off"), off);
+  return read_mesh(dir.path("cube.off"));
+}
+
+TEST(Evaluate, ExactCubeKitHasNoDistanceNoStretchAndTwelveMatchingEdges) {
+  test::TempDir dir;
+  write_cube_kit(dir.dir(), 1.0, false);
+  const KitEvaluation e = evaluate_kit(dir.dir(), cube_input(dir));
+  EXPECT_EQ(e.pieces, 6);
+  EXPECT_EQ(e.pages, 1);
+  EXPECT_NEAR(e.hausdorff, 0, 1e-12);
+  EXPECT_NEAR(e.mean_distance, 0, 1e-12);
+  EXPECT_NEAR(e.stretch_max, 0, 1e-12);
+  EXPECT_EQ(e.flipped, 0);
+  EXPECT_EQ(e.overlaps, 0);
+  EXPECT_EQ(e.open_edges, 0);
+  ASSERT_EQ(e.glued.size(), 12u);  // the cube's 12 edges, each between two faces
+  for (const GluedPair& g : e.glued) {
+    EXPECT_EQ(g.edges, 1);
+    EXPECT_NEAR(g.model_mm, 10, 1e-12);
+    EXPECT_NEAR(g.paper_mm[0], 10, 1e-12);
+    EXPECT_NEAR(g.paper_mm[1], 10, 1e-12);
+  }
+  EXPECT_NEAR(e.max_mismatch, 0, 1e-12);
+  EXPECT_TRUE(kit_passes(e));
+}
+
+TEST(Evaluate, StretchedPieceShowsItsStretchAndMismatchedEdges) {
+  test::TempDir dir;
+  write_cube_kit(dir.dir(), 1.1, false);
+  const KitEvaluation e = evaluate_kit(dir.dir(), cube_input(dir));
+  // Piece 0 is 10 % too large: |σ − 1| = 0.1 on a sixth of the area.
+  EXPECT_NEAR(e.stretch_max, 0.1, 1e-9);
+  EXPECT_NEAR(e.stretch_mean, 0.1 / 6, 1e-9);
+  EXPECT_NEAR(e.stretch_p95, 0.1, 1e-9);
+  // Its four edges are 11 mm on paper against 10 mm on their partners and in 3D.
+  int off = 0;
+  for (const GluedPair& g : e.glued)
+    if (g.pieces[0] == 0) {
+      ++off;
+      EXPECT_NEAR(g.mismatch, 0.1, 1e-9);
+      EXPECT_NEAR(g.error_vs_3d, 0.1, 1e-9);
+    } else {
+      EXPECT_NEAR(g.mismatch, 0, 1e-12);
+    }
+  EXPECT_EQ(off, 4);
+  EXPECT_EQ(e.overlaps, 0);
+  EXPECT_FALSE(kit_passes(e));
+}
+
+TEST(Evaluate, OverlappingPiecesAreFlagged) {
+  test::TempDir dir;
+  write_cube_kit(dir.dir(), 1.0, true);
+  const KitEvaluation e = evaluate_kit(dir.dir(), cube_input(dir));
+  EXPECT_EQ(e.overlaps, 1);
+  EXPECT_NEAR(e.max_mismatch, 0, 1e-12);
+  EXPECT_FALSE(kit_passes(e));
+}
+
+TEST(Evaluate, MissingKitFilesNameTheFile) {
+  test::TempDir dir;
+  const LoadedMesh input = cube_input(dir);
+  try {
+    evaluate_kit(dir.path("nothing-here"), input);
+    FAIL() << "no error";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("report.json"), std::string::npos) << err.what();
+  }
+}
+
+}  // namespace
+}  // namespace qc
