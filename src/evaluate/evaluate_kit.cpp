@@ -91,8 +91,15 @@ std::vector<ObjPiece> read_pieces_obj(const std::string& path) {
   return pieces;
 }
 
+/// A closed path of a page's `cut` group, and the piece it belongs to (its id up to a '-':
+/// "P7" and "P7-1" are the outer loop and a hole of one piece).
+struct CutPath {
+  std::string piece;
+  std::vector<Vec2> points;
+};
+
 /// The closed paths of the `cut` group of a page SVG written by quadcraft.
-std::vector<std::vector<Vec2>> read_cut_paths(const std::string& path) {
+std::vector<CutPath> read_cut_paths(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open");
   std::stringstream ss;
@@ -101,11 +108,20 @@ std::vector<std::vector<Vec2>> read_cut_paths(const std::string& path) {
   const std::size_t g = s.find("<g id=\"cut\"");
   if (g == std::string::npos) throw InputError(path + ": no <g id=\"cut\"> group");
   const std::size_t end = s.find("</g>", g);
-  std::vector<std::vector<Vec2>> paths;
+  std::vector<CutPath> paths;
   std::size_t at = g;
   while (true) {
     const std::size_t d = s.find(" d=\"", at);
     if (d == std::string::npos || d > end) break;
+    std::string piece;
+    {
+      const std::size_t tag = s.rfind("<path", d);
+      const std::size_t id = s.find("id=\"", tag);
+      if (tag != std::string::npos && id != std::string::npos && id < d) {
+        piece = s.substr(id + 4, s.find('"', id + 4) - id - 4);
+        piece = piece.substr(0, piece.find('-'));
+      }
+    }
     const std::size_t close = s.find('"', d + 4);
     std::string body = s.substr(d + 4, close - d - 4);
     for (char& c : body)
@@ -114,13 +130,33 @@ std::vector<std::vector<Vec2>> read_cut_paths(const std::string& path) {
     std::vector<Vec2> poly;
     double x, y;
     while (ps >> x >> y) poly.push_back({x, y});
-    if (poly.size() >= 3) paths.push_back(std::move(poly));
+    if (poly.size() >= 3) paths.push_back({piece.empty() ? std::to_string(paths.size()) : piece, std::move(poly)});
     at = close;
   }
   return paths;
 }
 
 using Key = std::pair<Vec3, Vec3>;
+
+/// Whether segments ab and cd cross each other by more than eps: each one's end points lie
+/// more than eps on either side of the other's line. Touching, and crossings smaller than
+/// the files' rounding, do not count.
+bool crosses_by(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, double eps) {
+  auto side = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+    const double l = std::hypot(q[0] - p[0], q[1] - p[1]);
+    return l > 0 ? ((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])) / l : 0.0;
+  };
+  const double d1 = side(c, d, a), d2 = side(c, d, b), d3 = side(a, b, c), d4 = side(a, b, d);
+  return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
+}
+
+/// An outline crosses itself by more than eps (mm).
+bool crosses_itself(const std::vector<Vec2>& p, double eps) {
+  const std::size_t n = p.size();
+  for (const auto& c : polygon_crossings(p))
+    if (crosses_by(p[c[0]], p[(c[0] + 1) % n], p[c[1]], p[(c[1] + 1) % n], eps)) return true;
+  return false;
+}
 
 }  // namespace
 
@@ -256,7 +292,7 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
 
   // Overlaps on each page: the cutting outlines (pieces with their tabs) of the SVGs; without
   // SVGs, the pieces' own outlines from pieces.obj.
-  std::vector<std::vector<std::vector<Vec2>>> page_outlines;
+  std::vector<std::vector<CutPath>> page_outlines;
   for (int page = 1;; ++page) {
     char name[32];
     std::snprintf(name, sizeof name, "page-%02d.svg", page);
@@ -266,8 +302,24 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
   }
   for (const auto& outlines : page_outlines) {
     for (std::size_t a = 0; a < outlines.size(); ++a) {
-      e.overlaps += count_polygon_crossings(outlines[a]) > 0;
-      for (std::size_t b = 0; b < a; ++b) e.overlaps += polygons_overlap(outlines[a], outlines[b]);
+      e.overlaps += crosses_itself(outlines[a].points, opt.crossing_tolerance_mm);
+      for (std::size_t b = 0; b < a; ++b) {
+        if (outlines[a].piece != outlines[b].piece) {
+          e.overlaps += polygons_overlap(outlines[a].points, outlines[b].points);
+        } else {
+          // A hole of the piece lies inside its outer loop; it must not cross it.
+          const bool crossing = [&] {
+            const auto& p = outlines[a].points;
+            const auto& q = outlines[b].points;
+            for (std::size_t i = 0; i < p.size(); ++i)
+              for (std::size_t j = 0; j < q.size(); ++j)
+                if (crosses_by(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()], opt.crossing_tolerance_mm))
+                  return true;
+            return false;
+          }();
+          e.overlaps += crossing;
+        }
+      }
     }
   }
   return e;

@@ -47,6 +47,10 @@ struct KitEvaluation {
 struct EvaluateOptions {
   double sample_spacing = 0.004;   ///< of the diagonal, for the distances
   double max_distance = 0.2;       ///< of the diagonal: farther samples count as this
+  /// An outline crossing itself (or a hole crossing its piece's outer loop) counts as an
+  /// overlap only where the crossing exceeds this, in mm: the SVG files are rounded to
+  /// 0.0001 mm, and a touch that close is no overlap of paper.
+  double crossing_tolerance_mm = 0.001;
 };
 
 /// Reads DIR/pieces.obj (one `o` per piece, `v` in input units, `vt` in mm on its page),

@@ -22,9 +22,9 @@ constexpr double kEmPerCap = 1 / 0.72;
 
 std::string num(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
+  std::snprintf(buf, sizeof buf, "%.4f", x);
   std::string s = buf;
-  if (s == "-0.000") s = "0.000";
+  if (s == "-0.0000") s = "0.0000";
   return s;
 }
 
@@ -386,6 +386,7 @@ void add_layout_report(nlohmann::ordered_json& report, const Layout& layout) {
                      {"label", g.label},
                      {"pieces", {g.pieces[0], g.pieces[1]}},
                      {"tabs", {g.tabs[0], g.tabs[1]}},
+                     {"closed", g.closed},
                      {"length_mm", {g.length_mm[0], g.length_mm[1]}}});
   report["seams"] = seams;
   report["layout_notes"] = layout.notes;

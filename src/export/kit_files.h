@@ -16,7 +16,7 @@ namespace qc {
 
 /// One page as SVG in mm (viewBox = the page), for printing and cutting machines: group
 /// `cut` (red: outlines of pieces with their tabs), group `score` (blue, dashed: tab fold
-/// lines), group `labels` (black text). Numbers printed to 0.001 mm, so the file depends only
+/// lines), group `labels` (black text). Numbers printed to 0.0001 mm, so the file depends only
 /// on the layout.
 /// \param page 0-based
 std::string page_svg(const Layout& layout, int page);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <map>
+#include <set>
 #include <numbers>
 
 #include "layout/pack.h"
@@ -158,6 +159,7 @@ struct Draft {
   std::vector<std::vector<Vec2>> loops;         // outline per boundary loop
   std::vector<Tab> tabs;
   std::vector<std::pair<int, int>> tab_span;    // per tab: (loop, first edge index); base runs from there
+  std::vector<std::array<int, 2>> tab_owner;    // per tab: (glue pair, side)
   std::vector<Label> labels;
 };
 
@@ -256,7 +258,7 @@ Tab make_tab(const std::vector<Vec2>& q, double w) {
 /// Tabs along one segment's polyline, notched at sharp bends and every max_run; each tries
 /// the full width, then half; returns the length covered.
 double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edge, const LayoutOptions& o,
-                int& placed) {
+                int& placed, std::array<int, 2> owner) {
   const double cos_notch = std::cos(o.notch_angle_deg * kPi / 180);
   double covered = 0;
   std::size_t i0 = 0;
@@ -281,6 +283,7 @@ double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edg
         if (tab_fits(t, d)) {
           d.tabs.push_back(std::move(t));
           d.tab_span.push_back({loop, first_edge + static_cast<int>(a)});
+          d.tab_owner.push_back(owner);
           covered += L;
           ++placed;
           return true;
@@ -326,6 +329,48 @@ Vec2 name_position(const Draft& d) {
     if (m > best_d) best_d = m, best = d.uv[v];
   }
   return best;
+}
+
+/// A closed outline that touches itself (two of its vertices at the same place, as along a cut
+/// whose sides lie on each other) split there into simple loops; loops without area (the cut's
+/// way there and back) are dropped.
+std::vector<std::vector<Vec2>> split_where_touching(std::vector<Vec2> line) {
+  const double tol = 1e-6;
+  auto key = [](const Vec2& p) { return std::make_pair(std::llround(p[0] * 1e4), std::llround(p[1] * 1e4)); };
+  std::vector<std::vector<Vec2>> out, todo{std::move(line)};
+  while (!todo.empty()) {
+    std::vector<Vec2> poly = std::move(todo.back());
+    todo.pop_back();
+    std::map<std::pair<long long, long long>, std::vector<int>> seen;
+    int first = -1, second = -1;
+    for (int i = 0; i < static_cast<int>(poly.size()) && first < 0; ++i) {
+      const auto [kx, ky] = key(poly[i]);
+      for (long long dx = -1; dx <= 1 && first < 0; ++dx)
+        for (long long dy = -1; dy <= 1 && first < 0; ++dy) {
+          const auto it = seen.find({kx + dx, ky + dy});
+          if (it == seen.end()) continue;
+          for (int j : it->second)
+            if (length(poly[j] - poly[i]) <= tol) {
+              first = j, second = i;
+              break;
+            }
+        }
+      seen[{kx, ky}].push_back(i);
+    }
+    if (first < 0) {
+      if (poly.size() >= 3 && std::abs(signed_area(poly)) > 1e-6) out.push_back(std::move(poly));
+      continue;
+    }
+    todo.emplace_back(poly.begin() + first, poly.begin() + second);
+    std::vector<Vec2> rest(poly.begin() + second, poly.end());
+    rest.insert(rest.end(), poly.begin(), poly.begin() + first);
+    todo.push_back(std::move(rest));
+  }
+  // Largest first, so the outer loop leads.
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    return std::abs(signed_area(a)) > std::abs(signed_area(b));
+  });
+  return out;
 }
 
 double normalised_angle(double a) {
@@ -538,8 +583,16 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
       for (int v : segment_vertices(ps, g)) poly[side].push_back(drafts[g.piece].uv[v]);
       ge.length_mm[side] = polyline_length(poly[side]);
     }
+    // A cut whose two sides lie on each other on paper (a flat ring cut open to flatten it)
+    // needs no glue: the paper is whole there, and the cutting line skips it.
+    if (p.seg[0] >= 0 && p.seg[1] >= 0 && ge.pieces[0] == ge.pieces[1] && poly[0].size() == poly[1].size()) {
+      double gap = 0;
+      const std::size_t n = poly[0].size();
+      for (std::size_t m = 0; m < n; ++m) gap = std::max(gap, length(poly[0][m] - poly[1][n - 1 - m]));
+      ge.closed = gap <= 1e-6 * (1 + ge.length_mm[0]);
+    }
     // An edge with no partner glues to nothing: it gets neither a label nor a tab.
-    const bool glued = p.seg[0] >= 0 && p.seg[1] >= 0;
+    const bool glued = p.seg[0] >= 0 && p.seg[1] >= 0 && !ge.closed;
     if (glued)
       for (int side = 0; side < 2; ++side)
         drafts[ge.pieces[side]].labels.push_back(edge_label(poly[side], ge.label, o.text_mm));
@@ -547,7 +600,8 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
     if (glued && o.tabs != TabMode::none) {
       auto try_side = [&](int side) {
         const Segment& g = segments[p.seg[side]];
-        return add_tabs(drafts[g.piece], poly[side], g.loop, g.start, o, ge.tabs[side]);
+        return add_tabs(drafts[g.piece], poly[side], g.loop, g.start, o, ge.tabs[side],
+                        {static_cast<int>(out.glue.size()), side});
       };
       const int first = p.seg[0] >= 0 ? 0 : 1;
       const double L = ge.length_mm[first];
@@ -562,9 +616,12 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
           Draft& d0 = drafts[ge.pieces[first]];
           std::vector<Tab> saved(d0.tabs.begin() + static_cast<long>(before), d0.tabs.end());
           auto saved_span = std::vector<std::pair<int, int>>(d0.tab_span.begin() + static_cast<long>(before), d0.tab_span.end());
+          auto saved_owner =
+              std::vector<std::array<int, 2>>(d0.tab_owner.begin() + static_cast<long>(before), d0.tab_owner.end());
           const int saved_count = ge.tabs[first];
           d0.tabs.resize(before);
           d0.tab_span.resize(before);
+          d0.tab_owner.resize(before);
           ge.tabs[first] = 0;
           const std::size_t before_other = drafts[ge.pieces[other]].tabs.size();
           const double got_other = try_side(other);
@@ -572,9 +629,11 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
             Draft& d1 = drafts[ge.pieces[other]];
             d1.tabs.resize(before_other);
             d1.tab_span.resize(before_other);
+            d1.tab_owner.resize(before_other);
             ge.tabs[other] = 0;
             d0.tabs.insert(d0.tabs.end(), saved.begin(), saved.end());
             d0.tab_span.insert(d0.tab_span.end(), saved_span.begin(), saved_span.end());
+            d0.tab_owner.insert(d0.tab_owner.end(), saved_owner.begin(), saved_owner.end());
             ge.tabs[first] = saved_count;
           }
         }
@@ -648,39 +707,69 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
       l.at = a;
       l.angle = normalised_angle(std::atan2(c[1] - a[1], c[0] - a[0]));
     }
-    // Cutting lines: each loop with the tabs' outer edges in place of their bases.
+    // Cutting lines: each loop with the tabs' outer edges in place of their bases. A line that
+    // crosses itself where tabs meet (tabs are checked one by one, near their base ends only
+    // loosely) loses the tabs at the crossing until it is simple.
     const auto& loops = ps.pieces[i].boundary;
-    std::map<std::pair<int, int>, int> tab_at;  // (loop, first edge) → tab
-    for (int t = 0; t < static_cast<int>(d.tabs.size()); ++t) {
-      const auto [l, first] = d.tab_span[t];
-      tab_at[{l, first % static_cast<int>(loops[l].size())}] = t;
-    }
-    for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
-      const int n = static_cast<int>(loops[l].size());
-      // Start at a tab's base if there is one, so the walk never begins inside a base.
-      int k0 = 0;
-      for (const auto& [span, t] : tab_at)
-        if (span.first == l) {
-          k0 = span.second;
-          break;
-        }
-      std::vector<Vec2> line;
-      for (int k = 0; k < n;) {
-        const int e = (k0 + k) % n;
-        const auto it = tab_at.find({l, e});
-        if (it != tab_at.end()) {
-          const Tab& t = d.tabs[it->second];
-          line.push_back(t.outline[0]);
-          for (std::size_t m = t.base_points; m < t.outline.size(); ++m) line.push_back(t.outline[m]);
-          k += t.base_points - 1;
-          // Reversed outer edge ends next to the base's start: walk it the other way round.
-          std::reverse(line.end() - static_cast<long>(t.outline.size() - t.base_points), line.end());
-          continue;
-        }
-        line.push_back(pp.uv[loops[l][e].from]);
-        ++k;
+    std::vector<char> active(d.tabs.size(), 1);
+    for (int round = 0;; ++round) {
+      std::map<std::pair<int, int>, int> tab_at;  // (loop, first edge) → tab
+      for (int t = 0; t < static_cast<int>(d.tabs.size()); ++t) {
+        if (!active[t]) continue;
+        const auto [l, first] = d.tab_span[t];
+        tab_at[{l, first % static_cast<int>(loops[l].size())}] = t;
       }
-      pp.cut_lines.push_back(std::move(line));
+      std::vector<std::vector<Vec2>> lines;
+      std::set<int> culprits;
+      for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
+        const int n = static_cast<int>(loops[l].size());
+        // Start at a tab's base if there is one, so the walk never begins inside a base.
+        int k0 = 0;
+        for (const auto& [span, t] : tab_at)
+          if (span.first == l) {
+            k0 = span.second;
+            break;
+          }
+        std::vector<Vec2> line;
+        std::vector<int> owner;  // per point: its tab, or −1
+        for (int k = 0; k < n;) {
+          const int e = (k0 + k) % n;
+          const auto it = tab_at.find({l, e});
+          if (it != tab_at.end()) {
+            const Tab& t = d.tabs[it->second];
+            line.push_back(t.outline[0]);
+            for (std::size_t m = t.outline.size(); m-- > static_cast<std::size_t>(t.base_points);) line.push_back(t.outline[m]);
+            owner.resize(line.size(), it->second);
+            k += t.base_points - 1;
+            continue;
+          }
+          line.push_back(pp.uv[loops[l][e].from]);
+          owner.push_back(-1);
+          ++k;
+        }
+        const int m = static_cast<int>(line.size());
+        for (const auto& c : polygon_crossings(line))
+          for (int idx : {c[0], (c[0] + 1) % m, c[1], (c[1] + 1) % m})
+            if (owner[idx] >= 0) culprits.insert(owner[idx]);
+        for (auto& part : split_where_touching(std::move(line))) lines.push_back(std::move(part));
+      }
+      if (culprits.empty() || round > 50) {
+        pp.cut_lines = std::move(lines);
+        break;
+      }
+      for (int t : culprits) active[t] = 0;
+    }
+    {
+      std::vector<Tab> kept;
+      for (std::size_t t = 0; t < d.tabs.size(); ++t) {
+        if (active[t]) {
+          kept.push_back(std::move(d.tabs[t]));
+        } else {
+          const auto [g, side] = d.tab_owner[t];
+          if (g >= 0) --out.glue[g].tabs[side];
+        }
+      }
+      d.tabs = std::move(kept);
     }
     pp.tabs = std::move(d.tabs);
     pp.labels = std::move(d.labels);

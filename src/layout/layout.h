@@ -74,6 +74,9 @@ struct GlueEdge {
   std::array<int, 2> pieces{-1, -1};  ///< the piece holding each side (−1: open, no partner)
   std::array<int, 2> tabs{0, 0};      ///< tabs placed on each side
   double length_mm[2] = {0, 0};       ///< each side's length on paper
+  /// Both sides on one piece, lying on each other on paper (a flat ring cut open to flatten
+  /// it): nothing to glue, no label or tab, and not cut.
+  bool closed = false;
 };
 
 /// One piece on its page.
@@ -81,8 +84,9 @@ struct PlacedPiece {
   int page = -1;            ///< 0-based
   std::string name;         ///< printed inside it ("P<id>")
   std::vector<Vec2> uv;     ///< #V flat positions on the page, mm
-  /// The cutting line: the piece's outline with the tabs' outer edges spliced in, one closed
-  /// polygon per boundary loop.
+  /// The cutting line: the piece's outline with the tabs' outer edges spliced in, as simple
+  /// closed polygons (largest first), one per boundary loop; where a cut's two sides lie on
+  /// each other on paper the outline is split there and the cut is not drawn.
   std::vector<std::vector<Vec2>> cut_lines;
   std::vector<Tab> tabs;
   std::vector<Label> labels;  ///< its name first, then one per glued edge part
