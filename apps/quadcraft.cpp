@@ -3,12 +3,14 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstdio>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <string>
 
@@ -468,6 +470,10 @@ int main(int argc, char** argv) {
   CLI::App app{"quadcraft: turns a triangle mesh into a papercraft kit of smooth quadric pieces"};
   app.set_version_flag("--version", std::string("quadcraft 0.1.0"));
   app.require_subcommand(1);
+  int threads = 0;
+  app.add_option("--threads", threads, "worker threads (0: one per core); results do not depend on it")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
 
   InfoArgs info;
   CLI::App* info_cmd = app.add_subcommand("info", "Read, check and repair a mesh; print its facts");
@@ -548,6 +554,10 @@ int main(int argc, char** argv) {
     return static_cast<int>(qc::ExitCode::usage);
   }
 
+  std::unique_ptr<tbb::global_control> thread_limit;
+  if (threads > 0)
+    thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                         static_cast<std::size_t>(threads));
   try {
     if (info_cmd->parsed()) return run_info(info);
     if (fit_cmd->parsed()) return run_fit(fit);

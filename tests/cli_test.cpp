@@ -500,6 +500,21 @@ TEST(CliKit, OneCommandWritesTheKitAndTwoRunsAreIdentical) {
   }
 }
 
+TEST(CliKit, SameFilesWhateverTheThreadCount) {
+  test::TempDir dir;
+  const std::string one = dir.path("one"), two = dir.path("two");
+  const std::string args = std::string(" unfold --quiet ") + QC_EXAMPLES_DIR + "/pawn.stl -o ";
+  ASSERT_EQ(run_cli("--threads 1" + args + one).exit_code, 0);
+  ASSERT_EQ(run_cli("--threads 2" + args + two).exit_code, 0);
+  for (const char* f : {"pieces.obj", "pieces3d.obj", "seams.json", "segments.json", "assembled.obj", "page-01.svg"})
+    EXPECT_EQ(file_bytes(one + "/" + f), file_bytes(two + "/" + f)) << f;
+  std::ifstream a(one + "/report.json"), b(two + "/report.json");
+  auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
+  ja.erase("timings_s");
+  jb.erase("timings_s");
+  EXPECT_EQ(ja, jb);
+}
+
 TEST(CliOutput, UnwritableOutputFolderExitsWithFourAndLeavesNoFile) {
   test::TempDir dir;
   test::write_text(dir.path("blocker"), "a file where the output folder should be");

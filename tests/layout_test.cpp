@@ -178,11 +178,20 @@ TEST(Layout, EveryGluedPairHasOneLabelOnEachOfItsTwoEdgesOfEqualLength) {
   for (const PlacedPiece& p : k.layout.pieces)
     for (std::size_t i = 1; i < p.labels.size(); ++i) ++printed[p.labels[i].text];  // [0] is the name
   std::map<std::string, int> seen;
-  int tabs = 0;
+  int tabs = 0, closed = 0;
   for (const GlueEdge& g : k.layout.glue) {
     EXPECT_EQ(++seen[g.label], 1) << "label used twice: " << g.label;
     ASSERT_GE(g.pieces[0], 0) << g.label;  // the pawn is closed: every edge has a partner
     ASSERT_GE(g.pieces[1], 0) << g.label;
+    if (g.closed) {
+      // A flat ring's cut lies closed on paper: nothing to glue, nothing printed, not cut.
+      EXPECT_EQ(g.pieces[0], g.pieces[1]) << g.label;
+      EXPECT_EQ(printed[g.label], 0) << g.label;
+      EXPECT_EQ(g.tabs[0] + g.tabs[1], 0) << g.label;
+      EXPECT_GE(k.layout.pieces[g.pieces[0]].cut_lines.size(), 2u) << g.label;  // outer loop and hole
+      ++closed;
+      continue;
+    }
     EXPECT_EQ(printed[g.label], 2) << g.label;
     // The two edges that glue have the same length on paper (true size, boundary kept).
     EXPECT_NEAR(g.length_mm[0], g.length_mm[1], 1e-3 * std::max(g.length_mm[0], 1.0)) << g.label;
@@ -190,8 +199,10 @@ TEST(Layout, EveryGluedPairHasOneLabelOnEachOfItsTwoEdgesOfEqualLength) {
     EXPECT_TRUE(g.tabs[0] == 0 || g.tabs[1] == 0) << g.label;
     tabs += g.tabs[0] + g.tabs[1] > 0;
   }
+  // The pawn has flat rings (planar pieces with a hole), cut open to flatten.
+  EXPECT_GE(closed, 1);
   // Nearly every pair gets a tab (narrow gore slots may leave a few without).
-  EXPECT_GE(tabs, static_cast<int>(0.9 * k.layout.glue.size()));
+  EXPECT_GE(tabs, static_cast<int>(0.9 * (k.layout.glue.size() - closed)));
   // The build order visits every piece once.
   std::vector<int> order = build_order(k.layout);
   std::sort(order.begin(), order.end());
