@@ -12,10 +12,16 @@ endif()
 option(QC_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(QC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QC_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(QC_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+if(QC_FUZZ)
+  add_subdirectory(fuzz)
+  return()
 endif()
 
 # Third-party packages, all from Debian. Their headers are SYSTEM includes so that

@@ -12,6 +12,7 @@ add_library(quadcraft_core STATIC
   io/read_assimp.cpp
   io/triangulate_polygon.cpp
   io/repair.cpp
+  io/read_file.cpp
   io/read_mesh.cpp
   io/read_parts.cpp
   quadric/quadric.cpp

@@ -282,8 +282,9 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
   }
   for (auto& [k, g] : pairs) {
     if (g.model_mm > 0) {
-      g.mismatch = std::abs(g.paper_mm[0] - g.paper_mm[1]) / g.model_mm;
-      g.error_vs_3d = std::max(std::abs(g.paper_mm[0] - g.model_mm), std::abs(g.paper_mm[1] - g.model_mm)) / g.model_mm;
+      const double base = std::max(g.model_mm, opt.min_seam_mm);
+      g.mismatch = std::abs(g.paper_mm[0] - g.paper_mm[1]) / base;
+      g.error_vs_3d = std::max(std::abs(g.paper_mm[0] - g.model_mm), std::abs(g.paper_mm[1] - g.model_mm)) / base;
     }
     e.max_mismatch = std::max(e.max_mismatch, g.mismatch);
     e.max_error_vs_3d = std::max(e.max_error_vs_3d, g.error_vs_3d);

@@ -17,9 +17,11 @@ struct GluedPair {
   int edges = 0;             ///< shared boundary edges
   double paper_mm[2] = {0, 0};  ///< Σ length on paper of the shared edges, each piece's side
   double model_mm = 0;          ///< Σ 3D length at the print scale
-  /// |paper_mm[0] − paper_mm[1]| / model_mm: how much the two edges that glue differ.
+  /// |paper_mm[0] − paper_mm[1]| / max(model_mm, min_seam_mm): how much the two edges that
+  /// glue differ, relative to their length (but never to less than a millimetre: a 0.01 mm
+  /// difference along a 0.02 mm sliver of a seam is no mismatch anyone could glue).
   double mismatch = 0;
-  /// max over both sides of |paper_mm − model_mm| / model_mm.
+  /// max over both sides of |paper_mm − model_mm|, relative in the same way.
   double error_vs_3d = 0;
 };
 
@@ -51,6 +53,8 @@ struct EvaluateOptions {
   /// overlap only where the crossing exceeds this, in mm: the SVG files are rounded to
   /// 0.0001 mm, and a touch that close is no overlap of paper.
   double crossing_tolerance_mm = 0.001;
+  /// Seam mismatches are relative to the seam's length, but to no less than this (mm).
+  double min_seam_mm = 1.0;
 };
 
 /// Reads DIR/pieces.obj (one `o` per piece, `v` in input units, `vt` in mm on its page),

@@ -6,7 +6,10 @@
 namespace qc {
 
 std::vector<int> read_part_labels(const std::string& path, const LoadedMesh& mesh) {
-  const std::string text = read_file_bytes(path);
+  return parse_part_labels(path, read_file_bytes(path), mesh);
+}
+
+std::vector<int> parse_part_labels(const std::string& path, std::string_view text, const LoadedMesh& mesh) {
   io_detail::TokenReader tokens(text);
   std::vector<int> labels;
   for (std::string_view t = tokens.next(); !t.empty(); t = tokens.next()) {

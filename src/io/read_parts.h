@@ -3,6 +3,7 @@
 /// Part labels for pre-segmentation (thesis §3.2): from a file or from the mesh file's groups.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/read_mesh.h"
@@ -15,6 +16,9 @@ namespace qc {
 /// \throw qc::InputError naming the file (and line) when it is missing, malformed, or has a
 ///        different number of labels than the input has faces
 std::vector<int> read_part_labels(const std::string& path, const LoadedMesh& mesh);
+
+/// The same from the file's bytes; `path` names it in messages.
+std::vector<int> parse_part_labels(const std::string& path, std::string_view text, const LoadedMesh& mesh);
 
 /// Part labels from the input's groups (OBJ g/o, one per assimp mesh).
 /// \throw qc::InputError when the input has no groups
