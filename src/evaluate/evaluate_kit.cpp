@@ -264,9 +264,48 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
       edges[a < b ? Key{a, b} : Key{b, a}].push_back({i, paper, mm * distance(a, b)});
     }
   }
+  // The input's own border (an open mesh) is no open seam: its edges, hashed by cell.
+  std::map<std::array<long long, 3>, std::vector<std::array<Vec3, 2>>> border;
+  const double cell = 0.01;
+  auto cell_of = [&](const Vec3& p) {
+    return std::array<long long, 3>{std::llround(p[0] / cell), std::llround(p[1] / cell), std::llround(p[2] / cell)};
+  };
+  {
+    std::map<std::pair<int, int>, int> count;
+    for (const Tri& t : input.mesh.F)
+      for (int k = 0; k < 3; ++k) ++count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+    for (const auto& [k, c] : count)
+      if (c == 1) {
+        const Vec3 &a = input.mesh.V[k.first], &b = input.mesh.V[k.second];
+        border[cell_of(0.5 * (a + b))].push_back({a, b});
+      }
+  }
+  auto on_border = [&](const Vec3& a_in, const Vec3& b_in) {
+    if (border.empty()) return false;
+    const Vec3 a = input.normalization.to_normalized(a_in), b = input.normalization.to_normalized(b_in);
+    const Vec3 m = 0.5 * (a + b);
+    const auto c = cell_of(m);
+    const double tol = 0.002 + 0.5 * distance(a, b);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = border.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == border.end()) continue;
+          for (const auto& seg : it->second) {
+            const Vec3 d = seg[1] - seg[0];
+            const double t = std::clamp(dot(m - seg[0], d) / std::max(dot(d, d), 1e-300), 0.0, 1.0);
+            if (distance(m, seg[0] + t * d) <= tol) return true;
+          }
+        }
+    return false;
+  };
   std::map<std::pair<int, int>, GluedPair> pairs;
   for (const auto& [key, sides] : edges) {
     if (sides.size() != 2) {
+      if (sides.size() == 1 && on_border(key.first, key.second)) {
+        ++e.border_edges;
+        continue;
+      }
       e.open_edges += static_cast<int>(sides.size());
       for (const Side& s : sides) e.open_length_mm += s.model;
       continue;
@@ -340,10 +379,10 @@ std::string evaluation_text(const KitEvaluation& e) {
                 "flipped           %d triangles\n"
                 "overlaps          %d\n"
                 "glued pairs       %zu, largest mismatch %.4g %%, largest error against 3D %.4g %%\n"
-                "open edges        %d (%.1f mm)\n",
+                "open edges        %d (%.1f mm), and %d along the input's own border\n",
                 e.pieces, e.pages, e.hausdorff, e.mean_distance, e.stretch_mean, e.stretch_p95, e.stretch_max,
                 e.flipped, e.overlaps, e.glued.size(), 100 * e.max_mismatch, 100 * e.max_error_vs_3d, e.open_edges,
-                e.open_length_mm);
+                e.open_length_mm, e.border_edges);
   return buf;
 }
 
@@ -358,6 +397,7 @@ std::string evaluation_json(const KitEvaluation& e) {
   j["overlaps"] = e.overlaps;
   j["open_edges"] = e.open_edges;
   j["open_length_mm"] = e.open_length_mm;
+  j["border_edges"] = e.border_edges;
   j["max_mismatch"] = e.max_mismatch;
   j["max_error_vs_3d"] = e.max_error_vs_3d;
   nlohmann::ordered_json g = nlohmann::ordered_json::array();

@@ -37,7 +37,8 @@ struct KitEvaluation {
   double stretch_max = 0;
   int flipped = 0;                ///< triangles turned over on paper (or of zero area)
   int overlaps = 0;               ///< pairs of cutting outlines on a page that overlap, plus self-crossing outlines
-  int open_edges = 0;             ///< piece boundary edges with no partner edge in 3D
+  int open_edges = 0;             ///< piece boundary edges with no partner edge in 3D (not on the input's border)
+  int border_edges = 0;           ///< piece boundary edges along the input mesh's own border
   double open_length_mm = 0;
   std::vector<GluedPair> glued;
   double max_mismatch = 0;        ///< over glued pairs
