@@ -10,3 +10,10 @@ if(_cgal_inc)
 endif()
 # CGAL's parameterisation solves with Eigen.
 set_source_files_properties(cgal_param.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
+
+# The flat-facet peer of the whole pipeline (scripts/bench): CGAL VSA + CGAL LSCM per patch.
+add_executable(qc_cgal_baseline cgal_baseline.cpp cgal_vsa.cpp cgal_param.cpp)
+target_link_libraries(qc_cgal_baseline PRIVATE quadcraft_core CGAL::CGAL Eigen3::Eigen qc_warnings)
+if(_cgal_inc)
+  target_include_directories(qc_cgal_baseline SYSTEM PRIVATE ${_cgal_inc})
+endif()

@@ -9,6 +9,11 @@
 namespace qc::bench {
 
 VsaTiming time_cgal_vsa(const Mesh& mesh, int proxies, int iterations) {
+  std::vector<int> unused;
+  return cgal_vsa_partition(mesh, proxies, iterations, unused);
+}
+
+VsaTiming cgal_vsa_partition(const Mesh& mesh, int proxies, int iterations, std::vector<int>& face_proxy) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
   SurfaceMesh sm;
@@ -32,6 +37,11 @@ VsaTiming time_cgal_vsa(const Mesh& mesh, int proxies, int iterations) {
   t.seeding_seconds = std::chrono::duration<double>(t1 - t0).count();
   t.iterations_seconds = std::chrono::duration<double>(t2 - t1).count();
   t.proxies = static_cast<int>(vsa.number_of_proxies());
+  auto fmap = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:proxy", 0).first;
+  vsa.proxy_map(fmap);
+  face_proxy.assign(mesh.F.size(), -1);
+  std::size_t k = 0;
+  for (SurfaceMesh::Face_index f : sm.faces()) face_proxy[k++] = static_cast<int>(fmap[f]);
   return t;
 }
 
