@@ -12,14 +12,22 @@
 
 namespace qc {
 
-double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, double max_distance) {
-  if (from.F.empty()) return 0;
-  if (to.F.empty()) return max_distance;
-  // Cells about twice the target's mean edge: a few triangles per cell.
+namespace {
+
+/// A grid over the target with cells about twice its mean edge: a few triangles per cell.
+TriangleGrid target_grid(const Mesh& to, double spacing) {
   double edge_sum = 0;
   for (const Tri& t : to.F) edge_sum += distance(to.V[t[0]], to.V[t[1]]);
   const double mean_edge = edge_sum / static_cast<double>(to.F.size());
-  const TriangleGrid grid(to, std::max({2 * mean_edge, spacing, 1e-9}));
+  return TriangleGrid(to, std::max({2 * mean_edge, spacing, 1e-9}));
+}
+
+}  // namespace
+
+double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, double max_distance) {
+  if (from.F.empty()) return 0;
+  if (to.F.empty()) return max_distance;
+  const TriangleGrid grid = target_grid(to, spacing);
   auto dist = [&](const Vec3& p) {
     double d = 0;
     grid.nearest(p, max_distance, d);
@@ -62,10 +70,7 @@ double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, doubl
 double sampled_mean_distance(const Mesh& from, const Mesh& to, double spacing, double max_distance) {
   if (from.F.empty()) return 0;
   if (to.F.empty()) return max_distance;
-  double edge_sum = 0;
-  for (const Tri& t : to.F) edge_sum += distance(to.V[t[0]], to.V[t[1]]);
-  const double mean_edge = edge_sum / static_cast<double>(to.F.size());
-  const TriangleGrid grid(to, std::max({2 * mean_edge, spacing, 1e-9}));
+  const TriangleGrid grid = target_grid(to, spacing);
   std::vector<double> weighted(from.F.size(), 0.0), area(from.F.size(), 0.0);
   tbb::parallel_for(std::size_t(0), from.F.size(), [&](std::size_t f) {
     const Tri& t = from.F[f];

@@ -20,78 +20,6 @@
 namespace qc {
 namespace {
 
-/// Shortest path along interior edges from a boundary vertex to another boundary vertex that is
-/// at least a quarter of the loop away along the boundary (Dijkstra, 3D edge lengths), through
-/// interior vertices only; empty if there is none.
-/// \param position per vertex, its index along the boundary loop (−1 inside); n the loop length
-std::vector<int> shortest_cross_path(const Piece& p, int from, const std::vector<int>& position, int n,
-                                     const std::vector<char>& on_boundary, double& length) {
-  const int nv = static_cast<int>(p.mesh.V.size());
-  std::vector<std::vector<int>> nb(nv);
-  std::set<std::pair<int, int>> boundary_edges;
-  for (const auto& loop : p.boundary)
-    for (const PieceEdge& e : loop) boundary_edges.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
-  for (const Tri& t : p.mesh.F)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      if (a < b && !boundary_edges.count({a, b})) nb[a].push_back(b), nb[b].push_back(a);
-    }
-  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
-  std::vector<int> prev(nv, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[from] = 0;
-  queue.push({0, from});
-  int to = -1;
-  auto far_enough = [&](int v) {
-    if (position[v] < 0) return false;
-    const int d = std::abs(position[v] - position[from]);
-    return std::min(d, n - d) >= n / 4;
-  };
-  while (!queue.empty()) {
-    const auto [d, a] = queue.top();
-    queue.pop();
-    if (d > dist[a]) continue;
-    if (a != from && far_enough(a)) {
-      to = a;
-      break;
-    }
-    if (a != from && on_boundary[a]) continue;  // the path stays inside
-    for (int b : nb[a]) {
-      const double nd = d + distance(p.mesh.V[a], p.mesh.V[b]);
-      if (nd < dist[b]) dist[b] = nd, prev[b] = a, queue.push({nd, b});
-    }
-  }
-  if (to < 0) return {};
-  length = dist[to];
-  std::vector<int> path;
-  for (int v = to; v >= 0; v = prev[v]) path.push_back(v);
-  std::reverse(path.begin(), path.end());
-  return path;
-}
-
-/// The split path of a piece: among eight evenly spread starting points on its boundary, the
-/// shortest interior path to a boundary point at least a quarter of the boundary away.
-std::vector<int> split_path(const Piece& p) {
-  if (p.boundary.empty()) return {};
-  const auto& loop = p.boundary[0];
-  const int n = static_cast<int>(loop.size());
-  std::vector<char> on_boundary(p.mesh.V.size(), 0);
-  for (const auto& l : p.boundary)
-    for (const PieceEdge& e : l) on_boundary[e.from] = 1;
-  std::vector<int> position(p.mesh.V.size(), -1);
-  for (int i = 0; i < n; ++i) position[loop[i].from] = i;
-  std::vector<int> best;
-  double best_len = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 8 && n >= 4; ++k) {
-    const int i = k * n / 8;
-    double len = 0;
-    std::vector<int> path = shortest_cross_path(p, loop[i].from, position, n, on_boundary, len);
-    if (path.size() >= 2 && len < best_len) best_len = len, best = std::move(path);
-  }
-  return best;
-}
-
 /// Dijkstra on 3D edge lengths from `sources` to the nearest vertex with `is_target`, along
 /// edges that are not on the boundary and through interior vertices only (a source may be on
 /// the boundary); the path runs source … target, empty if no target is reachable.
@@ -214,6 +142,38 @@ std::vector<int> dart_path(const Piece& p, const std::vector<Vec2>& uv) {
   std::vector<int> path = shortest_path_to(p, on_boundary, {worst}, [&](int v) { return on_boundary[v] != 0; });
   std::reverse(path.begin(), path.end());
   return path;
+}
+
+/// The length of a path of piece vertices in 3D.
+double path_length(const Piece& p, const std::vector<int>& path) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) l += distance(p.mesh.V[path[i]], p.mesh.V[path[i + 1]]);
+  return l;
+}
+
+/// The split path of a piece: among eight evenly spread starting points on its boundary, the
+/// shortest interior path to a boundary point at least a quarter of the boundary away.
+std::vector<int> split_path(const Piece& p) {
+  if (p.boundary.empty()) return {};
+  const auto& loop = p.boundary[0];
+  const int n = static_cast<int>(loop.size());
+  const std::vector<char> on_boundary = boundary_flags(p);
+  std::vector<int> position(p.mesh.V.size(), -1);
+  for (int i = 0; i < n; ++i) position[loop[i].from] = i;
+  std::vector<int> best;
+  double best_len = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 8 && n >= 4; ++k) {
+    const int from = loop[k * n / 8].from;
+    auto far_enough = [&](int v) {
+      if (position[v] < 0) return false;
+      const int d = std::abs(position[v] - position[from]);
+      return std::min(d, n - d) >= n / 4;
+    };
+    std::vector<int> path = shortest_path_to(p, on_boundary, {from}, far_enough);
+    const double len = path_length(p, path);
+    if (path.size() >= 2 && len < best_len) best_len = len, best = std::move(path);
+  }
+  return best;
 }
 
 struct Work {
