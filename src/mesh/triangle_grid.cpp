@@ -34,11 +34,13 @@ std::array<long long, 3> TriangleGrid::key(const Vec3& p) const {
 
 TriangleGrid::TriangleGrid(const Mesh& m, double cell) : mesh_(m), cell_(cell) {
   QC_CHECK(cell > 0, "grid cell must be positive");
+  if (!m.F.empty()) lo_ = hi_ = m.V[m.F[0][0]];
   for (std::size_t f = 0; f < m.F.size(); ++f) {
     const Tri& t = m.F[f];
     Vec3 lo = m.V[t[0]], hi = m.V[t[0]];
     for (int k = 1; k < 3; ++k)
       for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], m.V[t[k]][d]), hi[d] = std::max(hi[d], m.V[t[k]][d]);
+    for (int d = 0; d < 3; ++d) lo_[d] = std::min(lo_[d], lo[d]), hi_[d] = std::max(hi_[d], hi[d]);
     const auto a = key(lo), b = key(hi);
     for (long long i = a[0]; i <= b[0]; ++i)
       for (long long j = a[1]; j <= b[1]; ++j)
@@ -48,7 +50,15 @@ TriangleGrid::TriangleGrid(const Mesh& m, double cell) : mesh_(m), cell_(cell) {
 
 int TriangleGrid::nearest(const Vec3& p, double radius, double& dist) const {
   dist = radius;
-  if (!is_finite(p)) return -1;
+  if (!is_finite(p) || mesh_.F.empty()) return -1;
+  // Farther than the radius from the triangles' box: nothing to find (and no cell index to
+  // overflow for points far away).
+  double outside = 0;
+  for (int d = 0; d < 3; ++d) {
+    const double e = std::max({lo_[d] - p[d], p[d] - hi_[d], 0.0});
+    outside += e * e;
+  }
+  if (outside > radius * radius) return -1;
   const auto k = key(p);
   // Growing shells of cells: a triangle found at distance d ≤ n·cell is the nearest once every
   // cell within n of p's cell has been searched.

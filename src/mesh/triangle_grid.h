@@ -27,12 +27,16 @@ class TriangleGrid {
  private:
   struct KeyHash {
     std::size_t operator()(const std::array<long long, 3>& k) const {
-      return static_cast<std::size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+      // Unsigned: wraps instead of overflowing.
+      return static_cast<std::size_t>(static_cast<unsigned long long>(k[0]) * 73856093ULL ^
+                                      static_cast<unsigned long long>(k[1]) * 19349663ULL ^
+                                      static_cast<unsigned long long>(k[2]) * 83492791ULL);
     }
   };
   std::array<long long, 3> key(const Vec3& p) const;
   const Mesh& mesh_;
   double cell_;
+  Vec3 lo_{0, 0, 0}, hi_{0, 0, 0};  ///< bounding box of the triangles
   std::unordered_map<std::array<long long, 3>, std::vector<int>, KeyHash> cells_;
 };
 
