@@ -210,9 +210,12 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
       const Vec3 e1 = b - a, e2 = c - a;
       const double l1 = norm(e1), area3 = 0.5 * norm(cross(e1, e2));
       const double sa = 0.5 * ((u1[0] - u0[0]) * (u2[1] - u0[1]) - (u2[0] - u0[0]) * (u1[1] - u0[1]));
+      // A triangle without area in 3D (a sliver of the input) has none on paper either: it
+      // cannot be turned over.
+      if (!(area3 > opt.min_triangle_mm2)) continue;
       signed_areas.push_back(sa);
       (sa > 0 ? positive : negative) += 1;
-      if (!(l1 > 0) || !(area3 > 0)) continue;
+      if (!(l1 > 0)) continue;
       const double x = dot(e1, e2) / l1, y = 2 * area3 / l1;
       const double p00 = u1[0] - u0[0], p01 = u2[0] - u0[0], p10 = u1[1] - u0[1], p11 = u2[1] - u0[1];
       const double j00 = p00 / l1, j01 = (p01 - p00 * x / l1) / y, j10 = p10 / l1, j11 = (p11 - p10 * x / l1) / y;

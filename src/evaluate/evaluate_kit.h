@@ -35,7 +35,7 @@ struct KitEvaluation {
   double stretch_mean = 0;        ///< area-weighted
   double stretch_p95 = 0;         ///< area-weighted 95th percentile
   double stretch_max = 0;
-  int flipped = 0;                ///< triangles turned over on paper (or of zero area)
+  int flipped = 0;                ///< triangles turned over on paper, or flattened to no area (3D slivers aside)
   int overlaps = 0;               ///< pairs of cutting outlines on a page that overlap, plus self-crossing outlines
   int open_edges = 0;             ///< piece boundary edges with no partner edge in 3D (not on the input's border)
   int border_edges = 0;           ///< piece boundary edges along the input mesh's own border
@@ -56,6 +56,9 @@ struct EvaluateOptions {
   double crossing_tolerance_mm = 0.001;
   /// Seam mismatches are relative to the seam's length, but to no less than this (mm).
   double min_seam_mm = 1.0;
+  /// Triangles smaller than this in 3D at the print scale (mm²) count neither as flipped nor
+  /// in the stretch: slivers of the input with no area to turn over.
+  double min_triangle_mm2 = 1e-9;
 };
 
 /// Reads DIR/pieces.obj (one `o` per piece, `v` in input units, `vt` in mm on its page),
