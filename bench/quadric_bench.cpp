@@ -1,4 +1,4 @@
-// Moment accumulation and region fitting (issue: quadric algebra).
+// Moment accumulation and region fitting.
 //   quadcraft_bench --benchmark_filter=Quadric
 #include <benchmark/benchmark.h>
 
