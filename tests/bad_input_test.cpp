@@ -115,6 +115,24 @@ TEST(BadInputCorpus, EveryCaseExitsAsExpectedWithOneClearLineAndNoPartialOutput)
   }
 }
 
+TEST(BadInputCorpus, InputsTheFuzzersFoundAreRefusedAtOnce) {
+  // Found by scripts/fuzz: an OFF header counting 181 million vertices in a 40-byte file (it
+  // ran out of memory), a PLY element with no properties counted 3.7·10¹⁷ times (it never
+  // ended), PLY counts and a face index too large for a long long (undefined casts). All are
+  // in tests/fuzz_corpus as seeds too.
+  const std::string corpus = std::string(QC_EXAMPLES_DIR) + "/../tests/fuzz_corpus/";
+  for (const char* name : {"off/huge-vertex-count.off", "ply/element-without-properties.ply", "ply/huge-count-message.ply",
+                           "ply/index-beyond-long-long.ply"}) {
+    test::TempDir dir;
+    const std::string out = dir.path("out");
+    const test::RunResult r = test::run_cli("unfold --quiet --time-limit 60 " + corpus + name + " -o " + out);
+    EXPECT_EQ(r.exit_code, 3) << name << ": " << r.err;
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+}
+
 TEST(TimeLimit, AJobOverItsLimitStopsCleanlyAndWritesNothing) {
   test::TempDir dir;
   const std::string out = dir.path("out");

@@ -2,6 +2,7 @@
 // extras, and "OFF" followed by counts on the same line), counts "V F E", V vertex lines (extra
 // values after x y z are colours or normals and are skipped), F face lines "n i0 ... i(n-1)"
 // (followed by an optional colour). '#' starts a comment.
+#include <cstdio>
 #include <string>
 
 #include "io/readers.h"
@@ -61,6 +62,21 @@ PolygonSoup read_off(const std::string& name, std::string_view text) {
     }
   };
 
+  // Every vertex line holds three numbers and every face line at least four: counts that
+  // would need far more data than the file has left are refused before anything is allocated
+  // for them (small shortfalls are left to the line-by-line checks, which say where).
+  {
+    const double least = 5.0 * static_cast<double>(nv) + 7.0 * static_cast<double>(nf);
+    const double left = static_cast<double>(text.size() - std::min(text.size(), lines.offset()));
+    if (least > 4 * left + 4096) {
+      char need[32];
+      std::snprintf(need, sizeof need, "%.0f", least);
+      fail_at(name, lines.line_number(), "counts " + std::to_string(nv) + " " + std::to_string(nf) +
+                                             " need at least " + need + " bytes, the file has " +
+                                             std::to_string(static_cast<long long>(left)) +
+                                             " left (truncated file or bad header)");
+    }
+  }
   soup.points.reserve(static_cast<std::size_t>(nv));
   for (long long i = 0; i < nv; ++i) {
     std::string_view r = next_data_line("vertex", i);

@@ -2,6 +2,8 @@
 // "element NAME COUNT", "property TYPE NAME", "property list CTYPE ITYPE NAME", "end_header")
 // followed by the elements in order. Only vertex x, y, z and the face index list are kept; every
 // other element and property is read past.
+#include <cmath>
+#include <cstdio>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -118,6 +120,8 @@ void read_body(const std::string& name, Cursor& cur, const std::vector<Element>&
                PolygonSoup& soup, const std::function<int()>& line_of) {
   std::vector<int> poly;
   for (const Element& el : elements) {
+    // An element without properties holds no data, however many it counts.
+    if (el.props.empty() && el.name != "vertex" && el.name != "face") continue;
     const bool is_vertex = el.name == "vertex";
     const bool is_face = el.name == "face";
     int ix = -1, iy = -1, iz = -1, ilist = -1;
@@ -147,15 +151,16 @@ void read_body(const std::string& name, Cursor& cur, const std::vector<Element>&
           continue;
         }
         const double cnt = cur.read(pr.count_type);
-        if (cnt < 0 || cnt > 1e6) fail_at(name, line_of(), "bad list length " + std::to_string(cnt));
+        if (!(cnt >= 0 && cnt <= 1e6)) fail_at(name, line_of(), "bad list length " + std::to_string(cnt));
         const long long n = static_cast<long long>(cnt);
         if (static_cast<int>(k) == ilist) {
           poly.clear();
           for (long long j = 0; j < n; ++j) {
             const double v = cur.read(pr.type);
-            const long long idx = static_cast<long long>(v);
-            if (v != static_cast<double>(idx) || idx < 0 ||
-                idx >= static_cast<long long>(soup.points.size()))
+            // Range first: casting a double beyond long long is undefined.
+            const bool in_range = v >= 0 && v < static_cast<double>(soup.points.size()) && v == std::floor(v);
+            const long long idx = in_range ? static_cast<long long>(v) : -1;
+            if (!in_range)
               fail_at(name, line_of(),
                       "face " + std::to_string(i) + ": vertex index " + std::to_string(v) +
                           " out of range (" + std::to_string(soup.points.size()) + " vertices)");
@@ -234,9 +239,12 @@ PolygonSoup read_ply(const std::string& name, std::string_view bytes) {
     const double per_value = enc == Encoding::ascii ? 2.0 : 1.0;
     double least = 0;
     for (const Element& el : elements) least += static_cast<double>(el.count) * static_cast<double>(el.props.size()) * per_value;
-    if (least > static_cast<double>(body.size()) + 1)
-      fail(name, "the header's element counts need at least " + std::to_string(static_cast<long long>(least)) +
-                     " bytes of data but the file holds " + std::to_string(body.size()) + " (truncated file or bad header)");
+    if (least > static_cast<double>(body.size()) + 1) {
+      char need[32];
+      std::snprintf(need, sizeof need, "%.0f", least);
+      fail(name, std::string("the header's element counts need at least ") + need + " bytes of data but the file holds " +
+                     std::to_string(body.size()) + " (truncated file or bad header)");
+    }
   }
   PolygonSoup soup;
   if (enc == Encoding::ascii) {
