@@ -79,6 +79,32 @@ const PieceEdge& edge_at(const PieceSet& ps, const Segment& s, int k) {
 }
 const Vec3& point3(const PieceSet& ps, int piece, int v) { return ps.pieces[piece].mesh.V[v]; }
 
+/// The parts of a segment cut after every edge k with cut_after[k] set (#count flags). A closed
+/// segment is first turned to start after its first cut, so none of its parts straddles the
+/// loop's start; without any cut it stays whole.
+std::vector<Segment> split_segment(const PieceSet& ps, Segment s, std::vector<char> cut_after) {
+  const int n = static_cast<int>(ps.pieces[s.piece].boundary[s.loop].size());
+  if (s.closed) {
+    const auto first = std::find(cut_after.begin(), cut_after.end(), 1);
+    if (first == cut_after.end()) return {s};
+    const int shift = static_cast<int>(first - cut_after.begin()) + 1;
+    std::rotate(cut_after.begin(), cut_after.begin() + shift % s.count, cut_after.end());
+    s.start = (s.start + shift) % n;
+    s.closed = false;
+  }
+  std::vector<Segment> parts;
+  int begin = 0;
+  for (int k = 0; k < s.count; ++k) {
+    if (k + 1 < s.count && !cut_after[k]) continue;
+    Segment part = s;
+    part.start = (s.start + begin) % n;
+    part.count = k - begin + 1;
+    parts.push_back(part);
+    begin = k + 1;
+  }
+  return parts;
+}
+
 /// Splits runs where another run of the same glue line starts or ends (in 3D), so that every
 /// part has exactly one partner across the glue line.
 std::vector<Segment> split_at_breakpoints(const PieceSet& ps, const std::vector<Segment>& runs) {
@@ -94,34 +120,14 @@ std::vector<Segment> split_at_breakpoints(const PieceSet& ps, const std::vector<
     b.erase(std::unique(b.begin(), b.end()), b.end());
   }
   std::vector<Segment> out;
-  for (Segment s : runs) {
+  for (const Segment& s : runs) {
     const auto it = breaks.find({static_cast<int>(s.kind), s.id});
     auto is_break = [&](const Vec3& p) {
       return it != breaks.end() && std::binary_search(it->second.begin(), it->second.end(), p);
     };
-    if (s.closed) {
-      int first = -1;
-      for (int k = 0; k < s.count && first < 0; ++k)
-        if (is_break(point3(ps, s.piece, edge_at(ps, s, k).from))) first = k;
-      if (first < 0) {
-        out.push_back(s);
-        continue;
-      }
-      s.start = (s.start + first) % s.count;
-      s.closed = false;
-    }
-    int begin = 0;
-    for (int k = 0; k < s.count; ++k) {
-      const bool last = k == s.count - 1;
-      if (last || is_break(point3(ps, s.piece, edge_at(ps, s, k).to))) {
-        Segment part = s;
-        const int n = static_cast<int>(ps.pieces[s.piece].boundary[s.loop].size());
-        part.start = (s.start + begin) % n;
-        part.count = k - begin + 1;
-        out.push_back(part);
-        begin = k + 1;
-      }
-    }
+    std::vector<char> cut_after(s.count, 0);
+    for (int k = 0; k < s.count; ++k) cut_after[k] = is_break(point3(ps, s.piece, edge_at(ps, s, k).to));
+    for (const Segment& part : split_segment(ps, s, std::move(cut_after))) out.push_back(part);
   }
   return out;
 }
@@ -509,17 +515,9 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
           }
           if (best >= 0) cut_after[best] = 1;
         }
-        const int n = static_cast<int>(ps.pieces[g.piece].boundary[g.loop].size());
-        int begin = 0;
-        for (int k = 0; k < g.count; ++k) {
-          if (k + 1 < g.count && !cut_after[k]) continue;
-          Segment part = g;
-          part.start = (g.start + begin) % n;
-          part.count = k - begin + 1;
-          part.closed = g.closed && begin == 0 && k + 1 == g.count;
+        for (const Segment& part : split_segment(ps, g, std::move(cut_after))) {
           segments.push_back(part);
           parts[side].push_back(static_cast<int>(segments.size()) - 1);
-          begin = k + 1;
         }
       }
     }
