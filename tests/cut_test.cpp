@@ -249,6 +249,32 @@ TEST(Cut, SharedCsgModelsAreCoveredWithin1PercentOfTheDiagonal) {
   }
 }
 
+TEST(Cut, TorusOuterBandIsCutInItsOwnChartAndCoversTheTorus) {
+  // About 50 000 faces: the outer half becomes an oblate ellipsoid band, whose chart past the
+  // pole folds back onto the band; that fold must not be taken for part of the region.
+  const CutRun r = run_pipeline(test::torus(1.0, 0.35, 274, 91));
+  Mesh all;
+  bool band = false;
+  for (const Piece& p : r.pieces.pieces) {
+    const int base = static_cast<int>(all.V.size());
+    all.V.insert(all.V.end(), p.mesh.V.begin(), p.mesh.V.end());
+    for (const Tri& t : p.mesh.F) all.F.push_back({t[0] + base, t[1] + base, t[2] + base});
+    expect_disk(p, "torus");
+    band |= p.surface.type == QuadricType::ellipsoid;
+  }
+  EXPECT_TRUE(band);
+  for (const std::string& n : r.pieces.notes) {
+    EXPECT_EQ(n.find("projection"), std::string::npos) << n;
+    EXPECT_EQ(n.find("no chart fits"), std::string::npos) << n;
+  }
+  expect_on_quadrics(r, 1e-9, "torus");
+  expect_matching_seams(r, "torus");
+  // Every part of the torus has a piece near it; the pieces themselves keep to the fitted
+  // quadrics, which meet a little off the torus where two of them cross at a shallow angle.
+  EXPECT_LE(sampled_hausdorff(r.mesh, all, 0.004, 0.1), 0.01);
+  EXPECT_LE(sampled_hausdorff(all, r.mesh, 0.004, 0.1), 0.03);
+}
+
 TEST(MeshDistance, SampledHausdorffOfTwoParallelSquares) {
   Mesh a, b;
   a.V = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};

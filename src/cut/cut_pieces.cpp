@@ -886,11 +886,17 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   // region's own faces (robust to boundary loops that cross themselves in the chart, as
   // fallback seams on organic models can).
   const double near = std::max({0.03, 4 * region.max_face_error, 3 * opt.edge_length});
+  // A sample counts as the region's only where the chart is one-to-one: a plane point whose
+  // lift maps back to another plane point lies beyond the chart's range (an ellipsoid chart
+  // past its pole folds back onto the far side, which may be the region again).
+  const double round_trip_tol = 1e-6 * std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-9});
   const cgal::ComponentFilter filter = [&](const std::vector<Vec2>& samples, bool nesting) {
     int mine = 0, other = 0;
     for (const Vec2& p : samples) {
       double d = 0;
-      const int f = grid.nearest(chart.lift(p), near, d);
+      const Vec3 x = chart.lift(p);
+      const bool one_to_one = chart.kind == PlaneChart::projected || dist2d(chart.plane_of(x), p) <= round_trip_tol;
+      const int f = one_to_one ? grid.nearest(x, near, d) : -1;
       (f >= 0 && seg.face_region[f] == r ? mine : other) += 1;
     }
     // The nesting is right unless the loops cross themselves: overrule it only clearly.
@@ -1092,6 +1098,29 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
       }
       ps.pieces = std::move(kept);
     };
+    // The pieces cover the region: at least 90 % of its faces (every one, or an even sample of
+    // 4000 on big regions) have a piece triangle within the filter's distance. A chart can keep
+    // the area and still miss part of the region, laying chords across it instead.
+    auto covers_region = [&](const PieceSet& ps, const Region& reg) {
+      Mesh all;
+      for (const Piece& p : ps.pieces) {
+        const int base = static_cast<int>(all.V.size());
+        all.V.insert(all.V.end(), p.mesh.V.begin(), p.mesh.V.end());
+        for (const Tri& t : p.mesh.F) all.F.push_back({t[0] + base, t[1] + base, t[2] + base});
+      }
+      if (all.F.empty() || reg.faces.empty()) return false;
+      const TriangleGrid pieces_grid(all, std::max(2 * options.edge_length, 1e-6));
+      const double near = std::max({0.03, 4 * reg.max_face_error, 3 * options.edge_length});
+      const std::size_t stride = std::max<std::size_t>(1, reg.faces.size() / 4000);
+      int covered = 0, samples = 0;
+      for (std::size_t i = 0; i < reg.faces.size(); i += stride) {
+        const Tri& t = mesh.F[reg.faces[i]];
+        double d = 0;
+        covered += pieces_grid.nearest((1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]), near, d) >= 0;
+        ++samples;
+      }
+      return covered >= 0.9 * samples;
+    };
     auto acceptable = [&](const PieceSet& ps) {
       if (ps.pieces.empty()) return false;
       double area = 0;
@@ -1116,7 +1145,7 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
         }
       }
       return area >= 0.5 * region.area && area <= 2.0 * region.area &&
-             static_cast<int>(ps.pieces.size()) <= 1 + levels;
+             static_cast<int>(ps.pieces.size()) <= 1 + levels && covers_region(ps, region);
     };
     cutter.out = {};
     cutter.cut_region(static_cast<int>(r), vertex_faces, false);
