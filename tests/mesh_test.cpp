@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "fixtures.h"
 #include "mesh/mesh_facts.h"
+#include "mesh/triangle_grid.h"
 
 namespace qc {
 namespace {
@@ -91,6 +93,38 @@ TEST(MeshFacts, PinchedVertexAndFinEdgeAreDetected) {
   fin.V = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}};
   fin.F = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
   EXPECT_GT(compute_mesh_facts(fin).adjacency.bad_edges, 0);
+}
+
+TEST(TriangleGrid, NearestAgreesWithBruteForceNearAndFarWithAndWithoutARadius) {
+  // A torus plus one long thin triangle (as CAD meshes have), queried from points on, near,
+  // inside and far outside it, with cells smaller and larger than the triangles.
+  Mesh m = test::torus(2.0, 0.5, 40, 16);
+  const int base = static_cast<int>(m.V.size());
+  m.V.push_back({-3, -3, 1}), m.V.push_back({3, 3, 1}), m.V.push_back({3, 3.05, 1.02});
+  m.F.push_back({base, base + 1, base + 2});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-4, 4);
+  for (double cell : {0.05, 0.3, 2.0}) {
+    const TriangleGrid grid(m, cell);
+    for (int q = 0; q < 400; ++q) {
+      const Vec3 p = q % 4 == 0 ? Vec3{3 * u(rng), 3 * u(rng), 3 * u(rng)} : Vec3{u(rng), u(rng), 0.3 * u(rng)};
+      double exact = 1e300;
+      for (const Tri& t : m.F) exact = std::min(exact, distance(p, closest_point_on_triangle(p, m.V[t[0]], m.V[t[1]], m.V[t[2]])));
+      for (double radius : {0.2, 1.0, 100.0}) {
+        double d = 0;
+        const int f = grid.nearest(p, radius, d);
+        if (exact < radius) {
+          ASSERT_GE(f, 0) << "cell " << cell << " radius " << radius;
+          EXPECT_NEAR(d, exact, 1e-12);
+          const Tri& t = m.F[f];
+          EXPECT_NEAR(distance(p, closest_point_on_triangle(p, m.V[t[0]], m.V[t[1]], m.V[t[2]])), exact, 1e-12);
+        } else {
+          EXPECT_EQ(f, -1);
+          EXPECT_EQ(d, radius);
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

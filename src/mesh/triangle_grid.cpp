@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/errors.h"
 
@@ -27,24 +28,57 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
   return a + (vb * denom) * ab + (vc * denom) * ac;
 }
 
-std::array<long long, 3> TriangleGrid::key(const Vec3& p) const {
-  return {static_cast<long long>(std::floor(p[0] / cell_)), static_cast<long long>(std::floor(p[1] / cell_)),
-          static_cast<long long>(std::floor(p[2] / cell_))};
-}
-
 TriangleGrid::TriangleGrid(const Mesh& m, double cell) : mesh_(m), cell_(cell) {
-  QC_CHECK(cell > 0, "grid cell must be positive");
-  if (!m.F.empty()) lo_ = hi_ = m.V[m.F[0][0]];
-  for (std::size_t f = 0; f < m.F.size(); ++f) {
+  QC_CHECK(cell > 0 && std::isfinite(cell), "grid cell must be positive");
+  const std::size_t nf = m.F.size();
+  if (nf == 0) return;
+  std::vector<std::array<Vec3, 2>> box(nf);
+  lo_ = hi_ = m.V[m.F[0][0]];
+  centre_.resize(nf);
+  radius_.resize(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
     const Tri& t = m.F[f];
     Vec3 lo = m.V[t[0]], hi = m.V[t[0]];
     for (int k = 1; k < 3; ++k)
       for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], m.V[t[k]][d]), hi[d] = std::max(hi[d], m.V[t[k]][d]);
     for (int d = 0; d < 3; ++d) lo_[d] = std::min(lo_[d], lo[d]), hi_[d] = std::max(hi_[d], hi[d]);
-    const auto a = key(lo), b = key(hi);
-    for (long long i = a[0]; i <= b[0]; ++i)
-      for (long long j = a[1]; j <= b[1]; ++j)
-        for (long long l = a[2]; l <= b[2]; ++l) cells_[{i, j, l}].push_back(static_cast<int>(f));
+    box[f] = {lo, hi};
+    centre_[f] = (1.0 / 3) * (m.V[t[0]] + m.V[t[1]] + m.V[t[2]]);
+    radius_[f] = std::max({distance(centre_[f], m.V[t[0]]), distance(centre_[f], m.V[t[1]]), distance(centre_[f], m.V[t[2]])});
+  }
+  // Enough cells for a few triangles each, never so many that the array outgrows the mesh.
+  const double max_cells = std::max(16.0 * static_cast<double>(nf), 1048576.0);
+  auto count_cells = [&] {
+    double n = 1;
+    for (int d = 0; d < 3; ++d) n *= std::floor((hi_[d] - lo_[d]) / cell_) + 1;
+    return n;
+  };
+  while (count_cells() > max_cells) cell_ *= 1.25;
+  for (int d = 0; d < 3; ++d) dims_[d] = static_cast<long long>(std::floor((hi_[d] - lo_[d]) / cell_)) + 1;
+  auto cell_of = [&](const Vec3& p, int d) {
+    return std::clamp(static_cast<long long>(std::floor((p[d] - lo_[d]) / cell_)), 0LL, dims_[d] - 1);
+  };
+  start_.assign(static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]) + 1, 0);
+  // Two passes: count per cell, then fill (compressed rows).
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<long long> fill;
+    if (pass == 1) {
+      for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+      tris_.resize(static_cast<std::size_t>(start_.back()));
+      fill.assign(start_.begin(), start_.end() - 1);
+    }
+    for (std::size_t f = 0; f < nf; ++f) {
+      const long long i0 = cell_of(box[f][0], 0), i1 = cell_of(box[f][1], 0);
+      const long long j0 = cell_of(box[f][0], 1), j1 = cell_of(box[f][1], 1);
+      const long long l0 = cell_of(box[f][0], 2), l1 = cell_of(box[f][1], 2);
+      for (long long l = l0; l <= l1; ++l)
+        for (long long j = j0; j <= j1; ++j)
+          for (long long i = i0; i <= i1; ++i) {
+            const std::size_t c = static_cast<std::size_t>((l * dims_[1] + j) * dims_[0] + i);
+            if (pass == 0) ++start_[c + 1];
+            else tris_[static_cast<std::size_t>(fill[c]++)] = static_cast<int>(f);
+          }
+    }
   }
 }
 
@@ -59,27 +93,47 @@ int TriangleGrid::nearest(const Vec3& p, double radius, double& dist) const {
     outside += e * e;
   }
   if (outside > radius * radius) return -1;
-  const auto k = key(p);
-  // Growing shells of cells: a triangle found at distance d ≤ n·cell is the nearest once every
-  // cell within n of p's cell has been searched.
-  const long long n_max = static_cast<long long>(std::ceil(radius / cell_));
+  // p's cell, possibly outside the grid (then clamped shells still cover the grid correctly).
+  std::array<long long, 3> k{};
+  for (int d = 0; d < 3; ++d) {
+    const double c = std::floor((p[d] - lo_[d]) / cell_);
+    k[d] = static_cast<long long>(std::clamp(c, -1.0, static_cast<double>(dims_[d])));
+  }
   int best = -1;
-  long long done = -1;
-  for (long long n = 1;; n = std::min(2 * n, n_max)) {
-    for (long long i = -n; i <= n; ++i)
-      for (long long j = -n; j <= n; ++j)
-        for (long long l = -n; l <= n; ++l) {
-          if (std::max({std::abs(i), std::abs(j), std::abs(l)}) <= done) continue;  // searched already
-          auto it = cells_.find({k[0] + i, k[1] + j, k[2] + l});
-          if (it == cells_.end()) continue;
-          for (int f : it->second) {
-            const Tri& t = mesh_.F[f];
-            const double d = distance(p, closest_point_on_triangle(p, mesh_.V[t[0]], mesh_.V[t[1]], mesh_.V[t[2]]));
-            if (d < dist) dist = d, best = f;
-          }
+  auto test_cell = [&](long long i, long long j, long long l) {
+    const std::size_t c = static_cast<std::size_t>((l * dims_[1] + j) * dims_[0] + i);
+    for (long long s = start_[c]; s < start_[c + 1]; ++s) {
+      const int f = tris_[static_cast<std::size_t>(s)];
+      if (distance(p, centre_[f]) - radius_[f] >= dist) continue;
+      const Tri& t = mesh_.F[f];
+      const double d = distance(p, closest_point_on_triangle(p, mesh_.V[t[0]], mesh_.V[t[1]], mesh_.V[t[2]]));
+      if (d < dist) dist = d, best = f;
+    }
+  };
+  // Shells of cells at Chebyshev distance n from p's cell. After shell n every triangle not yet
+  // tested lies outside the box of searched cells, at least `reach` from p.
+  const long long n_max = std::max({k[0], dims_[0] - 1 - k[0], k[1], dims_[1] - 1 - k[1], k[2], dims_[2] - 1 - k[2]});
+  for (long long n = 0; n <= n_max; ++n) {
+    const long long i0 = std::max(k[0] - n, 0LL), i1 = std::min(k[0] + n, dims_[0] - 1);
+    const long long j0 = std::max(k[1] - n, 0LL), j1 = std::min(k[1] + n, dims_[1] - 1);
+    const long long l0 = std::max(k[2] - n, 0LL), l1 = std::min(k[2] + n, dims_[2] - 1);
+    for (long long l = l0; l <= l1; ++l)
+      for (long long j = j0; j <= j1; ++j) {
+        const bool face = std::abs(l - k[2]) == n || std::abs(j - k[1]) == n;
+        if (face) {
+          for (long long i = i0; i <= i1; ++i) test_cell(i, j, l);
+        } else {
+          if (k[0] - n >= 0 && k[0] - n < dims_[0]) test_cell(k[0] - n, j, l);
+          if (n > 0 && k[0] + n >= 0 && k[0] + n < dims_[0]) test_cell(k[0] + n, j, l);
         }
-    done = n;
-    if ((best >= 0 && dist <= static_cast<double>(n) * cell_) || n >= n_max) break;
+      }
+    double reach = std::numeric_limits<double>::infinity();
+    for (int d = 0; d < 3; ++d) {
+      const double box_lo = lo_[d] + static_cast<double>(k[d] - n) * cell_;
+      const double box_hi = lo_[d] + static_cast<double>(k[d] + n + 1) * cell_;
+      reach = std::min({reach, p[d] - box_lo, box_hi - p[d]});
+    }
+    if (dist <= reach) break;
   }
   return best;
 }

@@ -3,7 +3,6 @@
 /// Nearest-triangle queries on a uniform grid.
 
 #include <array>
-#include <unordered_map>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -13,8 +12,10 @@ namespace qc {
 /// The point of triangle (a, b, c) closest to p (Ericson, Real-Time Collision Detection, §5.1.5).
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
-/// A mesh's triangles bucketed in a uniform grid: each triangle is listed in every cell its
-/// bounding box meets, so long thin CAD triangles are found from anywhere along them.
+/// A mesh's triangles bucketed in a uniform grid over their bounding box: each triangle is
+/// listed in every cell its bounding box meets, so long thin CAD triangles are found from
+/// anywhere along them. The cells are one flat array (the cell edge grows if the box would need
+/// more than 16 cells per triangle, at least 2²⁰ cells).
 class TriangleGrid {
  public:
   /// \param cell edge of a grid cell, in the mesh's units (> 0)
@@ -25,19 +26,16 @@ class TriangleGrid {
   int nearest(const Vec3& p, double radius, double& dist) const;
 
  private:
-  struct KeyHash {
-    std::size_t operator()(const std::array<long long, 3>& k) const {
-      // Unsigned: wraps instead of overflowing.
-      return static_cast<std::size_t>(static_cast<unsigned long long>(k[0]) * 73856093ULL ^
-                                      static_cast<unsigned long long>(k[1]) * 19349663ULL ^
-                                      static_cast<unsigned long long>(k[2]) * 83492791ULL);
-    }
-  };
-  std::array<long long, 3> key(const Vec3& p) const;
   const Mesh& mesh_;
   double cell_;
-  Vec3 lo_{0, 0, 0}, hi_{0, 0, 0};  ///< bounding box of the triangles
-  std::unordered_map<std::array<long long, 3>, std::vector<int>, KeyHash> cells_;
+  Vec3 lo_{0, 0, 0}, hi_{0, 0, 0};  ///< bounding box of the triangles; cell (0, 0, 0) starts at lo_
+  std::array<long long, 3> dims_{0, 0, 0};
+  /// Cell c's triangles are tris_[start_[c] .. start_[c + 1]) (cells in x-fastest order).
+  std::vector<long long> start_;
+  std::vector<int> tris_;
+  /// Per triangle, a bounding sphere: a cheap lower bound on the distance before the exact one.
+  std::vector<Vec3> centre_;
+  std::vector<double> radius_;
 };
 
 }  // namespace qc
