@@ -4,11 +4,13 @@
 
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <cstdio>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <new>
@@ -125,18 +127,35 @@ Segmented run_segmentation(SegmentArgs& a) {
   return s;
 }
 
-void write_segment_files(const SegmentArgs& a, const Segmented& s) {
-  qc::make_output_dir(a.out_dir);
-  const std::filesystem::path dir(a.out_dir);
-  qc::write_file_atomic((dir / "segments.json").string(),
-                        qc::segments_json(a.mesh, s.mesh, s.segmentation, a.options));
-  qc::write_file_atomic((dir / "segmentation.ply").string(),
-                        qc::segmentation_ply(s.mesh, s.segmentation));
+/// A stage's output files: their contents are made side by side once everything has been
+/// computed, and written (each atomically) only when all of them are ready.
+class OutputFiles {
+ public:
+  explicit OutputFiles(std::string dir) : dir_(std::move(dir)) {}
+  void add(std::string name, std::function<std::string()> make) { files_.push_back({std::move(name), std::move(make)}); }
+  void write() const {
+    std::vector<std::string> contents(files_.size());
+    tbb::parallel_for(std::size_t(0), files_.size(), [&](std::size_t i) { contents[i] = files_[i].second(); });
+    qc::make_output_dir(dir_);
+    for (std::size_t i = 0; i < files_.size(); ++i)
+      qc::write_file_atomic((std::filesystem::path(dir_) / files_[i].first).string(), contents[i]);
+  }
+
+ private:
+  std::string dir_;
+  std::vector<std::pair<std::string, std::function<std::string()>>> files_;
+};
+
+void add_segment_files(OutputFiles& out, const SegmentArgs& a, const Segmented& s) {
+  out.add("segments.json", [&] { return qc::segments_json(a.mesh, s.mesh, s.segmentation, a.options); });
+  out.add("segmentation.ply", [&] { return qc::segmentation_ply(s.mesh, s.segmentation); });
 }
 
 int run_segment(SegmentArgs& a) {
   const Segmented s = run_segmentation(a);
-  write_segment_files(a, s);
+  OutputFiles out(a.out_dir);
+  add_segment_files(out, a, s);
+  out.write();
   if (!a.quiet) {
     std::fprintf(stderr, "segment: %zu regions, rms %.4g, wrote %s/segments.json and segmentation.ply\n",
                  s.segmentation.regions.size(),
@@ -159,18 +178,19 @@ qc::SeamNetwork run_seam_stage(SeamArgs& a, const Segmented& s) {
 }
 
 /// Everything `seams` writes: the segment files, seams.json and seams.obj.
-void write_seam_files(const SeamArgs& a, const Segmented& s, const qc::SeamGraph& graph) {
-  write_segment_files(a.segment, s);
-  const std::filesystem::path dir(a.segment.out_dir);
-  qc::write_file_atomic((dir / "seams.json").string(), qc::seams_json(s.mesh, graph));
-  qc::write_file_atomic((dir / "seams.obj").string(), qc::seams_obj(s.mesh, graph));
+void add_seam_files(OutputFiles& out, const SeamArgs& a, const Segmented& s, const qc::SeamGraph& graph) {
+  add_segment_files(out, a.segment, s);
+  out.add("seams.json", [&] { return qc::seams_json(s.mesh, graph); });
+  out.add("seams.obj", [&] { return qc::seams_obj(s.mesh, graph); });
 }
 
 int run_seams(SeamArgs& a) {
   const Segmented s = run_segmentation(a.segment);
   const qc::SeamNetwork net = run_seam_stage(a, s);
   const qc::SeamGraph& graph = net.graph;
-  write_seam_files(a, s, graph);
+  OutputFiles out(a.segment.out_dir);
+  add_seam_files(out, a, s, graph);
+  out.write();
   if (!a.segment.quiet) {
     int fallbacks = 0;
     for (const qc::Seam& seam : graph.seams) fallbacks += seam.method == qc::SeamMethod::fallback;
@@ -213,10 +233,11 @@ int run_cut(CutArgs& a) {
   nlohmann::ordered_json report = qc::pieces_report(s.mesh, pieces);
   const double coverage = add_coverage(report, s.mesh, pieces);
   qc::check_deadline("coverage");
-  write_seam_files(a.seams, s, net.graph);
-  const std::filesystem::path dir(a.seams.segment.out_dir);
-  qc::write_file_atomic((dir / "pieces3d.obj").string(), qc::pieces3d_obj(s.mesh, pieces));
-  qc::write_file_atomic((dir / "report.json").string(), report.dump(1) + "\n");
+  OutputFiles out(a.seams.segment.out_dir);
+  add_seam_files(out, a.seams, s, net.graph);
+  out.add("pieces3d.obj", [&] { return qc::pieces3d_obj(s.mesh, pieces); });
+  out.add("report.json", [&] { return report.dump(1) + "\n"; });
+  out.write();
   if (!a.seams.segment.quiet) {
     std::size_t triangles = 0, not_disks = 0;
     for (const qc::Piece& p : pieces.pieces) triangles += p.mesh.F.size(), not_disks += !p.notes.empty();
@@ -351,30 +372,32 @@ int run_unfold(UnfoldArgs& a) {
 
   t1 = std::chrono::steady_clock::now();
   progress.start("write");
-  write_seam_files(a.cut.seams, s, net.graph);
-  const std::filesystem::path dir(sa.out_dir);
-  qc::write_file_atomic((dir / "pieces3d.obj").string(), qc::pieces3d_obj(s.mesh, flat.pieces));
+  OutputFiles out(sa.out_dir);
+  add_seam_files(out, a.cut.seams, s, net.graph);
+  out.add("pieces3d.obj", [&] { return qc::pieces3d_obj(s.mesh, flat.pieces); });
   std::vector<std::vector<qc::Vec2>> page_uv;
   for (const qc::PlacedPiece& p : layout.pieces) page_uv.push_back(p.uv);
-  qc::write_file_atomic((dir / "pieces.obj").string(), qc::pieces_on_pages_obj(s.mesh, flat.pieces, page_uv));
+  out.add("pieces.obj", [&] { return qc::pieces_on_pages_obj(s.mesh, flat.pieces, page_uv); });
   for (int page = 0; page < layout.pages; ++page) {
     char name[32];
     std::snprintf(name, sizeof name, "page-%02d.svg", page + 1);
-    qc::write_file_atomic((dir / name).string(), qc::page_svg(layout, page));
+    out.add(name, [&layout, page] { return qc::page_svg(layout, page); });
   }
+  const std::vector<std::string> legend = a.legend ? qc::legend_lines(layout, flat.pieces) : std::vector<std::string>{};
+  out.add("patterns.pdf", [&] { return qc::patterns_pdf(layout, legend); });
+  if (layout.pages > 0) out.add("preview.png", [&] { return qc::page_png(layout, 0, 4.0); });
+  out.add("assembled.obj", [&] { return qc::assembled_obj(s.mesh, flat.pieces, "assembled.mtl"); });
+  out.add("assembled.mtl", [&] { return qc::assembled_mtl(flat.pieces.pieces.size()); });
+  out.add("assembled.png", [&] { return qc::assembled_png(flat.pieces, 800); });
+  out.write();
   // Pages of an earlier, longer kit in the same folder would mislead: remove them.
+  const std::filesystem::path dir(sa.out_dir);
   for (int page = layout.pages + 1;; ++page) {
     char name[32];
     std::snprintf(name, sizeof name, "page-%02d.svg", page);
     std::error_code ec;
     if (!std::filesystem::remove(dir / name, ec)) break;
   }
-  const std::vector<std::string> legend = a.legend ? qc::legend_lines(layout, flat.pieces) : std::vector<std::string>{};
-  qc::write_file_atomic((dir / "patterns.pdf").string(), qc::patterns_pdf(layout, legend));
-  if (layout.pages > 0) qc::write_file_atomic((dir / "preview.png").string(), qc::page_png(layout, 0, 4.0));
-  qc::write_file_atomic((dir / "assembled.obj").string(), qc::assembled_obj(s.mesh, flat.pieces, "assembled.mtl"));
-  qc::write_file_atomic((dir / "assembled.mtl").string(), qc::assembled_mtl(flat.pieces.pieces.size()));
-  qc::write_file_atomic((dir / "assembled.png").string(), qc::assembled_png(flat.pieces, 800));
   timings["write"] = seconds_since(t1);
   timings["total"] = seconds_since(t0);
   report["timings_s"] = timings;

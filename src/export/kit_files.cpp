@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <queue>
@@ -240,8 +243,9 @@ std::string assembled_mtl(std::size_t pieces) {
 }
 
 std::string assembled_png(const PieceSet& ps, int size_px) {
-  // A three-quarter view from the front right and above (z up), orthographic, painted back
-  // to front, each piece in its colour shaded by a light over the viewer's shoulder.
+  // A three-quarter view from the front right and above (z up), orthographic, each piece in its
+  // colour shaded by a light over the viewer's shoulder. Hidden surfaces by a depth buffer at
+  // twice the resolution, averaged down (smooth edges, and exact where pieces interpenetrate).
   const Vec3 view = [] {
     const Vec3 v{1.0, -1.4, 0.9};
     return (1 / norm(v)) * v;
@@ -255,59 +259,79 @@ std::string assembled_png(const PieceSet& ps, int size_px) {
     const Vec3 l = view + 0.5 * up + 0.3 * right;
     return (1 / norm(l)) * l;
   }();
-  struct Face {
-    double depth;
-    std::size_t piece;
-    std::array<Vec2, 3> p;
-    double shade;
-  };
-  std::vector<Face> faces;
+  QC_CHECK(size_px > 0 && size_px <= 8192, "assembled.png: size out of range");
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const Piece& p : ps.pieces)
+    for (const Vec3& q : p.mesh.V) {
+      const double x = dot(q, right), y = -dot(q, up);
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  constexpr int kSuper = 2;
+  const int n = size_px * kSuper;
+  // Depth along `view` (nearer is larger) and the colour as 0x00RRGGBB, per sample.
+  std::vector<float> depth(static_cast<std::size_t>(n) * n, -std::numeric_limits<float>::infinity());
+  std::vector<std::uint32_t> colour(static_cast<std::size_t>(n) * n, 0xFFFFFFu);
+  auto byte = [](double v) { return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+  const double span = std::max({x1 - x0, y1 - y0, 1e-12});
+  const double scale = 0.9 * n / span;
+  const double ox = 0.5 * n - scale * 0.5 * (x0 + x1), oy = 0.5 * n - scale * 0.5 * (y0 + y1);
   for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
     const Mesh& m = ps.pieces[i].mesh;
+    const auto c = piece_colour(i);
     for (const Tri& t : m.F) {
-      Face f;
-      f.piece = i;
-      f.depth = 0;
+      std::array<Vec2, 3> p;
+      std::array<double, 3> z;
       for (int k = 0; k < 3; ++k) {
         const Vec3& q = m.V[t[k]];
-        f.p[k] = {dot(q, right), -dot(q, up)};
-        f.depth += dot(q, view);
-        x0 = std::min(x0, f.p[k][0]), x1 = std::max(x1, f.p[k][0]);
-        y0 = std::min(y0, f.p[k][1]), y1 = std::max(y1, f.p[k][1]);
+        p[k] = {ox + scale * dot(q, right), oy - scale * dot(q, up)};
+        z[k] = dot(q, view);
       }
-      const Vec3 n = cross(m.V[t[1]] - m.V[t[0]], m.V[t[2]] - m.V[t[0]]);
-      const double len = norm(n);
-      f.shade = len > 0 ? std::abs(dot(n, light)) / len : 0;
-      faces.push_back(f);
+      const double area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
+      if (!(std::abs(area) > 1e-12)) continue;  // edge-on or degenerate: covers no pixel centre
+      const Vec3 nrm = cross(m.V[t[1]] - m.V[t[0]], m.V[t[2]] - m.V[t[0]]);
+      const double len = norm(nrm);
+      const double k = 0.3 + 0.7 * (len > 0 ? std::abs(dot(nrm, light)) / len : 0);
+      const std::uint32_t rgb = byte(k * c[0]) << 16 | byte(k * c[1]) << 8 | byte(k * c[2]);
+      const int px0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][0], p[1][0], p[2][0]}))));
+      const int px1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][0], p[1][0], p[2][0]}))));
+      const int py0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][1], p[1][1], p[2][1]}))));
+      const int py1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][1], p[1][1], p[2][1]}))));
+      for (int y = py0; y <= py1; ++y)
+        for (int x = px0; x <= px1; ++x) {
+          // Barycentric weights of the pixel centre; inside when all three have area's sign.
+          const double sx = x + 0.5, sy = y + 0.5;
+          const double w0 = ((p[1][0] - sx) * (p[2][1] - sy) - (p[2][0] - sx) * (p[1][1] - sy)) / area;
+          const double w1 = ((p[2][0] - sx) * (p[0][1] - sy) - (p[0][0] - sx) * (p[2][1] - sy)) / area;
+          const double w2 = 1 - w0 - w1;
+          if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+          const float d = static_cast<float>(w0 * z[0] + w1 * z[1] + w2 * z[2]);
+          const std::size_t at = static_cast<std::size_t>(y) * n + x;
+          if (d <= depth[at]) continue;
+          depth[at] = d;
+          colour[at] = rgb;
+        }
     }
   }
-  std::stable_sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.depth < b.depth; });
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, size_px, size_px);
   check(surface, "assembled.png");
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  if (!faces.empty()) {
-    const double span = std::max({x1 - x0, y1 - y0, 1e-12});
-    const double scale = 0.9 * size_px / span;
-    cairo_translate(cr, 0.5 * size_px - scale * 0.5 * (x0 + x1), 0.5 * size_px - scale * 0.5 * (y0 + y1));
-    cairo_scale(cr, scale, scale);
-    cairo_set_line_width(cr, 0.6 / scale);  // covers the hairline gaps between triangles
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    for (const Face& f : faces) {
-      const auto c = piece_colour(f.piece);
-      const double k = 0.3 + 0.7 * f.shade;
-      cairo_move_to(cr, f.p[0][0], f.p[0][1]);
-      cairo_line_to(cr, f.p[1][0], f.p[1][1]);
-      cairo_line_to(cr, f.p[2][0], f.p[2][1]);
-      cairo_close_path(cr);
-      cairo_set_source_rgb(cr, k * c[0], k * c[1], k * c[2]);
-      cairo_fill_preserve(cr);
-      cairo_stroke(cr);
+  cairo_surface_flush(surface);
+  unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < size_px; ++y)
+    for (int x = 0; x < size_px; ++x) {
+      std::array<std::uint32_t, 3> sum{0, 0, 0};
+      for (int dy = 0; dy < kSuper; ++dy)
+        for (int dx = 0; dx < kSuper; ++dx) {
+          const std::uint32_t c = colour[static_cast<std::size_t>(y * kSuper + dy) * n + (x * kSuper + dx)];
+          sum[0] += c >> 16 & 0xFF, sum[1] += c >> 8 & 0xFF, sum[2] += c & 0xFF;
+        }
+      constexpr std::uint32_t kSamples = kSuper * kSuper;
+      // RGB24: one native-endian 32-bit word per pixel, 0x00RRGGBB.
+      const std::uint32_t word = (sum[0] + kSamples / 2) / kSamples << 16 | (sum[1] + kSamples / 2) / kSamples << 8 |
+                                 (sum[2] + kSamples / 2) / kSamples;
+      std::memcpy(data + static_cast<std::size_t>(y) * stride + 4 * static_cast<std::size_t>(x), &word, 4);
     }
-  }
-  cairo_destroy(cr);
+  cairo_surface_mark_dirty(surface);
   std::string out;
   cairo_surface_write_to_png_stream(surface, append_to_string, &out);
   check(surface, "assembled.png");

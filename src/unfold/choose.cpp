@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include <tbb/parallel_invoke.h>
+
 #include "core/errors.h"
 #include "unfold/lscm.h"
 
@@ -14,11 +16,10 @@ struct Run {
   std::vector<std::vector<Vec2>> maps;  ///< one per candidate (empty when it failed)
 };
 
+/// One method's map, measured; a solver failure is recorded, not thrown.
 template <typename Method>
-void attempt(Run& run, const Mesh& mesh, UnfoldMethod m, Method&& method) {
-  UnfoldCandidate c;
+void attempt(UnfoldCandidate& c, std::vector<Vec2>& uv, const Mesh& mesh, UnfoldMethod m, Method&& method) {
   c.method = m;
-  std::vector<Vec2> uv;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     uv = method();
@@ -30,16 +31,18 @@ void attempt(Run& run, const Mesh& mesh, UnfoldMethod m, Method&& method) {
     c.error = e.what();
     uv.clear();
   }
-  run.candidates.push_back(std::move(c));
-  run.maps.push_back(std::move(uv));
 }
 
-/// The three conformal maps, measured.
+/// The three conformal maps, measured. They are independent: computed side by side, listed in
+/// a fixed order, so the choice does not depend on the thread count.
 Run conformal_candidates(const Mesh& mesh, const UnfoldOptions& o) {
   Run run;
-  attempt(run, mesh, UnfoldMethod::lscm, [&] { return lscm(mesh); });
-  attempt(run, mesh, UnfoldMethod::abf, [&] { return abf_plus_plus(mesh, o.abf); });
-  attempt(run, mesh, UnfoldMethod::bff, [&] { return bff(mesh, o.bff); });
+  run.candidates.resize(3);
+  run.maps.resize(3);
+  tbb::parallel_invoke(
+      [&] { attempt(run.candidates[0], run.maps[0], mesh, UnfoldMethod::lscm, [&] { return lscm(mesh); }); },
+      [&] { attempt(run.candidates[1], run.maps[1], mesh, UnfoldMethod::abf, [&] { return abf_plus_plus(mesh, o.abf); }); },
+      [&] { attempt(run.candidates[2], run.maps[2], mesh, UnfoldMethod::bff, [&] { return bff(mesh, o.bff); }); });
   return run;
 }
 
@@ -54,8 +57,10 @@ Run conformal_candidates(const Mesh& mesh, const UnfoldOptions& o) {
 void add_arap(Run& run, const Mesh& mesh, const UnfoldOptions& o) {
   const int start = pick_unfolding(run.candidates, o.boundary_tie);
   if (start < 0) all_failed(run);
-  const std::vector<Vec2>& initial = run.maps[start];
-  attempt(run, mesh, UnfoldMethod::arap, [&] { return arap(mesh, initial, o.arap); });
+  const std::vector<Vec2> initial = run.maps[start];
+  run.candidates.emplace_back();
+  run.maps.emplace_back();
+  attempt(run.candidates.back(), run.maps.back(), mesh, UnfoldMethod::arap, [&] { return arap(mesh, initial, o.arap); });
 }
 
 }  // namespace
