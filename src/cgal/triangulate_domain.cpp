@@ -20,6 +20,10 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 struct VertexInfo {
   int id = -1;
+  /// The vertex's lifted point, computed once: refinement tests each triangle, and so each
+  /// vertex, many times, and a lift may be a Newton projection onto a quadric.
+  bool has_lift = false;
+  Vec3 lift{0, 0, 0};
 };
 using Vinfo = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, K>;
 using Vb = CGAL::Delaunay_mesh_vertex_base_2<K, Vinfo>;
@@ -28,7 +32,11 @@ using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 using Point = K::Point_2;
 
-Vec3 lifted(const std::function<Vec3(const Vec2&)>& lift, const Point& p) { return lift({p.x(), p.y()}); }
+const Vec3& lifted(const std::function<Vec3(const Vec2&)>& lift, CDT::Vertex_handle v) {
+  VertexInfo& info = v->info();
+  if (!info.has_lift) info.lift = lift({v->point().x(), v->point().y()}), info.has_lift = true;
+  return info.lift;
+}
 
 /// Delaunay_mesh_size_criteria_2 with the size measured between lifted points.
 class LiftedCriteria : public CGAL::Delaunay_mesh_size_criteria_2<CDT> {
@@ -52,7 +60,7 @@ class LiftedCriteria : public CGAL::Delaunay_mesh_size_criteria_2<CDT> {
       const Point& pc = fh->vertex(2)->point();
       q.second = 0;
       if (sq_bound_ > 0) {
-        const Vec3 a = lifted(*lift_, pa), b = lifted(*lift_, pb), c = lifted(*lift_, pc);
+        const Vec3 &a = lifted(*lift_, fh->vertex(0)), &b = lifted(*lift_, fh->vertex(1)), &c = lifted(*lift_, fh->vertex(2));
         auto d2 = [](const Vec3& x, const Vec3& y) { const Vec3 e = x - y; return dot(e, e); };
         const double longest = std::max({d2(a, b), d2(b, c), d2(c, a)});
         q.second = longest / sq_bound_;
