@@ -211,7 +211,27 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
       fp.splits = w.splits;
       bool ok = false;
       try {
-        if (opt.method == UnfoldMethod::best) {
+        bool decided = false;
+        if (opt.method == UnfoldMethod::best && std::isfinite(opt.max_width + opt.max_height)) {
+          // A piece whose exact-boundary map is one-to-one and keeps its lengths but is larger
+          // than the page is cut for size on that map alone: the other three maps of the same
+          // piece are about as large, and would only be measured to be split.
+          try {
+            std::vector<Vec2> uv = bff(w.piece.mesh, opt.unfold.bff);
+            const UnfoldQuality q = measure_unfolding(w.piece.mesh, uv);
+            RotatedBox box;
+            if (q.valid() && q.boundary_error <= opt.max_boundary_error &&
+                !fitting_box(uv, opt.max_width, opt.max_height, box)) {
+              fp.uv = std::move(uv), fp.method = UnfoldMethod::bff, fp.quality = q;
+              decided = true;
+            }
+          } catch (const SolverError&) {
+            // The full choice below tries every method.
+          }
+        }
+        if (decided) {
+          // fp holds the map.
+        } else if (opt.method == UnfoldMethod::best) {
           const UnfoldChoice c = choose_unfolding(w.piece.mesh, opt.unfold);
           fp.uv = c.uv, fp.method = c.method, fp.quality = c.quality;
         } else {
