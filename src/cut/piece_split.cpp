@@ -1,5 +1,6 @@
 #include "cut/piece_split.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -67,27 +68,43 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
 
 std::vector<std::vector<PieceEdge>> labelled_boundary(const std::vector<Tri>& F,
                                                       const std::function<PieceEdge(int, int)>& label) {
-  std::set<std::pair<int, int>> directed;
+  // Directed edges, sorted and unique; a boundary edge is one whose reverse is not there.
+  std::vector<std::pair<int, int>> directed;
+  directed.reserve(3 * F.size());
+  int max_vertex = -1;
   for (const Tri& t : F)
-    for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
-  std::multimap<int, PieceEdge> outgoing;
+    for (int k = 0; k < 3; ++k) directed.push_back({t[k], t[(k + 1) % 3]}), max_vertex = std::max(max_vertex, t[k]);
+  std::sort(directed.begin(), directed.end());
+  directed.erase(std::unique(directed.begin(), directed.end()), directed.end());
+  std::vector<PieceEdge> outgoing;  // boundary edges by (from, to)
   for (const auto& [a, b] : directed) {
-    if (directed.count({b, a})) continue;
+    if (std::binary_search(directed.begin(), directed.end(), std::make_pair(b, a))) continue;
     PieceEdge e = label(a, b);
     e.from = a, e.to = b;
-    outgoing.insert({a, e});
+    outgoing.push_back(e);
   }
+  // Per vertex, the first of its outgoing boundary edges not yet used: the loops take a
+  // vertex's edges in (from, to) order, so a cursor per vertex finds the next one.
+  std::vector<std::size_t> next(static_cast<std::size_t>(max_vertex + 1), outgoing.size());
+  for (std::size_t i = outgoing.size(); i-- > 0;) next[outgoing[i].from] = i;
+  std::vector<char> used(outgoing.size(), 0);
+  auto take = [&](int v) -> std::size_t {
+    std::size_t& i = next[v];
+    while (i < outgoing.size() && outgoing[i].from == v && used[i]) ++i;
+    return i < outgoing.size() && outgoing[i].from == v ? i : outgoing.size();
+  };
   std::vector<std::vector<PieceEdge>> loops;
-  while (!outgoing.empty()) {
+  for (std::size_t first = 0; first < outgoing.size(); ++first) {
+    if (used[first]) continue;
     std::vector<PieceEdge> loop;
-    auto it = outgoing.begin();
-    const int start = it->first;
-    while (it != outgoing.end()) {
-      const PieceEdge e = it->second;
-      outgoing.erase(it);
+    const int start = outgoing[first].from;
+    std::size_t i = first;
+    while (i < outgoing.size()) {
+      used[i] = 1;
+      const PieceEdge e = outgoing[i];
       loop.push_back(e);
       if (e.to == start) break;
-      it = outgoing.find(e.to);
+      i = take(e.to);
     }
     loops.push_back(std::move(loop));
   }

@@ -218,11 +218,14 @@ Vec3 project_to_quadric_newton(const Quadric& f, const Vec3& p, const Vec3& star
     gx = grad(x);
     J.block<3, 1>(0, 3) = gx;
     J.block<1, 3>(3, 0) = gx.transpose();
-    const Eigen::Vector4d step = J.colPivHouseholderQr().solve(-r);
+    // The KKT matrix is symmetric and, away from degenerate points, well conditioned; a singular
+    // one gives a non-finite step, and the loop stops.
+    const Eigen::Vector4d step = J.partialPivLu().solve(-r);
     if (!step.allFinite()) break;
     double t = 1;
     bool improved = false;
-    for (int k = 0; k < 30; ++k, t *= 0.5) {
+    // Halved at most 10 times: a step that needs a shorter one is at rounding level.
+    for (int k = 0; k < 10; ++k, t *= 0.5) {
       const Eigen::Vector3d xn = x + t * step.head<3>();
       const double ln = lambda + t * step(3);
       const Eigen::Vector4d rn = residual(xn, ln);
