@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <string>
 
@@ -60,7 +61,7 @@ struct StretchSum {
     try {
       const qc::UnfoldQuality q = qc::measure_unfolding(m, uv);
       weighted += q.mean_stretch * a3, area += a3, max = std::max(max, q.max_stretch), flipped += q.flipped;
-    } catch (const qc::Error&) {
+    } catch (const std::exception&) {
       ++failed;
     }
   }
@@ -124,19 +125,23 @@ int main(int argc, char** argv) {
     int arap_ok = 0;
     for (std::size_t i = 0; i < disk_patches.size(); ++i) {
       lscm_stretch.add(disk_patches[i], lscm_runs[i].uv, lscm_runs[i].ok);
-      const qc::bench::ParamRun a = qc::bench::cgal_arap(disk_patches[i]);
-      arap_s += a.seconds;
-      arap_ok += a.ok;
-      arap_stretch.add(disk_patches[i], a.uv, a.ok);
+      try {
+        const qc::bench::ParamRun a = qc::bench::cgal_arap(disk_patches[i]);
+        arap_s += a.seconds;
+        arap_ok += a.ok;
+        arap_stretch.add(disk_patches[i], a.uv, a.ok);
+      } catch (const std::exception&) {
+        ++arap_stretch.failed;  // CGAL's ARAP threw (a degenerate patch)
+      }
     }
     std::printf("{\"faces\": %zu, \"load_s\": %.3f, \"vsa_s\": %.3f, \"proxies\": %d, \"patches\": %d, \"disks\": %d, "
                 "\"lscm_ok\": %d, \"lscm_s\": %.3f, \"patches_s\": %.3f, \"total_s\": %.3f, "
                 "\"lscm_mean_stretch\": %.4g, \"lscm_max_stretch\": %.4g, \"lscm_flipped\": %d, "
                 "\"arap_ok\": %d, \"arap_s\": %.3f, \"arap_mean_stretch\": %.4g, \"arap_max_stretch\": %.4g, "
-                "\"arap_flipped\": %d}\n",
+                "\"arap_flipped\": %d, \"lscm_unmeasured\": %d, \"arap_unmeasured\": %d}\n",
                 lm.mesh.F.size(), load, vsa_s, vsa.proxies, patches, disks, unfolded, lscm_s, patches_s, total_s,
                 lscm_stretch.mean(), lscm_stretch.max, lscm_stretch.flipped, arap_ok, arap_s, arap_stretch.mean(),
-                arap_stretch.max, arap_stretch.flipped);
+                arap_stretch.max, arap_stretch.flipped, lscm_stretch.failed, arap_stretch.failed);
     return 0;
   } catch (const qc::Error& e) {
     std::fprintf(stderr, "qc_cgal_baseline: %s\n", e.what());
