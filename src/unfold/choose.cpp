@@ -33,19 +33,6 @@ void attempt(UnfoldCandidate& c, std::vector<Vec2>& uv, const Mesh& mesh, Unfold
   }
 }
 
-/// The three conformal maps, measured. They are independent: computed side by side, listed in
-/// a fixed order, so the choice does not depend on the thread count.
-Run conformal_candidates(const Mesh& mesh, const UnfoldOptions& o) {
-  Run run;
-  run.candidates.resize(3);
-  run.maps.resize(3);
-  tbb::parallel_invoke(
-      [&] { attempt(run.candidates[0], run.maps[0], mesh, UnfoldMethod::lscm, [&] { return lscm(mesh); }); },
-      [&] { attempt(run.candidates[1], run.maps[1], mesh, UnfoldMethod::abf, [&] { return abf_plus_plus(mesh, o.abf); }); },
-      [&] { attempt(run.candidates[2], run.maps[2], mesh, UnfoldMethod::bff, [&] { return bff(mesh, o.bff); }); });
-  return run;
-}
-
 [[noreturn]] void all_failed(const Run& run) {
   std::string why = "unfold: every method failed:";
   for (const UnfoldCandidate& c : run.candidates)
@@ -53,14 +40,37 @@ Run conformal_candidates(const Mesh& mesh, const UnfoldOptions& o) {
   throw SolverError(why);
 }
 
-/// Adds the ARAP candidate started from the best conformal one.
-void add_arap(Run& run, const Mesh& mesh, const UnfoldOptions& o) {
-  const int start = pick_unfolding(run.candidates, o.boundary_tie);
-  if (start < 0) all_failed(run);
-  const std::vector<Vec2> initial = run.maps[start];
-  run.candidates.emplace_back();
-  run.maps.emplace_back();
-  attempt(run.candidates.back(), run.maps.back(), mesh, UnfoldMethod::arap, [&] { return arap(mesh, initial, o.arap); });
+/// The four candidates, measured, in the order lscm, abf, bff, arap. ARAP starts from the
+/// better of LSCM and BFF by the choice rule (from ABF++ only if both failed), so it can run
+/// beside ABF++, the slowest of the three conformal maps: ABF++ on one side, LSCM and BFF
+/// then ARAP on the other. The list and the maps do not depend on which finishes first.
+Run all_candidates(const Mesh& mesh, const UnfoldOptions& o) {
+  Run run;
+  run.candidates.resize(4);
+  run.maps.resize(4);
+  auto run_arap_from = [&](int start) {
+    const std::vector<Vec2>& initial = run.maps[start];
+    attempt(run.candidates[3], run.maps[3], mesh, UnfoldMethod::arap, [&] { return arap(mesh, initial, o.arap); });
+  };
+  bool arap_done = false;
+  tbb::parallel_invoke(
+      [&] { attempt(run.candidates[1], run.maps[1], mesh, UnfoldMethod::abf, [&] { return abf_plus_plus(mesh, o.abf); }); },
+      [&] {
+        tbb::parallel_invoke(
+            [&] { attempt(run.candidates[0], run.maps[0], mesh, UnfoldMethod::lscm, [&] { return lscm(mesh); }); },
+            [&] { attempt(run.candidates[2], run.maps[2], mesh, UnfoldMethod::bff, [&] { return bff(mesh, o.bff); }); });
+        const int start = pick_unfolding({run.candidates[0], run.candidates[2]}, o.boundary_tie);
+        if (start >= 0) run_arap_from(start == 0 ? 0 : 2), arap_done = true;
+      });
+  if (!arap_done) {
+    if (!run.candidates[1].ok) {
+      run.candidates.pop_back();
+      run.maps.pop_back();
+      all_failed(run);
+    }
+    run_arap_from(1);
+  }
+  return run;
 }
 
 }  // namespace
@@ -87,8 +97,7 @@ int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double bounda
 }
 
 UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options) {
-  Run run = conformal_candidates(mesh, options);
-  add_arap(run, mesh, options);
+  Run run = all_candidates(mesh, options);
   const int best = pick_unfolding(run.candidates, options.boundary_tie);
   if (best < 0) all_failed(run);
   UnfoldChoice choice;
@@ -105,10 +114,9 @@ std::vector<Vec2> unfold(const Mesh& mesh, UnfoldMethod method, const UnfoldOpti
     case UnfoldMethod::abf: return abf_plus_plus(mesh, options.abf);
     case UnfoldMethod::bff: return bff(mesh, options.bff);
     case UnfoldMethod::arap: {
-      Run run = conformal_candidates(mesh, options);
-      add_arap(run, mesh, options);
-      if (!run.candidates.back().ok) throw SolverError(run.candidates.back().error);
-      return std::move(run.maps.back());
+      Run run = all_candidates(mesh, options);
+      if (!run.candidates[3].ok) throw SolverError(run.candidates[3].error);
+      return std::move(run.maps[3]);
     }
     case UnfoldMethod::best: return choose_unfolding(mesh, options).uv;
   }

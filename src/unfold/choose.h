@@ -39,7 +39,8 @@ struct UnfoldChoice {
   UnfoldMethod method = UnfoldMethod::lscm;  ///< the winner (never `best`)
   std::vector<Vec2> uv;                      ///< its #V 2D positions, the mesh's length unit
   UnfoldQuality quality;                     ///< its measures
-  /// lscm, abf, bff, arap in that order; arap starts from the best of the first three.
+  /// lscm, abf, bff, arap in that order; arap starts from the better of lscm and bff (from abf
+  /// only if both failed).
   std::vector<UnfoldCandidate> candidates;
 };
 
@@ -50,14 +51,14 @@ struct UnfoldChoice {
 /// \return index into `candidates`, or -1 if none is ok
 int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double boundary_tie);
 
-/// Runs LSCM, ABF++ and BFF, measures each, runs ARAP from the best of those three by
-/// `pick_unfolding`, measures it, and returns the best of all four.
+/// Runs LSCM, ABF++ and BFF, measures each, runs ARAP from the better of LSCM and BFF by
+/// `pick_unfolding` (from ABF++ if both failed), measures it, and returns the best of all four.
+/// ABF++ runs beside LSCM, BFF and ARAP; the result does not depend on the thread count.
 /// \param mesh a topological disk: #V positions, #F counter-clockwise triangles, any length unit
 /// \throws SolverError if the mesh is not a disk or every method failed
 UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options = {});
 
-/// One method by name; `best` is choose_unfolding, `arap` starts from the best conformal map
-/// (LSCM, ABF++, BFF by the rule above).
+/// One method by name; `best` is choose_unfolding, `arap` starts as in choose_unfolding.
 /// \return #V 2D positions in the mesh's length unit
 std::vector<Vec2> unfold(const Mesh& mesh, UnfoldMethod method, const UnfoldOptions& options = {});
 
