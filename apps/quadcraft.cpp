@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <cmath>
 #include <cstdio>
@@ -133,9 +134,15 @@ class OutputFiles {
  public:
   explicit OutputFiles(std::string dir) : dir_(std::move(dir)) {}
   void add(std::string name, std::function<std::string()> make) { files_.push_back({std::move(name), std::move(make)}); }
-  void write() const {
+  /// \param alongside more work run beside the making of the contents, before anything is
+  /// written (so it may still fail or run out of time and leave no file)
+  void write(const std::function<void()>& alongside = {}) const {
     std::vector<std::string> contents(files_.size());
-    tbb::parallel_for(std::size_t(0), files_.size(), [&](std::size_t i) { contents[i] = files_[i].second(); });
+    tbb::parallel_invoke(
+        [&] { tbb::parallel_for(std::size_t(0), files_.size(), [&](std::size_t i) { contents[i] = files_[i].second(); }); },
+        [&] {
+          if (alongside) alongside();
+        });
     qc::make_output_dir(dir_);
     for (std::size_t i = 0; i < files_.size(); ++i)
       qc::write_file_atomic((std::filesystem::path(dir_) / files_[i].first).string(), contents[i]);
@@ -364,11 +371,6 @@ int run_unfold(UnfoldArgs& a) {
   report["size_mm"] = a.size_mm;
   report["unfold_method"] = a.method;
   qc::add_layout_report(report, layout);
-  t1 = std::chrono::steady_clock::now();
-  qc::check_deadline("coverage");
-  add_coverage(report, s.mesh, flat.pieces);
-  timings["coverage"] = seconds_since(t1);
-  qc::check_deadline("coverage");
 
   t1 = std::chrono::steady_clock::now();
   progress.start("write");
@@ -389,7 +391,16 @@ int run_unfold(UnfoldArgs& a) {
   out.add("assembled.obj", [&] { return qc::assembled_obj(s.mesh, flat.pieces, "assembled.mtl"); });
   out.add("assembled.mtl", [&] { return qc::assembled_mtl(flat.pieces.pieces.size()); });
   out.add("assembled.png", [&] { return qc::assembled_png(flat.pieces, 800); });
-  out.write();
+  // The coverage check (report.json only) runs beside the making of the files.
+  double coverage_s = 0;
+  out.write([&] {
+    const auto tc = std::chrono::steady_clock::now();
+    qc::check_deadline("coverage");
+    add_coverage(report, s.mesh, flat.pieces);
+    coverage_s = seconds_since(tc);
+    qc::check_deadline("coverage");
+  });
+  timings["coverage"] = coverage_s;
   // Pages of an earlier, longer kit in the same folder would mislead: remove them.
   const std::filesystem::path dir(sa.out_dir);
   for (int page = layout.pages + 1;; ++page) {

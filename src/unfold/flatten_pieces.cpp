@@ -212,16 +212,21 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
       bool ok = false;
       try {
         bool decided = false;
-        if (opt.method == UnfoldMethod::best && std::isfinite(opt.max_width + opt.max_height)) {
-          // A piece whose exact-boundary map is one-to-one and keeps its lengths but is larger
-          // than the page is cut for size on that map alone: the other three maps of the same
-          // piece are about as large, and would only be measured to be split.
+        if (opt.method == UnfoldMethod::best) {
+          // The exact-boundary map (BFF) first. A piece whose BFF map is one-to-one and keeps
+          // its lengths but is larger than the page, or stretches more than allowed while the
+          // budget still has room for a dart, is cut on that map alone: the choice rule puts
+          // the exact boundary first, so the other three maps would only be measured to be
+          // split (none of them keeps the boundary to within boundary_tie on a curved piece).
           try {
             std::vector<Vec2> uv = bff(w.piece.mesh, opt.unfold.bff);
             const UnfoldQuality q = measure_unfolding(w.piece.mesh, uv);
             RotatedBox box;
-            if (q.valid() && q.boundary_error <= opt.max_boundary_error &&
-                !fitting_box(uv, opt.max_width, opt.max_height, box)) {
+            const bool too_large = std::isfinite(opt.max_width + opt.max_height) &&
+                                   !fitting_box(uv, opt.max_width, opt.max_height, box);
+            const bool too_stretched = q.mean_stretch > opt.max_mean_stretch && splits_done < budget / 2;
+            if (q.valid() && q.boundary_error <= opt.max_boundary_error && splits_done < budget &&
+                (too_large || too_stretched)) {
               fp.uv = std::move(uv), fp.method = UnfoldMethod::bff, fp.quality = q;
               decided = true;
             }
