@@ -217,12 +217,7 @@ struct CutArgs {
 /// distance sampled every 0.004 of the diagonal (searched up to 0.2 of it). Returns it relative
 /// to the diagonal.
 double add_coverage(nlohmann::ordered_json& report, const qc::LoadedMesh& mesh, const qc::PieceSet& pieces) {
-  qc::Mesh all;
-  for (const qc::Piece& p : pieces.pieces) {
-    const int base = static_cast<int>(all.V.size());
-    all.V.insert(all.V.end(), p.mesh.V.begin(), p.mesh.V.end());
-    for (const qc::Tri& t : p.mesh.F) all.F.push_back({t[0] + base, t[1] + base, t[2] + base});
-  }
+  const qc::Mesh all = qc::merged_pieces(pieces.pieces);
   const double to_input = qc::sampled_hausdorff(all, mesh.mesh, 0.004, 0.2);
   const double to_pieces = qc::sampled_hausdorff(mesh.mesh, all, 0.004, 0.2);
   const double h = std::max(to_input, to_pieces);

@@ -236,13 +236,8 @@ TEST(Cut, SharedCsgModelsAreCoveredWithin1PercentOfTheDiagonal) {
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no shared mesh folder";
   for (const char* name : {"capsule.stl", "capsule_csg.stl", "ellipsoid.stl", "snowman.stl", "tower.stl", "pawn.stl"}) {
     const CutRun r = run_file((dir / name).string());
-    Mesh all;
-    for (const Piece& p : r.pieces.pieces) {
-      const int base = static_cast<int>(all.V.size());
-      all.V.insert(all.V.end(), p.mesh.V.begin(), p.mesh.V.end());
-      for (const Tri& t : p.mesh.F) all.F.push_back({t[0] + base, t[1] + base, t[2] + base});
-      expect_disk(p, name);
-    }
+    const Mesh all = merged_pieces(r.pieces.pieces);
+    for (const Piece& p : r.pieces.pieces) expect_disk(p, name);
     expect_matching_seams(r, name);
     const double h = std::max(sampled_hausdorff(all, r.mesh, 0.004, 0.1), sampled_hausdorff(r.mesh, all, 0.004, 0.1));
     EXPECT_LE(h, 0.01) << name;  // the mesh is normalised: diagonal 1
@@ -253,12 +248,9 @@ TEST(Cut, TorusOuterBandIsCutInItsOwnChartAndCoversTheTorus) {
   // About 50 000 faces: the outer half becomes an oblate ellipsoid band, whose chart past the
   // pole folds back onto the band; that fold must not be taken for part of the region.
   const CutRun r = run_pipeline(test::torus(1.0, 0.35, 274, 91));
-  Mesh all;
+  const Mesh all = merged_pieces(r.pieces.pieces);
   bool band = false;
   for (const Piece& p : r.pieces.pieces) {
-    const int base = static_cast<int>(all.V.size());
-    all.V.insert(all.V.end(), p.mesh.V.begin(), p.mesh.V.end());
-    for (const Tri& t : p.mesh.F) all.F.push_back({t[0] + base, t[1] + base, t[2] + base});
     expect_disk(p, "torus");
     band |= p.surface.type == QuadricType::ellipsoid;
   }

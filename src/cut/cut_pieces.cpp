@@ -1058,6 +1058,16 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
 
 }  // namespace
 
+Mesh merged_pieces(const std::vector<Piece>& pieces) {
+  Mesh all;
+  for (const Piece& p : pieces) {
+    const int base = static_cast<int>(all.V.size());
+    all.V.insert(all.V.end(), p.mesh.V.begin(), p.mesh.V.end());
+    for (const Tri& t : p.mesh.F) all.F.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  return all;
+}
+
 PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
                     const CutOptions& options) {
   QC_CHECK(network.surfaces.size() == segmentation.regions.size(), "one surface per region");
@@ -1102,12 +1112,7 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     // 4000 on big regions) have a piece triangle within the filter's distance. A chart can keep
     // the area and still miss part of the region, laying chords across it instead.
     auto covers_region = [&](const PieceSet& ps, const Region& reg) {
-      Mesh all;
-      for (const Piece& p : ps.pieces) {
-        const int base = static_cast<int>(all.V.size());
-        all.V.insert(all.V.end(), p.mesh.V.begin(), p.mesh.V.end());
-        for (const Tri& t : p.mesh.F) all.F.push_back({t[0] + base, t[1] + base, t[2] + base});
-      }
+      const Mesh all = merged_pieces(ps.pieces);
       if (all.F.empty() || reg.faces.empty()) return false;
       const TriangleGrid pieces_grid(all, std::max(2 * options.edge_length, 1e-6));
       const double near = std::max({0.03, 4 * reg.max_face_error, 3 * options.edge_length});

@@ -102,4 +102,8 @@ struct PieceSet {
 PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
                     const CutOptions& options = {});
 
+/// Every piece's triangles in one mesh (pieces in order, each one's vertices after the last's;
+/// nothing welded): for distances between the pieces and the input.
+Mesh merged_pieces(const std::vector<Piece>& pieces);
+
 }  // namespace qc

@@ -44,7 +44,8 @@ void attempt(UnfoldCandidate& c, std::vector<Vec2>& uv, const Mesh& mesh, Unfold
 /// better of LSCM and BFF by the choice rule (from ABF++ only if both failed), so it can run
 /// beside ABF++, the slowest of the three conformal maps: ABF++ on one side, LSCM and BFF
 /// then ARAP on the other. The list and the maps do not depend on which finishes first.
-Run all_candidates(const Mesh& mesh, const UnfoldOptions& o) {
+Run all_candidates(const Mesh& mesh, const UnfoldOptions& o,
+                   const std::pair<std::vector<Vec2>, UnfoldQuality>* known_bff = nullptr) {
   Run run;
   run.candidates.resize(4);
   run.maps.resize(4);
@@ -58,7 +59,16 @@ Run all_candidates(const Mesh& mesh, const UnfoldOptions& o) {
       [&] {
         tbb::parallel_invoke(
             [&] { attempt(run.candidates[0], run.maps[0], mesh, UnfoldMethod::lscm, [&] { return lscm(mesh); }); },
-            [&] { attempt(run.candidates[2], run.maps[2], mesh, UnfoldMethod::bff, [&] { return bff(mesh, o.bff); }); });
+            [&] {
+              if (known_bff) {
+                run.candidates[2].method = UnfoldMethod::bff;
+                run.candidates[2].ok = true;
+                run.candidates[2].quality = known_bff->second;
+                run.maps[2] = known_bff->first;
+              } else {
+                attempt(run.candidates[2], run.maps[2], mesh, UnfoldMethod::bff, [&] { return bff(mesh, o.bff); });
+              }
+            });
         const int start = pick_unfolding({run.candidates[0], run.candidates[2]}, o.boundary_tie);
         if (start >= 0) run_arap_from(start == 0 ? 0 : 2), arap_done = true;
       });
@@ -96,8 +106,9 @@ int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double bounda
   return best;
 }
 
-UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options) {
-  Run run = all_candidates(mesh, options);
+UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options,
+                              const std::pair<std::vector<Vec2>, UnfoldQuality>* known_bff) {
+  Run run = all_candidates(mesh, options, known_bff);
   const int best = pick_unfolding(run.candidates, options.boundary_tie);
   if (best < 0) all_failed(run);
   UnfoldChoice choice;

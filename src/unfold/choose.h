@@ -3,6 +3,7 @@
 /// Every unfolding method on one piece, and the rule that picks one (`--unfold best`).
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/types.h"
@@ -56,7 +57,10 @@ int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double bounda
 /// ABF++ runs beside LSCM, BFF and ARAP; the result does not depend on the thread count.
 /// \param mesh a topological disk: #V positions, #F counter-clockwise triangles, any length unit
 /// \throws SolverError if the mesh is not a disk or every method failed
-UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options = {});
+/// \param known_bff a BFF map of this mesh made beforehand with options.bff, with its measures:
+///        taken as the bff candidate instead of making it again (nullptr: made here)
+UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options = {},
+                              const std::pair<std::vector<Vec2>, UnfoldQuality>* known_bff = nullptr);
 
 /// One method by name; `best` is choose_unfolding, `arap` starts as in choose_unfolding.
 /// \return #V 2D positions in the mesh's length unit

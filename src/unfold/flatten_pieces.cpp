@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <queue>
 #include <set>
 
@@ -212,6 +213,7 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
       bool ok = false;
       try {
         bool decided = false;
+        std::optional<std::pair<std::vector<Vec2>, UnfoldQuality>> exact;  // BFF's map, when made
         if (opt.method == UnfoldMethod::best) {
           // The exact-boundary map (BFF) first. A piece whose BFF map is one-to-one and keeps
           // its lengths but is larger than the page, or stretches more than allowed while the
@@ -229,6 +231,8 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
                 (too_large || too_stretched)) {
               fp.uv = std::move(uv), fp.method = UnfoldMethod::bff, fp.quality = q;
               decided = true;
+            } else {
+              exact.emplace(std::move(uv), q);
             }
           } catch (const SolverError&) {
             // The full choice below tries every method.
@@ -237,7 +241,7 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
         if (decided) {
           // fp holds the map.
         } else if (opt.method == UnfoldMethod::best) {
-          const UnfoldChoice c = choose_unfolding(w.piece.mesh, opt.unfold);
+          const UnfoldChoice c = choose_unfolding(w.piece.mesh, opt.unfold, exact ? &*exact : nullptr);
           fp.uv = c.uv, fp.method = c.method, fp.quality = c.quality;
         } else {
           fp.uv = unfold(w.piece.mesh, opt.method, opt.unfold);
