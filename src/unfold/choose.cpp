@@ -20,6 +20,7 @@ struct Run {
 template <typename Method>
 void attempt(UnfoldCandidate& c, std::vector<Vec2>& uv, const Mesh& mesh, UnfoldMethod m, Method&& method) {
   c.method = m;
+  c.error.clear();
   const auto t0 = std::chrono::steady_clock::now();
   try {
     uv = method();
@@ -44,8 +45,9 @@ void attempt(UnfoldCandidate& c, std::vector<Vec2>& uv, const Mesh& mesh, Unfold
 /// better of LSCM and BFF by the choice rule (from ABF++ only if both failed), so it can run
 /// beside ABF++, the slowest of the three conformal maps: ABF++ on one side, LSCM and BFF
 /// then ARAP on the other. The list and the maps do not depend on which finishes first.
+/// With `with_abf` false (ARAP alone is wanted), ABF++ is made only if LSCM and BFF both fail.
 Run all_candidates(const Mesh& mesh, const UnfoldOptions& o,
-                   const std::pair<std::vector<Vec2>, UnfoldQuality>* known_bff = nullptr) {
+                   const std::pair<std::vector<Vec2>, UnfoldQuality>* known_bff = nullptr, bool with_abf = true) {
   Run run;
   run.candidates.resize(4);
   run.maps.resize(4);
@@ -54,8 +56,15 @@ Run all_candidates(const Mesh& mesh, const UnfoldOptions& o,
     attempt(run.candidates[3], run.maps[3], mesh, UnfoldMethod::arap, [&] { return arap(mesh, initial, o.arap); });
   };
   bool arap_done = false;
+  auto make_abf = [&] {
+    attempt(run.candidates[1], run.maps[1], mesh, UnfoldMethod::abf, [&] { return abf_plus_plus(mesh, o.abf); });
+  };
+  run.candidates[1].method = UnfoldMethod::abf;
+  run.candidates[1].error = "not made (ARAP alone was asked for)";
   tbb::parallel_invoke(
-      [&] { attempt(run.candidates[1], run.maps[1], mesh, UnfoldMethod::abf, [&] { return abf_plus_plus(mesh, o.abf); }); },
+      [&] {
+        if (with_abf) make_abf();
+      },
       [&] {
         tbb::parallel_invoke(
             [&] { attempt(run.candidates[0], run.maps[0], mesh, UnfoldMethod::lscm, [&] { return lscm(mesh); }); },
@@ -73,6 +82,7 @@ Run all_candidates(const Mesh& mesh, const UnfoldOptions& o,
         if (start >= 0) run_arap_from(start == 0 ? 0 : 2), arap_done = true;
       });
   if (!arap_done) {
+    if (!with_abf) make_abf();
     if (!run.candidates[1].ok) {
       run.candidates.pop_back();
       run.maps.pop_back();
@@ -125,7 +135,7 @@ std::vector<Vec2> unfold(const Mesh& mesh, UnfoldMethod method, const UnfoldOpti
     case UnfoldMethod::abf: return abf_plus_plus(mesh, options.abf);
     case UnfoldMethod::bff: return bff(mesh, options.bff);
     case UnfoldMethod::arap: {
-      Run run = all_candidates(mesh, options);
+      Run run = all_candidates(mesh, options, nullptr, false);
       if (!run.candidates[3].ok) throw SolverError(run.candidates[3].error);
       return std::move(run.maps[3]);
     }

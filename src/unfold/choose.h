@@ -62,7 +62,8 @@ int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double bounda
 UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options = {},
                               const std::pair<std::vector<Vec2>, UnfoldQuality>* known_bff = nullptr);
 
-/// One method by name; `best` is choose_unfolding, `arap` starts as in choose_unfolding.
+/// One method by name; `best` is choose_unfolding, `arap` starts as in choose_unfolding (ABF++
+/// is made only if LSCM and BFF both fail).
 /// \return #V 2D positions in the mesh's length unit
 std::vector<Vec2> unfold(const Mesh& mesh, UnfoldMethod method, const UnfoldOptions& options = {});
 
