@@ -7,10 +7,12 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <chrono>
 #include <filesystem>
+#include <algorithm>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -20,7 +22,7 @@
 #include "cgal/sdf_parts.h"
 #include "core/deadline.h"
 #include "core/errors.h"
-#include "export/atomic_file.h"
+#include "export/kit_folder.h"
 #include "evaluate/evaluate_kit.h"
 #include "export/fit_report.h"
 #include "export/kit_files.h"
@@ -37,6 +39,7 @@
 #include <nlohmann/json.hpp>
 
 #include "layout/layout.h"
+#include "option_checks.h"
 #include "mesh/mesh_distance.h"
 #include "cut/pieces.h"
 #include "unfold/flatten_pieces.h"
@@ -105,6 +108,8 @@ struct Segmented {
 
 Segmented run_segmentation(SegmentArgs& a) {
   qc::set_time_limit(a.time_limit_s);
+  qc::check_output_spares_input(a.out_dir, a.mesh);
+  if (!a.parts.empty() && a.parts != "groups") qc::check_output_spares_input(a.out_dir, a.parts);
   Segmented s;
   s.mesh = qc::read_mesh(a.mesh);
   s.facts = qc::compute_mesh_facts(s.mesh.mesh);
@@ -129,24 +134,30 @@ Segmented run_segmentation(SegmentArgs& a) {
 }
 
 /// A stage's output files: their contents are made side by side once everything has been
-/// computed, and written (each atomically) only when all of them are ready.
+/// computed, and the folder is written as one unit (qc::write_kit_folder) only when all of
+/// them are ready.
 class OutputFiles {
  public:
   explicit OutputFiles(std::string dir) : dir_(std::move(dir)) {}
   void add(std::string name, std::function<std::string()> make) { files_.push_back({std::move(name), std::move(make)}); }
+  /// Makes every file's contents.
   /// \param alongside more work run beside the making of the contents, before anything is
   /// written (so it may still fail or run out of time and leave no file)
-  void write(const std::function<void()>& alongside = {}) const {
-    std::vector<std::string> contents(files_.size());
+  std::vector<qc::OutputFile> make(const std::function<void()>& alongside = {}) const {
+    std::vector<qc::OutputFile> out(files_.size());
     tbb::parallel_invoke(
-        [&] { tbb::parallel_for(std::size_t(0), files_.size(), [&](std::size_t i) { contents[i] = files_[i].second(); }); },
+        [&] {
+          tbb::parallel_for(std::size_t(0), files_.size(), [&](std::size_t i) {
+            out[i] = {files_[i].first, files_[i].second()};
+          });
+        },
         [&] {
           if (alongside) alongside();
         });
-    qc::make_output_dir(dir_);
-    for (std::size_t i = 0; i < files_.size(); ++i)
-      qc::write_file_atomic((std::filesystem::path(dir_) / files_[i].first).string(), contents[i]);
+    return out;
   }
+  /// Makes the files and writes the folder.
+  void write() const { qc::write_kit_folder(dir_, make()); }
 
  private:
   std::string dir_;
@@ -253,17 +264,17 @@ int run_cut(CutArgs& a) {
 void add_cut_options(CLI::App* cmd, qc::CutOptions& o) {
   cmd->add_option("--gore-angle", o.gore_angle, "ellipsoids: a meridian cut every this many degrees")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 360.0));
+      ->check(qc::cli::number_in(1, 360));
   cmd->add_option("--bridge", o.bridge, "ellipsoids: share of each meridian cut left uncut so the gores stay joined")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.9));
+      ->check(qc::cli::number_in(0, 0.9));
   cmd->add_option("--min-vspacing", o.min_vspacing,
                   "hyperboloids and paraboloids: δ_vs, least spacing of level cuts (fraction of the bounding-box diagonal)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(qc::cli::number_in(0.01, 10));
   cmd->add_option("--edge-length", o.edge_length, "largest triangle edge of the pieces (fraction of the bounding-box diagonal)")
       ->capture_default_str()
-      ->check(CLI::Range(1e-4, 0.5));
+      ->check(qc::cli::number_in(1e-4, 0.5));
 }
 
 // ------------------------------------------------------------------ unfold
@@ -306,12 +317,30 @@ class StageProgress {
   int stages_, done_ = 0;
 };
 
+/// Why `--paper NAME` is refused: a size out of range, or not a paper name at all.
+std::string paper_problem(const std::string& name) {
+  const std::string head = "--paper " + qc::printable(name, 40) + ": ";
+  const std::size_t x = name.find_first_of("xX");
+  double w = 0, h = 0;
+  if (x != std::string::npos) {
+    const char* end = name.data() + name.size();
+    const auto rw = std::from_chars(name.data(), name.data() + x, w);
+    const auto rh = std::from_chars(name.data() + x + 1, end, h);
+    if (rw.ec == std::errc() && rw.ptr == name.data() + x && rh.ec == std::errc() && rh.ptr == end &&
+        std::isfinite(w) && std::isfinite(h)) {
+      if (std::min(w, h) < 20) return head + "too small: each side must be at least 20 mm";
+      if (std::max(w, h) > 10000) return head + "too large: each side must be at most 10000 mm";
+    }
+  }
+  return head + "expected A4, A3, Letter, Legal or WxH in mm (e.g. 300x450)";
+}
+
 int run_unfold(UnfoldArgs& a) {
   SegmentArgs& sa = a.cut.seams.segment;
   qc::LayoutOptions lo;
   {
     const auto paper = qc::parse_paper(a.paper);
-    if (!paper) throw qc::UsageError("--paper " + a.paper + ": expected A4, A3, Letter, Legal or WxH in mm (e.g. 300x450)");
+    if (!paper) throw qc::UsageError(paper_problem(a.paper));
     lo.paper = *paper;
     lo.paper.margin_mm = a.margin_mm;
     lo.landscape = a.landscape;
@@ -388,26 +417,20 @@ int run_unfold(UnfoldArgs& a) {
   out.add("assembled.png", [&] { return qc::assembled_png(flat.pieces, 800); });
   // The coverage check (report.json only) runs beside the making of the files.
   double coverage_s = 0;
-  out.write([&] {
+  std::vector<qc::OutputFile> files = out.make([&] {
     const auto tc = std::chrono::steady_clock::now();
     qc::check_deadline("coverage");
     add_coverage(report, s.mesh, flat.pieces);
     coverage_s = seconds_since(tc);
     qc::check_deadline("coverage");
   });
+  qc::check_deadline("write");
   timings["coverage"] = coverage_s;
-  // Pages of an earlier, longer kit in the same folder would mislead: remove them.
-  const std::filesystem::path dir(sa.out_dir);
-  for (int page = layout.pages + 1;; ++page) {
-    char name[32];
-    std::snprintf(name, sizeof name, "page-%02d.svg", page);
-    std::error_code ec;
-    if (!std::filesystem::remove(dir / name, ec)) break;
-  }
   timings["write"] = seconds_since(t1);
   timings["total"] = seconds_since(t0);
   report["timings_s"] = timings;
-  qc::write_file_atomic((dir / "report.json").string(), report.dump(1) + "\n");
+  files.push_back({"report.json", report.dump(1) + "\n"});
+  qc::write_kit_folder(sa.out_dir, files);
   if (!sa.quiet) {
     double worst = 0, worst_boundary = 0;
     int bad = 0;
@@ -418,7 +441,7 @@ int run_unfold(UnfoldArgs& a) {
     }
     std::fprintf(stderr,
                  "unfold: %zu pieces on %d %s pages (%.0f %% used), largest stretch %.3g, largest boundary-length error "
-                 "%.2g %%, %d with flips or overlaps, %.2f mm per unit, %.1f s; wrote %s/patterns.pdf, page-*.svg, "
+                 "%.2g %%, %d with flips or overlaps, %.3g mm per unit, %.1f s; wrote %s/patterns.pdf, page-*.svg, "
                  "pieces.obj and report.json\n",
                  flat.pieces.pieces.size(), layout.pages, a.paper.c_str(), 100 * layout.utilisation, worst,
                  100 * worst_boundary, bad, mm_per_input_unit, seconds_since(t0), sa.out_dir.c_str());
@@ -449,27 +472,27 @@ int run_evaluate(const EvaluateArgs& a) {
 
 void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
   cmd->add_option("MESH", a.mesh, "mesh file (OBJ, OFF, STL, PLY, glTF, ...)")->required();
-  cmd->add_option("-o,--output", a.out_dir, "output folder")->capture_default_str();
+  cmd->add_option("-o,--output", a.out_dir, "output folder")->capture_default_str()->check(qc::cli::non_empty_path());
   cmd->add_option("--proxies", a.options.proxies,
                   "number of regions; 0 chooses it from --max-error")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(qc::cli::whole_number_in(0, 100000));
   cmd->add_option("--max-error", a.options.max_error,
                   "automatic count: largest RMS distance of a region to its proxy, as a fraction "
                   "of the bounding-box diagonal")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(qc::cli::number_in(0, 1, true));
   cmd->add_option("--iterations", a.options.iterations, "Lloyd iterations per relaxation, at most")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(qc::cli::whole_number_in(1, 10000));
   cmd->add_option("--kappa", a.options.kappa, "fuzzy band width κ in units of σ (0: off)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(qc::cli::number_in(0, 100));
   cmd->add_option("--plane-tol", a.options.proxy.delta_plane,
                   "δ_plane: prefer the plane when its RMS distance is below this fraction of "
                   "the bounding-box diagonal")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(qc::cli::number_in(0, 1));
   cmd->add_option("--parts", a.parts,
                   "pre-segmentation: a file with one part label per input face, or 'groups' "
                   "for the mesh file's groups");
@@ -479,7 +502,7 @@ void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
   cmd->add_option("--time-limit", a.time_limit_s,
                   "stop cleanly (exit code 6, nothing written) when the job takes longer than this many seconds; 0: no limit")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(qc::cli::number_in(0, 1e7));
 }
 
 /// The segment options, then the seam options (seams, cut and unfold share them).
@@ -490,19 +513,44 @@ void add_seam_options(CLI::App* cmd, SeamArgs& a) {
       ->check(CLI::IsMember({"projection", "marching"}));
   cmd->add_option("--seam-spacing", a.options.spacing, "spacing of seam points, as a fraction of the bounding-box diagonal")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(qc::cli::number_in(1e-4, 0.5));
+}
+
+/// The first word of the command line that is neither an option nor the value of --threads:
+/// the subcommand; empty when there is none.
+std::string first_word(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--threads") {
+      ++i;
+      continue;
+    }
+    if (!arg.empty() && arg[0] == '-') continue;
+    return arg;
+  }
+  return {};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  qc::install_output_cleanup_handlers();
+  {
+    static const char* commands[] = {"info", "fit", "segment", "seams", "cut", "unfold", "evaluate"};
+    const std::string word = first_word(argc, argv);
+    if (!word.empty() && std::none_of(std::begin(commands), std::end(commands), [&](const char* c) { return word == c; })) {
+      std::cerr << "quadcraft: unknown command '" << qc::printable(word, 60)
+                << "' (expected info, fit, segment, seams, cut, unfold or evaluate; see quadcraft --help)\n";
+      return static_cast<int>(qc::ExitCode::usage);
+    }
+  }
   CLI::App app{"quadcraft: turns a triangle mesh into a papercraft kit of smooth quadric pieces"};
   app.set_version_flag("--version", std::string("quadcraft 0.1.0"));
   app.require_subcommand(1);
   int threads = 0;
   app.add_option("--threads", threads, "worker threads (0: one per core); results do not depend on it")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1024));
+      ->check(qc::cli::whole_number_in(0, 1024));
 
   InfoArgs info;
   CLI::App* info_cmd = app.add_subcommand("info", "Read, check and repair a mesh; print its facts");
@@ -518,7 +566,7 @@ int main(int argc, char** argv) {
                       "δ_plane: take the plane when its RMS distance is below this, as a fraction "
                       "of the bounding-box diagonal")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(qc::cli::number_in(0, 1));
 
   SegmentArgs segment;
   CLI::App* segment_cmd = app.add_subcommand(
@@ -546,15 +594,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"best", "lscm", "abf", "bff", "arap"}));
   unfold_cmd->add_option("--size", unfold.size_mm, "the model's largest extent on paper, in mm")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 100000.0));
+      ->check(qc::cli::number_in(1, 100000));
   unfold_cmd->add_option("--paper", unfold.paper, "A4, A3, Letter, Legal or WxH in mm")->capture_default_str();
   unfold_cmd->add_flag("--landscape", unfold.landscape, "turn the paper to landscape");
   unfold_cmd->add_option("--margin", unfold.margin_mm, "nothing printed closer than this to a paper edge, mm")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 200.0));
+      ->check(qc::cli::number_in(0, 200));
   unfold_cmd->add_option("--tab-width", unfold.tab_width_mm, "width of the glue tabs, mm")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 50.0));
+      ->check(qc::cli::number_in(1, 50));
   unfold_cmd->add_option("--tabs", unfold.tabs, "glue tabs on one side of each glued pair, both, or none")
       ->capture_default_str()
       ->check(CLI::IsMember({"none", "one", "both"}));
@@ -579,7 +627,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "quadcraft: " << e.what() << " (see quadcraft --help)\n";
+    std::cerr << "quadcraft: " << qc::printable(e.what(), 400) << " (see quadcraft --help)\n";
     return static_cast<int>(qc::ExitCode::usage);
   }
 
@@ -597,13 +645,13 @@ int main(int argc, char** argv) {
     if (evaluate_cmd->parsed()) return run_evaluate(evaluate);
     return static_cast<int>(qc::ExitCode::usage);
   } catch (const qc::Error& e) {
-    std::cerr << "quadcraft: " << e.what() << "\n";
+    std::cerr << "quadcraft: " << qc::printable(e.what(), 2000) << "\n";
     return static_cast<int>(e.exit_code());
   } catch (const std::bad_alloc&) {
     std::cerr << "quadcraft: out of memory\n";
     return static_cast<int>(qc::ExitCode::internal_error);
   } catch (const std::exception& e) {
-    std::cerr << "quadcraft: internal error: " << e.what() << "\n";
+    std::cerr << "quadcraft: internal error: " << qc::printable(e.what(), 2000) << "\n";
     return static_cast<int>(qc::ExitCode::internal_error);
   }
 }

@@ -52,6 +52,7 @@ add_library(quadcraft_core STATIC
   cgal/sdf_parts.cpp
   cgal/triangulate_domain.cpp
   export/atomic_file.cpp
+  export/kit_folder.cpp
   export/mesh_info.cpp
   export/fit_report.cpp
   export/segmentation_files.cpp

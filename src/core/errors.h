@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace qc {
 
@@ -62,6 +63,11 @@ class InternalError : public Error {
  public:
   using Error::Error;
 };
+
+/// `text` made fit for a one-line message: control bytes, a NUL and bytes that are not valid
+/// UTF-8 become `\xNN`, and text beyond `max_bytes` is cut with "...". For quoting what a file
+/// or a user gave (a token of a binary file, a file name with a newline).
+std::string printable(std::string_view text, std::size_t max_bytes = 200);
 
 [[noreturn]] void throw_check_failure(const char* cond, const char* file, int line,
                                       const std::string& msg);

@@ -23,6 +23,7 @@ std::string lower(std::string s) {
 /// Guesses a format from the first bytes; empty when nothing matches.
 std::string sniff_format(const std::string& bytes) {
   std::string_view head(bytes.data(), std::min<std::size_t>(bytes.size(), 256));
+  if (head.substr(0, 3) == "\xEF\xBB\xBF") head.remove_prefix(3);
   std::size_t i = 0;
   while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
   head.remove_prefix(i);

@@ -10,6 +10,7 @@
 namespace qc::io_detail {
 
 PolygonSoup read_obj(const std::string& name, std::string_view text) {
+  text = without_bom(text);
   PolygonSoup soup;
   LineReader lines(text);
   std::string_view line;
@@ -47,6 +48,7 @@ PolygonSoup read_obj(const std::string& name, std::string_view text) {
     } else if (key == "f" || key == "fo") {
       poly.clear();
       for (std::string_view tok = next_token(rest); !tok.empty(); tok = next_token(rest)) {
+        if (tok.front() == '#') break;  // a trailing comment ends the face
         long long idx = 0;
         if (!parse_leading_int(tok, idx))
           fail_at(name, ln, "bad face index '" + std::string(tok) + "'");
@@ -106,11 +108,11 @@ PolygonSoup read_obj(const std::string& name, std::string_view text) {
 
 void fail_at(const std::string& name, int line, const std::string& problem) {
   if (line <= 0) fail(name, problem);
-  throw InputError(name + ":" + std::to_string(line) + ": " + problem);
+  throw InputError(name + ":" + std::to_string(line) + ": " + printable(problem));
 }
 
 void fail(const std::string& name, const std::string& problem) {
-  throw InputError(name + ": " + problem);
+  throw InputError(name + ": " + printable(problem));
 }
 
 }  // namespace qc::io_detail

@@ -11,6 +11,7 @@
 namespace qc::io_detail {
 
 PolygonSoup read_off(const std::string& name, std::string_view text) {
+  text = without_bom(text);
   PolygonSoup soup;
   LineReader lines(text);
   std::string_view line;

@@ -10,7 +10,7 @@ std::vector<int> read_part_labels(const std::string& path, const LoadedMesh& mes
 }
 
 std::vector<int> parse_part_labels(const std::string& path, std::string_view text, const LoadedMesh& mesh) {
-  io_detail::TokenReader tokens(text);
+  io_detail::TokenReader tokens(io_detail::without_bom(text));
   std::vector<int> labels;
   for (std::string_view t = tokens.next(); !t.empty(); t = tokens.next()) {
     long long v = 0;

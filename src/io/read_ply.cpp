@@ -183,6 +183,7 @@ void read_body(const std::string& name, Cursor& cur, const std::vector<Element>&
 }  // namespace
 
 PolygonSoup read_ply(const std::string& name, std::string_view bytes) {
+  bytes = without_bom(bytes);
   LineReader lines(bytes);
   std::string_view line;
   if (!lines.next(line) || line != "ply") fail_at(name, 1, "not a PLY file (no 'ply' magic)");

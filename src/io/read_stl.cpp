@@ -102,11 +102,12 @@ PolygonSoup read_stl(const std::string& name, std::string_view bytes) {
     const std::uint64_t n = load_le_u32(bytes.data() + 80);
     if (84 + 50 * n == bytes.size()) return read_binary_stl(name, bytes, n);
   }
-  std::string_view head = bytes.substr(0, 512);
+  const std::string_view text = without_bom(bytes);
+  std::string_view head = text.substr(0, 512);
   std::string_view h = head;
   skip_blanks(h);
   const bool looks_ascii = h.substr(0, 5) == "solid" && head.find('\0') == std::string_view::npos;
-  if (looks_ascii) return read_ascii_stl(name, bytes);
+  if (looks_ascii) return read_ascii_stl(name, text);
   if (bytes.size() < 84) fail(name, "too short for a binary STL (" + std::to_string(bytes.size()) + " bytes)");
   const std::uint64_t n = load_le_u32(bytes.data() + 80);
   fail(name, "binary STL header announces " + std::to_string(n) + " triangles (" +

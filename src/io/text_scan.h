@@ -10,6 +10,13 @@
 
 namespace qc::io_detail {
 
+/// The text without a leading UTF-8 byte-order mark (EF BB BF), which some editors write at the
+/// start of text files; every text reader strips it before reading the first line.
+inline std::string_view without_bom(std::string_view text) {
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  return text;
+}
+
 inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 inline void skip_blanks(std::string_view& s) {
