@@ -294,6 +294,7 @@ struct RegionCutter {
 
   void cut_region(int r, const std::vector<std::vector<int>>& vertex_faces, bool projected);
   void mesh_region(int r);
+  void open_closed_piece(Piece& p, int r);
 };
 
 /// The last resort for a region no chart fits (organic models whose fallback seams wander): the
@@ -344,6 +345,7 @@ void RegionCutter::mesh_region(int r) {
     else e.kind = EdgeKind::border;
     return e;
   });
+  if (p.boundary.empty() && euler_characteristic(p) == 2) open_closed_piece(p, r);
   // Join the loops: shortest interior path from loop 0 to any other loop, cut open, repeat.
   for (int round = 0; p.boundary.size() > 1 && round < 64; ++round) {
     const int nv = static_cast<int>(p.mesh.V.size());
@@ -406,6 +408,22 @@ void RegionCutter::mesh_region(int r) {
       if (e.kind == EdgeKind::cut) out.cuts[e.id].pieces[e.side] = static_cast<int>(out.pieces.size());
   p.cuts = boundary_cuts(p);
   out.pieces.push_back(std::move(p));
+}
+
+/// A closed region (a whole closed component, no seam) cut open to a disk along a tree
+/// through its corners (cone_cut_tree), recorded as one cut of rule "disk".
+void RegionCutter::open_closed_piece(Piece& p, int r) {
+  const std::vector<int> walk = cone_cut_tree(p.mesh);
+  if (walk.size() < 3) return;
+  CutLine cl;
+  cl.region = r;
+  cl.rule = "disk";
+  for (std::size_t i = 0; i + 1 < walk.size(); ++i) cl.length += 0.5 * distance(p.mesh.V[walk[i]], p.mesh.V[walk[i + 1]]);
+  const int cid = static_cast<int>(out.cuts.size());
+  std::vector<Piece> parts = split_piece(p, walk, cid);
+  if (parts.size() != 1) return;
+  out.cuts.push_back(cl);
+  p = std::move(parts[0]);
 }
 
 void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex_faces, bool projected) {

@@ -1,7 +1,11 @@
 #include "cut/piece_split.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
+#include <numbers>
+#include <queue>
 #include <set>
 
 #include "cut/split_mesh.h"
@@ -64,6 +68,128 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
     out.push_back(std::move(p));
   }
   return out;
+}
+
+namespace {
+
+/// Angle defect 2π − Σ corner angles per vertex.
+std::vector<double> angle_defects(const Mesh& m) {
+  std::vector<double> defect(m.V.size(), 2 * std::numbers::pi);
+  for (const Tri& t : m.F)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 a = m.V[t[(k + 1) % 3]] - m.V[t[k]], b = m.V[t[(k + 2) % 3]] - m.V[t[k]];
+      const double na = norm(a), nb = norm(b);
+      if (na > 0 && nb > 0) defect[t[k]] -= std::acos(std::clamp(dot(a, b) / (na * nb), -1.0, 1.0));
+    }
+  return defect;
+}
+
+/// Shortest edge paths from every vertex with dist 0 (the sources): distance and predecessor.
+void shortest_paths(const Mesh& m, const std::vector<std::vector<int>>& nb, std::vector<double>& dist,
+                    std::vector<int>& prev) {
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  for (std::size_t v = 0; v < dist.size(); ++v)
+    if (dist[v] == 0) heap.push({0.0, static_cast<int>(v)});
+  while (!heap.empty()) {
+    const auto [d, a] = heap.top();
+    heap.pop();
+    if (d > dist[a]) continue;
+    for (int b : nb[a]) {
+      const double nd = d + distance(m.V[a], m.V[b]);
+      if (nd < dist[b]) dist[b] = nd, prev[b] = a, heap.push({nd, b});
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<int> cone_cut_tree(const Mesh& mesh, double min_defect, int max_cones) {
+  const int nv = static_cast<int>(mesh.V.size());
+  if (nv < 3) return {};
+  std::vector<std::vector<int>> nb(nv);
+  for (const Tri& t : mesh.F)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (std::find(nb[a].begin(), nb[a].end(), b) == nb[a].end()) nb[a].push_back(b), nb[b].push_back(a);
+    }
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> defect = angle_defects(mesh);
+  std::vector<int> order(nv);
+  for (int v = 0; v < nv; ++v) order[v] = v;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return defect[a] > defect[b]; });
+  std::vector<int> cones;
+  for (int v : order)
+    if (defect[v] > min_defect && static_cast<int>(cones.size()) < max_cones) cones.push_back(v);
+  if (cones.size() < 2) {
+    // No sharp corners: two far-apart vertices (farthest from vertex 0, then from that one).
+    std::vector<double> dist(nv, inf);
+    std::vector<int> prev(nv, -1);
+    dist[0] = 0;
+    shortest_paths(mesh, nb, dist, prev);
+    const int a = static_cast<int>(std::max_element(dist.begin(), dist.end(), [](double x, double y) {
+                                     return (std::isfinite(x) ? x : -1) < (std::isfinite(y) ? y : -1);
+                                   }) - dist.begin());
+    std::fill(dist.begin(), dist.end(), inf);
+    dist[a] = 0;
+    shortest_paths(mesh, nb, dist, prev);
+    const int b = static_cast<int>(std::max_element(dist.begin(), dist.end(), [](double x, double y) {
+                                     return (std::isfinite(x) ? x : -1) < (std::isfinite(y) ? y : -1);
+                                   }) - dist.begin());
+    cones = {a, b};
+  }
+  // The tree: from the first cone, add the shortest path to the nearest cone not yet in it.
+  std::vector<char> in_tree(nv, 0);
+  std::vector<std::vector<int>> tree(nv);
+  in_tree[cones[0]] = 1;
+  int tree_edges = 0;
+  for (std::size_t added = 1; added < cones.size(); ++added) {
+    std::vector<double> dist(nv, inf);
+    std::vector<int> prev(nv, -1);
+    for (int v = 0; v < nv; ++v)
+      if (in_tree[v]) dist[v] = 0;
+    shortest_paths(mesh, nb, dist, prev);
+    int target = -1;
+    for (int c : cones)
+      if (!in_tree[c] && std::isfinite(dist[c]) && (target < 0 || dist[c] < dist[target])) target = c;
+    if (target < 0) break;
+    for (int v = target; !in_tree[v]; v = prev[v]) {
+      in_tree[v] = 1;
+      tree[v].push_back(prev[v]), tree[prev[v]].push_back(v);
+      ++tree_edges;
+    }
+  }
+  if (tree_edges == 0) return {};
+  if (tree_edges == 1) {
+    // A slit of one edge opens to a two-edge outline: lengthen it by a neighbour's edge.
+    const int end = tree[cones[0]].empty() ? cones[1] : cones[0];
+    const int other = tree[end][0];
+    for (int w : nb[end])
+      if (w != other) {
+        tree[end].push_back(w), tree[w].push_back(end);
+        break;
+      }
+  }
+  // A walk around the tree: every edge down and back up.
+  std::vector<int> walk;
+  std::vector<std::pair<int, std::size_t>> stack = {{cones[0], 0}};
+  std::vector<char> seen(nv, 0);
+  seen[cones[0]] = 1;
+  walk.push_back(cones[0]);
+  while (!stack.empty()) {
+    auto& [v, next] = stack.back();
+    if (next < tree[v].size()) {
+      const int w = tree[v][next++];
+      if (seen[w]) continue;
+      seen[w] = 1;
+      walk.push_back(w);
+      stack.push_back({w, 0});
+    } else {
+      stack.pop_back();
+      if (!stack.empty()) walk.push_back(stack.back().first);
+    }
+  }
+  return walk;
 }
 
 std::vector<std::vector<PieceEdge>> labelled_boundary(const std::vector<Tri>& F,

@@ -15,6 +15,16 @@ namespace qc {
 /// for a path that crosses the piece).
 std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path, int cut_id);
 
+/// Where to cut a closed genus-0 triangle mesh (no boundary, V − E + F = 2) so that it opens to
+/// a disk: a tree of shortest edge paths joining its cone vertices — those whose angle defect
+/// 2π − Σ angles exceeds `min_defect` radians, at most `max_cones`, the sharpest first —
+/// returned as a walk around the tree (every tree edge twice, for split_piece). A faceted
+/// solid (a tetrahedron, a box) is cut through all its corners and unfolds without stretch; a
+/// smooth closed mesh without such cones gets one slit between two far-apart vertices, of
+/// at least two edges (its flattening darts it where it still stretches). Empty for a mesh
+/// of fewer than three vertices.
+std::vector<int> cone_cut_tree(const Mesh& mesh, double min_defect = 0.3, int max_cones = 16);
+
 /// The boundary of a set of triangles as closed loops of labelled edges: every directed edge
 /// without its reverse (the triangles on its left), labelled by `label(from, to)` (which sets
 /// kind, id and side; from and to are filled in), chained from → to.

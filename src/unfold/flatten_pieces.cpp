@@ -183,6 +183,149 @@ struct Work {
   int splits;
 };
 
+/// What one input piece became: its pieces, their maps, and a rule per split cut.
+struct Result {
+  std::vector<Piece> pieces;
+  std::vector<FlatPiece> flat;
+  std::vector<std::string> split_rules;  // per split cut: "dart", "page" or "split"
+};
+
+/// Split cuts are numbered locally from this base, then renumbered.
+constexpr int kLocal = 1 << 28;
+
+/// The flat map of one piece into fp (uv, method, quality). Returns false when no method
+/// could map it (the reason is in the piece's notes).
+bool map_piece(Work& w, const FlattenOptions& opt, int splits_done, int budget, FlatPiece& fp) {
+  try {
+    std::optional<std::pair<std::vector<Vec2>, UnfoldQuality>> exact;  // BFF's map, when made
+    if (opt.method == UnfoldMethod::best) {
+      // The exact-boundary map (BFF) first. A piece whose BFF map is one-to-one and keeps
+      // its lengths but is larger than the page, or stretches more than allowed while the
+      // budget still has room for a dart, is cut on that map alone: the choice rule puts
+      // the exact boundary first, so the other three maps would only be measured to be
+      // split (none of them keeps the boundary to within boundary_tie on a curved piece).
+      try {
+        std::vector<Vec2> uv = bff(w.piece.mesh, opt.unfold.bff);
+        const UnfoldQuality q = measure_unfolding(w.piece.mesh, uv);
+        RotatedBox box;
+        const bool too_large = std::isfinite(opt.max_width + opt.max_height) &&
+                               !fitting_box(uv, opt.max_width, opt.max_height, box);
+        const bool too_stretched = q.mean_stretch > opt.max_mean_stretch && splits_done < budget / 2;
+        if (q.valid() && q.boundary_error <= opt.max_boundary_error && splits_done < budget &&
+            (too_large || too_stretched)) {
+          fp.uv = std::move(uv), fp.method = UnfoldMethod::bff, fp.quality = q;
+          return true;
+        }
+        exact.emplace(std::move(uv), q);
+      } catch (const SolverError&) {
+        // The full choice below tries every method.
+      }
+      const UnfoldChoice c = choose_unfolding(w.piece.mesh, opt.unfold, exact ? &*exact : nullptr);
+      fp.uv = c.uv, fp.method = c.method, fp.quality = c.quality;
+    } else {
+      fp.uv = unfold(w.piece.mesh, opt.method, opt.unfold);
+      fp.method = opt.method;
+      fp.quality = measure_unfolding(w.piece.mesh, fp.uv);
+    }
+    return true;
+  } catch (const SolverError& e) {
+    w.piece.notes.push_back(std::string("unfolding failed: ") + e.what());
+    return false;
+  }
+}
+
+/// Whether the map is good enough and fits the page; `fits` is set.
+bool map_is_good(const FlatPiece& fp, bool ok, const FlattenOptions& opt, bool& fits) {
+  fits = true;
+  if (ok && std::isfinite(opt.max_width + opt.max_height)) {
+    RotatedBox box;
+    fits = fitting_box(fp.uv, opt.max_width, opt.max_height, box);
+  }
+  return ok && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error &&
+         fp.quality.mean_stretch <= opt.max_mean_stretch && fits;
+}
+
+/// Cuts a piece whose map is not good by what failed: an outline that runs into itself is
+/// separated where it does; flips and boundary lengths that do not keep are the piece's
+/// curvature: a dart to where it stretches most; failing both, a cut across the piece. The
+/// parts go back onto `todo`. Returns false (with a note) when no cut could be made.
+bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, const FlattenOptions& opt, int& splits_done,
+                     std::vector<Work>& todo, Result& res) {
+  std::vector<int> path;
+  bool dart = false;
+  if (fp.quality.overlap) path = separating_path(w.piece, fp.uv);
+  const bool curvature = !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error ||
+                         fp.quality.mean_stretch > opt.max_mean_stretch;
+  if (path.empty() && !fp.quality.overlap && curvature) dart = !(path = dart_path(w.piece, fp.uv)).empty();
+  if (path.empty()) path = split_path(w.piece);
+  if (path.empty()) {
+    int interior = 0;
+    for (char c : boundary_flags(w.piece)) interior += !c;
+    w.piece.notes.push_back("no split path across it (" + std::to_string(interior) + " interior vertices, boundary " +
+                            std::to_string(w.piece.boundary.empty() ? 0 : w.piece.boundary[0].size()) + ")");
+    return false;
+  }
+  std::vector<Piece> parts = split_piece(w.piece, path, kLocal + splits_done);
+  const bool opened = dart && parts.size() == 1 && parts[0].boundary.size() == 1;
+  if (parts.size() < 2 && !opened) {
+    w.piece.notes.push_back("a split gave " + std::to_string(parts.size()) + " parts");
+    return false;
+  }
+  ++splits_done;
+  // "page": cut only because it was larger than the page.
+  const bool only_size = fits == false && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error &&
+                         fp.quality.mean_stretch <= opt.max_mean_stretch;
+  res.split_rules.push_back(opened ? "dart" : only_size ? "page" : "split");
+  for (Piece& h : parts) todo.push_back({std::move(h), w.original, w.splits + 1});
+  return true;
+}
+
+/// The note of a piece that keeps a problem; a piece without a map becomes one point on
+/// paper and counts every triangle as flat (so it is never taken for a good piece).
+void note_remaining_problem(Work& w, FlatPiece& fp, bool ok, bool good, bool fits, const FlattenOptions& opt) {
+  if (ok && !fp.quality.valid())
+    w.piece.notes.push_back(fp.quality.flipped ? "flipped triangles remain" : "its outline overlaps itself");
+  else if (ok && fp.quality.boundary_error > opt.max_boundary_error)
+    w.piece.notes.push_back("boundary lengths are not kept to " + std::to_string(100 * opt.max_boundary_error) + " %");
+  else if (ok && !fits)
+    w.piece.notes.push_back("larger than the page");
+  else if (ok && !good)
+    w.piece.notes.push_back("mean stretch above " + std::to_string(opt.max_mean_stretch));
+  if (!ok) {
+    fp.uv.assign(w.piece.mesh.V.size(), Vec2{0, 0});
+    fp.quality = UnfoldQuality{};
+    fp.quality.flipped = static_cast<int>(w.piece.mesh.F.size());
+  }
+}
+
+/// One input piece flattened, cut where its map fails, within its budget of cuts.
+Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt) {
+  Result res;
+  std::vector<Work> todo{{piece, index, 0}};
+  int splits_done = 0;
+  const int budget = opt.max_splits + static_cast<int>(piece.mesh.F.size()) / std::max(1, opt.splits_per_triangles);
+  while (!todo.empty()) {
+    check_deadline("unfold");
+    Work w = std::move(todo.back());
+    todo.pop_back();
+    FlatPiece fp;
+    fp.original = w.original;
+    fp.splits = w.splits;
+    const bool ok = map_piece(w, opt, splits_done, budget, fp);
+    bool fits = true;
+    const bool good = map_is_good(fp, ok, opt, fits);
+    // Stretch alone may use half the budget: the rest is kept for what would not glue.
+    const bool must = !ok || !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error || !fits;
+    if (ok && !good && splits_done < (must ? budget : budget / 2) &&
+        cut_for_problem(w, fp, fits, opt, splits_done, todo, res))
+      continue;
+    note_remaining_problem(w, fp, ok, good, fits, opt);
+    res.pieces.push_back(std::move(w.piece));
+    res.flat.push_back(std::move(fp));
+  }
+  return res;
+}
+
 }  // namespace
 
 FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
@@ -190,122 +333,9 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
   out.pieces.cuts = input.cuts;
   out.pieces.notes = input.notes;
   // Each original piece is processed on its own (in parallel); split cuts get ids afterwards.
-  struct Result {
-    std::vector<Piece> pieces;
-    std::vector<FlatPiece> flat;
-    std::vector<std::string> split_rules;  // per split cut: "dart" or "split"
-  };
   std::vector<Result> results(input.pieces.size());
   tbb::parallel_for(std::size_t(0), input.pieces.size(), [&](std::size_t i) {
-    Result& res = results[i];
-    std::vector<Work> todo{{input.pieces[i], static_cast<int>(i), 0}};
-    int splits_done = 0;
-    const int budget = opt.max_splits + static_cast<int>(input.pieces[i].mesh.F.size()) / std::max(1, opt.splits_per_triangles);
-    // Split cuts are numbered locally from a large base, then renumbered.
-    constexpr int kLocal = 1 << 28;
-    while (!todo.empty()) {
-      check_deadline("unfold");
-      Work w = std::move(todo.back());
-      todo.pop_back();
-      FlatPiece fp;
-      fp.original = w.original;
-      fp.splits = w.splits;
-      bool ok = false;
-      try {
-        bool decided = false;
-        std::optional<std::pair<std::vector<Vec2>, UnfoldQuality>> exact;  // BFF's map, when made
-        if (opt.method == UnfoldMethod::best) {
-          // The exact-boundary map (BFF) first. A piece whose BFF map is one-to-one and keeps
-          // its lengths but is larger than the page, or stretches more than allowed while the
-          // budget still has room for a dart, is cut on that map alone: the choice rule puts
-          // the exact boundary first, so the other three maps would only be measured to be
-          // split (none of them keeps the boundary to within boundary_tie on a curved piece).
-          try {
-            std::vector<Vec2> uv = bff(w.piece.mesh, opt.unfold.bff);
-            const UnfoldQuality q = measure_unfolding(w.piece.mesh, uv);
-            RotatedBox box;
-            const bool too_large = std::isfinite(opt.max_width + opt.max_height) &&
-                                   !fitting_box(uv, opt.max_width, opt.max_height, box);
-            const bool too_stretched = q.mean_stretch > opt.max_mean_stretch && splits_done < budget / 2;
-            if (q.valid() && q.boundary_error <= opt.max_boundary_error && splits_done < budget &&
-                (too_large || too_stretched)) {
-              fp.uv = std::move(uv), fp.method = UnfoldMethod::bff, fp.quality = q;
-              decided = true;
-            } else {
-              exact.emplace(std::move(uv), q);
-            }
-          } catch (const SolverError&) {
-            // The full choice below tries every method.
-          }
-        }
-        if (decided) {
-          // fp holds the map.
-        } else if (opt.method == UnfoldMethod::best) {
-          const UnfoldChoice c = choose_unfolding(w.piece.mesh, opt.unfold, exact ? &*exact : nullptr);
-          fp.uv = c.uv, fp.method = c.method, fp.quality = c.quality;
-        } else {
-          fp.uv = unfold(w.piece.mesh, opt.method, opt.unfold);
-          fp.method = opt.method;
-          fp.quality = measure_unfolding(w.piece.mesh, fp.uv);
-        }
-        ok = true;
-      } catch (const SolverError& e) {
-        w.piece.notes.push_back(std::string("unfolding failed: ") + e.what());
-      }
-      // Good: one-to-one, and glues (boundary lengths kept to 0.1 %).
-      bool fits = true;
-      if (ok && std::isfinite(opt.max_width + opt.max_height)) {
-        RotatedBox box;
-        fits = fitting_box(fp.uv, opt.max_width, opt.max_height, box);
-      }
-      const bool good = ok && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error &&
-                        fp.quality.mean_stretch <= opt.max_mean_stretch && fits;
-      // Stretch alone may use half the budget: the rest is kept for what would not glue.
-      const bool must = !ok || !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error || !fits;
-      if (ok && !good && splits_done < (must ? budget : budget / 2)) {
-        // An outline that runs into itself is separated where it does; flips and boundary
-        // lengths that do not keep are the piece's curvature: a dart to where it stretches
-        // most; failing both, a cut across the piece.
-        std::vector<int> path;
-        bool dart = false;
-        if (fp.quality.overlap) path = separating_path(w.piece, fp.uv);
-        const bool curvature = !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error ||
-                               fp.quality.mean_stretch > opt.max_mean_stretch;
-        if (path.empty() && !fp.quality.overlap && curvature) dart = !(path = dart_path(w.piece, fp.uv)).empty();
-        if (path.empty()) path = split_path(w.piece);
-        if (!path.empty()) {
-          std::vector<Piece> parts = split_piece(w.piece, path, kLocal + splits_done);
-          const bool opened = dart && parts.size() == 1 && parts[0].boundary.size() == 1;
-          if (parts.size() >= 2 || opened) {
-            ++splits_done;
-            // "page": cut only because it was larger than the page.
-            const bool only_size = fits == false && fp.quality.valid() &&
-                                   fp.quality.boundary_error <= opt.max_boundary_error &&
-                                   fp.quality.mean_stretch <= opt.max_mean_stretch;
-            res.split_rules.push_back(opened ? "dart" : only_size ? "page" : "split");
-            for (Piece& h : parts) todo.push_back({std::move(h), w.original, w.splits + 1});
-            continue;
-          }
-          w.piece.notes.push_back("a split gave " + std::to_string(parts.size()) + " parts");
-        } else {
-          int interior = 0;
-          for (char c : boundary_flags(w.piece)) interior += !c;
-          w.piece.notes.push_back("no split path across it (" + std::to_string(interior) + " interior vertices, boundary " +
-                                  std::to_string(w.piece.boundary.empty() ? 0 : w.piece.boundary[0].size()) + ")");
-        }
-      }
-      if (ok && !fp.quality.valid())
-        w.piece.notes.push_back(fp.quality.flipped ? "flipped triangles remain" : "its outline overlaps itself");
-      else if (ok && fp.quality.boundary_error > opt.max_boundary_error)
-        w.piece.notes.push_back("boundary lengths are not kept to " + std::to_string(100 * opt.max_boundary_error) + " %");
-      else if (ok && !fits)
-        w.piece.notes.push_back("larger than the page");
-      else if (ok && !good)
-        w.piece.notes.push_back("mean stretch above " + std::to_string(opt.max_mean_stretch));
-      if (!ok) fp.uv.assign(w.piece.mesh.V.size(), Vec2{0, 0});
-      res.pieces.push_back(std::move(w.piece));
-      res.flat.push_back(std::move(fp));
-    }
+    results[i] = flatten_original(input.pieces[i], static_cast<int>(i), opt);
   });
   for (std::size_t i = 0; i < results.size(); ++i) {
     Result& res = results[i];
@@ -323,8 +353,8 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
       for (auto& loop : p.boundary)
         for (PieceEdge& e : loop) {
           if (e.kind != EdgeKind::cut) continue;
-          if (e.id >= (1 << 28)) {
-            e.id = base_cut + (e.id - (1 << 28));
+          if (e.id >= kLocal) {
+            e.id = base_cut + (e.id - kLocal);
             out.pieces.cuts[e.id].length += 0.5 * distance(p.mesh.V[e.from], p.mesh.V[e.to]);
           }
           out.pieces.cuts[e.id].pieces[e.side] = pid;
