@@ -96,6 +96,8 @@ struct SegmentArgs {
   bool quiet = false;
   double time_limit_s = 0;
   qc::SegmentOptions options;
+  /// A check of the mesh as read, before any work on it (e.g. the cut's triangle budget).
+  std::function<void(const qc::Mesh&)> check_mesh;
 };
 
 /// Runs io + segment and returns what later stages need.
@@ -112,6 +114,7 @@ Segmented run_segmentation(SegmentArgs& a) {
   if (!a.parts.empty() && a.parts != "groups") qc::check_output_spares_input(a.out_dir, a.parts);
   Segmented s;
   s.mesh = qc::read_mesh(a.mesh);
+  if (a.check_mesh) a.check_mesh(s.mesh.mesh);
   s.facts = qc::compute_mesh_facts(s.mesh.mesh);
   s.moments = qc::face_moments(s.mesh.mesh);
   if (!a.parts.empty() && a.auto_parts)
@@ -240,6 +243,7 @@ double add_coverage(nlohmann::ordered_json& report, const qc::LoadedMesh& mesh, 
 }
 
 int run_cut(CutArgs& a) {
+  a.seams.segment.check_mesh = [&](const qc::Mesh& m) { qc::check_triangle_budget(m, a.options); };
   const Segmented s = run_segmentation(a.seams.segment);
   const qc::SeamNetwork net = run_seam_stage(a.seams, s);
   const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.options);
@@ -350,6 +354,7 @@ int run_unfold(UnfoldArgs& a) {
     if (area[0] < 20 || area[1] < 20)
       throw qc::UsageError("--margin " + std::to_string(a.margin_mm) + " leaves less than 20 mm of the paper to print on");
   }
+  sa.check_mesh = [&](const qc::Mesh& m) { qc::check_triangle_budget(m, a.cut.options); };
   StageProgress progress(sa.quiet, 6);
   nlohmann::ordered_json timings;
   auto t0 = std::chrono::steady_clock::now();

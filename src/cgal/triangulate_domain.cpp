@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 
+#include "core/deadline.h"
 #include "core/errors.h"
 
 namespace qc::cgal {
@@ -100,12 +101,16 @@ DomainTriangulation triangulate_domain(const Domain& domain, const std::function
   for (std::size_t i = 0; i < domain.points.size(); ++i) {
     const Vec2& p = domain.points[i];
     QC_CHECK(std::isfinite(p[0]) && std::isfinite(p[1]), "non-finite domain point");
+    if ((i & 1023) == 1023) check_deadline("cut");
     CDT::Vertex_handle v = cdt.insert(Point(p[0], p[1]));
     if (v->info().id < 0) v->info().id = static_cast<int>(i);
     handles.push_back(v);
   }
-  for (const auto& s : domain.segments)
+  for (std::size_t i = 0; i < domain.segments.size(); ++i) {
+    const auto& s = domain.segments[i];
+    if ((i & 1023) == 1023) check_deadline("cut");
     if (handles[s[0]] != handles[s[1]]) cdt.insert_constraint(handles[s[0]], handles[s[1]]);
+  }
 
   // Even–odd nesting by the boundary segments, found on the unrefined triangulation: one seed
   // per component (bounded by any constraint) that lies inside.
@@ -195,7 +200,10 @@ DomainTriangulation triangulate_domain(const Domain& domain, const std::function
       cdt, LiftedCriteria(criteria.shape_bound, criteria.max_edge, &lift));
   mesher.set_seeds(seeds.begin(), seeds.end(), true);
   mesher.init();
-  while (!mesher.is_refinement_done() && cdt.number_of_vertices() < criteria.max_points) mesher.step_by_step_refine_mesh();
+  for (std::size_t step = 1; !mesher.is_refinement_done() && cdt.number_of_vertices() < criteria.max_points; ++step) {
+    mesher.step_by_step_refine_mesh();
+    if ((step & 1023) == 0) check_deadline("cut");
+  }
 
   DomainTriangulation out;
   out.points = domain.points;

@@ -2,6 +2,7 @@
 // lifting, splitting along the cuts.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -130,6 +131,7 @@ std::vector<Crossing> crossings(const PlaneLoops& loops, const std::vector<Vec2>
   std::vector<Crossing> out;
   double s0 = 0;
   for (std::size_t j = 0; j + 1 < line.size(); ++j) {
+    if ((j & 63) == 63) check_deadline("cut");
     const Vec2 p = line[j], r = sub2(line[j + 1], line[j]);
     const double seg = std::hypot(r[0], r[1]);
     for (std::size_t l = 0; l < loops.pts.size(); ++l) {
@@ -1086,11 +1088,32 @@ Mesh merged_pieces(const std::vector<Piece>& pieces) {
   return all;
 }
 
+double estimated_piece_triangles(const Mesh& mesh, double edge_length) {
+  double area = 0;
+  for (const Tri& t : mesh.F) area += 0.5 * norm(cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]));
+  return 10 * area / (edge_length * edge_length);
+}
+
+void check_triangle_budget(const Mesh& mesh, const CutOptions& options) {
+  const double n = estimated_piece_triangles(mesh, options.edge_length);
+  if (!(n <= options.max_triangles)) {
+    const double least = options.edge_length * std::sqrt(n / options.max_triangles);
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "--edge-length %g: the pieces would have about %.2g triangles, more than the %.2g one run "
+                  "may make; the least edge length for this mesh is %.2g",
+                  options.edge_length, n, options.max_triangles, std::ceil(least * 1e4) / 1e4);
+    throw UsageError(buf);
+  }
+}
+
 PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
                     const CutOptions& options) {
   QC_CHECK(network.surfaces.size() == segmentation.regions.size(), "one surface per region");
-  QC_CHECK(options.edge_length > 0 && options.gore_angle > 0 && options.min_vspacing > 0,
-           "cut parameters must be positive");
+  if (!(options.edge_length > 0 && options.gore_angle > 0 && options.min_vspacing > 0) ||
+      !std::isfinite(options.edge_length + options.gore_angle + options.min_vspacing + options.bridge))
+    throw UsageError("cut options must be positive finite numbers");
+  check_triangle_budget(mesh, options);
   PieceSet out;
   std::vector<std::vector<int>> vertex_faces(mesh.V.size());
   for (std::size_t f = 0; f < mesh.F.size(); ++f)

@@ -32,6 +32,9 @@ struct CutOptions {
   /// A cut segment shorter than this many edge lengths on the surface is dropped (it would only
   /// leave a sliver).
   double min_cut_edges = 3;
+  /// The most triangles the pieces may have in all, as estimated before cutting
+  /// (estimated_piece_triangles): about 1.5 GB and a minute and a half of refinement.
+  double max_triangles = 5e6;
 };
 
 /// What a piece's boundary edge glues to.
@@ -99,8 +102,20 @@ struct PieceSet {
 /// have identical vertices. Then the mesh is split along the cuts into pieces.
 /// \param mesh the normalised mesh; \param segmentation its regions
 /// \param network the seams and the surfaces they lie on (compute_seams)
+/// \throw UsageError when the estimated triangle count exceeds options.max_triangles
+///        (check_triangle_budget)
 PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
                     const CutOptions& options = {});
+
+/// How many triangles the pieces of `mesh` (normalised, diagonal 1) get at the edge length
+/// `edge_length` (same units): 10 A / h² for the mesh's area A. Mesh_2's triangles at
+/// h measure about 5 h²/A on planes, cones and cylinders and 9 h²/A on ellipsoid gores,
+/// whose chart shrinks towards the poles: 10 is an upper bound.
+double estimated_piece_triangles(const Mesh& mesh, double edge_length);
+
+/// Refuses an edge length that would make more than options.max_triangles triangles.
+/// \throw UsageError with the estimate and the least edge length the budget allows
+void check_triangle_budget(const Mesh& mesh, const CutOptions& options);
 
 /// Every piece's triangles in one mesh (pieces in order, each one's vertices after the last's;
 /// nothing welded): for distances between the pieces and the input.

@@ -40,6 +40,19 @@ std::string sniff_format(const std::string& bytes) {
   return {};
 }
 
+/// Rounds normalised coordinates to multiples of 2⁻³² (about 2·10⁻¹⁰ of the diagonal): a mesh
+/// and a copy of it in other units normalise to coordinates that differ only by rounding
+/// (about 10⁻¹⁶), and become the same bits, so that the job does not depend on the units.
+/// Left as it is when rounding would make two corners of a face one point.
+void snap_normalised(Mesh& mesh) {
+  std::vector<Vec3> snapped = mesh.V;
+  for (Vec3& p : snapped)
+    for (double& x : p) x = std::ldexp(std::nearbyint(std::ldexp(x, 32)), -32);
+  for (const Tri& t : mesh.F)
+    if (snapped[t[0]] == snapped[t[1]] || snapped[t[1]] == snapped[t[2]] || snapped[t[0]] == snapped[t[2]]) return;
+  mesh.V = std::move(snapped);
+}
+
 }  // namespace
 
 Normalization normalize_mesh(Mesh& mesh) {
@@ -101,6 +114,7 @@ LoadedMesh read_mesh(const std::string& path) {
 
   try {
     out.normalization = normalize_mesh(rep.mesh);
+    snap_normalised(rep.mesh);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -1,4 +1,5 @@
 #include "layout/layout.h"
+#include "core/deadline.h"
 
 #include <algorithm>
 #include <cctype>
@@ -265,6 +266,7 @@ Tab make_tab(const std::vector<Vec2>& q, double w) {
 /// the full width, then half; returns the length covered.
 double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edge, const LayoutOptions& o,
                 int& placed, std::array<int, 2> owner) {
+  check_deadline("layout");
   const double cos_notch = std::cos(o.notch_angle_deg * kPi / 180);
   double covered = 0;
   std::size_t i0 = 0;

@@ -1,4 +1,5 @@
 #include "layout/pack.h"
+#include "core/deadline.h"
 
 #include <algorithm>
 #include <limits>
@@ -74,6 +75,7 @@ std::vector<PackedRect> pack_rectangles(const std::vector<double>& width, const 
   std::vector<PackedRect> out(n);
   std::vector<Page> pages;
   for (std::size_t i : order) {
+    check_deadline("layout");
     const double w = width[i], h = height[i];
     const bool fits = w <= page_width && h <= page_height;
     const bool fits_turned = h <= page_width && w <= page_height;

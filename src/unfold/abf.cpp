@@ -1,4 +1,5 @@
 #include "unfold/abf.h"
+#include "core/deadline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -133,6 +134,7 @@ std::vector<Vec2> abf_plus_plus(const Mesh& mesh, const AbfOptions& options, Abf
   double contraction = 1;
   bool fresh = false;  // the last step had its own factorisation
   while (rep.residual > options.tolerance && rep.iterations < options.max_iterations) {
+    check_deadline("unfold");
     const bool refactor = rep.factorizations == 0 || (!fresh && contraction > kReuseContraction);
     fresh = refactor;
     // KKT step: [Λ J1ᵀ J2ᵀ; J1 0 0; J2 0 0] (δα, δλ1, δλ2) = (−∇L, −C_tri, −C_vert).

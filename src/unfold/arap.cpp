@@ -1,4 +1,5 @@
 #include "unfold/arap.h"
+#include "core/deadline.h"
 
 #include <cmath>
 
@@ -117,6 +118,7 @@ std::vector<Vec2> arap(const Mesh& mesh, const std::vector<Vec2>& initial,
   }
   const double floor = 1e-24 * area;
   for (int it = 0; it < options.max_iterations && energy > floor; ++it) {
+    check_deadline("unfold");
     global();
     const double next = local();
     ++r.iterations;
