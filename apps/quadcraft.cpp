@@ -321,6 +321,23 @@ class StageProgress {
   int stages_, done_ = 0;
 };
 
+/// The kit as written, checked as `evaluate --strict` checks it (the distances from the
+/// report's coverage, measured the same way): a kit that fails is not a success.
+/// \throw qc::KitCheckError with the reasons
+void check_written_kit(const std::string& dir, const qc::LoadedMesh& mesh, const nlohmann::ordered_json& report) {
+  qc::EvaluateOptions options;
+  options.distances = false;
+  qc::KitEvaluation e = qc::evaluate_kit(dir, mesh, options);
+  e.hausdorff = report.at("coverage").at("hausdorff_relative").get<double>();
+  e.hausdorff_capped = e.hausdorff >= options.max_distance;
+  e.distances_measured = true;
+  const std::vector<std::string> failures = qc::strict_failures(e);
+  if (failures.empty()) return;
+  std::string why;
+  for (const std::string& f : failures) why += (why.empty() ? "" : "; ") + f;
+  throw qc::KitCheckError("the kit fails its own check (" + why + "); nothing was written");
+}
+
 /// Why `--paper NAME` is refused: a size out of range, or not a paper name at all.
 std::string paper_problem(const std::string& name) {
   const std::string head = "--paper " + qc::printable(name, 40) + ": ";
@@ -435,7 +452,7 @@ int run_unfold(UnfoldArgs& a) {
   timings["total"] = seconds_since(t0);
   report["timings_s"] = timings;
   files.push_back({"report.json", report.dump(1) + "\n"});
-  qc::write_kit_folder(sa.out_dir, files);
+  qc::write_kit_folder(sa.out_dir, files, [&](const std::string& written) { check_written_kit(written, s.mesh, report); });
   if (!sa.quiet) {
     double worst = 0, worst_boundary = 0;
     int bad = 0;
@@ -466,10 +483,12 @@ int run_evaluate(const EvaluateArgs& a) {
   const qc::LoadedMesh input = qc::read_mesh(a.input);
   const qc::KitEvaluation e = qc::evaluate_kit(a.dir, input);
   print(a.json ? qc::evaluation_json(e) : qc::evaluation_text(e));
-  if (a.strict && !qc::kit_passes(e)) {
-    std::fprintf(stderr, "quadcraft: %s: the kit fails the strict check (%d overlaps, %d flipped triangles, largest "
-                 "glued-edge mismatch %.3g %% > 0.5 %%)\n",
-                 a.dir.c_str(), e.overlaps, e.flipped, 100 * e.max_mismatch);
+  const std::vector<std::string> failures = qc::strict_failures(e);
+  if (a.strict && !failures.empty()) {
+    std::string why;
+    for (const std::string& f : failures) why += (why.empty() ? "" : "; ") + f;
+    std::fprintf(stderr, "quadcraft: %s: the kit fails the strict check: %s\n", qc::printable(a.dir).c_str(),
+                 qc::printable(why, 2000).c_str());
     return static_cast<int>(qc::ExitCode::check_failed);
   }
   return 0;

@@ -46,9 +46,10 @@ TEST(Cli, InfoJsonHasTheContractKeysInInputUnits) {
   EXPECT_EQ(j.at("components"), 1);
   EXPECT_EQ(j.at("boundary_loops"), 0);
   EXPECT_EQ(j.at("genus"), 0);
-  EXPECT_NEAR(j.at("area").get<double>(), 6 * 400.0, 1e-9);
-  EXPECT_NEAR(j.at("bbox").at("max")[0].get<double>(), 20.0, 1e-12);
-  EXPECT_NEAR(j.at("bbox").at("min")[2].get<double>(), 0.0, 1e-12);
+  // Points are kept on a grid of 2⁻³² of the diagonal (read_mesh): 8·10⁻⁹ here.
+  EXPECT_NEAR(j.at("area").get<double>(), 6 * 400.0, 1e-5);
+  EXPECT_NEAR(j.at("bbox").at("max")[0].get<double>(), 20.0, 1e-8);
+  EXPECT_NEAR(j.at("bbox").at("min")[2].get<double>(), 0.0, 1e-8);
   EXPECT_GT(j.at("sigma").get<double>(), 0.0);
   EXPECT_EQ(j.at("repairs").at("merged_vertices"), 36 - 8);
   EXPECT_EQ(j.at("input").at("points"), 36);

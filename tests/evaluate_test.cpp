@@ -86,8 +86,9 @@ TEST(Evaluate, ExactCubeKitHasNoDistanceNoStretchAndTwelveMatchingEdges) {
   const KitEvaluation e = evaluate_kit(dir.dir(), cube_input(dir));
   EXPECT_EQ(e.pieces, 6);
   EXPECT_EQ(e.pages, 1);
-  EXPECT_NEAR(e.hausdorff, 0, 1e-12);
-  EXPECT_NEAR(e.mean_distance, 0, 1e-12);
+  // The input's points are kept on a grid of 2⁻³² of the diagonal (read_mesh).
+  EXPECT_NEAR(e.hausdorff, 0, 1e-9);
+  EXPECT_NEAR(e.mean_distance, 0, 1e-9);
   EXPECT_NEAR(e.stretch_max, 0, 1e-12);
   EXPECT_EQ(e.flipped, 0);
   EXPECT_EQ(e.overlaps, 0);

@@ -22,7 +22,9 @@ namespace {
 
 using test::TempDir;
 
-/// Reads `path` and checks it is the sphere fixture: same counts, area, closed, genus 0.
+/// Reads `path` and checks it is the sphere fixture: same counts, area, closed, genus 0. The
+/// reader's numbers are exact; read_mesh then keeps the normalised points on a grid of 2⁻³² of
+/// the diagonal, which moves areas by about 10⁻¹⁰ relative: `area_tol` is at least that.
 void expect_sphere(const std::string& path, const Mesh& sphere, double area_tol) {
   const LoadedMesh m = read_mesh(path);
   EXPECT_EQ(m.mesh.V.size(), sphere.V.size()) << path;
@@ -44,18 +46,18 @@ class FormatTest : public ::testing::Test {
 
 TEST_F(FormatTest, ObjAsciiReadsExactly) {
   test::write_obj(dir.path("s.obj"), sphere);
-  expect_sphere(dir.path("s.obj"), sphere, 1e-9);
+  expect_sphere(dir.path("s.obj"), sphere, 1e-7);
   EXPECT_EQ(read_mesh(dir.path("s.obj")).repairs.total(), 0);
 }
 
 TEST_F(FormatTest, OffAsciiReadsExactly) {
   test::write_off(dir.path("s.off"), sphere);
-  expect_sphere(dir.path("s.off"), sphere, 1e-9);
+  expect_sphere(dir.path("s.off"), sphere, 1e-7);
 }
 
 TEST_F(FormatTest, StlAsciiIsWelded) {
   test::write_stl_ascii(dir.path("s.stl"), sphere);
-  expect_sphere(dir.path("s.stl"), sphere, 1e-9);
+  expect_sphere(dir.path("s.stl"), sphere, 1e-7);
   const LoadedMesh m = read_mesh(dir.path("s.stl"));
   EXPECT_EQ(m.input.points, static_cast<long long>(3 * sphere.F.size()));
   EXPECT_EQ(m.repairs.merged_vertices, static_cast<long long>(3 * sphere.F.size() - sphere.V.size()));
@@ -69,7 +71,7 @@ TEST_F(FormatTest, StlBinaryStartingWithSolidIsWelded) {
 
 TEST_F(FormatTest, PlyAsciiWithExtraProperties) {
   test::write_ply_ascii(dir.path("s.ply"), sphere);
-  expect_sphere(dir.path("s.ply"), sphere, 1e-9);
+  expect_sphere(dir.path("s.ply"), sphere, 1e-7);
 }
 
 TEST_F(FormatTest, PlyBinaryBothByteOrders) {
@@ -129,7 +131,7 @@ TEST(ObjReader, QuadsConcavePolygonsNegativeIndicesAndGroups) {
   EXPECT_EQ(m.repairs.polygons_triangulated, 2);
   EXPECT_EQ(m.repairs.nonsimple_polygons, 0);
   const MeshFacts facts = compute_mesh_facts(m.mesh);
-  EXPECT_NEAR(m.normalization.area_to_input(facts.area), 4.0, 1e-12);
+  EXPECT_NEAR(m.normalization.area_to_input(facts.area), 4.0, 1e-8);  // points on a 2⁻³² grid
   for (const Vec3& n : facts.face_normal) EXPECT_NEAR(n[2], 1.0, 1e-12);  // none folded over
   ASSERT_EQ(m.group_names.size(), 2u);
   EXPECT_EQ(m.group_names[0], "ell");
@@ -213,7 +215,8 @@ TEST(Repair, ZeroAreaFaceIsCollapsedAndSurfaceStaysClosed) {
   EXPECT_EQ(facts.boundary_loops.size(), 0u);
   EXPECT_EQ(facts.adjacency.bad_edges, 0);
   for (double area : facts.face_area) EXPECT_GT(area, 0.0);
-  EXPECT_NEAR(m.normalization.area_to_input(facts.area), 6.0, 1e-12);
+  // Normalised points lie on a 2⁻³² grid (read_mesh): areas are kept to about 10⁻⁹.
+  EXPECT_NEAR(m.normalization.area_to_input(facts.area), 6.0, 1e-8);
 }
 
 TEST(Repair, NonManifoldEdgeIsSplit) {
@@ -281,12 +284,14 @@ TEST(Normalization, BboxDiagonalIsOneAndTransformRoundTrips) {
   test::write_obj(dir.path("c.obj"), cube);
   const LoadedMesh m = read_mesh(dir.path("c.obj"));
   const MeshFacts facts = compute_mesh_facts(m.mesh);
-  EXPECT_NEAR(distance(facts.bbox_min, facts.bbox_max), 1.0, 1e-12);
+  // Normalised points lie on a 2⁻³² grid (2.3·10⁻¹⁰ of the diagonal; read_mesh).
+  const double grid = std::ldexp(1.0, -32);
+  EXPECT_NEAR(distance(facts.bbox_min, facts.bbox_max), 1.0, 2 * grid);
   EXPECT_NEAR(m.normalization.center[0], 105.0, 1e-12);
   EXPECT_NEAR(m.normalization.length_to_input(1.0), 10.0 * std::sqrt(3.0), 1e-12);
   const Vec3 back = m.normalization.to_input(m.mesh.V[0]);
-  EXPECT_NEAR(distance(back, cube.V[0]), 0.0, 1e-12);
-  EXPECT_NEAR(m.normalization.area_to_input(facts.area), 600.0, 1e-9);
+  EXPECT_NEAR(distance(back, cube.V[0]), 0.0, grid * 10.0 * std::sqrt(3.0));
+  EXPECT_NEAR(m.normalization.area_to_input(facts.area), 600.0, 1e-6);
 }
 
 // ---------------------------------------------------------------- bad input

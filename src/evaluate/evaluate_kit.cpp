@@ -158,31 +158,79 @@ bool crosses_itself(const std::vector<Vec2>& p, double eps) {
   return false;
 }
 
-}  // namespace
-
-KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, const EvaluateOptions& opt) {
-  namespace fs = std::filesystem;
-  const std::string report_path = (fs::path(dir) / "report.json").string();
+nlohmann::json read_report(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open (is this a quadcraft output folder?)");
   nlohmann::json report;
-  {
-    std::ifstream in(report_path);
-    if (!in) throw InputError(report_path + ": cannot open (is this a quadcraft output folder?)");
+  try {
+    report = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(path + ": not JSON: " + e.what());
+  }
+  if (!report.is_object()) throw InputError(path + ": not a quadcraft report (no JSON object)");
+  if (!report.contains("scale_mm_per_unit") || !report["scale_mm_per_unit"].is_number())
+    throw InputError(path + ": no \"scale_mm_per_unit\" (written by quadcraft unfold)");
+  const double mm = report["scale_mm_per_unit"].get<double>();
+  if (!(mm > 0) || !std::isfinite(mm))
+    throw InputError(path + ": \"scale_mm_per_unit\" is " + report["scale_mm_per_unit"].dump() + ", not a positive number");
+  return report;
+}
+
+/// The report and pieces.obj must describe the same pieces: as many, each with as many
+/// triangles (when the report lists them). A file cut short, or the files of two kits mixed,
+/// disagree here.
+void check_pieces_against_report(const std::vector<ObjPiece>& pieces, const nlohmann::json& report,
+                                 const std::string& obj_path, const std::string& report_path) {
+  if (!report.contains("pieces") || !report["pieces"].is_array()) return;
+  const nlohmann::json& listed = report["pieces"];
+  if (listed.size() != pieces.size())
+    throw InputError(obj_path + ": " + std::to_string(pieces.size()) + " pieces, but " + report_path + " lists " +
+                     std::to_string(listed.size()) + " (a file cut short, or files of two kits?)");
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const nlohmann::json& p = listed[i];
+    if (!p.is_object() || !p.contains("triangles") || !p["triangles"].is_number_integer()) continue;
+    const long long want = p["triangles"].get<long long>();
+    if (want != static_cast<long long>(pieces[i].fv.size()))
+      throw InputError(obj_path + ": piece " + std::to_string(i) + " has " + std::to_string(pieces[i].fv.size()) +
+                       " triangles, but " + report_path + " says " + std::to_string(want) +
+                       " (a file cut short, or files of two kits?)");
+  }
+}
+
+/// Whether the report says it was made from another mesh than `input`: its "input" facts (face
+/// and vertex counts after repair, bounding box in input units) against the input's. Empty
+/// when they agree or the report has none.
+std::string input_mismatch(const nlohmann::json& report, const LoadedMesh& input) {
+  if (!report.contains("input") || !report["input"].is_object()) return {};
+  const nlohmann::json& in = report["input"];
+  const long long faces = static_cast<long long>(input.mesh.F.size()), vertices = static_cast<long long>(input.mesh.V.size());
+  if (in.value("faces", faces) != faces || in.value("vertices", vertices) != vertices)
+    return "the kit was made from a mesh of " + std::to_string(in.value("faces", 0LL)) + " faces and " +
+           std::to_string(in.value("vertices", 0LL)) + " vertices, the input has " + std::to_string(faces) + " and " +
+           std::to_string(vertices);
+  if (in.contains("bbox") && in["bbox"].is_object()) {
+    const double diag = input.normalization.length_to_input(1.0);
+    Vec3 lo{}, hi{};
+    for (int k = 0; k < 3; ++k) lo[k] = hi[k] = input.normalization.to_input(input.mesh.V[0])[k];
+    for (const Vec3& v : input.mesh.V) {
+      const Vec3 p = input.normalization.to_input(v);
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    }
     try {
-      report = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-      throw InputError(report_path + ": not JSON: " + e.what());
+      const auto rmin = in["bbox"].at("min").get<std::vector<double>>(), rmax = in["bbox"].at("max").get<std::vector<double>>();
+      for (int k = 0; k < 3 && rmin.size() == 3 && rmax.size() == 3; ++k)
+        if (std::abs(rmin[k] - lo[k]) > 1e-6 * diag || std::abs(rmax[k] - hi[k]) > 1e-6 * diag)
+          return "the kit was made from a mesh with another bounding box than the input's";
+    } catch (const std::exception&) {
+      return "report.json: \"input\" has a malformed bounding box";
     }
   }
-  KitEvaluation e;
-  if (!report.contains("scale_mm_per_unit") || !report["scale_mm_per_unit"].is_number())
-    throw InputError(report_path + ": no \"scale_mm_per_unit\" (written by quadcraft unfold)");
-  const double mm = report["scale_mm_per_unit"].get<double>();
-  e.scale_mm_per_unit = mm;
-  const std::vector<ObjPiece> pieces = read_pieces_obj((fs::path(dir) / "pieces.obj").string());
-  e.pieces = static_cast<int>(pieces.size());
-  e.pages = report.value("pages", 0);
+  return {};
+}
 
-  // Distances, in the input's normalised frame.
+/// Two-sided sampled Hausdorff and mean distances between the pieces and the input.
+void measure_distances(const std::vector<ObjPiece>& pieces, const LoadedMesh& input, const EvaluateOptions& opt,
+                       KitEvaluation& e) {
   Mesh all;
   for (const ObjPiece& p : pieces) {
     const int base = static_cast<int>(all.V.size());
@@ -192,10 +240,16 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
   const double h1 = sampled_hausdorff(all, input.mesh, opt.sample_spacing, opt.max_distance);
   const double h2 = sampled_hausdorff(input.mesh, all, opt.sample_spacing, opt.max_distance);
   e.hausdorff = std::max(h1, h2);
+  e.hausdorff_capped = e.hausdorff >= opt.max_distance;
   e.mean_distance = 0.5 * (sampled_mean_distance(all, input.mesh, opt.sample_spacing, opt.max_distance) +
                            sampled_mean_distance(input.mesh, all, opt.sample_spacing, opt.max_distance));
+  e.distances_measured = true;
+}
 
-  // Stretch and flips: per triangle, the 3D → paper map at the print scale.
+/// Stretch |σ − 1| of every triangle's 3D → paper map at the print scale, and the triangles
+/// turned over (against their piece's majority) or flat on paper.
+void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, const EvaluateOptions& opt,
+                               KitEvaluation& e) {
   struct Sample {
     double stretch, area;
   };
@@ -241,14 +295,68 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
     e.stretch_mean = mean / total_area;
     e.stretch_max = samples.back().stretch;
   }
+}
 
-  // Glued edges: boundary edges of two pieces with the same 3D end points.
+/// The input mesh's own border (an open mesh): its edges, each listed in every grid cell it
+/// passes through, so that any point near an edge finds it among the 27 cells around it.
+class BorderIndex {
+ public:
+  BorderIndex(const Mesh& m, double tolerance) : tol_(tolerance), cell_(std::max(4 * tolerance, 1e-6)) {
+    std::map<std::pair<int, int>, int> count;
+    for (const Tri& t : m.F)
+      for (int k = 0; k < 3; ++k) ++count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+    for (const auto& [k, c] : count) {
+      if (c != 1) continue;
+      const Vec3 &a = m.V[k.first], &b = m.V[k.second];
+      const int id = static_cast<int>(segments_.size());
+      segments_.push_back({a, b});
+      // Samples at most half a cell apart: every point within tol of the edge is within
+      // tol + cell/4 < cell of a sample, so in one of the 27 cells around its own.
+      const int steps = std::max(1, static_cast<int>(std::ceil(2 * distance(a, b) / cell_)));
+      for (int s = 0; s <= steps; ++s) {
+        std::vector<int>& list = cells_[cell_of(a + (static_cast<double>(s) / steps) * (b - a))];
+        if (list.empty() || list.back() != id) list.push_back(id);
+      }
+    }
+  }
+  bool empty() const { return segments_.empty(); }
+  /// Whether p lies within the tolerance of a border edge.
+  bool near(const Vec3& p) const {
+    const auto c = cell_of(p);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == cells_.end()) continue;
+          for (int id : it->second) {
+            const Vec3 &a = segments_[id][0], d = segments_[id][1] - segments_[id][0];
+            const double t = std::clamp(dot(p - a, d) / std::max(dot(d, d), 1e-300), 0.0, 1.0);
+            if (distance(p, a + t * d) <= tol_) return true;
+          }
+        }
+    return false;
+  }
+
+ private:
+  std::array<long long, 3> cell_of(const Vec3& p) const {
+    return {std::llround(p[0] / cell_), std::llround(p[1] / cell_), std::llround(p[2] / cell_)};
+  }
+  double tol_, cell_;
+  std::vector<std::array<Vec3, 2>> segments_;
+  std::map<std::array<long long, 3>, std::vector<int>> cells_;
+};
+
+/// Glued pairs (boundary edges of two pieces with the same 3D end points, their lengths on
+/// paper against each other and against 3D), edges along the input's own border, and open
+/// edges (neither).
+void match_edges(const std::vector<ObjPiece>& pieces, const LoadedMesh& input, double mm, const EvaluateOptions& opt,
+                 KitEvaluation& e) {
   struct Side {
     int piece;
     double paper, model;
   };
   std::map<Key, std::vector<Side>> edges;
-  for (int i = 0; i < e.pieces; ++i) {
+  for (int i = 0; i < static_cast<int>(pieces.size()); ++i) {
     const ObjPiece& p = pieces[i];
     std::map<std::pair<int, int>, int> count;
     std::map<std::pair<int, int>, std::pair<int, int>> tex;
@@ -267,40 +375,11 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
       edges[a < b ? Key{a, b} : Key{b, a}].push_back({i, paper, mm * distance(a, b)});
     }
   }
-  // The input's own border (an open mesh) is no open seam: its edges, hashed by cell.
-  std::map<std::array<long long, 3>, std::vector<std::array<Vec3, 2>>> border;
-  const double cell = 0.01;
-  auto cell_of = [&](const Vec3& p) {
-    return std::array<long long, 3>{std::llround(p[0] / cell), std::llround(p[1] / cell), std::llround(p[2] / cell)};
-  };
-  {
-    std::map<std::pair<int, int>, int> count;
-    for (const Tri& t : input.mesh.F)
-      for (int k = 0; k < 3; ++k) ++count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
-    for (const auto& [k, c] : count)
-      if (c == 1) {
-        const Vec3 &a = input.mesh.V[k.first], &b = input.mesh.V[k.second];
-        border[cell_of(0.5 * (a + b))].push_back({a, b});
-      }
-  }
+  const BorderIndex border(input.mesh, opt.border_tolerance);
   auto on_border = [&](const Vec3& a_in, const Vec3& b_in) {
     if (border.empty()) return false;
     const Vec3 a = input.normalization.to_normalized(a_in), b = input.normalization.to_normalized(b_in);
-    const Vec3 m = 0.5 * (a + b);
-    const auto c = cell_of(m);
-    const double tol = 0.002 + 0.5 * distance(a, b);
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy)
-        for (long long dz = -1; dz <= 1; ++dz) {
-          const auto it = border.find({c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it == border.end()) continue;
-          for (const auto& seg : it->second) {
-            const Vec3 d = seg[1] - seg[0];
-            const double t = std::clamp(dot(m - seg[0], d) / std::max(dot(d, d), 1e-300), 0.0, 1.0);
-            if (distance(m, seg[0] + t * d) <= tol) return true;
-          }
-        }
-    return false;
+    return border.near(a) && border.near(b) && border.near(0.5 * (a + b));
   };
   std::map<std::pair<int, int>, GluedPair> pairs;
   for (const auto& [key, sides] : edges) {
@@ -332,9 +411,11 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
     e.max_error_vs_3d = std::max(e.max_error_vs_3d, g.error_vs_3d);
     e.glued.push_back(g);
   }
+}
 
-  // Overlaps on each page: the cutting outlines (pieces with their tabs) of the SVGs; without
-  // SVGs, the pieces' own outlines from pieces.obj.
+/// Overlaps on each page: the cutting outlines (pieces with their tabs) of the SVG pages.
+void count_overlaps(const std::string& dir, const EvaluateOptions& opt, KitEvaluation& e) {
+  namespace fs = std::filesystem;
   std::vector<std::vector<CutPath>> page_outlines;
   for (int page = 1;; ++page) {
     char name[32];
@@ -343,6 +424,7 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
     if (!fs::exists(svg)) break;
     page_outlines.push_back(read_cut_paths(svg.string()));
   }
+  e.svg_pages = static_cast<int>(page_outlines.size());
   for (const auto& outlines : page_outlines) {
     for (std::size_t a = 0; a < outlines.size(); ++a) {
       e.overlaps += crosses_itself(outlines[a].points, opt.crossing_tolerance_mm);
@@ -365,28 +447,76 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
       }
     }
   }
+}
+
+}  // namespace
+
+KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, const EvaluateOptions& opt) {
+  namespace fs = std::filesystem;
+  const std::string report_path = (fs::path(dir) / "report.json").string();
+  const std::string obj_path = (fs::path(dir) / "pieces.obj").string();
+  const nlohmann::json report = read_report(report_path);
+  KitEvaluation e;
+  const double mm = report["scale_mm_per_unit"].get<double>();
+  e.scale_mm_per_unit = mm;
+  const std::vector<ObjPiece> pieces = read_pieces_obj(obj_path);
+  check_pieces_against_report(pieces, report, obj_path, report_path);
+  e.pieces = static_cast<int>(pieces.size());
+  e.pages = report.value("pages", 0);
+  if (const std::string m = input_mismatch(report, input); !m.empty()) e.problems.push_back(m);
+  if (opt.distances) measure_distances(pieces, input, opt, e);
+  measure_stretch_and_flips(pieces, mm, opt, e);
+  match_edges(pieces, input, mm, opt, e);
+  count_overlaps(dir, opt, e);
+  if (e.svg_pages != e.pages)
+    e.problems.push_back(report_path + " gives " + std::to_string(e.pages) + " pages, the folder has " +
+                         std::to_string(e.svg_pages) + " page SVG files");
   return e;
 }
 
+std::vector<std::string> strict_failures(const KitEvaluation& e, const StrictLimits& limits) {
+  std::vector<std::string> out = e.problems;
+  char buf[200];
+  if (e.overlaps > 0) out.push_back(std::to_string(e.overlaps) + " overlaps on the pages");
+  if (e.flipped > 0) out.push_back(std::to_string(e.flipped) + " flipped triangles");
+  if (e.max_mismatch > limits.max_mismatch) {
+    std::snprintf(buf, sizeof buf, "largest glued-edge mismatch %.3g %% > %.3g %%", 100 * e.max_mismatch,
+                  100 * limits.max_mismatch);
+    out.push_back(buf);
+  }
+  if (e.distances_measured && e.hausdorff > limits.max_hausdorff) {
+    std::snprintf(buf, sizeof buf, "the pieces are %s%.3g of the diagonal from the input (at most %.3g)",
+                  e.hausdorff_capped ? "more than " : "", e.hausdorff, limits.max_hausdorff);
+    out.push_back(buf);
+  }
+  return out;
+}
+
 bool kit_passes(const KitEvaluation& e, double max_mismatch) {
-  return e.overlaps == 0 && e.flipped == 0 && e.max_mismatch <= max_mismatch;
+  StrictLimits limits;
+  limits.max_mismatch = max_mismatch;
+  return strict_failures(e, limits).empty();
 }
 
 std::string evaluation_text(const KitEvaluation& e) {
   char buf[2048];
+  char hausdorff[64];
+  std::snprintf(hausdorff, sizeof hausdorff, "%s%.4g", e.hausdorff_capped ? "> " : "", e.hausdorff);
   std::snprintf(buf, sizeof buf,
                 "pieces            %d on %d pages\n"
-                "hausdorff         %.4g of the diagonal (two-sided)\n"
+                "hausdorff         %s of the diagonal (two-sided)\n"
                 "mean distance     %.4g of the diagonal\n"
                 "stretch |s-1|     mean %.4g, 95th percentile %.4g, max %.4g\n"
                 "flipped           %d triangles\n"
                 "overlaps          %d\n"
                 "glued pairs       %zu, largest mismatch %.4g %%, largest error against 3D %.4g %%\n"
                 "open edges        %d (%.1f mm), and %d along the input's own border\n",
-                e.pieces, e.pages, e.hausdorff, e.mean_distance, e.stretch_mean, e.stretch_p95, e.stretch_max,
+                e.pieces, e.pages, e.distances_measured ? hausdorff : "not measured", e.mean_distance, e.stretch_mean, e.stretch_p95, e.stretch_max,
                 e.flipped, e.overlaps, e.glued.size(), 100 * e.max_mismatch, 100 * e.max_error_vs_3d, e.open_edges,
                 e.open_length_mm, e.border_edges);
-  return buf;
+  std::string out = buf;
+  for (const std::string& p : e.problems) out += "problem           " + p + "\n";
+  return out;
 }
 
 std::string evaluation_json(const KitEvaluation& e) {
@@ -394,6 +524,7 @@ std::string evaluation_json(const KitEvaluation& e) {
   j["pieces"] = e.pieces;
   j["pages"] = e.pages;
   j["hausdorff_relative"] = e.hausdorff;
+  j["hausdorff_capped"] = e.hausdorff_capped;
   j["mean_distance_relative"] = e.mean_distance;
   j["stretch"] = {{"mean", e.stretch_mean}, {"p95", e.stretch_p95}, {"max", e.stretch_max}};
   j["flipped"] = e.flipped;
@@ -412,6 +543,8 @@ std::string evaluation_json(const KitEvaluation& e) {
                  {"mismatch", p.mismatch},
                  {"error_vs_3d", p.error_vs_3d}});
   j["glued"] = g;
+  j["problems"] = e.problems;
+  j["strict_failures"] = strict_failures(e);
   j["passes"] = kit_passes(e);
   return j.dump(1) + "\n";
 }

@@ -30,6 +30,8 @@ struct KitEvaluation {
   int pieces = 0;
   int pages = 0;
   double hausdorff = 0;           ///< two-sided, relative
+  bool hausdorff_capped = false;  ///< some samples lie farther than EvaluateOptions::max_distance: "> max"
+  bool distances_measured = false;  ///< EvaluateOptions::distances
   double mean_distance = 0;       ///< mean of the two one-sided area-weighted means, relative
   /// |σ − 1| over both singular values of every triangle's 3D → paper map at the print scale.
   double stretch_mean = 0;        ///< area-weighted
@@ -44,6 +46,10 @@ struct KitEvaluation {
   double max_mismatch = 0;        ///< over glued pairs
   double max_error_vs_3d = 0;
   double scale_mm_per_unit = 0;
+  int svg_pages = 0;              ///< page-NN.svg files found
+  /// What does not fit together: the kit was made from another mesh, the page count differs
+  /// from the page files. Each fails the strict check.
+  std::vector<std::string> problems;
 };
 
 /// Parameters of evaluate_kit.
@@ -59,16 +65,36 @@ struct EvaluateOptions {
   /// Triangles smaller than this in 3D at the print scale (mm²) count neither as flipped nor
   /// in the stretch: slivers of the input with no area to turn over.
   double min_triangle_mm2 = 1e-9;
+  /// A piece edge lies on the input's own border when both ends and its midpoint are within
+  /// this of a border edge of the input (of the diagonal).
+  double border_tolerance = 0.004;
+  /// Measure the distances (the slowest part); off, `hausdorff` and `mean_distance` stay 0.
+  bool distances = true;
+};
+
+/// The limits of the strict check.
+struct StrictLimits {
+  double max_mismatch = 0.005;  ///< glued-edge mismatch (relative)
+  /// Hausdorff distance between pieces and input (of the diagonal): farther, the kit is not
+  /// this input's.
+  double max_hausdorff = 0.05;
 };
 
 /// Reads DIR/pieces.obj (one `o` per piece, `v` in input units, `vt` in mm on its page),
 /// DIR/report.json ("scale_mm_per_unit", "pieces"[i]["page"], "pages") and the cutting paths
 /// of DIR/page-NN.svg (group `cut`), and measures the kit against `input`.
+/// The files must agree with each other: a scale that is no positive number, a pieces.obj with
+/// other pieces or triangle counts than the report lists (cut short, or from another kit) are
+/// malformed.
 /// \throws InputError naming the file when one is missing or malformed
 KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, const EvaluateOptions& options = {});
 
-/// Whether a kit passes the strict check: no overlap, no flipped triangle, every glued
-/// pair's mismatch at most `max_mismatch` (0.5 % by default).
+/// Why a kit fails the strict check, one reason each; empty when it passes: no overlap, no
+/// flipped triangle, every glued pair's mismatch within the limit, the pieces near the
+/// input (when the distances were measured), no problem found (KitEvaluation::problems).
+std::vector<std::string> strict_failures(const KitEvaluation& e, const StrictLimits& limits = {});
+
+/// Whether a kit passes the strict check (strict_failures is empty), with this mismatch limit.
 bool kit_passes(const KitEvaluation& e, double max_mismatch = 0.005);
 
 /// A table for people.

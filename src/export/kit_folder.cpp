@@ -217,7 +217,8 @@ bool is_kit_file_name(const std::string& name) {
   return tmp != std::string::npos && is_kit_file_name(name.substr(0, tmp));
 }
 
-void write_kit_folder(const std::string& dir_name, const std::vector<OutputFile>& files) {
+void write_kit_folder(const std::string& dir_name, const std::vector<OutputFile>& files,
+                      const std::function<void(const std::string&)>& verify) {
   if (dir_name.empty()) throw OutputError("the output folder name is empty");
   std::error_code ec;
   fs::path dir = fs::absolute(fs::path(dir_name), ec).lexically_normal();
@@ -236,6 +237,7 @@ void write_kit_folder(const std::string& dir_name, const std::vector<OutputFile>
   try {
     TempFolder temp(dir);
     for (const OutputFile& f : files) write_one(temp.path() / f.name, f.content);
+    if (verify) verify(temp.path().string());
     // The working folder is never swapped: this process and the user's shell stay in it.
     const bool is_cwd = fs::exists(dir, ec) && fs::equivalent(dir, fs::current_path(ec), ec);
     if (!fs::exists(dir, ec) || (!is_cwd && holds_only_kit_files(dir))) swap_into_place(temp, dir);

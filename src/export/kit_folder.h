@@ -4,6 +4,7 @@
 /// leaves the folder as it was, and of two runs into one folder the last complete kit wins
 /// whole (docs/robustness.md, "The output folder is the unit").
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,12 @@ bool is_kit_file_name(const std::string& name);
 ///   held back, and the earlier kit's surplus `page-NN.svg` files are removed; the user's
 ///   files are never touched.
 /// Parent folders that have to be made are removed again when the write fails.
+/// \param verify called with the temporary folder once every file is in it, before anything
+///        moves into place: an exception it throws ends the write with the folder as it was
 /// \throw OutputError naming the path and the reason when anything cannot be written; the
 ///        folder is then as it was and no temporary file is left.
-void write_kit_folder(const std::string& dir, const std::vector<OutputFile>& files);
+void write_kit_folder(const std::string& dir, const std::vector<OutputFile>& files,
+                      const std::function<void(const std::string&)>& verify = {});
 
 /// Refuses a run that would replace or remove one of its own inputs: `input` is `dir` itself,
 /// or a kit file name (is_kit_file_name) inside `dir`.

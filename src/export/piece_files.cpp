@@ -45,6 +45,15 @@ std::string pieces3d_obj(const LoadedMesh& m, const PieceSet& ps) {
 nlohmann::ordered_json pieces_report(const LoadedMesh& m, const PieceSet& ps) {
   const Normalization& n = m.normalization;
   nlohmann::ordered_json j;
+  {
+    // The mesh the kit was made from (after repair, input units): evaluate checks it.
+    Vec3 lo = n.to_input(m.mesh.V.at(0)), hi = lo;
+    for (const Vec3& v : m.mesh.V) {
+      const Vec3 p = n.to_input(v);
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    }
+    j["input"] = {{"vertices", m.mesh.V.size()}, {"faces", m.mesh.F.size()}, {"bbox", {{"min", lo}, {"max", hi}}}};
+  }
   nlohmann::ordered_json pieces = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
     const Piece& p = ps.pieces[i];

@@ -42,6 +42,41 @@ std::vector<Vec3> resample(const std::vector<Vec3>& line, bool closed, double sp
   return out;
 }
 
+/// resample, but every vertex where the polyline turns by more than `corner_angle` (radians)
+/// is kept exactly: each span between two such corners is resampled on its own. The corners
+/// of an open border (a square sheet, a triangle) stay where they are instead of being cut
+/// off by a chord.
+std::vector<Vec3> resample_keeping_corners(const std::vector<Vec3>& line, bool closed, double spacing,
+                                           int min_segments, double corner_angle) {
+  const std::size_t n = line.size();
+  if (n < 3) return resample(line, closed, spacing, min_segments);
+  const double cos_corner = std::cos(corner_angle);
+  std::vector<std::size_t> corners;
+  for (std::size_t i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i) {
+    const Vec3 u = line[i] - line[(i + n - 1) % n], w = line[(i + 1) % n] - line[i];
+    const double nu = norm(u), nw = norm(w);
+    if (nu > 0 && nw > 0 && dot(u, w) < cos_corner * nu * nw) corners.push_back(i);
+  }
+  if (corners.empty()) return resample(line, closed, spacing, min_segments);
+  if (closed) {
+    corners.push_back(corners.front() + n);  // the last span returns to the first corner
+  } else {
+    corners.insert(corners.begin(), 0);
+    corners.push_back(n - 1);
+  }
+  const int spans = static_cast<int>(corners.size()) - 1;
+  const int per_span = std::max(1, (min_segments + spans - 1) / spans);
+  std::vector<Vec3> out;
+  for (std::size_t c = 0; c + 1 < corners.size(); ++c) {
+    std::vector<Vec3> span;
+    for (std::size_t i = corners[c]; i <= corners[c + 1]; ++i) span.push_back(line[i % n]);
+    const std::vector<Vec3> r = resample(span, false, spacing, per_span);
+    out.insert(out.end(), r.begin(), r.end() - 1);  // the span's end starts the next one
+  }
+  if (!closed) out.push_back(line.back());
+  return out;
+}
+
 double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
   const double l2 = dot(ab, ab);
@@ -263,7 +298,10 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
     for (int v : s.chain) chain.push_back(mesh.V[v]);
     const int a = s.regions[0], b = s.regions[1];
     const double move = allowed_move({a, b});
-    std::vector<Vec3> pts = resample(chain, s.closed, opt.spacing, s.closed ? 6 : 2);
+    // A border keeps its corners; a seam between two surfaces turns only at its junctions.
+    std::vector<Vec3> pts = b < 0 ? resample_keeping_corners(chain, s.closed, opt.spacing, s.closed ? 6 : 2,
+                                                             opt.border_corner_angle)
+                                  : resample(chain, s.closed, opt.spacing, s.closed ? 6 : 2);
     const bool open = !s.closed;
     auto fix_ends = [&](std::vector<Vec3>& p) {
       if (!open) return;

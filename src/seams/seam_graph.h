@@ -93,6 +93,9 @@ struct SeamOptions {
   double tolerance = 1e-12;  ///< Gauss–Newton residual target
   bool marching = false;     ///< use the thesis's marching instead of projection
   double marching_ratio = 0.5;  ///< δ_r: share of the traced curve inside each region's box
+  /// A border seam keeps every mesh vertex where the border turns by more than this (radians,
+  /// ≈ 20°) as one of its points: the corners of an open sheet are not cut off.
+  double border_corner_angle = 0.35;
 };
 
 /// Makes tangent neighbours share their seam exactly.
