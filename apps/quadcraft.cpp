@@ -322,9 +322,8 @@ class StageProgress {
 };
 
 /// The kit as written, checked as `evaluate --strict` checks it (the distances from the
-/// report's coverage, measured the same way): a kit that fails is not a success.
-/// \throw qc::KitCheckError with the reasons
-void check_written_kit(const std::string& dir, const qc::LoadedMesh& mesh, const nlohmann::ordered_json& report) {
+/// report's coverage, measured the same way): why it fails, or empty.
+std::string check_written_kit(const std::string& dir, const qc::LoadedMesh& mesh, const nlohmann::ordered_json& report) {
   qc::EvaluateOptions options;
   options.distances = false;
   qc::KitEvaluation e = qc::evaluate_kit(dir, mesh, options);
@@ -332,10 +331,29 @@ void check_written_kit(const std::string& dir, const qc::LoadedMesh& mesh, const
   e.hausdorff_capped = e.hausdorff >= options.max_distance;
   e.distances_measured = true;
   const std::vector<std::string> failures = qc::strict_failures(e);
-  if (failures.empty()) return;
+  if (failures.empty()) return {};
   std::string why;
   for (const std::string& f : failures) why += (why.empty() ? "" : "; ") + f;
-  throw qc::KitCheckError("the kit fails its own check (" + why + "); nothing was written");
+  return why;
+}
+
+/// A kit whose pieces do not fit its paper is refused, not printed off the page.
+/// \throw qc::UsageError naming the largest such piece, its size and the printable area
+void refuse_oversized_pieces(const qc::Layout& layout, const UnfoldArgs& a) {
+  const std::vector<qc::OversizedPiece> big = qc::pieces_outside_printable_area(layout);
+  if (big.empty()) return;
+  const qc::OversizedPiece& p = *std::max_element(big.begin(), big.end(), [](const auto& x, const auto& y) {
+    return x.width_mm * x.height_mm < y.width_mm * y.height_mm;
+  });
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%zu of %zu pieces do not fit the printable area of %.0f x %.0f mm (--paper %s less --margin %g, "
+                "and no split made them small enough): piece %d is %.0f x %.0f mm with its tabs; use larger paper, "
+                "a smaller --size or a narrower --margin",
+                big.size(), layout.pieces.size(), layout.paper.width_mm - 2 * layout.paper.margin_mm,
+                layout.paper.height_mm - 2 * layout.paper.margin_mm, qc::printable(a.paper, 40).c_str(), a.margin_mm,
+                p.piece, p.width_mm, p.height_mm);
+  throw qc::UsageError(buf);
 }
 
 /// Why `--paper NAME` is refused: a size out of range, or not a paper name at all.
@@ -410,6 +428,7 @@ int run_unfold(UnfoldArgs& a) {
   progress.start("layout");
   const qc::Layout layout = qc::layout_pieces(flat, mm_per_normalised, lo);
   timings["layout"] = seconds_since(t1);
+  refuse_oversized_pieces(layout, a);
 
   // Everything that can fail or run out of time comes before the first file is written.
   nlohmann::ordered_json report = qc::flat_pieces_report(s.mesh, flat, mm_per_normalised);
@@ -452,7 +471,11 @@ int run_unfold(UnfoldArgs& a) {
   timings["total"] = seconds_since(t0);
   report["timings_s"] = timings;
   files.push_back({"report.json", report.dump(1) + "\n"});
-  qc::write_kit_folder(sa.out_dir, files, [&](const std::string& written) { check_written_kit(written, s.mesh, report); });
+  // The kit is checked as written, before it moves into place; one that fails is still written
+  // whole (to be looked at) but the run does not end as a success.
+  std::string failed_check;
+  qc::write_kit_folder(sa.out_dir, files,
+                       [&](const std::string& written) { failed_check = check_written_kit(written, s.mesh, report); });
   if (!sa.quiet) {
     double worst = 0, worst_boundary = 0;
     int bad = 0;
@@ -468,6 +491,8 @@ int run_unfold(UnfoldArgs& a) {
                  flat.pieces.pieces.size(), layout.pages, a.paper.c_str(), 100 * layout.utilisation, worst,
                  100 * worst_boundary, bad, mm_per_input_unit, seconds_since(t0), sa.out_dir.c_str());
   }
+  if (!failed_check.empty())
+    throw qc::KitCheckError("wrote " + sa.out_dir + ", but the kit fails its own strict check: " + failed_check);
   return 0;
 }
 

@@ -20,7 +20,7 @@ enum class ExitCode : int {
   output_error = 4,    ///< an output file or folder could not be written
   check_failed = 5,    ///< `evaluate --strict`: the kit overlaps or its glued edges do not match
   time_limit = 6,      ///< `--time-limit` reached: the job stopped, nothing was written
-  kit_failed = 7,      ///< the kit was made but fails its own strict check: nothing was written
+  kit_failed = 7,      ///< the kit was written but fails its own strict check (evaluate --strict)
 };
 
 /// Base of every error the project throws on purpose.
@@ -53,8 +53,8 @@ class OutputError : public Error {
   ExitCode exit_code() const override { return ExitCode::output_error; }
 };
 
-/// The kit that was made fails its own strict check (the checks of `evaluate --strict`), so it
-/// is not written.
+/// The kit that was made fails its own strict check (the checks of `evaluate --strict`): it is
+/// written whole, to be looked at, but the run is no success.
 class KitCheckError : public Error {
  public:
   using Error::Error;

@@ -3,6 +3,7 @@
 /// Plain geometric types shared by every stage. No Eigen, no CGAL: this header is cheap to
 /// include everywhere.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -31,6 +32,16 @@ inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 inline double distance(const Vec3& a, const Vec3& b) { return norm(a - b); }
 inline bool is_finite(const Vec3& a) {
   return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+}
+
+/// Whether the triangle abc has no area to speak of: twice its area (|ab × ac|) at most 10⁻¹⁰
+/// of its longest edge squared, i.e. its height below 10⁻¹⁰ of its length (a needle or a cap
+/// of three nearly collinear points). Such a sliver has no shape to keep on paper: the
+/// flattenings give it no weight, and neither the pipeline's measures nor `evaluate` count
+/// it as flipped. Scale-free.
+inline bool is_sliver_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double l = std::max({dot(b - a, b - a), dot(c - b, c - b), dot(a - c, a - c)});
+  return !(norm(cross(b - a, c - a)) > 1e-10 * l);
 }
 
 /// m · v

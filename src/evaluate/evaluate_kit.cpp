@@ -266,7 +266,7 @@ void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, c
       const double sa = 0.5 * ((u1[0] - u0[0]) * (u2[1] - u0[1]) - (u2[0] - u0[0]) * (u1[1] - u0[1]));
       // A triangle without area in 3D (a sliver of the input) has none on paper either: it
       // cannot be turned over.
-      if (!(area3 > opt.min_triangle_mm2)) continue;
+      if (!(area3 > opt.min_triangle_mm2) || is_sliver_triangle(a, b, c)) continue;
       signed_areas.push_back(sa);
       (sa > 0 ? positive : negative) += 1;
       if (!(l1 > 0)) continue;

@@ -62,8 +62,9 @@ struct EvaluateOptions {
   double crossing_tolerance_mm = 0.001;
   /// Seam mismatches are relative to the seam's length, but to no less than this (mm).
   double min_seam_mm = 1.0;
-  /// Triangles smaller than this in 3D at the print scale (mm²) count neither as flipped nor
-  /// in the stretch: slivers of the input with no area to turn over.
+  /// Triangles smaller than this in 3D at the print scale (mm²), and slivers
+  /// (is_sliver_triangle), count neither as flipped nor in the stretch: they have no area to
+  /// turn over.
   double min_triangle_mm2 = 1e-9;
   /// A piece edge lies on the input's own border when both ends and its midpoint are within
   /// this of a border edge of the input (of the diagonal).

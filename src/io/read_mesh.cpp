@@ -40,14 +40,16 @@ std::string sniff_format(const std::string& bytes) {
   return {};
 }
 
-/// Rounds normalised coordinates to multiples of 2⁻³² (about 2·10⁻¹⁰ of the diagonal): a mesh
-/// and a copy of it in other units normalise to coordinates that differ only by rounding
-/// (about 10⁻¹⁶), and become the same bits, so that the job does not depend on the units.
-/// Left as it is when rounding would make two corners of a face one point.
+/// Rounds normalised coordinates to multiples of 2⁻³⁶ (1.5·10⁻¹¹ of the diagonal): a mesh and a
+/// copy of it in other units normalise to coordinates that differ only by rounding (about
+/// 10⁻¹⁶), and become the same bits (but for the odd coordinate within 10⁻¹⁶ of a rounding
+/// boundary, about one in 10⁵), so that the job does not depend on the units. The grid is far
+/// below the stages' own tolerances (10⁻⁹ and up). Left as it is when rounding would make two
+/// corners of a face one point.
 void snap_normalised(Mesh& mesh) {
   std::vector<Vec3> snapped = mesh.V;
   for (Vec3& p : snapped)
-    for (double& x : p) x = std::ldexp(std::nearbyint(std::ldexp(x, 32)), -32);
+    for (double& x : p) x = std::ldexp(std::nearbyint(std::ldexp(x, 36)), -36);
   for (const Tri& t : mesh.F)
     if (snapped[t[0]] == snapped[t[1]] || snapped[t[1]] == snapped[t[2]] || snapped[t[0]] == snapped[t[2]]) return;
   mesh.V = std::move(snapped);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <numbers>
@@ -420,6 +421,20 @@ std::optional<TabMode> parse_tab_mode(const std::string& name) {
   if (name == "one") return TabMode::one;
   if (name == "both") return TabMode::both;
   return std::nullopt;
+}
+
+std::vector<OversizedPiece> pieces_outside_printable_area(const Layout& layout, double tolerance_mm) {
+  std::vector<OversizedPiece> out;
+  const double m = layout.paper.margin_mm - tolerance_mm;
+  const double W = layout.paper.width_mm, H = layout.paper.height_mm;
+  for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+    for (const auto& line : layout.pieces[i].cut_lines)
+      for (const Vec2& p : line) x0 = std::min(x0, p[0]), y0 = std::min(y0, p[1]), x1 = std::max(x1, p[0]), y1 = std::max(y1, p[1]);
+    if (!(x0 <= x1)) continue;
+    if (x0 < m || y0 < m || x1 > W - m || y1 > H - m) out.push_back({static_cast<int>(i), x1 - x0, y1 - y0});
+  }
+  return out;
 }
 
 std::array<double, 2> printable_area(const LayoutOptions& o) {

@@ -115,4 +115,16 @@ std::array<double, 2> printable_area(const LayoutOptions& options);
 /// alone on a page (flatten_pieces with page limits prevents this).
 Layout layout_pieces(const FlatSet& flat, double mm_per_unit, const LayoutOptions& options);
 
+/// A piece that reaches outside the printable area of its page: its index and the size of
+/// its cutting outline (with tabs), mm.
+struct OversizedPiece {
+  int piece = -1;
+  double width_mm = 0, height_mm = 0;
+};
+
+/// The pieces whose cutting outlines leave the printable area of their page (the paper less
+/// its margins) by more than `tolerance_mm`: those too large for the page that could not be
+/// split small enough.
+std::vector<OversizedPiece> pieces_outside_printable_area(const Layout& layout, double tolerance_mm = 0.01);
+
 }  // namespace qc

@@ -110,6 +110,8 @@ UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
   double area3 = 0, area2 = 0;
   for (const Tri& t : mesh.F) {
     const Vec3& p0 = mesh.V[t[0]];
+    // A sliver has no shape to keep or turn over (is_sliver_triangle).
+    if (is_sliver_triangle(p0, mesh.V[t[1]], mesh.V[t[2]])) continue;
     const Vec3 e1 = mesh.V[t[1]] - p0, e2 = mesh.V[t[2]] - p0;
     const double l1 = norm(e1);
     const double a = 0.5 * norm(cross(e1, e2));

@@ -66,17 +66,24 @@ DiskPiece make_disk_piece(const Mesh& mesh) {
 
   p.angle.resize(nf);
   p.cot.resize(nf);
-  for (int f = 0; f < nf; ++f)
+  int slivers = 0;
+  for (int f = 0; f < nf; ++f) {
+    const Tri& t = mesh.F[f];
+    // A sliver keeps its angles (they add up at its vertices) but no weight: its cotangents
+    // would be unbounded, and it has no shape to keep.
+    const bool sliver = is_sliver_triangle(mesh.V[t[0]], mesh.V[t[1]], mesh.V[t[2]]);
+    slivers += sliver;
     for (int k = 0; k < 3; ++k) {
-      const Vec3& o = mesh.V[mesh.F[f][k]];
-      const Vec3 a = mesh.V[mesh.F[f][(k + 1) % 3]] - o;
-      const Vec3 b = mesh.V[mesh.F[f][(k + 2) % 3]] - o;
+      const Vec3& o = mesh.V[t[k]];
+      const Vec3 a = mesh.V[t[(k + 1) % 3]] - o;
+      const Vec3 b = mesh.V[t[(k + 2) % 3]] - o;
       const double s = norm(cross(a, b)), c = dot(a, b);
-      if (!(s > 0) || !std::isfinite(s) || !std::isfinite(c))
-        throw SolverError("unfold: face " + std::to_string(f) + " has zero area");
+      if (!std::isfinite(s) || !std::isfinite(c)) throw SolverError("unfold: face " + std::to_string(f) + " is not finite");
       p.angle[f][k] = std::atan2(s, c);
-      p.cot[f][k] = c / s;
+      p.cot[f][k] = sliver ? 0.0 : c / s;
     }
+  }
+  if (slivers == nf) throw SolverError("unfold: every face of the piece has zero area");
   return p;
 }
 

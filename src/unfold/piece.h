@@ -25,7 +25,8 @@ struct DiskPiece {
 };
 
 /// Checks that `mesh` is one topological disk (manifold, consistently oriented, every vertex
-/// used, one boundary loop, Euler characteristic 1, no zero-area face) and computes its angles.
+/// used, one boundary loop, Euler characteristic 1, not every face a sliver) and computes its
+/// angles; a sliver (is_sliver_triangle) keeps its angles but gets cotangents 0.
 /// Throws SolverError naming the first failed condition. O(F).
 DiskPiece make_disk_piece(const Mesh& mesh);
 
