@@ -405,10 +405,10 @@ int run_unfold(UnfoldArgs& a) {
   const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.cut.options);
   timings["cut"] = seconds_since(t1);
   // True size: the model's largest extent (input units) prints as size_mm.
+  // From the normalised extent alone, so that the pages do not depend on the input's units.
   const qc::Vec3 ext = qc::operator-(s.facts.bbox_max, s.facts.bbox_min);
-  const double extent_input = s.mesh.normalization.length_to_input(std::max({ext[0], ext[1], ext[2]}));
-  const double mm_per_input_unit = a.size_mm / extent_input;
-  const double mm_per_normalised = mm_per_input_unit / s.mesh.normalization.scale;
+  const double mm_per_normalised = a.size_mm / std::max({ext[0], ext[1], ext[2]});
+  const double mm_per_input_unit = mm_per_normalised * s.mesh.normalization.scale;
 
   t1 = std::chrono::steady_clock::now();
   progress.start("unfold");

@@ -8,6 +8,10 @@
 #include <numbers>
 #include <set>
 
+#include "cgal/triangulate_domain.h"
+#include "core/deadline.h"
+#include "core/errors.h"
+#include "cut/piece_split.h"
 #include "cut/pieces.h"
 #include "fixtures.h"
 #include "io/read_mesh.h"
@@ -265,6 +269,93 @@ TEST(Cut, TorusOuterBandIsCutInItsOwnChartAndCoversTheTorus) {
   // quadrics, which meet a little off the torus where two of them cross at a shallow angle.
   EXPECT_LE(sampled_hausdorff(r.mesh, all, 0.004, 0.1), 0.01);
   EXPECT_LE(sampled_hausdorff(all, r.mesh, 0.004, 0.1), 0.03);
+}
+
+/// The piece of a whole closed mesh, cut open along cone_cut_tree.
+Piece opened(const Mesh& m) {
+  Piece p;
+  p.mesh = m;
+  p.uv.assign(m.V.size(), Vec2{0, 0});
+  const std::vector<int> walk = cone_cut_tree(m);
+  std::vector<Piece> parts = split_piece(p, walk, 0);
+  EXPECT_EQ(parts.size(), 1u);
+  return parts.empty() ? Piece{} : parts[0];
+}
+
+TEST(Cut, ClosedFacetedSolidsOpenToDisksThroughAllTheirCorners) {
+  Mesh tetra;
+  tetra.V = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tetra.F = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  const Piece t = opened(tetra);
+  expect_disk(t, "tetrahedron");
+  // Cut through all four corners: every vertex is on the outline, which unfolds without stretch.
+  EXPECT_EQ(t.mesh.V.size(), 6u);  // a spanning tree of 3 edges: 2·3 boundary edges
+  const Piece c = opened(test::unit_cube());
+  expect_disk(c, "cube");
+  EXPECT_EQ(c.mesh.V.size(), 14u);  // 7 tree edges through the 8 corners: 14 boundary vertices
+  // A smooth closed mesh has no sharp cone: one slit of at least two edges.
+  const Piece s = opened(test::uv_sphere(1, 12, 24));
+  expect_disk(s, "sphere");
+  EXPECT_GE(s.boundary[0].size(), 4u);
+}
+
+TEST(Cut, AClosedRegionBecomesADiskPieceThatUnfolds) {
+  // Disjoint small tetrahedra, each a region of its own: every one is cut open (rule "disk").
+  Mesh m;
+  for (int i = 0; i < 3; ++i) {
+    const int b = static_cast<int>(m.V.size());
+    const Vec3 o{3.0 * i, 0, 0};
+    m.V.push_back(o), m.V.push_back(o + Vec3{1, 0, 0}), m.V.push_back(o + Vec3{0, 1, 0}), m.V.push_back(o + Vec3{0, 0, 1});
+    m.F.push_back({b, b + 2, b + 1}), m.F.push_back({b, b + 1, b + 3}), m.F.push_back({b, b + 3, b + 2}),
+        m.F.push_back({b + 1, b + 2, b + 3});
+  }
+  const CutRun r = run_pipeline(m, {}, 3);  // three regions: one a solid
+  ASSERT_EQ(r.seg.regions.size(), 3u);
+  int disk_cuts = 0;
+  for (const CutLine& c : r.pieces.cuts) disk_cuts += c.rule == "disk";
+  EXPECT_GE(disk_cuts, 1);
+  for (const Piece& p : r.pieces.pieces) expect_disk(p, "piece of region " + std::to_string(p.region));
+}
+
+TEST(Cut, TheTriangleBudgetRefusesAnEdgeLengthThatWouldMakeTooManyTriangles) {
+  Mesh sphere = test::uv_sphere(1, 12, 24);
+  normalize_mesh(sphere);
+  const double at_1cm = estimated_piece_triangles(sphere, 0.01);
+  EXPECT_GT(at_1cm, 5e4);  // about 10 A / h², A ≈ π/3 for a sphere of diagonal 1
+  EXPECT_LT(at_1cm, 2e5);
+  CutOptions o;
+  EXPECT_NO_THROW(check_triangle_budget(sphere, o));
+  o.edge_length = 1e-4;
+  try {
+    check_triangle_budget(sphere, o);
+    ADD_FAILURE() << "no refusal";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("least edge length"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TriangulateDomain, RefinementStopsAtTheDeadline) {
+  // A unit square with a boundary point every 0.01 (the mesher never splits the boundary).
+  cgal::Domain d;
+  const int n = 100;
+  for (int side = 0; side < 4; ++side)
+    for (int i = 0; i < n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      const Vec2 p = side == 0 ? Vec2{t, 0} : side == 1 ? Vec2{1, t} : side == 2 ? Vec2{1 - t, 1} : Vec2{0, 1 - t};
+      d.points.push_back(p);
+    }
+  for (int i = 0; i < 4 * n; ++i) {
+    d.segments.push_back({i, (i + 1) % (4 * n)});
+    d.is_boundary.push_back(1);
+  }
+  cgal::RefineCriteria c;
+  c.max_edge = 0.005;  // tens of thousands of refinement steps
+  const auto lift = [](const Vec2& p) { return Vec3{p[0], p[1], 0}; };
+  set_time_limit(1e-9);
+  EXPECT_THROW(cgal::triangulate_domain(d, lift, c), TimeLimitError);
+  set_time_limit(0);
+  c.max_edge = 0.05;
+  EXPECT_GT(cgal::triangulate_domain(d, lift, c).triangles.size(), 800u);
 }
 
 TEST(MeshDistance, SampledHausdorffOfTwoParallelSquares) {

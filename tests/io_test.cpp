@@ -15,6 +15,7 @@
 #include "fixtures.h"
 #include "export/atomic_file.h"
 #include "io/read_mesh.h"
+#include "io/read_parts.h"
 #include "mesh/mesh_facts.h"
 
 namespace qc {
@@ -427,6 +428,41 @@ TEST(BadInput, AssimpErrorNamesTheFile) {
 
 namespace qc {
 namespace {
+
+TEST(Readers, EveryTextReaderStripsAByteOrderMark) {
+  // The same tetrahedron in every text format, with a UTF-8 BOM in front and without.
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"},
+      {"t.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
+      {"t.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
+      {"t.stl", "solid t\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
+                "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
+                "facet normal 0 0 0\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
+                "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n"},
+  };
+  TempDir dir;
+  for (const auto& [name, text] : files) {
+    test::write_text(dir.path(name), text);
+    test::write_text(dir.path("bom-" + name), bom + text);
+    const LoadedMesh a = read_mesh(dir.path(name)), b = read_mesh(dir.path("bom-" + name));
+    EXPECT_EQ(b.mesh.V, a.mesh.V) << name;
+    EXPECT_EQ(b.mesh.F, a.mesh.F) << name;
+    EXPECT_EQ(b.mesh.F.size(), 4u) << name;
+  }
+  // The part labels file too.
+  const LoadedMesh m = read_mesh(dir.path("t.obj"));
+  EXPECT_EQ(parse_part_labels("parts.txt", bom + "0 0 1 1\n", m), (std::vector<int>{0, 0, 1, 1}));
+}
+
+TEST(ObjReader, ATrailingCommentEndsAFaceLine) {
+  TempDir dir;
+  test::write_text(dir.path("c.obj"), "v 0 0 0 # origin\nv 1 0 0\nv 0 1 0\nf 1 2 3 # the only face\n");
+  const LoadedMesh m = read_mesh(dir.path("c.obj"));
+  EXPECT_EQ(m.mesh.F.size(), 1u);
+}
 
 TEST(AtomicFile, WritesWholeFileAndLeavesNoTemporary) {
   TempDir dir;

@@ -264,6 +264,37 @@ TEST(UnfoldDisk, RejectsPiecesThatAreNotDisks) {
   EXPECT_THROW(measure_unfolding(welded, std::vector<Vec2>(welded.V.size())), SolverError);
 }
 
+TEST(UnfoldDisk, ASliverWithoutAreaNeitherStopsTheFlatteningsNorCountsAsFlipped) {
+  // A square whose bottom edge carries a collinear triangle (A, B, M with M on AB): its
+  // cotangents are unbounded, so it gets no weight; it has no area to turn over. (Its angle
+  // of π at M folds the surface there, so the map cannot be an isometry.)
+  Mesh m;
+  m.V = {{0, 0, 0}, {0.5, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};  // A M B C D
+  m.F = {{0, 1, 4}, {1, 2, 3}, {1, 3, 4}, {2, 1, 0}};
+  ASSERT_TRUE(is_sliver_triangle(m.V[2], m.V[1], m.V[0]));
+  for (const auto& [name, uv] : {std::pair{"lscm", lscm(m)}, std::pair{"bff", bff(m)}}) {
+    const UnfoldQuality q = measure_unfolding(m, uv);
+    EXPECT_EQ(q.flipped, 0) << name;
+    EXPECT_TRUE(std::isfinite(q.max_stretch)) << name;
+    EXPECT_GT(q.area_ratio, 0.5) << name;
+  }
+}
+
+TEST(UnfoldPieces, APieceNoMethodCanMapIsNeverTakenForAGoodOne) {
+  // A closed tetrahedron cannot be flattened (and has no boundary to cut from): its map is one
+  // point, and its quality says every triangle is flat.
+  PieceSet ps;
+  Piece p;
+  p.mesh.V = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  p.mesh.F = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  p.uv.assign(4, Vec2{0, 0});
+  ps.pieces.push_back(p);
+  const FlatSet flat = flatten_pieces(ps, {});
+  ASSERT_EQ(flat.flat.size(), 1u);
+  EXPECT_FALSE(flat.flat[0].quality.valid());
+  EXPECT_EQ(flat.flat[0].quality.flipped, 4);
+}
+
 TEST(UnfoldPlane, EveryMethodIsAnIsometry) {
   const Mesh m = plane_piece();
   expect_isometric(m, lscm(m), "lscm");

@@ -237,13 +237,30 @@ void measure_distances(const std::vector<ObjPiece>& pieces, const LoadedMesh& in
     for (const Vec3& q : p.v) all.V.push_back(input.normalization.to_normalized(q));
     for (const auto& f : p.fv) all.F.push_back({f[0] + base, f[1] + base, f[2] + base});
   }
-  const double h1 = sampled_hausdorff(all, input.mesh, opt.sample_spacing, opt.max_distance);
-  const double h2 = sampled_hausdorff(input.mesh, all, opt.sample_spacing, opt.max_distance);
+  e.distances_measured = true;
+  // A kit far larger than the input (another mesh's, or at another scale) is no kit of it: its
+  // distance is beyond the cap, and sampling it would take forever.
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+  for (std::size_t i = 0; i < all.V.size(); ++i)
+    for (int k = 0; k < 3; ++k) lo[k] = i ? std::min(lo[k], all.V[i][k]) : all.V[i][k], hi[k] = i ? std::max(hi[k], all.V[i][k]) : all.V[i][k];
+  if (!(distance(lo, hi) <= 10)) {
+    e.hausdorff = e.mean_distance = opt.max_distance;
+    e.hausdorff_capped = true;
+    return;
+  }
+  // At most about 4·10⁶ samples on each side, whatever the meshes' areas.
+  auto spacing_for = [&](const Mesh& m) {
+    double area = 0;
+    for (const Tri& t : m.F) area += 0.5 * norm(cross(m.V[t[1]] - m.V[t[0]], m.V[t[2]] - m.V[t[0]]));
+    return std::max(opt.sample_spacing, std::sqrt(area / 2e6));
+  };
+  const double s_kit = spacing_for(all), s_input = spacing_for(input.mesh);
+  const double h1 = sampled_hausdorff(all, input.mesh, s_kit, opt.max_distance);
+  const double h2 = sampled_hausdorff(input.mesh, all, s_input, opt.max_distance);
   e.hausdorff = std::max(h1, h2);
   e.hausdorff_capped = e.hausdorff >= opt.max_distance;
-  e.mean_distance = 0.5 * (sampled_mean_distance(all, input.mesh, opt.sample_spacing, opt.max_distance) +
-                           sampled_mean_distance(input.mesh, all, opt.sample_spacing, opt.max_distance));
-  e.distances_measured = true;
+  e.mean_distance = 0.5 * (sampled_mean_distance(all, input.mesh, s_kit, opt.max_distance) +
+                           sampled_mean_distance(input.mesh, all, s_input, opt.max_distance));
 }
 
 /// Stretch |σ − 1| of every triangle's 3D → paper map at the print scale, and the triangles
