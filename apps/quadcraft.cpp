@@ -525,7 +525,7 @@ void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
   cmd->add_option("--proxies", a.options.proxies,
                   "number of regions; 0 chooses it from --max-error")
       ->capture_default_str()
-      ->check(qc::cli::whole_number_in(0, 100000));
+      ->check(qc::cli::whole_number_in(0, 1000));
   cmd->add_option("--max-error", a.options.max_error,
                   "automatic count: largest RMS distance of a region to its proxy, as a fraction "
                   "of the bounding-box diagonal")
@@ -562,7 +562,7 @@ void add_seam_options(CLI::App* cmd, SeamArgs& a) {
       ->check(CLI::IsMember({"projection", "marching"}));
   cmd->add_option("--seam-spacing", a.options.spacing, "spacing of seam points, as a fraction of the bounding-box diagonal")
       ->capture_default_str()
-      ->check(qc::cli::number_in(1e-4, 0.5));
+      ->check(qc::cli::number_in(1e-3, 0.5));
 }
 
 /// The first word of the command line that is neither an option nor the value of --threads:

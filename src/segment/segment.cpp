@@ -680,6 +680,9 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
         c.sharp[f][k] = dot(facts.face_normal[f], facts.face_normal[g]) < cos_crease;
     }
   State s = initial_state(c);
+  if (options.proxies > static_cast<int>(mesh.F.size()))
+    throw UsageError("--proxies " + std::to_string(options.proxies) + ": more regions than the mesh has faces (" +
+                     std::to_string(mesh.F.size()) + ")");
   if (options.proxies > 0) run_fixed(c, s, options.proxies);
   else run_automatic(c, s);
 

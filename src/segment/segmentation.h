@@ -98,6 +98,7 @@ struct Segmentation {
 /// partition seen is kept. The count of proxies is fixed (`proxies`) or automatic (`max_error`).
 /// \param mesh normalised mesh; \param facts its facts; \param moments face_moments(mesh)
 /// \throw qc::InputError if face_part has the wrong size
+/// \throw qc::UsageError if options.proxies exceeds the number of faces
 Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
                               const std::vector<Moments>& moments, const SegmentOptions& options);
 

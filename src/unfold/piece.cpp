@@ -7,6 +7,12 @@
 #include "mesh/adjacency.h"
 
 namespace qc::unfold_detail {
+namespace {
+
+/// The cotangent weight of every corner of a sliver (is_sliver_triangle).
+constexpr double kSliverCotangent = 1e-3;
+
+}  // namespace
 
 DiskPiece make_disk_piece(const Mesh& mesh) {
   const int nv = static_cast<int>(mesh.V.size());
@@ -69,8 +75,9 @@ DiskPiece make_disk_piece(const Mesh& mesh) {
   int slivers = 0;
   for (int f = 0; f < nf; ++f) {
     const Tri& t = mesh.F[f];
-    // A sliver keeps its angles (they add up at its vertices) but no weight: its cotangents
-    // would be unbounded, and it has no shape to keep.
+    // A sliver keeps its angles (they add up at its vertices) but almost no weight: its
+    // cotangents would be unbounded, and it has no shape to keep. A small positive weight (a
+    // graph Laplacian's) keeps a vertex that only slivers touch tied to its neighbours.
     const bool sliver = is_sliver_triangle(mesh.V[t[0]], mesh.V[t[1]], mesh.V[t[2]]);
     slivers += sliver;
     for (int k = 0; k < 3; ++k) {
@@ -80,7 +87,7 @@ DiskPiece make_disk_piece(const Mesh& mesh) {
       const double s = norm(cross(a, b)), c = dot(a, b);
       if (!std::isfinite(s) || !std::isfinite(c)) throw SolverError("unfold: face " + std::to_string(f) + " is not finite");
       p.angle[f][k] = std::atan2(s, c);
-      p.cot[f][k] = sliver ? 0.0 : c / s;
+      p.cot[f][k] = sliver ? kSliverCotangent : c / s;
     }
   }
   if (slivers == nf) throw SolverError("unfold: every face of the piece has zero area");

@@ -26,7 +26,8 @@ struct DiskPiece {
 
 /// Checks that `mesh` is one topological disk (manifold, consistently oriented, every vertex
 /// used, one boundary loop, Euler characteristic 1, not every face a sliver) and computes its
-/// angles; a sliver (is_sliver_triangle) keeps its angles but gets cotangents 0.
+/// angles; a sliver (is_sliver_triangle) keeps its angles but gets small positive cotangents
+/// (10⁻³) instead of unbounded ones.
 /// Throws SolverError naming the first failed condition. O(F).
 DiskPiece make_disk_piece(const Mesh& mesh);
 
