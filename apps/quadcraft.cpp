@@ -324,9 +324,11 @@ class StageProgress {
 /// The kit as written, checked as `evaluate --strict` checks it (the distances from the
 /// report's coverage, measured the same way): why it fails, or empty.
 std::string check_written_kit(const std::string& dir, const qc::LoadedMesh& mesh, const nlohmann::ordered_json& report) {
+  qc::check_deadline("write");
   qc::EvaluateOptions options;
   options.distances = false;
   qc::KitEvaluation e = qc::evaluate_kit(dir, mesh, options);
+  qc::check_deadline("write");
   e.hausdorff = report.at("coverage").at("hausdorff_relative").get<double>();
   e.hausdorff_capped = e.hausdorff >= options.max_distance;
   e.distances_measured = true;
