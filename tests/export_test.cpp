@@ -111,6 +111,25 @@ TEST(KitFolder, ATerminatedWriteLeavesNoTemporaryFolder) {
   EXPECT_EQ(slurp(out + "/pieces.obj"), "# one\n");
 }
 
+TEST(KitFolder, TemporaryFoldersOfKilledRunsAreRemoved) {
+  test::TempDir dir;
+  // The temporary folder a run killed outright left behind: its process is gone.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  const std::string stale = dir.path(".kit.qc-tmp-" + std::to_string(child) + "-0");
+  fs::create_directory(stale);
+  test::write_text(stale + "/pieces.obj", "# half\n");
+  // One of a live process (this one) stays: it may still be writing.
+  const std::string live = dir.path(".kit.qc-tmp-" + std::to_string(::getpid()) + "-99");
+  fs::create_directory(live);
+  write_kit_folder(dir.path("kit"), kit("one", 1));
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(live));
+}
+
 TEST(KitFolder, NoRunReplacesItsOwnInput) {
   test::TempDir dir;
   const std::string out = dir.path("kit");

@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <set>
@@ -129,6 +130,23 @@ void write_one(const fs::path& path, const std::string& content) {
   if (::fsync(fd) != 0 || ::close(fd) != 0) throw OutputError(p + ": write failed (" + std::strerror(errno) + ")");
 }
 
+/// Removes the temporary folders that earlier runs into `dir` left beside it when they were
+/// killed outright (SIGKILL, a power cut): `.NAME.qc-tmp-PID-N` whose process is gone.
+void remove_stale_temp_folders(const fs::path& dir) {
+  const std::string prefix = "." + dir.filename().string() + ".qc-tmp-";
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir.parent_path(), ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.compare(0, prefix.size(), prefix) != 0) continue;
+    char* end = nullptr;
+    const long pid = std::strtol(n.c_str() + prefix.size(), &end, 10);
+    if (pid <= 0 || *end != '-') continue;
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) stale.push_back(e.path());
+  }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
 /// The parent folders of `dir` that do not exist yet, nearest last.
 std::vector<fs::path> missing_parents(const fs::path& dir) {
   std::vector<fs::path> missing;
@@ -234,6 +252,7 @@ void write_kit_folder(const std::string& dir_name, const std::vector<OutputFile>
       throw OutputError(dir_name + ": cannot create folder (" + ec.message() + ")");
     }
   }
+  remove_stale_temp_folders(dir);
   try {
     TempFolder temp(dir);
     for (const OutputFile& f : files) write_one(temp.path() / f.name, f.content);

@@ -31,7 +31,9 @@ bool is_kit_file_name(const std::string& name);
 ///   one by one under an exclusive lock on `dir` (flock) with SIGINT, SIGTERM and SIGHUP
 ///   held back, and the earlier kit's surplus `page-NN.svg` files are removed; the user's
 ///   files are never touched.
-/// Parent folders that have to be made are removed again when the write fails.
+/// Parent folders that have to be made are removed again when the write fails. Temporary
+/// folders of earlier runs into `dir` that were killed outright (their process is gone) are
+/// removed first.
 /// \param verify called with the temporary folder once every file is in it, before anything
 ///        moves into place: an exception it throws ends the write with the folder as it was
 /// \throw OutputError naming the path and the reason when anything cannot be written; the
