@@ -74,14 +74,26 @@ class CriticalSection {
   }
 };
 
-/// A new, empty temporary folder beside `dir`, removed (with what it holds) at destruction
-/// unless released; registered for the signal handlers meanwhile.
+/// The name prefix of the temporary folders for `dir`: beside it (`.NAME.qc-tmp-`), or inside
+/// it (`.qc-tmp-`) when `inside`.
+fs::path temp_prefix(const fs::path& dir, bool inside) {
+  return inside ? dir / ".qc-tmp-" : dir.parent_path() / ("." + dir.filename().string() + ".qc-tmp-");
+}
+
+/// Whether `dir` (existing) is the root of another file system than its parent's (a mounted
+/// stick): nothing can be renamed from beside it into it.
+bool is_mount_point(const fs::path& dir) {
+  struct stat a {}, b {};
+  return ::stat(dir.c_str(), &a) == 0 && ::stat(dir.parent_path().c_str(), &b) == 0 && a.st_dev != b.st_dev;
+}
+
+/// A new, empty temporary folder (PREFIX PID-N, see temp_prefix), removed (with what it
+/// holds) at destruction; registered for the signal handlers meanwhile.
 class TempFolder {
  public:
-  explicit TempFolder(const fs::path& dir) {
+  TempFolder(const fs::path& dir, bool inside) {
     static std::atomic<int> counter{0};
-    path_ = dir.parent_path() / ("." + dir.filename().string() + ".qc-tmp-" + std::to_string(::getpid()) + "-" +
-                                 std::to_string(counter++));
+    path_ = temp_prefix(dir, inside).string() + std::to_string(::getpid()) + "-" + std::to_string(counter++);
     const std::string s = path_.string();
     if (s.size() >= sizeof g_temp_dir) throw OutputError(dir.string() + ": path too long");
     std::memcpy(g_temp_dir, s.c_str(), s.size() + 1);
@@ -132,11 +144,12 @@ void write_one(const fs::path& path, const std::string& content) {
 
 /// Removes the temporary folders that earlier runs into `dir` left beside it when they were
 /// killed outright (SIGKILL, a power cut): `.NAME.qc-tmp-PID-N` whose process is gone.
-void remove_stale_temp_folders(const fs::path& dir) {
-  const std::string prefix = "." + dir.filename().string() + ".qc-tmp-";
+void remove_stale_temp_folders(const fs::path& dir, bool inside) {
+  const fs::path where = temp_prefix(dir, inside);
+  const std::string prefix = where.filename().string();
   std::error_code ec;
   std::vector<fs::path> stale;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir.parent_path(), ec)) {
+  for (const fs::directory_entry& e : fs::directory_iterator(where.parent_path(), ec)) {
     const std::string n = e.path().filename().string();
     if (n.compare(0, prefix.size(), prefix) != 0) continue;
     char* end = nullptr;
@@ -207,15 +220,18 @@ void merge_into_place(const TempFolder& temp, const fs::path& dir, const std::ve
     CriticalSection hold;
     std::set<std::string> written;
     for (const OutputFile& f : files) {
-      if (::renameat(tfd, f.name.c_str(), dfd, f.name.c_str()) != 0 && failure.empty())
+      if (::renameat(tfd, f.name.c_str(), dfd, f.name.c_str()) != 0) {
         failure = d + "/" + f.name + ": cannot move into place (" + std::strerror(errno) + ")";
+        break;  // the first file fails when any does (another file system): nothing moved
+      }
       written.insert(f.name);
     }
     std::error_code ec;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
-      const std::string n = e.path().filename().string();
-      if (is_page_name(n) && !written.count(n)) ::unlinkat(dfd, n.c_str(), 0);
-    }
+    if (failure.empty())
+      for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+        const std::string n = e.path().filename().string();
+        if (is_page_name(n) && !written.count(n)) ::unlinkat(dfd, n.c_str(), 0);
+      }
   }
   ::flock(dfd, LOCK_UN);
   ::close(tfd);
@@ -252,14 +268,17 @@ void write_kit_folder(const std::string& dir_name, const std::vector<OutputFile>
       throw OutputError(dir_name + ": cannot create folder (" + ec.message() + ")");
     }
   }
-  remove_stale_temp_folders(dir);
+  // A mounted folder cannot be swapped or filled from beside it: the temporary folder goes
+  // inside it, and the kit moves in file by file.
+  const bool inside = fs::exists(dir, ec) && is_mount_point(dir);
+  remove_stale_temp_folders(dir, inside);
   try {
-    TempFolder temp(dir);
+    TempFolder temp(dir, inside);
     for (const OutputFile& f : files) write_one(temp.path() / f.name, f.content);
     if (verify) verify(temp.path().string());
     // The working folder is never swapped: this process and the user's shell stay in it.
     const bool is_cwd = fs::exists(dir, ec) && fs::equivalent(dir, fs::current_path(ec), ec);
-    if (!fs::exists(dir, ec) || (!is_cwd && holds_only_kit_files(dir))) swap_into_place(temp, dir);
+    if (!inside && (!fs::exists(dir, ec) || (!is_cwd && holds_only_kit_files(dir)))) swap_into_place(temp, dir);
     else merge_into_place(temp, dir, files);
   } catch (...) {
     for (auto it = made.rbegin(); it != made.rend(); ++it) fs::remove(*it, ec);  // only if empty

@@ -31,6 +31,8 @@ bool is_kit_file_name(const std::string& name);
 ///   one by one under an exclusive lock on `dir` (flock) with SIGINT, SIGTERM and SIGHUP
 ///   held back, and the earlier kit's surplus `page-NN.svg` files are removed; the user's
 ///   files are never touched.
+/// A folder that is a mount point (another file system than its parent's) gets the temporary
+/// folder inside it (`.qc-tmp-PID-N`) and the file-by-file move.
 /// Parent folders that have to be made are removed again when the write fails. Temporary
 /// folders of earlier runs into `dir` that were killed outright (their process is gone) are
 /// removed first.
