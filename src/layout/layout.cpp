@@ -443,15 +443,13 @@ std::array<double, 2> printable_area(const LayoutOptions& o) {
   return {w - 2 * o.paper.margin_mm, h - 2 * o.paper.margin_mm};
 }
 
-Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
-  const PieceSet& ps = flat.pieces;
-  const int np = static_cast<int>(ps.pieces.size());
-  Layout out;
-  out.paper = o.paper;
-  if (o.landscape) std::swap(out.paper.width_mm, out.paper.height_mm);
+namespace {
 
-  std::vector<Draft> drafts(np);
-  for (int i = 0; i < np; ++i) {
+/// Each piece on paper at true size (mm), with its boundary loops.
+std::vector<Draft> make_drafts(const FlatSet& flat, double mm) {
+  const PieceSet& ps = flat.pieces;
+  std::vector<Draft> drafts(ps.pieces.size());
+  for (std::size_t i = 0; i < drafts.size(); ++i) {
     Draft& d = drafts[i];
     for (const Vec2& p : flat.flat[i].uv) d.uv.push_back(mm * p);
     for (const auto& loop : ps.pieces[i].boundary) {
@@ -460,9 +458,18 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
       d.loops.push_back(std::move(l));
     }
   }
+  return drafts;
+}
 
-  // Glue pairs: matched through their shared 3D end points.
-  std::vector<Segment> segments = split_at_breakpoints(ps, glue_runs(ps));
+/// Two segments that glue (side 0 and side 1); -1 for a side without partner.
+struct GluePair {
+  int seg[2] = {-1, -1};
+};
+
+/// Pairs of segments whose glue line and 3D end points agree exactly, in a stable order (by
+/// glue line, then by first appearance); the rest, per glue line and side, in `leftover`.
+std::vector<GluePair> pair_exactly(const PieceSet& ps, const std::vector<Segment>& segments,
+                                   std::map<GlueKey, std::array<std::vector<int>, 2>>& leftover) {
   struct Group {
     std::vector<int> side[2];
   };
@@ -478,15 +485,10 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
     if (fresh) group_order.push_back(key);
     it->second.side[std::clamp(g.side, 0, 1)].push_back(s);
   }
-  // Pairs in a stable order: by glue line, then by first appearance.
   std::stable_sort(group_order.begin(), group_order.end(), [](const auto& x, const auto& y) {
     return std::make_pair(std::get<0>(x), std::get<1>(x)) < std::make_pair(std::get<0>(y), std::get<1>(y));
   });
-  struct Pair {
-    int seg[2] = {-1, -1};
-  };
-  std::vector<Pair> pairs;
-  std::map<GlueKey, std::array<std::vector<int>, 2>> leftover;
+  std::vector<GluePair> pairs;
   for (const auto& key : group_order) {
     const Group& g = groups[key];
     const std::size_t n = std::min(g.side[0].size(), g.side[1].size());
@@ -495,19 +497,25 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
       for (std::size_t k = n; k < g.side[side].size(); ++k)
         leftover[{std::get<0>(key), std::get<1>(key)}][side].push_back(g.side[side][k]);
   }
-  // Parts whose ends do not meet exactly (a region kept on its own mesh faces follows the mesh,
-  // not the seam curve): split at the other side's ends and pair by nearest ends.
+  return pairs;
+}
+
+/// Parts whose ends do not meet exactly (a region kept on its own mesh faces follows the mesh,
+/// not the seam curve): split at the other side's ends and paired by nearest ends (within
+/// `tol`, mm); what stays alone becomes a one-sided pair. The parts are appended to `segments`.
+void pair_leftovers(const PieceSet& ps, std::vector<Segment>& segments,
+                    std::map<GlueKey, std::array<std::vector<int>, 2>>& leftover, double tol,
+                    std::vector<GluePair>& pairs) {
   for (auto& [key, sides] : leftover) {
     if (sides[0].empty() || sides[1].empty()) {
       for (int side = 0; side < 2; ++side)
         for (int sg : sides[side]) {
-          Pair p;
+          GluePair p;
           p.seg[side] = sg;
           pairs.push_back(p);
         }
       continue;
     }
-    const double tol = o.match_tolerance;
     auto ends = [&](const Segment& g) {
       return std::array<Vec3, 2>{point3(ps, g.piece, edge_at(ps, g, 0).from),
                                  point3(ps, g.piece, edge_at(ps, g, g.count - 1).to)};
@@ -563,25 +571,77 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
     for (int side = 0; side < 2; ++side)
       for (int sg : parts[side])
         if (!used[sg]) {
-          Pair p;
+          GluePair p;
           p.seg[side] = sg;
           pairs.push_back(p);
         }
   }
+}
+
+/// Tabs on one side of a glued pair (both with TabMode::both): on the first side, or on the
+/// partner's when the first is mostly blocked and the partner holds more.
+void place_tabs(std::vector<Draft>& drafts, const std::vector<Segment>& segments, const GluePair& p,
+                const std::vector<Vec2> (&poly)[2], GlueEdge& ge, const LayoutOptions& o, int glue_index) {
+  auto try_side = [&](int side) {
+    const Segment& g = segments[p.seg[side]];
+    return add_tabs(drafts[g.piece], poly[side], g.loop, g.start, o, ge.tabs[side],
+                    {glue_index, side});
+  };
+  const int first = p.seg[0] >= 0 ? 0 : 1;
+  const double L = ge.length_mm[first];
+  const std::size_t before = drafts[ge.pieces[first]].tabs.size();
+  const double got = try_side(first);
+  const int other = 1 - first;
+  if (p.seg[other] >= 0) {
+    if (o.tabs == TabMode::both) {
+      try_side(other);
+    } else if (got < 0.5 * L) {
+      // Mostly blocked on this side: the partner's side, if it holds more.
+      Draft& d0 = drafts[ge.pieces[first]];
+      std::vector<Tab> saved(d0.tabs.begin() + static_cast<long>(before), d0.tabs.end());
+      auto saved_span = std::vector<std::pair<int, int>>(d0.tab_span.begin() + static_cast<long>(before), d0.tab_span.end());
+      auto saved_owner =
+          std::vector<std::array<int, 2>>(d0.tab_owner.begin() + static_cast<long>(before), d0.tab_owner.end());
+      const int saved_count = ge.tabs[first];
+      d0.tabs.resize(before);
+      d0.tab_span.resize(before);
+      d0.tab_owner.resize(before);
+      ge.tabs[first] = 0;
+      const std::size_t before_other = drafts[ge.pieces[other]].tabs.size();
+      const double got_other = try_side(other);
+      if (got_other <= got) {
+        Draft& d1 = drafts[ge.pieces[other]];
+        d1.tabs.resize(before_other);
+        d1.tab_span.resize(before_other);
+        d1.tab_owner.resize(before_other);
+        ge.tabs[other] = 0;
+        d0.tabs.insert(d0.tabs.end(), saved.begin(), saved.end());
+        d0.tab_span.insert(d0.tab_span.end(), saved_span.begin(), saved_span.end());
+        d0.tab_owner.insert(d0.tab_owner.end(), saved_owner.begin(), saved_owner.end());
+        ge.tabs[first] = saved_count;
+      }
+    }
+  }
+}
+
+/// A glue edge per pair, labels on both sides of each glued one, and their tabs, into
+/// `out.glue`; a note counts the one-sided pairs (open seams).
+void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments, std::vector<GluePair>& pairs,
+                std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out) {
   // Labels in a stable order: by glue line, then as found.
-  std::stable_sort(pairs.begin(), pairs.end(), [&](const Pair& x, const Pair& y) {
+  std::stable_sort(pairs.begin(), pairs.end(), [&](const GluePair& x, const GluePair& y) {
     const Segment& a = segments[x.seg[0] >= 0 ? x.seg[0] : x.seg[1]];
     const Segment& b = segments[y.seg[0] >= 0 ? y.seg[0] : y.seg[1]];
     return std::make_pair(static_cast<int>(a.kind), a.id) < std::make_pair(static_cast<int>(b.kind), b.id);
   });
   std::map<GlueKey, int> parts_of;
-  for (const Pair& p : pairs) {
+  for (const GluePair& p : pairs) {
     const Segment& s = segments[p.seg[0] >= 0 ? p.seg[0] : p.seg[1]];
     ++parts_of[{static_cast<int>(s.kind), s.id}];
   }
   std::map<GlueKey, int> part_no;
   int open = 0;
-  for (const Pair& p : pairs) {
+  for (const GluePair& p : pairs) {
     const Segment& s = segments[p.seg[0] >= 0 ? p.seg[0] : p.seg[1]];
     const GlueKey k{static_cast<int>(s.kind), s.id};
     GlueEdge ge;
@@ -611,53 +671,83 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
     if (glued)
       for (int side = 0; side < 2; ++side)
         drafts[ge.pieces[side]].labels.push_back(edge_label(poly[side], ge.label, o.text_mm));
-    // Tabs.
-    if (glued && o.tabs != TabMode::none) {
-      auto try_side = [&](int side) {
-        const Segment& g = segments[p.seg[side]];
-        return add_tabs(drafts[g.piece], poly[side], g.loop, g.start, o, ge.tabs[side],
-                        {static_cast<int>(out.glue.size()), side});
-      };
-      const int first = p.seg[0] >= 0 ? 0 : 1;
-      const double L = ge.length_mm[first];
-      const std::size_t before = drafts[ge.pieces[first]].tabs.size();
-      const double got = try_side(first);
-      const int other = 1 - first;
-      if (p.seg[other] >= 0) {
-        if (o.tabs == TabMode::both) {
-          try_side(other);
-        } else if (got < 0.5 * L) {
-          // Mostly blocked on this side: the partner's side, if it holds more.
-          Draft& d0 = drafts[ge.pieces[first]];
-          std::vector<Tab> saved(d0.tabs.begin() + static_cast<long>(before), d0.tabs.end());
-          auto saved_span = std::vector<std::pair<int, int>>(d0.tab_span.begin() + static_cast<long>(before), d0.tab_span.end());
-          auto saved_owner =
-              std::vector<std::array<int, 2>>(d0.tab_owner.begin() + static_cast<long>(before), d0.tab_owner.end());
-          const int saved_count = ge.tabs[first];
-          d0.tabs.resize(before);
-          d0.tab_span.resize(before);
-          d0.tab_owner.resize(before);
-          ge.tabs[first] = 0;
-          const std::size_t before_other = drafts[ge.pieces[other]].tabs.size();
-          const double got_other = try_side(other);
-          if (got_other <= got) {
-            Draft& d1 = drafts[ge.pieces[other]];
-            d1.tabs.resize(before_other);
-            d1.tab_span.resize(before_other);
-            d1.tab_owner.resize(before_other);
-            ge.tabs[other] = 0;
-            d0.tabs.insert(d0.tabs.end(), saved.begin(), saved.end());
-            d0.tab_span.insert(d0.tab_span.end(), saved_span.begin(), saved_span.end());
-            d0.tab_owner.insert(d0.tab_owner.end(), saved_owner.begin(), saved_owner.end());
-            ge.tabs[first] = saved_count;
-          }
-        }
-      }
-    }
+    if (glued && o.tabs != TabMode::none) place_tabs(drafts, segments, p, poly, ge, o, static_cast<int>(out.glue.size()));
     out.glue.push_back(ge);
   }
   if (open > 0)
     out.notes.push_back(std::to_string(open) + " edge parts of seams or cuts have no partner edge (open seams): no label, no tab");
+}
+
+/// The cutting lines of a piece on its page: each loop with the tabs' outer edges in place
+/// of their bases. A line that crosses itself where tabs meet (tabs are checked one by one,
+/// near their base ends only loosely) loses the tabs at the crossing (`active` set to 0) until
+/// it is simple.
+std::vector<std::vector<Vec2>> cutting_lines(const std::vector<std::vector<PieceEdge>>& loops, const Draft& d,
+                                             const std::vector<Vec2>& page_uv, std::vector<char>& active) {
+  for (int round = 0;; ++round) {
+    std::map<std::pair<int, int>, int> tab_at;  // (loop, first edge) → tab
+    for (int t = 0; t < static_cast<int>(d.tabs.size()); ++t) {
+      if (!active[t]) continue;
+      const auto [l, first] = d.tab_span[t];
+      tab_at[{l, first % static_cast<int>(loops[l].size())}] = t;
+    }
+    std::vector<std::vector<Vec2>> lines;
+    std::set<int> culprits;
+    for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
+      const int n = static_cast<int>(loops[l].size());
+      // Start at a tab's base if there is one, so the walk never begins inside a base.
+      int k0 = 0;
+      for (const auto& [span, t] : tab_at)
+        if (span.first == l) {
+          k0 = span.second;
+          break;
+        }
+      std::vector<Vec2> line;
+      std::vector<int> owner;  // per point: its tab, or −1
+      for (int k = 0; k < n;) {
+        const int e = (k0 + k) % n;
+        const auto it = tab_at.find({l, e});
+        if (it != tab_at.end()) {
+          const Tab& t = d.tabs[it->second];
+          line.push_back(t.outline[0]);
+          for (std::size_t m = t.outline.size(); m-- > static_cast<std::size_t>(t.base_points);) line.push_back(t.outline[m]);
+          owner.resize(line.size(), it->second);
+          k += t.base_points - 1;
+          continue;
+        }
+        line.push_back(page_uv[loops[l][e].from]);
+        owner.push_back(-1);
+        ++k;
+      }
+      const int m = static_cast<int>(line.size());
+      for (const auto& c : polygon_crossings(line))
+        for (int idx : {c[0], (c[0] + 1) % m, c[1], (c[1] + 1) % m})
+          if (owner[idx] >= 0) culprits.insert(owner[idx]);
+      for (auto& part : split_where_touching(std::move(line))) lines.push_back(std::move(part));
+    }
+    if (culprits.empty() || round > 50) {
+      return lines;
+    }
+    for (int t : culprits) active[t] = 0;
+  }
+}
+
+}  // namespace
+
+Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
+  const PieceSet& ps = flat.pieces;
+  const int np = static_cast<int>(ps.pieces.size());
+  Layout out;
+  out.paper = o.paper;
+  if (o.landscape) std::swap(out.paper.width_mm, out.paper.height_mm);
+  std::vector<Draft> drafts = make_drafts(flat, mm);
+
+  // Glue pairs: matched through their shared 3D end points, then by nearest ends.
+  std::vector<Segment> segments = split_at_breakpoints(ps, glue_runs(ps));
+  std::map<GlueKey, std::array<std::vector<int>, 2>> leftover;
+  std::vector<GluePair> pairs = pair_exactly(ps, segments, leftover);
+  pair_leftovers(ps, segments, leftover, o.match_tolerance, pairs);
+  glue_edges(ps, segments, pairs, drafts, o, out);
 
   // Names.
   for (int i = 0; i < np; ++i) {
@@ -722,58 +812,8 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
       l.at = a;
       l.angle = normalised_angle(std::atan2(c[1] - a[1], c[0] - a[0]));
     }
-    // Cutting lines: each loop with the tabs' outer edges in place of their bases. A line that
-    // crosses itself where tabs meet (tabs are checked one by one, near their base ends only
-    // loosely) loses the tabs at the crossing until it is simple.
-    const auto& loops = ps.pieces[i].boundary;
     std::vector<char> active(d.tabs.size(), 1);
-    for (int round = 0;; ++round) {
-      std::map<std::pair<int, int>, int> tab_at;  // (loop, first edge) → tab
-      for (int t = 0; t < static_cast<int>(d.tabs.size()); ++t) {
-        if (!active[t]) continue;
-        const auto [l, first] = d.tab_span[t];
-        tab_at[{l, first % static_cast<int>(loops[l].size())}] = t;
-      }
-      std::vector<std::vector<Vec2>> lines;
-      std::set<int> culprits;
-      for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
-        const int n = static_cast<int>(loops[l].size());
-        // Start at a tab's base if there is one, so the walk never begins inside a base.
-        int k0 = 0;
-        for (const auto& [span, t] : tab_at)
-          if (span.first == l) {
-            k0 = span.second;
-            break;
-          }
-        std::vector<Vec2> line;
-        std::vector<int> owner;  // per point: its tab, or −1
-        for (int k = 0; k < n;) {
-          const int e = (k0 + k) % n;
-          const auto it = tab_at.find({l, e});
-          if (it != tab_at.end()) {
-            const Tab& t = d.tabs[it->second];
-            line.push_back(t.outline[0]);
-            for (std::size_t m = t.outline.size(); m-- > static_cast<std::size_t>(t.base_points);) line.push_back(t.outline[m]);
-            owner.resize(line.size(), it->second);
-            k += t.base_points - 1;
-            continue;
-          }
-          line.push_back(pp.uv[loops[l][e].from]);
-          owner.push_back(-1);
-          ++k;
-        }
-        const int m = static_cast<int>(line.size());
-        for (const auto& c : polygon_crossings(line))
-          for (int idx : {c[0], (c[0] + 1) % m, c[1], (c[1] + 1) % m})
-            if (owner[idx] >= 0) culprits.insert(owner[idx]);
-        for (auto& part : split_where_touching(std::move(line))) lines.push_back(std::move(part));
-      }
-      if (culprits.empty() || round > 50) {
-        pp.cut_lines = std::move(lines);
-        break;
-      }
-      for (int t : culprits) active[t] = 0;
-    }
+    pp.cut_lines = cutting_lines(ps.pieces[i].boundary, d, pp.uv, active);
     {
       std::vector<Tab> kept;
       for (std::size_t t = 0; t < d.tabs.size(); ++t) {
