@@ -162,12 +162,7 @@ TEST(TimeLimit, AJobOverItsLimitStopsCleanlyAndWritesNothing) {
 
 std::string pawn() { return std::string(QC_EXAMPLES_DIR) + "/pawn.stl"; }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 /// A grid of nx·ny·nz small disjoint closed tetrahedra, each a solid of its own.
 Mesh tetrahedra_grid(int nx, int ny, int nz) {

@@ -21,12 +21,7 @@ namespace qc {
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 std::set<std::string> names_in(const std::string& dir) {
   std::set<std::string> out;

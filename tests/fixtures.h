@@ -42,6 +42,8 @@ class TempDir {
 };
 
 void write_text(const std::string& path, const std::string& text);
+/// The whole file as bytes (empty when it cannot be read).
+std::string slurp(const std::string& path);
 void write_obj(const std::string& path, const Mesh& m);
 void write_off(const std::string& path, const Mesh& m);
 void write_stl_ascii(const std::string& path, const Mesh& m);
