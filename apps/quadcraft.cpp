@@ -96,6 +96,11 @@ struct SegmentArgs {
   bool quiet = false;
   double time_limit_s = 0;
   qc::SegmentOptions options;
+  /// The model's largest extent on paper (unfold's --size; the other stages print nothing and
+  /// use the default) and the least region area on paper at that size: smaller regions are
+  /// merged into a neighbour.
+  double size_mm = 150;
+  double min_region_mm2 = 100;
   /// A check of the mesh as read, before any work on it (e.g. the cut's triangle budget).
   std::function<void(const qc::Mesh&)> check_mesh;
 };
@@ -117,6 +122,11 @@ Segmented run_segmentation(SegmentArgs& a) {
   if (a.check_mesh) a.check_mesh(s.mesh.mesh);
   s.facts = qc::compute_mesh_facts(s.mesh.mesh);
   s.moments = qc::face_moments(s.mesh.mesh);
+  {
+    const qc::Vec3 ext = qc::operator-(s.facts.bbox_max, s.facts.bbox_min);
+    const double mm_per_normalised = a.size_mm / std::max({ext[0], ext[1], ext[2], 1e-300});
+    a.options.min_region_area = a.min_region_mm2 / (mm_per_normalised * mm_per_normalised);
+  }
   if (!a.parts.empty() && a.auto_parts)
     throw qc::InputError("--parts and --auto-parts exclude each other");
   if (a.parts == "groups") a.options.face_part = qc::part_labels_from_groups(s.mesh, a.mesh);
@@ -391,6 +401,7 @@ int run_unfold(UnfoldArgs& a) {
     if (area[0] < 20 || area[1] < 20)
       throw qc::UsageError("--margin " + std::to_string(a.margin_mm) + " leaves less than 20 mm of the paper to print on");
   }
+  sa.size_mm = a.size_mm;
   sa.check_mesh = [&](const qc::Mesh& m) { qc::check_triangle_budget(m, a.cut.options); };
   StageProgress progress(sa.quiet, 6);
   nlohmann::ordered_json timings;
@@ -549,6 +560,10 @@ void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
                   "for the mesh file's groups");
   cmd->add_flag("--auto-parts", a.auto_parts,
                 "pre-segmentation by CGAL's shape diameter function");
+  cmd->add_option("--min-region-area", a.min_region_mm2,
+                  "regions smaller than this many mm² of paper (at --size) are merged into a neighbour")
+      ->capture_default_str()
+      ->check(qc::cli::number_in(0, 1e6));
   cmd->add_flag("--quiet", a.quiet, "no progress on stderr");
   cmd->add_option("--time-limit", a.time_limit_s,
                   "stop cleanly (exit code 6, nothing written) when the job takes longer than this many seconds; 0: no limit")

@@ -33,10 +33,12 @@ add_library(quadcraft_core STATIC
   cut/split_mesh.cpp
   cut/cut_pieces.cpp
   cut/piece_split.cpp
+  cut/discrete_chart.cpp
   unfold/method.cpp
   unfold/piece.cpp
   unfold/sparse_solver.cpp
   unfold/lscm.cpp
+  unfold/tutte.cpp
   unfold/abf.cpp
   unfold/bff.cpp
   unfold/arap.cpp

@@ -11,6 +11,7 @@
 #include "cgal/triangulate_domain.h"
 #include "core/deadline.h"
 #include "core/errors.h"
+#include "cut/discrete_chart.h"
 #include "cut/piece_split.h"
 #include "cut/pieces.h"
 #include "fixtures.h"
@@ -332,6 +333,73 @@ TEST(Cut, TheTriangleBudgetRefusesAnEdgeLengthThatWouldMakeTooManyTriangles) {
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("least edge length"), std::string::npos) << e.what();
   }
+}
+
+TEST(DiscreteChart, SeamPointsArePlacedAlongTheirChainInOrder) {
+  // A chain of four unit edges along x; points beside it (0.1 off), two of them at one place.
+  const std::vector<Vec3> chain{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}};
+  const std::vector<Vec3> points{{0, 0, 0}, {0.5, 0.1, 0}, {1.5, -0.1, 0}, {1.5, 0.1, 0}, {3.25, 0.1, 0}};
+  const std::vector<ChainPosition> at = positions_on_chain(chain, points);
+  ASSERT_EQ(at.size(), points.size());
+  EXPECT_EQ(at[0].edge, 0);
+  EXPECT_EQ(at[0].t, 0);
+  EXPECT_EQ(at[1].edge, 0);
+  EXPECT_NEAR(at[1].t, 0.5, 1e-12);
+  EXPECT_EQ(at[2].edge, 1);
+  EXPECT_NEAR(at[2].t, 0.5, 1e-12);
+  EXPECT_GT(at[3].at(), at[2].at());  // the same place: spread, still in order
+  EXPECT_NEAR(at[3].at(), 1.5, 1e-3);
+  EXPECT_EQ(at[4].edge, 3);
+  EXPECT_NEAR(at[4].t, 0.25, 1e-12);
+}
+
+/// A bumpy sheet (no quadric fits it well) in a few regions.
+CutRun bumpy_sheet(int proxies) {
+  Mesh m;
+  const int n = 40;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const double x = 2.0 * i / n - 1, y = 2.0 * j / n - 1;
+      m.V.push_back({x, y, 0.25 * std::sin(3 * x) * std::cos(2.5 * y) + 0.15 * x * y});
+    }
+  auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return run_pipeline(std::move(m), {}, proxies);
+}
+
+TEST(DiscreteChart, EveryRegionOfABumpySheetGetsADiskThatGluesToItsNeighboursExactly) {
+  CutRun r = bumpy_sheet(5);
+  ASSERT_EQ(r.seg.regions.size(), 5u);
+  PieceSet all;
+  for (int g = 0; g < static_cast<int>(r.seg.regions.size()); ++g) {
+    const PieceSet ps = discrete_chart_pieces(r.mesh, r.seg, r.net, g, CutOptions{});
+    ASSERT_EQ(ps.pieces.size(), 1u) << "region " << g << ": " << (ps.notes.empty() ? "" : ps.notes.back());
+    EXPECT_TRUE(glues_exactly(ps, r.net.graph, g)) << "region " << g;
+    expect_disk(ps.pieces[0], "region " + std::to_string(g));
+    double area = 0;
+    for (const Tri& t : ps.pieces[0].mesh.F) {
+      const Mesh& pm = ps.pieces[0].mesh;
+      area += 0.5 * norm(cross(pm.V[t[1]] - pm.V[t[0]], pm.V[t[2]] - pm.V[t[0]]));
+    }
+    EXPECT_NEAR(area, r.seg.regions[g].area, 0.1 * r.seg.regions[g].area) << "region " << g;
+    all.pieces.push_back(ps.pieces[0]);
+  }
+  // Both sides of every seam: the same points.
+  r.pieces = all;
+  expect_matching_seams(r, "bumpy sheet");
+  // And the whole cut keeps no region on its own facets and glues every region.
+  for (int g = 0; g < static_cast<int>(r.seg.regions.size()); ++g) {
+    PieceSet mine;
+    for (const Piece& p : r.pieces.pieces)
+      if (p.region == g) mine.pieces.push_back(p);
+    EXPECT_TRUE(glues_exactly(mine, r.net.graph, g));
+  }
+  const PieceSet cut = cut_pieces(r.mesh, r.seg, r.net, CutOptions{});
+  for (const std::string& note : cut.notes) EXPECT_EQ(note.find("flat-faceted"), std::string::npos) << note;
 }
 
 TEST(TriangulateDomain, RefinementStopsAtTheDeadline) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "fixtures.h"
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
 #include "quadric/intersect.h"
@@ -81,6 +82,32 @@ std::vector<std::string> sorted(std::vector<std::string> v) {
 }
 
 // ------------------------------------------------------------------ CSG models
+
+TEST(Segment, RegionsBelowTheLeastAreaAreMergedIntoANeighbourNotDropped) {
+  Mesh m = test::uv_sphere(1.0, 24, 48);
+  normalize_mesh(m);
+  const MeshFacts facts = compute_mesh_facts(m);
+  const auto moments = face_moments(m);
+  SegmentOptions o;
+  o.proxies = 12;
+  const Segmentation plain = segment_quadrics(m, facts, moments, o);
+  double total = 0, smallest = 1e300;
+  for (const Region& r : plain.regions) total += r.area, smallest = std::min(smallest, r.area);
+  o.min_region_area = 0.15 * total;
+  ASSERT_GT(o.min_region_area, smallest);  // some region of the plain run is below the floor
+  const Segmentation merged = segment_quadrics(m, facts, moments, o);
+  ASSERT_LT(merged.regions.size(), plain.regions.size());
+  std::size_t faces = 0;
+  double area = 0;
+  for (std::size_t i = 0; i < merged.regions.size(); ++i) {
+    EXPECT_GE(merged.regions[i].area, o.min_region_area) << "region " << i;
+    faces += merged.regions[i].faces.size();
+    area += merged.regions[i].area;
+    for (int f : merged.regions[i].faces) EXPECT_EQ(merged.face_region[f], static_cast<int>(i));
+  }
+  EXPECT_EQ(faces, m.F.size());  // every face still in a region
+  EXPECT_NEAR(area, total, 1e-9 * total);
+}
 
 TEST(Segment, CsgPawnComesOutAsItsEightSurfaces) {
   // Base disk, base band, the flat rings at z = 2 and 4, chamfer cone, body cone, collar, head.

@@ -22,6 +22,7 @@
 #include "unfold/lscm.h"
 #include "unfold/measure.h"
 #include "unfold/method.h"
+#include "unfold/tutte.h"
 
 namespace qc {
 namespace {
@@ -139,6 +140,33 @@ void expect_isometric(const Mesh& m, const std::vector<Vec2>& uv, const char* wh
   EXPECT_LE(q.max_boundary_error, 1e-6) << what;
   EXPECT_EQ(q.flipped, 0) << what;
   EXPECT_FALSE(q.overlap) << what;
+}
+
+TEST(Tutte, MapsASaddleOneToOneWithItsBoundaryOnACircleOfItsLength) {
+  // A strongly curved saddle with sheared, uneven triangles.
+  const Mesh m = grid_surface(24, 9, [](double s, double t) {
+    const double x = 2 * s * s - 1, y = 2 * t - 1;
+    return Vec3{x, y + 0.3 * x, 0.8 * (x * x - y * y)};
+  });
+  const std::vector<Vec2> uv = tutte_embedding(m);
+  ASSERT_EQ(uv.size(), m.V.size());
+  for (const Tri& t : m.F) {
+    const double a = (uv[t[1]][0] - uv[t[0]][0]) * (uv[t[2]][1] - uv[t[0]][1]) -
+                     (uv[t[1]][1] - uv[t[0]][1]) * (uv[t[2]][0] - uv[t[0]][0]);
+    EXPECT_GT(a, 0);
+  }
+  // The border of the grid: on one circle whose circumference is the 3D border's length.
+  double length = 0;
+  const int nu = 24, nv = 9;
+  auto id = [&](int i, int j) { return j * (nu + 1) + i; };
+  std::vector<int> border;
+  for (int i = 0; i < nu; ++i) border.push_back(id(i, 0));
+  for (int j = 0; j < nv; ++j) border.push_back(id(nu, j));
+  for (int i = nu; i > 0; --i) border.push_back(id(i, nv));
+  for (int j = nv; j > 0; --j) border.push_back(id(0, j));
+  for (std::size_t k = 0; k < border.size(); ++k) length += distance(m.V[border[k]], m.V[border[(k + 1) % border.size()]]);
+  const double radius = length / (2 * kPi);
+  for (int v : border) EXPECT_NEAR(std::hypot(uv[v][0], uv[v][1]), radius, 1e-12 * radius);
 }
 
 TEST(UnfoldMethodNames, RoundTrip) {

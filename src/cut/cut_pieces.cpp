@@ -13,6 +13,7 @@
 #include "cgal/triangulate_domain.h"
 #include "core/errors.h"
 #include "cut/pieces.h"
+#include "cut/discrete_chart.h"
 #include "cut/piece_split.h"
 #include "cut/split_mesh.h"
 #include "mesh/triangle_grid.h"
@@ -1107,6 +1108,191 @@ void check_triangle_budget(const Mesh& mesh, const CutOptions& options) {
   }
 }
 
+namespace {
+
+/// Area of a piece's triangles (NaN if any is not finite).
+double piece_area(const Piece& p) {
+  double area = 0;
+  for (const Tri& t : p.mesh.F) area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
+  return area;
+}
+
+/// Slivers made where boundary loops cross themselves in the chart are dropped (the check that
+/// every seam edge is still there then sends the region to the next chart).
+void drop_slivers(PieceSet& ps, const Region& region, int r) {
+  std::vector<Piece> kept;
+  for (Piece& p : ps.pieces) {
+    if (piece_area(p) < 0.005 * region.area && p.mesh.F.size() < 50) continue;
+    kept.push_back(std::move(p));
+  }
+  if (kept.size() < ps.pieces.size()) {
+    ps.notes.push_back("region " + std::to_string(r) + ": " + std::to_string(ps.pieces.size() - kept.size()) +
+                       " sliver pieces dropped (its boundary crosses itself in the chart)");
+    // Piece ids in the cut records refer to the old list: rebuild them.
+    for (CutLine& c : ps.cuts) c.pieces = {-1, -1};
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      for (const auto& loop : kept[i].boundary)
+        for (const PieceEdge& e : loop)
+          if (e.kind == EdgeKind::cut) ps.cuts[e.id].pieces[e.side] = static_cast<int>(i);
+  }
+  ps.pieces = std::move(kept);
+}
+
+/// The pieces cover the region: at least 90 % of its faces (every one, or an even sample of
+/// 4000 on big regions) have a piece triangle within the filter's distance. A chart can keep
+/// the area and still miss part of the region, laying chords across it instead.
+bool covers_region(const Mesh& mesh, const PieceSet& ps, const Region& reg, const CutOptions& options) {
+  const Mesh all = merged_pieces(ps.pieces);
+  if (all.F.empty() || reg.faces.empty()) return false;
+  const TriangleGrid pieces_grid(all, std::max(2 * options.edge_length, 1e-6));
+  const double near = std::max({0.03, 4 * reg.max_face_error, 3 * options.edge_length});
+  const std::size_t stride = std::max<std::size_t>(1, reg.faces.size() / 4000);
+  int covered = 0, samples = 0;
+  for (std::size_t i = 0; i < reg.faces.size(); i += stride) {
+    const Tri& t = mesh.F[reg.faces[i]];
+    double d = 0;
+    covered += pieces_grid.nearest((1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]), near, d) >= 0;
+    ++samples;
+  }
+  return covered >= 0.9 * samples;
+}
+
+/// Folded: lifted triangles facing against the rest (a chart that maps onto the surface twice).
+bool folded(const Piece& p) {
+  const Quadric f = p.surface.to_quadric();
+  int with = 0, against = 0;
+  for (const Tri& t : p.mesh.F) {
+    const Vec3 c = (1.0 / 3) * (p.mesh.V[t[0]] + p.mesh.V[t[1]] + p.mesh.V[t[2]]);
+    const double d = dot(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]), f.gradient(c));
+    (d >= 0 ? with : against) += 1;
+  }
+  return std::min(with, against) > 0.005 * static_cast<double>(p.mesh.F.size());
+}
+
+using PointKey = std::array<double, 6>;
+PointKey edge_key(const Vec3& a, const Vec3& b) { return {a[0], a[1], a[2], b[0], b[1], b[2]}; }
+
+/// Gives an unlabelled boundary edge (kind border, no id: where the far pole's rim collapsed, a
+/// cut's last edge loses its label) the label of the cut edge that runs the other way between
+/// the same two points, on the other side.
+void relabel_cut_ends(PieceSet& ps) {
+  std::map<PointKey, PieceEdge> cut_edges;
+  for (const Piece& p : ps.pieces)
+    for (const auto& loop : p.boundary)
+      for (const PieceEdge& e : loop)
+        if (e.kind == EdgeKind::cut) cut_edges[edge_key(p.mesh.V[e.from], p.mesh.V[e.to])] = e;
+  for (Piece& p : ps.pieces)
+    for (auto& loop : p.boundary)
+      for (PieceEdge& e : loop) {
+        if (e.kind != EdgeKind::border || e.id >= 0) continue;
+        auto it = cut_edges.find(edge_key(p.mesh.V[e.to], p.mesh.V[e.from]));
+        if (it == cut_edges.end()) continue;
+        e.kind = EdgeKind::cut, e.id = it->second.id, e.side = 1 - it->second.side;
+      }
+  // Both sides of a cut's last edge unlabelled: each takes the label of the cut edge beside it
+  // on its loop (the two sides' neighbours are the cut's two sides).
+  std::map<PointKey, int> unlabelled;
+  for (const Piece& p : ps.pieces)
+    for (const auto& loop : p.boundary)
+      for (const PieceEdge& e : loop)
+        if (e.kind == EdgeKind::border && e.id < 0) ++unlabelled[edge_key(p.mesh.V[e.from], p.mesh.V[e.to])];
+  for (Piece& p : ps.pieces)
+    for (auto& loop : p.boundary)
+      for (std::size_t i = 0, n = loop.size(); i < n; ++i) {
+        PieceEdge& e = loop[i];
+        if (e.kind != EdgeKind::border || e.id >= 0) continue;
+        if (!unlabelled.count(edge_key(p.mesh.V[e.to], p.mesh.V[e.from]))) continue;
+        const PieceEdge& before = loop[(i + n - 1) % n];
+        const PieceEdge& after = loop[(i + 1) % n];
+        const PieceEdge* beside = before.kind == EdgeKind::cut ? &before : after.kind == EdgeKind::cut ? &after : nullptr;
+        if (beside) e.kind = EdgeKind::cut, e.id = beside->id, e.side = beside->side;
+      }
+  for (Piece& p : ps.pieces) p.cuts = boundary_cuts(p);
+}
+
+}  // namespace
+
+bool glues_exactly(const PieceSet& ps, const SeamGraph& graph, int r) {
+  // The region's seam edges: consecutive seam points of its loops, in its direction.
+  std::map<PointKey, int> expected;
+  for (const auto& refs : graph.regions[r].loops) {
+    std::vector<Vec3> loop;
+    for (const SeamRef& ref : refs) {
+      const Seam& s = graph.seams[ref.seam];
+      std::vector<Vec3> pts = s.points;
+      if (ref.reversed) std::reverse(pts.begin(), pts.end());
+      const std::size_t n = s.closed ? pts.size() : pts.size() - 1;
+      for (std::size_t i = 0; i < n && !pts.empty(); ++i) loop.push_back(pts[i]);
+    }
+    std::vector<Vec3> clean;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      if (distance(loop[i], loop[(i + 1) % loop.size()]) > 1e-14) clean.push_back(loop[i]);
+    if (clean.size() < 3) continue;
+    for (std::size_t i = 0; i < clean.size(); ++i) expected[edge_key(clean[i], clean[(i + 1) % clean.size()])] = 0;
+  }
+  std::map<int, std::array<double, 2>> cut_sides;  // length of each side
+  for (const Piece& p : ps.pieces)
+    for (const auto& loop : p.boundary)
+      for (const PieceEdge& e : loop) {
+        if (e.kind == EdgeKind::cut) {
+          if (e.id < 0 || e.side < 0 || e.side > 1) {
+              return false;
+          }
+          cut_sides[e.id][e.side] += distance(p.mesh.V[e.from], p.mesh.V[e.to]);
+          continue;
+        }
+        auto it = expected.find(edge_key(p.mesh.V[e.from], p.mesh.V[e.to]));
+        if (e.id < 0 || it == expected.end()) return false;
+        ++it->second;
+      }
+  for (const auto& [key, count] : expected)
+    if (count != 1) return false;
+  for (const auto& [id, sides] : cut_sides)
+    if (!(sides[0] > 0 && sides[1] > 0)) return false;
+  return true;
+}
+
+namespace {
+
+/// A region's pieces from one chart are accepted when they are disks whose boundary is exactly
+/// the region's seam edges and cuts, cover about the region's area and the region itself, are
+/// not folded, and are no more than the level cuts make.
+bool acceptable(const Mesh& mesh, const PieceSet& ps, const SeamGraph& graph, int r, const Region& region,
+                const CutOptions& options, bool check_folds) {
+  if (ps.pieces.empty()) return false;
+  double area = 0;
+  int levels = 0;
+  for (const CutLine& c : ps.cuts) levels += c.rule == "level";
+  for (const Piece& p : ps.pieces) {
+    if (!p.notes.empty() || (check_folds && folded(p))) return false;
+    const double a = piece_area(p);
+    if (!std::isfinite(a)) return false;
+    area += a;
+  }
+  return area >= 0.5 * region.area && area <= 2.0 * region.area && static_cast<int>(ps.pieces.size()) <= 1 + levels &&
+         glues_exactly(ps, graph, r) && covers_region(mesh, ps, region, options);
+}
+
+/// Appends one region's pieces and cuts (ids local to them) to `out`, offsetting the ids.
+void append_region(PieceSet& out, PieceSet&& part) {
+  const int cut_base = static_cast<int>(out.cuts.size()), piece_base = static_cast<int>(out.pieces.size());
+  for (Piece& p : part.pieces) {
+    for (auto& loop : p.boundary)
+      for (PieceEdge& e : loop)
+        if (e.kind == EdgeKind::cut) e.id += cut_base;
+    for (int& c : p.cuts) c += cut_base;
+    out.pieces.push_back(std::move(p));
+  }
+  for (CutLine& c : part.cuts) {
+    for (int& p : c.pieces)
+      if (p >= 0) p += piece_base;
+    out.cuts.push_back(c);
+  }
+  for (std::string& n : part.notes) out.notes.push_back(std::move(n));
+}
+
+}  // namespace
+
 PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
                     const CutOptions& options) {
   QC_CHECK(network.surfaces.size() == segmentation.regions.size(), "one surface per region");
@@ -1123,108 +1309,43 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
   const double mean_edge = mesh.F.empty() ? 0.01 : edge_sum / static_cast<double>(mesh.F.size());
   const TriangleGrid grid(mesh, std::clamp(2 * mean_edge, 0.005, 0.05));
   RegionCutter cutter{grid, mesh, segmentation, network, options, {}};
-  for (std::size_t r = 0; r < segmentation.regions.size(); ++r) {
+  const SeamGraph& graph = network.graph;
+  for (std::size_t ri = 0; ri < segmentation.regions.size(); ++ri) {
     check_deadline("cut");
+    const int r = static_cast<int>(ri);
     const Region& region = segmentation.regions[r];
-    // A chart is accepted when its pieces cover about the region's area, are disks, and are no
-    // more than the level cuts make.
-    // Slivers made where boundary loops cross themselves in the chart are dropped.
-    auto drop_slivers = [&](PieceSet& ps) {
-      std::vector<Piece> kept;
-      for (Piece& p : ps.pieces) {
-        double a = 0;
-        for (const Tri& t : p.mesh.F) a += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
-        if (a < 0.005 * region.area && p.mesh.F.size() < 50) continue;
-        kept.push_back(std::move(p));
-      }
-      if (kept.size() < ps.pieces.size()) {
-        ps.notes.push_back("region " + std::to_string(r) + ": " + std::to_string(ps.pieces.size() - kept.size()) +
-                           " sliver pieces dropped (its boundary crosses itself in the chart)");
-        // Piece ids in the cut records refer to the old list: rebuild them.
-        for (CutLine& c : ps.cuts) c.pieces = {-1, -1};
-        for (std::size_t i = 0; i < kept.size(); ++i)
-          for (const auto& loop : kept[i].boundary)
-            for (const PieceEdge& e : loop)
-              if (e.kind == EdgeKind::cut) ps.cuts[e.id].pieces[e.side] = static_cast<int>(i);
-      }
-      ps.pieces = std::move(kept);
-    };
-    // The pieces cover the region: at least 90 % of its faces (every one, or an even sample of
-    // 4000 on big regions) have a piece triangle within the filter's distance. A chart can keep
-    // the area and still miss part of the region, laying chords across it instead.
-    auto covers_region = [&](const PieceSet& ps, const Region& reg) {
-      const Mesh all = merged_pieces(ps.pieces);
-      if (all.F.empty() || reg.faces.empty()) return false;
-      const TriangleGrid pieces_grid(all, std::max(2 * options.edge_length, 1e-6));
-      const double near = std::max({0.03, 4 * reg.max_face_error, 3 * options.edge_length});
-      const std::size_t stride = std::max<std::size_t>(1, reg.faces.size() / 4000);
-      int covered = 0, samples = 0;
-      for (std::size_t i = 0; i < reg.faces.size(); i += stride) {
-        const Tri& t = mesh.F[reg.faces[i]];
-        double d = 0;
-        covered += pieces_grid.nearest((1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]), near, d) >= 0;
-        ++samples;
-      }
-      return covered >= 0.9 * samples;
-    };
-    auto acceptable = [&](const PieceSet& ps) {
-      if (ps.pieces.empty()) return false;
-      double area = 0;
-      int levels = 0;
-      for (const CutLine& c : ps.cuts) levels += c.rule == "level";
-      for (const Piece& p : ps.pieces) {
-        if (!p.notes.empty()) return false;
-        // Folded: lifted triangles facing against the rest (a chart that maps onto the surface
-        // twice).
-        const Quadric f = p.surface.to_quadric();
-        int with = 0, against = 0;
-        for (const Tri& t : p.mesh.F) {
-          const Vec3 c = (1.0 / 3) * (p.mesh.V[t[0]] + p.mesh.V[t[1]] + p.mesh.V[t[2]]);
-          const double d = dot(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]), f.gradient(c));
-          (d >= 0 ? with : against) += 1;
-        }
-        if (std::min(with, against) > 0.005 * static_cast<double>(p.mesh.F.size())) return false;
-        for (const Tri& t : p.mesh.F) {
-          const double a = 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
-          if (!std::isfinite(a)) return false;
-          area += a;
-        }
-      }
-      return area >= 0.5 * region.area && area <= 2.0 * region.area &&
-             static_cast<int>(ps.pieces.size()) <= 1 + levels && covers_region(ps, region);
-    };
+    // The quadric's own chart, then a discrete chart of the region's faces, then the projection
+    // onto the region's best plane; the region's own faces only if none of them glues.
     cutter.out = {};
-    cutter.cut_region(static_cast<int>(r), vertex_faces, false);
-    drop_slivers(cutter.out);
-    if (!acceptable(cutter.out)) {
-      cutter.out = {};
-      cutter.cut_region(static_cast<int>(r), vertex_faces, true);
-      drop_slivers(cutter.out);
-      if (acceptable(cutter.out)) {
-        cutter.note(static_cast<int>(r), "cut in the projection onto its best plane, without the type's rule cuts "
-                                         "(its own chart's pieces were off its area, folded or not disks)");
-      } else {
-        cutter.out = {};
-        cutter.mesh_region(static_cast<int>(r));
-        cutter.note(static_cast<int>(r), "no chart fits it (pieces off its area, folded or not disks): its own mesh "
-                                         "faces are its piece, flat-faceted, its seams along the mesh chains");
-      }
+    cutter.cut_region(r, vertex_faces, false);
+    drop_slivers(cutter.out, region, r);
+    relabel_cut_ends(cutter.out);
+    if (acceptable(mesh, cutter.out, graph, r, region, options, true)) {
+      append_region(out, std::move(cutter.out));
+      continue;
     }
-    // Merge with ids offset.
-    const int cut_base = static_cast<int>(out.cuts.size()), piece_base = static_cast<int>(out.pieces.size());
-    for (Piece& p : cutter.out.pieces) {
-      for (auto& loop : p.boundary)
-        for (PieceEdge& e : loop)
-          if (e.kind == EdgeKind::cut) e.id += cut_base;
-      for (int& c : p.cuts) c += cut_base;
-      out.pieces.push_back(std::move(p));
+    std::vector<std::string> tried = std::move(cutter.out.notes);
+    PieceSet discrete = discrete_chart_pieces(mesh, segmentation, network, r, options);
+    if (acceptable(mesh, discrete, graph, r, region, options, false)) {
+      append_region(out, std::move(discrete));
+      continue;
     }
-    for (CutLine& c : cutter.out.cuts) {
-      for (int& p : c.pieces)
-        if (p >= 0) p += piece_base;
-      out.cuts.push_back(c);
+    for (std::string& n : discrete.notes) tried.push_back(std::move(n));
+    cutter.out = {};
+    cutter.cut_region(r, vertex_faces, true);
+    drop_slivers(cutter.out, region, r);
+    if (acceptable(mesh, cutter.out, graph, r, region, options, true)) {
+      cutter.note(r, "cut in the projection onto its best plane, without the type's rule cuts "
+                     "(neither its own chart nor a discrete chart glued to its seams)");
+      append_region(out, std::move(cutter.out));
+      continue;
     }
-    for (std::string& n : cutter.out.notes) out.notes.push_back(std::move(n));
+    cutter.out = {};
+    cutter.mesh_region(r);
+    for (std::string& n : tried) cutter.out.notes.push_back(std::move(n));
+    cutter.note(r, "no chart fits it (pieces off its area, folded, not disks or not glued to its seams): its own "
+                   "mesh faces are its piece, flat-faceted, its seams along the mesh chains");
+    append_region(out, std::move(cutter.out));
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "cut/split_mesh.h"
+#include "quadric/chart.h"
 
 namespace qc {
 
@@ -235,6 +236,25 @@ std::vector<std::vector<PieceEdge>> labelled_boundary(const std::vector<Tri>& F,
     loops.push_back(std::move(loop));
   }
   return loops;
+}
+
+void unwrap_periodic_u(Piece& piece) {
+  if (piece.uv.empty()) return;
+  std::vector<std::vector<int>> nb(piece.mesh.V.size());
+  for (const Tri& t : piece.mesh.F)
+    for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
+  std::vector<char> seen(piece.uv.size(), 0);
+  std::vector<int> queue{0};
+  seen[0] = 1;
+  for (std::size_t h = 0; h < queue.size(); ++h) {
+    const int a = queue[h];
+    for (int b : nb[a])
+      if (!seen[b]) {
+        seen[b] = 1;
+        piece.uv[b][0] = piece.uv[a][0] + wrap_angle(piece.uv[b][0] - piece.uv[a][0]);
+        queue.push_back(b);
+      }
+  }
 }
 
 long long euler_characteristic(const Piece& p) {

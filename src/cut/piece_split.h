@@ -31,6 +31,10 @@ std::vector<int> cone_cut_tree(const Mesh& mesh, double min_defect = 0.3, int ma
 std::vector<std::vector<PieceEdge>> labelled_boundary(const std::vector<Tri>& F,
                                                       const std::function<PieceEdge(int, int)>& label);
 
+/// Makes a piece's periodic u continuous: walking its edges breadth-first from vertex 0, each
+/// vertex's u is moved by a multiple of 2π to within π of its neighbour's.
+void unwrap_periodic_u(Piece& piece);
+
 /// V − E + F of a piece (1 for a disk).
 long long euler_characteristic(const Piece& piece);
 

@@ -28,6 +28,10 @@ struct CutOptions {
   /// the v-line across its (u, v) box at the middle u), as a fraction of the bounding-box diagonal.
   double min_vspacing = 0.4;
   double edge_length = 0.01;  ///< largest triangle edge on the surface
+  /// Discrete charts (discrete_chart_pieces): a point lifted through the region's mesh goes onto
+  /// the region's quadric where the quadric is within this distance of the mesh, stays on the
+  /// mesh beyond twice it, and is blended between. The segmentation's RMS tolerance.
+  double surface_tolerance = 0.005;
   double shape_bound = 0.125; ///< Mesh_2's bound on sin² of the smallest angle (≈ 20.7°)
   /// A cut segment shorter than this many edge lengths on the surface is dropped (it would only
   /// leave a sliver).
@@ -116,6 +120,13 @@ double estimated_piece_triangles(const Mesh& mesh, double edge_length);
 /// Refuses an edge length that would make more than options.max_triangles triangles.
 /// \throw UsageError with the estimate and the least edge length the budget allows
 void check_triangle_budget(const Mesh& mesh, const CutOptions& options);
+
+/// Whether one region's pieces glue exactly: every boundary edge is a cut edge, every cut with both of
+/// its sides there, or two consecutive points of the region's seams (its loops
+/// walked as the seam graph orients them, points compared bit for bit), and each such seam edge is
+/// used exactly once. Then the region's neighbour, if it glues exactly too, has the very same
+/// edges in reverse.
+bool glues_exactly(const PieceSet& pieces, const SeamGraph& graph, int region);
 
 /// Every piece's triangles in one mesh (pieces in order, each one's vertices after the last's;
 /// nothing welded): for distances between the pieces and the input.

@@ -406,9 +406,10 @@ void match_edges(const std::vector<ObjPiece>& pieces, const LoadedMesh& input, d
         continue;
       }
       e.open_edges += static_cast<int>(sides.size());
-      for (const Side& s : sides) e.open_length_mm += s.model;
+      for (const Side& s : sides) e.open_length_mm += s.model, e.boundary_length_mm += s.model;
       continue;
     }
+    e.boundary_length_mm += sides[0].model + sides[1].model;
     const bool swap = sides[0].piece > sides[1].piece;
     const Side& s0 = sides[swap ? 1 : 0];
     const Side& s1 = sides[swap ? 0 : 1];
@@ -484,6 +485,7 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
   if (opt.distances) measure_distances(pieces, input, opt, e);
   measure_stretch_and_flips(pieces, mm, opt, e);
   match_edges(pieces, input, mm, opt, e);
+  e.open_share = e.boundary_length_mm > 0 ? e.open_length_mm / e.boundary_length_mm : 0.0;
   count_overlaps(dir, opt, e);
   if (e.svg_pages != e.pages)
     e.problems.push_back(report_path + " gives " + std::to_string(e.pages) + " pages, the folder has " +
@@ -499,6 +501,11 @@ std::vector<std::string> strict_failures(const KitEvaluation& e, const StrictLim
   if (e.max_mismatch > limits.max_mismatch) {
     std::snprintf(buf, sizeof buf, "largest glued-edge mismatch %.3g %% > %.3g %%", 100 * e.max_mismatch,
                   100 * limits.max_mismatch);
+    out.push_back(buf);
+  }
+  if (e.open_share > limits.max_open_share) {
+    std::snprintf(buf, sizeof buf, "%.3g %% of the piece boundary glues to nothing (open edges; at most %.3g %%)",
+                  100 * e.open_share, 100 * limits.max_open_share);
     out.push_back(buf);
   }
   if (e.distances_measured && e.hausdorff > limits.max_hausdorff) {
@@ -527,10 +534,10 @@ std::string evaluation_text(const KitEvaluation& e) {
                 "flipped           %d triangles\n"
                 "overlaps          %d\n"
                 "glued pairs       %zu, largest mismatch %.4g %%, largest error against 3D %.4g %%\n"
-                "open edges        %d (%.1f mm), and %d along the input's own border\n",
+                "open edges        %d (%.1f mm, %.3g %% of the piece boundary), and %d along the input's own border\n",
                 e.pieces, e.pages, e.distances_measured ? hausdorff : "not measured", e.mean_distance, e.stretch_mean, e.stretch_p95, e.stretch_max,
                 e.flipped, e.overlaps, e.glued.size(), 100 * e.max_mismatch, 100 * e.max_error_vs_3d, e.open_edges,
-                e.open_length_mm, e.border_edges);
+                e.open_length_mm, 100 * e.open_share, e.border_edges);
   std::string out = buf;
   for (const std::string& p : e.problems) out += "problem           " + p + "\n";
   return out;
@@ -548,6 +555,8 @@ std::string evaluation_json(const KitEvaluation& e) {
   j["overlaps"] = e.overlaps;
   j["open_edges"] = e.open_edges;
   j["open_length_mm"] = e.open_length_mm;
+  j["boundary_length_mm"] = e.boundary_length_mm;
+  j["open_share"] = e.open_share;
   j["border_edges"] = e.border_edges;
   j["max_mismatch"] = e.max_mismatch;
   j["max_error_vs_3d"] = e.max_error_vs_3d;

@@ -42,6 +42,12 @@ struct KitEvaluation {
   int open_edges = 0;             ///< piece boundary edges with no partner edge in 3D (not on the input's border)
   int border_edges = 0;           ///< piece boundary edges along the input mesh's own border
   double open_length_mm = 0;
+  /// Boundary length of all pieces in 3D at print scale (mm), edges along the input's own
+  /// border aside: what open_length_mm is a share of.
+  double boundary_length_mm = 0;
+  /// open_length_mm / boundary_length_mm (0 for a kit without boundary): the share of the
+  /// pieces' edges that glue to nothing.
+  double open_share = 0;
   std::vector<GluedPair> glued;
   double max_mismatch = 0;        ///< over glued pairs
   double max_error_vs_3d = 0;
@@ -79,6 +85,8 @@ struct StrictLimits {
   /// Hausdorff distance between pieces and input (of the diagonal): farther, the kit is not
   /// this input's.
   double max_hausdorff = 0.05;
+  /// Open edges (no partner, not on the input's border) as a share of the piece boundary.
+  double max_open_share = 0.005;
 };
 
 /// Reads DIR/pieces.obj (one `o` per piece, `v` in input units, `vt` in mm on its page),
@@ -91,8 +99,9 @@ struct StrictLimits {
 KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, const EvaluateOptions& options = {});
 
 /// Why a kit fails the strict check, one reason each; empty when it passes: no overlap, no
-/// flipped triangle, every glued pair's mismatch within the limit, the pieces near the
-/// input (when the distances were measured), no problem found (KitEvaluation::problems).
+/// flipped triangle, every glued pair's mismatch within the limit, open edges within their share
+/// of the boundary, the pieces near the input (when the distances were measured), no problem
+/// found (KitEvaluation::problems).
 std::vector<std::string> strict_failures(const KitEvaluation& e, const StrictLimits& limits = {});
 
 /// Whether a kit passes the strict check (strict_failures is empty), with this mismatch limit.

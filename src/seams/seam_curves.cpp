@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "core/deadline.h"
+#include "mesh/triangle_grid.h"
 #include "quadric/fit.h"
 #include "quadric/intersect.h"
 #include "quadric/proxy.h"
@@ -241,6 +242,37 @@ int refit_tangent_surfaces(SeamGraph& graph, const Mesh& mesh, const std::vector
   return made;
 }
 
+namespace {
+
+/// The fallback seam: the shared mesh chain, resampled and made smooth on the mesh. The samples
+/// of a chain follow its zigzag of mesh edges; ten rounds move every inner point halfway to the
+/// mean of its neighbours, then back onto the mesh (its nearest mesh point) and to within `reach`
+/// of where it started (less within four points of a junction), so the curve stays on the surface
+/// both regions were fitted to and near the chain. The ends (junctions) stay.
+void relax_on_mesh(std::vector<Vec3>& pts, const Mesh& mesh, const TriangleGrid& grid, bool open, double reach) {
+  const std::size_t n = pts.size();
+  if (n < 3) return;
+  const std::vector<Vec3> start = pts;
+  for (int round = 0; round < 10; ++round) {
+    std::vector<Vec3> next = pts;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (open && (i == 0 || i + 1 == n)) continue;
+      Vec3 p = 0.5 * pts[i] + 0.25 * (pts[(i + n - 1) % n] + pts[(i + 1) % n]);
+      double d = 0;
+      const int f = grid.nearest(p, 4 * reach, d);
+      if (f >= 0) p = closest_point_on_triangle(p, mesh.V[mesh.F[f][0]], mesh.V[mesh.F[f][1]], mesh.V[mesh.F[f][2]]);
+      // Near a junction the allowed move tapers to nothing, so the curve does not hook round it.
+      const double taper = open ? std::min(1.0, static_cast<double>(std::min(i, n - 1 - i)) / 4.0) : 1.0;
+      const double from_start = distance(p, start[i]);
+      if (!is_finite(p) || from_start > taper * reach) continue;
+      next[i] = p;
+    }
+    pts = std::move(next);
+  }
+}
+
+}  // namespace
+
 void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
                          const std::vector<CanonicalQuadric>& surfaces,
                          const std::vector<double>& reach, const SeamOptions& opt,
@@ -283,14 +315,21 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
     if (j.solved) {
       j.point = x.point;
     } else {
-      // The surfaces miss each other here: the average of the vertex's feet on them.
-      Vec3 sum{0, 0, 0};
-      for (int r : regions) sum = sum + project_to_quadric(surfaces[r], v);
-      j.point = (1.0 / static_cast<double>(regions.size())) * sum;
+      // The surfaces miss each other here: the mesh vertex, where the seams that fall back
+      // (the smoothed mesh chains) meet.
+      j.point = v;
     }
     j.residual = 0;
     for (int r : regions) j.residual = std::max(j.residual, surface_distance(surfaces[r], j.point));
   }
+
+  // Fallback seams are smoothed on the mesh, within half a mean edge (the staircase's depth) or
+  // a seam spacing of the chain, whichever is more.
+  double edge_sum = 0;
+  for (const Tri& t : mesh.F) edge_sum += distance(mesh.V[t[0]], mesh.V[t[1]]);
+  const double mean_edge = mesh.F.empty() ? opt.spacing : edge_sum / static_cast<double>(mesh.F.size());
+  const double smoothing_reach = std::max(opt.spacing, 0.5 * mean_edge);
+  const TriangleGrid grid(mesh, std::clamp(2 * mean_edge, 0.005, 0.05));
 
   for (Seam& s : graph.seams) {
     check_deadline("seams");
@@ -367,12 +406,9 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
         fix_ends(pts);
       } else {
         if (s.failure.empty()) s.failure = "no well-conditioned intersection near the chain";
-        // Tangent or missing surfaces: the midpoint of each sample's feet on the two surfaces,
-        // which stays within the surfaces' gap of the mesh chain.
-        for (std::size_t i = 0; i < pts.size(); ++i)
-          if (interior(i, pts.size()))
-            pts[i] = 0.5 * (project_to_quadric(surfaces[a], pts[i]) + project_to_quadric(surfaces[b], pts[i]));
+        // Tangent or missing surfaces: the mesh chain itself, made smooth on the mesh.
         fix_ends(pts);
+        relax_on_mesh(pts, mesh, grid, open, smoothing_reach);
         s.method = SeamMethod::fallback;
       }
     }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <numeric>
 #include <queue>
 #include <unordered_map>
@@ -572,6 +573,39 @@ bool merge_pass(Context& c, State& s) {
   return any;
 }
 
+/// Merges every region smaller than min_region_area into the neighbour (same part) whose merged
+/// region adds the least error, smallest region first, whether or not the merge is acceptable.
+/// A region with no neighbour (a small component of its own) stays.
+void merge_small_regions(Context& c, State& s) {
+  if (!(c.opt.min_region_area > 0)) return;
+  std::set<int> alone;  // regions with no neighbour to merge into
+  for (;;) {
+    int small = -1;
+    for (int r = 0; r < static_cast<int>(s.regions.size()); ++r)
+      if (s.regions[r].area < c.opt.min_region_area && !alone.count(s.regions[r].seed) &&
+          (small < 0 || s.regions[r].area < s.regions[small].area))
+        small = r;
+    if (small < 0 || s.regions.size() < 2) return;
+    int best = -1;
+    double best_cost = kInf;
+    Region best_region;
+    for (const auto& [a, b] : adjacent_pairs(c, s)) {
+      if (a != small && b != small) continue;
+      const int other = a == small ? b : a;
+      Region m = merged_region(c, s.regions[small], s.regions[other]);
+      const double cost = m.error * m.area - s.regions[small].error * s.regions[small].area -
+                          s.regions[other].error * s.regions[other].area;
+      if (cost < best_cost) best_cost = cost, best = other, best_region = std::move(m);
+    }
+    if (best < 0) {
+      alone.insert(s.regions[small].seed);
+      continue;
+    }
+    apply_merge(s, small, best, std::move(best_region));
+    s.total = total_error(c, s);
+  }
+}
+
 void run_automatic(Context& c, State& s) {
   relax(c, s, c.opt.iterations);
   // Progress is a lower total error or fewer unacceptable regions (splitting off a small crease
@@ -685,6 +719,7 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
                      std::to_string(mesh.F.size()) + ")");
   if (options.proxies > 0) run_fixed(c, s, options.proxies);
   else run_automatic(c, s);
+  merge_small_regions(c, s);
 
   Segmentation out;
   out.face_region = s.label;

@@ -40,6 +40,11 @@ struct SegmentOptions {
   /// scanned surface form short chains. The fuzzy band does not cross sharp edges either.
   double crease_angle = 30.0;
   double max_crease_length = 0.5;
+  /// Regions smaller than this (normalised units², 0 for none) are merged into the neighbour
+  /// whose merged fit adds the least error, however well they fit on their own: a piece that
+  /// small cannot be held, cut out or labelled. The command line sets it from 1 cm² of paper at
+  /// the print size.
+  double min_region_area = 0;
   /// Automatic mode never uses more proxies than this.
   int max_proxies = 100;
   /// Lloyd iterations per relaxation, at most (`--iterations`).
@@ -96,6 +101,7 @@ struct Segmentation {
 /// (plane preference, fuzzy band), and its seed becomes its lowest-error face; a relaxation stops
 /// when the partition repeats, the error stops dropping, or after `iterations`; the best
 /// partition seen is kept. The count of proxies is fixed (`proxies`) or automatic (`max_error`).
+/// Regions below `min_region_area` are then merged into a neighbour (smallest first).
 /// \param mesh normalised mesh; \param facts its facts; \param moments face_moments(mesh)
 /// \throw qc::InputError if face_part has the wrong size
 /// \throw qc::UsageError if options.proxies exceeds the number of faces

@@ -1,0 +1,717 @@
+#include "cut/discrete_chart.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+#include <queue>
+#include <set>
+
+#include "cgal/triangulate_domain.h"
+#include "core/errors.h"
+#include "cut/piece_split.h"
+#include "cut/split_mesh.h"
+#include "mesh/triangle_grid.h"
+#include "quadric/chart.h"
+#include "quadric/project.h"
+#include "unfold/lscm.h"
+#include "unfold/tutte.h"
+
+namespace qc {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using EdgeKey = std::pair<int, int>;
+EdgeKey undirected(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+/// The point of segment ab nearest p, as the fraction along it.
+double nearest_fraction(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double dd = dot(d, d);
+  return dd > 0 ? std::clamp(dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
+}
+
+/// A seam point on a region's boundary, with what its boundary edge to the next point glues to.
+struct BoundaryPoint {
+  Vec3 x;
+  EdgeKind kind = EdgeKind::seam;
+  int id = -1, side = 0;  ///< seam id and side (PieceEdge's meaning)
+  int a = -1, b = -1;     ///< mesh vertices of the chain edge it sits on (a → b, region on the left)
+  double t = 0;           ///< fraction along that edge
+};
+
+/// The region's boundary loops as seam points placed on their mesh chains. Consecutive points
+/// that coincide are kept once (as the analytic charts do).
+std::vector<std::vector<BoundaryPoint>> located_loops(const Mesh& mesh, const SeamGraph& graph, int r) {
+  std::vector<std::vector<BoundaryPoint>> loops;
+  for (const auto& refs : graph.regions[r].loops) {
+    std::vector<BoundaryPoint> loop;
+    for (const SeamRef& ref : refs) {
+      const Seam& s = graph.seams[ref.seam];
+      std::vector<int> chain = s.chain;
+      std::vector<Vec3> pts = s.points;
+      if (ref.reversed) {
+        std::reverse(chain.begin(), chain.end());
+        std::reverse(pts.begin(), pts.end());
+      }
+      if (chain.size() < 2 || pts.empty()) continue;
+      if (s.closed) {
+        // Start the chain at the vertex nearest the first point, and close it.
+        std::size_t best = 0;
+        for (std::size_t i = 1; i < chain.size(); ++i)
+          if (distance(mesh.V[chain[i]], pts[0]) < distance(mesh.V[chain[best]], pts[0])) best = i;
+        std::rotate(chain.begin(), chain.begin() + static_cast<long>(best), chain.end());
+        chain.push_back(chain[0]);
+      } else {
+        pts.pop_back();  // the end junction starts the next seam
+      }
+      if (pts.empty()) continue;
+      std::vector<Vec3> chain_pts;
+      for (int v : chain) chain_pts.push_back(mesh.V[v]);
+      const std::vector<ChainPosition> at = positions_on_chain(chain_pts, pts);
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        BoundaryPoint p;
+        p.x = pts[i];
+        p.kind = s.regions[1] < 0 ? EdgeKind::border : EdgeKind::seam;
+        p.id = ref.seam;
+        p.side = s.regions[0] == r ? 0 : 1;
+        p.a = chain[at[i].edge], p.b = chain[at[i].edge + 1];
+        p.t = at[i].t;
+        loop.push_back(p);
+      }
+    }
+    std::vector<BoundaryPoint> clean;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      if (distance(loop[i].x, loop[(i + 1) % loop.size()].x) > 1e-14) clean.push_back(loop[i]);
+    if (clean.size() >= 3) loops.push_back(std::move(clean));
+  }
+  return loops;
+}
+
+/// The region's faces as a mesh of their own, pinched vertices split (each fan of faces around a
+/// vertex gets its own copy).
+struct RegionMesh {
+  Mesh mesh;
+  std::vector<int> vertex;  ///< per vertex: the input mesh vertex it copies
+};
+
+RegionMesh region_mesh(const Mesh& mesh, const std::vector<int>& faces) {
+  std::map<int, int> local;
+  std::vector<int> of_local;
+  std::vector<Tri> F;
+  for (int f : faces) {
+    Tri t;
+    for (int k = 0; k < 3; ++k) {
+      auto it = local.find(mesh.F[f][k]);
+      if (it == local.end()) {
+        it = local.emplace(mesh.F[f][k], static_cast<int>(of_local.size())).first;
+        of_local.push_back(mesh.F[f][k]);
+      }
+      t[k] = it->second;
+    }
+    F.push_back(t);
+  }
+  const SplitMesh split = split_along_edges(F, [](int, int) { return false; });
+  RegionMesh out;
+  out.mesh.F = split.F;
+  for (int o : split.origin) {
+    out.vertex.push_back(of_local[o]);
+    out.mesh.V.push_back(mesh.V[of_local[o]]);
+  }
+  return out;
+}
+
+/// Directed boundary edges (faces on the left) as successor per vertex (-1 inside).
+std::vector<int> boundary_successor(const Mesh& m) {
+  std::set<EdgeKey> directed;
+  for (const Tri& t : m.F)
+    for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
+  std::vector<int> next(m.V.size(), -1);
+  for (const auto& [a, b] : directed)
+    if (!directed.count({b, a})) next[a] = b;
+  return next;
+}
+
+/// Cut paths that make a region mesh a disk, each as a vertex path (a tree's walk for a closed
+/// mesh), and for every cut edge its path and the direction the path first walks it.
+struct DiskCuts {
+  std::vector<std::vector<int>> paths;
+  std::map<EdgeKey, std::pair<int, bool>> edge;  ///< undirected → (path, first walked low → high)
+  void add(std::vector<int> path) {
+    const int id = static_cast<int>(paths.size());
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+      edge.emplace(undirected(path[i], path[i + 1]), std::make_pair(id, path[i] < path[i + 1]));
+    paths.push_back(std::move(path));
+  }
+};
+
+/// Joins the boundary loops of `m` by shortest interior edge paths between `eligible` boundary
+/// vertices (from the loops joined so far to another loop), one path per loop beyond the first;
+/// a path passes through no boundary vertex and no earlier path. False if a loop cannot be reached.
+bool join_loops(const Mesh& m, const std::vector<int>& next, const std::vector<char>& eligible, DiskCuts& cuts) {
+  const int nv = static_cast<int>(m.V.size());
+  std::vector<int> loop_of(nv, -1);
+  int loops = 0;
+  for (int v = 0; v < nv; ++v) {
+    if (next[v] < 0 || loop_of[v] >= 0) continue;
+    for (int w = v; loop_of[w] < 0; w = next[w]) loop_of[w] = loops;
+    ++loops;
+  }
+  std::set<EdgeKey> boundary_edges;
+  for (int v = 0; v < nv; ++v)
+    if (next[v] >= 0) boundary_edges.insert(undirected(v, next[v]));
+  std::vector<std::vector<int>> nb(nv);
+  for (const Tri& t : m.F)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a < b && !boundary_edges.count({a, b})) nb[a].push_back(b), nb[b].push_back(a);
+    }
+  std::vector<char> joined(loops, 0), blocked(nv, 0), used(nv, 0);
+  if (loops > 0) joined[0] = 1;
+  for (int round = 1; round < loops; ++round) {
+    std::vector<double> dist(nv, kInf);
+    std::vector<int> prev(nv, -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    for (int v = 0; v < nv; ++v)
+      if (loop_of[v] >= 0 && joined[loop_of[v]] && eligible[v] && !used[v]) dist[v] = 0, heap.push({0.0, v});
+    int hit = -1;
+    while (!heap.empty()) {
+      const auto [d, a] = heap.top();
+      heap.pop();
+      if (d > dist[a]) continue;
+      if (loop_of[a] >= 0 && !joined[loop_of[a]]) {
+        hit = a;
+        break;
+      }
+      if (loop_of[a] >= 0 && d > 0) continue;  // another boundary vertex of the joined loops
+      for (int b : nb[a]) {
+        if (blocked[b]) continue;
+        if (loop_of[b] >= 0 && (joined[loop_of[b]] || !eligible[b] || used[b])) continue;
+        const double nd = d + distance(m.V[a], m.V[b]);
+        if (nd < dist[b]) dist[b] = nd, prev[b] = a, heap.push({nd, b});
+      }
+    }
+    if (hit < 0) return false;
+    std::vector<int> path;
+    for (int v = hit; v >= 0; v = prev[v]) path.push_back(v);
+    std::reverse(path.begin(), path.end());
+    used[path.front()] = used[path.back()] = 1;
+    for (int v : path) blocked[v] = 1;
+    joined[loop_of[hit]] = 1;
+    cuts.add(std::move(path));
+  }
+  return true;
+}
+
+/// A chart point lifted through the region's mesh: the point with the same barycentric
+/// coordinates in the nearest chart triangle.
+class ChartLift {
+ public:
+  ChartLift(const Mesh& region, const std::vector<Vec2>& chart) : region_(region) {
+    plane_.F = region.F;
+    for (const Vec2& p : chart) plane_.V.push_back({p[0], p[1], 0});
+    Vec2 lo{kInf, kInf}, hi{-kInf, -kInf};
+    double edges = 0;
+    for (const Tri& t : region.F) edges += std::hypot(chart[t[1]][0] - chart[t[0]][0], chart[t[1]][1] - chart[t[0]][1]);
+    for (const Vec2& p : chart) lo = {std::min(lo[0], p[0]), std::min(lo[1], p[1])}, hi = {std::max(hi[0], p[0]), std::max(hi[1], p[1])};
+    reach_ = std::hypot(hi[0] - lo[0], hi[1] - lo[1]) + 1e-12;
+    const double mean = region.F.empty() ? reach_ : edges / static_cast<double>(region.F.size());
+    grid_.emplace(plane_, std::max(2 * mean, 1e-9 * reach_));
+  }
+  Vec3 operator()(const Vec2& p) const {
+    const Vec3 x{p[0], p[1], 0};
+    double d = 0;
+    const int f = grid_->nearest(x, reach_, d);
+    if (f < 0) return region_.V[region_.F[0][0]];
+    const Tri& t = plane_.F[f];
+    // Barycentric coordinates of p in the nearest chart triangle: inside the chart the point
+    // under p; beyond its boundary (a seam that runs outside the region's faces) the nearest
+    // triangle's plane carried on.
+    const Vec3 e1 = plane_.V[t[1]] - plane_.V[t[0]], e2 = plane_.V[t[2]] - plane_.V[t[0]], w = x - plane_.V[t[0]];
+    const double det = e1[0] * e2[1] - e1[1] * e2[0];
+    double b1 = 0, b2 = 0;
+    if (std::abs(det) > 0) b1 = (w[0] * e2[1] - w[1] * e2[0]) / det, b2 = (e1[0] * w[1] - e1[1] * w[0]) / det;
+    const Vec3& A = region_.V[t[0]];
+    return A + b1 * (region_.V[t[1]] - A) + b2 * (region_.V[t[2]] - A);
+  }
+
+ private:
+  const Mesh& region_;
+  Mesh plane_;
+  double reach_ = 1;
+  std::optional<TriangleGrid> grid_;
+};
+
+/// A mesh point moved onto the quadric where the quadric is within `tol` of it, left on the mesh
+/// beyond 2·tol, blended between (so the piece has no step where the two part).
+Vec3 onto_surface(const CanonicalQuadric& q, const Vec3& x, double tol) {
+  const Vec3 foot = project_to_quadric(q, x);
+  if (!is_finite(foot)) return x;
+  const double d = distance(foot, x);
+  const double w = tol > 0 ? std::clamp((2 * tol - d) / tol, 0.0, 1.0) : 0.0;
+  return x + w * (foot - x);
+}
+
+/// A point of the domain's boundary polygon.
+struct DomainPoint {
+  Vec2 st;
+  Vec3 x;
+  int seam_point = -1;  ///< index into the flat list of boundary points, or -1 (a cut vertex)
+  int vertex = -1;      ///< region-mesh vertex it stands at (a cut vertex or cut end), or -1
+  bool cut_after = false;  ///< the polygon edge to the next point runs along a cut
+};
+
+/// Whether every triangle of the chart keeps its orientation (slivers aside).
+bool chart_is_one_to_one(const Mesh& m, const std::vector<Vec2>& uv) {
+  for (const Tri& t : m.F) {
+    const double a = (uv[t[1]][0] - uv[t[0]][0]) * (uv[t[2]][1] - uv[t[0]][1]) -
+                     (uv[t[1]][1] - uv[t[0]][1]) * (uv[t[2]][0] - uv[t[0]][0]);
+    if (!(a > 0) && !is_sliver_triangle(m.V[t[0]], m.V[t[1]], m.V[t[2]])) return false;
+    if (!std::isfinite(a)) return false;
+  }
+  return true;
+}
+
+/// Everything one region's discrete chart needs, built step by step.
+struct DiscreteChart {
+  const Mesh& mesh;
+  const CanonicalQuadric& q;
+  const CutOptions& opt;
+  int r;
+  std::vector<BoundaryPoint> points;           ///< all loops' points, flat
+  std::vector<int> successor;                  ///< per point: the next point of its loop
+  RegionMesh region;                           ///< the region's faces, pinches split
+  std::map<EdgeKey, std::vector<int>> on_edge; ///< region-mesh directed edge → its points, by t
+  std::vector<int> snap;                       ///< per region-mesh vertex: the point it may end a cut at, or -1
+  DiskCuts cuts;
+  Mesh disk;                                   ///< the region mesh cut open
+  std::vector<int> disk_origin;                ///< per disk vertex: region-mesh vertex
+  std::string failure;
+
+  bool locate(const std::vector<std::vector<BoundaryPoint>>& loops);
+  bool cut_to_disk();
+  std::vector<DomainPoint> boundary_polygon(const std::vector<Vec2>& chart, bool on_chain);
+  PieceSet triangulate(const std::vector<DomainPoint>& poly, const ChartLift& lift);
+  void relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed, const std::vector<Tri>& T) const;
+};
+
+/// Flattens the loops, finds each point's region-mesh edge, and which point each boundary vertex
+/// would end a cut at (its nearest point on the two edges beside it: one point per vertex, each
+/// point at most one vertex).
+bool DiscreteChart::locate(const std::vector<std::vector<BoundaryPoint>>& loops) {
+  std::map<EdgeKey, EdgeKey> local_edge;  // mesh directed edge → region-mesh directed edge
+  for (const Tri& t : region.mesh.F)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      local_edge[{region.vertex[a], region.vertex[b]}] = {a, b};
+    }
+  for (const auto& loop : loops) {
+    const int base = static_cast<int>(points.size());
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      points.push_back(loop[i]);
+      successor.push_back(base + static_cast<int>((i + 1) % loop.size()));
+    }
+  }
+  snap.assign(region.mesh.V.size(), -1);
+  std::vector<double> snap_d(region.mesh.V.size(), kInf);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const BoundaryPoint& p = points[i];
+    auto it = local_edge.find({p.a, p.b});
+    if (it == local_edge.end()) {
+      failure = "a seam point's chain edge is not on the region's boundary";
+      return false;
+    }
+    const auto [a, b] = it->second;
+    on_edge[{a, b}].push_back(static_cast<int>(i));
+    const int v = p.t <= 0.5 ? a : b;
+    const double d = (p.t <= 0.5 ? p.t : 1 - p.t) * distance(region.mesh.V[a], region.mesh.V[b]);
+    if (d < snap_d[v]) snap_d[v] = d, snap[v] = static_cast<int>(i);
+  }
+  for (auto& [e, list] : on_edge)
+    std::stable_sort(list.begin(), list.end(), [&](int x, int y) { return points[x].t < points[y].t; });
+  return true;
+}
+
+/// Cuts the region mesh to a disk: a closed mesh along a tree through its corners, a mesh with
+/// several boundary loops along paths joining them.
+bool DiscreteChart::cut_to_disk() {
+  const Mesh& m = region.mesh;
+  const std::vector<int> next = boundary_successor(m);
+  int boundary_vertices = 0;
+  for (int v : next) boundary_vertices += v >= 0;
+  if (boundary_vertices == 0) {
+    std::vector<int> walk = cone_cut_tree(m);
+    if (walk.size() < 3) {
+      failure = "a closed region with no cut that opens it";
+      return false;
+    }
+    cuts.add(std::move(walk));
+  } else {
+    std::vector<char> eligible(m.V.size(), 0);
+    for (std::size_t v = 0; v < m.V.size(); ++v) eligible[v] = snap[v] >= 0;
+    if (!join_loops(m, next, eligible, cuts)) {
+      failure = "its boundary loops cannot be joined inside it";
+      return false;
+    }
+  }
+  const SplitMesh split = split_along_edges(m.F, [&](int a, int b) { return cuts.edge.count(undirected(a, b)) > 0; });
+  disk.F = split.F;
+  disk_origin = split.origin;
+  for (int o : split.origin) disk.V.push_back(m.V[o]);
+  const std::vector<int> dnext = boundary_successor(disk);
+  int nb = 0, loops = 0;
+  std::vector<char> seen(disk.V.size(), 0);
+  for (std::size_t v = 0; v < disk.V.size(); ++v) {
+    if (dnext[v] < 0) continue;
+    ++nb;
+    if (seen[v]) continue;
+    ++loops;
+    for (int w = static_cast<int>(v); !seen[w] && w >= 0; w = dnext[w]) seen[w] = 1;
+  }
+  const long long nf = static_cast<long long>(disk.F.size());
+  const long long chi = static_cast<long long>(disk.V.size()) - (3 * nf + nb) / 2 + nf;
+  int comps = 0;
+  triangle_components(disk.F, comps);
+  if (chi != 1 || loops != 1 || comps != 1) {
+    failure = "its faces do not open to one disk (Euler characteristic " + std::to_string(chi) + ", " +
+              std::to_string(loops) + " boundary loops)";
+    return false;
+  }
+  return true;
+}
+
+/// The domain's boundary in the chart: the disk's boundary walked once, each chain edge replaced
+/// by the seam points on it, each cut vertex kept, each cut's end on a seam at that seam's point.
+std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>& chart, bool on_chain) {
+  // Where the seam points go in the chart: by the affine map of the face beside their chain
+  // edge (a point the smoothed seam holds a little inside the region, or beyond it over the
+  // neighbour, keeps that offset in the chart, so the triangles at the boundary do not fold), or
+  // at their place along the chain.
+  std::map<EdgeKey, int> face_of;  // directed disk edge → its face
+  for (std::size_t f = 0; f < disk.F.size(); ++f)
+    for (int k = 0; k < 3; ++k) face_of[{disk.F[f][k], disk.F[f][(k + 1) % 3]}] = static_cast<int>(f);
+  auto affine = [&](const Vec3& p, int f) -> Vec2 {
+    const Tri& t = disk.F[f];
+    const Vec3 e1 = disk.V[t[1]] - disk.V[t[0]], e2 = disk.V[t[2]] - disk.V[t[0]], w = p - disk.V[t[0]];
+    // Barycentric coordinates of p's projection onto the face's plane (normal equations).
+    const double a11 = dot(e1, e1), a12 = dot(e1, e2), a22 = dot(e2, e2), r1 = dot(w, e1), r2 = dot(w, e2);
+    const double det = a11 * a22 - a12 * a12;
+    if (!(std::abs(det) > 1e-300)) return {kInf, kInf};
+    const double b1 = (r1 * a22 - r2 * a12) / det, b2 = (a11 * r2 - a12 * r1) / det;
+    const Vec2& c0 = chart[t[0]];
+    return {c0[0] + b1 * (chart[t[1]][0] - c0[0]) + b2 * (chart[t[2]][0] - c0[0]),
+            c0[1] + b1 * (chart[t[1]][1] - c0[1]) + b2 * (chart[t[2]][1] - c0[1])};
+  };
+  const std::vector<int> next = boundary_successor(disk);
+  std::vector<int> prev(disk.V.size(), -1);
+  int start = -1;
+  for (std::size_t v = 0; v < next.size(); ++v)
+    if (next[v] >= 0) prev[next[v]] = static_cast<int>(v), start = start < 0 ? static_cast<int>(v) : start;
+  auto is_cut = [&](int x, int y) { return cuts.edge.count(undirected(disk_origin[x], disk_origin[y])) > 0; };
+  // Points that stand at a cut's end are placed there, not on their edge.
+  std::set<int> at_cut_end;
+  for (int x = start;;) {
+    if (is_cut(prev[x], x) != is_cut(x, next[x])) {
+      const int sp = snap[disk_origin[x]];
+      if (sp < 0) {
+        failure = "a cut ends on the boundary where no seam point is";
+        return {};
+      }
+      at_cut_end.insert(sp);
+    }
+    x = next[x];
+    if (x == start) break;
+  }
+  std::vector<DomainPoint> poly;
+  for (int x = start;;) {
+    const int y = next[x];
+    const bool cut_in = is_cut(prev[x], x), cut_out = is_cut(x, y);
+    const int o = disk_origin[x];
+    if (cut_in || cut_out) {
+      DomainPoint p;
+      p.st = chart[x];
+      p.vertex = o;
+      p.cut_after = cut_out;
+      if (cut_in && cut_out) {
+        p.x = onto_surface(q, region.mesh.V[o], opt.surface_tolerance);
+      } else {
+        p.seam_point = snap[o];
+        p.x = points[p.seam_point].x;
+      }
+      poly.push_back(p);
+    }
+    if (!cut_out) {
+      auto it = on_edge.find({o, disk_origin[y]});
+      if (it != on_edge.end())
+        for (int sp : it->second) {
+          if (at_cut_end.count(sp)) continue;
+          const double t = points[sp].t;
+          DomainPoint p;
+          p.st = {(1 - t) * chart[x][0] + t * chart[y][0], (1 - t) * chart[x][1] + t * chart[y][1]};
+          if (!on_chain) {
+            auto f = face_of.find({x, y});
+            const Vec2 st = f == face_of.end() ? Vec2{kInf, kInf} : affine(points[sp].x, f->second);
+            if (std::isfinite(st[0]) && std::isfinite(st[1])) p.st = st;
+          }
+          p.x = points[sp].x;
+          p.seam_point = sp;
+          poly.push_back(p);
+        }
+    }
+    x = y;
+    if (x == start) break;
+  }
+  if (poly.size() < 3) failure = "its boundary has fewer than three points";
+  return poly;
+}
+
+/// Evens out the lifted interior vertices on the region's mesh: three rounds of moving each to the
+/// mean of its neighbours and back onto the mesh (nearest point). The boundary vertices (the seam
+/// points and cut vertices) stay; the fans around a seam point that the seam holds off the chain
+/// then lie between it and the inside instead of folding over.
+void DiscreteChart::relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed, const std::vector<Tri>& T) const {
+  const std::size_t nv = X.size();
+  std::vector<std::vector<int>> nb(nv);
+  for (const Tri& t : T)
+    for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
+  double edges = 0;
+  for (const Tri& t : region.mesh.F) edges += distance(region.mesh.V[t[0]], region.mesh.V[t[1]]);
+  const double mean = region.mesh.F.empty() ? opt.edge_length : edges / static_cast<double>(region.mesh.F.size());
+  const TriangleGrid grid(region.mesh, std::max(2 * mean, 1e-9));
+  for (int round = 0; round < 3; ++round) {
+    std::vector<Vec3> next = X;
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (fixed[v] || nb[v].empty()) continue;
+      Vec3 m{0, 0, 0};
+      for (int w : nb[v]) m = m + X[w];
+      m = (1.0 / static_cast<double>(nb[v].size())) * m;
+      double d = 0;
+      const int f = grid.nearest(m, 4 * opt.edge_length + 4 * mean, d);
+      if (f < 0) continue;
+      const Tri& t = region.mesh.F[f];
+      next[v] = closest_point_on_triangle(m, region.mesh.V[t[0]], region.mesh.V[t[1]], region.mesh.V[t[2]]);
+    }
+    X = std::move(next);
+  }
+}
+
+/// Triangulates the polygon (Mesh_2, edges measured on the mesh), lifts it, labels its boundary.
+PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const ChartLift& lift) {
+  PieceSet out;
+  const std::size_t n = poly.size();
+  // The polygon's edges and what they glue to.
+  std::vector<PieceEdge> labels(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const DomainPoint& a = poly[i];
+    const DomainPoint& b = poly[(i + 1) % n];
+    PieceEdge& e = labels[i];
+    if (a.cut_after) {
+      auto it = cuts.edge.find(undirected(a.vertex, b.vertex));
+      if (b.vertex < 0 || it == cuts.edge.end()) {
+        failure = "a cut edge of the boundary is not on its cut";
+        return out;
+      }
+      e.kind = EdgeKind::cut;
+      e.id = it->second.first;
+      e.side = ((a.vertex < b.vertex) == it->second.second) ? 0 : 1;
+    } else {
+      if (a.seam_point < 0 || b.seam_point != successor[a.seam_point]) {
+        failure = "its seam points do not follow each other on the chart's boundary";
+        return out;
+      }
+      const BoundaryPoint& p = points[a.seam_point];
+      e.kind = p.kind, e.id = p.id, e.side = p.side;
+    }
+  }
+  // Every seam edge of the region must be on the polygon exactly once.
+  {
+    std::vector<int> seen(points.size(), 0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (!poly[i].cut_after) ++seen[poly[i].seam_point];
+    for (int s : seen)
+      if (s != 1) {
+        failure = "its boundary polygon does not pass every seam point once";
+        return out;
+      }
+  }
+  cgal::Domain dom;
+  for (std::size_t i = 0; i < n; ++i) {
+    dom.points.push_back(poly[i].st);
+    dom.segments.push_back({static_cast<int>(i), static_cast<int>((i + 1) % n)});
+    dom.is_boundary.push_back(1);
+  }
+  double area = 0;
+  for (const Tri& t : region.mesh.F)
+    area += 0.5 * norm(cross(region.mesh.V[t[1]] - region.mesh.V[t[0]], region.mesh.V[t[2]] - region.mesh.V[t[0]]));
+  cgal::RefineCriteria crit;
+  crit.max_edge = opt.edge_length;
+  crit.shape_bound = opt.shape_bound;
+  crit.max_points = static_cast<std::size_t>(20 * area / (0.433 * opt.edge_length * opt.edge_length)) + 20000 + n;
+  const cgal::DomainTriangulation tri = cgal::triangulate_domain(dom, [&](const Vec2& p) { return lift(p); }, crit);
+  if (tri.triangles.empty()) {
+    failure = "its boundary polygon has no area in the chart";
+    return out;
+  }
+  const int nv = static_cast<int>(tri.points.size());
+  std::vector<Vec3> X(nv);
+  std::vector<char> fixed(nv, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int v = tri.input_vertex[i];
+    if (fixed[v]) {
+      failure = "two boundary points fall on one chart point";
+      return out;
+    }
+    fixed[v] = 1;
+    X[v] = poly[i].x;
+  }
+  for (int v = 0; v < nv; ++v)
+    if (!fixed[v]) X[v] = lift(tri.points[v]);
+  relax_interior(X, fixed, tri.triangles);
+  for (int v = 0; v < nv; ++v)
+    if (!fixed[v]) X[v] = onto_surface(q, X[v], opt.surface_tolerance);
+  std::map<EdgeKey, PieceEdge> label;
+  for (std::size_t i = 0; i < n; ++i) label[{tri.input_vertex[i], tri.input_vertex[(i + 1) % n]}] = labels[i];
+
+  Piece piece;
+  piece.region = r;
+  piece.surface = q;
+  // Keep only the vertices the triangles use.
+  std::vector<int> local(nv, -1);
+  for (const Tri& t : tri.triangles) {
+    Tri u;
+    for (int k = 0; k < 3; ++k) {
+      if (local[t[k]] < 0) {
+        local[t[k]] = static_cast<int>(piece.mesh.V.size());
+        piece.mesh.V.push_back(X[t[k]]);
+        piece.uv.push_back(to_uv(q, project_to_quadric(q, X[t[k]])));
+      }
+      u[k] = local[t[k]];
+    }
+    piece.mesh.F.push_back(u);
+  }
+  std::vector<int> global(piece.mesh.V.size());
+  for (int v = 0; v < nv; ++v)
+    if (local[v] >= 0) global[local[v]] = v;
+  bool unlabelled = false;
+  piece.boundary = labelled_boundary(piece.mesh.F, [&](int a, int b) {
+    auto it = label.find({global[a], global[b]});
+    if (it == label.end()) {
+      unlabelled = true;
+      return PieceEdge{};
+    }
+    return it->second;
+  });
+  std::size_t boundary_edges = 0;
+  for (const auto& l : piece.boundary) boundary_edges += l.size();
+  if (unlabelled || piece.boundary.size() != 1 || boundary_edges != n || euler_characteristic(piece) != 1) {
+    failure = "its triangulation is not one disk bounded by the polygon";
+    return out;
+  }
+  if (chart_info(q).periodic_u) unwrap_periodic_u(piece);
+  piece.cuts = boundary_cuts(piece);
+  for (std::size_t c = 0; c < cuts.paths.size(); ++c) {
+    CutLine cl;
+    cl.region = r;
+    cl.rule = "disk";
+    cl.pieces = {0, 0};
+    for (std::size_t i = 0; i < n; ++i)
+      if (labels[i].kind == EdgeKind::cut && labels[i].id == static_cast<int>(c) && labels[i].side == 0)
+        cl.length += distance(poly[i].x, poly[(i + 1) % n].x);
+    out.cuts.push_back(cl);
+  }
+  out.pieces.push_back(std::move(piece));
+  return out;
+}
+
+}  // namespace
+
+std::vector<ChainPosition> positions_on_chain(const std::vector<Vec3>& chain, const std::vector<Vec3>& points) {
+  const std::size_t m = chain.size() - 1;  // edges
+  std::vector<double> arc(chain.size(), 0.0);
+  for (std::size_t i = 0; i < m; ++i) arc[i + 1] = arc[i] + distance(chain[i], chain[i + 1]);
+  std::vector<double> along(points.size(), 0.0);
+  for (std::size_t j = 1; j < points.size(); ++j) along[j] = along[j - 1] + distance(points[j - 1], points[j]);
+  // The polyline's length to its end (the chain's end) is not known from `points` alone when the
+  // last point is left out: scale by the chain's length over the polyline's, with the last gap
+  // taken as the mean gap.
+  const double gap = points.size() > 1 ? along.back() / static_cast<double>(points.size() - 1) : arc[m];
+  const double total = along.back() + gap;
+  const double window = 0.2 * arc[m] + 2 * arc[m] / static_cast<double>(std::max<std::size_t>(m, 1));
+  std::vector<double> s(points.size(), 0.0);  // edge + t
+  for (std::size_t j = 1; j < points.size(); ++j) {
+    const double target = along[j] / total * arc[m];
+    double best = kInf, best_s = s[j - 1];
+    for (std::size_t i = static_cast<std::size_t>(s[j - 1]); i < m; ++i) {
+      if (arc[i] > target + window) break;
+      if (arc[i + 1] < target - window) continue;
+      double t = nearest_fraction(points[j], chain[i], chain[i + 1]);
+      if (static_cast<double>(i) + t < s[j - 1]) t = s[j - 1] - static_cast<double>(i);
+      const Vec3 c = chain[i] + t * (chain[i + 1] - chain[i]);
+      const double d = distance(points[j], c);
+      if (d < best) best = d, best_s = static_cast<double>(i) + t;
+    }
+    s[j] = best_s;
+  }
+  // Strictly increasing, within [0, m).
+  const double eps = 1e-4;
+  for (std::size_t j = 1; j < s.size(); ++j) s[j] = std::max(s[j], s[j - 1] + eps);
+  const double cap = static_cast<double>(m) - eps;
+  for (std::size_t j = s.size(); j-- > 1;) {
+    const double limit = cap - eps * static_cast<double>(s.size() - 1 - j);
+    if (s[j] > limit) s[j] = limit;
+  }
+  std::vector<ChainPosition> out(points.size());
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    const double e = std::clamp(std::floor(s[j]), 0.0, static_cast<double>(m - 1));
+    out[j].edge = static_cast<int>(e);
+    out[j].t = std::clamp(s[j] - e, 0.0, 1.0);
+  }
+  return out;
+}
+
+PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
+                               int r, const CutOptions& options) {
+  const Region& reg = segmentation.regions[r];
+  DiscreteChart dc{mesh, network.surfaces[r], options, r, {}, {}, region_mesh(mesh, reg.faces), {}, {}, {}, {}, {}, {}};
+  PieceSet failed;
+  auto fail = [&](const std::string& why) {
+    failed.pieces.clear();
+    failed.notes.push_back("region " + std::to_string(r) + ": no discrete chart: " + why);
+    return failed;
+  };
+  if (dc.region.mesh.F.empty()) return fail("it has no faces");
+  if (!dc.locate(located_loops(mesh, network.graph, r))) return fail(dc.failure);
+  if (!dc.cut_to_disk()) return fail(dc.failure);
+  // LSCM first (conformal: Mesh_2's angles hold on the surface too), Tutte where it folds.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    std::vector<Vec2> chart;
+    try {
+      chart = attempt == 0 ? lscm(dc.disk) : tutte_embedding(dc.disk);
+    } catch (const SolverError& e) {
+      dc.failure = e.what();
+      continue;
+    }
+    if (!chart_is_one_to_one(dc.disk, chart)) {
+      dc.failure = "its chart folds";
+      continue;
+    }
+    const ChartLift lift(dc.disk, chart);
+    for (const bool on_chain : {false, true}) {
+      const std::vector<DomainPoint> poly = dc.boundary_polygon(chart, on_chain);
+      if (poly.empty()) return fail(dc.failure);
+      PieceSet ps = dc.triangulate(poly, lift);
+      if (!ps.pieces.empty()) {
+        ps.notes.push_back("region " + std::to_string(r) + ": cut in a discrete chart of its own mesh faces (" +
+                           (attempt == 0 ? "LSCM" : "Tutte") + "), lifted onto its surface where it fits the mesh");
+        return ps;
+      }
+    }
+  }
+  return fail(dc.failure);
+}
+
+}  // namespace qc
