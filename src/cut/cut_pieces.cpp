@@ -1330,7 +1330,11 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
       append_region(out, std::move(discrete));
       continue;
     }
-    for (std::string& n : discrete.notes) tried.push_back(std::move(n));
+    if (!discrete.pieces.empty())
+      tried.push_back("region " + std::to_string(r) + ": its discrete chart's piece is off its area, off the region "
+                      "or does not glue to its seams");
+    else
+      for (std::string& n : discrete.notes) tried.push_back(std::move(n));
     cutter.out = {};
     cutter.cut_region(r, vertex_faces, true);
     drop_slivers(cutter.out, region, r);

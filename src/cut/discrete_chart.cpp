@@ -15,7 +15,9 @@
 #include "mesh/triangle_grid.h"
 #include "quadric/chart.h"
 #include "quadric/project.h"
+#include "unfold/arap.h"
 #include "unfold/lscm.h"
+#include "unfold/measure.h"
 #include "unfold/tutte.h"
 
 namespace qc {
@@ -222,21 +224,27 @@ class ChartLift {
     const double mean = region.F.empty() ? reach_ : edges / static_cast<double>(region.F.size());
     grid_.emplace(plane_, std::max(2 * mean, 1e-9 * reach_));
   }
-  Vec3 operator()(const Vec2& p) const {
+  /// The lifted point; `face` (if given) gets the region-mesh face it was lifted through.
+  Vec3 operator()(const Vec2& p, int* face = nullptr) const {
     const Vec3 x{p[0], p[1], 0};
     double d = 0;
     const int f = grid_->nearest(x, reach_, d);
+    if (face) *face = f;
     if (f < 0) return region_.V[region_.F[0][0]];
     const Tri& t = plane_.F[f];
     // Barycentric coordinates of p in the nearest chart triangle: inside the chart the point
     // under p; beyond its boundary (a seam that runs outside the region's faces) the nearest
-    // triangle's plane carried on.
+    // triangle's plane carried on, at most one triangle beyond it (each coordinate ≥ −1), so a
+    // point beyond a part of the chart the map has shrunk does not lift far away.
     const Vec3 e1 = plane_.V[t[1]] - plane_.V[t[0]], e2 = plane_.V[t[2]] - plane_.V[t[0]], w = x - plane_.V[t[0]];
     const double det = e1[0] * e2[1] - e1[1] * e2[0];
     double b1 = 0, b2 = 0;
     if (std::abs(det) > 0) b1 = (w[0] * e2[1] - w[1] * e2[0]) / det, b2 = (e1[0] * w[1] - e1[1] * w[0]) / det;
-    const Vec3& A = region_.V[t[0]];
-    return A + b1 * (region_.V[t[1]] - A) + b2 * (region_.V[t[2]] - A);
+    std::array<double, 3> b{1 - b1 - b2, b1, b2};
+    double sum = 0;
+    for (double& c : b) c = std::max(c, -1.0), sum += c;
+    for (double& c : b) c /= sum;
+    return b[0] * region_.V[t[0]] + b[1] * region_.V[t[1]] + b[2] * region_.V[t[2]];
   }
 
  private:
@@ -258,12 +266,31 @@ Vec3 onto_surface(const CanonicalQuadric& q, const Vec3& x, double tol) {
 
 /// A point of the domain's boundary polygon.
 struct DomainPoint {
-  Vec2 st;
+  Vec2 st;             ///< in the chart: between `on_chain` and `offset` (untangle)
+  Vec2 on_chain{0, 0};  ///< its place along the chain (a cut vertex: its chart point)
+  Vec2 offset{0, 0};    ///< where the face beside its chain edge maps it
   Vec3 x;
   int seam_point = -1;  ///< index into the flat list of boundary points, or -1 (a cut vertex)
   int vertex = -1;      ///< region-mesh vertex it stands at (a cut vertex or cut end), or -1
   bool cut_after = false;  ///< the polygon edge to the next point runs along a cut
 };
+
+/// Whether the chart's boundary loop crosses itself (a map can keep every triangle's orientation
+/// and still lay one part of the region over another, e.g. where the region is pinched).
+bool chart_overlaps_itself(const Mesh& m, const std::vector<Vec2>& uv) {
+  const std::vector<int> next = boundary_successor(m);
+  int start = -1;
+  for (std::size_t v = 0; v < next.size() && start < 0; ++v)
+    if (next[v] >= 0) start = static_cast<int>(v);
+  if (start < 0) return false;
+  std::vector<Vec2> loop;
+  for (int v = start;;) {
+    loop.push_back(uv[v]);
+    v = next[v];
+    if (v == start || v < 0 || loop.size() > next.size()) break;
+  }
+  return !polygon_crossings(loop).empty();
+}
 
 /// Whether every triangle of the chart keeps its orientation (slivers aside).
 bool chart_is_one_to_one(const Mesh& m, const std::vector<Vec2>& uv) {
@@ -294,9 +321,11 @@ struct DiscreteChart {
 
   bool locate(const std::vector<std::vector<BoundaryPoint>>& loops);
   bool cut_to_disk();
-  std::vector<DomainPoint> boundary_polygon(const std::vector<Vec2>& chart, bool on_chain);
+  std::vector<DomainPoint> boundary_polygon(const std::vector<Vec2>& chart);
   PieceSet triangulate(const std::vector<DomainPoint>& poly, const ChartLift& lift);
   void relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed, const std::vector<Tri>& T) const;
+  void lift_onto_quadric(std::vector<Vec3>& X, const std::vector<char>& fixed, const std::vector<Tri>& T) const;
+  bool faces_like_the_mesh(const std::vector<Vec3>& X, const cgal::DomainTriangulation& tri, const ChartLift& lift);
 };
 
 /// Flattens the loops, finds each point's region-mesh edge, and which point each boundary vertex
@@ -386,7 +415,7 @@ bool DiscreteChart::cut_to_disk() {
 
 /// The domain's boundary in the chart: the disk's boundary walked once, each chain edge replaced
 /// by the seam points on it, each cut vertex kept, each cut's end on a seam at that seam's point.
-std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>& chart, bool on_chain) {
+std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>& chart) {
   // Where the seam points go in the chart: by the affine map of the face beside their chain
   // edge (a point the smoothed seam holds a little inside the region, or beyond it over the
   // neighbour, keeps that offset in the chart, so the triangles at the boundary do not fold), or
@@ -433,7 +462,7 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
     const int o = disk_origin[x];
     if (cut_in || cut_out) {
       DomainPoint p;
-      p.st = chart[x];
+      p.st = p.on_chain = p.offset = chart[x];
       p.vertex = o;
       p.cut_after = cut_out;
       if (cut_in && cut_out) {
@@ -451,12 +480,11 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
           if (at_cut_end.count(sp)) continue;
           const double t = points[sp].t;
           DomainPoint p;
-          p.st = {(1 - t) * chart[x][0] + t * chart[y][0], (1 - t) * chart[x][1] + t * chart[y][1]};
-          if (!on_chain) {
-            auto f = face_of.find({x, y});
-            const Vec2 st = f == face_of.end() ? Vec2{kInf, kInf} : affine(points[sp].x, f->second);
-            if (std::isfinite(st[0]) && std::isfinite(st[1])) p.st = st;
-          }
+          p.on_chain = {(1 - t) * chart[x][0] + t * chart[y][0], (1 - t) * chart[x][1] + t * chart[y][1]};
+          auto f = face_of.find({x, y});
+          const Vec2 st = f == face_of.end() ? Vec2{kInf, kInf} : affine(points[sp].x, f->second);
+          p.offset = std::isfinite(st[0]) && std::isfinite(st[1]) ? st : p.on_chain;
+          p.st = p.offset;
           p.x = points[sp].x;
           p.seam_point = sp;
           poly.push_back(p);
@@ -467,6 +495,34 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
   }
   if (poly.size() < 3) failure = "its boundary has fewer than three points";
   return poly;
+}
+
+/// Makes the boundary polygon simple: each seam point goes where the face beside its chain edge
+/// maps it (its offset from the chain kept, so the triangles at the boundary do not fold), but
+/// where the polygon crosses itself the points around the crossing are drawn halfway back to
+/// their place along the chain, round after round (after eight, all the way). False if it still
+/// crosses itself.
+bool untangle(std::vector<DomainPoint>& poly) {
+  const std::size_t n = poly.size();
+  std::vector<double> weight(n, 1.0);
+  std::vector<Vec2> loop(n);
+  for (int round = 0; round <= 8; ++round) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = weight[i];
+      poly[i].st = {poly[i].on_chain[0] + w * (poly[i].offset[0] - poly[i].on_chain[0]),
+                    poly[i].on_chain[1] + w * (poly[i].offset[1] - poly[i].on_chain[1])};
+      loop[i] = poly[i].st;
+    }
+    const std::vector<std::array<int, 2>> crossings = polygon_crossings(loop);
+    if (crossings.empty()) return true;
+    for (const auto& pair : crossings)
+      for (int e : pair)
+        for (int k = -1; k <= 2; ++k) {
+          const std::size_t i = (static_cast<std::size_t>(e) + n + static_cast<std::size_t>(k)) % n;
+          weight[i] = round == 7 ? 0.0 : 0.5 * weight[i];
+        }
+  }
+  return false;
 }
 
 /// Evens out the lifted interior vertices on the region's mesh: three rounds of moving each to the
@@ -497,6 +553,69 @@ void DiscreteChart::relax_interior(std::vector<Vec3>& X, const std::vector<char>
     }
     X = std::move(next);
   }
+}
+
+/// Moves the interior vertices from the mesh towards the quadric: each by onto_surface's move,
+/// the moves then averaged with their neighbours' five times (the boundary's moves held at zero:
+/// the seam points stay), so the piece passes smoothly from where it lies on the quadric to where
+/// it stays on the mesh instead of stepping (a step folds triangles where the quadric leaves the
+/// mesh steeply).
+void DiscreteChart::lift_onto_quadric(std::vector<Vec3>& X, const std::vector<char>& fixed,
+                                      const std::vector<Tri>& T) const {
+  const std::size_t nv = X.size();
+  std::vector<Vec3> move(nv, Vec3{0, 0, 0});
+  for (std::size_t v = 0; v < nv; ++v)
+    if (!fixed[v]) move[v] = onto_surface(q, X[v], opt.surface_tolerance) - X[v];
+  std::vector<std::vector<int>> nb(nv);
+  for (const Tri& t : T)
+    for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
+  for (int round = 0; round < 5; ++round) {
+    std::vector<Vec3> next = move;
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (fixed[v] || nb[v].empty()) continue;
+      Vec3 m{0, 0, 0};
+      for (int w : nb[v]) m = m + move[w];
+      next[v] = 0.5 * move[v] + (0.5 / static_cast<double>(nb[v].size())) * m;
+    }
+    move = std::move(next);
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+    if (!fixed[v]) X[v] = X[v] + move[v];
+}
+
+/// The lifted triangles must lie like the region's mesh: no more than 5 % of them (slivers
+/// aside) facing against the mesh face under their centre, and no more than four times the
+/// triangles 10·A/h² estimates (a chart that squeezes part of the region refines without end
+/// there). Sets `failure` when not.
+bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X, const cgal::DomainTriangulation& tri,
+                                        const ChartLift& lift) {
+  double area = 0;
+  for (const Tri& t : region.mesh.F)
+    area += 0.5 * norm(cross(region.mesh.V[t[1]] - region.mesh.V[t[0]], region.mesh.V[t[2]] - region.mesh.V[t[0]]));
+  const double expected = 10 * area / (opt.edge_length * opt.edge_length);
+  if (static_cast<double>(tri.triangles.size()) > 4 * expected + 2000) {
+    failure = "its chart squeezes part of it (" + std::to_string(tri.triangles.size()) + " triangles)";
+    return false;
+  }
+  int against = 0, counted = 0;
+  for (const Tri& t : tri.triangles) {
+    if (is_sliver_triangle(X[t[0]], X[t[1]], X[t[2]])) continue;
+    const Vec2 c{(tri.points[t[0]][0] + tri.points[t[1]][0] + tri.points[t[2]][0]) / 3,
+                 (tri.points[t[0]][1] + tri.points[t[1]][1] + tri.points[t[2]][1]) / 3};
+    int f = -1;
+    lift(c, &f);
+    if (f < 0) continue;
+    const Tri& m = disk.F[f];
+    const Vec3 nm = cross(disk.V[m[1]] - disk.V[m[0]], disk.V[m[2]] - disk.V[m[0]]);
+    const Vec3 np = cross(X[t[1]] - X[t[0]], X[t[2]] - X[t[0]]);
+    ++counted;
+    against += dot(nm, np) < 0;
+  }
+  if (against > 0.05 * counted) {
+    failure = "its lifted triangles fold (" + std::to_string(against) + " of " + std::to_string(counted) + ")";
+    return false;
+  }
+  return true;
 }
 
 /// Triangulates the polygon (Mesh_2, edges measured on the mesh), lifts it, labels its boundary.
@@ -571,8 +690,8 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   for (int v = 0; v < nv; ++v)
     if (!fixed[v]) X[v] = lift(tri.points[v]);
   relax_interior(X, fixed, tri.triangles);
-  for (int v = 0; v < nv; ++v)
-    if (!fixed[v]) X[v] = onto_surface(q, X[v], opt.surface_tolerance);
+  lift_onto_quadric(X, fixed, tri.triangles);
+  if (!faces_like_the_mesh(X, tri, lift)) return out;
   std::map<EdgeKey, PieceEdge> label;
   for (std::size_t i = 0; i < n; ++i) label[{tri.input_vertex[i], tri.input_vertex[(i + 1) % n]}] = labels[i];
 
@@ -686,32 +805,51 @@ PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentatio
   if (dc.region.mesh.F.empty()) return fail("it has no faces");
   if (!dc.locate(located_loops(mesh, network.graph, r))) return fail(dc.failure);
   if (!dc.cut_to_disk()) return fail(dc.failure);
-  // LSCM first (conformal: Mesh_2's angles hold on the surface too), Tutte where it folds.
-  for (int attempt = 0; attempt < 2; ++attempt) {
+  // LSCM first (conformal: Mesh_2's angles hold on the surface too); where it folds, ARAP started
+  // from Tutte's embedding (one-to-one, but its triangles far from the mesh's shapes), and
+  // Tutte's embedding itself where ARAP folds too.
+  static const char* const kMaps[] = {"LSCM", "ARAP from Tutte", "Tutte"};
+  std::string failures;
+  auto failed_map = [&](int attempt) {
+    failures += std::string(failures.empty() ? "" : "; ") + kMaps[attempt] + ": " + dc.failure;
+  };
+  for (int attempt = 0; attempt < 3; ++attempt) {
     std::vector<Vec2> chart;
     try {
       chart = attempt == 0 ? lscm(dc.disk) : tutte_embedding(dc.disk);
+      if (attempt == 1) chart = arap(dc.disk, chart);
     } catch (const SolverError& e) {
       dc.failure = e.what();
+      failed_map(attempt);
       continue;
     }
     if (!chart_is_one_to_one(dc.disk, chart)) {
       dc.failure = "its chart folds";
+      failed_map(attempt);
+      continue;
+    }
+    if (chart_overlaps_itself(dc.disk, chart)) {
+      dc.failure = "its chart lays one part of it over another";
+      failed_map(attempt);
       continue;
     }
     const ChartLift lift(dc.disk, chart);
-    for (const bool on_chain : {false, true}) {
-      const std::vector<DomainPoint> poly = dc.boundary_polygon(chart, on_chain);
-      if (poly.empty()) return fail(dc.failure);
-      PieceSet ps = dc.triangulate(poly, lift);
-      if (!ps.pieces.empty()) {
-        ps.notes.push_back("region " + std::to_string(r) + ": cut in a discrete chart of its own mesh faces (" +
-                           (attempt == 0 ? "LSCM" : "Tutte") + "), lifted onto its surface where it fits the mesh");
-        return ps;
-      }
+    std::vector<DomainPoint> poly = dc.boundary_polygon(chart);
+    if (poly.empty()) return fail(dc.failure);
+    if (!untangle(poly)) {
+      dc.failure = "its boundary polygon crosses itself in the chart";
+      failed_map(attempt);
+      continue;
     }
+    PieceSet ps = dc.triangulate(poly, lift);
+    if (!ps.pieces.empty()) {
+      ps.notes.push_back("region " + std::to_string(r) + ": cut in a discrete chart of its own mesh faces (" +
+                         kMaps[attempt] + "), lifted onto its surface where it fits the mesh");
+      return ps;
+    }
+    failed_map(attempt);
   }
-  return fail(dc.failure);
+  return fail(failures);
 }
 
 }  // namespace qc
