@@ -1138,14 +1138,12 @@ void drop_slivers(PieceSet& ps, const Region& region, int r) {
   ps.pieces = std::move(kept);
 }
 
-/// The pieces cover the region: at least 90 % of its faces (every one, or an even sample of
-/// 4000 on big regions) have a piece triangle within the filter's distance. A chart can keep
-/// the area and still miss part of the region, laying chords across it instead.
-bool covers_region(const Mesh& mesh, const PieceSet& ps, const Region& reg, const CutOptions& options) {
+/// The share of the region's faces (every one, or an even sample of 4000 on big regions) with a
+/// piece triangle within `near` of the face's centre.
+double share_near_pieces(const Mesh& mesh, const PieceSet& ps, const Region& reg, double near, double cell) {
   const Mesh all = merged_pieces(ps.pieces);
-  if (all.F.empty() || reg.faces.empty()) return false;
-  const TriangleGrid pieces_grid(all, std::max(2 * options.edge_length, 1e-6));
-  const double near = std::max({0.03, 4 * reg.max_face_error, 3 * options.edge_length});
+  if (all.F.empty() || reg.faces.empty()) return 0;
+  const TriangleGrid pieces_grid(all, std::max(cell, 1e-6));
   const std::size_t stride = std::max<std::size_t>(1, reg.faces.size() / 4000);
   int covered = 0, samples = 0;
   for (std::size_t i = 0; i < reg.faces.size(); i += stride) {
@@ -1154,7 +1152,24 @@ bool covers_region(const Mesh& mesh, const PieceSet& ps, const Region& reg, cons
     covered += pieces_grid.nearest((1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]), near, d) >= 0;
     ++samples;
   }
-  return covered >= 0.9 * samples;
+  return static_cast<double>(covered) / samples;
+}
+
+/// The pieces cover the region: at least 90 % of its faces have a piece triangle within the
+/// component filter's distance. A chart can keep the area and still miss part of the region,
+/// laying chords across it instead.
+bool covers_region(const Mesh& mesh, const PieceSet& ps, const Region& reg, const CutOptions& options) {
+  const double near = std::max({0.03, 4 * reg.max_face_error, 3 * options.edge_length});
+  return share_near_pieces(mesh, ps, reg, near, 2 * options.edge_length) >= 0.9;
+}
+
+/// The pieces follow the region's faces: at least 99 % of them have a piece triangle within
+/// twice the surface tolerance (1 % of the diagonal). A quadric chart lifts everything onto the
+/// quadric; where the quadric leaves the mesh (a region that took in a small neighbour, a fit
+/// that bends away at the region's edge) the discrete chart, which stays on the mesh there, is
+/// the better piece.
+bool follows_region(const Mesh& mesh, const PieceSet& ps, const Region& reg, const CutOptions& options) {
+  return share_near_pieces(mesh, ps, reg, 2 * options.surface_tolerance, 2 * options.edge_length) >= 0.99;
 }
 
 /// Folded: lifted triangles facing against the rest (a chart that maps onto the surface twice).
@@ -1320,14 +1335,22 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     cutter.cut_region(r, vertex_faces, false);
     drop_slivers(cutter.out, region, r);
     relabel_cut_ends(cutter.out);
-    if (acceptable(mesh, cutter.out, graph, r, region, options, true)) {
+    const bool own_chart = acceptable(mesh, cutter.out, graph, r, region, options, true);
+    if (own_chart && follows_region(mesh, cutter.out, region, options)) {
       append_region(out, std::move(cutter.out));
       continue;
     }
+    PieceSet own;
+    if (own_chart) own = cutter.out;
     std::vector<std::string> tried = std::move(cutter.out.notes);
     PieceSet discrete = discrete_chart_pieces(mesh, segmentation, network, r, options);
     if (acceptable(mesh, discrete, graph, r, region, options, false)) {
       append_region(out, std::move(discrete));
+      continue;
+    }
+    if (own_chart) {
+      // Its own chart glues but strays from the mesh; the discrete chart did not work: keep it.
+      append_region(out, std::move(own));
       continue;
     }
     if (!discrete.pieces.empty())
