@@ -37,11 +37,13 @@ CanonicalQuadric plane(const Vec3& point, const Vec3& normal) {
 
 /// Seams of a labelled mesh with given proxies. These meshes are a few units across (not
 /// normalised), so a sample may move up to 0.1 (a face or two) to reach the intersection.
-SeamGraph seams_of(const Mesh& m, const std::vector<int>& label, const std::vector<CanonicalQuadric>& s) {
+SeamGraph seams_of(const Mesh& m, const std::vector<int>& label, const std::vector<CanonicalQuadric>& s,
+                   double border_reach = 0.01) {
   const MeshFacts facts = compute_mesh_facts(m);
   SeamGraph g = build_seam_graph(m, facts, label, static_cast<int>(s.size()));
   SeamOptions o;
   o.max_move = 0.1;
+  o.border_reach = border_reach;  // these meshes are not normalised: radius 1
   compute_seam_curves(g, m, s, {}, o);
   return g;
 }
@@ -121,9 +123,15 @@ TEST(Seams, CylinderMeetsTiltedPlaneInAnEllipseAndOpenEndsAreBorderSeams) {
     } else {
       ++border;
       for (const Vec3& p : s.points) {
-        // The border rings at z = 0 (lower region, cylinder) and z = 2 (upper region, plane).
-        if (s.regions[0] == 0) EXPECT_NEAR(std::hypot(p[0], p[1]), 1.0, 1e-10);
-        else EXPECT_NEAR(p[2], 1 + 0.3 * p[0], 1e-10);
+        // The border rings at z = 0 (lower region: on its cylinder, 0.0012 from the 64-gon) and
+        // z = 2 (upper region: its plane is up to 1.3 away, so the ring stays on the mesh).
+        if (s.regions[0] == 0) {
+          EXPECT_NEAR(std::hypot(p[0], p[1]), 1.0, 1e-10);
+        } else {
+          EXPECT_NEAR(p[2], 2.0, 1e-12);
+          EXPECT_LE(std::hypot(p[0], p[1]), 1.0 + 1e-12);
+          EXPECT_GE(std::hypot(p[0], p[1]), std::cos(std::numbers::pi / 64) - 1e-12);
+        }
       }
     }
   }

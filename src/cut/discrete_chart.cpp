@@ -224,8 +224,12 @@ class ChartLift {
     const double mean = region.F.empty() ? reach_ : edges / static_cast<double>(region.F.size());
     grid_.emplace(plane_, std::max(2 * mean, 1e-9 * reach_));
   }
-  /// The lifted point; `face` (if given) gets the region-mesh face it was lifted through.
-  Vec3 operator()(const Vec2& p, int* face = nullptr) const {
+  /// The lifted point; `face` (if given) gets the region-mesh face it was lifted through. Beyond
+  /// the chart's boundary `extrapolate` carries the nearest triangle's plane on (for the
+  /// vertices' places); without it the point lifts as its nearest chart point does, which is
+  /// continuous (for Mesh_2's size test: a lift that jumps between neighbouring triangles'
+  /// planes would make it refine without end there).
+  Vec3 operator()(const Vec2& p, int* face = nullptr, bool extrapolate = true) const {
     const Vec3 x{p[0], p[1], 0};
     double d = 0;
     const int f = grid_->nearest(x, reach_, d);
@@ -236,7 +240,8 @@ class ChartLift {
     // under p; beyond its boundary (a seam that runs outside the region's faces) the nearest
     // triangle's plane carried on, at most one triangle beyond it (each coordinate ≥ −1), so a
     // point beyond a part of the chart the map has shrunk does not lift far away.
-    const Vec3 e1 = plane_.V[t[1]] - plane_.V[t[0]], e2 = plane_.V[t[2]] - plane_.V[t[0]], w = x - plane_.V[t[0]];
+    const Vec3 at = extrapolate ? x : closest_point_on_triangle(x, plane_.V[t[0]], plane_.V[t[1]], plane_.V[t[2]]);
+    const Vec3 e1 = plane_.V[t[1]] - plane_.V[t[0]], e2 = plane_.V[t[2]] - plane_.V[t[0]], w = at - plane_.V[t[0]];
     const double det = e1[0] * e2[1] - e1[1] * e2[0];
     double b1 = 0, b2 = 0;
     if (std::abs(det) > 0) b1 = (w[0] * e2[1] - w[1] * e2[0]) / det, b2 = (e1[0] * w[1] - e1[1] * w[0]) / det;
@@ -670,7 +675,8 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   crit.max_edge = opt.edge_length;
   crit.shape_bound = opt.shape_bound;
   crit.max_points = static_cast<std::size_t>(20 * area / (0.433 * opt.edge_length * opt.edge_length)) + 20000 + n;
-  const cgal::DomainTriangulation tri = cgal::triangulate_domain(dom, [&](const Vec2& p) { return lift(p); }, crit);
+  const cgal::DomainTriangulation tri =
+      cgal::triangulate_domain(dom, [&](const Vec2& p) { return lift(p, nullptr, false); }, crit);
   if (tri.triangles.empty()) {
     failure = "its boundary polygon has no area in the chart";
     return out;

@@ -354,9 +354,14 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
       fix_ends(pts);
       s.method = SeamMethod::projection;
     } else if (b < 0) {
-      // Border seam: the region's own surface along the mesh border.
+      // Border seam: the region's own surface along the mesh border, where it is near it.
       for (std::size_t i = 0; i < pts.size(); ++i)
-        if (interior(i, pts.size())) pts[i] = project_to_quadric(surfaces[a], pts[i]);
+        if (interior(i, pts.size())) {
+          const Vec3 foot = project_to_quadric(surfaces[a], pts[i]);
+          const double d = distance(foot, pts[i]);
+          const double w = std::clamp((2 * opt.border_reach - d) / opt.border_reach, 0.0, 1.0);
+          if (is_finite(foot)) pts[i] = pts[i] + w * (foot - pts[i]);
+        }
       fix_ends(pts);
       s.method = SeamMethod::projection;
     } else {

@@ -96,6 +96,10 @@ struct SeamOptions {
   /// A border seam keeps every mesh vertex where the border turns by more than this (radians,
   /// ≈ 20°) as one of its points: the corners of an open sheet are not cut off.
   double border_corner_angle = 0.35;
+  /// A border seam's point goes onto its region's surface where that is within this of the
+  /// mesh border (normalised units), stays on the border beyond twice it, and is blended between:
+  /// the paper's edge is where the model's open edge is, whatever the fit does there.
+  double border_reach = 0.001;
 };
 
 /// Makes tangent neighbours share their seam exactly.
