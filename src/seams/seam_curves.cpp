@@ -3,6 +3,7 @@
 // curve near the chain where the surfaces are tangent or miss each other.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <Eigen/Dense>
@@ -271,6 +272,41 @@ void relax_on_mesh(std::vector<Vec3>& pts, const Mesh& mesh, const TriangleGrid&
   }
 }
 
+/// Every junction's corner: Gauss–Newton from its mesh vertex onto all its surfaces at once (two
+/// surfaces: their intersection; one: its foot), within the regions' allowed move; where the
+/// surfaces miss each other, the mesh vertex, where the seams that fall back (the smoothed mesh
+/// chains) meet.
+void solve_junctions(SeamGraph& graph, const Mesh& mesh, const std::vector<CanonicalQuadric>& surfaces,
+                     const std::vector<Quadric>& quadrics,
+                     const std::function<double(const std::vector<int>&)>& allowed_move, const SeamOptions& opt) {
+  for (Junction& j : graph.junctions) {
+    std::vector<int> regions;
+    for (int r : j.regions)
+      if (r >= 0) regions.push_back(r);
+    const Vec3 v = mesh.V[j.mesh_vertex];
+    const double move = allowed_move(regions);
+    IntersectionPoint x;
+    if (regions.size() >= 3) {
+      std::vector<Quadric> fs;
+      for (int r : regions) fs.push_back(quadrics[r]);
+      x = solve_corner(fs, v, opt.tolerance, move);
+    } else if (regions.size() == 2) {
+      x = intersect_quadrics(quadrics[regions[0]], quadrics[regions[1]], v, opt.tolerance, move);
+    } else {
+      x.point = project_to_quadric(surfaces[regions[0]], v);
+      x.converged = true;
+    }
+    j.solved = x.converged && distance(x.point, v) <= move;
+    if (j.solved) {
+      j.point = x.point;
+    } else {
+      j.point = v;
+    }
+    j.residual = 0;
+    for (int r : regions) j.residual = std::max(j.residual, surface_distance(surfaces[r], j.point));
+  }
+}
+
 }  // namespace
 
 void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
@@ -294,34 +330,7 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
   std::vector<Quadric> quadrics;
   for (const CanonicalQuadric& s : surfaces) quadrics.push_back(s.to_quadric().normalized());
 
-  for (Junction& j : graph.junctions) {
-    std::vector<int> regions;
-    for (int r : j.regions)
-      if (r >= 0) regions.push_back(r);
-    const Vec3 v = mesh.V[j.mesh_vertex];
-    const double move = allowed_move(regions);
-    IntersectionPoint x;
-    if (regions.size() >= 3) {
-      std::vector<Quadric> fs;
-      for (int r : regions) fs.push_back(quadrics[r]);
-      x = solve_corner(fs, v, opt.tolerance, move);
-    } else if (regions.size() == 2) {
-      x = intersect_quadrics(quadrics[regions[0]], quadrics[regions[1]], v, opt.tolerance, move);
-    } else {
-      x.point = project_to_quadric(surfaces[regions[0]], v);
-      x.converged = true;
-    }
-    j.solved = x.converged && distance(x.point, v) <= move;
-    if (j.solved) {
-      j.point = x.point;
-    } else {
-      // The surfaces miss each other here: the mesh vertex, where the seams that fall back
-      // (the smoothed mesh chains) meet.
-      j.point = v;
-    }
-    j.residual = 0;
-    for (int r : regions) j.residual = std::max(j.residual, surface_distance(surfaces[r], j.point));
-  }
+  solve_junctions(graph, mesh, surfaces, quadrics, allowed_move, opt);
 
   // Fallback seams are smoothed on the mesh, within half a mean edge (the staircase's depth) or
   // a seam spacing of the chain, whichever is more.
