@@ -429,19 +429,91 @@ void RegionCutter::open_closed_piece(Piece& p, int r) {
   p = std::move(parts[0]);
 }
 
-void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex_faces, bool projected) {
-  const CanonicalQuadric& q = net.surfaces[r];
-  const Region& region = seg.regions[r];
-  if (!has_chart(q.type)) {
-    note(r, std::string("no chart for a ") + to_string(q.type) + "; region skipped");
-    return;
-  }
-  std::vector<Loop> loops = region_loops(r);
+/// A cut line in the chart: domain points in the cut's direction, and the cut record of each of
+/// its edges.
+struct CutPath {
+  std::vector<int> points;    // domain point indices, in the cut's direction
+  std::vector<int> edge_cut;  // cut id of each edge points[i] → points[i + 1]
+};
 
+/// One attempt at cutting a region in a planar chart of its quadric (RegionCutter::cut_region),
+/// its steps in order: the region's middle and its poles, the chart, the boundary loops in it,
+/// the rule cuts and the cuts that make it a disk, the triangulation and its lift, the pieces.
+struct ChartCut {
+  RegionCutter& rc;
+  const int r;
+  const bool projected;  ///< the projection onto the region's best plane instead of its own chart
+  const Mesh& mesh;
+  const CutOptions& opt;
+  PieceSet& out;
+  const CanonicalQuadric& q;
+  const Region& region;
+  std::vector<Loop> loops;
+
+  // The region on its surface.
+  bool periodic = false;
+  double mu = 0, mv = 0;          // its middle in (u, v)
+  std::vector<double> region_v;   // v of its faces' centroids
+  int winding_loops = 0;          // loops that wind about the axis
+  double winding_mean_v = 0;
+  std::vector<double> poles_inside;
+  // The chart and the domain in it.
+  PlaneChart chart;
+  double v_lo = kInf, v_hi = -kInf;
+  bool far_pole = false;
+  static constexpr double rim_v = -kPi / 2;
+  cgal::Domain dom;
+  std::vector<Vec3> exact;  // per domain point: 3D position if fixed (seam point), else NaN
+  std::vector<char> is_rim;
+  std::map<std::pair<int, int>, EdgeLabel> boundary_label;  // directed (i, j) domain points
+  PlaneLoops plane;
+  double gmin = kInf, gmax = 0;
+  Vec2 lo{kInf, kInf}, hi{-kInf, -kInf};
+  double step = 0, ray_g0 = 0;
+  // The cuts.
+  bool band = false;
+  std::vector<double> levels;
+  bool level_rings = false;
+  double inner_ring_g = kInf;
+  double band_u = kInf;
+  std::vector<CutPath> paths;
+  std::set<int> used_ends;
+  std::map<std::pair<long long, long long>, int> point_at;  // shared points of crossing cuts
+  // The triangulation, lifted.
+  cgal::DomainTriangulation tri;
+  std::vector<Vec3> X;
+  std::vector<Vec2> UV;
+  std::vector<char> rim_vertex;
+  std::map<std::pair<int, int>, EdgeLabel> label;                // on triangulation vertices, directed
+  std::map<std::pair<int, int>, std::pair<int, bool>> cut_edge;  // undirected → (cut, forward?)
+
+  ChartCut(RegionCutter& cutter, int region_index, bool in_plane)
+      : rc(cutter), r(region_index), projected(in_plane), mesh(cutter.mesh), opt(cutter.opt), out(cutter.out),
+        q(cutter.net.surfaces[region_index]), region(cutter.seg.regions[region_index]),
+        loops(cutter.region_loops(region_index)) {}
+
+  void find_middle();
+  bool find_poles(const std::vector<std::vector<int>>& vertex_faces);
+  void make_chart();
+  bool add_boundary();
+  void measure_extent();
+  std::vector<Vec2> ray(double u) const;
+  std::vector<Vec2> level_circle(double v, double a0) const;
+  std::vector<CutCandidate> rule_candidates();
+  int add_point(const Vec2& p);
+  void add_rule_cuts(const std::vector<CutCandidate>& cands);
+  void join_loops_by_cuts();
+  bool triangulate_and_lift();
+  std::vector<Tri> oriented_triangles() const;
+  void split_into_pieces(const std::vector<Tri>& T);
+  void add_piece(const SplitMesh& split, const std::vector<Tri>& F2, const std::vector<int>& comp, int c);
+};
+
+/// The region's middle in (u, v), and its faces' v.
+void ChartCut::find_middle() {
   // The region's middle in (u, v): from its faces' centroids on the surface.
-  const bool periodic = !projected && chart_info(q).periodic_u;
-  double su = 0, cu = 0, mv = 0, mu = 0;
-  std::vector<double> region_v;
+  periodic = !projected && chart_info(q).periodic_u;
+  double su = 0, cu = 0;
   for (int f : region.faces) {
     const Tri& t = mesh.F[f];
     const Vec3 c = (1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]);
@@ -452,11 +524,14 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   const double nf = static_cast<double>(std::max<std::size_t>(region.faces.size(), 1));
   mv /= nf;
   mu = periodic ? std::atan2(su, cu) : mu / nf;
+}
 
+/// How the loops wind about the axis and which poles the region holds. False when one loop
+/// winds about an axis with no pole inside: the surface does not close there, so the region is
+/// no band or cap of it (it is cut in its best plane instead).
+bool ChartCut::find_poles(const std::vector<std::vector<int>>& vertex_faces) {
   // Windings of the loops about the axis.
   std::vector<int> winding(loops.size(), 0);
-  int winding_loops = 0;
-  double winding_mean_v = 0;
   for (std::size_t l = 0; l < loops.size() && periodic; ++l) {
     double total = 0, vsum = 0;
     const auto& P = loops[l].points;
@@ -470,33 +545,33 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     if (winding[l] != 0) ++winding_loops, winding_mean_v = vsum / static_cast<double>(uv.size());
   }
 
-  // Which poles the region contains.
-  std::vector<double> poles_inside;
-  if (periodic) {
-    const std::vector<double> poles = poles_of(q.type);
-    if (winding_loops == 1 && !poles.empty()) {
-      if (poles.size() == 2) poles_inside.push_back(mv > winding_mean_v ? poles[0] : poles[1]);
-      else poles_inside.push_back(poles[0]);
-    } else if (winding_loops == 0) {
-      for (double v : poles)
-        if (loops.empty() || pole_in_region(r, q, v, vertex_faces)) poles_inside.push_back(v);
-      if (poles.size() == 2 && poles_inside.size() == 1) poles_inside.clear();  // not a consistent topology
-    }
-    if (winding_loops > 2) note(r, "its boundary winds about the axis " + std::to_string(winding_loops) + " times");
-    if (winding_loops == 1 && poles_inside.empty()) {
-      // One loop about an axis with no pole inside: the surface does not close there, so the
-      // region is not a band or a cap of it: cut it in its best plane instead.
-      cut_region(r, vertex_faces, true);
-      note(r, "one boundary loop winds about the axis of a surface with no pole there: cut in its best plane");
-      return;
-    }
-  }
 
+  // Which poles the region contains.
+  if (!periodic) return true;
+  const std::vector<double> poles = poles_of(q.type);
+  if (winding_loops == 1 && !poles.empty()) {
+    if (poles.size() == 2) poles_inside.push_back(mv > winding_mean_v ? poles[0] : poles[1]);
+    else poles_inside.push_back(poles[0]);
+  } else if (winding_loops == 0) {
+    for (double v : poles)
+      if (loops.empty() || rc.pole_in_region(r, q, v, vertex_faces)) poles_inside.push_back(v);
+    if (poles.size() == 2 && poles_inside.size() == 1) poles_inside.clear();  // not a consistent topology
+  }
+  if (winding_loops > 2) rc.note(r, "its boundary winds about the axis " + std::to_string(winding_loops) + " times");
+  if (winding_loops == 1 && poles_inside.empty()) {
+    // One loop about an axis with no pole inside: the surface does not close there, so the
+    // region is not a band or a cap of it.
+    return false;
+  }
+  return true;
+}
+
+/// The planar chart: the best plane's projection, the scaled (u, v) plane, or an angular chart
+/// (polar around a pole inside, exponential for bands and patches).
+void ChartCut::make_chart() {
   // The chart.
-  PlaneChart chart;
   chart.q = &q;
   const auto speed = chart_speeds(q, {mu, mv});
-  double v_lo = kInf, v_hi = -kInf;
   for (const Loop& L : loops)
     for (const Vec3& p : L.points) {
       const double v = to_uv(q, p)[1];
@@ -531,16 +606,12 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     const double span = std::max(v_hi - v_lo, 1e-12);
     if (chart.k * span > 8) chart.k = 8 / span;
   }
-  const bool far_pole = poles_inside.size() == 2;
-  const double rim_v = -kPi / 2;
+  far_pole = poles_inside.size() == 2;
+}
 
+/// The seam loops (and a far pole's rim) as the domain's boundary. False if there is none.
+bool ChartCut::add_boundary() {
   // Domain points: loops first, then the rim, then cut points.
-  cgal::Domain dom;
-  std::vector<Vec3> exact;      // per domain point: 3D position if fixed (seam point), else NaN
-  std::vector<char> is_rim;
-  std::map<std::pair<int, int>, EdgeLabel> boundary_label;  // directed (i, j) domain points
-  PlaneLoops plane;
-  const Vec3 nan3{std::nan(""), 0, 0};
   for (const Loop& L : loops) {
     std::vector<Vec2> pts;
     std::vector<int> idx;
@@ -587,13 +658,15 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     plane.index.push_back(idx);
   }
   if (plane.pts.empty()) {
-    note(r, "no boundary and no chart that closes it; region skipped");
-    return;
+    rc.note(r, "no boundary and no chart that closes it; region skipped");
+    return false;
   }
+  return true;
+}
 
+/// The domain's extent in the plane, and the cut lines' sampling step.
+void ChartCut::measure_extent() {
   // Extent of the domain in the plane.
-  double gmin = kInf, gmax = 0;
-  Vec2 lo{kInf, kInf}, hi{-kInf, -kInf};
   for (const auto& L : plane.pts)
     for (const Vec2& p : L) {
       const double g = std::hypot(p[0], p[1]);
@@ -601,25 +674,40 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
       lo = {std::min(lo[0], p[0]), std::min(lo[1], p[1])};
       hi = {std::max(hi[0], p[0]), std::max(hi[1], p[1])};
     }
-  const double step = 0.5 * opt.edge_length;
-  const double ray_g0 = chart.kind == PlaneChart::polar ? 0.0 : 0.9 * gmin;
-  auto ray = [&](double u) {
-    const double g0 = ray_g0;
-    const double g1 = 1.05 * gmax + step;
-    const int n = std::max(8, static_cast<int>(std::ceil((g1 - g0) / step)));
-    std::vector<Vec2> line;
-    for (int i = 0; i <= n; ++i) {
-      const double g = g0 + (g1 - g0) * i / n;
-      line.push_back({g * std::cos(u), g * std::sin(u)});
-    }
-    return line;
-  };
+  step = 0.5 * opt.edge_length;
+  ray_g0 = chart.kind == PlaneChart::polar ? 0.0 : 0.9 * gmin;
+}
 
+/// A meridian u = const of the angular chart, as a ray from ray_g0 past the domain.
+std::vector<Vec2> ChartCut::ray(double u) const {
+  const double g0 = ray_g0;
+  const double g1 = 1.05 * gmax + step;
+  const int n = std::max(8, static_cast<int>(std::ceil((g1 - g0) / step)));
+  std::vector<Vec2> line;
+  for (int i = 0; i <= n; ++i) {
+    const double g = g0 + (g1 - g0) * i / n;
+    line.push_back({g * std::cos(u), g * std::sin(u)});
+  }
+  return line;
+}
+
+/// The level circle v = const in the chart, from the angle a0 round once (its last point is its
+/// first).
+std::vector<Vec2> ChartCut::level_circle(double v, double a0) const {
+  std::vector<Vec2> line;
+  const double g = chart.g(v);
+  const int n = std::max(64, static_cast<int>(std::ceil(2 * kPi * g / step)));
+  for (int i = 0; i <= n; ++i) line.push_back({g * std::cos(a0 + 2 * kPi * i / n), g * std::sin(a0 + 2 * kPi * i / n)});
+  line.back() = line.front();
+  return line;
+}
+
+/// The cut lines the thesis's rules ask for, before they are clipped to the domain.
+std::vector<CutCandidate> ChartCut::rule_candidates() {
   // Cut candidates by the rules.
   std::vector<CutCandidate> cands;
-  const bool band = periodic && winding_loops == 2;
+  band = periodic && winding_loops == 2;
   const bool ellipsoid = q.type == QuadricType::ellipsoid;
-  std::vector<double> levels;
   if (gets_level_cuts(q.type) && !projected) {
     // H: the surface length of the v-line across the region's v range, at the middle u.
     double H = 0;
@@ -633,16 +721,6 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     for (int j = 1; j <= nh; ++j) levels.push_back(v_lo + (v_hi - v_lo) * j / (nh + 1));
   }
   // Level circles about the axis that meet no boundary are whole rings.
-  auto level_circle = [&](double v, double a0) {
-    std::vector<Vec2> line;
-    const double g = chart.g(v);
-    const int n = std::max(64, static_cast<int>(std::ceil(2 * kPi * g / step)));
-    for (int i = 0; i <= n; ++i) line.push_back({g * std::cos(a0 + 2 * kPi * i / n), g * std::sin(a0 + 2 * kPi * i / n)});
-    line.back() = line.front();
-    return line;
-  };
-  bool level_rings = false;
-  double inner_ring_g = kInf;
   if (periodic)
     for (double v : levels) {
       const std::vector<Vec2> c = level_circle(v, -kPi);
@@ -658,7 +736,6 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   // A cone cap holds the apex, where all the curvature is: like a band it opens along its
   // shortest ruling, from the apex to the boundary.
   const bool apex = q.type == QuadricType::elliptic_cone && !poles_inside.empty();
-  double band_u = kInf;
   if (band || level_rings || apex) {
     std::vector<double> candidates = gore_u;
     if (candidates.empty())
@@ -686,26 +763,26 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     }
     cands.push_back({"level", v, line, false});
   }
+  return cands;
+}
 
+/// A domain point for a cut (its 3D point is the chart's lift); points crossing cuts share
+/// (equal to 10⁻¹²) are made once.
+int ChartCut::add_point(const Vec2& p) {
+  const std::pair<long long, long long> key{std::llround(p[0] * 1e12), std::llround(p[1] * 1e12)};
+  auto it = point_at.find(key);
+  if (it != point_at.end()) return it->second;
+  const int id = static_cast<int>(dom.points.size());
+  dom.points.push_back(p);
+  exact.push_back({std::nan(""), 0, 0});
+  is_rim.push_back(0);
+  point_at[key] = id;
+  return id;
+}
+
+/// Clips the rule cuts to the domain and adds them as constraints (with their cut records).
+void ChartCut::add_rule_cuts(const std::vector<CutCandidate>& cands) {
   // Clip the candidates to the domain and add them as constraints.
-  struct CutPath {
-    std::vector<int> points;    // domain point indices, in the cut's direction
-    std::vector<int> edge_cut;  // cut id of each edge points[i] → points[i + 1]
-  };
-  std::vector<CutPath> paths;
-  std::set<int> used_ends;
-  std::map<std::pair<long long, long long>, int> point_at;  // shared points of crossing cuts
-  auto add_point = [&](const Vec2& p) {
-    const std::pair<long long, long long> key{std::llround(p[0] * 1e12), std::llround(p[1] * 1e12)};
-    auto it = point_at.find(key);
-    if (it != point_at.end()) return it->second;
-    const int id = static_cast<int>(dom.points.size());
-    dom.points.push_back(p);
-    exact.push_back(nan3);
-    is_rim.push_back(0);
-    point_at[key] = id;
-    return id;
-  };
   auto snap = [&](const Crossing& c) {
     const auto& idx = plane.index[c.loop];
     return c.lambda < 0.5 ? idx[c.edge] : idx[(c.edge + 1) % idx.size()];
@@ -734,7 +811,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
       }
       const double len3d = surface_length(chart, cand.line, s0, s1);
       if (len3d < min_cut) {
-        note(r, cand.rule + " cut at " + std::to_string(cand.parameter) + " dropped: " + std::to_string(len3d) +
+        rc.note(r, cand.rule + " cut at " + std::to_string(cand.parameter) + " dropped: " + std::to_string(len3d) +
                     " long, it would leave a sliver");
         continue;
       }
@@ -742,7 +819,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
       if (start) {
         const int e = snap(*start);
         if (used_ends.count(e)) {
-          note(r, cand.rule + " cut dropped: it would meet another cut on the boundary");
+          rc.note(r, cand.rule + " cut dropped: it would meet another cut on the boundary");
           continue;
         }
         path.points.push_back(e);
@@ -774,7 +851,7 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
       if (end) {
         const int e = snap(*end);
         if (used_ends.count(e) || (start && e == path.points.front())) {
-          note(r, cand.rule + " cut dropped: it would meet another cut on the boundary");
+          rc.note(r, cand.rule + " cut dropped: it would meet another cut on the boundary");
           continue;
         }
         path.points.push_back(e);
@@ -803,7 +880,10 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
       paths.push_back(std::move(path));
     }
   }
+}
 
+/// Straight cuts joining the boundary loops the rule cuts leave apart, so the domain is a disk.
+void ChartCut::join_loops_by_cuts() {
   // A domain with holes is not a disk: connect the boundary loops (the far pole's rim aside,
   // which collapses to a point) by straight cuts between their nearest points, as few as there
   // are loops left unconnected by the rule cuts.
@@ -884,17 +964,21 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
         }
         comp[find(loop_of[pr.a])] = find(loop_of[pr.b]);
         paths.push_back(std::move(path));
-        note(r, "a cut joins two of its boundary loops so that the piece is a disk");
+        rc.note(r, "a cut joins two of its boundary loops so that the piece is a disk");
         joined = true;
         break;
       }
       if (!joined) {
-        note(r, "its boundary loops could not be joined by a straight cut");
+        rc.note(r, "its boundary loops could not be joined by a straight cut");
         break;
       }
     }
   }
+}
 
+/// Mesh_2 on the domain, lifted by the inverse chart (seam points keep their own points).
+/// False (with a note) when the domain has no area.
+bool ChartCut::triangulate_and_lift() {
   // Triangulate and lift.
   const std::function<Vec3(const Vec2&)> lift = [&](const Vec2& st) { return chart.lift(st); };
   cgal::RefineCriteria crit;
@@ -917,22 +1001,22 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
       double d = 0;
       const Vec3 x = chart.lift(p);
       const bool one_to_one = chart.kind == PlaneChart::projected || dist2d(chart.plane_of(x), p) <= round_trip_tol;
-      const int f = one_to_one ? grid.nearest(x, near, d) : -1;
-      (f >= 0 && seg.face_region[f] == r ? mine : other) += 1;
+      const int f = one_to_one ? rc.grid.nearest(x, near, d) : -1;
+      (f >= 0 && rc.seg.face_region[f] == r ? mine : other) += 1;
     }
     // The nesting is right unless the loops cross themselves: overrule it only clearly.
     return nesting ? 2 * mine >= other : mine > 2 * other;
   };
-  const cgal::DomainTriangulation tri = cgal::triangulate_domain(dom, lift, crit, filter);
+  tri = cgal::triangulate_domain(dom, lift, crit, filter);
   if (tri.triangles.empty()) {
-    note(r, "its domain has no area in the chart; region skipped");
-    return;
+    rc.note(r, "its domain has no area in the chart; region skipped");
+    return false;
   }
   const int nv = static_cast<int>(tri.points.size());
   auto vid = [&](int input) { return tri.input_vertex[input]; };
-  std::vector<Vec3> X(nv);
-  std::vector<Vec2> UV(nv);
-  std::vector<char> rim_vertex(nv, 0);
+  X.assign(nv, Vec3{0, 0, 0});
+  UV.assign(nv, Vec2{0, 0});
+  rim_vertex.assign(nv, 0);
   for (int i = 0; i < nv; ++i) {
     UV[i] = chart.to_param(tri.points[i]);
     X[i] = from_uv(q, UV[i]);
@@ -945,36 +1029,38 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
     }
     if (is_rim[i]) rim_vertex[v] = 1;
   }
-  std::map<std::pair<int, int>, EdgeLabel> label;  // on triangulation vertices, directed
   for (const auto& [e, lab] : boundary_label) label[{vid(e.first), vid(e.second)}] = lab;
-  std::map<std::pair<int, int>, std::pair<int, bool>> cut_edge;  // undirected → (cut, forward?)
   for (const CutPath& p : paths)
     for (std::size_t i = 0; i + 1 < p.points.size(); ++i) {
       const int a = vid(p.points[i]), b = vid(p.points[i + 1]);
       if (a == b) continue;
       cut_edge[{std::min(a, b), std::max(a, b)}] = {p.edge_cut[i], a < b};
     }
+  return true;
+}
 
-  // Orientation: the lifted triangles must face like the region's mesh faces.
+/// The triangles, turned if need be so that the lifted ones face like the region's mesh faces.
+std::vector<Tri> ChartCut::oriented_triangles() const {
   std::vector<Tri> T = tri.triangles;
-  {
-    const Quadric f = q.to_quadric();
-    double region_sign = 0, chart_sign = 0;
-    for (int face : region.faces) {
-      const Tri& t = mesh.F[face];
-      const Vec3 c = (1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]);
-      region_sign += dot(cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]), f.gradient(c));
-    }
-    for (const Tri& t : T) {
-      const Vec3 c = (1.0 / 3) * (X[t[0]] + X[t[1]] + X[t[2]]);
-      chart_sign += dot(cross(X[t[1]] - X[t[0]], X[t[2]] - X[t[0]]), f.gradient(c));
-    }
-    if ((region_sign < 0) != (chart_sign < 0))
-      for (Tri& t : T) std::swap(t[1], t[2]);
+  const Quadric f = q.to_quadric();
+  double region_sign = 0, chart_sign = 0;
+  for (int face : region.faces) {
+    const Tri& t = mesh.F[face];
+    const Vec3 c = (1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]);
+    region_sign += dot(cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]), f.gradient(c));
   }
+  for (const Tri& t : T) {
+    const Vec3 c = (1.0 / 3) * (X[t[0]] + X[t[1]] + X[t[2]]);
+    chart_sign += dot(cross(X[t[1]] - X[t[0]], X[t[2]] - X[t[0]]), f.gradient(c));
+  }
+  if ((region_sign < 0) != (chart_sign < 0))
+    for (Tri& t : T) std::swap(t[1], t[2]);
+  return T;
+}
 
-  // Split along the cuts, collapse the far pole's rim, separate the pieces.
-  SplitMesh split = split_along_edges(T, [&](int a, int b) {
+/// Splits along the cuts, collapses the far pole's rim, and makes each component a piece.
+void ChartCut::split_into_pieces(const std::vector<Tri>& T) {
+  const SplitMesh split = split_along_edges(T, [&](int a, int b) {
     return cut_edge.count({std::min(a, b), std::max(a, b)}) > 0;
   });
   std::vector<int> merged(split.origin.size());
@@ -1003,78 +1089,85 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   }
   int ncomp = 0;
   const std::vector<int> comp = triangle_components(F2, ncomp);
+  for (int c = 0; c < ncomp; ++c) add_piece(split, F2, comp, c);
+}
 
-  for (int c = 0; c < ncomp; ++c) {
-    Piece piece;
-    piece.region = r;
-    piece.surface = q;
-    std::map<int, int> local;
-    for (std::size_t f = 0; f < F2.size(); ++f) {
-      if (comp[f] != c) continue;
-      Tri t;
-      for (int k = 0; k < 3; ++k) {
-        auto it = local.find(F2[f][k]);
-        if (it == local.end()) {
-          it = local.emplace(F2[f][k], static_cast<int>(piece.mesh.V.size())).first;
-          const int orig = split.origin[F2[f][k]];
-          piece.mesh.V.push_back(X[orig]);
-          piece.uv.push_back(UV[orig]);
-        }
-        t[k] = it->second;
+/// Component c of the split triangles as a piece, its boundary tagged.
+void ChartCut::add_piece(const SplitMesh& split, const std::vector<Tri>& F2, const std::vector<int>& comp, int c) {
+  Piece piece;
+  piece.region = r;
+  piece.surface = q;
+  std::map<int, int> local;
+  for (std::size_t f = 0; f < F2.size(); ++f) {
+    if (comp[f] != c) continue;
+    Tri t;
+    for (int k = 0; k < 3; ++k) {
+      auto it = local.find(F2[f][k]);
+      if (it == local.end()) {
+        it = local.emplace(F2[f][k], static_cast<int>(piece.mesh.V.size())).first;
+        const int orig = split.origin[F2[f][k]];
+        piece.mesh.V.push_back(X[orig]);
+        piece.uv.push_back(UV[orig]);
       }
-      piece.mesh.F.push_back(t);
+      t[k] = it->second;
     }
-    std::vector<int> orig_of(piece.mesh.V.size());
-    for (const auto& [g, l] : local) orig_of[l] = split.origin[g];
-    // Boundary: directed edges without their reverse, chained into loops, tagged.
-    piece.boundary = labelled_boundary(piece.mesh.F, [&](int a, int b) {
-      PieceEdge e;
-      const int oa = orig_of[a], ob = orig_of[b];
-      auto ce = cut_edge.find({std::min(oa, ob), std::max(oa, ob)});
-      if (ce != cut_edge.end()) {
-        e.kind = EdgeKind::cut;
-        e.id = ce->second.first;
-        e.side = ((oa < ob) == ce->second.second) ? 0 : 1;
-      } else {
-        auto it = label.find({oa, ob});
-        if (it == label.end()) it = label.find({ob, oa});
-        if (it != label.end()) {
-          e.kind = it->second.kind, e.id = it->second.id, e.side = it->second.side;
-        } else {
-          e.kind = EdgeKind::border, e.id = -1;  // an edge made where boundary segments crossed
-        }
-      }
-      return e;
-    });
-    // Unwrap u within the piece (breadth-first over its edges).
-    if (periodic && !piece.uv.empty()) {
-      std::vector<std::vector<int>> nb(piece.mesh.V.size());
-      for (const Tri& t : piece.mesh.F)
-        for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
-      std::vector<char> seen(piece.uv.size(), 0);
-      std::vector<int> queue{0};
-      seen[0] = 1;
-      for (std::size_t h = 0; h < queue.size(); ++h) {
-        const int a = queue[h];
-        for (int b : nb[a])
-          if (!seen[b]) {
-            seen[b] = 1;
-            piece.uv[b][0] = piece.uv[a][0] + wrap_angle(piece.uv[b][0] - piece.uv[a][0]);
-            queue.push_back(b);
-          }
-      }
-    }
-    const long long chi = euler_characteristic(piece);
-    if (chi != 1 || piece.boundary.size() != 1)
-      piece.notes.push_back("not a disk: Euler characteristic " + std::to_string(chi) + ", " +
-                            std::to_string(piece.boundary.size()) + " boundary loops");
-    piece.cuts = boundary_cuts(piece);
-    const int pid = static_cast<int>(out.pieces.size());
-    for (const auto& l : piece.boundary)
-      for (const PieceEdge& e : l)
-        if (e.kind == EdgeKind::cut) out.cuts[e.id].pieces[e.side] = pid;
-    out.pieces.push_back(std::move(piece));
+    piece.mesh.F.push_back(t);
   }
+  std::vector<int> orig_of(piece.mesh.V.size());
+  for (const auto& [g, l] : local) orig_of[l] = split.origin[g];
+  // Boundary: directed edges without their reverse, chained into loops, tagged.
+  piece.boundary = labelled_boundary(piece.mesh.F, [&](int a, int b) {
+    PieceEdge e;
+    const int oa = orig_of[a], ob = orig_of[b];
+    auto ce = cut_edge.find({std::min(oa, ob), std::max(oa, ob)});
+    if (ce != cut_edge.end()) {
+      e.kind = EdgeKind::cut;
+      e.id = ce->second.first;
+      e.side = ((oa < ob) == ce->second.second) ? 0 : 1;
+    } else {
+      auto it = label.find({oa, ob});
+      if (it == label.end()) it = label.find({ob, oa});
+      if (it != label.end()) {
+        e.kind = it->second.kind, e.id = it->second.id, e.side = it->second.side;
+      } else {
+        e.kind = EdgeKind::border, e.id = -1;  // an edge made where boundary segments crossed
+      }
+    }
+    return e;
+  });
+  if (periodic) unwrap_periodic_u(piece);
+  const long long chi = euler_characteristic(piece);
+  if (chi != 1 || piece.boundary.size() != 1)
+    piece.notes.push_back("not a disk: Euler characteristic " + std::to_string(chi) + ", " +
+                          std::to_string(piece.boundary.size()) + " boundary loops");
+  piece.cuts = boundary_cuts(piece);
+  const int pid = static_cast<int>(out.pieces.size());
+  for (const auto& l : piece.boundary)
+    for (const PieceEdge& e : l)
+      if (e.kind == EdgeKind::cut) out.cuts[e.id].pieces[e.side] = pid;
+  out.pieces.push_back(std::move(piece));
+}
+
+void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex_faces, bool projected) {
+  const CanonicalQuadric& q = net.surfaces[r];
+  if (!has_chart(q.type)) {
+    note(r, std::string("no chart for a ") + to_string(q.type) + "; region skipped");
+    return;
+  }
+  ChartCut c(*this, r, projected);
+  c.find_middle();
+  if (!c.find_poles(vertex_faces)) {
+    cut_region(r, vertex_faces, true);
+    note(r, "one boundary loop winds about the axis of a surface with no pole there: cut in its best plane");
+    return;
+  }
+  c.make_chart();
+  if (!c.add_boundary()) return;
+  c.measure_extent();
+  c.add_rule_cuts(c.rule_candidates());
+  c.join_loops_by_cuts();
+  if (!c.triangulate_and_lift()) return;
+  c.split_into_pieces(c.oriented_triangles());
 }
 
 }  // namespace
