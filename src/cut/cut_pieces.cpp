@@ -16,6 +16,7 @@
 #include "cut/discrete_chart.h"
 #include "cut/piece_split.h"
 #include "cut/split_mesh.h"
+#include "mesh/mesh_facts.h"
 #include "mesh/triangle_grid.h"
 #include "quadric/chart.h"
 #include "quadric/fit.h"
@@ -1183,9 +1184,7 @@ Mesh merged_pieces(const std::vector<Piece>& pieces) {
 }
 
 double estimated_piece_triangles(const Mesh& mesh, double edge_length) {
-  double area = 0;
-  for (const Tri& t : mesh.F) area += 0.5 * norm(cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]));
-  return 10 * area / (edge_length * edge_length);
+  return 10 * surface_area(mesh) / (edge_length * edge_length);
 }
 
 void check_triangle_budget(const Mesh& mesh, const CutOptions& options) {
@@ -1204,11 +1203,7 @@ void check_triangle_budget(const Mesh& mesh, const CutOptions& options) {
 namespace {
 
 /// Area of a piece's triangles (NaN if any is not finite).
-double piece_area(const Piece& p) {
-  double area = 0;
-  for (const Tri& t : p.mesh.F) area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
-  return area;
-}
+double piece_area(const Piece& p) { return surface_area(p.mesh); }
 
 /// Slivers made where boundary loops cross themselves in the chart are dropped (the check that
 /// every seam edge is still there then sends the region to the next chart).
@@ -1231,38 +1226,44 @@ void drop_slivers(PieceSet& ps, const Region& region, int r) {
   ps.pieces = std::move(kept);
 }
 
-/// The share of the region's faces (every one, or an even sample of 4000 on big regions) with a
-/// piece triangle within `near` of the face's centre.
-double share_near_pieces(const Mesh& mesh, const PieceSet& ps, const Region& reg, double near, double cell) {
+/// How near a region's faces lie to its pieces: the share of them (every one, or an even sample
+/// of 4000 on big regions) with a piece triangle within the component filter's distance of the
+/// face's centre, and within twice the surface tolerance (1 % of the diagonal). One pass serves
+/// both tests.
+struct Nearness {
+  double within_filter = 0;
+  double within_tolerance = 0;
+  /// The pieces cover the region: at least 90 % within the filter's distance. A chart can keep
+  /// the area and still miss part of the region, laying chords across it instead.
+  bool covers() const { return within_filter >= 0.9; }
+  /// The pieces follow the region's faces: at least 99 % within the tolerance. A quadric chart
+  /// lifts everything onto the quadric; where the quadric leaves the mesh (a region that took in
+  /// a small neighbour, a fit that bends away at the region's edge) the discrete chart, which
+  /// stays on the mesh there, is the better piece.
+  bool follows() const { return within_tolerance >= 0.99; }
+};
+
+Nearness nearness_to_pieces(const Mesh& mesh, const PieceSet& ps, const Region& reg, const CutOptions& options) {
+  Nearness n;
   const Mesh all = merged_pieces(ps.pieces);
-  if (all.F.empty() || reg.faces.empty()) return 0;
-  const TriangleGrid pieces_grid(all, std::max(cell, 1e-6));
+  if (all.F.empty() || reg.faces.empty()) return n;
+  const TriangleGrid pieces_grid(all, std::max(2 * options.edge_length, 1e-6));
+  const double near = std::max({0.03, 4 * reg.max_face_error, 3 * options.edge_length});
+  const double tolerance = 2 * options.surface_tolerance;
   const std::size_t stride = std::max<std::size_t>(1, reg.faces.size() / 4000);
-  int covered = 0, samples = 0;
+  int filter = 0, close = 0, samples = 0;
   for (std::size_t i = 0; i < reg.faces.size(); i += stride) {
     const Tri& t = mesh.F[reg.faces[i]];
     double d = 0;
-    covered += pieces_grid.nearest((1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]), near, d) >= 0;
+    const bool found = pieces_grid.nearest((1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]),
+                                           std::max(near, tolerance), d) >= 0;
+    filter += found && d <= near;
+    close += found && d <= tolerance;
     ++samples;
   }
-  return static_cast<double>(covered) / samples;
-}
-
-/// The pieces cover the region: at least 90 % of its faces have a piece triangle within the
-/// component filter's distance. A chart can keep the area and still miss part of the region,
-/// laying chords across it instead.
-bool covers_region(const Mesh& mesh, const PieceSet& ps, const Region& reg, const CutOptions& options) {
-  const double near = std::max({0.03, 4 * reg.max_face_error, 3 * options.edge_length});
-  return share_near_pieces(mesh, ps, reg, near, 2 * options.edge_length) >= 0.9;
-}
-
-/// The pieces follow the region's faces: at least 99 % of them have a piece triangle within
-/// twice the surface tolerance (1 % of the diagonal). A quadric chart lifts everything onto the
-/// quadric; where the quadric leaves the mesh (a region that took in a small neighbour, a fit
-/// that bends away at the region's edge) the discrete chart, which stays on the mesh there, is
-/// the better piece.
-bool follows_region(const Mesh& mesh, const PieceSet& ps, const Region& reg, const CutOptions& options) {
-  return share_near_pieces(mesh, ps, reg, 2 * options.surface_tolerance, 2 * options.edge_length) >= 0.99;
+  n.within_filter = static_cast<double>(filter) / samples;
+  n.within_tolerance = static_cast<double>(close) / samples;
+  return n;
 }
 
 /// Folded: lifted triangles facing against the rest (a chart that maps onto the surface twice).
@@ -1365,8 +1366,9 @@ namespace {
 /// A region's pieces from one chart are accepted when they are disks whose boundary is exactly
 /// the region's seam edges and cuts, cover about the region's area and the region itself, are
 /// not folded, and are no more than the level cuts make.
+/// `nearness`, when given, gets the pieces' nearness to the region (if the test got that far).
 bool acceptable(const Mesh& mesh, const PieceSet& ps, const SeamGraph& graph, int r, const Region& region,
-                const CutOptions& options, bool check_folds) {
+                const CutOptions& options, bool check_folds, Nearness* nearness = nullptr) {
   if (ps.pieces.empty()) return false;
   double area = 0;
   int levels = 0;
@@ -1377,8 +1379,12 @@ bool acceptable(const Mesh& mesh, const PieceSet& ps, const SeamGraph& graph, in
     if (!std::isfinite(a)) return false;
     area += a;
   }
-  return area >= 0.5 * region.area && area <= 2.0 * region.area && static_cast<int>(ps.pieces.size()) <= 1 + levels &&
-         glues_exactly(ps, graph, r) && covers_region(mesh, ps, region, options);
+  if (!(area >= 0.5 * region.area && area <= 2.0 * region.area && static_cast<int>(ps.pieces.size()) <= 1 + levels &&
+        glues_exactly(ps, graph, r)))
+    return false;
+  const Nearness n = nearness_to_pieces(mesh, ps, region, options);
+  if (nearness) *nearness = n;
+  return n.covers();
 }
 
 /// Appends one region's pieces and cuts (ids local to them) to `out`, offsetting the ids.
@@ -1412,9 +1418,7 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
   std::vector<std::vector<int>> vertex_faces(mesh.V.size());
   for (std::size_t f = 0; f < mesh.F.size(); ++f)
     for (int v : mesh.F[f]) vertex_faces[v].push_back(static_cast<int>(f));
-  double edge_sum = 0;
-  for (const Tri& t : mesh.F) edge_sum += distance(mesh.V[t[0]], mesh.V[t[1]]);
-  const double mean_edge = mesh.F.empty() ? 0.01 : edge_sum / static_cast<double>(mesh.F.size());
+  const double mean_edge = mesh.F.empty() ? 0.01 : mean_edge_length(mesh);
   const TriangleGrid grid(mesh, std::clamp(2 * mean_edge, 0.005, 0.05));
   RegionCutter cutter{grid, mesh, segmentation, network, options, {}};
   const SeamGraph& graph = network.graph;
@@ -1428,8 +1432,9 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     cutter.cut_region(r, vertex_faces, false);
     drop_slivers(cutter.out, region, r);
     relabel_cut_ends(cutter.out);
-    const bool own_chart = acceptable(mesh, cutter.out, graph, r, region, options, true);
-    if (own_chart && follows_region(mesh, cutter.out, region, options)) {
+    Nearness nearness;
+    const bool own_chart = acceptable(mesh, cutter.out, graph, r, region, options, true, &nearness);
+    if (own_chart && nearness.follows()) {
       append_region(out, std::move(cutter.out));
       continue;
     }

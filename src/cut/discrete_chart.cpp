@@ -12,6 +12,7 @@
 #include "core/errors.h"
 #include "cut/piece_split.h"
 #include "cut/split_mesh.h"
+#include "mesh/mesh_facts.h"
 #include "mesh/triangle_grid.h"
 #include "quadric/chart.h"
 #include "quadric/project.h"
@@ -124,6 +125,15 @@ RegionMesh region_mesh(const Mesh& mesh, const std::vector<int>& faces) {
     out.mesh.V.push_back(mesh.V[of_local[o]]);
   }
   return out;
+}
+
+/// Per vertex, the vertices it shares an edge with (each once per triangle side: an interior
+/// edge lists its ends twice, which weighs every neighbour alike).
+std::vector<std::vector<int>> vertex_neighbours(const std::vector<Tri>& T, std::size_t vertices) {
+  std::vector<std::vector<int>> nb(vertices);
+  for (const Tri& t : T)
+    for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
+  return nb;
 }
 
 /// Directed boundary edges (faces on the left) as successor per vertex (-1 inside).
@@ -317,6 +327,7 @@ struct DiscreteChart {
   std::vector<BoundaryPoint> points;           ///< all loops' points, flat
   std::vector<int> successor;                  ///< per point: the next point of its loop
   RegionMesh region;                           ///< the region's faces, pinches split
+  double area = 0;                             ///< the region mesh's area
   std::map<EdgeKey, std::vector<int>> on_edge; ///< region-mesh directed edge → its points, by t
   std::vector<int> snap;                       ///< per region-mesh vertex: the point it may end a cut at, or -1
   DiskCuts cuts;
@@ -328,8 +339,9 @@ struct DiscreteChart {
   bool cut_to_disk();
   std::vector<DomainPoint> boundary_polygon(const std::vector<Vec2>& chart);
   PieceSet triangulate(const std::vector<DomainPoint>& poly, const ChartLift& lift);
-  void relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed, const std::vector<Tri>& T) const;
-  void lift_onto_quadric(std::vector<Vec3>& X, const std::vector<char>& fixed, const std::vector<Tri>& T) const;
+  void relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed, const std::vector<std::vector<int>>& nb) const;
+  void lift_onto_quadric(std::vector<Vec3>& X, const std::vector<char>& fixed,
+                         const std::vector<std::vector<int>>& nb) const;
   bool faces_like_the_mesh(const std::vector<Vec3>& X, const cgal::DomainTriangulation& tri, const ChartLift& lift);
 };
 
@@ -534,14 +546,10 @@ bool untangle(std::vector<DomainPoint>& poly) {
 /// mean of its neighbours and back onto the mesh (nearest point). The boundary vertices (the seam
 /// points and cut vertices) stay; the fans around a seam point that the seam holds off the chain
 /// then lie between it and the inside instead of folding over.
-void DiscreteChart::relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed, const std::vector<Tri>& T) const {
+void DiscreteChart::relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed,
+                                   const std::vector<std::vector<int>>& nb) const {
   const std::size_t nv = X.size();
-  std::vector<std::vector<int>> nb(nv);
-  for (const Tri& t : T)
-    for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
-  double edges = 0;
-  for (const Tri& t : region.mesh.F) edges += distance(region.mesh.V[t[0]], region.mesh.V[t[1]]);
-  const double mean = region.mesh.F.empty() ? opt.edge_length : edges / static_cast<double>(region.mesh.F.size());
+  const double mean = mean_edge_length(region.mesh);
   const TriangleGrid grid(region.mesh, std::max(2 * mean, 1e-9));
   for (int round = 0; round < 3; ++round) {
     std::vector<Vec3> next = X;
@@ -566,14 +574,11 @@ void DiscreteChart::relax_interior(std::vector<Vec3>& X, const std::vector<char>
 /// it stays on the mesh instead of stepping (a step folds triangles where the quadric leaves the
 /// mesh steeply).
 void DiscreteChart::lift_onto_quadric(std::vector<Vec3>& X, const std::vector<char>& fixed,
-                                      const std::vector<Tri>& T) const {
+                                      const std::vector<std::vector<int>>& nb) const {
   const std::size_t nv = X.size();
   std::vector<Vec3> move(nv, Vec3{0, 0, 0});
   for (std::size_t v = 0; v < nv; ++v)
     if (!fixed[v]) move[v] = onto_surface(q, X[v], opt.surface_tolerance) - X[v];
-  std::vector<std::vector<int>> nb(nv);
-  for (const Tri& t : T)
-    for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
   for (int round = 0; round < 5; ++round) {
     std::vector<Vec3> next = move;
     for (std::size_t v = 0; v < nv; ++v) {
@@ -594,9 +599,6 @@ void DiscreteChart::lift_onto_quadric(std::vector<Vec3>& X, const std::vector<ch
 /// there). Sets `failure` when not.
 bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X, const cgal::DomainTriangulation& tri,
                                         const ChartLift& lift) {
-  double area = 0;
-  for (const Tri& t : region.mesh.F)
-    area += 0.5 * norm(cross(region.mesh.V[t[1]] - region.mesh.V[t[0]], region.mesh.V[t[2]] - region.mesh.V[t[0]]));
   const double expected = 10 * area / (opt.edge_length * opt.edge_length);
   if (static_cast<double>(tri.triangles.size()) > 4 * expected + 2000) {
     failure = "its chart squeezes part of it (" + std::to_string(tri.triangles.size()) + " triangles)";
@@ -668,9 +670,6 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
     dom.segments.push_back({static_cast<int>(i), static_cast<int>((i + 1) % n)});
     dom.is_boundary.push_back(1);
   }
-  double area = 0;
-  for (const Tri& t : region.mesh.F)
-    area += 0.5 * norm(cross(region.mesh.V[t[1]] - region.mesh.V[t[0]], region.mesh.V[t[2]] - region.mesh.V[t[0]]));
   cgal::RefineCriteria crit;
   crit.max_edge = opt.edge_length;
   crit.shape_bound = opt.shape_bound;
@@ -695,8 +694,9 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   }
   for (int v = 0; v < nv; ++v)
     if (!fixed[v]) X[v] = lift(tri.points[v]);
-  relax_interior(X, fixed, tri.triangles);
-  lift_onto_quadric(X, fixed, tri.triangles);
+  const std::vector<std::vector<int>> nb = vertex_neighbours(tri.triangles, X.size());
+  relax_interior(X, fixed, nb);
+  lift_onto_quadric(X, fixed, nb);
   if (!faces_like_the_mesh(X, tri, lift)) return out;
   std::map<EdgeKey, PieceEdge> label;
   for (std::size_t i = 0; i < n; ++i) label[{tri.input_vertex[i], tri.input_vertex[(i + 1) % n]}] = labels[i];
@@ -801,7 +801,8 @@ std::vector<ChainPosition> positions_on_chain(const std::vector<Vec3>& chain, co
 PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
                                int r, const CutOptions& options) {
   const Region& reg = segmentation.regions[r];
-  DiscreteChart dc{mesh, network.surfaces[r], options, r, {}, {}, region_mesh(mesh, reg.faces), {}, {}, {}, {}, {}, {}};
+  DiscreteChart dc{mesh, network.surfaces[r], options, r, {}, {}, region_mesh(mesh, reg.faces), 0, {}, {}, {}, {}, {}, {}};
+  dc.area = surface_area(dc.region.mesh);
   PieceSet failed;
   auto fail = [&](const std::string& why) {
     failed.pieces.clear();

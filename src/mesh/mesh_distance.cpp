@@ -16,10 +16,7 @@ namespace {
 
 /// A grid over the target with cells about twice its mean edge: a few triangles per cell.
 TriangleGrid target_grid(const Mesh& to, double spacing) {
-  double edge_sum = 0;
-  for (const Tri& t : to.F) edge_sum += distance(to.V[t[0]], to.V[t[1]]);
-  const double mean_edge = edge_sum / static_cast<double>(to.F.size());
-  return TriangleGrid(to, std::max({2 * mean_edge, spacing, 1e-9}));
+  return TriangleGrid(to, std::max({2 * mean_edge_length(to), spacing, 1e-9}));
 }
 
 }  // namespace

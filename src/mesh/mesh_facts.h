@@ -42,4 +42,7 @@ struct MeshFacts {
 /// \pre every face has three distinct vertex indices in range (true after read_mesh).
 MeshFacts compute_mesh_facts(const Mesh& mesh);
 
+/// The sum of the triangles' areas (the mesh's units squared; NaN if a point is not finite).
+double surface_area(const Mesh& mesh);
+
 }  // namespace qc

@@ -8,6 +8,12 @@
 
 namespace qc {
 
+double mean_edge_length(const Mesh& mesh) {
+  double sum = 0;
+  for (const Tri& t : mesh.F) sum += distance(mesh.V[t[0]], mesh.V[t[1]]);
+  return mesh.F.empty() ? 0.0 : sum / static_cast<double>(mesh.F.size());
+}
+
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);

@@ -9,6 +9,10 @@
 
 namespace qc {
 
+/// The mean length of the triangles' first edges: a cheap measure of a mesh's edge length, for
+/// sizing grids and tolerances (0 for a mesh without triangles).
+double mean_edge_length(const Mesh& mesh);
+
 /// The point of triangle (a, b, c) closest to p (Ericson, Real-Time Collision Detection, §5.1.5).
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 

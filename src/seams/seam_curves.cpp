@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Dense>
 
@@ -334,11 +335,10 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
 
   // Fallback seams are smoothed on the mesh, within half a mean edge (the staircase's depth) or
   // a seam spacing of the chain, whichever is more.
-  double edge_sum = 0;
-  for (const Tri& t : mesh.F) edge_sum += distance(mesh.V[t[0]], mesh.V[t[1]]);
-  const double mean_edge = mesh.F.empty() ? opt.spacing : edge_sum / static_cast<double>(mesh.F.size());
+  // The grid over the mesh is built when the first seam falls back (on CSG models, never).
+  const double mean_edge = mesh.F.empty() ? opt.spacing : mean_edge_length(mesh);
   const double smoothing_reach = std::max(opt.spacing, 0.5 * mean_edge);
-  const TriangleGrid grid(mesh, std::clamp(2 * mean_edge, 0.005, 0.05));
+  std::optional<TriangleGrid> grid;
 
   for (Seam& s : graph.seams) {
     check_deadline("seams");
@@ -422,7 +422,8 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
         if (s.failure.empty()) s.failure = "no well-conditioned intersection near the chain";
         // Tangent or missing surfaces: the mesh chain itself, made smooth on the mesh.
         fix_ends(pts);
-        relax_on_mesh(pts, mesh, grid, open, smoothing_reach);
+        if (!grid) grid.emplace(mesh, std::clamp(2 * mean_edge, 0.005, 0.05));
+        relax_on_mesh(pts, mesh, *grid, open, smoothing_reach);
         s.method = SeamMethod::fallback;
       }
     }
