@@ -507,7 +507,8 @@ struct ChartCut {
   bool triangulate_and_lift();
   std::vector<Tri> oriented_triangles() const;
   void split_into_pieces(const std::vector<Tri>& T);
-  void add_piece(const SplitMesh& split, const std::vector<Tri>& F2, const std::vector<int>& comp, int c);
+  void add_piece(const SplitMesh& split, const std::vector<std::vector<int>>& origins, const std::vector<Tri>& F2,
+                 const std::vector<int>& comp, int c);
 };
 
 /// The region's middle in (u, v), and its faces' v.
@@ -1088,13 +1089,18 @@ void ChartCut::split_into_pieces(const std::vector<Tri>& T) {
     if (m[0] == m[1] || m[1] == m[2] || m[2] == m[0]) continue;
     F2.push_back(m);
   }
+  // Per split vertex, the triangulation vertices it stands for (more than one where the rim
+  // collapsed to the far pole).
+  std::vector<std::vector<int>> origins(merged.size());
+  for (std::size_t i = 0; i < merged.size(); ++i) origins[merged[i]].push_back(split.origin[i]);
   int ncomp = 0;
   const std::vector<int> comp = triangle_components(F2, ncomp);
-  for (int c = 0; c < ncomp; ++c) add_piece(split, F2, comp, c);
+  for (int c = 0; c < ncomp; ++c) add_piece(split, origins, F2, comp, c);
 }
 
 /// Component c of the split triangles as a piece, its boundary tagged.
-void ChartCut::add_piece(const SplitMesh& split, const std::vector<Tri>& F2, const std::vector<int>& comp, int c) {
+void ChartCut::add_piece(const SplitMesh& split, const std::vector<std::vector<int>>& origins,
+                         const std::vector<Tri>& F2, const std::vector<int>& comp, int c) {
   Piece piece;
   piece.region = r;
   piece.surface = q;
@@ -1115,12 +1121,26 @@ void ChartCut::add_piece(const SplitMesh& split, const std::vector<Tri>& F2, con
     piece.mesh.F.push_back(t);
   }
   std::vector<int> orig_of(piece.mesh.V.size());
-  for (const auto& [g, l] : local) orig_of[l] = split.origin[g];
+  std::vector<const std::vector<int>*> all_of(piece.mesh.V.size());
+  for (const auto& [g, l] : local) orig_of[l] = split.origin[g], all_of[l] = &origins[g];
+  // The cut an edge runs along: where the rim collapsed, a cut's last edge ends at one of the
+  // rim vertices the pole stands for.
+  auto find_cut = [&](int a, int b, int& oa, int& ob) {
+    for (int x : *all_of[a])
+      for (int y : *all_of[b]) {
+        auto ce = cut_edge.find({std::min(x, y), std::max(x, y)});
+        if (ce != cut_edge.end()) {
+          oa = x, ob = y;
+          return ce;
+        }
+      }
+    return cut_edge.end();
+  };
   // Boundary: directed edges without their reverse, chained into loops, tagged.
   piece.boundary = labelled_boundary(piece.mesh.F, [&](int a, int b) {
     PieceEdge e;
-    const int oa = orig_of[a], ob = orig_of[b];
-    auto ce = cut_edge.find({std::min(oa, ob), std::max(oa, ob)});
+    int oa = orig_of[a], ob = orig_of[b];
+    auto ce = find_cut(a, b, oa, ob);
     if (ce != cut_edge.end()) {
       e.kind = EdgeKind::cut;
       e.id = ce->second.first;
@@ -1281,44 +1301,6 @@ bool folded(const Piece& p) {
 using PointKey = std::array<double, 6>;
 PointKey edge_key(const Vec3& a, const Vec3& b) { return {a[0], a[1], a[2], b[0], b[1], b[2]}; }
 
-/// Gives an unlabelled boundary edge (kind border, no id: where the far pole's rim collapsed, a
-/// cut's last edge loses its label) the label of the cut edge that runs the other way between
-/// the same two points, on the other side.
-void relabel_cut_ends(PieceSet& ps) {
-  std::map<PointKey, PieceEdge> cut_edges;
-  for (const Piece& p : ps.pieces)
-    for (const auto& loop : p.boundary)
-      for (const PieceEdge& e : loop)
-        if (e.kind == EdgeKind::cut) cut_edges[edge_key(p.mesh.V[e.from], p.mesh.V[e.to])] = e;
-  for (Piece& p : ps.pieces)
-    for (auto& loop : p.boundary)
-      for (PieceEdge& e : loop) {
-        if (e.kind != EdgeKind::border || e.id >= 0) continue;
-        auto it = cut_edges.find(edge_key(p.mesh.V[e.to], p.mesh.V[e.from]));
-        if (it == cut_edges.end()) continue;
-        e.kind = EdgeKind::cut, e.id = it->second.id, e.side = 1 - it->second.side;
-      }
-  // Both sides of a cut's last edge unlabelled: each takes the label of the cut edge beside it
-  // on its loop (the two sides' neighbours are the cut's two sides).
-  std::map<PointKey, int> unlabelled;
-  for (const Piece& p : ps.pieces)
-    for (const auto& loop : p.boundary)
-      for (const PieceEdge& e : loop)
-        if (e.kind == EdgeKind::border && e.id < 0) ++unlabelled[edge_key(p.mesh.V[e.from], p.mesh.V[e.to])];
-  for (Piece& p : ps.pieces)
-    for (auto& loop : p.boundary)
-      for (std::size_t i = 0, n = loop.size(); i < n; ++i) {
-        PieceEdge& e = loop[i];
-        if (e.kind != EdgeKind::border || e.id >= 0) continue;
-        if (!unlabelled.count(edge_key(p.mesh.V[e.to], p.mesh.V[e.from]))) continue;
-        const PieceEdge& before = loop[(i + n - 1) % n];
-        const PieceEdge& after = loop[(i + 1) % n];
-        const PieceEdge* beside = before.kind == EdgeKind::cut ? &before : after.kind == EdgeKind::cut ? &after : nullptr;
-        if (beside) e.kind = EdgeKind::cut, e.id = beside->id, e.side = beside->side;
-      }
-  for (Piece& p : ps.pieces) p.cuts = boundary_cuts(p);
-}
-
 }  // namespace
 
 bool glues_exactly(const PieceSet& ps, const SeamGraph& graph, int r) {
@@ -1431,7 +1413,6 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     cutter.out = {};
     cutter.cut_region(r, vertex_faces, false);
     drop_slivers(cutter.out, region, r);
-    relabel_cut_ends(cutter.out);
     Nearness nearness;
     const bool own_chart = acceptable(mesh, cutter.out, graph, r, region, options, true, &nearness);
     if (own_chart && nearness.follows()) {
