@@ -102,6 +102,39 @@ struct Loop {
   std::vector<EdgeLabel> labels;  // edge i → i+1 (cyclic)
 };
 
+/// A region's boundary loops as its seams' points, each with the label of its edge to the next,
+/// walked as the seam graph orients them; consecutive points that coincide are kept once.
+std::vector<Loop> seam_loops(const SeamGraph& graph, int r) {
+  std::vector<Loop> loops;
+  for (const auto& refs : graph.regions[r].loops) {
+    Loop L;
+    for (const SeamRef& ref : refs) {
+      const Seam& s = graph.seams[ref.seam];
+      std::vector<Vec3> pts = s.points;
+      if (ref.reversed) std::reverse(pts.begin(), pts.end());
+      EdgeLabel lab;
+      lab.kind = s.regions[1] < 0 ? EdgeKind::border : EdgeKind::seam;
+      lab.id = ref.seam;
+      lab.side = s.regions[0] == r ? 0 : 1;
+      const std::size_t n = pts.empty() ? 0 : s.closed ? pts.size() : pts.size() - 1;
+      for (std::size_t i = 0; i < n; ++i) {
+        L.points.push_back(pts[i]);
+        L.labels.push_back(lab);
+      }
+    }
+    // Consecutive repeats (a degenerate seam) would make zero-length constraints.
+    Loop clean;
+    for (std::size_t i = 0; i < L.points.size(); ++i) {
+      const Vec3& nxt = L.points[(i + 1) % L.points.size()];
+      if (distance(L.points[i], nxt) <= 1e-14) continue;
+      clean.points.push_back(L.points[i]);
+      clean.labels.push_back(L.labels[i]);
+    }
+    if (clean.points.size() >= 3) loops.push_back(std::move(clean));
+  }
+  return loops;
+}
+
 /// A crossing of a cut polyline with a boundary loop edge.
 struct Crossing {
   double s;  // arc length along the cut polyline
@@ -249,36 +282,7 @@ struct RegionCutter {
 
   void note(int r, const std::string& s) { out.notes.push_back("region " + std::to_string(r) + ": " + s); }
 
-  std::vector<Loop> region_loops(int r) const {
-    std::vector<Loop> loops;
-    for (const auto& refs : net.graph.regions[r].loops) {
-      Loop L;
-      for (const SeamRef& ref : refs) {
-        const Seam& s = net.graph.seams[ref.seam];
-        std::vector<Vec3> pts = s.points;
-        if (ref.reversed) std::reverse(pts.begin(), pts.end());
-        EdgeLabel lab;
-        lab.kind = s.regions[1] < 0 ? EdgeKind::border : EdgeKind::seam;
-        lab.id = ref.seam;
-        lab.side = s.regions[0] == r ? 0 : 1;
-        const std::size_t n = s.closed ? pts.size() : pts.size() - 1;
-        for (std::size_t i = 0; i < n; ++i) {
-          L.points.push_back(pts[i]);
-          L.labels.push_back(lab);
-        }
-      }
-      // Consecutive repeats (a degenerate seam) would make zero-length constraints.
-      Loop clean;
-      for (std::size_t i = 0; i < L.points.size(); ++i) {
-        const Vec3& nxt = L.points[(i + 1) % L.points.size()];
-        if (distance(L.points[i], nxt) <= 1e-14) continue;
-        clean.points.push_back(L.points[i]);
-        clean.labels.push_back(L.labels[i]);
-      }
-      if (clean.points.size() >= 3) loops.push_back(std::move(clean));
-    }
-    return loops;
-  }
+  std::vector<Loop> region_loops(int r) const { return seam_loops(net.graph, r); }
 
   /// Whether the pole point (0, v) of the surface lies within the region: the nearest mesh vertex
   /// belongs to it and is close.
@@ -1306,21 +1310,9 @@ PointKey edge_key(const Vec3& a, const Vec3& b) { return {a[0], a[1], a[2], b[0]
 bool glues_exactly(const PieceSet& ps, const SeamGraph& graph, int r) {
   // The region's seam edges: consecutive seam points of its loops, in its direction.
   std::map<PointKey, int> expected;
-  for (const auto& refs : graph.regions[r].loops) {
-    std::vector<Vec3> loop;
-    for (const SeamRef& ref : refs) {
-      const Seam& s = graph.seams[ref.seam];
-      std::vector<Vec3> pts = s.points;
-      if (ref.reversed) std::reverse(pts.begin(), pts.end());
-      const std::size_t n = s.closed ? pts.size() : pts.size() - 1;
-      for (std::size_t i = 0; i < n && !pts.empty(); ++i) loop.push_back(pts[i]);
-    }
-    std::vector<Vec3> clean;
-    for (std::size_t i = 0; i < loop.size(); ++i)
-      if (distance(loop[i], loop[(i + 1) % loop.size()]) > 1e-14) clean.push_back(loop[i]);
-    if (clean.size() < 3) continue;
-    for (std::size_t i = 0; i < clean.size(); ++i) expected[edge_key(clean[i], clean[(i + 1) % clean.size()])] = 0;
-  }
+  for (const Loop& loop : seam_loops(graph, r))
+    for (std::size_t i = 0, n = loop.points.size(); i < n; ++i)
+      expected[edge_key(loop.points[i], loop.points[(i + 1) % n])] = 0;
   std::map<int, std::array<double, 2>> cut_sides;  // length of each side
   for (const Piece& p : ps.pieces)
     for (const auto& loop : p.boundary)
