@@ -295,3 +295,26 @@ TEST(Seams, SharedArmadilloRegionsAreBoundedByClosedChainsOfSeams) {
 
 }  // namespace
 }  // namespace qc
+
+namespace qc {
+
+TEST(SeamCurves, PointsThatTurnBackAreDroppedAndTheEndsStay) {
+  // Along x with two samples out of order (a hairpin) and one repeated point.
+  std::vector<Vec3> pts{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1.5, 0.01, 0}, {3, 0, 0}, {3, 0, 0}, {4, 0, 0}};
+  const int dropped = drop_reversals(pts, true);
+  EXPECT_GE(dropped, 2);
+  ASSERT_GE(pts.size(), 3u);
+  EXPECT_EQ(pts.front(), (Vec3{0, 0, 0}));
+  EXPECT_EQ(pts.back(), (Vec3{4, 0, 0}));
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+    const Vec3 u = pts[i] - pts[i - 1], w = pts[i + 1] - pts[i];
+    EXPECT_GT(dot(u, w), 0) << "turn at " << i;
+  }
+  // A smooth closed curve (a circle of 24 samples) loses nothing.
+  std::vector<Vec3> circle;
+  for (int k = 0; k < 24; ++k) circle.push_back({std::cos(k * std::numbers::pi / 12), std::sin(k * std::numbers::pi / 12), 0});
+  EXPECT_EQ(drop_reversals(circle, false), 0);
+  EXPECT_EQ(circle.size(), 24u);
+}
+
+}  // namespace qc

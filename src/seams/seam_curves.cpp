@@ -310,6 +310,27 @@ void solve_junctions(SeamGraph& graph, const Mesh& mesh, const std::vector<Canon
 
 }  // namespace
 
+int drop_reversals(std::vector<Vec3>& pts, bool open) {
+  int dropped = 0;
+  for (bool again = true; again;) {
+    again = false;
+    const std::size_t n = pts.size();
+    if (n < (open ? 3u : 4u)) break;
+    for (std::size_t i = open ? 1 : 0; i < (open ? n - 1 : n); ++i) {
+      const Vec3& a = pts[(i + n - 1) % n];
+      const Vec3& b = pts[i];
+      const Vec3& c = pts[(i + 1) % n];
+      const Vec3 u = b - a, w = c - b;
+      if (dot(u, w) > 0 && norm(u) > 0 && norm(w) > 0) continue;
+      pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(i));
+      ++dropped;
+      again = true;
+      break;
+    }
+  }
+  return dropped;
+}
+
 void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
                          const std::vector<CanonicalQuadric>& surfaces,
                          const std::vector<double>& reach, const SeamOptions& opt,
@@ -407,6 +428,7 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
       } else if (project_all(curve)) {
         // Even out the spacing along the projected curve, then project once more.
         fix_ends(curve);
+        drop_reversals(curve, open);
         std::vector<Vec3> even = resample(curve, s.closed, opt.spacing, s.closed ? 6 : 2);
         ok = project_all(even);
         if (ok) curve = std::move(even);
@@ -427,6 +449,7 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
         s.method = SeamMethod::fallback;
       }
     }
+    if (b >= 0) drop_reversals(pts, open);
     s.points = std::move(pts);
     s.max_residual = 0;
     for (const Vec3& p : s.points) {

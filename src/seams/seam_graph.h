@@ -122,6 +122,16 @@ int refit_tangent_surfaces(SeamGraph& graph, const Mesh& mesh,
                            std::vector<CanonicalQuadric>& surfaces, const std::vector<double>& reach,
                            const SeamOptions& options, const ClassifyOptions& classify = {});
 
+/// Drops every inner point where the polyline turns back (its two segments at an obtuse angle,
+/// or either of zero length), round after round until none is left. A curve between two smooth
+/// surfaces does not turn by 90° within one seam spacing: such a turn is where projecting a
+/// chain's samples onto the curve put them out of order, or where the first sample behind a
+/// moved junction points back at it, and left there it is a hairpin in both regions' boundaries
+/// that no flattening lays flat. An open polyline keeps its ends; at least two points (open) or
+/// three (closed) remain. compute_seam_curves applies it to every seam between two regions.
+/// \return how many points were dropped
+int drop_reversals(std::vector<Vec3>& points, bool open);
+
 /// Computes every junction point and seam curve from the regions' proxies.
 /// \param surfaces one canonical proxy surface per region (normalised frame)
 /// \param reach per region, how far from the mesh its proxy may be expected to stray: twice its
