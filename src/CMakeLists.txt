@@ -34,6 +34,7 @@ add_library(quadcraft_core STATIC
   cut/cut_pieces.cpp
   cut/piece_split.cpp
   cut/discrete_chart.cpp
+  cut/remove_folds.cpp
   unfold/method.cpp
   unfold/piece.cpp
   unfold/sparse_solver.cpp

@@ -14,6 +14,7 @@
 #include "cut/discrete_chart.h"
 #include "cut/piece_split.h"
 #include "cut/pieces.h"
+#include "cut/remove_folds.h"
 #include "fixtures.h"
 #include "io/read_mesh.h"
 #include "mesh/mesh_distance.h"
@@ -443,4 +444,91 @@ TEST(MeshDistance, SampledHausdorffOfTwoParallelSquares) {
 }
 
 }  // namespace
+}  // namespace qc
+
+namespace qc {
+
+namespace {
+
+/// A flat n × n grid of unit squares in z = 0, each split into two triangles, as one piece whose
+/// boundary is one seam loop.
+Piece flat_grid_piece(int n) {
+  Piece p;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) p.mesh.V.push_back({double(i), double(j), 0}), p.uv.push_back({double(i), double(j)});
+  auto id = [n](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      p.mesh.F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      p.mesh.F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  p.boundary = labelled_boundary(p.mesh.F, [](int, int) { PieceEdge e; e.kind = EdgeKind::seam; e.id = 0; return e; });
+  return p;
+}
+
+int folded_edges(const Piece& p) {
+  std::map<std::pair<int, int>, std::vector<Vec3>> normals;
+  for (const Tri& t : p.mesh.F) {
+    const Vec3 n = cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]);
+    for (int k = 0; k < 3; ++k) normals[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}].push_back(n);
+  }
+  int folded = 0;
+  for (const auto& [e, ns] : normals) folded += ns.size() == 2 && dot(ns[0], ns[1]) < 0;
+  return folded;
+}
+
+}  // namespace
+
+TEST(RemoveFolds, AVertexPulledAcrossItsNeighboursGoesBackAndTheBoundaryStays) {
+  Piece p = flat_grid_piece(4);
+  const Piece before = p;
+  // Vertex (2, 2) pulled past (3, 2): its fan folds over its neighbours.
+  const int v = 2 * 5 + 2;
+  p.mesh.V[v] = {3.6, 2.3, 0.05};
+  ASSERT_GT(folded_edges(p), 0);
+  const FoldRepair r = remove_folds(p);
+  EXPECT_GT(r.folded_before, 0);
+  EXPECT_EQ(r.folded_after, 0);
+  EXPECT_EQ(folded_edges(p), 0);
+  for (const Tri& t : p.mesh.F)  // every triangle faces up again
+    EXPECT_GT(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]])[2], 0);
+  for (const auto& loop : before.boundary)
+    for (const PieceEdge& e : loop) EXPECT_EQ(p.mesh.V[e.from], before.mesh.V[e.from]);
+  EXPECT_EQ(p.mesh.V.size(), before.mesh.V.size());
+  EXPECT_EQ(p.mesh.F.size(), before.mesh.F.size());
+}
+
+TEST(RemoveFolds, AThinTriangleAtTheBoundaryBecomesTwoFullerOnesByAFlip) {
+  // Three boundary points nearly in line at y = 0 and one point above: the triangle on the three
+  // is a needle; flipping its long edge gives two triangles that use the point above.
+  Piece p;
+  p.mesh.V = {{0, 0, 0}, {1, 0.02, 0}, {2, 0, 0}, {1, 1, 0}};
+  p.mesh.F = {{0, 1, 2}, {0, 2, 3}};
+  p.boundary = labelled_boundary(p.mesh.F, [](int, int) { PieceEdge e; e.kind = EdgeKind::seam; return e; });
+  // Mirror the needle so that it faces the same way as its neighbour (counter-clockwise from +z).
+  p.mesh.V[1] = {1, -0.02, 0};
+  const FoldRepair r = remove_folds(p);
+  EXPECT_EQ(r.delaunay_flips, 1);
+  std::set<std::pair<int, int>> edges;
+  for (const Tri& t : p.mesh.F)
+    for (int k = 0; k < 3; ++k) edges.insert({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+  EXPECT_TRUE(edges.count({1, 3}));
+  EXPECT_FALSE(edges.count({0, 2}));
+  for (const Tri& t : p.mesh.F)
+    EXPECT_GT(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]])[2], 0);
+}
+
+TEST(RemoveFolds, ARealCreaseOfAPieceIsNotFlattenedByAFlip) {
+  // Two triangles meeting at a right-angled ridge are no fold: nothing changes.
+  Piece p;
+  p.mesh.V = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, 0, -1}};
+  p.mesh.F = {{0, 1, 2}, {1, 0, 3}};
+  p.boundary = labelled_boundary(p.mesh.F, [](int, int) { PieceEdge e; e.kind = EdgeKind::seam; return e; });
+  const Piece before = p;
+  const FoldRepair r = remove_folds(p);
+  EXPECT_EQ(r.folded_before, 0);
+  EXPECT_EQ(r.delaunay_flips, 0);
+  EXPECT_EQ(p.mesh.F, before.mesh.F);
+}
+
 }  // namespace qc

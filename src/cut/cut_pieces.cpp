@@ -9,11 +9,14 @@
 #include <set>
 #include <string>
 
+#include <tbb/parallel_for.h>
+
 #include "core/deadline.h"
 #include "cgal/triangulate_domain.h"
 #include "core/errors.h"
 #include "cut/pieces.h"
 #include "cut/discrete_chart.h"
+#include "cut/remove_folds.h"
 #include "cut/piece_split.h"
 #include "cut/split_mesh.h"
 #include "mesh/mesh_facts.h"
@@ -1379,6 +1382,20 @@ void append_region(PieceSet& out, PieceSet&& part) {
   for (std::string& n : part.notes) out.notes.push_back(std::move(n));
 }
 
+/// Folds out of every piece of a region lifted from a chart (remove_folds); a piece that keeps
+/// some says so. A region printed on its own mesh faces keeps them as they are: its creases
+/// are the mesh's.
+void remove_all_folds(PieceSet& set) {
+  tbb::parallel_for(std::size_t(0), set.pieces.size(), [&](std::size_t i) {
+    Piece& p = set.pieces[i];
+    const FoldRepair r = remove_folds(p);
+    if (r.folded_after > 0)
+      p.notes.push_back(std::to_string(r.folded_after) + " of its " + std::to_string(r.folded_before) +
+                        " folded edges remain after " + std::to_string(r.flips) + " edge flips and " +
+                        std::to_string(r.moves) + " vertex moves");
+  });
+}
+
 }  // namespace
 
 PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
@@ -1408,6 +1425,7 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     Nearness nearness;
     const bool own_chart = acceptable(mesh, cutter.out, graph, r, region, options, true, &nearness);
     if (own_chart && nearness.follows()) {
+      remove_all_folds(cutter.out);
       append_region(out, std::move(cutter.out));
       continue;
     }
@@ -1416,11 +1434,13 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     std::vector<std::string> tried = std::move(cutter.out.notes);
     PieceSet discrete = discrete_chart_pieces(mesh, segmentation, network, r, options);
     if (acceptable(mesh, discrete, graph, r, region, options, false)) {
+      remove_all_folds(discrete);
       append_region(out, std::move(discrete));
       continue;
     }
     if (own_chart) {
       // Its own chart glues but strays from the mesh; the discrete chart did not work: keep it.
+      remove_all_folds(own);
       append_region(out, std::move(own));
       continue;
     }
@@ -1435,6 +1455,7 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     if (acceptable(mesh, cutter.out, graph, r, region, options, true)) {
       cutter.note(r, "cut in the projection onto its best plane, without the type's rule cuts "
                      "(neither its own chart nor a discrete chart glued to its seams)");
+      remove_all_folds(cutter.out);
       append_region(out, std::move(cutter.out));
       continue;
     }
