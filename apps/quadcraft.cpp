@@ -434,6 +434,8 @@ int run_unfold(UnfoldArgs& a) {
     fo.max_width = std::max(1.0, area[0] - room) / mm_per_normalised;
     fo.max_height = std::max(1.0, area[1] - room) / mm_per_normalised;
   }
+  // No cut of the flattening leaves a piece smaller than the smallest region.
+  fo.min_piece_area = a.cut.seams.segment.min_region_mm2 / (mm_per_normalised * mm_per_normalised);
   const qc::FlatSet flat = qc::flatten_pieces(pieces, fo);
   timings["unfold"] = seconds_since(t1);
 
@@ -561,7 +563,8 @@ void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
   cmd->add_flag("--auto-parts", a.auto_parts,
                 "pre-segmentation by CGAL's shape diameter function");
   cmd->add_option("--min-region-area", a.min_region_mm2,
-                  "regions smaller than this many mm² of paper (at --size) are merged into a neighbour")
+                  "regions smaller than this many mm² of paper (at --size) are merged into a neighbour, and "
+                  "no cut of the flattening leaves a piece smaller")
       ->capture_default_str()
       ->check(qc::cli::number_in(0, 1e6));
   cmd->add_flag("--quiet", a.quiet, "no progress on stderr");

@@ -615,6 +615,30 @@ TEST(UnfoldPieces, StrongSaddleIsCutUntilEveryPieceIsOneToOneAndKeepsItsLengths)
   for (const CutLine& c : flat.pieces.cuts) EXPECT_TRUE(c.pieces[0] >= 0 && c.pieces[1] >= 0);
 }
 
+TEST(UnfoldPieces, NoCutLeavesAPartSmallerThanTheSmallestPieceArea) {
+  // The strong saddle again, its parts held to at least a tenth of its area: every cut crosses
+  // the piece instead of cutting a corner off, and every part still keeps its lengths.
+  PieceSet ps;
+  ps.pieces.push_back(border_piece(disk_surface(14, [](double rho, double phi) {
+    const double x = rho * std::cos(phi), y = rho * std::sin(phi);
+    return Vec3{x, y, 1.5 * (x * x - y * y)};
+  })));
+  const double whole = surface_area(ps.pieces[0].mesh);
+  FlattenOptions fo;
+  fo.min_piece_area = 0.1 * whole;
+  const FlatSet flat = flatten_pieces(ps, fo);
+  ASSERT_GE(flat.pieces.pieces.size(), 2u);
+  double sum = 0;
+  for (std::size_t i = 0; i < flat.pieces.pieces.size(); ++i) {
+    const double a = surface_area(flat.pieces.pieces[i].mesh);
+    sum += a;
+    EXPECT_GE(a, fo.min_piece_area) << "piece " << i;
+    EXPECT_TRUE(flat.flat[i].quality.valid()) << "piece " << i;
+    EXPECT_LE(flat.flat[i].quality.boundary_error, 1e-3) << "piece " << i;
+  }
+  EXPECT_NEAR(sum, whole, 1e-9 * whole);
+}
+
 TEST(UnfoldPieces, PieceLargerThanThePageIsSplitUntilEveryPartFits) {
   // The flat 2 × 1 rectangle, with a page box of 0.9 × 0.8: at least three parts.
   PieceSet ps;

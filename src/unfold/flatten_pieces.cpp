@@ -15,6 +15,7 @@
 #include "core/errors.h"
 #include "core/polygon2d.h"
 #include "cut/piece_split.h"
+#include "mesh/mesh_facts.h"
 #include "unfold/bff.h"
 #include "unfold/measure.h"
 
@@ -71,12 +72,12 @@ std::vector<char> boundary_flags(const Piece& p) {
   return on_boundary;
 }
 
-/// A path that separates two crossing edges of the flattened outline, so that the parts
-/// that collide on paper become different pieces: from the arc of the outline between the two
-/// edges (the shorter one, away from its ends) across the piece to the other arc, at least as
-/// far from the crossing edges as the first arc is long. Empty if the outline is simple or no
-/// such path exists.
-std::vector<int> separating_path(const Piece& p, const std::vector<Vec2>& uv) {
+/// Paths that separate two crossing edges of the flattened outline, so that the parts that
+/// collide on paper become different pieces: from the arc of the outline between the two
+/// edges (the shorter one, away from its ends) across the piece to the other arc, as far from
+/// the crossing edges as the first arc is long first, then nearer (each distinct path once, in
+/// that order). Empty if the outline is simple or no such path exists.
+std::vector<std::vector<int>> separating_paths(const Piece& p, const std::vector<Vec2>& uv) {
   if (p.boundary.size() != 1) return {};
   const auto& loop = p.boundary[0];
   const int n = static_cast<int>(loop.size());
@@ -100,8 +101,10 @@ std::vector<int> separating_path(const Piece& p, const std::vector<Vec2>& uv) {
   std::vector<int> sources;
   for (int k = a_margin; k <= a_len - 1 - a_margin; ++k) sources.push_back(loop[(i + 1 + k) % n].from);
   const std::vector<char> on_boundary = boundary_flags(p);
-  // Far from the crossing first, so that neither part is a sliver; nearer if nothing is found.
-  for (const int reach : {std::max(a_len, n / 16), a_len, 1}) {
+  // Far from the crossing first (then as far as a quarter of the other arc), so that neither
+  // part is a sliver; nearer after.
+  std::vector<std::vector<int>> paths;
+  for (const int reach : {std::max(a_len, n / 16), (b_len - 1) / 4, a_len, 1}) {
     const int b_margin = std::max(1, std::min(reach, (b_len - 1) / 4));
     auto is_target = [&](int v) {
       if (position[v] < 0) return false;
@@ -109,9 +112,9 @@ std::vector<int> separating_path(const Piece& p, const std::vector<Vec2>& uv) {
       return k < b_len && k >= b_margin && k <= b_len - 1 - b_margin;
     };
     std::vector<int> path = shortest_path_to(p, on_boundary, sources, is_target);
-    if (!path.empty()) return path;
+    if (!path.empty() && std::find(paths.begin(), paths.end(), path) == paths.end()) paths.push_back(std::move(path));
   }
-  return {};
+  return paths;
 }
 
 /// A dart: the shortest path from the boundary to the interior vertex where the piece's
@@ -152,30 +155,52 @@ double path_length(const Piece& p, const std::vector<int>& path) {
   return l;
 }
 
-/// The split path of a piece: among eight evenly spread starting points on its boundary, the
-/// shortest interior path to a boundary point at least a quarter of the boundary away.
-std::vector<int> split_path(const Piece& p) {
+/// Split paths of a piece: from each of eight starting points spread evenly along its boundary,
+/// the shortest interior path to a boundary point at least a quarter of the boundary away; first
+/// with the boundary measured by its points (shortest first), then by its length in 3D (shortest
+/// first), which crosses the piece instead of cutting a corner off where the boundary's points
+/// are dense.
+std::vector<std::vector<int>> split_paths(const Piece& p) {
   if (p.boundary.empty()) return {};
   const auto& loop = p.boundary[0];
   const int n = static_cast<int>(loop.size());
   const std::vector<char> on_boundary = boundary_flags(p);
   std::vector<int> position(p.mesh.V.size(), -1);
-  for (int i = 0; i < n; ++i) position[loop[i].from] = i;
-  std::vector<int> best;
-  double best_len = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 8 && n >= 4; ++k) {
-    const int from = loop[k * n / 8].from;
-    auto far_enough = [&](int v) {
-      if (position[v] < 0) return false;
-      const int d = std::abs(position[v] - position[from]);
-      return std::min(d, n - d) >= n / 4;
-    };
-    std::vector<int> path = shortest_path_to(p, on_boundary, {from}, far_enough);
-    const double len = path_length(p, path);
-    if (path.size() >= 2 && len < best_len) best_len = len, best = std::move(path);
+  std::vector<double> by_length(n + 1, 0.0), by_points(n + 1, 0.0);  // along the loop to each point
+  for (int i = 0; i < n; ++i) {
+    position[loop[i].from] = i;
+    by_length[i + 1] = by_length[i] + distance(p.mesh.V[loop[i].from], p.mesh.V[loop[i].to]);
+    by_points[i + 1] = i + 1;
   }
-  return best;
+  std::vector<std::vector<int>> paths;
+  for (const std::vector<double>* at : {&by_points, &by_length}) {
+    const bool points = at == &by_points;
+    const double perimeter = (*at)[n];
+    // By points: the k·n/8-th point, and at least n/4 points away (whole numbers).
+    const double quarter = points ? static_cast<double>(n / 4) : perimeter / 4;
+    std::vector<std::pair<double, std::vector<int>>> found;
+    for (int k = 0, i = 0; k < 8 && n >= 4; ++k) {
+      if (points) i = k * n / 8;
+      else
+        while (i + 1 < n && (*at)[i] < k * perimeter / 8) ++i;
+      auto far_enough = [&, i](int v) {
+        if (position[v] < 0) return false;
+        const double d = std::abs((*at)[position[v]] - (*at)[i]);
+        return std::min(d, perimeter - d) >= quarter;
+      };
+      std::vector<int> path = shortest_path_to(p, on_boundary, {loop[i].from}, far_enough);
+      if (path.size() >= 2) found.emplace_back(path_length(p, path), std::move(path));
+    }
+    // Ties keep the order of the starting points.
+    std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& f : found)
+      if (std::find(paths.begin(), paths.end(), f.second) == paths.end()) paths.push_back(std::move(f.second));
+  }
+  return paths;
 }
+
+/// The area of a piece's triangles in 3D.
+double piece_area(const Piece& p) { return surface_area(p.mesh); }
 
 struct Work {
   Piece piece;
@@ -193,9 +218,20 @@ struct Result {
 /// Split cuts are numbered locally from this base, then renumbered.
 constexpr int kLocal = 1 << 28;
 
+/// The cuts one input piece may take: `limit` for what would not glue (flips, an outline that
+/// overlaps itself, boundary lengths not kept, larger than the page), and half of it besides
+/// for stretch alone, so that cuts against stretch never use up what gluing needs.
+struct SplitBudget {
+  int limit = 0;
+  int done = 0;     ///< all cuts made (they number the local cut ids)
+  int stretch = 0;  ///< of them, cuts made for stretch alone
+  bool room_to_glue() const { return done - stretch < limit; }
+  bool room_for_stretch() const { return stretch < limit / 2; }
+};
+
 /// The flat map of one piece into fp (uv, method, quality). Returns false when no method
 /// could map it (the reason is in the piece's notes).
-bool map_piece(Work& w, const FlattenOptions& opt, int splits_done, int budget, FlatPiece& fp) {
+bool map_piece(Work& w, const FlattenOptions& opt, const SplitBudget& budget, FlatPiece& fp) {
   try {
     std::optional<std::pair<std::vector<Vec2>, UnfoldQuality>> exact;  // BFF's map, when made
     if (opt.method == UnfoldMethod::best) {
@@ -210,9 +246,9 @@ bool map_piece(Work& w, const FlattenOptions& opt, int splits_done, int budget, 
         RotatedBox box;
         const bool too_large = std::isfinite(opt.max_width + opt.max_height) &&
                                !fitting_box(uv, opt.max_width, opt.max_height, box);
-        const bool too_stretched = q.mean_stretch > opt.max_mean_stretch && splits_done < budget / 2;
-        if (q.valid() && q.boundary_error <= opt.max_boundary_error && splits_done < budget &&
-            (too_large || too_stretched)) {
+        const bool too_stretched = q.mean_stretch > opt.max_mean_stretch && budget.room_for_stretch();
+        if (q.valid() && q.boundary_error <= opt.max_boundary_error &&
+            ((too_large && budget.room_to_glue()) || too_stretched)) {
           fp.uv = std::move(uv), fp.method = UnfoldMethod::bff, fp.quality = q;
           return true;
         }
@@ -245,37 +281,75 @@ bool map_is_good(const FlatPiece& fp, bool ok, const FlattenOptions& opt, bool& 
          fp.quality.mean_stretch <= opt.max_mean_stretch && fits;
 }
 
+/// The parts of a piece cut along `path`, or none when the cut would leave the piece whole
+/// and closed; `smallest` is set to the area of the smallest part when there are two or more
+/// (infinite for a dart that opens the piece).
+std::vector<Piece> parts_along(const Piece& piece, const std::vector<int>& path, int cut_id, bool dart,
+                               double& smallest) {
+  std::vector<Piece> parts = split_piece(piece, path, cut_id);
+  const bool opened = dart && parts.size() == 1 && parts[0].boundary.size() == 1;
+  if (parts.size() < 2 && !opened) return {};
+  smallest = std::numeric_limits<double>::infinity();
+  if (parts.size() >= 2)
+    for (const Piece& h : parts) smallest = std::min(smallest, piece_area(h));
+  return parts;
+}
+
 /// Cuts a piece whose map is not good by what failed: an outline that runs into itself is
 /// separated where it does; flips and boundary lengths that do not keep are the piece's
-/// curvature: a dart to where it stretches most; failing both, a cut across the piece. The
-/// parts go back onto `todo`. Returns false (with a note) when no cut could be made.
-bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, const FlattenOptions& opt, int& splits_done,
-                     std::vector<Work>& todo, Result& res) {
-  std::vector<int> path;
-  bool dart = false;
-  if (fp.quality.overlap) path = separating_path(w.piece, fp.uv);
+/// curvature: a dart to where it stretches most; failing both, a cut across the piece. A cut
+/// that would leave a part under min_piece_area gives way to the next candidate. The parts go
+/// back onto `todo`. Returns false (with a note) when no cut could be made.
+bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const FlattenOptions& opt,
+                     SplitBudget& budget, std::vector<Work>& todo, Result& res) {
+  // The candidates in order, each marked whether it is a dart.
+  std::vector<std::pair<std::vector<int>, bool>> candidates;
+  if (fp.quality.overlap)
+    for (auto& path : separating_paths(w.piece, fp.uv)) candidates.emplace_back(std::move(path), false);
   const bool curvature = !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error ||
                          fp.quality.mean_stretch > opt.max_mean_stretch;
-  if (path.empty() && !fp.quality.overlap && curvature) dart = !(path = dart_path(w.piece, fp.uv)).empty();
-  if (path.empty()) path = split_path(w.piece);
-  if (path.empty()) {
+  if (candidates.empty() && !fp.quality.overlap && curvature)
+    if (std::vector<int> path = dart_path(w.piece, fp.uv); !path.empty()) candidates.emplace_back(std::move(path), true);
+  for (auto& path : split_paths(w.piece)) candidates.emplace_back(std::move(path), false);
+  if (candidates.empty()) {
     int interior = 0;
     for (char c : boundary_flags(w.piece)) interior += !c;
     w.piece.notes.push_back("no split path across it (" + std::to_string(interior) + " interior vertices, boundary " +
                             std::to_string(w.piece.boundary.empty() ? 0 : w.piece.boundary[0].size()) + ")");
     return false;
   }
-  std::vector<Piece> parts = split_piece(w.piece, path, kLocal + splits_done);
-  const bool opened = dart && parts.size() == 1 && parts[0].boundary.size() == 1;
-  if (parts.size() < 2 && !opened) {
-    w.piece.notes.push_back("a split gave " + std::to_string(parts.size()) + " parts");
+  // The first candidate whose parts are all large enough; failing that, for what would not
+  // glue, the one whose smallest part is largest: a small piece can still be built, a piece
+  // that overlaps itself or flips cannot.
+  std::vector<Piece> parts, fallback;
+  bool dart = false, fallback_dart = false;
+  double fallback_smallest = -1;
+  for (const auto& [path, is_dart] : candidates) {
+    double smallest = 0;
+    std::vector<Piece> cut = parts_along(w.piece, path, kLocal + budget.done, is_dart, smallest);
+    if (cut.empty()) continue;
+    if (smallest >= opt.min_piece_area) {
+      parts = std::move(cut), dart = is_dart;
+      break;
+    }
+    if (smallest > fallback_smallest) fallback = std::move(cut), fallback_dart = is_dart, fallback_smallest = smallest;
+  }
+  if (parts.empty() && must && !fallback.empty()) {
+    parts = std::move(fallback), dart = fallback_dart;
+    w.piece.notes.push_back("every cut of the " + std::to_string(candidates.size()) +
+                            " tried leaves a part under the smallest piece area; the most even one is made");
+  }
+  if (parts.empty()) {
+    w.piece.notes.push_back("no cut of the " + std::to_string(candidates.size()) +
+                            " tried leaves every part at least the smallest piece area");
     return false;
   }
-  ++splits_done;
+  ++budget.done;
+  budget.stretch += !must;
   // "page": cut only because it was larger than the page.
   const bool only_size = fits == false && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error &&
                          fp.quality.mean_stretch <= opt.max_mean_stretch;
-  res.split_rules.push_back(opened ? "dart" : only_size ? "page" : "split");
+  res.split_rules.push_back(dart && parts.size() == 1 ? "dart" : only_size ? "page" : "split");
   for (Piece& h : parts) todo.push_back({std::move(h), w.original, w.splits + 1});
   return true;
 }
@@ -302,8 +376,8 @@ void note_remaining_problem(Work& w, FlatPiece& fp, bool ok, bool good, bool fit
 Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt) {
   Result res;
   std::vector<Work> todo{{piece, index, 0}};
-  int splits_done = 0;
-  const int budget = opt.max_splits + static_cast<int>(piece.mesh.F.size()) / std::max(1, opt.splits_per_triangles);
+  SplitBudget budget;
+  budget.limit = opt.max_splits + static_cast<int>(piece.mesh.F.size()) / std::max(1, opt.splits_per_triangles);
   while (!todo.empty()) {
     check_deadline("unfold");
     Work w = std::move(todo.back());
@@ -311,13 +385,12 @@ Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt
     FlatPiece fp;
     fp.original = w.original;
     fp.splits = w.splits;
-    const bool ok = map_piece(w, opt, splits_done, budget, fp);
+    const bool ok = map_piece(w, opt, budget, fp);
     bool fits = true;
     const bool good = map_is_good(fp, ok, opt, fits);
-    // Stretch alone may use half the budget: the rest is kept for what would not glue.
     const bool must = !ok || !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error || !fits;
-    if (ok && !good && splits_done < (must ? budget : budget / 2) &&
-        cut_for_problem(w, fp, fits, opt, splits_done, todo, res))
+    if (ok && !good && (must ? budget.room_to_glue() : budget.room_for_stretch()) &&
+        cut_for_problem(w, fp, fits, must, opt, budget, todo, res))
       continue;
     note_remaining_problem(w, fp, ok, good, fits, opt);
     res.pieces.push_back(std::move(w.piece));

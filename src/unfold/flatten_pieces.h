@@ -17,8 +17,9 @@ namespace qc {
 struct FlattenOptions {
   UnfoldMethod method = UnfoldMethod::best;
   UnfoldOptions unfold;
-  /// Cuts per input piece: max_splits plus one per splits_per_triangles of its triangles (a
-  /// big organic piece needs more); beyond that a failure is reported, not fixed.
+  /// Cuts per input piece for what would not glue: max_splits plus one per
+  /// splits_per_triangles of its triangles (a big organic piece needs more), and half as many
+  /// again for stretch alone; beyond that a failure is reported, not fixed.
   int max_splits = 24;
   int splits_per_triangles = 1000;
   /// A flattening whose relative boundary-length error exceeds this is split too (its edges
@@ -33,6 +34,10 @@ struct FlattenOptions {
   /// fits on a page at true size. Infinite: no limit.
   double max_width = std::numeric_limits<double>::infinity();
   double max_height = std::numeric_limits<double>::infinity();
+  /// No cut leaves a part under this area (normalised units²; at the print scale, the smallest
+  /// piece a person can hold and label): a cut that would is passed over for the next
+  /// candidate. 0: any part.
+  double min_piece_area = 0;
 };
 
 /// The flattening of one piece.
