@@ -342,6 +342,8 @@ struct DiscreteChart {
   void relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed, const std::vector<std::vector<int>>& nb) const;
   void lift_onto_quadric(std::vector<Vec3>& X, const std::vector<char>& fixed,
                          const std::vector<std::vector<int>>& nb) const;
+  void smooth_within_tolerance(std::vector<Vec3>& X, const std::vector<char>& fixed,
+                               const std::vector<std::vector<int>>& nb) const;
   bool faces_like_the_mesh(const std::vector<Vec3>& X, const cgal::DomainTriangulation& tri, const ChartLift& lift);
 };
 
@@ -593,6 +595,37 @@ void DiscreteChart::lift_onto_quadric(std::vector<Vec3>& X, const std::vector<ch
     if (!fixed[v]) X[v] = X[v] + move[v];
 }
 
+/// Smooths the lifted interior where it follows the mesh's own bumps: ten rounds of Taubin's
+/// λ|μ smoothing (λ = 0.5, μ = −0.53: it takes out the ripples of a scan at the scale of its
+/// edges without shrinking the shape), each vertex held within surface_tolerance of where the
+/// lift put it. Paper does not follow ripples finer than the pieces' triangles; left in, they
+/// are area the flattening has to stretch away, and folds. The boundary (the seam points and cut
+/// vertices) stays; where the piece lies on its quadric the smoothing moves it by about the
+/// curvature times the squared edge length, far inside the tolerance.
+void DiscreteChart::smooth_within_tolerance(std::vector<Vec3>& X, const std::vector<char>& fixed,
+                                            const std::vector<std::vector<int>>& nb) const {
+  const std::size_t nv = X.size();
+  const std::vector<Vec3> start = X;
+  const double reach = opt.surface_tolerance;
+  if (!(reach > 0)) return;
+  for (int round = 0; round < 20; ++round) {
+    const double factor = round % 2 == 0 ? 0.5 : -0.53;
+    std::vector<Vec3> next = X;
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (fixed[v] || nb[v].empty()) continue;
+      Vec3 m{0, 0, 0};
+      for (int w : nb[v]) m = m + X[w];
+      m = (1.0 / static_cast<double>(nb[v].size())) * m;
+      Vec3 p = X[v] + factor * (m - X[v]);
+      const Vec3 away = p - start[v];
+      const double d = norm(away);
+      if (d > reach) p = start[v] + (reach / d) * away;
+      next[v] = p;
+    }
+    X = std::move(next);
+  }
+}
+
 /// The lifted triangles must lie like the region's mesh: no more than 5 % of them (slivers
 /// aside) facing against the mesh face under their centre, and no more than four times the
 /// triangles 10·A/h² estimates (a chart that squeezes part of the region refines without end
@@ -697,6 +730,7 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   const std::vector<std::vector<int>> nb = vertex_neighbours(tri.triangles, X.size());
   relax_interior(X, fixed, nb);
   lift_onto_quadric(X, fixed, nb);
+  smooth_within_tolerance(X, fixed, nb);
   if (!faces_like_the_mesh(X, tri, lift)) return out;
   std::map<EdgeKey, PieceEdge> label;
   for (std::size_t i = 0; i < n; ++i) label[{tri.input_vertex[i], tri.input_vertex[(i + 1) % n]}] = labels[i];
