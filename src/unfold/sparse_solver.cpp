@@ -1,6 +1,7 @@
 #include "unfold/sparse_solver.h"
 
 #include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <string>
 
@@ -128,6 +129,23 @@ const char* SpdSolver::backend() {
 #else
   return "SimplicialLDLT";
 #endif
+}
+
+void solve_sparse_lu(int n, const Triplets& entries, std::vector<double>& rhs, int columns) {
+  std::vector<Eigen::Triplet<double, int>> t;
+  t.reserve(entries.values.size());
+  for (std::size_t k = 0; k < entries.values.size(); ++k) t.emplace_back(entries.rows[k], entries.cols[k], entries.values[k]);
+  SparseMatrix a(n, n);
+  a.setFromTriplets(t.begin(), t.end());
+  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu;
+  lu.compute(a);
+  if (lu.info() != Eigen::Success) throw SolverError("sparse solver: the matrix is singular (size " + std::to_string(n) + ")");
+  for (int c = 0; c < columns; ++c) {
+    Eigen::Map<Eigen::VectorXd> b(rhs.data() + static_cast<std::ptrdiff_t>(c) * n, n);
+    const Eigen::VectorXd x = lu.solve(b);
+    if (lu.info() != Eigen::Success) throw SolverError("sparse solver: solve failed");
+    b = x;
+  }
 }
 
 }  // namespace qc::unfold_detail

@@ -57,4 +57,10 @@ struct Triplets {
   }
 };
 
+/// Solves the square system A X = B once for a matrix that need not be symmetric (Eigen's
+/// SparseLU with a COLAMD ordering). `entries` holds every entry (repeated positions summed);
+/// `rhs` holds `columns` right-hand sides of n values each and is overwritten with X.
+/// Throws SolverError if A is singular.
+void solve_sparse_lu(int n, const Triplets& entries, std::vector<double>& rhs, int columns = 1);
+
 }  // namespace qc::unfold_detail

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <map>
 #include <set>
 #include <utility>
 
@@ -35,36 +36,38 @@ std::vector<Vec2> tutte_embedding(const Mesh& mesh) {
     uv[piece.boundary[i]] = {radius * std::cos(a), radius * std::sin(a)};
   }
 
-  // Interior: each vertex at the mean of its neighbours.
-  std::set<std::pair<int, int>> edges;
-  for (const Tri& t : mesh.F)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      edges.insert({std::min(a, b), std::max(a, b)});
-    }
+  // Interior: each vertex at the weighted mean of its neighbours, with Floater's mean value
+  // weights w_ij = (tan(α/2) + tan(β/2)) / |x_i − x_j| (α, β the angles at i beside edge ij):
+  // positive whatever the triangles, and far nearer to the surface's own shape than uniform
+  // weights, which squeeze whatever lies far from the boundary.
   std::vector<int> index(nv, -1);
   int n = 0;
   for (int v = 0; v < nv; ++v)
     if (piece.boundary_index[v] < 0) index[v] = n++;
   if (n == 0) return uv;
-  Triplets t;
-  std::vector<double> degree(n, 0.0), rhs(2 * static_cast<std::size_t>(n), 0.0);
-  for (const auto& [a, b] : edges) {
-    const int ia = index[a], ib = index[b];
-    if (ia >= 0) degree[ia] += 1;
-    if (ib >= 0) degree[ib] += 1;
-    if (ia >= 0 && ib >= 0) {
-      t.add(std::max(ia, ib), std::min(ia, ib), -1.0);
-    } else if (ia >= 0) {
-      rhs[ia] += uv[b][0], rhs[n + ia] += uv[b][1];
-    } else if (ib >= 0) {
-      rhs[ib] += uv[a][0], rhs[n + ib] += uv[a][1];
+  std::map<std::pair<int, int>, double> weight;  // (i, j): w_ij, i interior
+  for (const Tri& f : mesh.F)
+    for (int k = 0; k < 3; ++k) {
+      const int i = f[k];
+      if (index[i] < 0) continue;
+      const Vec3 u = mesh.V[f[(k + 1) % 3]] - mesh.V[i], w = mesh.V[f[(k + 2) % 3]] - mesh.V[i];
+      const double half = 0.5 * std::atan2(norm(cross(u, w)), dot(u, w));
+      const double t = std::tan(half);
+      weight[{i, f[(k + 1) % 3]}] += t / std::max(norm(u), 1e-300);
+      weight[{i, f[(k + 2) % 3]}] += t / std::max(norm(w), 1e-300);
     }
+  Triplets t;
+  std::vector<double> diagonal(n, 0.0), rhs(2 * static_cast<std::size_t>(n), 0.0);
+  for (const auto& [ij, w0] : weight) {
+    const auto [i, j] = ij;
+    // A corner without angle gives no weight; keep every weight positive and finite.
+    const double w = std::isfinite(w0) ? std::max(w0, 1e-12) : 1e12;
+    diagonal[index[i]] += w;
+    if (index[j] >= 0) t.add(index[i], index[j], -w);
+    else rhs[index[i]] += w * uv[j][0], rhs[n + index[i]] += w * uv[j][1];
   }
-  for (int i = 0; i < n; ++i) t.add(i, i, degree[i]);
-  SpdSolver solver;
-  solver.compute(n, t.rows, t.cols, t.values);
-  solver.solve(rhs, 2);
+  for (int i = 0; i < n; ++i) t.add(i, i, diagonal[i]);
+  solve_sparse_lu(n, t, rhs, 2);
   for (int v = 0; v < nv; ++v)
     if (index[v] >= 0) uv[v] = {rhs[index[v]], rhs[n + index[v]]};
   for (const Vec2& p : uv)
