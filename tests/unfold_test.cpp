@@ -639,6 +639,25 @@ TEST(UnfoldPieces, NoCutLeavesAPartSmallerThanTheSmallestPieceArea) {
   EXPECT_NEAR(sum, whole, 1e-9 * whole);
 }
 
+TEST(UnfoldPieces, ASaddleIsCutThroughItsMiddleNotDarted) {
+  // z = 0.8 (x² − y²): negative curvature everywhere, so its boundary-fixed map must grow inside
+  // (u > 0) and a dart would only overlap; the cut that opens it crosses the piece.
+  PieceSet ps;
+  ps.pieces.push_back(border_piece(disk_surface(14, [](double rho, double phi) {
+    const double x = rho * std::cos(phi), y = rho * std::sin(phi);
+    return Vec3{x, y, 0.8 * (x * x - y * y)};
+  })));
+  const std::vector<double> u = bff_scale_factors(ps.pieces[0].mesh);
+  EXPECT_GT(*std::max_element(u.begin(), u.end()), 0.0);
+  const FlatSet flat = flatten_pieces(ps);
+  ASSERT_GE(flat.pieces.cuts.size(), 1u);
+  for (const CutLine& c : flat.pieces.cuts) EXPECT_NE(c.rule, "dart");
+  for (const FlatPiece& f : flat.flat) {
+    EXPECT_TRUE(f.quality.valid());
+    EXPECT_LE(f.quality.boundary_error, 1e-3);
+  }
+}
+
 TEST(UnfoldPieces, PieceLargerThanThePageIsSplitUntilEveryPartFits) {
   // The flat 2 × 1 rectangle, with a page box of 0.9 × 0.8: at least three parts.
   PieceSet ps;

@@ -24,9 +24,10 @@ namespace {
 
 /// Dijkstra on 3D edge lengths from `sources` to the nearest vertex with `is_target`, along
 /// edges that are not on the boundary and through interior vertices only (a source may be on
-/// the boundary); the path runs source … target, empty if no target is reachable.
+/// the boundary), never through a `blocked` vertex; the path runs source … target, empty if no
+/// target is reachable.
 std::vector<int> shortest_path_to(const Piece& p, const std::vector<char>& on_boundary, const std::vector<int>& sources,
-                                  const std::function<bool(int)>& is_target) {
+                                  const std::function<bool(int)>& is_target, const std::vector<char>* blocked = nullptr) {
   const int nv = static_cast<int>(p.mesh.V.size());
   std::set<std::pair<int, int>> boundary_edges;
   for (const auto& loop : p.boundary)
@@ -54,6 +55,7 @@ std::vector<int> shortest_path_to(const Piece& p, const std::vector<char>& on_bo
     }
     if (!source[a] && on_boundary[a]) continue;  // the path stays inside
     for (int b : nb[a]) {
+      if (blocked && (*blocked)[b]) continue;
       const double nd = d + distance(p.mesh.V[a], p.mesh.V[b]);
       if (nd < dist[b]) dist[b] = nd, prev[b] = a, queue.push({nd, b});
     }
@@ -117,11 +119,16 @@ std::vector<std::vector<int>> separating_paths(const Piece& p, const std::vector
   return paths;
 }
 
-/// A dart: the shortest path from the boundary to the interior vertex where the piece's
-/// flattening stretches most (largest |u| of the boundary-fixed conformal map; among the
-/// vertices of flipped triangles when there are any). Cutting it lets the piece open there and
-/// stay one piece. Empty if the piece has no interior vertex.
-std::vector<int> dart_path(const Piece& p, const std::vector<Vec2>& uv) {
+/// A cut where the piece's curvature is, from the log scale factors u of its boundary-fixed
+/// conformal map (bff_scale_factors; among the vertices of flipped triangles when there are
+/// any). Where the paper must shrink most (the least u < 0: positive curvature, a cone) a dart,
+/// the shortest path from the boundary to that vertex, lets the piece open there and stay one
+/// piece. Where it must grow most (the largest u > 0: negative curvature, a saddle) a dart
+/// would only make its two sides overlap, so the cut runs through that vertex from the
+/// boundary to the boundary (the two shortest paths from it that share nothing else, ending at
+/// least a quarter of the boundary's length apart), and each part takes half its excess angle.
+/// The larger |u| decides. Empty if the piece has no interior vertex; `dart` tells which.
+std::vector<int> curvature_path(const Piece& p, const std::vector<Vec2>& uv, bool& dart) {
   const std::vector<char> on_boundary = boundary_flags(p);
   std::vector<double> u;
   try {
@@ -143,8 +150,31 @@ std::vector<int> dart_path(const Piece& p, const std::vector<Vec2>& uv) {
     if (worst < 0 || std::abs(u[v]) > std::abs(u[worst])) worst = v;
   }
   if (worst < 0) return {};
-  std::vector<int> path = shortest_path_to(p, on_boundary, {worst}, [&](int v) { return on_boundary[v] != 0; });
-  std::reverse(path.begin(), path.end());
+  auto reaches_boundary = [&](int v) { return on_boundary[v] != 0; };
+  std::vector<int> first = shortest_path_to(p, on_boundary, {worst}, reaches_boundary);
+  dart = u[worst] <= 0;
+  if (dart || first.empty()) {
+    std::reverse(first.begin(), first.end());
+    return first;
+  }
+  // Through the saddle: a second path from it, apart from the first, to a far boundary point.
+  const auto& loop = p.boundary[0];
+  const int n = static_cast<int>(loop.size());
+  std::vector<double> at(p.mesh.V.size(), -1.0);
+  double perimeter = 0;
+  for (int i = 0; i < n; ++i) at[loop[i].from] = perimeter, perimeter += distance(p.mesh.V[loop[i].from], p.mesh.V[loop[i].to]);
+  const double end_at = at[first.back()];
+  std::vector<char> blocked(p.mesh.V.size(), 0);
+  for (std::size_t k = 1; k < first.size(); ++k) blocked[first[k]] = 1;
+  auto far_end = [&](int v) {
+    if (at[v] < 0 || end_at < 0) return false;
+    const double d = std::abs(at[v] - end_at);
+    return std::min(d, perimeter - d) >= perimeter / 4;
+  };
+  const std::vector<int> second = shortest_path_to(p, on_boundary, {worst}, far_end, &blocked);
+  if (second.empty()) return {};
+  std::vector<int> path(second.rbegin(), second.rend());  // far end … worst
+  path.insert(path.end(), first.begin() + 1, first.end());  // … first's boundary end
   return path;
 }
 
@@ -308,8 +338,11 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
     for (auto& path : separating_paths(w.piece, fp.uv)) candidates.emplace_back(std::move(path), false);
   const bool curvature = !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error ||
                          fp.quality.mean_stretch > opt.max_mean_stretch;
-  if (candidates.empty() && !fp.quality.overlap && curvature)
-    if (std::vector<int> path = dart_path(w.piece, fp.uv); !path.empty()) candidates.emplace_back(std::move(path), true);
+  if ((candidates.empty() || fp.quality.overlap) && curvature) {
+    bool is_dart = false;
+    if (std::vector<int> path = curvature_path(w.piece, fp.uv, is_dart); !path.empty() && !(is_dart && fp.quality.overlap))
+      candidates.emplace_back(std::move(path), is_dart);
+  }
   for (auto& path : split_paths(w.piece)) candidates.emplace_back(std::move(path), false);
   if (candidates.empty()) {
     int interior = 0;

@@ -59,18 +59,26 @@ struct FlatSet {
 };
 
 /// Flattens every piece with the chosen method and cuts the ones that fail, up to the cut budget
-/// of each input piece (max_splits, splits_per_triangles), flattening the parts again:
+/// of each input piece (max_splits, splits_per_triangles; half as many again for stretch
+/// alone), flattening the parts again:
 /// - an outline that overlaps itself is split where it does: along the shortest path from the
 ///   outline between two crossing edges to the other side of the piece (rule "split");
 /// - flipped triangles, a boundary-length error above max_boundary_error or a mean stretch
-///   above max_mean_stretch get a dart (rule "dart"): the shortest path from the boundary to
-///   the interior vertex of largest |u| in bff_scale_factors (among the vertices of flipped
-///   triangles if any), so the piece opens where its curvature is and stays one piece;
-/// - a piece too large for the page (max_width, max_height), and one where neither path above
-///   exists, is split along the shortest path between two boundary points at least a quarter
-///   of its boundary apart (rule "page" when size was the only reason, else "split").
-/// Both sides of every new cut are tagged. Pieces are independent, so they run in parallel;
-/// results do not depend on the thread count.
+///   above max_mean_stretch are cut where the curvature is, from the interior vertex of
+///   largest |u| in bff_scale_factors (among the vertices of flipped triangles if any): where
+///   u < 0 (the paper must shrink: a cone) a dart (rule "dart"), the shortest path from the
+///   boundary to it, so the piece opens there and stays one piece; where u > 0 (a saddle,
+///   whose dart would only overlap) a cut through it from boundary to boundary ("split"); an
+///   overlapping outline tries that cut too, after the separating ones;
+/// - a piece too large for the page (max_width, max_height), and one where no path above
+///   will do, is split along the shortest path between two boundary points at least a quarter
+///   of its boundary apart (by points, then by length; rule "page" when size was the only
+///   reason, else "split").
+/// A cut that would leave a part under min_piece_area gives way to the next one; when every
+/// cut would, a flip, an overlap, a boundary that does not keep its lengths or a piece too
+/// large for the page still takes the most even cut (a small piece can be built, those
+/// cannot), stretch alone none. Both sides of every new cut are tagged. Pieces are
+/// independent, so they run in parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
 
 }  // namespace qc
