@@ -11,6 +11,7 @@
 #include "cgal/triangulate_domain.h"
 #include "core/errors.h"
 #include "cut/piece_split.h"
+#include "cut/remove_folds.h"
 #include "cut/split_mesh.h"
 #include "mesh/mesh_facts.h"
 #include "mesh/triangle_grid.h"
@@ -322,7 +323,7 @@ bool chart_is_one_to_one(const Mesh& m, const std::vector<Vec2>& uv) {
 struct DiscreteChart {
   const Mesh& mesh;
   const CanonicalQuadric& q;
-  const CutOptions& opt;
+  CutOptions opt;  ///< a copy: its edge length is refined where the lift folds
   int r;
   std::vector<BoundaryPoint> points;           ///< all loops' points, flat
   std::vector<int> successor;                  ///< per point: the next point of its loop
@@ -344,7 +345,8 @@ struct DiscreteChart {
                          const std::vector<std::vector<int>>& nb) const;
   void smooth_within_tolerance(std::vector<Vec3>& X, const std::vector<char>& fixed,
                                const std::vector<std::vector<int>>& nb) const;
-  bool faces_like_the_mesh(const std::vector<Vec3>& X, const cgal::DomainTriangulation& tri, const ChartLift& lift);
+  bool faces_like_the_mesh(const std::vector<Vec3>& X, const std::vector<Vec2>& chart_points,
+                           const std::vector<Tri>& triangles, const ChartLift& lift);
 };
 
 /// Flattens the loops, finds each point's region-mesh edge, and which point each boundary vertex
@@ -630,18 +632,18 @@ void DiscreteChart::smooth_within_tolerance(std::vector<Vec3>& X, const std::vec
 /// aside) facing against the mesh face under their centre, and no more than four times the
 /// triangles 10·A/h² estimates (a chart that squeezes part of the region refines without end
 /// there). Sets `failure` when not.
-bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X, const cgal::DomainTriangulation& tri,
-                                        const ChartLift& lift) {
+bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X, const std::vector<Vec2>& chart_points,
+                                        const std::vector<Tri>& triangles, const ChartLift& lift) {
   const double expected = 10 * area / (opt.edge_length * opt.edge_length);
-  if (static_cast<double>(tri.triangles.size()) > 4 * expected + 2000) {
-    failure = "its chart squeezes part of it (" + std::to_string(tri.triangles.size()) + " triangles)";
+  if (static_cast<double>(triangles.size()) > 4 * expected + 2000) {
+    failure = "its chart squeezes part of it (" + std::to_string(triangles.size()) + " triangles)";
     return false;
   }
   int against = 0, counted = 0;
-  for (const Tri& t : tri.triangles) {
+  for (const Tri& t : triangles) {
     if (is_sliver_triangle(X[t[0]], X[t[1]], X[t[2]])) continue;
-    const Vec2 c{(tri.points[t[0]][0] + tri.points[t[1]][0] + tri.points[t[2]][0]) / 3,
-                 (tri.points[t[0]][1] + tri.points[t[1]][1] + tri.points[t[2]][1]) / 3};
+    const Vec2 c{(chart_points[t[0]][0] + chart_points[t[1]][0] + chart_points[t[2]][0]) / 3,
+                 (chart_points[t[0]][1] + chart_points[t[1]][1] + chart_points[t[2]][1]) / 3};
     int f = -1;
     lift(c, &f);
     if (f < 0) continue;
@@ -731,7 +733,18 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   relax_interior(X, fixed, nb);
   lift_onto_quadric(X, fixed, nb);
   smooth_within_tolerance(X, fixed, nb);
-  if (!faces_like_the_mesh(X, tri, lift)) return out;
+  // Folds the lift left are undone before they are counted (the boundary stays).
+  std::vector<Tri> triangles = tri.triangles;
+  {
+    Piece probe;
+    probe.mesh.V = std::move(X);
+    probe.mesh.F = std::move(triangles);
+    probe.boundary = labelled_boundary(probe.mesh.F, [](int, int) { return PieceEdge{}; });
+    remove_folds(probe);
+    X = std::move(probe.mesh.V);
+    triangles = std::move(probe.mesh.F);
+  }
+  if (!faces_like_the_mesh(X, tri.points, triangles, lift)) return out;
   std::map<EdgeKey, PieceEdge> label;
   for (std::size_t i = 0; i < n; ++i) label[{tri.input_vertex[i], tri.input_vertex[(i + 1) % n]}] = labels[i];
 
@@ -740,7 +753,7 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   piece.surface = q;
   // Keep only the vertices the triangles use.
   std::vector<int> local(nv, -1);
-  for (const Tri& t : tri.triangles) {
+  for (const Tri& t : triangles) {
     Tri u;
     for (int k = 0; k < 3; ++k) {
       if (local[t[k]] < 0) {
@@ -882,7 +895,17 @@ PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentatio
       failed_map(attempt);
       continue;
     }
+    // Where the lifted triangles fold, the region's shape is finer than the pieces' triangles
+    // (a claw, a narrow ridge): finer triangles, down to half the region mesh's own edges.
+    const double finest = 0.5 * mean_edge_length(dc.region.mesh);
     PieceSet ps = dc.triangulate(poly, lift);
+    for (int finer = 0; ps.pieces.empty() && finer < 2 && dc.failure.find("fold") != std::string::npos &&
+                        dc.opt.edge_length / 2 >= finest;
+         ++finer) {
+      dc.opt.edge_length /= 2;
+      ps = dc.triangulate(poly, lift);
+    }
+    dc.opt.edge_length = options.edge_length;
     if (!ps.pieces.empty()) {
       ps.notes.push_back("region " + std::to_string(r) + ": cut in a discrete chart of its own mesh faces (" +
                          kMaps[attempt] + "), lifted onto its surface where it fits the mesh");
