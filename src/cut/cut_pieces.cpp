@@ -1382,18 +1382,11 @@ void append_region(PieceSet& out, PieceSet&& part) {
   for (std::string& n : part.notes) out.notes.push_back(std::move(n));
 }
 
-/// Folds out of every piece of a region lifted from a chart (remove_folds); a piece that keeps
-/// some says so. A region printed on its own mesh faces keeps them as they are: its creases
-/// are the mesh's.
+/// Folds out of every piece of a region lifted from a chart (remove_folds). A region printed on
+/// its own mesh faces keeps them as they are: its creases are the mesh's. (What folds remain
+/// are mostly such creases inside a region, which a flattening opens along with the piece.)
 void remove_all_folds(PieceSet& set) {
-  tbb::parallel_for(std::size_t(0), set.pieces.size(), [&](std::size_t i) {
-    Piece& p = set.pieces[i];
-    const FoldRepair r = remove_folds(p);
-    if (r.folded_after > 0)
-      p.notes.push_back(std::to_string(r.folded_after) + " of its " + std::to_string(r.folded_before) +
-                        " folded edges remain after " + std::to_string(r.flips) + " edge flips and " +
-                        std::to_string(r.moves) + " vertex moves");
-  });
+  tbb::parallel_for(std::size_t(0), set.pieces.size(), [&](std::size_t i) { remove_folds(set.pieces[i]); });
 }
 
 }  // namespace

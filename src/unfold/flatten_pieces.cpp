@@ -189,7 +189,7 @@ double path_length(const Piece& p, const std::vector<int>& path) {
 /// the shortest interior path to a boundary point at least a quarter of the boundary away; first
 /// with the boundary measured by its points (shortest first), then by its length in 3D (shortest
 /// first), which crosses the piece instead of cutting a corner off where the boundary's points
-/// are dense.
+/// are dense, then to a point 40–60 % of the boundary's length away, which halves it.
 std::vector<std::vector<int>> split_paths(const Piece& p) {
   if (p.boundary.empty()) return {};
   const auto& loop = p.boundary[0];
@@ -203,11 +203,13 @@ std::vector<std::vector<int>> split_paths(const Piece& p) {
     by_points[i + 1] = i + 1;
   }
   std::vector<std::vector<int>> paths;
-  for (const std::vector<double>* at : {&by_points, &by_length}) {
-    const bool points = at == &by_points;
+  for (const int family : {0, 1, 2}) {
+    const std::vector<double>* at = family == 0 ? &by_points : &by_length;
+    const bool points = family == 0;
     const double perimeter = (*at)[n];
-    // By points: the k·n/8-th point, and at least n/4 points away (whole numbers).
-    const double quarter = points ? static_cast<double>(n / 4) : perimeter / 4;
+    // By points: the k·n/8-th point, and at least n/4 points away (whole numbers). The third
+    // family aims across: 40–60 % of the boundary's length away, so the piece is halved.
+    const double quarter = points ? static_cast<double>(n / 4) : family == 1 ? perimeter / 4 : 0.4 * perimeter;
     std::vector<std::pair<double, std::vector<int>>> found;
     for (int k = 0, i = 0; k < 8 && n >= 4; ++k) {
       if (points) i = k * n / 8;
@@ -367,10 +369,14 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
     }
     if (smallest > fallback_smallest) fallback = std::move(cut), fallback_dart = is_dart, fallback_smallest = smallest;
   }
-  if (parts.empty() && must && !fallback.empty()) {
+  // A map that flips nothing and lays nothing over itself, whose every boundary edge keeps its
+  // length to within the glue's tolerance, that fits the page: kept rather than cut small.
+  const bool tolerable = fp.quality.valid() && fp.quality.max_boundary_error <= opt.tolerable_boundary_error && fits;
+  if (parts.empty() && must && !fallback.empty() && !tolerable) {
     parts = std::move(fallback), dart = fallback_dart;
-    w.piece.notes.push_back("every cut of the " + std::to_string(candidates.size()) +
-                            " tried leaves a part under the smallest piece area; the most even one is made");
+    for (Piece& h : parts)
+      h.notes.push_back("cut from a piece where every cut of the " + std::to_string(candidates.size()) +
+                        " tried left a part under the smallest piece area (the most even one was made)");
   }
   if (parts.empty()) {
     w.piece.notes.push_back("no cut of the " + std::to_string(candidates.size()) +

@@ -38,6 +38,10 @@ struct FlattenOptions {
   /// piece a person can hold and label): a cut that would is passed over for the next
   /// candidate. 0: any part.
   double min_piece_area = 0;
+  /// A map with no flip and no overlap that fits the page and keeps the length of every
+  /// boundary edge to this (relative) is kept as it is when every cut would leave a part under
+  /// min_piece_area: its glued edges still agree within evaluate's strict tolerance (0.5 %).
+  double tolerable_boundary_error = 4e-3;
 };
 
 /// The flattening of one piece.
@@ -75,9 +79,9 @@ struct FlatSet {
 ///   of its boundary apart (by points, then by length; rule "page" when size was the only
 ///   reason, else "split").
 /// A cut that would leave a part under min_piece_area gives way to the next one; when every
-/// cut would, a flip, an overlap, a boundary that does not keep its lengths or a piece too
-/// large for the page still takes the most even cut (a small piece can be built, those
-/// cannot), stretch alone none. Both sides of every new cut are tagged. Pieces are
+/// cut would, a flip, an overlap, a boundary that does not keep its lengths (beyond
+/// tolerable_boundary_error) or a piece too large for the page still takes the most even cut
+/// (a small piece can be built, those cannot), stretch alone none. Both sides of every new cut are tagged. Pieces are
 /// independent, so they run in parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
 
