@@ -355,6 +355,12 @@ TEST(Hostile, D10_D11_ASingleTriangleKeepsItsCornersAndItsBorderIsNoOpenEdge) {
     EXPECT_GT(j.at("border_edges").get<int>(), 100) << mesh;
     // Corners kept: the pieces cover the input exactly (they were 0.5 mm short before).
     EXPECT_LT(j.at("hausdorff_relative").get<double>(), 1e-9) << mesh;
+    // Both sides, and where each is attained (a point of the input's plane z = 0).
+    for (const char* side : {"hausdorff_from_kit", "hausdorff_from_input"}) {
+      EXPECT_LE(j.at(side).at("relative").get<double>(), j.at("hausdorff_relative").get<double>()) << side;
+      ASSERT_EQ(j.at(side).at("at").size(), 3u) << side;
+      EXPECT_NEAR(j.at(side).at("at")[2].get<double>(), 0.0, 1e-9) << side;
+    }
   }
 }
 

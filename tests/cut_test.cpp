@@ -441,6 +441,16 @@ TEST(MeshDistance, SampledHausdorffOfTwoParallelSquares) {
   EXPECT_NEAR(sampled_hausdorff(a, c, 0.05, 1.0), std::sqrt(2 * 0.25 * 0.25), 1e-12);
   EXPECT_NEAR(sampled_hausdorff(c, a, 0.05, 1.0), 0.0, 1e-12);
   EXPECT_NEAR(sampled_hausdorff(a, b, 0.1, 0.1), 0.1, 1e-12);  // capped at the search radius
+  // Where: the big square's first corner in vertex order, (0, 0, 0) (all four are as far).
+  const FarthestSample at = sampled_farthest(a, c, 0.05, 1.0);
+  EXPECT_NEAR(at.distance, std::sqrt(2 * 0.25 * 0.25), 1e-12);
+  EXPECT_EQ(at.point, (Vec3{0, 0, 0}));
+  // One corner pulled up: the farthest sample is that corner.
+  Mesh d = a;
+  d.V[2][2] = 0.5;
+  const FarthestSample up = sampled_farthest(d, a, 0.05, 1.0);
+  EXPECT_NEAR(up.distance, 0.5, 1e-12);
+  EXPECT_EQ(up.point, d.V[2]);
 }
 
 }  // namespace

@@ -123,25 +123,25 @@ class FoldMesh {
   /// Flips the edge from corner k of face f when the two angles facing it sum to more than π
   /// (a Delaunay flip) and the four points lie nearly in one plane, so that the surface keeps its
   /// shape and the thin triangles a chart's lift leaves at a seam become two fuller ones.
-  bool try_delaunay_flip(int f, int k) {
+  /// Returns the face across the flipped edge, or -1 when it is not flipped.
+  int try_delaunay_flip(int f, int k) {
     const Tri t1 = p_.mesh.F[f];
     const int a = t1[k], b = t1[(k + 1) % 3];
     const int g = across(f, a, b);
-    if (g < 0 || !interior_edge(f, a, b)) return false;
+    if (g < 0 || !interior_edge(f, a, b)) return -1;
     const Tri& t2 = p_.mesh.F[g];
     int kd = -1;
     for (int j = 0; j < 3; ++j)
       if (t2[j] != a && t2[j] != b) kd = j;
-    if (kd < 0 || angle(f, (k + 2) % 3) + angle(g, kd) <= std::numbers::pi + 1e-9) return false;
+    if (kd < 0 || angle(f, (k + 2) % 3) + angle(g, kd) <= std::numbers::pi + 1e-9) return -1;
     const auto& V = p_.mesh.V;
     const int c = t1[(k + 2) % 3], d = t2[kd];
     // Nearly planar: the two diagonals pass within 2 % of their length of each other.
     const double gap = segment_gap(V[a], V[b], V[c], V[d]);
-    if (!(gap <= 0.02 * std::max(distance(V[a], V[b]), distance(V[c], V[d])))) return false;
+    if (!(gap <= 0.02 * std::max(distance(V[a], V[b]), distance(V[c], V[d])))) return -1;
     const std::array<int, 2> pair{f, g};
     const double before = agreement(pair);
-    if (!try_flip(f, k, std::min(before, 0.5) - 1e-12)) return false;
-    return true;
+    return try_flip(f, k, std::min(before, 0.5) - 1e-12) ? g : -1;
   }
 
   /// Moves interior vertex v to the centroid of its neighbours when that raises the agreement
@@ -170,16 +170,26 @@ class FoldMesh {
     return false;
   }
 
-  /// Delaunay flips (try_delaunay_flip) over every interior edge until none is left, at most
-  /// `rounds` rounds; returns how many.
-  int delaunay_flips(int rounds) {
+  /// Delaunay flips (try_delaunay_flip) until no edge is left to flip: every face once, then the
+  /// two faces of each flip again, at most `max_flips` in all; returns how many.
+  int delaunay_flips(int max_flips) {
+    const int nf = static_cast<int>(p_.mesh.F.size());
+    std::vector<int> stack(nf);
+    for (int f = 0; f < nf; ++f) stack[f] = nf - 1 - f;  // face 0 first
+    std::vector<char> queued(nf, 1);
     int flips = 0;
-    for (int round = 0; round < rounds; ++round) {
-      int now = 0;
-      for (int f = 0; f < static_cast<int>(p_.mesh.F.size()); ++f)
-        for (int k = 0; k < 3; ++k) now += try_delaunay_flip(f, k);
-      flips += now;
-      if (now == 0) break;
+    while (!stack.empty() && flips < max_flips) {
+      const int f = stack.back();
+      stack.pop_back();
+      queued[f] = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int g = try_delaunay_flip(f, k);
+        if (g < 0) continue;
+        ++flips;
+        for (int h : {g, f})
+          if (!queued[h]) queued[h] = 1, stack.push_back(h);
+        break;
+      }
     }
     return flips;
   }
@@ -243,7 +253,7 @@ FoldRepair remove_folds(Piece& piece, int max_passes) {
   FoldMesh m(piece);
   std::vector<std::pair<int, int>> folded = m.folded_edges();
   r.folded_before = static_cast<int>(folded.size());
-  r.delaunay_flips = m.delaunay_flips(max_passes);
+  r.delaunay_flips = m.delaunay_flips(4 * static_cast<int>(piece.mesh.F.size()) + 16);
   folded = m.folded_edges();
   for (int pass = 0; pass < max_passes && !folded.empty(); ++pass) {
     bool changed = false;

@@ -18,17 +18,19 @@ struct FoldRepair {
   int moves = 0;          ///< interior vertices moved
 };
 
-/// Removes folds from `piece.mesh` where it can without touching the piece's boundary. First
-/// every interior edge whose facing angles sum to more than π is flipped where its four points
-/// lie nearly in one plane (the diagonals within 2 % of their length), as long as the two new
-/// triangles agree with their neighbours at least as well as before or with normals within
-/// 60° (a Delaunay flip: the thin triangles a lift leaves at a seam become fuller ones, and
-/// the flattening's cotangent weights turn positive). Then an interior edge between folded triangles is flipped when that makes the two triangles and
-/// their neighbours agree better (the least dot product of neighbouring normals grows); where
-/// flips are not enough, an interior vertex of a folded triangle moves to the centroid of its
+/// Removes folds from `piece.mesh` where it can without touching the piece's boundary.
+/// First every interior edge whose facing angles sum to more than π is flipped where its four
+/// points lie nearly in one plane (the diagonals within 2 % of their length), as long as the two
+/// new triangles agree with their neighbours at least as well as before or with normals within
+/// 60° (a Delaunay flip: the thin triangles a lift leaves at a seam become fuller ones, and the
+/// flattening's cotangent weights turn positive); each face is looked at once and the two faces
+/// of every flip again, at most 4·F + 16 flips. Then, for at most `max_passes` rounds, an
+/// interior edge between folded triangles is flipped when that makes the two triangles and their
+/// neighbours agree better (the least dot product of neighbouring normals grows); where flips
+/// are not enough, an interior vertex of a folded triangle moves to the centroid of its
 /// neighbours, with its (u, v), when that is better in the same sense. Boundary vertices and
 /// edges, and so every seam and cut point, stay as they are; the vertex count and order do not
-/// change. Deterministic; O(F) when there is no fold.
+/// change. Deterministic; O(F) when there is nothing to flip.
 FoldRepair remove_folds(Piece& piece, int max_passes = 8);
 
 }  // namespace qc

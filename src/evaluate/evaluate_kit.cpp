@@ -255,9 +255,12 @@ void measure_distances(const std::vector<ObjPiece>& pieces, const LoadedMesh& in
     return std::max(opt.sample_spacing, std::sqrt(area / 2e6));
   };
   const double s_kit = spacing_for(all), s_input = spacing_for(input.mesh);
-  const double h1 = sampled_hausdorff(all, input.mesh, s_kit, opt.max_distance);
-  const double h2 = sampled_hausdorff(input.mesh, all, s_input, opt.max_distance);
-  e.hausdorff = std::max(h1, h2);
+  const FarthestSample h1 = sampled_farthest(all, input.mesh, s_kit, opt.max_distance);
+  const FarthestSample h2 = sampled_farthest(input.mesh, all, s_input, opt.max_distance);
+  e.hausdorff_from_kit = h1.distance, e.hausdorff_from_input = h2.distance;
+  e.farthest_kit_point = input.normalization.to_input(h1.point);
+  e.farthest_input_point = input.normalization.to_input(h2.point);
+  e.hausdorff = std::max(h1.distance, h2.distance);
   e.hausdorff_capped = e.hausdorff >= opt.max_distance;
   e.mean_distance = 0.5 * (sampled_mean_distance(all, input.mesh, s_kit, opt.max_distance) +
                            sampled_mean_distance(input.mesh, all, s_input, opt.max_distance));
@@ -539,6 +542,15 @@ std::string evaluation_text(const KitEvaluation& e) {
                 e.flipped, e.overlaps, e.glued.size(), 100 * e.max_mismatch, 100 * e.max_error_vs_3d, e.open_edges,
                 e.open_length_mm, 100 * e.open_share, e.border_edges);
   std::string out = buf;
+  if (e.distances_measured && !e.hausdorff_capped) {
+    std::snprintf(buf, sizeof buf,
+                  "farthest          pieces from input %.4g at (%.6g, %.6g, %.6g), input from pieces %.4g at "
+                  "(%.6g, %.6g, %.6g)\n",
+                  e.hausdorff_from_kit, e.farthest_kit_point[0], e.farthest_kit_point[1], e.farthest_kit_point[2],
+                  e.hausdorff_from_input, e.farthest_input_point[0], e.farthest_input_point[1],
+                  e.farthest_input_point[2]);
+    out += buf;
+  }
   for (const std::string& p : e.problems) out += "problem           " + p + "\n";
   return out;
 }
@@ -549,6 +561,11 @@ std::string evaluation_json(const KitEvaluation& e) {
   j["pages"] = e.pages;
   j["hausdorff_relative"] = e.hausdorff;
   j["hausdorff_capped"] = e.hausdorff_capped;
+  if (e.distances_measured && !e.hausdorff_capped) {
+    auto at = [](const Vec3& p) { return nlohmann::json::array({p[0], p[1], p[2]}); };
+    j["hausdorff_from_kit"] = {{"relative", e.hausdorff_from_kit}, {"at", at(e.farthest_kit_point)}};
+    j["hausdorff_from_input"] = {{"relative", e.hausdorff_from_input}, {"at", at(e.farthest_input_point)}};
+  }
   j["mean_distance_relative"] = e.mean_distance;
   j["stretch"] = {{"mean", e.stretch_mean}, {"p95", e.stretch_p95}, {"max", e.stretch_max}};
   j["flipped"] = e.flipped;

@@ -31,6 +31,11 @@ struct KitEvaluation {
   int pages = 0;
   double hausdorff = 0;           ///< two-sided, relative
   bool hausdorff_capped = false;  ///< some samples lie farther than EvaluateOptions::max_distance: "> max"
+  /// The two sides of `hausdorff` (relative) and where each is attained (input units): the
+  /// piece point farthest from the input (pieces that stray), the input point farthest from the
+  /// pieces (input not covered).
+  double hausdorff_from_kit = 0, hausdorff_from_input = 0;
+  Vec3 farthest_kit_point{0, 0, 0}, farthest_input_point{0, 0, 0};
   bool distances_measured = false;  ///< EvaluateOptions::distances
   double mean_distance = 0;       ///< mean of the two one-sided area-weighted means, relative
   /// |σ − 1| over both singular values of every triangle's 3D → paper map at the print scale.

@@ -21,9 +21,31 @@ TriangleGrid target_grid(const Mesh& to, double spacing) {
 
 }  // namespace
 
-double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, double max_distance) {
-  if (from.F.empty()) return 0;
-  if (to.F.empty()) return max_distance;
+namespace {
+
+/// A sample and its distance; `key` orders equal distances (the smaller wins) so the result does
+/// not depend on how the ranges are split.
+struct Far {
+  double d = -1;
+  std::size_t key = 0;
+  Vec3 p{0, 0, 0};
+};
+
+Far farther(const Far& x, const Far& y) {
+  if (x.d != y.d) return x.d > y.d ? x : y;
+  return x.key <= y.key ? x : y;
+}
+
+}  // namespace
+
+FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing, double max_distance) {
+  FarthestSample out;
+  if (from.F.empty()) return out;
+  if (to.F.empty()) {
+    out.distance = max_distance;
+    out.point = from.V.empty() ? Vec3{0, 0, 0} : from.V[0];
+    return out;
+  }
   const TriangleGrid grid = target_grid(to, spacing);
   auto dist = [&](const Vec3& p) {
     double d = 0;
@@ -31,37 +53,44 @@ double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, doubl
     return d;
   };
   // Every vertex once, then lattice points of the faces larger than the spacing.
-  auto worst_vertices = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, from.V.size()), 0.0,
-      [&](const tbb::blocked_range<std::size_t>& r, double acc) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) acc = std::max(acc, dist(from.V[i]));
+  const Far worst_vertices = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, from.V.size()), Far{},
+      [&](const tbb::blocked_range<std::size_t>& r, Far acc) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) acc = farther(acc, Far{dist(from.V[i]), i, from.V[i]});
         return acc;
       },
-      [](double x, double y) { return std::max(x, y); });
+      farther);
   auto worst_on_face = [&](std::size_t f) {
     const Tri& t = from.F[f];
     const Vec3 &a = from.V[t[0]], &b = from.V[t[1]], &c = from.V[t[2]];
     const double longest = std::max({distance(a, b), distance(b, c), distance(c, a)});
     const int n = static_cast<int>(std::ceil(longest / spacing));
-    double worst = 0;
+    Far worst;
     if (n <= 1) return worst;
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) {
         if ((i == 0 && j == 0) || (i == n) || (j == n)) continue;  // the corners are vertices
         const double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n;
-        worst = std::max(worst, dist(a + u * (b - a) + v * (c - a)));
+        const Vec3 p = a + u * (b - a) + v * (c - a);
+        worst = farther(worst, Far{dist(p), from.V.size() + f, p});
       }
     return worst;
   };
-  // The maximum does not depend on how the ranges are split: deterministic.
-  const double worst_faces = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, from.F.size()), 0.0,
-      [&](const tbb::blocked_range<std::size_t>& r, double acc) {
-        for (std::size_t f = r.begin(); f != r.end(); ++f) acc = std::max(acc, worst_on_face(f));
+  const Far worst_faces = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, from.F.size()), Far{},
+      [&](const tbb::blocked_range<std::size_t>& r, Far acc) {
+        for (std::size_t f = r.begin(); f != r.end(); ++f) acc = farther(acc, worst_on_face(f));
         return acc;
       },
-      [](double x, double y) { return std::max(x, y); });
-  return std::max(worst_vertices, worst_faces);
+      farther);
+  const Far w = farther(worst_vertices, worst_faces);
+  out.distance = std::max(0.0, w.d);
+  out.point = w.p;
+  return out;
+}
+
+double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, double max_distance) {
+  return sampled_farthest(from, to, spacing, max_distance).distance;
 }
 
 double sampled_mean_distance(const Mesh& from, const Mesh& to, double spacing, double max_distance) {

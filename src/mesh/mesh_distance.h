@@ -13,6 +13,15 @@ namespace qc {
 /// than `max_distance` from `to` counts as max_distance (the search stops there).
 double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, double max_distance);
 
+/// Where sampled_hausdorff is attained: the sample of `from` farthest from `to`.
+struct FarthestSample {
+  double distance = 0;  ///< as sampled_hausdorff (capped at max_distance)
+  Vec3 point{0, 0, 0};  ///< the sample on `from` (the first such in vertex, then face order)
+};
+
+/// sampled_hausdorff with the sample where it is attained; deterministic.
+FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing, double max_distance);
+
 /// Area-weighted mean distance from `from` to `to`: on every face of `from`, the mean distance
 /// of the same lattice points (spacing at most `spacing`; the centroid for small faces),
 /// weighted by the face's area. Capped at max_distance like sampled_hausdorff. Summed in face

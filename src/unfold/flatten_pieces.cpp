@@ -185,12 +185,12 @@ double path_length(const Piece& p, const std::vector<int>& path) {
   return l;
 }
 
-/// Split paths of a piece: from each of eight starting points spread evenly along its boundary,
-/// the shortest interior path to a boundary point at least a quarter of the boundary away; first
-/// with the boundary measured by its points (shortest first), then by its length in 3D (shortest
-/// first), which crosses the piece instead of cutting a corner off where the boundary's points
-/// are dense, then to a point 40–60 % of the boundary's length away, which halves it.
-std::vector<std::vector<int>> split_paths(const Piece& p) {
+/// Split paths of a piece, shortest first: from each of eight starting points spread evenly along
+/// its boundary, the shortest interior path to a boundary point at least a quarter of the
+/// boundary away, the boundary measured by its points (family 0) or by its length in 3D
+/// (family 1: it crosses the piece instead of cutting a corner off where the boundary's points
+/// are dense); family 2 aims at a point 40–60 % of the boundary's length away, which halves it.
+std::vector<std::vector<int>> split_paths(const Piece& p, int family) {
   if (p.boundary.empty()) return {};
   const auto& loop = p.boundary[0];
   const int n = static_cast<int>(loop.size());
@@ -203,7 +203,7 @@ std::vector<std::vector<int>> split_paths(const Piece& p) {
     by_points[i + 1] = i + 1;
   }
   std::vector<std::vector<int>> paths;
-  for (const int family : {0, 1, 2}) {
+  {
     const std::vector<double>* at = family == 0 ? &by_points : &by_length;
     const bool points = family == 0;
     const double perimeter = (*at)[n];
@@ -345,7 +345,7 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
     if (std::vector<int> path = curvature_path(w.piece, fp.uv, is_dart); !path.empty() && !(is_dart && fp.quality.overlap))
       candidates.emplace_back(std::move(path), is_dart);
   }
-  for (auto& path : split_paths(w.piece)) candidates.emplace_back(std::move(path), false);
+  for (auto& path : split_paths(w.piece, 0)) candidates.emplace_back(std::move(path), false);
   if (candidates.empty()) {
     int interior = 0;
     for (char c : boundary_flags(w.piece)) interior += !c;
@@ -356,18 +356,26 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
   // The first candidate whose parts are all large enough; failing that, for what would not
   // glue, the one whose smallest part is largest: a small piece can still be built, a piece
   // that overlaps itself or flips cannot.
+  // The other split families are made only when the first candidates all leave a small part.
   std::vector<Piece> parts, fallback;
   bool dart = false, fallback_dart = false;
   double fallback_smallest = -1;
-  for (const auto& [path, is_dart] : candidates) {
-    double smallest = 0;
-    std::vector<Piece> cut = parts_along(w.piece, path, kLocal + budget.done, is_dart, smallest);
-    if (cut.empty()) continue;
-    if (smallest >= opt.min_piece_area) {
-      parts = std::move(cut), dart = is_dart;
-      break;
+  std::size_t tried = 0;
+  for (int family = 1; family <= 3; ++family) {
+    for (const auto& [path, is_dart] : candidates) {
+      double smallest = 0;
+      std::vector<Piece> cut = parts_along(w.piece, path, kLocal + budget.done, is_dart, smallest);
+      ++tried;
+      if (cut.empty()) continue;
+      if (smallest >= opt.min_piece_area) {
+        parts = std::move(cut), dart = is_dart;
+        break;
+      }
+      if (smallest > fallback_smallest) fallback = std::move(cut), fallback_dart = is_dart, fallback_smallest = smallest;
     }
-    if (smallest > fallback_smallest) fallback = std::move(cut), fallback_dart = is_dart, fallback_smallest = smallest;
+    if (!parts.empty() || family == 3) break;
+    candidates.clear();
+    for (auto& path : split_paths(w.piece, family)) candidates.emplace_back(std::move(path), false);
   }
   // A map that flips nothing and lays nothing over itself, whose every boundary edge keeps its
   // length to within the glue's tolerance, that fits the page: kept rather than cut small.
@@ -375,11 +383,11 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
   if (parts.empty() && must && !fallback.empty() && !tolerable) {
     parts = std::move(fallback), dart = fallback_dart;
     for (Piece& h : parts)
-      h.notes.push_back("cut from a piece where every cut of the " + std::to_string(candidates.size()) +
+      h.notes.push_back("cut from a piece where every cut of the " + std::to_string(tried) +
                         " tried left a part under the smallest piece area (the most even one was made)");
   }
   if (parts.empty()) {
-    w.piece.notes.push_back("no cut of the " + std::to_string(candidates.size()) +
+    w.piece.notes.push_back("no cut of the " + std::to_string(tried) +
                             " tried leaves every part at least the smallest piece area");
     return false;
   }
