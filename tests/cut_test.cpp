@@ -250,7 +250,7 @@ TEST(Cut, SharedCsgModelsAreCoveredWithin1PercentOfTheDiagonal) {
   }
 }
 
-TEST(Cut, TorusOuterBandIsCutInItsOwnChartAndCoversTheTorus) {
+TEST(Cut, TorusIsCutIntoDisksOnItsQuadricsOrItsFacesThatCoverIt) {
   // About 50 000 faces: the outer half becomes an oblate ellipsoid band, whose chart past the
   // pole folds back onto the band; that fold must not be taken for part of the region.
   const CutRun r = run_pipeline(test::torus(1.0, 0.35, 274, 91));
@@ -261,16 +261,23 @@ TEST(Cut, TorusOuterBandIsCutInItsOwnChartAndCoversTheTorus) {
     band |= p.surface.type == QuadricType::ellipsoid;
   }
   EXPECT_TRUE(band);
+  // A region whose quadric strays more than the surface tolerance's band from the torus is cut
+  // in a discrete chart of its faces instead; every other piece lies on its quadric.
+  std::set<int> discrete;
   for (const std::string& n : r.pieces.notes) {
     EXPECT_EQ(n.find("projection"), std::string::npos) << n;
     EXPECT_EQ(n.find("no chart fits"), std::string::npos) << n;
+    if (n.find("discrete chart of its own mesh faces") != std::string::npos) discrete.insert(std::stoi(n.substr(7)));
   }
-  expect_on_quadrics(r, 1e-9, "torus");
+  CutRun on_quadrics = r;
+  std::erase_if(on_quadrics.pieces.pieces, [&](const Piece& p) { return discrete.count(p.region) > 0; });
+  EXPECT_FALSE(on_quadrics.pieces.pieces.empty());
+  expect_on_quadrics(on_quadrics, 1e-9, "torus");
   expect_matching_seams(r, "torus");
-  // Every part of the torus has a piece near it; the pieces themselves keep to the fitted
-  // quadrics, which meet a little off the torus where two of them cross at a shallow angle.
+  // Every part of the torus has a piece near it, and no piece strays from it by more than the
+  // seams may (SeamOptions::max_distance) plus the surface tolerance's band.
   EXPECT_LE(sampled_hausdorff(r.mesh, all, 0.004, 0.1), 0.01);
-  EXPECT_LE(sampled_hausdorff(all, r.mesh, 0.004, 0.1), 0.03);
+  EXPECT_LE(sampled_hausdorff(all, r.mesh, 0.004, 0.1), 0.0175);
 }
 
 /// The piece of a whole closed mesh, cut open along cone_cut_tree.

@@ -42,8 +42,9 @@ SeamGraph seams_of(const Mesh& m, const std::vector<int>& label, const std::vect
   const MeshFacts facts = compute_mesh_facts(m);
   SeamGraph g = build_seam_graph(m, facts, label, static_cast<int>(s.size()));
   SeamOptions o;
-  o.max_move = 0.1;
-  o.border_reach = border_reach;  // these meshes are not normalised: radius 1
+  o.max_move = 0.1;  // these meshes are not normalised: radius 1
+  o.max_distance = 0.1;
+  o.border_reach = border_reach;
   compute_seam_curves(g, m, s, {}, o);
   return g;
 }

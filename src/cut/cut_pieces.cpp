@@ -1267,10 +1267,15 @@ struct Nearness {
   /// lifts everything onto the quadric; where the quadric leaves the mesh (a region that took in
   /// a small neighbour, a fit that bends away at the region's edge) the discrete chart, which
   /// stays on the mesh there, is the better piece.
-  bool follows() const { return within_tolerance >= 0.99; }
+  bool follows() const { return within_tolerance >= 0.99 && stray <= stray_limit; }
+  /// The farthest sampled piece vertex from the mesh (capped at the search radius), and how far
+  /// one may be: the surface tolerance's band, 2 × surface_tolerance. A quadric that bulges
+  /// away from the mesh between the region's faces keeps them all near and still strays.
+  double stray = 0, stray_limit = 0;
 };
 
-Nearness nearness_to_pieces(const Mesh& mesh, const PieceSet& ps, const Region& reg, const CutOptions& options) {
+Nearness nearness_to_pieces(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet& ps, const Region& reg,
+                            const CutOptions& options) {
   Nearness n;
   const Mesh all = merged_pieces(ps.pieces);
   if (all.F.empty() || reg.faces.empty()) return n;
@@ -1290,6 +1295,13 @@ Nearness nearness_to_pieces(const Mesh& mesh, const PieceSet& ps, const Region& 
   }
   n.within_filter = static_cast<double>(filter) / samples;
   n.within_tolerance = static_cast<double>(close) / samples;
+  n.stray_limit = tolerance;
+  const std::size_t vertex_stride = std::max<std::size_t>(1, all.V.size() / 4000);
+  for (std::size_t v = 0; v < all.V.size(); v += vertex_stride) {
+    double d = 0;
+    if (mesh_grid.nearest(all.V[v], 2 * tolerance, d) < 0) d = 2 * tolerance;
+    n.stray = std::max(n.stray, d);
+  }
   return n;
 }
 
@@ -1344,8 +1356,8 @@ namespace {
 /// the region's seam edges and cuts, cover about the region's area and the region itself, are
 /// not folded, and are no more than the level cuts make.
 /// `nearness`, when given, gets the pieces' nearness to the region (if the test got that far).
-bool acceptable(const Mesh& mesh, const PieceSet& ps, const SeamGraph& graph, int r, const Region& region,
-                const CutOptions& options, bool check_folds, Nearness* nearness = nullptr) {
+bool acceptable(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet& ps, const SeamGraph& graph, int r,
+                const Region& region, const CutOptions& options, bool check_folds, Nearness* nearness = nullptr) {
   if (ps.pieces.empty()) return false;
   double area = 0;
   int levels = 0;
@@ -1359,7 +1371,7 @@ bool acceptable(const Mesh& mesh, const PieceSet& ps, const SeamGraph& graph, in
   if (!(area >= 0.5 * region.area && area <= 2.0 * region.area && static_cast<int>(ps.pieces.size()) <= 1 + levels &&
         glues_exactly(ps, graph, r)))
     return false;
-  const Nearness n = nearness_to_pieces(mesh, ps, region, options);
+  const Nearness n = nearness_to_pieces(mesh, mesh_grid, ps, region, options);
   if (nearness) *nearness = n;
   return n.covers();
 }
@@ -1416,7 +1428,7 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     cutter.cut_region(r, vertex_faces, false);
     drop_slivers(cutter.out, region, r);
     Nearness nearness;
-    const bool own_chart = acceptable(mesh, cutter.out, graph, r, region, options, true, &nearness);
+    const bool own_chart = acceptable(mesh, grid, cutter.out, graph, r, region, options, true, &nearness);
     if (own_chart && nearness.follows()) {
       remove_all_folds(cutter.out);
       append_region(out, std::move(cutter.out));
@@ -1426,7 +1438,7 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     if (own_chart) own = cutter.out;
     std::vector<std::string> tried = std::move(cutter.out.notes);
     PieceSet discrete = discrete_chart_pieces(mesh, segmentation, network, r, options);
-    if (acceptable(mesh, discrete, graph, r, region, options, false)) {
+    if (acceptable(mesh, grid, discrete, graph, r, region, options, false)) {
       remove_all_folds(discrete);
       append_region(out, std::move(discrete));
       continue;
@@ -1445,7 +1457,7 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     cutter.out = {};
     cutter.cut_region(r, vertex_faces, true);
     drop_slivers(cutter.out, region, r);
-    if (acceptable(mesh, cutter.out, graph, r, region, options, true)) {
+    if (acceptable(mesh, grid, cutter.out, graph, r, region, options, true)) {
       cutter.note(r, "cut in the projection onto its best plane, without the type's rule cuts "
                      "(neither its own chart nor a discrete chart glued to its seams)");
       remove_all_folds(cutter.out);

@@ -608,7 +608,7 @@ void DiscreteChart::smooth_within_tolerance(std::vector<Vec3>& X, const std::vec
                                             const std::vector<std::vector<int>>& nb) const {
   const std::size_t nv = X.size();
   const std::vector<Vec3> start = X;
-  const double reach = opt.surface_tolerance;
+  const double reach = 0.5 * opt.surface_tolerance;
   if (!(reach > 0)) return;
   for (int round = 0; round < 20; ++round) {
     const double factor = round % 2 == 0 ? 0.5 : -0.53;

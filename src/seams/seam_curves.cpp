@@ -347,7 +347,7 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
     double m = opt.max_move;
     for (int r : regions)
       if (r >= 0 && static_cast<std::size_t>(r) < reach.size()) m = std::max(m, reach[r]);
-    return m;
+    return std::min(m, opt.max_distance);
   };
   std::vector<Quadric> quadrics;
   for (const CanonicalQuadric& s : surfaces) quadrics.push_back(s.to_quadric().normalized());

@@ -90,6 +90,10 @@ struct SeamOptions {
   /// intersection must lie near the mesh boundary, within 1 % of the model size, or within the
   /// two regions' reach (compute_seam_curves) where their proxies fit less tightly.
   double max_move = 0.01;
+  /// However loosely the regions fit, no seam point or junction corner goes farther than this
+  /// from the mesh (else: the fallback, on the mesh): the pieces' edges are the seams, so this
+  /// bounds how far the kit strays from the model along them (evaluate's Hausdorff distance).
+  double max_distance = 0.0075;
   double tolerance = 1e-12;  ///< Gauss–Newton residual target
   bool marching = false;     ///< use the thesis's marching instead of projection
   double marching_ratio = 0.5;  ///< δ_r: share of the traced curve inside each region's box
