@@ -21,7 +21,7 @@ struct FlattenOptions {
   /// splits_per_triangles of its triangles (a big organic piece needs more), and half as many
   /// again for stretch alone; beyond that a failure is reported, not fixed.
   int max_splits = 24;
-  int splits_per_triangles = 1000;
+  int splits_per_triangles = 400;
   /// A flattening whose relative boundary-length error exceeds this is split too (its edges
   /// would not glue to their partners).
   double max_boundary_error = 1e-3;
