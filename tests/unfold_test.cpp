@@ -586,14 +586,19 @@ TEST(UnfoldPieces, ConeCapOpensWithOneDartAndThenUnrollsExactly) {
   EXPECT_LE(f.quality.boundary_error, 1e-9);
 }
 
+/// The saddle z = h (x² − y²) over the unit disk, as one piece with a border boundary.
+Piece saddle_piece(double h) {
+  return border_piece(disk_surface(14, [h](double rho, double phi) {
+    const double x = rho * std::cos(phi), y = rho * std::sin(phi);
+    return Vec3{x, y, h * (x * x - y * y)};
+  }));
+}
+
 TEST(UnfoldPieces, StrongSaddleIsCutUntilEveryPieceIsOneToOneAndKeepsItsLengths) {
   // z = 1.5 (x² − y²) over the unit disk: far more boundary than a flat disk of its area, so
   // any flattening keeping the boundary lengths must wave, and does overlap itself.
   PieceSet ps;
-  ps.pieces.push_back(border_piece(disk_surface(14, [](double rho, double phi) {
-    const double x = rho * std::cos(phi), y = rho * std::sin(phi);
-    return Vec3{x, y, 1.5 * (x * x - y * y)};
-  })));
+  ps.pieces.push_back(saddle_piece(1.5));
   const UnfoldChoice whole = choose_unfolding(ps.pieces[0].mesh);
   EXPECT_FALSE(whole.quality.valid() && whole.quality.boundary_error <= 1e-3 &&
                whole.quality.mean_stretch <= FlattenOptions{}.max_mean_stretch);
@@ -619,10 +624,7 @@ TEST(UnfoldPieces, NoCutLeavesAPartSmallerThanTheSmallestPieceArea) {
   // The strong saddle again, its parts held to at least a tenth of its area: every cut crosses
   // the piece instead of cutting a corner off, and every part still keeps its lengths.
   PieceSet ps;
-  ps.pieces.push_back(border_piece(disk_surface(14, [](double rho, double phi) {
-    const double x = rho * std::cos(phi), y = rho * std::sin(phi);
-    return Vec3{x, y, 1.5 * (x * x - y * y)};
-  })));
+  ps.pieces.push_back(saddle_piece(1.5));
   const double whole = surface_area(ps.pieces[0].mesh);
   FlattenOptions fo;
   fo.min_piece_area = 0.1 * whole;
@@ -643,10 +645,7 @@ TEST(UnfoldPieces, ASaddleIsCutThroughItsMiddleNotDarted) {
   // z = 0.8 (x² − y²): negative curvature everywhere, so its boundary-fixed map must grow inside
   // (u > 0) and a dart would only overlap; the cut that opens it crosses the piece.
   PieceSet ps;
-  ps.pieces.push_back(border_piece(disk_surface(14, [](double rho, double phi) {
-    const double x = rho * std::cos(phi), y = rho * std::sin(phi);
-    return Vec3{x, y, 0.8 * (x * x - y * y)};
-  })));
+  ps.pieces.push_back(saddle_piece(0.8));
   const std::vector<double> u = bff_scale_factors(ps.pieces[0].mesh);
   EXPECT_GT(*std::max_element(u.begin(), u.end()), 0.0);
   const FlatSet flat = flatten_pieces(ps);

@@ -546,6 +546,13 @@ bool untangle(std::vector<DomainPoint>& poly) {
   return false;
 }
 
+/// The mean of the points of `X` at the indices `nb` (not empty).
+Vec3 neighbour_mean(const std::vector<Vec3>& X, const std::vector<int>& nb) {
+  Vec3 m{0, 0, 0};
+  for (int w : nb) m = m + X[w];
+  return (1.0 / static_cast<double>(nb.size())) * m;
+}
+
 /// Evens out the lifted interior vertices on the region's mesh: three rounds of moving each to the
 /// mean of its neighbours and back onto the mesh (nearest point). The boundary vertices (the seam
 /// points and cut vertices) stay; the fans around a seam point that the seam holds off the chain
@@ -559,9 +566,7 @@ void DiscreteChart::relax_interior(std::vector<Vec3>& X, const std::vector<char>
     std::vector<Vec3> next = X;
     for (std::size_t v = 0; v < nv; ++v) {
       if (fixed[v] || nb[v].empty()) continue;
-      Vec3 m{0, 0, 0};
-      for (int w : nb[v]) m = m + X[w];
-      m = (1.0 / static_cast<double>(nb[v].size())) * m;
+      const Vec3 m = neighbour_mean(X, nb[v]);
       double d = 0;
       const int f = grid.nearest(m, 4 * opt.edge_length + 4 * mean, d);
       if (f < 0) continue;
@@ -587,9 +592,7 @@ void DiscreteChart::lift_onto_quadric(std::vector<Vec3>& X, const std::vector<ch
     std::vector<Vec3> next = move;
     for (std::size_t v = 0; v < nv; ++v) {
       if (fixed[v] || nb[v].empty()) continue;
-      Vec3 m{0, 0, 0};
-      for (int w : nb[v]) m = m + move[w];
-      next[v] = 0.5 * move[v] + (0.5 / static_cast<double>(nb[v].size())) * m;
+      next[v] = 0.5 * move[v] + 0.5 * neighbour_mean(move, nb[v]);
     }
     move = std::move(next);
   }
@@ -615,9 +618,7 @@ void DiscreteChart::smooth_within_tolerance(std::vector<Vec3>& X, const std::vec
     std::vector<Vec3> next = X;
     for (std::size_t v = 0; v < nv; ++v) {
       if (fixed[v] || nb[v].empty()) continue;
-      Vec3 m{0, 0, 0};
-      for (int w : nb[v]) m = m + X[w];
-      m = (1.0 / static_cast<double>(nb[v].size())) * m;
+      const Vec3 m = neighbour_mean(X, nb[v]);
       Vec3 p = X[v] + factor * (m - X[v]);
       const Vec3 away = p - start[v];
       const double d = norm(away);
