@@ -299,6 +299,38 @@ TEST(Seams, SharedArmadilloRegionsAreBoundedByClosedChainsOfSeams) {
 
 namespace qc {
 
+TEST(SeamCurves, AnIntersectionFartherFromTheMeshThanMaxDistanceFallsBackOntoTheMesh) {
+  // An open cylinder split at z = 1, the upper part's proxy the plane z = 1.05: their
+  // intersection runs 0.05 above the chain. Within max_distance it is the seam; beyond it the
+  // seam stays on the mesh.
+  Mesh m = test::open_cylinder(1.0, 2.0, 40, 64);
+  const MeshFacts facts = compute_mesh_facts(m);
+  std::vector<int> label(m.F.size());
+  for (std::size_t f = 0; f < m.F.size(); ++f) label[f] = facts.face_centroid[f][2] > 1 ? 1 : 0;
+  CanonicalQuadric cyl;
+  cyl.type = QuadricType::elliptic_cylinder;
+  cyl.axes = {1, 1};
+  cyl.rotation = kIdentity;
+  cyl.center = {0, 0, 1};
+  const std::vector<CanonicalQuadric> surfaces{cyl, plane({0, 0, 1.05}, {0, 0, 1})};
+  for (const double max_distance : {0.1, 0.03}) {
+    SeamGraph g = build_seam_graph(m, facts, label, 2);
+    SeamOptions o;
+    o.max_move = 0.1;  // not normalised: radius 1
+    o.max_distance = max_distance;
+    compute_seam_curves(g, m, surfaces, {}, o);
+    int shared = 0;
+    for (const Seam& s : g.seams) {
+      if (s.regions[1] < 0) continue;
+      ++shared;
+      const bool far = max_distance < 0.05;
+      EXPECT_EQ(s.method, far ? SeamMethod::fallback : SeamMethod::projection) << max_distance;
+      for (const Vec3& p : s.points) EXPECT_NEAR(p[2], far ? 1.0 : 1.05, 1e-6) << max_distance;
+    }
+    EXPECT_EQ(shared, 1);
+  }
+}
+
 TEST(SeamCurves, PointsThatTurnBackAreDroppedAndTheEndsStay) {
   // Along x with two samples out of order (a hairpin) and one repeated point.
   std::vector<Vec3> pts{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1.5, 0.01, 0}, {3, 0, 0}, {3, 0, 0}, {4, 0, 0}};
