@@ -657,6 +657,39 @@ TEST(UnfoldPieces, ASaddleIsCutThroughItsMiddleNotDarted) {
   }
 }
 
+TEST(UnfoldPieces, APieceUnderTheSmallestAreaIsWeldedOntoItsNeighbourAcrossTheSeam) {
+  // A unit square (region 0) and a thin triangle beside its right edge (region 1), the seam
+  // between them the same two points on both: the triangle is a fragment and goes into the
+  // square's piece, which still flattens exactly; nothing is lost.
+  auto seam_piece = [](Mesh m, int region) {
+    Piece p = border_piece(std::move(m));
+    p.region = region;
+    for (auto& loop : p.boundary)
+      for (PieceEdge& e : loop) e.kind = EdgeKind::seam, e.id = 0;
+    return p;
+  };
+  Mesh square, sliver;
+  square.V = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  square.F = {{0, 1, 2}, {0, 2, 3}};
+  sliver.V = {{1, 0, 0}, {1.2, 0.5, 0}, {1, 1, 0}};
+  sliver.F = {{0, 1, 2}};
+  PieceSet ps;
+  ps.pieces = {seam_piece(square, 0), seam_piece(sliver, 1)};
+  FlattenOptions fo;
+  fo.min_piece_area = 0.5;
+  const FlatSet flat = flatten_pieces(ps, fo);
+  ASSERT_EQ(flat.pieces.pieces.size(), 1u);
+  const Piece& p = flat.pieces.pieces[0];
+  EXPECT_EQ(p.region, 0);
+  EXPECT_NEAR(surface_area(p.mesh), 1.1, 1e-12);
+  ASSERT_EQ(p.boundary.size(), 1u);
+  EXPECT_EQ(p.boundary[0].size(), 5u);  // the shared edge is inside now
+  EXPECT_TRUE(flat.flat[0].quality.valid());
+  EXPECT_LE(flat.flat[0].quality.max_stretch, 1e-9);
+  // Without the floor both stay.
+  EXPECT_EQ(flatten_pieces(ps).pieces.pieces.size(), 2u);
+}
+
 TEST(UnfoldPieces, PieceLargerThanThePageIsSplitUntilEveryPartFits) {
   // The flat 2 × 1 rectangle, with a page box of 0.9 × 0.8: at least three parts.
   PieceSet ps;

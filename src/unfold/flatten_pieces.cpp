@@ -1,6 +1,7 @@
 #include "unfold/flatten_pieces.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -446,6 +447,141 @@ Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt
   return res;
 }
 
+/// A directed boundary edge by its two end points, exactly.
+using PointEdge = std::array<double, 6>;
+PointEdge point_edge(const Vec3& a, const Vec3& b) { return {a[0], a[1], a[2], b[0], b[1], b[2]}; }
+
+/// Piece `q` with piece `p` welded on along the boundary edges they share (the same two points,
+/// in opposite directions: a seam between their regions or a cut between them), or nothing when
+/// they share none or the union is not one disk. Labels, (u, v) and notes are kept; the union
+/// lies on q's region and surface.
+std::optional<Piece> welded(const Piece& q, const Piece& p) {
+  std::map<PointEdge, const PieceEdge*> q_edges;
+  for (const auto& loop : q.boundary)
+    for (const PieceEdge& e : loop) q_edges[point_edge(q.mesh.V[e.from], q.mesh.V[e.to])] = &e;
+  std::vector<int> to_q(p.mesh.V.size(), -1);
+  bool shared = false;
+  for (const auto& loop : p.boundary)
+    for (const PieceEdge& e : loop) {
+      auto it = q_edges.find(point_edge(p.mesh.V[e.to], p.mesh.V[e.from]));
+      if (it == q_edges.end()) continue;
+      to_q[e.from] = it->second->to, to_q[e.to] = it->second->from;
+      shared = true;
+    }
+  if (!shared) return std::nullopt;
+  Piece u = q;
+  for (std::size_t v = 0; v < p.mesh.V.size(); ++v)
+    if (to_q[v] < 0) {
+      to_q[v] = static_cast<int>(u.mesh.V.size());
+      u.mesh.V.push_back(p.mesh.V[v]);
+      u.uv.push_back(v < p.uv.size() ? p.uv[v] : Vec2{0, 0});
+    }
+  for (const Tri& t : p.mesh.F) u.mesh.F.push_back({to_q[t[0]], to_q[t[1]], to_q[t[2]]});
+  std::map<std::pair<int, int>, PieceEdge> label;
+  for (const auto& loop : q.boundary)
+    for (const PieceEdge& e : loop) label[{e.from, e.to}] = e;
+  for (const auto& loop : p.boundary)
+    for (PieceEdge e : loop) {
+      e.from = to_q[e.from], e.to = to_q[e.to];
+      label[{e.from, e.to}] = e;
+    }
+  bool unlabelled = false;
+  u.boundary = labelled_boundary(u.mesh.F, [&](int a, int b) {
+    auto it = label.find({a, b});
+    if (it == label.end()) return unlabelled = true, PieceEdge{};
+    return it->second;
+  });
+  if (unlabelled || u.boundary.size() != 1 || euler_characteristic(u) != 1) return std::nullopt;
+  for (const std::string& n : p.notes)
+    if (std::find(u.notes.begin(), u.notes.end(), n) == u.notes.end()) u.notes.push_back(n);
+  u.cuts = boundary_cuts(u);
+  return u;
+}
+
+/// Pieces under min_piece_area, welded onto a neighbour — across a seam or a cut, the one they
+/// share the longest edge with first — where the union flattens well (map_is_good: one-to-one,
+/// its lengths kept, its stretch within bounds, on the page). The cuts' pieces are renumbered.
+void merge_fragments(FlatSet& out, const FlattenOptions& opt) {
+  if (!(opt.min_piece_area > 0)) return;
+  auto& pieces = out.pieces.pieces;
+  std::vector<char> gone(pieces.size(), 0);
+  std::vector<int> into(pieces.size(), -1);  // the piece a fragment was welded onto
+  // Every boundary edge's piece, kept up to date through the merges.
+  std::map<PointEdge, int> owner;
+  auto own = [&](int i, bool add) {
+    for (const auto& loop : pieces[i].boundary)
+      for (const PieceEdge& e : loop) {
+        const PointEdge k = point_edge(pieces[i].mesh.V[e.from], pieces[i].mesh.V[e.to]);
+        if (add)
+          owner[k] = i;
+        else if (auto it = owner.find(k); it != owner.end() && it->second == i)
+          owner.erase(it);
+      }
+  };
+  for (std::size_t i = 0; i < pieces.size(); ++i) own(static_cast<int>(i), true);
+  // A fragment whose neighbours all refused it may fit one of them once it has grown.
+  for (int round = 0, merged = 1; round < 3 && merged > 0; ++round) {
+    merged = 0;
+    for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
+      if (gone[pi] || piece_area(pieces[pi]) >= opt.min_piece_area) continue;
+      // Neighbours by the length they share.
+      std::map<int, double> along;
+      const Piece& p = pieces[pi];
+      for (const auto& loop : p.boundary)
+        for (const PieceEdge& e : loop)
+          if (auto it = owner.find(point_edge(p.mesh.V[e.to], p.mesh.V[e.from]));
+              it != owner.end() && it->second != static_cast<int>(pi))
+            along[it->second] += distance(p.mesh.V[e.from], p.mesh.V[e.to]);
+      std::vector<std::pair<double, int>> order;
+      for (const auto& [qi, len] : along) order.emplace_back(-len, qi);
+      std::sort(order.begin(), order.end());
+      for (const auto& [neg, qi] : order) {
+        std::optional<Piece> u = welded(pieces[qi], p);
+        if (!u) continue;
+        Work w{std::move(*u), out.flat[qi].original, out.flat[qi].splits};
+        FlatPiece fp;
+        fp.original = w.original;
+        fp.splits = w.splits;
+        bool fits = true;
+        SplitBudget none;
+        if (!map_piece(w, opt, none, fp) || !map_is_good(fp, true, opt, fits)) continue;
+        w.piece.notes.push_back("took in a piece under the smallest piece area from region " +
+                                std::to_string(p.region));
+        own(static_cast<int>(pi), false), own(qi, false);
+        pieces[qi] = std::move(w.piece);
+        out.flat[qi] = std::move(fp);
+        own(qi, true);
+        gone[pi] = 1, into[pi] = qi;
+        ++merged;
+        break;
+      }
+    }
+  }
+  // Renumber: the cuts' sides by the pieces that hold them now.
+  std::vector<int> index(pieces.size(), -1);
+  int kept = 0;
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (!gone[i]) index[i] = kept++;
+  if (kept == static_cast<int>(pieces.size())) return;
+  std::vector<Piece> left;
+  std::vector<FlatPiece> left_flat;
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (!gone[i]) left.push_back(std::move(pieces[i])), left_flat.push_back(std::move(out.flat[i]));
+  pieces = std::move(left);
+  out.flat = std::move(left_flat);
+  auto holder = [&](int i) {
+    while (gone[i]) i = into[i];
+    return index[i];
+  };
+  for (CutLine& c : out.pieces.cuts)
+    for (int& side : c.pieces)
+      if (side >= 0) side = holder(side);
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    for (const auto& loop : pieces[i].boundary)
+      for (const PieceEdge& e : loop)
+        if (e.kind == EdgeKind::cut) out.pieces.cuts[e.id].pieces[e.side] = static_cast<int>(i);
+}
+
 }  // namespace
 
 FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
@@ -484,6 +620,7 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
       out.flat.push_back(std::move(res.flat[k]));
     }
   }
+  merge_fragments(out, opt);
   return out;
 }
 
