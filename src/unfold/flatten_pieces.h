@@ -81,7 +81,11 @@ struct FlatSet {
 /// A cut that would leave a part under min_piece_area gives way to the next one; when every
 /// cut would, a flip, an overlap, a boundary that does not keep its lengths (beyond
 /// tolerable_boundary_error) or a piece too large for the page still takes the most even cut
-/// (a small piece can be built, those cannot), stretch alone none. Both sides of every new cut are tagged. Pieces are
+/// (a small piece can be built, those cannot), stretch alone none. Last, a piece under
+/// min_piece_area is welded onto the neighbour it shares the longest boundary with (across a
+/// seam of another region or a cut; the same two points on both sides), where the union is one
+/// disk whose map is good; up to three rounds, so a fragment refused by all may fit a
+/// neighbour that has grown. The cut ids keep their meaning; their pieces are renumbered. Both sides of every new cut are tagged. Pieces are
 /// independent, so they run in parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
 
