@@ -498,9 +498,25 @@ std::optional<Piece> welded(const Piece& q, const Piece& p) {
   return u;
 }
 
+/// Whether the map of a union is good enough to replace its larger piece's: one-to-one and on
+/// the page, its boundary lengths kept (to max_boundary_error, or as well as the piece's own map
+/// kept them), its mean stretch within max_mean_stretch or no worse than the piece's own (a
+/// piece left stretched because its budget ran out may still take a fragment in).
+bool union_is_good(const FlatPiece& u, const FlatPiece& before, const FlattenOptions& opt) {
+  bool fits = true;
+  if (std::isfinite(opt.max_width + opt.max_height)) {
+    RotatedBox box;
+    fits = fitting_box(u.uv, opt.max_width, opt.max_height, box);
+  }
+  const UnfoldQuality &q = u.quality, &b = before.quality;
+  return fits && q.valid() && q.boundary_error <= std::max(opt.max_boundary_error, b.boundary_error) &&
+         q.max_boundary_error <= std::max(opt.tolerable_boundary_error, b.max_boundary_error) &&
+         q.mean_stretch <= std::max(opt.max_mean_stretch, b.mean_stretch);
+}
+
 /// Pieces under min_piece_area, welded onto a neighbour — across a seam or a cut, the one they
-/// share the longest edge with first — where the union flattens well (map_is_good: one-to-one,
-/// its lengths kept, its stretch within bounds, on the page). The cuts' pieces are renumbered.
+/// share the longest edge with first — where the union flattens well (union_is_good). The cuts'
+/// pieces are renumbered.
 void merge_fragments(FlatSet& out, const FlattenOptions& opt) {
   if (!(opt.min_piece_area > 0)) return;
   auto& pieces = out.pieces.pieces;
@@ -542,9 +558,8 @@ void merge_fragments(FlatSet& out, const FlattenOptions& opt) {
         FlatPiece fp;
         fp.original = w.original;
         fp.splits = w.splits;
-        bool fits = true;
         SplitBudget none;
-        if (!map_piece(w, opt, none, fp) || !map_is_good(fp, true, opt, fits)) continue;
+        if (!map_piece(w, opt, none, fp) || !union_is_good(fp, out.flat[qi], opt)) continue;
         w.piece.notes.push_back("took in a piece under the smallest piece area from region " +
                                 std::to_string(p.region));
         own(static_cast<int>(pi), false), own(qi, false);
