@@ -84,7 +84,7 @@ struct FlatSet {
 /// (a small piece can be built, those cannot), stretch alone none. Last, a piece under
 /// min_piece_area is welded onto the neighbour it shares the longest boundary with (across a
 /// seam of another region or a cut; the same two points on both sides), where the union is one
-/// disk whose map is good; up to three rounds, so a fragment refused by all may fit a
+/// disk whose map is good (or no worse than that piece's own); up to three rounds, so a fragment refused by all may fit a
 /// neighbour that has grown. The cut ids keep their meaning; their pieces are renumbered. Both sides of every new cut are tagged. Pieces are
 /// independent, so they run in parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
