@@ -197,38 +197,34 @@ std::vector<std::vector<int>> split_paths(const Piece& p, int family) {
   const int n = static_cast<int>(loop.size());
   const std::vector<char> on_boundary = boundary_flags(p);
   std::vector<int> position(p.mesh.V.size(), -1);
-  std::vector<double> by_length(n + 1, 0.0), by_points(n + 1, 0.0);  // along the loop to each point
+  const bool points = family == 0;
+  std::vector<double> at(n + 1, 0.0);  // along the loop to each point: its index, or its length
   for (int i = 0; i < n; ++i) {
     position[loop[i].from] = i;
-    by_length[i + 1] = by_length[i] + distance(p.mesh.V[loop[i].from], p.mesh.V[loop[i].to]);
-    by_points[i + 1] = i + 1;
+    at[i + 1] = points ? i + 1 : at[i] + distance(p.mesh.V[loop[i].from], p.mesh.V[loop[i].to]);
   }
+  const double perimeter = at[n];
+  // By points: the k·n/8-th point, and at least n/4 points away (whole numbers). The third
+  // family aims across: 40–60 % of the boundary's length away, so the piece is halved.
+  const double quarter = points ? static_cast<double>(n / 4) : family == 1 ? perimeter / 4 : 0.4 * perimeter;
+  std::vector<std::pair<double, std::vector<int>>> found;
+  for (int k = 0, i = 0; k < 8 && n >= 4; ++k) {
+    if (points) i = k * n / 8;
+    else
+      while (i + 1 < n && at[i] < k * perimeter / 8) ++i;
+    auto far_enough = [&, i](int v) {
+      if (position[v] < 0) return false;
+      const double d = std::abs(at[position[v]] - at[i]);
+      return std::min(d, perimeter - d) >= quarter;
+    };
+    std::vector<int> path = shortest_path_to(p, on_boundary, {loop[i].from}, far_enough);
+    if (path.size() >= 2) found.emplace_back(path_length(p, path), std::move(path));
+  }
+  // Ties keep the order of the starting points.
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::vector<int>> paths;
-  {
-    const std::vector<double>* at = family == 0 ? &by_points : &by_length;
-    const bool points = family == 0;
-    const double perimeter = (*at)[n];
-    // By points: the k·n/8-th point, and at least n/4 points away (whole numbers). The third
-    // family aims across: 40–60 % of the boundary's length away, so the piece is halved.
-    const double quarter = points ? static_cast<double>(n / 4) : family == 1 ? perimeter / 4 : 0.4 * perimeter;
-    std::vector<std::pair<double, std::vector<int>>> found;
-    for (int k = 0, i = 0; k < 8 && n >= 4; ++k) {
-      if (points) i = k * n / 8;
-      else
-        while (i + 1 < n && (*at)[i] < k * perimeter / 8) ++i;
-      auto far_enough = [&, i](int v) {
-        if (position[v] < 0) return false;
-        const double d = std::abs((*at)[position[v]] - (*at)[i]);
-        return std::min(d, perimeter - d) >= quarter;
-      };
-      std::vector<int> path = shortest_path_to(p, on_boundary, {loop[i].from}, far_enough);
-      if (path.size() >= 2) found.emplace_back(path_length(p, path), std::move(path));
-    }
-    // Ties keep the order of the starting points.
-    std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (auto& f : found)
-      if (std::find(paths.begin(), paths.end(), f.second) == paths.end()) paths.push_back(std::move(f.second));
-  }
+  for (auto& f : found)
+    if (std::find(paths.begin(), paths.end(), f.second) == paths.end()) paths.push_back(std::move(f.second));
   return paths;
 }
 
@@ -354,10 +350,10 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
                             std::to_string(w.piece.boundary.empty() ? 0 : w.piece.boundary[0].size()) + ")");
     return false;
   }
-  // The first candidate whose parts are all large enough; failing that, for what would not
-  // glue, the one whose smallest part is largest: a small piece can still be built, a piece
-  // that overlaps itself or flips cannot.
-  // The other split families are made only when the first candidates all leave a small part.
+  // The first candidate whose parts are all large enough (the other split families made only
+  // when the first candidates all leave a small part); failing that, for what would not glue,
+  // the one whose smallest part is largest: a small piece can still be built, a piece that
+  // overlaps itself or flips cannot.
   std::vector<Piece> parts, fallback;
   bool dart = false, fallback_dart = false;
   double fallback_smallest = -1;
