@@ -40,6 +40,7 @@ add_library(quadcraft_core STATIC
   unfold/sparse_solver.cpp
   unfold/lscm.cpp
   unfold/tutte.cpp
+  unfold/untangle.cpp
   unfold/abf.cpp
   unfold/bff.cpp
   unfold/arap.cpp

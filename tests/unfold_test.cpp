@@ -23,6 +23,7 @@
 #include "unfold/measure.h"
 #include "unfold/method.h"
 #include "unfold/tutte.h"
+#include "unfold/untangle.h"
 
 namespace qc {
 namespace {
@@ -167,6 +168,49 @@ TEST(Tutte, MapsASaddleOneToOneWithItsBoundaryOnACircleOfItsLength) {
   for (std::size_t k = 0; k < border.size(); ++k) length += distance(m.V[border[k]], m.V[border[(k + 1) % border.size()]]);
   const double radius = length / (2 * kPi);
   for (int v : border) EXPECT_NEAR(std::hypot(uv[v][0], uv[v][1]), radius, 1e-12 * radius);
+}
+
+TEST(MeanValueLayout, PutsAFlatGridsFreeVerticesBackWhereTheyWere) {
+  // Floater's weights reproduce a flat mesh: vertices freed and scattered come back exactly.
+  const Mesh m = grid_surface(6, 5, [](double s, double t) { return Vec3{2 * s + 0.3 * t * t, t, 0}; });
+  std::vector<Vec2> uv;
+  for (const Vec3& x : m.V) uv.push_back({x[0], x[1]});
+  const std::vector<Vec2> truth = uv;
+  std::vector<char> free(m.V.size(), 0);
+  for (int v : {8, 9, 15, 16, 22}) free[v] = 1, uv[v] = {5.0 + v, -3.0};
+  mean_value_layout(m, uv, free);
+  for (std::size_t v = 0; v < uv.size(); ++v) {
+    EXPECT_NEAR(uv[v][0], truth[v][0], 1e-12) << v;
+    EXPECT_NEAR(uv[v][1], truth[v][1], 1e-12) << v;
+  }
+  EXPECT_THROW(mean_value_layout(m, uv, std::vector<char>(3, 1)), SolverError);
+}
+
+TEST(UntangleFlips, AVertexPushedAcrossItsNeighboursIsLaidBackAndTheBoundaryStays) {
+  const Mesh m = grid_surface(8, 8, [](double s, double t) { return Vec3{s, t, 0}; });
+  std::vector<Vec2> uv;
+  for (const Vec3& x : m.V) uv.push_back({x[0], x[1]});
+  // Vertex (3, 3) pushed two cells to the right: its fan turns over.
+  const int pushed = 3 * 9 + 3;
+  uv[pushed][0] += 0.25;
+  std::vector<Vec2> before = uv;
+  ASSERT_GT(measure_unfolding(m, uv).flipped, 0);
+  const UntangleResult r = untangle_flips(m, uv);
+  EXPECT_GT(r.flipped_before, 0);
+  EXPECT_EQ(r.flipped_after, 0);
+  EXPECT_GE(r.moved, 1);
+  const UnfoldQuality q = measure_unfolding(m, uv);
+  EXPECT_EQ(q.flipped, 0);
+  EXPECT_LE(q.max_stretch, 1e-9);  // a flat grid: the freed vertices go back exactly
+  for (int i = 0; i <= 8; ++i)
+    for (int v : {i, 8 * 9 + i, i * 9, i * 9 + 8}) {  // the border did not move
+      EXPECT_EQ(uv[v][0], before[v][0]);
+      EXPECT_EQ(uv[v][1], before[v][1]);
+    }
+  // A map without flips is left as it is.
+  const std::vector<Vec2> good = uv;
+  EXPECT_EQ(untangle_flips(m, uv).moved, 0);
+  EXPECT_EQ(uv, good);
 }
 
 TEST(UnfoldMethodNames, RoundTrip) {
@@ -657,17 +701,19 @@ TEST(UnfoldPieces, ASaddleIsCutThroughItsMiddleNotDarted) {
   }
 }
 
+/// A piece of `region` whose whole boundary is seam 0.
+Piece seam_piece(Mesh m, int region) {
+  Piece p = border_piece(std::move(m));
+  p.region = region;
+  for (auto& loop : p.boundary)
+    for (PieceEdge& e : loop) e.kind = EdgeKind::seam, e.id = 0;
+  return p;
+}
+
 TEST(UnfoldPieces, APieceUnderTheSmallestAreaIsWeldedOntoItsNeighbourAcrossTheSeam) {
   // A unit square (region 0) and a thin triangle beside its right edge (region 1), the seam
   // between them the same two points on both: the triangle is a fragment and goes into the
   // square's piece, which still flattens exactly; nothing is lost.
-  auto seam_piece = [](Mesh m, int region) {
-    Piece p = border_piece(std::move(m));
-    p.region = region;
-    for (auto& loop : p.boundary)
-      for (PieceEdge& e : loop) e.kind = EdgeKind::seam, e.id = 0;
-    return p;
-  };
   Mesh square, sliver;
   square.V = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   square.F = {{0, 1, 2}, {0, 2, 3}};
@@ -688,6 +734,33 @@ TEST(UnfoldPieces, APieceUnderTheSmallestAreaIsWeldedOntoItsNeighbourAcrossTheSe
   EXPECT_LE(flat.flat[0].quality.max_stretch, 1e-9);
   // Without the floor both stay.
   EXPECT_EQ(flatten_pieces(ps).pieces.pieces.size(), 2u);
+}
+
+TEST(UnfoldPieces, AFragmentIsJoinedEvenWhereTheUnionStretchesMoreThanEitherPiece) {
+  // A flat unit square (region 0) and, beside its right edge, a strip of three triangles
+  // raised out of its plane (region 1). Each flattens without stretch; their union cannot (the
+  // middle of the shared edge becomes an inner vertex with more than 2π around it). With no
+  // stretch allowed, the strip is still joined to the square: too small to hold is worse.
+  Mesh square, strip;
+  square.V = {{0, 0, 0}, {1, 0, 0}, {1, 0.5, 0}, {1, 1, 0}, {0, 1, 0}};
+  square.F = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}};
+  strip.V = {{1, 0, 0}, {1, 0.5, 0}, {1, 1, 0}, {1.2, 0.25, 0.2}, {1.2, 0.75, 0.2}};
+  strip.F = {{0, 3, 1}, {1, 3, 4}, {1, 4, 2}};
+  PieceSet ps;
+  ps.pieces = {seam_piece(square, 0), seam_piece(strip, 1)};
+  FlattenOptions fo;
+  fo.min_piece_area = 0.5;
+  fo.max_mean_stretch = 1e-9;
+  const FlatSet flat = flatten_pieces(ps, fo);
+  ASSERT_EQ(flat.pieces.pieces.size(), 1u);
+  const Piece& p = flat.pieces.pieces[0];
+  EXPECT_EQ(p.region, 0);
+  EXPECT_NEAR(surface_area(p.mesh), surface_area(square) + surface_area(strip), 1e-12);
+  EXPECT_TRUE(flat.flat[0].quality.valid());
+  EXPECT_LE(flat.flat[0].quality.max_boundary_error, 1e-9);
+  EXPECT_NE(std::find_if(p.notes.begin(), p.notes.end(),
+                         [](const std::string& n) { return n.find("took in a piece") != std::string::npos; }),
+            p.notes.end());
 }
 
 TEST(UnfoldPieces, PieceLargerThanThePageIsSplitUntilEveryPartFits) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <queue>
 #include <set>
+#include <string>
 
 #include <tbb/parallel_for.h>
 
@@ -19,6 +20,7 @@
 #include "mesh/mesh_facts.h"
 #include "unfold/bff.h"
 #include "unfold/measure.h"
+#include "unfold/untangle.h"
 
 namespace qc {
 namespace {
@@ -231,10 +233,21 @@ std::vector<std::vector<int>> split_paths(const Piece& p, int family) {
 /// The area of a piece's triangles in 3D.
 double piece_area(const Piece& p) { return surface_area(p.mesh); }
 
+/// The area of a piece's flat map (its paper, at true size).
+double flat_area(const Piece& p, const FlatPiece& fp) {
+  double a = 0;
+  for (const Tri& t : p.mesh.F) {
+    const Vec2 &x = fp.uv[t[0]], &y = fp.uv[t[1]], &z = fp.uv[t[2]];
+    a += 0.5 * std::abs((y[0] - x[0]) * (z[1] - x[1]) - (y[1] - x[1]) * (z[0] - x[0]));
+  }
+  return a;
+}
+
 struct Work {
   Piece piece;
   int original;
   int splits;
+  std::string map_note = {};  ///< what was done to its map, noted on the piece if it is kept
 };
 
 /// What one input piece became: its pieces, their maps, and a rule per split cut.
@@ -254,9 +267,27 @@ struct SplitBudget {
   int limit = 0;
   int done = 0;     ///< all cuts made (they number the local cut ids)
   int stretch = 0;  ///< of them, cuts made for stretch alone
+  /// Whether a cut may leave a part under min_piece_area when every cut would and the piece
+  /// would not glue uncut (off where a fragment's union with its neighbour is cut again).
+  bool small_parts = true;
   bool room_to_glue() const { return done - stretch < limit; }
   bool room_for_stretch() const { return stretch < limit / 2; }
 };
+
+/// BFF's map with a few flipped triangles and an outline that does not cross itself, its
+/// flips undone by laying out the vertices around them again (untangle_flips: the boundary,
+/// and so every glued edge, stays exact). The work's map note says how many moved.
+void untangle_exact_map(Work& w, std::vector<Vec2>& uv, UnfoldQuality& q) {
+  if (q.flipped == 0 || q.overlap) return;
+  std::vector<Vec2> fixed = uv;
+  const UntangleResult r = untangle_flips(w.piece.mesh, fixed);
+  if (r.flipped_after > 0) return;
+  const UnfoldQuality fq = measure_unfolding(w.piece.mesh, fixed);
+  if (!fq.valid()) return;
+  w.map_note = "boundary-exact map: " + std::to_string(r.flipped_before) + " flipped triangles undone by laying out " +
+               std::to_string(r.moved) + " vertices around them again";
+  uv = std::move(fixed), q = fq;
+}
 
 /// The flat map of one piece into fp (uv, method, quality). Returns false when no method
 /// could map it (the reason is in the piece's notes).
@@ -266,18 +297,19 @@ bool map_piece(Work& w, const FlattenOptions& opt, const SplitBudget& budget, Fl
     if (opt.method == UnfoldMethod::best) {
       // The exact-boundary map (BFF) first. A piece whose BFF map is one-to-one and keeps
       // its lengths but is larger than the page, or stretches more than allowed while the
-      // budget still has room for a dart, is cut on that map alone: the choice rule puts
+      // budget still has room for a dart, is cut (or, too large with no cut left, refused) on
+      // that map alone: the choice rule puts
       // the exact boundary first, so the other three maps would only be measured to be
       // split (none of them keeps the boundary to within boundary_tie on a curved piece).
       try {
         std::vector<Vec2> uv = bff(w.piece.mesh, opt.unfold.bff);
-        const UnfoldQuality q = measure_unfolding(w.piece.mesh, uv);
+        UnfoldQuality q = measure_unfolding(w.piece.mesh, uv);
+        untangle_exact_map(w, uv, q);
         RotatedBox box;
         const bool too_large = std::isfinite(opt.max_width + opt.max_height) &&
                                !fitting_box(uv, opt.max_width, opt.max_height, box);
         const bool too_stretched = q.mean_stretch > opt.max_mean_stretch && budget.room_for_stretch();
-        if (q.valid() && q.boundary_error <= opt.max_boundary_error &&
-            ((too_large && budget.room_to_glue()) || too_stretched)) {
+        if (q.valid() && q.boundary_error <= opt.max_boundary_error && (too_large || too_stretched)) {
           fp.uv = std::move(uv), fp.method = UnfoldMethod::bff, fp.quality = q;
           return true;
         }
@@ -377,7 +409,7 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
   // A map that flips nothing and lays nothing over itself, whose every boundary edge keeps its
   // length to within the glue's tolerance, that fits the page: kept rather than cut small.
   const bool tolerable = fp.quality.valid() && fp.quality.max_boundary_error <= opt.tolerable_boundary_error && fits;
-  if (parts.empty() && must && !fallback.empty() && !tolerable) {
+  if (parts.empty() && must && budget.small_parts && !fallback.empty() && !tolerable) {
     parts = std::move(fallback), dart = fallback_dart;
     for (Piece& h : parts)
       h.notes.push_back("cut from a piece where every cut of the " + std::to_string(tried) +
@@ -416,11 +448,22 @@ void note_remaining_problem(Work& w, FlatPiece& fp, bool ok, bool good, bool fit
   }
 }
 
-/// One input piece flattened, cut where its map fails, within its budget of cuts.
-Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt) {
+/// Whether a note is one of note_remaining_problem's (it describes the piece's map, so a union's
+/// new map replaces it).
+bool is_map_problem_note(const std::string& n) {
+  for (const char* prefix : {"flipped triangles remain", "its outline overlaps itself", "boundary lengths are not kept",
+                             "larger than the page", "mean stretch above"})
+    if (n.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+/// One input piece flattened, cut where its map fails, within its budget of cuts (`small_parts`:
+/// see SplitBudget).
+Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt, bool small_parts = true) {
   Result res;
   std::vector<Work> todo{{piece, index, 0}};
   SplitBudget budget;
+  budget.small_parts = small_parts;
   budget.limit = opt.max_splits + static_cast<int>(piece.mesh.F.size()) / std::max(1, opt.splits_per_triangles);
   while (!todo.empty()) {
     check_deadline("unfold");
@@ -437,6 +480,7 @@ Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt
         cut_for_problem(w, fp, fits, must, opt, budget, todo, res))
       continue;
     note_remaining_problem(w, fp, ok, good, fits, opt);
+    if (!w.map_note.empty()) w.piece.notes.push_back(w.map_note);
     res.pieces.push_back(std::move(w.piece));
     res.flat.push_back(std::move(fp));
   }
@@ -490,15 +534,16 @@ std::optional<Piece> welded(const Piece& q, const Piece& p) {
   if (unlabelled || u.boundary.size() != 1 || euler_characteristic(u) != 1) return std::nullopt;
   for (const std::string& n : p.notes)
     if (std::find(u.notes.begin(), u.notes.end(), n) == u.notes.end()) u.notes.push_back(n);
+  u.notes.erase(std::remove_if(u.notes.begin(), u.notes.end(), is_map_problem_note), u.notes.end());
   u.cuts = boundary_cuts(u);
   return u;
 }
 
 /// Whether the map of a union is good enough to replace its larger piece's: one-to-one and on
 /// the page, its boundary lengths kept (to max_boundary_error, or as well as the piece's own map
-/// kept them), its mean stretch within max_mean_stretch or no worse than the piece's own (a
-/// piece left stretched because its budget ran out may still take a fragment in).
-bool union_is_good(const FlatPiece& u, const FlatPiece& before, const FlattenOptions& opt) {
+/// kept them), its mean stretch within `stretch` (max_mean_stretch, or the worse of the two
+/// pieces' own: a fragment left stretched, or a piece whose budget ran out, may still be joined).
+bool union_is_good(const FlatPiece& u, const FlatPiece& before, double stretch, const FlattenOptions& opt) {
   bool fits = true;
   if (std::isfinite(opt.max_width + opt.max_height)) {
     RotatedBox box;
@@ -507,90 +552,214 @@ bool union_is_good(const FlatPiece& u, const FlatPiece& before, const FlattenOpt
   const UnfoldQuality &q = u.quality, &b = before.quality;
   return fits && q.valid() && q.boundary_error <= std::max(opt.max_boundary_error, b.boundary_error) &&
          q.max_boundary_error <= std::max(opt.tolerable_boundary_error, b.max_boundary_error) &&
-         q.mean_stretch <= std::max(opt.max_mean_stretch, b.mean_stretch);
+         q.mean_stretch <= stretch;
 }
 
-/// Pieces under min_piece_area, welded onto a neighbour — across a seam or a cut, the one they
-/// share the longest edge with first — where the union flattens well (union_is_good). The cuts'
-/// pieces are renumbered.
-void merge_fragments(FlatSet& out, const FlattenOptions& opt) {
-  if (!(opt.min_piece_area > 0)) return;
-  auto& pieces = out.pieces.pieces;
-  std::vector<char> gone(pieces.size(), 0);
-  std::vector<int> into(pieces.size(), -1);  // the piece a fragment was welded onto
-  // Every boundary edge's piece, kept up to date through the merges.
-  std::map<PointEdge, int> owner;
-  auto own = [&](int i, bool add) {
-    for (const auto& loop : pieces[i].boundary)
+/// Gives the split cuts of `res` (numbered from kLocal) ids at the end of `cuts`, with their
+/// region and rule, and adds their lengths; the pieces' sides are set where they are placed.
+void number_split_cuts(Result& res, int region, std::vector<CutLine>& cuts) {
+  const int base = static_cast<int>(cuts.size());
+  for (const std::string& rule : res.split_rules) {
+    CutLine cl;
+    cl.region = region;
+    cl.rule = rule;
+    cuts.push_back(cl);
+  }
+  for (Piece& p : res.pieces) {
+    for (auto& loop : p.boundary)
+      for (PieceEdge& e : loop)
+        if (e.kind == EdgeKind::cut && e.id >= kLocal) {
+          e.id = base + (e.id - kLocal);
+          cuts[e.id].length += 0.5 * distance(p.mesh.V[e.from], p.mesh.V[e.to]);
+        }
+    p.cuts = boundary_cuts(p);
+  }
+}
+
+/// Pieces under min_piece_area joined with a neighbour. See merge_fragments.
+class FragmentMerger {
+  static constexpr std::size_t kRecut = 2;
+
+ public:
+  FragmentMerger(FlatSet& out, const FlattenOptions& opt) : out_(out), pieces_(out.pieces.pieces), opt_(opt) {
+    gone_.assign(pieces_.size(), 0);
+    into_.assign(pieces_.size(), -1);
+    for (std::size_t i = 0; i < pieces_.size(); ++i) own(static_cast<int>(i), true);
+  }
+
+  /// Up to three rounds (a fragment whose neighbours all refused it may fit one of them once
+  /// it has grown), then the pieces and cuts renumbered.
+  void run() {
+    for (int round = 0, merged = 1; round < 3 && merged > 0; ++round) {
+      merged = 0;
+      for (std::size_t pi = 0; pi < pieces_.size(); ++pi)
+        if (!gone_[pi] && std::min(piece_area(pieces_[pi]), flat_area(pieces_[pi], out_.flat[pi])) < opt_.min_piece_area)
+          merged += merge(static_cast<int>(pi));
+    }
+    renumber();
+  }
+
+ private:
+  /// Records (add) or forgets piece i's boundary edges.
+  void own(int i, bool add) {
+    for (const auto& loop : pieces_[i].boundary)
       for (const PieceEdge& e : loop) {
-        const PointEdge k = point_edge(pieces[i].mesh.V[e.from], pieces[i].mesh.V[e.to]);
+        const PointEdge k = point_edge(pieces_[i].mesh.V[e.from], pieces_[i].mesh.V[e.to]);
         if (add)
-          owner[k] = i;
-        else if (auto it = owner.find(k); it != owner.end() && it->second == i)
-          owner.erase(it);
+          owner_[k] = i;
+        else if (auto it = owner_.find(k); it != owner_.end() && it->second == i)
+          owner_.erase(it);
       }
-  };
-  for (std::size_t i = 0; i < pieces.size(); ++i) own(static_cast<int>(i), true);
-  // A fragment whose neighbours all refused it may fit one of them once it has grown.
-  for (int round = 0, merged = 1; round < 3 && merged > 0; ++round) {
-    merged = 0;
-    for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
-      if (gone[pi] || piece_area(pieces[pi]) >= opt.min_piece_area) continue;
-      // Neighbours by the length they share.
-      std::map<int, double> along;
-      const Piece& p = pieces[pi];
-      for (const auto& loop : p.boundary)
-        for (const PieceEdge& e : loop)
-          if (auto it = owner.find(point_edge(p.mesh.V[e.to], p.mesh.V[e.from]));
-              it != owner.end() && it->second != static_cast<int>(pi))
-            along[it->second] += distance(p.mesh.V[e.from], p.mesh.V[e.to]);
-      std::vector<std::pair<double, int>> order;
-      for (const auto& [qi, len] : along) order.emplace_back(-len, qi);
-      std::sort(order.begin(), order.end());
-      for (const auto& [neg, qi] : order) {
-        std::optional<Piece> u = welded(pieces[qi], p);
-        if (!u) continue;
-        Work w{std::move(*u), out.flat[qi].original, out.flat[qi].splits};
-        FlatPiece fp;
-        fp.original = w.original;
-        fp.splits = w.splits;
-        SplitBudget none;
-        if (!map_piece(w, opt, none, fp) || !union_is_good(fp, out.flat[qi], opt)) continue;
-        w.piece.notes.push_back("took in a piece under the smallest piece area from region " +
-                                std::to_string(p.region));
-        own(static_cast<int>(pi), false), own(qi, false);
-        pieces[qi] = std::move(w.piece);
-        out.flat[qi] = std::move(fp);
-        own(qi, true);
-        gone[pi] = 1, into[pi] = qi;
-        ++merged;
-        break;
+  }
+
+  /// The fragment's neighbours, the one it shares the longest boundary with first.
+  std::vector<int> neighbours(int pi) const {
+    std::map<int, double> along;
+    const Piece& p = pieces_[pi];
+    for (const auto& loop : p.boundary)
+      for (const PieceEdge& e : loop)
+        if (auto it = owner_.find(point_edge(p.mesh.V[e.to], p.mesh.V[e.from])); it != owner_.end() && it->second != pi)
+          along[it->second] += distance(p.mesh.V[e.from], p.mesh.V[e.to]);
+    std::vector<std::pair<double, int>> order;
+    for (const auto& [qi, len] : along) order.emplace_back(-len, qi);
+    std::sort(order.begin(), order.end());
+    std::vector<int> out;
+    for (const auto& [neg, qi] : order) out.push_back(qi);
+    return out;
+  }
+
+  /// Welds fragment pi onto a neighbour: the first whose union maps well as one piece; failing
+  /// that, the first whose union, cut again where its map fails, comes out in parts that all
+  /// map well and none under min_piece_area (the cut between the two moves to where the union
+  /// can take it; the first kRecut unions only: each is a whole flattening); failing both, the union (whole or cut again) that glues — one-to-one, its
+  /// boundary lengths kept, on the page — with the least mean stretch: a piece too small to hold
+  /// and label is worse than a stretched one. Returns whether it was merged.
+  bool merge(int pi) {
+    struct Option {
+      int qi = -1;
+      Result res;
+      double stretch = std::numeric_limits<double>::infinity();
+    };
+    Option best;
+    constexpr double kAny = std::numeric_limits<double>::infinity();
+    std::vector<std::pair<int, Piece>> unions;
+    for (int qi : neighbours(pi)) {
+      std::optional<Piece> u = welded(pieces_[qi], pieces_[pi]);
+      if (!u) continue;
+      Work w{*u, out_.flat[qi].original, out_.flat[qi].splits};
+      FlatPiece fp;
+      fp.original = w.original;
+      fp.splits = w.splits;
+      SplitBudget none;
+      const bool mapped = map_piece(w, opt_, none, fp);
+      if (mapped && union_is_good(fp, out_.flat[qi], kAny, opt_)) {
+        if (!w.map_note.empty()) w.piece.notes.push_back(w.map_note);
+        if (fp.quality.mean_stretch > opt_.max_mean_stretch)
+          w.piece.notes.push_back("mean stretch above " + std::to_string(opt_.max_mean_stretch));
+        Result whole;
+        whole.pieces.push_back(std::move(w.piece));
+        whole.flat.push_back(std::move(fp));
+        const double stretch = whole.flat[0].quality.mean_stretch;
+        if (stretch <= ceiling(pi, qi)) return place(pi, qi, std::move(whole));
+        if (stretch < best.stretch) best = {qi, std::move(whole), stretch};
       }
+      // A union larger than the page is not cut again: the cuts that fit the page made the
+      // fragment.
+      bool fits = true;
+      if (mapped) map_is_good(fp, true, opt_, fits);
+      if (fits) unions.emplace_back(qi, std::move(*u));
+    }
+    // Cut again: the union with the neighbour it shares the most with, and the next one.
+    if (unions.size() > kRecut) unions.resize(kRecut);
+    for (auto& [qi, u] : unions) {
+      check_deadline("unfold");
+      Result res = flatten_original(u, out_.flat[qi].original, opt_, false);
+      for (FlatPiece& fp : res.flat) fp.splits += out_.flat[qi].splits;
+      bool glues = !res.pieces.empty();
+      double stretch = 0;
+      for (std::size_t k = 0; glues && k < res.pieces.size(); ++k) {
+        glues = piece_area(res.pieces[k]) >= opt_.min_piece_area && union_is_good(res.flat[k], out_.flat[qi], kAny, opt_);
+        stretch = std::max(stretch, res.flat[k].quality.mean_stretch);
+      }
+      if (!glues) continue;
+      if (stretch <= ceiling(pi, qi)) return place(pi, qi, std::move(res));
+      if (stretch < best.stretch) best = {qi, std::move(res), stretch};
+    }
+    if (best.qi < 0) return false;
+    return place(pi, best.qi, std::move(best.res));
+  }
+
+  /// Fragment pi and piece qi become the pieces of `res` (its split cuts numbered).
+  bool place(int pi, int qi, Result res) {
+    number_split_cuts(res, pieces_[qi].region, out_.pieces.cuts);
+    std::vector<Piece> more(std::make_move_iterator(res.pieces.begin() + 1), std::make_move_iterator(res.pieces.end()));
+    std::vector<FlatPiece> more_flat(res.flat.begin() + 1, res.flat.end());
+    replace(pi, qi, std::move(res.pieces[0]), std::move(res.flat[0]), std::move(more), std::move(more_flat));
+    return true;
+  }
+
+  /// The mean stretch a union of pieces pi and qi may have.
+  double ceiling(int pi, int qi) const {
+    return std::max({opt_.max_mean_stretch, out_.flat[pi].quality.mean_stretch, out_.flat[qi].quality.mean_stretch});
+  }
+
+  /// Piece qi becomes `q` (and `more` are added beside it); fragment pi is gone into it.
+  void replace(int pi, int qi, Piece q, FlatPiece fq, std::vector<Piece> more, std::vector<FlatPiece> more_flat) {
+    const std::string note = "took in a piece under the smallest piece area from region " + std::to_string(pieces_[pi].region);
+    own(pi, false), own(qi, false);
+    q.notes.push_back(note);
+    pieces_[qi] = std::move(q);
+    out_.flat[qi] = std::move(fq);
+    own(qi, true);
+    gone_[pi] = 1, into_[pi] = qi;
+    for (std::size_t k = 0; k < more.size(); ++k) {
+      more[k].notes.push_back(note);
+      pieces_.push_back(std::move(more[k]));
+      out_.flat.push_back(std::move(more_flat[k]));
+      gone_.push_back(0), into_.push_back(-1);
+      own(static_cast<int>(pieces_.size()) - 1, true);
     }
   }
-  // Renumber: the cuts' sides by the pieces that hold them now.
-  std::vector<int> index(pieces.size(), -1);
-  int kept = 0;
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-    if (!gone[i]) index[i] = kept++;
-  if (kept == static_cast<int>(pieces.size())) return;
-  std::vector<Piece> left;
-  std::vector<FlatPiece> left_flat;
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-    if (!gone[i]) left.push_back(std::move(pieces[i])), left_flat.push_back(std::move(out.flat[i]));
-  pieces = std::move(left);
-  out.flat = std::move(left_flat);
-  auto holder = [&](int i) {
-    while (gone[i]) i = into[i];
-    return index[i];
-  };
-  for (CutLine& c : out.pieces.cuts)
-    for (int& side : c.pieces)
-      if (side >= 0) side = holder(side);
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-    for (const auto& loop : pieces[i].boundary)
-      for (const PieceEdge& e : loop)
-        if (e.kind == EdgeKind::cut) out.pieces.cuts[e.id].pieces[e.side] = static_cast<int>(i);
+
+  /// Drops the merged fragments; the cuts' sides by the pieces that hold them now.
+  void renumber() {
+    std::vector<int> index(pieces_.size(), -1);
+    int kept = 0;
+    for (std::size_t i = 0; i < pieces_.size(); ++i)
+      if (!gone_[i]) index[i] = kept++;
+    std::vector<Piece> left;
+    std::vector<FlatPiece> left_flat;
+    for (std::size_t i = 0; i < pieces_.size(); ++i)
+      if (!gone_[i]) left.push_back(std::move(pieces_[i])), left_flat.push_back(std::move(out_.flat[i]));
+    pieces_ = std::move(left);
+    out_.flat = std::move(left_flat);
+    auto holder = [&](int i) {
+      while (gone_[i]) i = into_[i];
+      return index[i];
+    };
+    for (CutLine& c : out_.pieces.cuts)
+      for (int& side : c.pieces)
+        if (side >= 0) side = holder(side);
+    for (std::size_t i = 0; i < pieces_.size(); ++i)
+      for (const auto& loop : pieces_[i].boundary)
+        for (const PieceEdge& e : loop)
+          if (e.kind == EdgeKind::cut) out_.pieces.cuts[e.id].pieces[e.side] = static_cast<int>(i);
+  }
+
+  FlatSet& out_;
+  std::vector<Piece>& pieces_;
+  const FlattenOptions& opt_;
+  std::vector<char> gone_;
+  std::vector<int> into_;  ///< the piece a fragment was welded onto
+  std::map<PointEdge, int> owner_;  ///< every boundary edge's piece, kept up to date
+};
+
+/// Pieces under min_piece_area, welded onto a neighbour — across a seam or a cut, the one they
+/// share the longest edge with first — where the union flattens well (union_is_good), or cut
+/// again into parts that all do and none small. The cuts' pieces are renumbered.
+void merge_fragments(FlatSet& out, const FlattenOptions& opt) {
+  if (!(opt.min_piece_area > 0)) return;
+  FragmentMerger(out, opt).run();
 }
 
 }  // namespace
@@ -607,26 +776,12 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
   for (std::size_t i = 0; i < results.size(); ++i) {
     Result& res = results[i];
     const int base_piece = static_cast<int>(out.pieces.pieces.size());
-    const int base_cut = static_cast<int>(out.pieces.cuts.size());
-    for (const std::string& rule : res.split_rules) {
-      CutLine cl;
-      cl.region = input.pieces[i].region;
-      cl.rule = rule;
-      out.pieces.cuts.push_back(cl);
-    }
+    number_split_cuts(res, input.pieces[i].region, out.pieces.cuts);
     for (std::size_t k = 0; k < res.pieces.size(); ++k) {
       Piece& p = res.pieces[k];
-      const int pid = base_piece + static_cast<int>(k);
-      for (auto& loop : p.boundary)
-        for (PieceEdge& e : loop) {
-          if (e.kind != EdgeKind::cut) continue;
-          if (e.id >= kLocal) {
-            e.id = base_cut + (e.id - kLocal);
-            out.pieces.cuts[e.id].length += 0.5 * distance(p.mesh.V[e.from], p.mesh.V[e.to]);
-          }
-          out.pieces.cuts[e.id].pieces[e.side] = pid;
-        }
-      p.cuts = boundary_cuts(p);
+      for (const auto& loop : p.boundary)
+        for (const PieceEdge& e : loop)
+          if (e.kind == EdgeKind::cut) out.pieces.cuts[e.id].pieces[e.side] = base_piece + static_cast<int>(k);
       out.pieces.pieces.push_back(std::move(p));
       out.flat.push_back(std::move(res.flat[k]));
     }

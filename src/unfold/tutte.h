@@ -26,4 +26,15 @@ namespace qc {
 /// \throws SolverError if the mesh is not a disk or the system is singular
 std::vector<Vec2> tutte_embedding(const Mesh& mesh);
 
+/// The mean-value system of tutte_embedding for some vertices only: each vertex with `free[v]`
+/// set moves to the weighted mean of its neighbours (Floater's weights from the 3D triangles),
+/// the others stay where `uv` has them. With the held vertices around a convex region, the
+/// free ones inside it turn no triangle over.
+///
+/// \param mesh any triangle mesh, any length unit
+/// \param uv #V 2D positions; the free ones are replaced
+/// \param free #V flags
+/// 	hrows SolverError if a free vertex is in no triangle, the sizes differ or the system is singular
+void mean_value_layout(const Mesh& mesh, std::vector<Vec2>& uv, const std::vector<char>& free);
+
 }  // namespace qc
