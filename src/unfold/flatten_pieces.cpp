@@ -579,6 +579,9 @@ void number_split_cuts(Result& res, int region, std::vector<CutLine>& cuts) {
 /// Pieces under min_piece_area joined with a neighbour. See merge_fragments.
 class FragmentMerger {
   static constexpr std::size_t kRecut = 2;
+  /// The most mean stretch a union may take in to hold a fragment: beyond it the paper would not
+  /// take the shape anyway (a union round a sharp cone point: three faces of a tetrahedron).
+  static constexpr double kMostStretch = 0.15;
 
  public:
   FragmentMerger(FlatSet& out, const FlattenOptions& opt) : out_(out), pieces_(out.pieces.pieces), opt_(opt) {
@@ -631,9 +634,10 @@ class FragmentMerger {
   /// Welds fragment pi onto a neighbour: the first whose union maps well as one piece; failing
   /// that, the first whose union, cut again where its map fails, comes out in parts that all
   /// map well and none under min_piece_area (the cut between the two moves to where the union
-  /// can take it; the first kRecut unions only: each is a whole flattening); failing both, the union (whole or cut again) that glues — one-to-one, its
-  /// boundary lengths kept, on the page — with the least mean stretch: a piece too small to hold
-  /// and label is worse than a stretched one. Returns whether it was merged.
+  /// can take it; the first kRecut unions only: each is a whole flattening); failing both, the
+  /// union (whole or cut again) that glues — one-to-one, its boundary lengths kept, on the
+  /// page — with the least mean stretch, up to kMostStretch: a piece too small to hold and label
+  /// is worse than a stretched one. Returns whether it was merged.
   bool merge(int pi) {
     struct Option {
       int qi = -1;
@@ -685,7 +689,7 @@ class FragmentMerger {
       if (stretch <= ceiling(pi, qi)) return place(pi, qi, std::move(res));
       if (stretch < best.stretch) best = {qi, std::move(res), stretch};
     }
-    if (best.qi < 0) return false;
+    if (best.qi < 0 || best.stretch > kMostStretch) return false;
     return place(pi, best.qi, std::move(best.res));
   }
 
