@@ -23,6 +23,7 @@ add_library(quadcraft_core STATIC
   quadric/chart.cpp
   quadric/project.cpp
   quadric/proxy.cpp
+  quadric/select.cpp
   quadric/intersect.cpp
   segment/fuzzy.cpp
   segment/segment.cpp

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -343,6 +344,122 @@ TEST(Fit, TwoPlanesAtAnAngleAreIntersectingPlanesAndTheProxyFallsBackToAPlane) {
   ASSERT_TRUE(fit.valid);
   EXPECT_EQ(classify_quadric(fit.quadric, mo).type, QuadricType::intersecting_planes);
   EXPECT_TRUE(fit_proxy(fm, all_faces(m), {}).is_plane);
+}
+
+// ------------------------------------------------------------------ model selection
+
+/// A surface of revolution about z made like a CSG export: one facet row per profile segment,
+/// `segments` facets around (each facet two triangles), rotated by `tilt` radians about x and y.
+Mesh revolved_facets(const std::vector<std::array<double, 2>>& profile, int segments, double tilt = 0) {
+  Mesh m;
+  const double pi = std::numbers::pi;
+  const double c = std::cos(tilt), s = std::sin(tilt);
+  for (const auto& [r, z] : profile)
+    for (int j = 0; j < segments; ++j) {
+      const double a = 2 * pi * j / segments;
+      Vec3 p{r * std::cos(a), r * std::sin(a), z};
+      p = {p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]};  // about x
+      p = {c * p[0] + s * p[2], p[1], -s * p[0] + c * p[2]};  // about y
+      m.V.push_back(p);
+    }
+  auto id = [&](std::size_t i, int j) { return static_cast<int>(i) * segments + (j % segments); };
+  for (std::size_t i = 0; i + 1 < profile.size(); ++i)
+    for (int j = 0; j < segments; ++j) {
+      m.F.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+      m.F.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+    }
+  return m;
+}
+
+Proxy proxy_of(Mesh m) {
+  normalize_mesh(m);
+  return fit_proxy(face_moments(m), all_faces(m), {});
+}
+
+TEST(ModelSelection, AFacetedCylinderOf12To200FacetsIsOneCircularCylinder) {
+  for (int n : {12, 36, 72, 200}) {
+    const Proxy p = proxy_of(revolved_facets({{{5, 0}}, {{5, 20}}}, n, 0.4));
+    EXPECT_FALSE(p.is_plane) << n;
+    EXPECT_EQ(p.surface.type, QuadricType::elliptic_cylinder) << n;
+    ASSERT_EQ(p.surface.axes.size(), 2u) << n;
+    EXPECT_NEAR(p.surface.axes[0] / p.surface.axes[1], 1.0, 1e-3) << n;  // circular
+    // The candidates say what was weighed: the general fit among them, and a circular cylinder
+    // within the slack of the best (the general fit, of the same type, is kept).
+    ASSERT_GE(p.chosen_candidate, 0);
+    double best = 1e300, circular = 1e300;
+    bool general = false;
+    for (const ModelCandidate& c : p.candidates) {
+      general = general || c.family == "general";
+      best = std::min(best, c.rms);
+      if (c.family == "circular_cylinder") circular = c.rms;
+    }
+    EXPECT_TRUE(general);
+    EXPECT_LE(circular, (1 + ModelOptions{}.slack) * best) << n;
+  }
+}
+
+TEST(ModelSelection, AConeFrustumIsOneCone) {
+  // r 13 → 9 over a height of 8 (a skirt), 72 facets, tilted.
+  const Proxy p = proxy_of(revolved_facets({{{13, 0}}, {{9, 8}}}, 72, 0.3));
+  EXPECT_EQ(p.surface.type, QuadricType::elliptic_cone);
+  ASSERT_EQ(p.surface.axes.size(), 2u);
+  EXPECT_NEAR(p.surface.axes[0], 0.5, 0.01);  // slope dr/dz of the frustum
+  EXPECT_NEAR(p.surface.axes[1], 0.5, 0.01);
+}
+
+TEST(ModelSelection, ALongThinCylinderIsNotAnEllipsoid) {
+  // r 3, 46 long, 72 facets: the general fit alone reads a slightly tapered ellipsoid.
+  for (double tilt : {0.0, 0.5}) {
+    const Proxy p = proxy_of(revolved_facets({{{3, 0}}, {{3, 46}}}, 72, tilt));
+    EXPECT_EQ(p.surface.type, QuadricType::elliptic_cylinder) << tilt;
+  }
+}
+
+TEST(ModelSelection, ANoisyPlaneStaysAPlane) {
+  Rng rng(7);
+  Mesh m = height_field(30, 30, 2.0, [&](double, double) { return 2e-4 * rng.uniform(-1, 1); });
+  const Proxy p = proxy_of(m);
+  EXPECT_TRUE(p.is_plane);
+  EXPECT_EQ(p.surface.type, QuadricType::plane);
+}
+
+TEST(ModelSelection, RealCurvedSurfacesKeepTheirType) {
+  // A hyperboloid of one sheet (waist 6, c 10) finely ringed, and an ellipsoid 12 × 8 × 5: no
+  // simpler type comes near them.
+  std::vector<std::array<double, 2>> waist;
+  for (int i = 0; i <= 40; ++i) {
+    const double z = -12 + 24.0 * i / 40;
+    waist.push_back({6 * std::sqrt(1 + z * z / 100), z});
+  }
+  const Proxy h = proxy_of(revolved_facets(waist, 96, 0.2));
+  EXPECT_EQ(h.surface.type, QuadricType::hyperboloid1);
+  Mesh e = test::uv_sphere(1, 48, 96);
+  for (Vec3& v : e.V) v = {12 * v[0], 8 * v[1], 5 * v[2]};
+  const Proxy ep = proxy_of(e);
+  EXPECT_EQ(ep.surface.type, QuadricType::ellipsoid);
+  EXPECT_EQ(ep.candidates[ep.chosen_candidate].family, "general");
+  // A sphere is one (its three axes equal), and the sphere family fits it as well.
+  const Proxy sp = proxy_of(test::uv_sphere(3, 48, 96));
+  EXPECT_EQ(sp.surface.type, QuadricType::ellipsoid);
+  ASSERT_EQ(sp.surface.axes.size(), 3u);
+  EXPECT_NEAR(sp.surface.axes[2] / sp.surface.axes[0], 1.0, 1e-3);
+  for (const ModelCandidate& c : sp.candidates) {
+    if (c.family == "sphere") {
+      EXPECT_LE(c.rms, (1 + ModelOptions{}.slack) * sp.candidates[sp.chosen_candidate].rms);
+    }
+  }
+}
+
+TEST(ModelSelection, FamilyFitsAreExactOnTheirOwnSurfaces) {
+  // A circular cylinder about a tilted axis, fitted by the family about that axis: distance 0.
+  Mesh m = revolved_facets({{{1, -2}}, {{1, 2}}}, 400, 0.7);
+  normalize_mesh(m);
+  const Moments mo = region_moments(face_moments(m), all_faces(m));
+  const Vec3 axis{std::sin(0.7) * std::cos(0.7), -std::sin(0.7), std::cos(0.7) * std::cos(0.7)};
+  const QuadricFit f = fit_quadric_family(mo, QuadricFamily::circular_cylinder, axis);
+  ASSERT_TRUE(f.valid);
+  EXPECT_EQ(classify_quadric(f.quadric, mo).type, QuadricType::elliptic_cylinder);
+  EXPECT_FALSE(fit_quadric_family(mo, QuadricFamily::revolution, {0, 0, 0}).valid);  // no axis
 }
 
 TEST(Classify, EveryTypeHasADistinctName) {

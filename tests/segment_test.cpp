@@ -8,7 +8,10 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "fixtures.h"
@@ -156,11 +159,56 @@ TEST(Segment, SharedCsgModelsComeOutAsTheirPrimitives) {
   }
 }
 
+TEST(Segment, TheOpenScadSetComesOutWithTheTypeCountsEachModelStates) {
+  // tests/data/csg: each .scad says "Expected: N type, …" (what a person sees in the model);
+  // its .off is OpenSCAD's export (scripts/make-csg-set). Segmented by the command line with its
+  // defaults, as a user would.
+  const std::filesystem::path dir(QC_CSG_SET_DIR);
+  int models = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".scad") continue;
+    const std::string scad = test::slurp(entry.path().string());
+    const std::size_t at = scad.find("Expected: ");
+    ASSERT_NE(at, std::string::npos) << entry.path();
+    std::map<std::string, int> want;
+    std::istringstream list(scad.substr(at + 10, scad.find_first_of(".(", at) - at - 10));
+    for (std::string item; std::getline(list, item, ',');) {
+      std::istringstream words(item);
+      int n = 0;
+      std::string type;
+      words >> n >> type;
+      want[type] = n;
+    }
+    test::TempDir out;
+    std::filesystem::path off = entry.path();
+    off.replace_extension(".off");
+    const test::RunResult r = test::run_cli("segment --quiet " + off.string() + " -o " + out.dir());
+    ASSERT_EQ(r.exit_code, 0) << off << r.err;
+    std::map<std::string, int> got;
+    const nlohmann::json segments = nlohmann::json::parse(test::slurp(out.path("segments.json")));
+    for (const auto& region : segments.at("regions")) {
+      ++got[region.at("type").get<std::string>()];
+      // It says why: the candidates weighed, exactly one of them chosen, of the region's type.
+      int chosen = 0;
+      for (const auto& c : region.at("candidates"))
+        if (c.at("chosen").get<bool>()) {
+          ++chosen;
+          EXPECT_EQ(c.at("type"), region.at("type")) << off.filename();
+        }
+      EXPECT_EQ(chosen, 1) << off.filename();
+    }
+    EXPECT_EQ(got, want) << off.filename();
+    ++models;
+  }
+  EXPECT_GE(models, 10);
+}
+
 // ------------------------------------------------------------------ fixed count, organic
 
 TEST(Segment, OrganicMeshWithTwentyProxiesHasConnectedRegionsAndFallingError) {
   SegmentOptions o;
   o.proxies = 20;
+  o.proxy.model.enabled = false;  // the loop's own fits throughout (no final retyping)
   const Segmented s = segment_file(std::string(QC_EXAMPLES_DIR) + "/spot.obj", o);
   EXPECT_EQ(s.seg.regions.size(), 20u);
   expect_connected_partition(s);

@@ -73,6 +73,21 @@ std::string segments_json(const std::string& mesh_path, const LoadedMesh& m,
     jr["coefficients"] = quadric_in_input_units(r.proxy.quadric, n).c;
     jr["is_plane"] = r.proxy.is_plane;
     jr["part"] = r.part;
+    // What the type was chosen from: the plane and the curved surfaces tried (select_quadric_model),
+    // each with its RMS distance over the moments the proxy was fitted to (fuzzy band included).
+    nlohmann::ordered_json candidates = nlohmann::ordered_json::array();
+    candidates.push_back({{"type", "plane"},
+                          {"family", "plane"},
+                          {"rms", n.length_to_input(std::sqrt(r.proxy.plane_error))},
+                          {"chosen", r.proxy.is_plane}});
+    for (std::size_t k = 0; k < r.proxy.candidates.size(); ++k) {
+      const ModelCandidate& mc = r.proxy.candidates[k];
+      candidates.push_back({{"type", to_string(mc.type)},
+                            {"family", mc.family},
+                            {"rms", n.length_to_input(mc.rms)},
+                            {"chosen", !r.proxy.is_plane && static_cast<int>(k) == r.proxy.chosen_candidate}});
+    }
+    jr["candidates"] = candidates;
     regions.push_back(jr);
   }
   j["regions"] = regions;

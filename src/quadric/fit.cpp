@@ -85,78 +85,29 @@ LocalTaubin local_taubin(const Moments& m) {
   return L;
 }
 
-}  // namespace
-
-QuadricFit fit_quadric(const Moments& m) {
+/// The fit whose local-frame coefficients are s_y, with Taubin's ratio λ in the local frame:
+/// f(x) = s_yᵀ v(y) = s_yᵀ U v(x), and λ (in units of h²) reported in the frame of the moments.
+QuadricFit local_solution(const LocalTaubin& L, const Eigen::Matrix<double, 10, 1>& sy, double lambda) {
   QuadricFit out;
-  const LocalTaubin L = local_taubin(m);
-  if (!L.ok) return out;
-  const Mat10& U = L.U;
-  const Mat10& My = L.My;
-  const Mat10& Ny = L.Ny;
-  const double h = L.h;
-
-  const double m00 = My(0, 0);
-  const Eigen::Matrix<double, 9, 9> Mrr = My.block<9, 9>(1, 1);
-  const Eigen::Matrix<double, 9, 1> Mr0 = My.block<9, 1>(1, 0);
-  const Eigen::Matrix<double, 9, 9> Mschur = Mrr - Mr0 * Mr0.transpose() / m00;
-  const Eigen::Matrix<double, 9, 9> Nrr = Ny.block<9, 9>(1, 1);
-
-  // N_rr is positive semi-definite; it is singular when all gradients of some quadric vanish
-  // on the region (a plane region: the double plane (n·x + d)²). Refuse rather than divide.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> nes(Nrr);
-  const double nmax = nes.eigenvalues().maxCoeff(), nmin = nes.eigenvalues().minCoeff();
-  if (!(nmax > 0) || nmin < 1e-12 * nmax) return out;
-
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> ges(
-      0.5 * (Mschur + Mschur.transpose()), 0.5 * (Nrr + Nrr.transpose()));
-  if (ges.info() != Eigen::Success) return out;
-  const Eigen::Matrix<double, 9, 1> sr = ges.eigenvectors().col(0);
-  Eigen::Matrix<double, 10, 1> sy;
-  sy(0) = -Mr0.dot(sr) / m00;
-  sy.tail<9>() = sr;
-  // f(x) = s_yᵀ v(y) = s_yᵀ U v(x).
-  const Eigen::Matrix<double, 10, 1> sx = U.transpose() * sy;
+  const Eigen::Matrix<double, 10, 1> sx = L.U.transpose() * sy;
   for (int i = 0; i < 10; ++i) out.quadric.c[i] = sx(i);
   out.quadric = out.quadric.normalized();
-  // λ in the local frame is in units of h²; report it in the frame of the moments.
-  out.lambda = std::max(ges.eigenvalues()(0), 0.0) * h * h;
+  out.lambda = std::max(lambda, 0.0) * L.h * L.h;
   out.valid = true;
   return out;
 }
 
-QuadricFit fit_quadric_through(const Moments& m, const std::vector<Vec3>& points, double tolerance) {
+/// Taubin's fit restricted to the coefficient vectors Z a (Z: a basis in the local frame's
+/// monomials, 10 × k): the smallest generalised eigenvector of Zᵀ M Z against Zᵀ N Z, with what
+/// has no gradient on the region (the constants, and whatever else N vanishes on) eliminated by
+/// minimising the energy over it.
+QuadricFit solve_in_subspace(const LocalTaubin& L, const Eigen::MatrixXd& Z) {
   QuadricFit out;
-  const LocalTaubin L = local_taubin(m);
-  if (!L.ok) return out;
-  const Mat10& U = L.U;
   const Mat10& My = L.My;
   const Mat10& Ny = L.Ny;
-  const double h = L.h;
-  const Vec3& t = L.t;
-
-  // Constraint rows: the monomials of each point in the local frame.
-  Eigen::MatrixXd A(static_cast<Eigen::Index>(points.size()), 10);
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const Vec3 y = (1.0 / h) * (points[k] - t);
-    const double v[10] = {1, y[0], y[1], y[2], y[0] * y[0], y[0] * y[1], y[0] * y[2], y[1] * y[1], y[1] * y[2], y[2] * y[2]};
-    for (int i = 0; i < 10; ++i) A(static_cast<Eigen::Index>(k), i) = v[i];
-  }
-  Eigen::MatrixXd Z;  // basis of the admissible coefficient vectors (local frame)
-  if (points.empty()) {
-    Z = Mat10::Identity();
-  } else {
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
-    const auto& sv = svd.singularValues();
-    int rank = 0;
-    for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv(i) > tolerance * sv(0);
-    if (rank >= 10) return out;
-    Z = svd.matrixV().rightCols(10 - rank);
-  }
   const Eigen::MatrixXd Mz = Z.transpose() * My * Z, Nz = Z.transpose() * Ny * Z;
-  // N vanishes on the constants (and on whatever else has no gradient on the region): split the
-  // admissible space into N's range W and null space K, and eliminate K by minimising the
-  // energy over it (the Schur complement, as fit_quadric does for c0).
+  // Split the admissible space into N's range W and null space K, and eliminate K (the Schur
+  // complement, as fit_quadric does for c0).
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> nes(0.5 * (Nz + Nz.transpose()));
   const double nmax = nes.eigenvalues().maxCoeff();
   if (!(nmax > 0)) return out;
@@ -179,13 +130,139 @@ QuadricFit fit_quadric_through(const Moments& m, const std::vector<Vec3>& points
                                                                 0.5 * (Nw + Nw.transpose()));
   if (ges.info() != Eigen::Success) return out;
   const Eigen::VectorXd a = ges.eigenvectors().col(0);
-  const Eigen::Matrix<double, 10, 1> sy = Z * (W * a + K * (elim * a));
-  const Eigen::Matrix<double, 10, 1> sx = U.transpose() * sy;
-  for (int i = 0; i < 10; ++i) out.quadric.c[i] = sx(i);
-  out.quadric = out.quadric.normalized();
-  out.lambda = std::max(ges.eigenvalues()(0), 0.0) * h * h;
-  out.valid = true;
-  return out;
+  return local_solution(L, Z * (W * a + K * (elim * a)), ges.eigenvalues()(0));
+}
+
+}  // namespace
+
+QuadricFit fit_quadric(const Moments& m) {
+  QuadricFit out;
+  const LocalTaubin L = local_taubin(m);
+  if (!L.ok) return out;
+  const Mat10& My = L.My;
+  const Mat10& Ny = L.Ny;
+
+  const double m00 = My(0, 0);
+  const Eigen::Matrix<double, 9, 9> Mrr = My.block<9, 9>(1, 1);
+  const Eigen::Matrix<double, 9, 1> Mr0 = My.block<9, 1>(1, 0);
+  const Eigen::Matrix<double, 9, 9> Mschur = Mrr - Mr0 * Mr0.transpose() / m00;
+  const Eigen::Matrix<double, 9, 9> Nrr = Ny.block<9, 9>(1, 1);
+
+  // N_rr is positive semi-definite; it is singular when all gradients of some quadric vanish
+  // on the region (a plane region: the double plane (n·x + d)²). Refuse rather than divide.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> nes(Nrr);
+  const double nmax = nes.eigenvalues().maxCoeff(), nmin = nes.eigenvalues().minCoeff();
+  if (!(nmax > 0) || nmin < 1e-12 * nmax) return out;
+
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> ges(
+      0.5 * (Mschur + Mschur.transpose()), 0.5 * (Nrr + Nrr.transpose()));
+  if (ges.info() != Eigen::Success) return out;
+  const Eigen::Matrix<double, 9, 1> sr = ges.eigenvectors().col(0);
+  Eigen::Matrix<double, 10, 1> sy;
+  sy(0) = -Mr0.dot(sr) / m00;
+  sy.tail<9>() = sr;
+  return local_solution(L, sy, ges.eigenvalues()(0));
+}
+
+QuadricFit fit_quadric_through(const Moments& m, const std::vector<Vec3>& points, double tolerance) {
+  QuadricFit out;
+  const LocalTaubin L = local_taubin(m);
+  if (!L.ok) return out;
+  const double h = L.h;
+  const Vec3& t = L.t;
+
+  // Constraint rows: the monomials of each point in the local frame.
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(points.size()), 10);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vec3 y = (1.0 / h) * (points[k] - t);
+    const double v[10] = {1, y[0], y[1], y[2], y[0] * y[0], y[0] * y[1], y[0] * y[2], y[1] * y[1], y[1] * y[2], y[2] * y[2]};
+    for (int i = 0; i < 10; ++i) A(static_cast<Eigen::Index>(k), i) = v[i];
+  }
+  Eigen::MatrixXd Z;  // basis of the admissible coefficient vectors (local frame)
+  if (points.empty()) {
+    Z = Mat10::Identity();
+  } else {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+    const auto& sv = svd.singularValues();
+    int rank = 0;
+    for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv(i) > tolerance * sv(0);
+    if (rank >= 10) return out;
+    Z = svd.matrixV().rightCols(10 - rank);
+  }
+  return solve_in_subspace(L, Z);
+}
+
+namespace {
+
+/// The local-frame coefficients of the quadratic form S (symmetric 3 × 3, row-major).
+Eigen::Matrix<double, 10, 1> quadratic_coefficients(const Eigen::Matrix3d& S) {
+  Eigen::Matrix<double, 10, 1> c = Eigen::Matrix<double, 10, 1>::Zero();
+  c(4) = S(0, 0), c(5) = 2 * S(0, 1), c(6) = 2 * S(0, 2), c(7) = S(1, 1), c(8) = 2 * S(1, 2), c(9) = S(2, 2);
+  return c;
+}
+
+Eigen::Matrix<double, 10, 1> linear_coefficients(const Eigen::Vector3d& b) {
+  Eigen::Matrix<double, 10, 1> c = Eigen::Matrix<double, 10, 1>::Zero();
+  c(1) = b(0), c(2) = b(1), c(3) = b(2);
+  return c;
+}
+
+/// A basis (columns, local-frame monomials) of the quadrics of `family` about the unit axis d.
+/// Translating and scaling the frame keeps each family (it changes only the linear part and the
+/// constant, and keeps a linear part perpendicular to d so).
+Eigen::MatrixXd family_basis(QuadricFamily family, const Eigen::Vector3d& d) {
+  Eigen::Vector3d p = d.unitOrthogonal(), q = d.cross(p);
+  std::vector<Eigen::Matrix<double, 10, 1>> cols;
+  Eigen::Matrix<double, 10, 1> one = Eigen::Matrix<double, 10, 1>::Zero();
+  one(0) = 1;
+  cols.push_back(one);
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity(), D = d * d.transpose();
+  switch (family) {
+    case QuadricFamily::sphere:
+      cols.push_back(quadratic_coefficients(I));
+      for (int k = 0; k < 3; ++k) cols.push_back(linear_coefficients(I.col(k)));
+      break;
+    case QuadricFamily::circular_cylinder:
+      cols.push_back(quadratic_coefficients(I - D));
+      cols.push_back(linear_coefficients(p)), cols.push_back(linear_coefficients(q));
+      break;
+    case QuadricFamily::elliptic_cylinder:
+      cols.push_back(quadratic_coefficients(p * p.transpose()));
+      cols.push_back(quadratic_coefficients(q * q.transpose()));
+      cols.push_back(quadratic_coefficients(p * q.transpose() + q * p.transpose()));
+      cols.push_back(linear_coefficients(p)), cols.push_back(linear_coefficients(q));
+      break;
+    case QuadricFamily::revolution:
+      cols.push_back(quadratic_coefficients(I - D));
+      cols.push_back(quadratic_coefficients(D));
+      for (int k = 0; k < 3; ++k) cols.push_back(linear_coefficients(I.col(k)));
+      break;
+  }
+  Eigen::MatrixXd Z(10, static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t k = 0; k < cols.size(); ++k) Z.col(static_cast<Eigen::Index>(k)) = cols[k];
+  // Orthonormal columns: the eliminations below compare eigenvalues against each other.
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(Z);
+  return qr.householderQ() * Eigen::MatrixXd::Identity(10, Z.cols());
+}
+
+}  // namespace
+
+const char* to_string(QuadricFamily f) {
+  switch (f) {
+    case QuadricFamily::sphere: return "sphere";
+    case QuadricFamily::circular_cylinder: return "circular_cylinder";
+    case QuadricFamily::elliptic_cylinder: return "elliptic_cylinder";
+    case QuadricFamily::revolution: return "revolution";
+  }
+  return "unknown";
+}
+
+QuadricFit fit_quadric_family(const Moments& m, QuadricFamily family, const Vec3& axis) {
+  const LocalTaubin L = local_taubin(m);
+  const double n = norm(axis);
+  if (!L.ok || !(n > 0)) return {};
+  const Eigen::Vector3d d(axis[0] / n, axis[1] / n, axis[2] / n);
+  return solve_in_subspace(L, family_basis(family, d));
 }
 
 PlaneFit fit_plane(const Moments& m) {

@@ -41,6 +41,26 @@ QuadricFit fit_quadric(const Moments& m);
 QuadricFit fit_quadric_through(const Moments& m, const std::vector<Vec3>& points,
                                double tolerance = 1e-9);
 
+/// Families of quadrics simpler than the general one, each a linear space of coefficients, so
+/// that Taubin's fit restricted to one is again a small generalised eigenproblem (`axis` is the
+/// family's axis direction where it has one; every family also holds the planes it degenerates
+/// to, which the classification then names).
+enum class QuadricFamily {
+  sphere,             ///< a|x|² + b·x + c (no axis)
+  circular_cylinder,  ///< a|x − (x·d)d|² + b·x + c, b ⊥ d: ruled along d
+  elliptic_cylinder,  ///< any quadratic form and linear part in the plane ⊥ d, + c: ruled along d
+  revolution,         ///< a|x − (x·d)d|² + β(x·d)² + b·x + c: spheroids, cones, hyperboloids and
+                      ///< paraboloids of revolution about an axis along d
+};
+const char* to_string(QuadricFamily f);
+
+/// Taubin's fit among the quadrics of one family (sᵀMs / sᵀNs over that linear space, in the
+/// same well-conditioned local frame as fit_quadric). `valid` is false when the region does not
+/// determine one (no area or extent, a zero axis, a singular system).
+/// \param m moments of the region; \param axis the family's axis direction (any length > 0;
+/// ignored by `sphere`), in the frame of the moments
+QuadricFit fit_quadric_family(const Moments& m, QuadricFamily family, const Vec3& axis = {0, 0, 1});
+
 /// The area-weighted least-squares plane of a region.
 struct PlaneFit {
   Vec3 point{};              ///< area centroid

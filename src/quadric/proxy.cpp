@@ -38,9 +38,13 @@ Proxy fit_proxy(const Moments& m, const ProxyOptions& options) {
   CanonicalQuadric cq;
   out.quadric_error = std::numeric_limits<double>::infinity();
   if (out.fit.valid) {
-    cq = classify_quadric(out.fit.quadric, m, options.classify);
-    if (has_chart(cq.type) && cq.type != QuadricType::plane)
-      out.quadric_error = first_order_error(cq.to_quadric(), m);
+    ModelChoice choice = select_quadric_model(m, out.fit, options.model, options.classify);
+    if (choice.valid) {
+      cq = choice.surface;
+      out.quadric_error = choice.error;
+      out.candidates = std::move(choice.candidates);
+      out.chosen_candidate = choice.chosen;
+    }
   }
   const double dp2 = options.delta_plane * options.delta_plane;
   out.is_plane = out.plane_error <= out.quadric_error || out.plane_error < dp2;

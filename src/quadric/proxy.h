@@ -8,6 +8,7 @@
 #include "quadric/classify.h"
 #include "quadric/fit.h"
 #include "quadric/moments.h"
+#include "quadric/select.h"
 
 namespace qc {
 
@@ -19,6 +20,7 @@ struct ProxyOptions {
   /// so 0.005 means half a percent of the model size.
   double delta_plane = 0.005;
   ClassifyOptions classify;
+  ModelOptions model;  ///< which of the simpler types stands for the quadric (select_quadric_model)
 };
 
 /// A region's fitted surface.
@@ -32,10 +34,15 @@ struct Proxy {
   double quadric_error = 0;  ///< that error for the classified quadric (infinite when there is none)
   double plane_error = 0;    ///< that error for the plane: its exact mean squared distance
   QuadricFit fit;            ///< the raw Taubin fit
+  /// The curved surfaces considered (select_quadric_model), the chosen quadric among them at
+  /// `chosen_candidate` (-1: none had a chart); the plane is in plane_error.
+  std::vector<ModelCandidate> candidates;
+  int chosen_candidate = -1;
   PlaneFit plane;            ///< the least-squares plane
 };
 
-/// Fits a quadric (Taubin, then classified and snapped to its type) and a plane to a region and
+/// Fits a quadric (Taubin, then the simplest type within tolerance of it: select_quadric_model)
+/// and a plane to a region and
 /// keeps the plane when its error is no larger than the quadric's or below δ_plane²
 /// (thesis §3.2.2). Both errors are the first-order mean squared distance ∫f²/∫|∇f|², which the
 /// moments give exactly and in constant time (for the plane it is the exact distance), so a fit

@@ -1,6 +1,6 @@
 // Fuzzy regions (thesis §3.3). The thesis's weight formula is garbled in the OCR copy; we read it
 // as w = 1 inside and w = 1.5 · 0.5^⌈d/σ⌉ in the band (0.75, 0.375, 0.19 for κ = 3), and add two
-// safeguards: the band does not cross sharp edges (dihedral angle above crease_angle), because
+// safeguards: the band does not cross creases (crease_edges), because
 // across a crease the neighbouring surface carries no information about this one and would only
 // bend the proxy towards it (and the two proxies meet at a crease anyway); and the band's total
 // weight is set to a fixed fraction of the region's area. The thesis's absolute weights make the
@@ -24,21 +24,18 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
                 std::vector<double>& weights) {
   std::vector<char> member(mesh.F.size(), 0);
   for (int f : faces) member[f] = 1;
-  fuzzy_band(mesh, facts, faces, [&](int f) { return member[f] != 0; }, options, band, weights);
+  fuzzy_band(mesh, facts, faces, [&](int f) { return member[f] != 0; }, crease_edges(mesh, facts, options), options,
+             band, weights);
 }
 
 void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
-                const std::function<bool(int)>& is_inside, const SegmentOptions& options,
-                std::vector<int>& band, std::vector<double>& weights) {
+                const std::function<bool(int)>& is_inside, const std::vector<std::array<char, 3>>& creases,
+                const SegmentOptions& options, std::vector<int>& band, std::vector<double>& weights) {
   band.clear();
   weights.clear();
   const double sigma = facts.sigma;
   const double radius = options.kappa * sigma;
   if (!(radius > 0) || faces.empty()) return;
-  const double cos_crease = std::cos(options.crease_angle * 3.14159265358979323846 / 180.0);
-  auto smooth = [&](int f, int g) {
-    return dot(facts.face_normal[f], facts.face_normal[g]) >= cos_crease;
-  };
   // Multi-source Dijkstra on the dual graph from the region's faces, D_ij as edge lengths,
   // expanding only outside faces closer than κσ.
   std::unordered_map<int, double> dist;
@@ -53,7 +50,7 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
   for (int f : faces)
     for (int k = 0; k < 3; ++k) {
       const int g = facts.adjacency.across[f][k];
-      if (g < 0 || is_inside(g) || !smooth(f, g)) continue;
+      if (g < 0 || is_inside(g) || creases[f][k]) continue;
       const double d = dual_length(f, k);
       if (d >= radius) continue;
       auto it = dist.find(g);
@@ -68,7 +65,7 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
     if (d > dist[f]) continue;
     for (int k = 0; k < 3; ++k) {
       const int g = facts.adjacency.across[f][k];
-      if (g < 0 || is_inside(g) || !smooth(f, g)) continue;
+      if (g < 0 || is_inside(g) || creases[f][k]) continue;
       const double nd = d + dual_length(f, k);
       if (nd >= radius) continue;
       auto it = dist.find(g);

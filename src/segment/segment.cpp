@@ -29,6 +29,9 @@ struct Context {
   const SegmentOptions& opt;
   std::vector<int> part;  // #F part label (all 0 without pre-segmentation)
   std::vector<std::array<char, 3>> sharp;  // #F by 3: the edge is a crease
+  /// The fits of the Lloyd loop: opt.proxy without model selection, which names the final
+  /// regions' types (select_final_types) but would only slow the loop and move its regions.
+  ProxyOptions loop_proxy;
   int iterations = 0;
   std::vector<double> history;
   std::vector<int> region_history;
@@ -107,20 +110,24 @@ void measure(const Context& c, Region& r) {
 /// Fits a region's proxy (with its fuzzy band when `with_fuzzy`), then measures it on the
 /// region's own faces.
 void fit_region(const Context& c, Region& r, bool with_fuzzy, const std::vector<int>* label = nullptr,
-                int index = -1) {
+                int index = -1, const ProxyOptions* options = nullptr) {
+  const ProxyOptions& po = options ? *options : c.loop_proxy;
   const Moments own = region_moments(c.moments, r.faces);
-  r.proxy = fit_proxy(own, c.opt.proxy);
+  r.proxy = fit_proxy(own, po);
   if (c.opt.kappa > 0 && with_fuzzy) {
     std::vector<int> band;
     std::vector<double> bw;
     if (label)
-      fuzzy_band(c.mesh, c.facts, r.faces, [&](int f) { return (*label)[f] == index; }, c.opt, band, bw);
-    else
-      fuzzy_band(c.mesh, c.facts, r.faces, c.opt, band, bw);
+      fuzzy_band(c.mesh, c.facts, r.faces, [&](int f) { return (*label)[f] == index; }, c.sharp, c.opt, band, bw);
+    else {
+      std::vector<char> member(c.mesh.F.size(), 0);
+      for (int f : r.faces) member[f] = 1;
+      fuzzy_band(c.mesh, c.facts, r.faces, [&](int f) { return member[f] != 0; }, c.sharp, c.opt, band, bw);
+    }
     if (!band.empty()) {
       Moments with_band = own;
       with_band.add(region_moments(c.moments, band, bw));
-      const Proxy fuzzy = fit_proxy(with_band, c.opt.proxy);
+      const Proxy fuzzy = fit_proxy(with_band, po);
       // The band may make the proxy "fatter" (thesis §3.3), but not much worse on the region's
       // own faces: at most twice the plain fit's error, or a quarter of the target. Across a
       // mild crease (a 22° cone on a cylinder) the band would otherwise bend both proxies.
@@ -399,7 +406,7 @@ bool split_off(const Context& c, State& s, int ri, std::vector<int> patch) {
   Region nr;
   nr.part = s.regions[ri].part;
   nr.faces = std::move(patch);
-  nr.proxy = fit_proxy(c.moments, nr.faces, {}, c.opt.proxy);
+  nr.proxy = fit_proxy(c.moments, nr.faces, {}, c.loop_proxy);
   measure(c, nr);
   const Region& r = s.regions[ri];
   double best = kInf;
@@ -475,7 +482,7 @@ bool add_proxy(const Context& c, State& s, int ri) {
       }
 
   // Grow over faces the patch's own fit explains, refitting whenever the patch has doubled.
-  ProxyOptions loose = c.opt.proxy;
+  ProxyOptions loose = c.loop_proxy;
   loose.delta_plane = 0;  // a small patch of a curved surface is flat within δ_plane: do not stop there
   Proxy fit = fit_proxy(c.moments, patch, {}, loose);
   std::size_t fitted_size = patch.size();
@@ -507,7 +514,7 @@ Region merged_region(const Context& c, const Region& a, const Region& b) {
   m.faces.reserve(a.faces.size() + b.faces.size());
   std::merge(a.faces.begin(), a.faces.end(), b.faces.begin(), b.faces.end(),
              std::back_inserter(m.faces));
-  m.proxy = fit_proxy(c.moments, m.faces, {}, c.opt.proxy);
+  m.proxy = fit_proxy(c.moments, m.faces, {}, c.loop_proxy);
   measure(c, m);
   return m;
 }
@@ -523,6 +530,39 @@ std::vector<std::pair<int, int>> adjacent_pairs(const Context& c, const State& s
     }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+/// Adjacent pairs (a < b, same part) whose shared boundary is mostly smooth: at least half of its
+/// length is not a crease.
+/// Each region's boundary length (edges to another region or on the mesh border).
+std::vector<double> boundary_lengths(const Context& c, const State& s) {
+  std::vector<double> len(s.regions.size(), 0.0);
+  for (std::size_t f = 0; f < s.label.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int g = c.facts.adjacency.across[f][k];
+      if (g >= 0 && s.label[g] == s.label[f]) continue;
+      len[s.label[f]] += distance(c.mesh.V[c.mesh.F[f][k]], c.mesh.V[c.mesh.F[f][(k + 1) % 3]]);
+    }
+  return len;
+}
+
+std::vector<std::pair<int, int>> smoothly_adjacent_pairs(const Context& c, const State& s) {
+  std::map<std::pair<int, int>, std::array<double, 2>> shared;  // (a, b): {length, smooth length}
+  for (std::size_t f = 0; f < s.label.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int g = c.facts.adjacency.across[f][k];
+      if (g < 0) continue;
+      const int a = s.label[f], b = s.label[g];
+      if (a >= b || c.part[f] != c.part[g]) continue;
+      const double len = distance(c.mesh.V[c.mesh.F[f][k]], c.mesh.V[c.mesh.F[f][(k + 1) % 3]]);
+      auto& e = shared[{a, b}];
+      e[0] += len;
+      if (!c.sharp[f][k]) e[1] += len;
+    }
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto& [ab, e] : shared)
+    if (e[1] >= 0.5 * e[0]) pairs.push_back(ab);
   return pairs;
 }
 
@@ -574,8 +614,12 @@ bool merge_pass(Context& c, State& s) {
 }
 
 /// Merges every region smaller than min_region_area into the neighbour (same part) whose merged
-/// region adds the least error, smallest region first, whether or not the merge is acceptable.
-/// A region with no neighbour (a small component of its own) stays.
+/// region adds the least error, smallest region first, whether or not the merge is acceptable —
+/// across a boundary that is mostly not a crease, unless the region is a strip narrower than a
+/// tenth of √min_region_area (2·area/boundary length; 1 mm of paper at the CLI's 1 cm²), which
+/// no one can cut out. A region with no such neighbour stays: a small component of its own, or
+/// a small surface of its own bounded by creases (a rod's end disc: merged, it would bend its
+/// neighbour's surface; its piece joins a neighbour's on paper, docs/unfold.md).
 void merge_small_regions(Context& c, State& s) {
   if (!(c.opt.min_region_area > 0)) return;
   std::set<int> alone;  // regions with no neighbour to merge into
@@ -589,7 +633,9 @@ void merge_small_regions(Context& c, State& s) {
     int best = -1;
     double best_cost = kInf;
     Region best_region;
-    for (const auto& [a, b] : adjacent_pairs(c, s)) {
+    const double width = 2 * s.regions[small].area / std::max(boundary_lengths(c, s)[small], 1e-300);
+    const bool strip = width < 0.1 * std::sqrt(c.opt.min_region_area);
+    for (const auto& [a, b] : strip ? adjacent_pairs(c, s) : smoothly_adjacent_pairs(c, s)) {
       if (a != small && b != small) continue;
       const int other = a == small ? b : a;
       Region m = merged_region(c, s.regions[small], s.regions[other]);
@@ -604,6 +650,22 @@ void merge_small_regions(Context& c, State& s) {
     apply_merge(s, small, best, std::move(best_region));
     s.total = total_error(c, s);
   }
+}
+
+/// Every final region fitted again with the options' model selection (select_quadric_model);
+/// where a simpler type than the general fit's stands for it, that surface replaces the proxy.
+/// Other regions keep their proxy as the loop left it; the regions stay as they are.
+void select_final_types(const Context& c, State& s) {
+  if (!c.opt.proxy.model.enabled) return;
+  tbb::parallel_for(std::size_t(0), s.regions.size(), [&](std::size_t i) {
+    Region r = s.regions[i];
+    fit_region(c, r, true, &s.label, static_cast<int>(i), &c.opt.proxy);
+    const Proxy& p = r.proxy;
+    if (!p.is_plane && p.chosen_candidate >= 0 && p.candidates[p.chosen_candidate].family != "general" &&
+        p.surface.type != s.regions[i].proxy.surface.type)
+      s.regions[i] = std::move(r);
+  });
+  s.total = total_error(c, s);
 }
 
 void run_automatic(Context& c, State& s) {
@@ -697,22 +759,58 @@ void run_fixed(Context& c, State& s, int target) {
 
 }  // namespace
 
+// The second kind of crease is a kink between two smooth surfaces of a faceted model (a 13° cone
+// on a cylinder, both of 5° facets), which no absolute angle separates from the facets of a
+// coarser smooth surface (15° for 24-gons: there the neighbouring edges are as sharp as the edge)
+// nor, from the angle alone, from a finely ringed surface turning fast (the equator of a
+// flattened sphere turns 17° from ring to ring) or a coarse organic mesh: a kink has long flat
+// strips on both sides, as CSG exports make them.
+std::vector<std::array<char, 3>> crease_edges(const Mesh& mesh, const MeshFacts& facts, const SegmentOptions& opt) {
+  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  const std::size_t nf = mesh.F.size();
+  std::vector<std::array<double, 3>> angle(nf, {0, 0, 0});
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int g = facts.adjacency.across[f][k];
+      if (g >= 0 && facts.face_area[f] > 0 && facts.face_area[g] > 0)
+        angle[f][k] = std::acos(std::clamp(dot(facts.face_normal[f], facts.face_normal[g]), -1.0, 1.0)) / kDegree;
+    }
+  std::vector<std::array<char, 3>> sharp(nf, {0, 0, 0});
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const double a = angle[f][k];
+      if (a > opt.crease_angle) {
+        sharp[f][k] = 1;
+        continue;
+      }
+      if (!(a > opt.mild_crease_angle)) continue;
+      const int g = facts.adjacency.across[f][k];
+      // Both faces must run far from the edge, a long flat strip on either side: at least
+      // mild_crease_run of the model and twice the edge's length across it.
+      const Tri& t = mesh.F[f];
+      const double len = distance(mesh.V[t[k]], mesh.V[t[(k + 1) % 3]]);
+      const double run = len > 0 ? 2 * std::min(facts.face_area[f], facts.face_area[g]) / len : 0.0;
+      if (run < opt.mild_crease_run || run < 2 * len) continue;
+      double around = 0;
+      for (int j = 1; j < 3; ++j) around = std::max(around, angle[f][(k + j) % 3]);
+      for (int j = 0; j < 3; ++j)
+        if (facts.adjacency.across[g][j] != static_cast<int>(f)) around = std::max(around, angle[g][j]);
+      sharp[f][k] = a > opt.mild_crease_ratio * around;
+    }
+  return sharp;
+}
+
 Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
                               const std::vector<Moments>& moments, const SegmentOptions& options) {
   if (!options.face_part.empty() && options.face_part.size() != mesh.F.size())
     throw InputError("parts: " + std::to_string(options.face_part.size()) + " labels for " +
                      std::to_string(mesh.F.size()) + " faces");
   QC_CHECK(moments.size() == mesh.F.size(), "one moment set per face");
-  Context c{mesh, facts, moments, options, {}, {}, 0, {}, {}};
+  Context c{mesh, facts, moments, options, {}, {}, {}, 0, {}, {}};
   c.part = options.face_part.empty() ? std::vector<int>(mesh.F.size(), 0) : options.face_part;
-  const double cos_crease = std::cos(options.crease_angle * 3.14159265358979323846 / 180.0);
-  c.sharp.assign(mesh.F.size(), {0, 0, 0});
-  for (std::size_t f = 0; f < mesh.F.size(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int g = facts.adjacency.across[f][k];
-      if (g >= 0 && facts.face_area[f] > 0 && facts.face_area[g] > 0)
-        c.sharp[f][k] = dot(facts.face_normal[f], facts.face_normal[g]) < cos_crease;
-    }
+  c.sharp = crease_edges(mesh, facts, options);
+  c.loop_proxy = options.proxy;
+  c.loop_proxy.model.enabled = false;
   State s = initial_state(c);
   if (options.proxies > static_cast<int>(mesh.F.size()))
     throw UsageError("--proxies " + std::to_string(options.proxies) + ": more regions than the mesh has faces (" +
@@ -720,6 +818,7 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
   if (options.proxies > 0) run_fixed(c, s, options.proxies);
   else run_automatic(c, s);
   merge_small_regions(c, s);
+  select_final_types(c, s);
 
   Segmentation out;
   out.face_region = s.label;

@@ -3,6 +3,7 @@
 /// Variational quadric segmentation (thesis §3.2–3.3, after Yan et al. 2006 and Cohen-Steiner
 /// et al. 2004): regions of the mesh, each approximated by one quadric or plane.
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -40,6 +41,16 @@ struct SegmentOptions {
   /// scanned surface form short chains. The fuzzy band does not cross sharp edges either.
   double crease_angle = 30.0;
   double max_crease_length = 0.5;
+  /// An edge is also sharp where it kinks more than mild_crease_angle degrees, more than
+  /// mild_crease_ratio times the sharpest of the four other edges of its two faces, and both
+  /// faces reach across it at least mild_crease_run (normalised units) and twice its length
+  /// (long strips, as CSG exports make their facets): where two smooth
+  /// surfaces of a faceted model meet at a small angle (a 13° cone on a cylinder of 5° facets,
+  /// each facet a long strip), which the absolute angle cannot tell from a coarser smooth
+  /// surface's facets nor from the fine rings of a surface that turns fast.
+  double mild_crease_angle = 10.0;
+  double mild_crease_ratio = 2.0;
+  double mild_crease_run = 0.02;
   /// Regions smaller than this (normalised units², 0 for none) are merged into the neighbour
   /// whose merged fit adds the least error, however well they fit on their own: a piece that
   /// small cannot be held, cut out or labelled. The command line sets it from 1 cm² of paper at
@@ -108,17 +119,25 @@ struct Segmentation {
 Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
                               const std::vector<Moments>& moments, const SegmentOptions& options);
 
+/// The creases of a mesh, per face edge (#F by 3, edge k from corner k to k + 1): edges whose
+/// dihedral angle (between the two face normals) exceeds crease_angle, or exceeds
+/// mild_crease_angle and mild_crease_ratio times the sharpest of the four other edges of its two
+/// faces, both faces reaching mild_crease_run and twice its length across it (a kink between two
+/// smooth surfaces of a faceted model). Border edges are not creases.
+std::vector<std::array<char, 3>> crease_edges(const Mesh& mesh, const MeshFacts& facts, const SegmentOptions& options);
+
 /// A region's fuzzy band and its weights (thesis §3.3): the faces outside `faces` within κσ of it
-/// (dual-graph distance over the D_ij, not crossing edges sharper than crease_angle), weighted
+/// (dual-graph distance over the D_ij, not crossing creases: crease_edges), weighted
 /// 1.5 · 0.5^⌈d/σ⌉ and scaled together so that Σ w·area = fuzzy_mass · (region area). Faces
 /// come out in increasing index order.
 void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
                 const SegmentOptions& options, std::vector<int>& band,
                 std::vector<double>& weights);
 
-/// The same, with membership of the region given as a predicate (O(1) per test).
+/// The same, with membership of the region given as a predicate (O(1) per test) and the
+/// creases given (crease_edges of the same mesh and options).
 void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
-                const std::function<bool(int)>& is_inside, const SegmentOptions& options,
-                std::vector<int>& band, std::vector<double>& weights);
+                const std::function<bool(int)>& is_inside, const std::vector<std::array<char, 3>>& creases,
+                const SegmentOptions& options, std::vector<int>& band, std::vector<double>& weights);
 
 }  // namespace qc
