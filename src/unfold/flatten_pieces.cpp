@@ -493,21 +493,52 @@ PointEdge point_edge(const Vec3& a, const Vec3& b) { return {a[0], a[1], a[2], b
 
 /// Piece `q` with piece `p` welded on along the boundary edges they share (the same two points,
 /// in opposite directions: a seam between their regions or a cut between them), or nothing when
-/// they share none or the union is not one disk. Labels, (u, v) and notes are kept; the union
-/// lies on q's region and surface.
-std::optional<Piece> welded(const Piece& q, const Piece& p) {
+/// they share none or the union is not one disk. With `longest_run_only`, only the longest run of
+/// shared edges is welded (a fragment that touches q along two stretches would close a ring; the
+/// other stretches stay glued edges, both sides on the union). Labels, (u, v) and notes are
+/// kept; the union lies on q's region and surface.
+std::optional<Piece> welded(const Piece& q, const Piece& p, bool longest_run_only) {
   std::map<PointEdge, const PieceEdge*> q_edges;
   for (const auto& loop : q.boundary)
     for (const PieceEdge& e : loop) q_edges[point_edge(q.mesh.V[e.from], q.mesh.V[e.to])] = &e;
   std::vector<int> to_q(p.mesh.V.size(), -1);
   bool shared = false;
-  for (const auto& loop : p.boundary)
-    for (const PieceEdge& e : loop) {
-      auto it = q_edges.find(point_edge(p.mesh.V[e.to], p.mesh.V[e.from]));
-      if (it == q_edges.end()) continue;
-      to_q[e.from] = it->second->to, to_q[e.to] = it->second->from;
-      shared = true;
+  for (const auto& loop : p.boundary) {
+    const std::size_t n = loop.size();
+    std::vector<const PieceEdge*> partner(n, nullptr);
+    for (std::size_t i = 0; i < n; ++i)
+      if (auto it = q_edges.find(point_edge(p.mesh.V[loop[i].to], p.mesh.V[loop[i].from])); it != q_edges.end())
+        partner[i] = it->second;
+    std::vector<char> keep(n, 0);
+    for (std::size_t i = 0; i < n; ++i) keep[i] = partner[i] != nullptr;
+    if (longest_run_only) {
+      // The runs of shared edges along the loop; only the longest (in 3D) is welded.
+      std::size_t start = 0;
+      while (start < n && keep[start]) ++start;
+      if (start == n) start = 0;  // all shared: one run
+      double best = -1, len = 0;
+      std::size_t best_first = 0, first = 0;
+      for (std::size_t k = 1; k <= n; ++k) {
+        const std::size_t i = (start + k) % n;
+        if (keep[i]) {
+          if (len == 0) first = i;
+          len += distance(p.mesh.V[loop[i].from], p.mesh.V[loop[i].to]);
+        }
+        if ((!keep[i] || k == n) && len > 0) {
+          if (len > best) best = len, best_first = first;
+          len = 0;
+        }
+      }
+      std::vector<char> run(n, 0);
+      for (std::size_t i = best_first; best >= 0 && keep[i] && !run[i]; i = (i + 1) % n) run[i] = 1;
+      keep = std::move(run);
     }
+    for (std::size_t i = 0; i < n; ++i)
+      if (keep[i]) {
+        to_q[loop[i].from] = partner[i]->to, to_q[loop[i].to] = partner[i]->from;
+        shared = true;
+      }
+  }
   if (!shared) return std::nullopt;
   Piece u = q;
   for (std::size_t v = 0; v < p.mesh.V.size(); ++v)
@@ -648,7 +679,8 @@ class FragmentMerger {
     constexpr double kAny = std::numeric_limits<double>::infinity();
     std::vector<std::pair<int, Piece>> unions;
     for (int qi : neighbours(pi)) {
-      std::optional<Piece> u = welded(pieces_[qi], pieces_[pi]);
+      std::optional<Piece> u = welded(pieces_[qi], pieces_[pi], false);
+      if (!u) u = welded(pieces_[qi], pieces_[pi], true);
       if (!u) continue;
       Work w{*u, out_.flat[qi].original, out_.flat[qi].splits};
       FlatPiece fp;
