@@ -6,10 +6,6 @@
 namespace qc {
 namespace {
 
-double cross3(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-
 bool on_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
   return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) && std::min(a[1], b[1]) <= p[1] &&
          p[1] <= std::max(a[1], b[1]);
@@ -39,18 +35,18 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
   const double span = std::hypot(p.back()[0] - p.front()[0], p.back()[1] - p.front()[1]) +
                       std::abs(p.back()[1] - p.front()[1]);
   const double eps = 1e-12 * span * span;
-  auto cross3 = [eps](const Vec2& o, const Vec2& a, const Vec2& b) {
-    const double c = (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  auto turn = [eps](const Vec2& o, const Vec2& a, const Vec2& b) {
+    const double c = orient2d(o, a, b);
     return std::abs(c) <= eps ? 0.0 : c;
   };
   std::vector<Vec2> h(2 * p.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross3(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    while (k >= 2 && turn(h[k - 2], h[k - 1], p[i]) <= 0) --k;
     h[k++] = p[i];
   }
   for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross3(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    while (k >= t && turn(h[k - 2], h[k - 1], p[i]) <= 0) --k;
     h[k++] = p[i];
   }
   h.resize(k - 1);
@@ -105,7 +101,7 @@ bool fitting_box(const std::vector<Vec2>& points, double width, double height, R
 }
 
 bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = cross3(c, d, a), d2 = cross3(c, d, b), d3 = cross3(a, b, c), d4 = cross3(a, b, d);
+  const double d1 = orient2d(c, d, a), d2 = orient2d(c, d, b), d3 = orient2d(a, b, c), d4 = orient2d(a, b, d);
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
   return (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) || (d3 == 0 && on_segment(a, b, c)) ||
          (d4 == 0 && on_segment(a, b, d));

@@ -9,6 +9,11 @@
 
 namespace qc {
 
+/// Twice the signed area of triangle oab: positive when o, a, b turn counter-clockwise.
+inline double orient2d(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
 /// Convex hull of `points`, counter-clockwise, without collinear points (Andrew's monotone
 /// chain, O(n log n)). Fewer than three distinct points give those points.
 std::vector<Vec2> convex_hull(std::vector<Vec2> points);

@@ -119,10 +119,7 @@ ModelChoice select_quadric_model(const Moments& m, const QuadricFit& general, co
   if (options.enabled) {
     // Starting axes: the general fit's canonical axes and the region's principal axes.
     std::vector<Vec3> starts;
-    for (int k = 0; k < 3; ++k) {
-      const Mat3& r = all[0].c.surface.rotation;
-      starts.push_back({r[0][k], r[1][k], r[2][k]});
-    }
+    for (int k = 0; k < 3; ++k) starts.push_back(column(all[0].c.surface.rotation, k));
     const PlaneFit pca = fit_plane(m);
     for (const Vec3& d : {pca.axis_u, pca.axis_v, pca.normal}) starts.push_back(d);
     Scored sphere = score(m, QuadricFamily::sphere, {0, 0, 1}, classify);

@@ -142,8 +142,7 @@ std::vector<int> curvature_path(const Piece& p, const std::vector<Vec2>& uv, boo
   std::vector<char> candidate(p.mesh.V.size(), 0);
   bool any_flipped = false;
   for (const Tri& t : p.mesh.F) {
-    const Vec2 &a = uv[t[0]], &b = uv[t[1]], &c = uv[t[2]];
-    if ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) > 0) continue;
+    if (orient2d(uv[t[0]], uv[t[1]], uv[t[2]]) > 0) continue;
     for (int v : t)
       if (!on_boundary[v]) candidate[v] = 1, any_flipped = true;
   }
@@ -236,10 +235,7 @@ double piece_area(const Piece& p) { return surface_area(p.mesh); }
 /// The area of a piece's flat map (its paper, at true size).
 double flat_area(const Piece& p, const FlatPiece& fp) {
   double a = 0;
-  for (const Tri& t : p.mesh.F) {
-    const Vec2 &x = fp.uv[t[0]], &y = fp.uv[t[1]], &z = fp.uv[t[2]];
-    a += 0.5 * std::abs((y[0] - x[0]) * (z[1] - x[1]) - (y[1] - x[1]) * (z[0] - x[0]));
-  }
+  for (const Tri& t : p.mesh.F) a += 0.5 * std::abs(orient2d(fp.uv[t[0]], fp.uv[t[1]], fp.uv[t[2]]));
   return a;
 }
 

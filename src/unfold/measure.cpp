@@ -5,32 +5,10 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "core/polygon2d.h"
 #include "unfold/piece.h"
 
 namespace qc {
-
-namespace {
-
-double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-}
-
-/// c is on the segment ab, given that the three are collinear.
-bool within(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return std::min(a[0], b[0]) <= c[0] && c[0] <= std::max(a[0], b[0]) &&
-         std::min(a[1], b[1]) <= c[1] && c[1] <= std::max(a[1], b[1]);
-}
-
-bool segments_meet(const Vec2& p1, const Vec2& p2, const Vec2& p3, const Vec2& p4) {
-  const double d1 = orient(p3, p4, p1), d2 = orient(p3, p4, p2);
-  const double d3 = orient(p1, p2, p3), d4 = orient(p1, p2, p4);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-    return true;
-  return (d1 == 0 && within(p3, p4, p1)) || (d2 == 0 && within(p3, p4, p2)) ||
-         (d3 == 0 && within(p1, p2, p3)) || (d4 == 0 && within(p1, p2, p4));
-}
-
-}  // namespace
 
 int count_polygon_crossings(const std::vector<Vec2>& loop) {
   return static_cast<int>(polygon_crossings(loop).size());
@@ -89,10 +67,10 @@ std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop)
             // Consecutive edges share a vertex: they overlap only by folding back on each other.
             const int first = (i == 0 && j == n - 1) ? j : i;
             const Vec2 &p = at(first), &q = at(first + 1), &r = at(first + 2);
-            meet = orient(p, q, r) == 0 &&
+            meet = orient2d(p, q, r) == 0 &&
                    (p[0] - q[0]) * (r[0] - q[0]) + (p[1] - q[1]) * (r[1] - q[1]) > 0;
           } else {
-            meet = segments_meet(at(i), at(i + 1), at(j), at(j + 1));
+            meet = segments_intersect(at(i), at(i + 1), at(j), at(j + 1));
           }
           if (meet) crossings.push_back({i, j});
         }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/errors.h"
+#include "core/polygon2d.h"
 #include "unfold/piece.h"
 #include "unfold/tutte.h"
 
@@ -10,10 +11,7 @@ namespace qc {
 
 namespace {
 
-bool is_flipped(const std::vector<Vec2>& uv, const Tri& t) {
-  const Vec2 &a = uv[t[0]], &b = uv[t[1]], &c = uv[t[2]];
-  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) <= 0;
-}
+bool is_flipped(const std::vector<Vec2>& uv, const Tri& t) { return orient2d(uv[t[0]], uv[t[1]], uv[t[2]]) <= 0; }
 
 int count_flipped(const Mesh& mesh, const std::vector<Vec2>& uv) {
   int n = 0;
