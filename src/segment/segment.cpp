@@ -533,37 +533,27 @@ std::vector<std::pair<int, int>> adjacent_pairs(const Context& c, const State& s
   return pairs;
 }
 
-/// Adjacent pairs (a < b, same part) whose shared boundary is mostly smooth: at least half of its
-/// length is not a crease.
-/// Each region's boundary length (edges to another region or on the mesh border).
-std::vector<double> boundary_lengths(const Context& c, const State& s) {
-  std::vector<double> len(s.regions.size(), 0.0);
-  for (std::size_t f = 0; f < s.label.size(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int g = c.facts.adjacency.across[f][k];
-      if (g >= 0 && s.label[g] == s.label[f]) continue;
-      len[s.label[f]] += distance(c.mesh.V[c.mesh.F[f][k]], c.mesh.V[c.mesh.F[f][(k + 1) % 3]]);
-    }
-  return len;
-}
+/// Region r's boundary: its whole length (edges to another region or on the mesh border) and,
+/// per neighbour in the same part, the length shared with it and how much of that is not a crease.
+struct RegionBoundary {
+  double length = 0;
+  std::map<int, std::array<double, 2>> shared;  // neighbour: {length, smooth length}
+};
 
-std::vector<std::pair<int, int>> smoothly_adjacent_pairs(const Context& c, const State& s) {
-  std::map<std::pair<int, int>, std::array<double, 2>> shared;  // (a, b): {length, smooth length}
-  for (std::size_t f = 0; f < s.label.size(); ++f)
+RegionBoundary region_boundary(const Context& c, const State& s, int r) {
+  RegionBoundary out;
+  for (int f : s.regions[r].faces)
     for (int k = 0; k < 3; ++k) {
       const int g = c.facts.adjacency.across[f][k];
-      if (g < 0) continue;
-      const int a = s.label[f], b = s.label[g];
-      if (a >= b || c.part[f] != c.part[g]) continue;
+      if (g >= 0 && s.label[g] == r) continue;
       const double len = distance(c.mesh.V[c.mesh.F[f][k]], c.mesh.V[c.mesh.F[f][(k + 1) % 3]]);
-      auto& e = shared[{a, b}];
+      out.length += len;
+      if (g < 0 || c.part[f] != c.part[g]) continue;
+      auto& e = out.shared[s.label[g]];
       e[0] += len;
       if (!c.sharp[f][k]) e[1] += len;
     }
-  std::vector<std::pair<int, int>> pairs;
-  for (const auto& [ab, e] : shared)
-    if (e[1] >= 0.5 * e[0]) pairs.push_back(ab);
-  return pairs;
+  return out;
 }
 
 /// Replaces regions a and b by m (relabelling faces).
@@ -633,11 +623,11 @@ void merge_small_regions(Context& c, State& s) {
     int best = -1;
     double best_cost = kInf;
     Region best_region;
-    const double width = 2 * s.regions[small].area / std::max(boundary_lengths(c, s)[small], 1e-300);
+    const RegionBoundary boundary = region_boundary(c, s, small);
+    const double width = 2 * s.regions[small].area / std::max(boundary.length, 1e-300);
     const bool strip = width < 0.1 * std::sqrt(c.opt.min_region_area);
-    for (const auto& [a, b] : strip ? adjacent_pairs(c, s) : smoothly_adjacent_pairs(c, s)) {
-      if (a != small && b != small) continue;
-      const int other = a == small ? b : a;
+    for (const auto& [other, shared] : boundary.shared) {
+      if (!strip && shared[1] < 0.5 * shared[0]) continue;  // mostly a crease
       Region m = merged_region(c, s.regions[small], s.regions[other]);
       const double cost = m.error * m.area - s.regions[small].error * s.regions[small].area -
                           s.regions[other].error * s.regions[other].area;
