@@ -16,6 +16,7 @@ add_library(quadcraft_core STATIC
   io/read_mesh.cpp
   io/read_parts.cpp
   quadric/quadric.cpp
+  quadric/curvature.cpp
   quadric/moments.cpp
   quadric/fit.cpp
   quadric/distance.cpp
@@ -33,6 +34,7 @@ add_library(quadcraft_core STATIC
   seams/seams.cpp
   cut/split_mesh.cpp
   cut/cut_pieces.cpp
+  cut/stretch_rules.cpp
   cut/piece_split.cpp
   cut/discrete_chart.cpp
   cut/remove_folds.cpp

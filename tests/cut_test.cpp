@@ -15,10 +15,12 @@
 #include "cut/piece_split.h"
 #include "cut/pieces.h"
 #include "cut/remove_folds.h"
+#include "cut/stretch_rules.h"
 #include "fixtures.h"
 #include "io/read_mesh.h"
 #include "mesh/mesh_distance.h"
 #include "mesh/mesh_facts.h"
+#include "quadric/chart.h"
 #include "quadric/moments.h"
 #include "quadric/project.h"
 #include "seams/seams.h"
@@ -548,4 +550,99 @@ TEST(RemoveFolds, ARealCreaseOfAPieceIsNotFlattenedByAFlip) {
   EXPECT_EQ(p.mesh.F, before.mesh.F);
 }
 
+}  // namespace qc
+
+namespace qc {
+namespace {
+
+/// Points (u, v) over a grid of the chart's box.
+std::vector<Vec2> uv_grid(double u0, double u1, double v0, double v1, int n = 40) {
+  std::vector<Vec2> uv;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) uv.push_back({u0 + (u1 - u0) * i / n, v0 + (v1 - v0) * j / n});
+  return uv;
+}
+
+CanonicalQuadric canonical(QuadricType t, std::vector<double> axes) {
+  CanonicalQuadric q;
+  q.type = t;
+  q.axes = std::move(axes);
+  q.rotation = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  return q;
+}
+
+TEST(StretchRules, ASpheresGoresAreAsManyAsTheStripBoundAsks) {
+  // A whole sphere: the widest gore is at the equator, (2π / n) R wide, straining K w² / 8 =
+  // (2π / n)² / 8 at any radius.
+  for (double r : {0.1, 1.0, 30.0}) {
+    const CanonicalQuadric q = canonical(QuadricType::ellipsoid, {r, r, r});
+    const std::vector<Vec2> uv = uv_grid(-kPi, kPi, -kPi / 2, kPi / 2);
+    const double strain = 0.016;
+    const int n = gores_for_strain(q, uv, strain, 72);
+    EXPECT_EQ(n, static_cast<int>(std::ceil(2 * kPi / std::sqrt(8 * strain)))) << r;
+    EXPECT_LE(gore_strain(q, uv, n), strain);
+    EXPECT_GT(gore_strain(q, uv, n - 1), strain);
+    EXPECT_NEAR(gore_strain(q, uv, 12), std::pow(2 * kPi / 12, 2) / 8, 1e-6);
+  }
+}
+
+TEST(StretchRules, ATriaxialEllipsoidsGoresTurnAboutItsLongAxisUnlessABandWouldStopBeingOne) {
+  // 12 × 8 × 5 about its short axis: a gore is widest where the surface bends most (the ends
+  // of the long axis). About the long axis it strains about a tenth as much.
+  const CanonicalQuadric q = canonical(QuadricType::ellipsoid, {12, 8, 5});
+  std::vector<Vec3> points;
+  for (const Vec2& uv : uv_grid(-kPi, kPi, -1.5, 1.5, 30)) points.push_back(from_uv(q, uv));
+  const CanonicalQuadric g = gore_frame(q, points);
+  EXPECT_NEAR(g.axes[2], 12, 1e-12);
+  std::vector<Vec2> own, turned;
+  for (const Vec3& p : points) own.push_back(to_uv(q, p)), turned.push_back(to_uv(g, p));
+  EXPECT_LT(gore_strain(g, turned, 12), 0.2 * gore_strain(q, own, 12));
+  // The same surface: every point keeps its place.
+  for (const Vec3& p : points) EXPECT_NEAR(distance(from_uv(g, to_uv(g, p)), p), 0, 1e-9);
+  // A band about the short axis (two loops around it) keeps its frame.
+  std::vector<std::vector<Vec3>> loops(2);
+  for (int i = 0; i < 64; ++i) {
+    loops[0].push_back(from_uv(q, {-kPi + 2 * kPi * i / 64, -0.3}));
+    loops[1].push_back(from_uv(q, {kPi - 2 * kPi * i / 64, 0.3}));
+  }
+  EXPECT_NEAR(gore_frame(q, points, loops).axes[2], 5, 1e-12);
+}
+
+TEST(StretchRules, LevelCutsShareTheCurvatureEvenlyAndACapTakesItsShare) {
+  // A unit sphere's band |v| ≤ 0.5: weighed height √K · 1 = 1, a band takes 2√(2 · 0.016):
+  // three bands, cuts at v = ±1/6.
+  const CanonicalQuadric q = canonical(QuadricType::ellipsoid, {1, 1, 1});
+  const double strain = 0.016;
+  const std::vector<double> band = levels_for_strain(q, uv_grid(-kPi, kPi, -0.5, 0.5), -0.5, 0.5, {}, strain, 48);
+  ASSERT_EQ(band.size(), 2u);
+  EXPECT_NEAR(band[0], -1.0 / 6, 0.01);
+  EXPECT_NEAR(band[1], 1.0 / 6, 0.01);
+  for (std::size_t k = 0; k + 1 < band.size(); ++k) EXPECT_LE(strip_strain(1, band[k + 1] - band[k]), strain);
+  // From v = 0.2 up to the pole: a cap of geodesic radius x and bands of x √2, each at the
+  // strain.
+  const double top = kPi / 2;
+  const std::vector<double> cap = levels_for_strain(q, uv_grid(-kPi, kPi, 0.2, top), 0.2, top, {top}, strain, 48);
+  ASSERT_EQ(cap.size(), 4u);
+  EXPECT_LE(cap_strain(1, top - cap.back()), strain * 1.02);
+  EXPECT_NEAR(cap_strain(1, top - cap.back()), strip_strain(1, cap[1] - cap[0]), 0.02 * strain);
+  for (std::size_t k = 0; k + 1 < cap.size(); ++k) EXPECT_LE(strip_strain(1, cap[k + 1] - cap[k]), strain * 1.02);
+  // Flat enough: no cut. A cylinder has no curvature to share.
+  EXPECT_TRUE(levels_for_strain(q, uv_grid(-kPi, kPi, -0.1, 0.1), -0.1, 0.1, {}, strain, 48).empty());
+  const CanonicalQuadric c = canonical(QuadricType::elliptic_cylinder, {1, 1});
+  EXPECT_TRUE(levels_for_strain(c, uv_grid(-kPi, kPi, -5, 5), -5, 5, {}, strain, 48).empty());
+}
+
+TEST(Cut, ASphereGetsTheGoresTheStretchBudgetAsksAndTheThesisRuleWhenGiven) {
+  const Mesh sphere = test::uv_sphere(1.0, 60, 120);
+  const CutRun budget = run_pipeline(sphere);
+  ASSERT_EQ(budget.pieces.pieces.size(), 1u);
+  // 2 % at the 95th percentile, estimated to 80 % of it: n ≥ 2π / √(8 · 0.016) = 17.6.
+  EXPECT_EQ(count_rule(budget.pieces, "gore"), 18);
+  expect_disk(budget.pieces.pieces[0], "sphere");
+  CutOptions thesis;
+  thesis.gore_angle = 30;
+  EXPECT_EQ(count_rule(run_pipeline(sphere, thesis).pieces, "gore"), 12);
+}
+
+}  // namespace
 }  // namespace qc

@@ -13,6 +13,7 @@
 #include "io/read_mesh.h"
 #include "quadric/chart.h"
 #include "quadric/classify.h"
+#include "quadric/curvature.h"
 #include "quadric/distance.h"
 #include "quadric/fit.h"
 #include "quadric/moments.h"
@@ -630,6 +631,48 @@ TEST(Project, FittedProxiesProjectOntoTheirOwnSurface) {
       const Vec3 x = project_to_quadric(c.proxy.surface, p);
       EXPECT_LT(std::abs(q.value(x)) / norm(q.gradient(x)), 1e-10) << c.fixture.name;
     }
+  }
+}
+
+}  // namespace
+}  // namespace qc
+
+namespace qc {
+namespace {
+
+/// A canonical quadric of `type` and `axes` turned and moved at random (the curvature does not
+/// depend on the frame).
+CanonicalQuadric placed(QuadricType type, std::vector<double> axes, test::Rng& rng) {
+  CanonicalQuadric q;
+  q.type = type;
+  q.axes = std::move(axes);
+  q.rotation = test::random_rotation(rng);
+  q.center = {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+  return q;
+}
+
+TEST(GaussianCurvature, MatchesTheClosedFormsOfSpheresEllipsoidsHyperboloidsAndCylinders) {
+  test::Rng rng(17);
+  // A sphere of radius 2: 1/4 everywhere.
+  const CanonicalQuadric sphere = placed(QuadricType::ellipsoid, {2, 2, 2}, rng);
+  for (int i = 0; i < 20; ++i) {
+    const Vec3 p = from_uv(sphere, {rng.uniform(-3, 3), rng.uniform(-1.5, 1.5)});
+    EXPECT_NEAR(gaussian_curvature(sphere.to_quadric(), p), 0.25, 1e-9);
+  }
+  // An ellipsoid at the end of its a axis: a² / (b² c²); at the end of c: c² / (a² b²).
+  const CanonicalQuadric e = placed(QuadricType::ellipsoid, {3, 2, 1.5}, rng);
+  EXPECT_NEAR(gaussian_curvature(e.to_quadric(), e.from_canonical({3, 0, 0})), 9.0 / (4 * 2.25), 1e-9);
+  EXPECT_NEAR(gaussian_curvature(e.to_quadric(), e.from_canonical({0, 0, 1.5})), 2.25 / (9 * 4), 1e-9);
+  // x² + y² − z² = 1 at its waist: principal curvatures 1 and −1.
+  const CanonicalQuadric h = placed(QuadricType::hyperboloid1, {1, 1, 1}, rng);
+  EXPECT_NEAR(gaussian_curvature(h.to_quadric(), h.from_canonical({1, 0, 0})), -1, 1e-9);
+  // Cylinders and cones are developable.
+  const CanonicalQuadric c = placed(QuadricType::elliptic_cylinder, {1.5, 0.7}, rng);
+  const CanonicalQuadric k = placed(QuadricType::elliptic_cone, {0.5, 0.8}, rng);
+  for (int i = 0; i < 10; ++i) {
+    const Vec2 uv{rng.uniform(-3, 3), rng.uniform(0.5, 2)};
+    EXPECT_NEAR(gaussian_curvature(c.to_quadric(), from_uv(c, uv)), 0, 1e-9);
+    EXPECT_NEAR(gaussian_curvature(k.to_quadric(), from_uv(k, uv)), 0, 1e-9);
   }
 }
 

@@ -19,6 +19,7 @@
 #include "cut/remove_folds.h"
 #include "cut/piece_split.h"
 #include "cut/split_mesh.h"
+#include "cut/stretch_rules.h"
 #include "mesh/mesh_facts.h"
 #include "mesh/triangle_grid.h"
 #include "quadric/chart.h"
@@ -41,6 +42,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// The thesis's rules (§3.5.3): a gore every 30°, level cuts at least δ_vs = 0.4 apart.
+constexpr int kThesisGores = 12;
+constexpr double kThesisVSpacing = 0.4;
 
 Vec2 sub2(const Vec2& a, const Vec2& b) { return {a[0] - b[0], a[1] - b[1]}; }
 double cross2(const Vec2& a, const Vec2& b) { return a[0] * b[1] - a[1] * b[0]; }
@@ -437,6 +441,21 @@ void RegionCutter::open_closed_piece(Piece& p, int r) {
   p = std::move(parts[0]);
 }
 
+/// The surface a region is cut on: its own, or for an ellipsoid whose gores come from the
+/// stretch budget, the same ellipsoid in the frame its gores strain least in (gore_frame).
+CanonicalQuadric cutting_surface(const RegionCutter& rc, int r) {
+  const CanonicalQuadric& q = rc.net.surfaces[r];
+  if (q.type != QuadricType::ellipsoid || rc.opt.gore_angle > 0) return q;
+  std::vector<Vec3> points;
+  for (int f : rc.seg.regions[r].faces) {
+    const Tri& t = rc.mesh.F[f];
+    points.push_back(project_to_quadric(q, (1.0 / 3) * (rc.mesh.V[t[0]] + rc.mesh.V[t[1]] + rc.mesh.V[t[2]])));
+  }
+  std::vector<std::vector<Vec3>> loops;
+  for (const Loop& L : rc.region_loops(r)) loops.push_back(L.points);
+  return gore_frame(q, points, loops);
+}
+
 /// A cut line in the chart: domain points in the cut's direction, and the cut record of each of
 /// its edges.
 struct CutPath {
@@ -454,7 +473,9 @@ struct ChartCut {
   const Mesh& mesh;
   const CutOptions& opt;
   PieceSet& out;
-  const CanonicalQuadric& q;
+  /// The region's surface, for an ellipsoid cut by the stretch budget in the frame its gores
+  /// strain least in (gore_frame).
+  const CanonicalQuadric q;
   const Region& region;
   std::vector<Loop> loops;
 
@@ -462,6 +483,7 @@ struct ChartCut {
   bool periodic = false;
   double mu = 0, mv = 0;          // its middle in (u, v)
   std::vector<double> region_v;   // v of its faces' centroids
+  std::vector<Vec2> region_uv;    // (u, v) of its faces' centroids
   int winding_loops = 0;          // loops that wind about the axis
   double winding_mean_v = 0;
   std::vector<double> poles_inside;
@@ -497,7 +519,7 @@ struct ChartCut {
 
   ChartCut(RegionCutter& cutter, int region_index, bool in_plane)
       : rc(cutter), r(region_index), projected(in_plane), mesh(cutter.mesh), opt(cutter.opt), out(cutter.out),
-        q(cutter.net.surfaces[region_index]), region(cutter.seg.regions[region_index]),
+        q(cutting_surface(cutter, region_index)), region(cutter.seg.regions[region_index]),
         loops(cutter.region_loops(region_index)) {}
 
   void find_middle();
@@ -529,6 +551,7 @@ void ChartCut::find_middle() {
     const Vec2 uv = to_uv(q, project_to_quadric(q, c));
     su += std::sin(uv[0]), cu += std::cos(uv[0]), mu += uv[0], mv += uv[1];
     region_v.push_back(uv[1]);
+    region_uv.push_back(uv);
   }
   const double nf = static_cast<double>(std::max<std::size_t>(region.faces.size(), 1));
   mv /= nf;
@@ -717,7 +740,20 @@ std::vector<CutCandidate> ChartCut::rule_candidates() {
   std::vector<CutCandidate> cands;
   band = periodic && winding_loops == 2;
   const bool ellipsoid = q.type == QuadricType::ellipsoid;
-  if (gets_level_cuts(q.type) && !projected) {
+  // An ellipsoid whose gores would have to be narrower than max_gores allows (a flattened
+  // ellipsoid's rim, a long one's waist) is cut in rings by level cuts instead.
+  const double target = opt.budget_share * opt.max_strain;
+  int gores = 0;
+  bool ellipsoid_rings = false;
+  if (ellipsoid && !projected) {
+    // From the budget, never fewer than the thesis's 30° gores: the estimate is of the
+    // quadric, and a region that follows its mesh may bend more.
+    gores = opt.gore_angle > 0 ? std::max(1, static_cast<int>(std::lround(360.0 / opt.gore_angle)))
+                               : std::max(kThesisGores, gores_for_strain(q, region_uv, target, opt.max_gores));
+    ellipsoid_rings = opt.gore_angle <= 0 && gore_strain(q, region_uv, gores) > target;
+    if (ellipsoid_rings) gores = 0;
+  }
+  if ((gets_level_cuts(q.type) || ellipsoid_rings) && !projected) {
     // H: the surface length of the v-line across the region's v range, at the middle u.
     double H = 0;
     Vec3 prev = from_uv(q, {mu, v_lo});
@@ -726,8 +762,15 @@ std::vector<CutCandidate> ChartCut::rule_candidates() {
       H += distance(prev, p);
       prev = p;
     }
-    const int nh = std::max(0, static_cast<int>(std::ceil(H / opt.min_vspacing)) - 1);
+    // The thesis's rule: N_H evenly spaced cuts, the largest N_H with δ_vs N_H < H. From the
+    // budget, its cuts unless the thesis's δ_vs = 0.4 makes more.
+    const double spacing = opt.min_vspacing > 0 ? opt.min_vspacing : kThesisVSpacing;
+    const int nh = std::max(0, static_cast<int>(std::ceil(H / spacing)) - 1);
     for (int j = 1; j <= nh; ++j) levels.push_back(v_lo + (v_hi - v_lo) * j / (nh + 1));
+    if (opt.min_vspacing <= 0) {
+      std::vector<double> budget = levels_for_strain(q, region_uv, v_lo, v_hi, poles_inside, target, opt.max_levels);
+      if (budget.size() > levels.size()) levels = std::move(budget);
+    }
   }
   // Level circles about the axis that meet no boundary are whole rings.
   if (periodic)
@@ -736,10 +779,9 @@ std::vector<CutCandidate> ChartCut::rule_candidates() {
       if (crossings(plane, c).empty() && inside(plane, c.front())) level_rings = true, inner_ring_g = std::min(inner_ring_g, chart.g(v));
     }
   std::vector<double> gore_u;
-  if (ellipsoid && !projected) {
-    const int n = std::max(1, static_cast<int>(std::lround(360.0 / opt.gore_angle)));
-    for (int k = 0; k < n; ++k) gore_u.push_back(-kPi + 2 * kPi * k / n);
-  }
+  for (int k = 0; k < gores; ++k) gore_u.push_back(-kPi + 2 * kPi * k / gores);
+  if (ellipsoid_rings) rc.note(r, std::to_string(levels.size()) + " level cuts: gores would be narrower than " +
+                                      std::to_string(360 / opt.max_gores) + "°");
   // A closed band, or rings made by level cuts around the axis, needs one opening cut along
   // the shortest ruling (for an ellipsoid, the shortest of its gore meridians).
   // A cone cap holds the apex, where all the curvature is: like a band it opens along its
@@ -1406,9 +1448,11 @@ void remove_all_folds(PieceSet& set) {
 PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
                     const CutOptions& options) {
   QC_CHECK(network.surfaces.size() == segmentation.regions.size(), "one surface per region");
-  if (!(options.edge_length > 0 && options.gore_angle > 0 && options.min_vspacing > 0) ||
-      !std::isfinite(options.edge_length + options.gore_angle + options.min_vspacing + options.bridge))
-    throw UsageError("cut options must be positive finite numbers");
+  if (!(options.edge_length > 0 && options.gore_angle >= 0 && options.min_vspacing >= 0 && options.max_strain > 0 &&
+        options.budget_share > 0 && options.max_gores >= 1 && options.max_levels >= 0) ||
+      !std::isfinite(options.edge_length + options.gore_angle + options.min_vspacing + options.bridge +
+                     options.max_strain + options.budget_share))
+    throw UsageError("cut options must be finite, the edge length and the stretch budget positive");
   check_triangle_budget(mesh, options);
   PieceSet out;
   std::vector<std::vector<int>> vertex_faces(mesh.V.size());

@@ -18,7 +18,18 @@ namespace qc {
 /// Parameters of cut_pieces (thesis §3.5.3 names and defaults). Lengths in normalised units
 /// (bounding-box diagonal 1).
 struct CutOptions {
-  double gore_angle = 30;    ///< ellipsoids: a meridian cut every gore_angle degrees ("banana peel")
+  /// The stretch budget the rules meet: the strain |σ − 1| of a piece's flat map at the 95th
+  /// percentile of its area (evaluate's "stretch p95"). With gore_angle or min_vspacing at 0
+  /// the gore count and the level cuts come from the region's curvature (stretch_rules.h), the
+  /// estimate at the widest point kept to budget_share of max_strain.
+  double max_strain = 0.02;
+  double budget_share = 0.8;
+  /// Ellipsoids: a meridian cut every gore_angle degrees ("banana peel"; the thesis's 30).
+  /// 0: as many gores as the stretch budget asks (gores_for_strain), about the ellipsoid's axis
+  /// whose gores strain least (gore_frame); a region that would need more than max_gores is cut
+  /// in rings by level cuts instead, like a hyperboloid (levels_for_strain).
+  double gore_angle = 0;
+  int max_gores = 36;
   /// Ellipsoids: share of each meridian cut segment (between two consecutive crossings with the
   /// boundary, or a boundary and a pole) left uncut, at its end nearer the chart's centre pole,
   /// so the gores stay joined.
@@ -26,7 +37,10 @@ struct CutOptions {
   /// δ_vs for hyperboloids and paraboloids: N_H level cuts v = const, N_H the largest integer
   /// with δ_vs · N_H < H, H the region's height measured on the surface along v (the length of
   /// the v-line across its (u, v) box at the middle u), as a fraction of the bounding-box diagonal.
-  double min_vspacing = 0.4;
+  /// 0: the level cuts the stretch budget asks for (levels_for_strain, at most max_levels); the
+  /// thesis's value is 0.4.
+  double min_vspacing = 0;
+  int max_levels = 48;
   double edge_length = 0.01;  ///< largest triangle edge on the surface
   /// Discrete charts (discrete_chart_pieces): a point lifted through the region's mesh goes onto
   /// the region's quadric where the quadric is within this distance of the mesh, stays on the
