@@ -235,6 +235,33 @@ int run_seams(SeamArgs& a) {
 struct CutArgs {
   SeamArgs seams;
   qc::CutOptions options;
+  /// --max-stretch: percent at the 95th percentile and at most ("P95[,MAX]"; one value: the
+  /// most 2.5 times it).
+  std::string max_stretch = "2,5";
+
+  /// (p95, max) strain from --max-stretch, as fractions; options.max_strain set to the first.
+  /// \throw UsageError for anything but one or two numbers in (0, 100], the second not below the first
+  std::array<double, 2> stretch_budget() {
+    const std::string head = "--max-stretch " + qc::printable(max_stretch, 40) + ": ";
+    std::vector<double> v;
+    std::size_t at = 0;
+    while (at <= max_stretch.size() && v.size() < 3) {
+      const std::size_t comma = std::min(max_stretch.find(',', at), max_stretch.size());
+      double x = 0;
+      const char* begin = max_stretch.data() + at;
+      const char* end = max_stretch.data() + comma;
+      const auto r = std::from_chars(begin, end, x);
+      if (r.ec != std::errc() || r.ptr != end || !(x > 0 && x <= 100))
+        throw qc::UsageError(head + "expected one or two percentages in (0, 100], as P95 or P95,MAX");
+      v.push_back(x / 100);
+      at = comma + 1;
+    }
+    if (v.size() > 2) throw qc::UsageError(head + "expected one or two percentages, as P95 or P95,MAX");
+    const double p95 = v[0], peak = v.size() > 1 ? v[1] : 2.5 * p95;
+    if (peak < p95) throw qc::UsageError(head + "the largest stretch is below the 95th percentile");
+    options.max_strain = p95;
+    return {p95, peak};
+  }
 };
 
 /// report["coverage"]: how closely the pieces cover the input, as the two-sided Hausdorff
@@ -253,6 +280,7 @@ double add_coverage(nlohmann::ordered_json& report, const qc::LoadedMesh& mesh, 
 }
 
 int run_cut(CutArgs& a) {
+  a.stretch_budget();
   a.seams.segment.check_mesh = [&](const qc::Mesh& m) { qc::check_triangle_budget(m, a.options); };
   const Segmented s = run_segmentation(a.seams.segment);
   const qc::SeamNetwork net = run_seam_stage(a.seams, s);
@@ -275,16 +303,22 @@ int run_cut(CutArgs& a) {
   return 0;
 }
 
-void add_cut_options(CLI::App* cmd, qc::CutOptions& o) {
-  cmd->add_option("--gore-angle", o.gore_angle, "ellipsoids: a meridian cut every this many degrees")
-      ->capture_default_str()
+void add_cut_options(CLI::App* cmd, CutArgs& a) {
+  qc::CutOptions& o = a.options;
+  cmd->add_option("--max-stretch", a.max_stretch,
+                  "stretch budget in percent, P95[,MAX]: at the 95th percentile of each piece's area and at most "
+                  "(one value: the most 2.5 times it); the gores and level cuts are sized to meet it")
+      ->capture_default_str();
+  cmd->add_option("--gore-angle", o.gore_angle,
+                  "ellipsoids: a meridian cut every this many degrees (the thesis: 30); default: as many as the "
+                  "stretch budget needs")
       ->check(qc::cli::number_in(1, 360));
   cmd->add_option("--bridge", o.bridge, "ellipsoids: share of each meridian cut left uncut so the gores stay joined")
       ->capture_default_str()
       ->check(qc::cli::number_in(0, 0.9));
   cmd->add_option("--min-vspacing", o.min_vspacing,
-                  "hyperboloids and paraboloids: δ_vs, least spacing of level cuts (fraction of the bounding-box diagonal)")
-      ->capture_default_str()
+                  "hyperboloids and paraboloids: δ_vs, least spacing of level cuts (fraction of the bounding-box "
+                  "diagonal; the thesis: 0.4); default: where the stretch budget needs them")
       ->check(qc::cli::number_in(0.01, 10));
   cmd->add_option("--edge-length", o.edge_length, "largest triangle edge of the pieces (fraction of the bounding-box diagonal)")
       ->capture_default_str()
@@ -388,6 +422,7 @@ std::string paper_problem(const std::string& name) {
 
 int run_unfold(UnfoldArgs& a) {
   SegmentArgs& sa = a.cut.seams.segment;
+  const std::array<double, 2> budget = a.cut.stretch_budget();
   qc::LayoutOptions lo;
   {
     const auto paper = qc::parse_paper(a.paper);
@@ -427,6 +462,8 @@ int run_unfold(UnfoldArgs& a) {
   progress.start("unfold");
   qc::FlattenOptions fo;
   fo.method = *qc::parse_unfold_method(a.method);
+  fo.max_strain_p95 = budget[0];
+  fo.max_strain_max = budget[1];
   {
     // Every piece must fit the printable area with room for its tabs and the packing gap.
     const auto area = qc::printable_area(lo);
@@ -465,7 +502,7 @@ int run_unfold(UnfoldArgs& a) {
     std::snprintf(name, sizeof name, "page-%02d.svg", page + 1);
     out.add(name, [&layout, page] { return qc::page_svg(layout, page); });
   }
-  const std::vector<std::string> legend = a.legend ? qc::legend_lines(layout, flat.pieces) : std::vector<std::string>{};
+  const std::vector<std::string> legend = a.legend ? qc::legend_lines(layout, flat) : std::vector<std::string>{};
   out.add("patterns.pdf", [&] { return qc::patterns_pdf(layout, legend); });
   if (layout.pages > 0) out.add("preview.png", [&] { return qc::page_png(layout, 0, 4.0); });
   out.add("assembled.obj", [&] { return qc::assembled_obj(s.mesh, flat.pieces, "assembled.mtl"); });
@@ -495,7 +532,7 @@ int run_unfold(UnfoldArgs& a) {
     double worst = 0, worst_boundary = 0;
     int bad = 0;
     for (const qc::FlatPiece& f : flat.flat) {
-      worst = std::max(worst, f.quality.max_stretch);
+      worst = std::max(worst, f.quality.strain_max);
       worst_boundary = std::max(worst_boundary, f.quality.boundary_error);
       bad += !f.quality.valid();
     }
@@ -651,13 +688,13 @@ int main(int argc, char** argv) {
   CLI::App* cut_cmd = app.add_subcommand(
       "cut", "Segment, seam, then cut every region into paper pieces on its quadric");
   add_seam_options(cut_cmd, cut.seams);
-  add_cut_options(cut_cmd, cut.options);
+  add_cut_options(cut_cmd, cut);
 
   UnfoldArgs unfold;
   CLI::App* unfold_cmd = app.add_subcommand(
       "unfold", "The whole job: segment, seam, cut, flatten at true size, add tabs and labels, lay out on pages");
   add_seam_options(unfold_cmd, unfold.cut.seams);
-  add_cut_options(unfold_cmd, unfold.cut.options);
+  add_cut_options(unfold_cmd, unfold.cut);
   unfold_cmd->add_option("--unfold", unfold.method, "flattening: best (all, chosen by rule), lscm, abf, bff or arap")
       ->capture_default_str()
       ->check(CLI::IsMember({"best", "lscm", "abf", "bff", "arap"}));

@@ -22,6 +22,7 @@ target_link_libraries(quadcraft_tests PRIVATE quadcraft_core GTest::gtest assimp
 target_compile_definitions(quadcraft_tests PRIVATE
   QC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   QC_CSG_SET_DIR="${PROJECT_SOURCE_DIR}/tests/data/csg"
+  QC_THESIS_SET_DIR="${PROJECT_SOURCE_DIR}/tests/data/thesis"
   QC_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
   QC_CLI_PATH="$<TARGET_FILE:quadcraft>")
 add_dependencies(quadcraft_tests quadcraft)

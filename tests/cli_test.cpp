@@ -531,3 +531,58 @@ TEST(CliOutput, UnwritableOutputFolderExitsWithFourAndLeavesNoFile) {
 
 }  // namespace
 }  // namespace qc
+
+namespace qc {
+namespace {
+
+struct KitStretch {
+  int pieces = 0;
+  double worst_p95 = 0, worst_max = 0;  // over the pieces, from report.json
+};
+
+KitStretch unfold_kit(const std::string& mesh, const std::string& options = "") {
+  test::TempDir out;
+  const RunResult r = run_cli("unfold --quiet " + options + " " + mesh + " -o " + out.dir());
+  EXPECT_EQ(r.exit_code, 0) << mesh << r.err;
+  KitStretch k;
+  if (r.exit_code != 0) return k;
+  const nlohmann::json report = nlohmann::json::parse(test::slurp(out.path("report.json")));
+  for (const auto& p : report.at("pieces")) {
+    ++k.pieces;
+    k.worst_p95 = std::max(k.worst_p95, p.at("stretch_p95").get<double>());
+    k.worst_max = std::max(k.worst_max, p.at("stretch_max").get<double>());
+  }
+  return k;
+}
+
+TEST(Cli, ModelsLikeTheThesissKeepItsPieceCountsAndTheStretchBudget) {
+  // The thesis's results: "small people" in 21 patterns, the chess model in 15. Its chess
+  // model's like (a hyperboloid neck, a ball crown), a queen and a standing figure meet the
+  // default budget (2 % at the 95th percentile, 5 % at most) on every piece.
+  const std::string thesis = QC_THESIS_SET_DIR, csg = QC_CSG_SET_DIR;
+  const KitStretch chess = unfold_kit(thesis + "/chess_piece.off");
+  EXPECT_LE(chess.pieces, 15);
+  EXPECT_LE(chess.worst_p95, 0.02);
+  EXPECT_LE(chess.worst_max, 0.05);
+  EXPECT_LE(unfold_kit(thesis + "/small_person.off").pieces, 21);
+  for (const char* name : {"/figure.off", "/queen.off"}) {
+    const KitStretch k = unfold_kit(csg + name);
+    EXPECT_LE(k.pieces, 21) << name;
+    EXPECT_LE(k.worst_p95, 0.02) << name;
+    EXPECT_LE(k.worst_max, 0.05) << name;
+  }
+}
+
+TEST(Cli, MaxStretchSetsTheBudgetAndRefusesALargestBelowItsPercentile) {
+  const std::string sphere = std::string(QC_CSG_SET_DIR) + "/dome.off";
+  const KitStretch tight = unfold_kit(sphere, "--max-stretch 0.8,2");
+  EXPECT_LE(tight.worst_p95, 0.008);
+  EXPECT_LE(tight.worst_max, 0.02);
+  test::TempDir out;
+  const RunResult r = run_cli("unfold --quiet --max-stretch 3,1 " + sphere + " -o " + out.dir());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--max-stretch"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace qc

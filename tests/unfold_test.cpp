@@ -805,3 +805,44 @@ TEST(UnfoldPieces, BundledCsgModelsFlattenWithoutFlipsOverlapsOrLengthErrors) {
 
 }  // namespace
 }  // namespace qc
+
+namespace qc {
+namespace {
+
+TEST(Measure, StrainIsTheLargestChangeOfLengthAtThe95thPercentileAndAtMost) {
+  // A flat grid laid out 10 % wider: every triangle strains 0.1 (σ1 = 1.1, σ2 = 1).
+  const Mesh m = grid_surface(8, 8, [](double s, double t) { return Vec3{s, t, 0}; });
+  std::vector<Vec2> uv;
+  for (const Vec3& v : m.V) uv.push_back({1.1 * v[0], v[1]});
+  const UnfoldQuality q = measure_unfolding(m, uv);
+  EXPECT_NEAR(q.strain_p95, 0.1, 1e-12);
+  EXPECT_NEAR(q.strain_max, 0.1, 1e-12);
+  // One corner triangle of 128 shrunk by half in x: the largest strain, not the 95th percentile.
+  std::vector<Vec2> one(m.V.size());
+  for (std::size_t i = 0; i < m.V.size(); ++i) one[i] = {m.V[i][0], m.V[i][1]};
+  one[0] = {0.0625, 0};  // vertex (0, 0) moved halfway to (1/8, 0): its triangles strain
+  const UnfoldQuality q1 = measure_unfolding(m, one);
+  EXPECT_NEAR(q1.strain_p95, 0, 1e-12);
+  EXPECT_GT(q1.strain_max, 0.3);
+}
+
+TEST(ArapHoldBoundary, KeepsEveryBoundaryEdgeAndLowersTheInsidesStrain) {
+  // A spherical cap (radius 1, 50°): BFF keeps its boundary lengths and extends the inside
+  // harmonically; the relaxation with the outline held strains it less and keeps the outline.
+  const Mesh cap = disk_surface(12, [](double rho, double phi) {
+    const double a = rho * 50 * kPi / 180;
+    return Vec3{std::sin(a) * std::cos(phi), std::sin(a) * std::sin(phi), std::cos(a)};
+  });
+  const std::vector<Vec2> exact = bff(cap);
+  ArapOptions o;
+  o.hold_boundary = true;
+  const std::vector<Vec2> relaxed = arap(cap, exact, o);
+  const UnfoldQuality before = measure_unfolding(cap, exact), after = measure_unfolding(cap, relaxed);
+  EXPECT_TRUE(after.valid());
+  EXPECT_LT(after.strain_p95, before.strain_p95);
+  EXPECT_NEAR(after.boundary_error, 0, 1e-12);  // every boundary edge as long as in 3D
+  EXPECT_NEAR(after.area_ratio, before.area_ratio, 1e-12);  // the outline holds the area
+}
+
+}  // namespace
+}  // namespace qc

@@ -266,18 +266,32 @@ void measure_distances(const std::vector<ObjPiece>& pieces, const LoadedMesh& in
                            sampled_mean_distance(input.mesh, all, s_input, opt.max_distance));
 }
 
+struct Sample {
+  double stretch, area;
+};
+
+/// (area-weighted 95th percentile, largest) stretch of some triangles; (0, 0) without any.
+std::array<double, 2> p95_and_max(std::vector<Sample> samples) {
+  double total = 0;
+  for (const Sample& s : samples) total += s.area;
+  if (samples.empty() || !(total > 0)) return {0, 0};
+  std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.stretch < b.stretch; });
+  double acc = 0;
+  for (const Sample& s : samples)
+    if ((acc += s.area) >= 0.95 * total) return {s.stretch, samples.back().stretch};
+  return {samples.back().stretch, samples.back().stretch};
+}
+
 /// Stretch |σ − 1| of every triangle's 3D → paper map at the print scale, and the triangles
 /// turned over (against their piece's majority) or flat on paper.
 void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, const EvaluateOptions& opt,
                                KitEvaluation& e) {
-  struct Sample {
-    double stretch, area;
-  };
   std::vector<Sample> samples;
   double total_area = 0;
   for (const ObjPiece& p : pieces) {
     int positive = 0, negative = 0;
     std::vector<double> signed_areas;
+    const std::size_t first = samples.size();
     for (std::size_t f = 0; f < p.fv.size(); ++f) {
       const Vec3 a = mm * p.v[p.fv[f][0]], b = mm * p.v[p.fv[f][1]], c = mm * p.v[p.fv[f][2]];
       const Vec2 &u0 = p.vt[p.ft[f][0]], &u1 = p.vt[p.ft[f][1]], &u2 = p.vt[p.ft[f][2]];
@@ -302,6 +316,8 @@ void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, c
     // Paper pieces keep one orientation; triangles against the majority (or flat) are flipped.
     const bool up = positive >= negative;
     for (double sa : signed_areas) e.flipped += up ? sa <= 0 : sa >= 0;
+    std::vector<Sample> own(samples.begin() + static_cast<std::ptrdiff_t>(first), samples.end());
+    e.piece_stretch.push_back(p95_and_max(own));
   }
   if (total_area > 0) {
     std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.stretch < b.stretch; });
@@ -551,6 +567,21 @@ std::string evaluation_text(const KitEvaluation& e) {
                   e.farthest_input_point[2]);
     out += buf;
   }
+  // The pieces that strain most (by their 95th percentile), as a person would look them up.
+  std::vector<int> order(e.piece_stretch.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return e.piece_stretch[a][0] > e.piece_stretch[b][0]; });
+  int over = 0;
+  for (const auto& ps : e.piece_stretch) over += ps[0] > 0.02 || ps[1] > 0.05;
+  std::snprintf(buf, sizeof buf, "stretch by piece  %d of %zu over 2 %% (p95) or 5 %% (max)", over, e.piece_stretch.size());
+  out += buf;
+  for (std::size_t k = 0; k < order.size() && k < 3; ++k) {
+    std::snprintf(buf, sizeof buf, "%s piece %d %.3g / %.3g", k == 0 ? "; most:" : ",", order[k] + 1,
+                  e.piece_stretch[order[k]][0], e.piece_stretch[order[k]][1]);
+    out += buf;
+  }
+  out += "\n";
   for (const std::string& p : e.problems) out += "problem           " + p + "\n";
   return out;
 }
@@ -568,6 +599,9 @@ std::string evaluation_json(const KitEvaluation& e) {
   }
   j["mean_distance_relative"] = e.mean_distance;
   j["stretch"] = {{"mean", e.stretch_mean}, {"p95", e.stretch_p95}, {"max", e.stretch_max}};
+  nlohmann::ordered_json per_piece = nlohmann::ordered_json::array();
+  for (const auto& ps : e.piece_stretch) per_piece.push_back({{"p95", ps[0]}, {"max", ps[1]}});
+  j["piece_stretch"] = per_piece;
   j["flipped"] = e.flipped;
   j["overlaps"] = e.overlaps;
   j["open_edges"] = e.open_edges;

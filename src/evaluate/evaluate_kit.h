@@ -4,6 +4,7 @@
 /// and the input mesh: how close the assembled pieces are to the input, how much the paper
 /// stretches, whether glued edges have equal lengths, and whether anything overlaps.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct KitEvaluation {
   double stretch_mean = 0;        ///< area-weighted
   double stretch_p95 = 0;         ///< area-weighted 95th percentile
   double stretch_max = 0;
+  /// The same per piece, in pieces.obj's order: (p95, max), as report.json's stretch_p95 and
+  /// stretch_max give them.
+  std::vector<std::array<double, 2>> piece_stretch;
   int flipped = 0;                ///< triangles turned over on paper, or flattened to no area (3D slivers aside)
   int overlaps = 0;               ///< pairs of cutting outlines on a page that overlap, plus self-crossing outlines
   int open_edges = 0;             ///< piece boundary edges with no partner edge in 3D (not on the input's border)

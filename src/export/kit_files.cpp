@@ -371,14 +371,17 @@ std::vector<int> build_order(const Layout& layout) {
   return order;
 }
 
-std::vector<std::string> legend_lines(const Layout& layout, const PieceSet& ps) {
+std::vector<std::string> legend_lines(const Layout& layout, const FlatSet& flat) {
+  const PieceSet& ps = flat.pieces;
   std::vector<std::string> lines{"quadcraft kit: " + std::to_string(layout.pieces.size()) + " pieces on " +
                                      std::to_string(layout.pages) + " pages",
-                                 ""};
+                                 "stretch on paper: 95th percentile / largest of each piece", ""};
   char buf[200];
   for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%-6s page %-3d %-14s %8.0f mm2", layout.pieces[i].name.c_str(),
-                  layout.pieces[i].page + 1, to_string(ps.pieces[i].surface.type), layout.pieces[i].area_mm2);
+    const UnfoldQuality& q = flat.flat[i].quality;
+    std::snprintf(buf, sizeof buf, "%-6s page %-3d %-14s %8.0f mm2  stretch %.1f / %.1f %%",
+                  layout.pieces[i].name.c_str(), layout.pieces[i].page + 1, to_string(ps.pieces[i].surface.type),
+                  layout.pieces[i].area_mm2, 100 * q.strain_p95, 100 * q.strain_max);
     lines.push_back(buf);
   }
   lines.push_back("");

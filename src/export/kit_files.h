@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cut/pieces.h"
+#include "unfold/flatten_pieces.h"
 #include "io/read_mesh.h"
 #include "layout/layout.h"
 
@@ -42,8 +43,9 @@ std::string assembled_png(const PieceSet& pieces, int size_px);
 /// first over glued pairs, longer shared edges first).
 std::vector<int> build_order(const Layout& layout);
 
-/// The legend page's lines: pieces with their quadric types and pages, then the build order.
-std::vector<std::string> legend_lines(const Layout& layout, const PieceSet& pieces);
+/// The legend page's lines: pieces with their quadric types, pages, areas and stretch on paper
+/// (95th percentile and largest, %), then the build order.
+std::vector<std::string> legend_lines(const Layout& layout, const FlatSet& flat);
 
 /// Adds to `report`: "pages", "paper" {"width_mm", "height_mm", "margin_mm"}, "utilisation",
 /// each piece's "page" (1-based, as in page-NN.svg) and "name", "seams" [{"id", "kind",

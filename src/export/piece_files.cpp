@@ -103,7 +103,9 @@ nlohmann::ordered_json flat_pieces_report(const LoadedMesh& m, const FlatSet& fs
     const FlatPiece& f = fs.flat[i];
     auto& jp = j["pieces"][i];
     jp["method"] = to_string(f.method);
-    jp["stretch_max"] = f.quality.max_stretch;
+    // At print scale: paper lengths over model lengths, both at true size.
+    jp["stretch_p95"] = f.quality.strain_p95;
+    jp["stretch_max"] = f.quality.strain_max;
     jp["stretch_mean"] = f.quality.mean_stretch;
     jp["boundary_error"] = f.quality.boundary_error;
     jp["D"] = mm * f.quality.D;

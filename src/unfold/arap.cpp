@@ -33,13 +33,17 @@ std::vector<Vec2> arap(const Mesh& mesh, const std::vector<Vec2>& initial,
     }
   }
 
-  // Global matrix: the cotangent Laplacian with weights cot θ (the ½ of E cancels), one vertex
-  // (the first boundary vertex) held fixed.
-  const int pin = piece.boundary[0];
+  // Global matrix: the cotangent Laplacian with weights cot θ (the ½ of E cancels), the held
+  // vertices (the first boundary vertex, or the whole boundary) fixed.
+  std::vector<char> held(nv, 0);
+  held[piece.boundary[0]] = 1;
+  if (options.hold_boundary)
+    for (int b : piece.boundary) held[b] = 1;
   std::vector<int> index(nv, -1);
   int n = 0;
   for (int v = 0; v < nv; ++v)
-    if (v != pin) index[v] = n++;
+    if (!held[v]) index[v] = n++;
+  if (n == 0) return initial;
   unfold_detail::Triplets t;
   t.reserve(nf * 9);
   for (std::size_t f = 0; f < nf; ++f)
@@ -95,11 +99,11 @@ std::vector<Vec2> arap(const Mesh& mesh, const std::vector<Vec2>& initial,
         const double ry = w * (s * ex[f][k][0] + c * ex[f][k][1]);
         if (index[i] >= 0) rhs[index[i]] += rx, rhs[n + index[i]] += ry;
         if (index[j] >= 0) rhs[index[j]] -= rx, rhs[n + index[j]] -= ry;
-        // Couplings to the held vertex move to the right-hand side.
+        // Couplings to held vertices move to the right-hand side.
         if (index[i] >= 0 && index[j] < 0)
-          rhs[index[i]] += w * uv[pin][0], rhs[n + index[i]] += w * uv[pin][1];
+          rhs[index[i]] += w * uv[j][0], rhs[n + index[i]] += w * uv[j][1];
         if (index[j] >= 0 && index[i] < 0)
-          rhs[index[j]] += w * uv[pin][0], rhs[n + index[j]] += w * uv[pin][1];
+          rhs[index[j]] += w * uv[i][0], rhs[n + index[j]] += w * uv[i][1];
       }
     }
     solver.solve(rhs, 2);

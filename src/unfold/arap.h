@@ -14,6 +14,10 @@ struct ArapOptions {
   int max_iterations = 50;  ///< local/global rounds at most
   /// Stop when one round lowers the energy by less than this fraction of it.
   double relative_tolerance = 1e-6;
+  /// Hold every boundary vertex where `initial` has it (instead of one vertex): the interior
+  /// moves towards an isometry while the outline, and so every boundary edge's length, stays
+  /// exactly as given (after a boundary-exact map such as BFF's).
+  bool hold_boundary = false;
 };
 
 /// What one `arap` run did.
@@ -29,8 +33,8 @@ struct ArapReport {
 /// one rotation R_t per triangle, where x are the triangle's own 3D edge vectors in a plane and
 /// θ the 3D angle opposite the edge. Local step: each R_t is the rotation closest to the
 /// triangle's cotangent-weighted cross-covariance (closed form in 2D). Global step: the
-/// positions from L u = b with the cotangent Laplacian L, one vertex held at its initial
-/// position; L is factorised once and reused in every round. The result is at true size (no
+/// positions from L u = b with the cotangent Laplacian L, one vertex (or with hold_boundary the
+/// whole boundary) held at its initial position; L is factorised once and reused in every round. The result is at true size (no
 /// scaling), moved so its vertex centroid is at the origin and its principal axis on x.
 ///
 /// \param mesh a topological disk: #V positions, #F counter-clockwise triangles, any length unit

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <map>
@@ -18,6 +19,7 @@
 #include "core/polygon2d.h"
 #include "cut/piece_split.h"
 #include "mesh/mesh_facts.h"
+#include "unfold/arap.h"
 #include "unfold/bff.h"
 #include "unfold/measure.h"
 #include "unfold/untangle.h"
@@ -244,6 +246,9 @@ struct Work {
   int original;
   int splits;
   std::string map_note = {};  ///< what was done to its map, noted on the piece if it is kept
+  /// The part's map when the cut that made it was measured before it was made (a cut for
+  /// stretch alone is made only where its parts strain less).
+  std::optional<FlatPiece> premapped = std::nullopt;
 };
 
 /// What one input piece became: its pieces, their maps, and a rule per split cut.
@@ -285,6 +290,49 @@ void untangle_exact_map(Work& w, std::vector<Vec2>& uv, UnfoldQuality& q) {
   uv = std::move(fixed), q = fq;
 }
 
+/// Whether a map strains more than the stretch budget (max_strain_p95, max_strain_max) allows.
+bool over_stretch_budget(const UnfoldQuality& q, const FlattenOptions& opt) {
+  return q.strain_p95 > opt.max_strain_p95 || q.strain_max > opt.max_strain_max;
+}
+
+/// How far a map is over the stretch budget: the larger of strain_p95 / max_strain_p95 and
+/// strain_max / max_strain_max (over 1: over the budget).
+double stretch_excess(const UnfoldQuality& q, const FlattenOptions& opt) {
+  return std::max(q.strain_p95 / opt.max_strain_p95, q.strain_max / opt.max_strain_max);
+}
+
+/// The note of a piece left over the stretch budget.
+std::string stretch_note(const UnfoldQuality& q, const FlattenOptions& opt) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "stretch above the budget: %.2f %% at the 95th percentile, %.2f %% at most (budget %.2f %%, %.2f %%)",
+                100 * q.strain_p95, 100 * q.strain_max, 100 * opt.max_strain_p95, 100 * opt.max_strain_max);
+  return buf;
+}
+
+/// BFF's map over the stretch budget, its interior moved towards an isometry with the outline
+/// held (arap with hold_boundary): BFF extends the boundary harmonically, which keeps every
+/// boundary length but not the lengths inside. Kept when it strains less and stays one-to-one.
+void relax_exact_map(Work& w, std::vector<Vec2>& uv, UnfoldQuality& q, const FlattenOptions& opt) {
+  if (!q.valid() || !over_stretch_budget(q, opt)) return;
+  ArapOptions ao;
+  ao.hold_boundary = true;
+  ao.max_iterations = 30;
+  try {
+    std::vector<Vec2> relaxed = arap(w.piece.mesh, uv, ao);
+    const UnfoldQuality rq = measure_unfolding(w.piece.mesh, relaxed);
+    if (!rq.valid() || !(stretch_excess(rq, opt) < stretch_excess(q, opt)) || rq.strain_p95 > q.strain_p95 ||
+        rq.strain_max > q.strain_max)
+      return;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "inside relaxed with the outline held: stretch %.2f %% → %.2f %% (p95), %.2f %% → %.2f %% (max)",
+                  100 * q.strain_p95, 100 * rq.strain_p95, 100 * q.strain_max, 100 * rq.strain_max);
+    w.map_note += (w.map_note.empty() ? "" : "; ") + std::string(buf);
+    uv = std::move(relaxed), q = rq;
+  } catch (const SolverError&) {
+    // Keep BFF's map.
+  }
+}
+
 /// The flat map of one piece into fp (uv, method, quality). Returns false when no method
 /// could map it (the reason is in the piece's notes).
 bool map_piece(Work& w, const FlattenOptions& opt, const SplitBudget& budget, FlatPiece& fp) {
@@ -301,10 +349,11 @@ bool map_piece(Work& w, const FlattenOptions& opt, const SplitBudget& budget, Fl
         std::vector<Vec2> uv = bff(w.piece.mesh, opt.unfold.bff);
         UnfoldQuality q = measure_unfolding(w.piece.mesh, uv);
         untangle_exact_map(w, uv, q);
+        relax_exact_map(w, uv, q, opt);
         RotatedBox box;
         const bool too_large = std::isfinite(opt.max_width + opt.max_height) &&
                                !fitting_box(uv, opt.max_width, opt.max_height, box);
-        const bool too_stretched = q.mean_stretch > opt.max_mean_stretch && budget.room_for_stretch();
+        const bool too_stretched = over_stretch_budget(q, opt) && budget.room_for_stretch();
         if (q.valid() && q.boundary_error <= opt.max_boundary_error && (too_large || too_stretched)) {
           fp.uv = std::move(uv), fp.method = UnfoldMethod::bff, fp.quality = q;
           return true;
@@ -335,7 +384,7 @@ bool map_is_good(const FlatPiece& fp, bool ok, const FlattenOptions& opt, bool& 
     fits = fitting_box(fp.uv, opt.max_width, opt.max_height, box);
   }
   return ok && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error &&
-         fp.quality.mean_stretch <= opt.max_mean_stretch && fits;
+         !over_stretch_budget(fp.quality, opt) && fits;
 }
 
 /// The parts of a piece cut along `path`, or none when the cut would leave the piece whole
@@ -352,6 +401,33 @@ std::vector<Piece> parts_along(const Piece& piece, const std::vector<int>& path,
   return parts;
 }
 
+/// How many cuts for stretch alone are mapped and measured before the piece is left as it is.
+constexpr int kStretchCutTries = 4;
+
+/// Whether a cut made for stretch alone relieves it (its parts mapped into `maps`): where the
+/// piece strains more than max_strain_p95 at the 95th percentile, every part strains less
+/// there; where only its largest strain is over max_strain_max, every part's is a
+/// tenth under it and none goes over max_strain_p95. A dart that does not relieve the stretch
+/// (a spike of curvature at one vertex, a dart that only moves it) is not made.
+bool stretch_cut_helps(const std::vector<Piece>& parts, const Work& w, const FlatPiece& fp, const FlattenOptions& opt,
+                       const SplitBudget& budget, std::vector<std::optional<FlatPiece>>& maps) {
+  const bool p95_over = fp.quality.strain_p95 > opt.max_strain_p95;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    Work part{parts[k], w.original, w.splits + 1};
+    FlatPiece m;
+    m.original = w.original;
+    m.splits = w.splits + 1;
+    if (!map_piece(part, opt, budget, m) || !m.quality.valid() || m.quality.boundary_error > opt.max_boundary_error)
+      return false;
+    const bool helps = p95_over ? m.quality.strain_p95 < fp.quality.strain_p95
+                                : m.quality.strain_max <= 0.9 * fp.quality.strain_max &&
+                                      m.quality.strain_p95 <= opt.max_strain_p95;
+    if (!helps) return false;
+    maps[k] = std::move(m);
+  }
+  return true;
+}
+
 /// Cuts a piece whose map is not good by what failed: an outline that runs into itself is
 /// separated where it does; flips and boundary lengths that do not keep are the piece's
 /// curvature: a dart to where it stretches most; failing both, a cut across the piece. A cut
@@ -363,8 +439,10 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
   std::vector<std::pair<std::vector<int>, bool>> candidates;
   if (fp.quality.overlap)
     for (auto& path : separating_paths(w.piece, fp.uv)) candidates.emplace_back(std::move(path), false);
+  // Stretch alone is darted only in a piece that fits the page: a dart does not make a piece
+  // smaller, and the parts of the page's cut get their own darts.
   const bool curvature = !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error ||
-                         fp.quality.mean_stretch > opt.max_mean_stretch;
+                         (fits && over_stretch_budget(fp.quality, opt));
   if ((candidates.empty() || fp.quality.overlap) && curvature) {
     bool is_dart = false;
     if (std::vector<int> path = curvature_path(w.piece, fp.uv, is_dart); !path.empty() && !(is_dart && fp.quality.overlap))
@@ -382,10 +460,14 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
   // when the first candidates all leave a small part); failing that, for what would not glue,
   // the one whose smallest part is largest: a small piece can still be built, a piece that
   // overlaps itself or flips cannot.
+  // For stretch alone, the first few such candidates are mapped, and the first whose parts
+  // strain less is made (stretch_cut_helps).
   std::vector<Piece> parts, fallback;
+  std::vector<std::optional<FlatPiece>> maps;
   bool dart = false, fallback_dart = false;
   double fallback_smallest = -1;
   std::size_t tried = 0;
+  int measured = 0;
   for (int family = 1; family <= 3; ++family) {
     for (const auto& [path, is_dart] : candidates) {
       double smallest = 0;
@@ -393,6 +475,8 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
       ++tried;
       if (cut.empty()) continue;
       if (smallest >= opt.min_piece_area) {
+        maps.assign(cut.size(), std::nullopt);
+        if (!must && (measured++ >= kStretchCutTries || !stretch_cut_helps(cut, w, fp, opt, budget, maps))) continue;
         parts = std::move(cut), dart = is_dart;
         break;
       }
@@ -412,17 +496,21 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
                         " tried left a part under the smallest piece area (the most even one was made)");
   }
   if (parts.empty()) {
-    w.piece.notes.push_back("no cut of the " + std::to_string(tried) +
-                            " tried leaves every part at least the smallest piece area");
+    w.piece.notes.push_back(measured > 0 ? "no cut of the " + std::to_string(measured) +
+                                               " measured leaves it straining less"
+                                         : "no cut of the " + std::to_string(tried) +
+                                               " tried leaves every part at least the smallest piece area");
     return false;
   }
+  if (maps.size() != parts.size()) maps.assign(parts.size(), std::nullopt);
   ++budget.done;
   budget.stretch += !must;
   // "page": cut only because it was larger than the page.
   const bool only_size = fits == false && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error &&
-                         fp.quality.mean_stretch <= opt.max_mean_stretch;
+                         !over_stretch_budget(fp.quality, opt);
   res.split_rules.push_back(dart && parts.size() == 1 ? "dart" : only_size ? "page" : "split");
-  for (Piece& h : parts) todo.push_back({std::move(h), w.original, w.splits + 1});
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    todo.push_back({std::move(parts[k]), w.original, w.splits + 1, {}, std::move(maps[k])});
   return true;
 }
 
@@ -436,7 +524,7 @@ void note_remaining_problem(Work& w, FlatPiece& fp, bool ok, bool good, bool fit
   else if (ok && !fits)
     w.piece.notes.push_back("larger than the page");
   else if (ok && !good)
-    w.piece.notes.push_back("mean stretch above " + std::to_string(opt.max_mean_stretch));
+    w.piece.notes.push_back(stretch_note(fp.quality, opt));
   if (!ok) {
     fp.uv.assign(w.piece.mesh.V.size(), Vec2{0, 0});
     fp.quality = UnfoldQuality{};
@@ -448,7 +536,7 @@ void note_remaining_problem(Work& w, FlatPiece& fp, bool ok, bool good, bool fit
 /// new map replaces it).
 bool is_map_problem_note(const std::string& n) {
   for (const char* prefix : {"flipped triangles remain", "its outline overlaps itself", "boundary lengths are not kept",
-                             "larger than the page", "mean stretch above"})
+                             "larger than the page", "mean stretch above", "stretch above the budget"})
     if (n.rfind(prefix, 0) == 0) return true;
   return false;
 }
@@ -468,7 +556,9 @@ Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt
     FlatPiece fp;
     fp.original = w.original;
     fp.splits = w.splits;
-    const bool ok = map_piece(w, opt, budget, fp);
+    bool ok = true;
+    if (w.premapped) fp = std::move(*w.premapped);
+    else ok = map_piece(w, opt, budget, fp);
     bool fits = true;
     const bool good = map_is_good(fp, ok, opt, fits);
     const bool must = !ok || !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error || !fits;

@@ -25,9 +25,15 @@ struct FlattenOptions {
   /// A flattening whose relative boundary-length error exceeds this is split too (its edges
   /// would not glue to their partners).
   double max_boundary_error = 1e-3;
-  /// A flattening whose area-weighted mean stretch (UnfoldQuality::mean_stretch) exceeds this
-  /// gets a dart too: paper does not stretch, so such a piece would not close up in 3D however
-  /// well its edges glue.
+  /// The stretch budget: a flattening whose strain (UnfoldQuality) at the 95th percentile of
+  /// its area exceeds max_strain_p95, or anywhere exceeds max_strain_max, gets a dart too
+  /// while the cut budget has room: paper does not stretch, so such a piece would not close up
+  /// in 3D however well its edges glue.
+  double max_strain_p95 = 0.02;
+  double max_strain_max = 0.05;
+  /// A fragment's union with its neighbour (too small a piece welded on) is taken when its
+  /// area-weighted mean stretch (UnfoldQuality::mean_stretch) is within this, or no worse than
+  /// the two pieces' own.
   double max_mean_stretch = 0.05;
   /// A flattening that fits in no turn of a max_width × max_height box (normalised units: the
   /// printable area less room for tabs, at the print scale) is split too, so that every piece

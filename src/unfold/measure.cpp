@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/polygon2d.h"
@@ -79,6 +81,25 @@ std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop)
   return crossings;
 }
 
+namespace {
+
+/// (95th percentile by area, largest) of (value, area) samples; (0, 0) without area.
+std::pair<double, double> area_weighted_p95_and_max(std::vector<std::array<double, 2>>& samples) {
+  double total = 0;
+  for (const auto& s : samples) total += s[1];
+  if (!(total > 0)) return {0, 0};
+  std::sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+  double acc = 0, p95 = samples.back()[0];
+  for (const auto& s : samples)
+    if ((acc += s[1]) >= 0.95 * total) {
+      p95 = s[0];
+      break;
+    }
+  return {p95, samples.back()[0]};
+}
+
+}  // namespace
+
 UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
   const unfold_detail::DiskPiece piece = unfold_detail::make_disk_piece(mesh);
   if (uv.size() != mesh.V.size())
@@ -86,6 +107,8 @@ UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
   const double inf = std::numeric_limits<double>::infinity();
   UnfoldQuality q;
   double area3 = 0, area2 = 0;
+  std::vector<std::array<double, 2>> strains;  // (strain, 3D area) per triangle
+  strains.reserve(mesh.F.size());
   for (const Tri& t : mesh.F) {
     const Vec3& p0 = mesh.V[t[0]];
     // A sliver has no shape to keep or turn over (is_sliver_triangle).
@@ -109,6 +132,7 @@ UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
     const double stretch = s2 > 0 ? std::max(s1, 1 / s2) - 1 : inf;
     q.mean_stretch += a * stretch;
     q.max_stretch = std::max(q.max_stretch, stretch);
+    strains.push_back({std::max(std::abs(s1 - 1), std::abs(s2 - 1)), a});
     q.mean_conformal += a * (s2 > 0 ? s1 / s2 - 1 : inf);
     q.mean_area += a * (s2 > 0 ? std::abs(std::log(s1 * s2)) : inf);
     const double signed2 = 0.5 * (p00 * p11 - p01 * p10);
@@ -120,6 +144,7 @@ UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
   q.mean_conformal /= area3;
   q.mean_area /= area3;
   q.area_ratio = area2 / area3;
+  std::tie(q.strain_p95, q.strain_max) = area_weighted_p95_and_max(strains);
 
   const std::size_t nb = piece.boundary.size();
   std::vector<double> l3(nb), l2(nb);

@@ -18,6 +18,12 @@ struct UnfoldQuality {
   /// direction in it (0 for an isometry, ∞ for a triangle collapsed to a segment).
   double mean_stretch = 0;
   double max_stretch = 0;
+  /// Strain of a triangle: max(|σ1 − 1|, |σ2 − 1|), how far any direction in it is from its
+  /// length on paper (evaluate's stretch, the figure paper takes or not: about 1–2 %).
+  /// strain_p95: the area-weighted 95th percentile (95 % of the piece's 3D area strains no
+  /// more); strain_max: the largest.
+  double strain_p95 = 0;
+  double strain_max = 0;
   /// Area-weighted mean of σ1/σ2 − 1 (0 where conformal).
   double mean_conformal = 0;
   /// Area-weighted mean of |log(σ1 σ2)| (0 where area is kept).
