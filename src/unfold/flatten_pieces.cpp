@@ -405,8 +405,9 @@ std::vector<Piece> parts_along(const Piece& piece, const std::vector<int>& path,
 constexpr int kStretchCutTries = 4;
 
 /// Whether a cut made for stretch alone relieves it (its parts mapped into `maps`): where the
-/// piece strains more than max_strain_p95 at the 95th percentile, every part strains less
-/// there; where only its largest strain is over max_strain_max, every part's is a
+/// piece strains more than max_strain_p95 at the 95th percentile, no part strains more than a
+/// twentieth over the piece there (a cut that moves the stretch about can open the way for the
+/// next; one that makes it worse does not); where only its largest strain is over max_strain_max, every part's is a
 /// tenth under it and none goes over max_strain_p95. A dart that does not relieve the stretch
 /// (a spike of curvature at one vertex, a dart that only moves it) is not made.
 bool stretch_cut_helps(const std::vector<Piece>& parts, const Work& w, const FlatPiece& fp, const FlattenOptions& opt,
@@ -419,7 +420,7 @@ bool stretch_cut_helps(const std::vector<Piece>& parts, const Work& w, const Fla
     m.splits = w.splits + 1;
     if (!map_piece(part, opt, budget, m) || !m.quality.valid() || m.quality.boundary_error > opt.max_boundary_error)
       return false;
-    const bool helps = p95_over ? m.quality.strain_p95 < fp.quality.strain_p95
+    const bool helps = p95_over ? m.quality.strain_p95 <= 1.05 * fp.quality.strain_p95
                                 : m.quality.strain_max <= 0.9 * fp.quality.strain_max &&
                                       m.quality.strain_p95 <= opt.max_strain_p95;
     if (!helps) return false;
