@@ -586,3 +586,22 @@ TEST(Cli, MaxStretchSetsTheBudgetAndRefusesALargestBelowItsPercentile) {
 
 }  // namespace
 }  // namespace qc
+
+namespace qc {
+namespace {
+
+TEST(Cli, AClosedEllipsoidsGoresMeetAtItsFarPoleWithinTheBudget) {
+  // A closed triaxial ellipsoid: its gores' tips meet at the far pole, where a chart whose scale
+  // vanishes there made needles that strained 35 %; the conformal chart keeps them in budget.
+  test::TempDir dir;
+  Mesh m = test::uv_sphere(1.0, 60, 120);
+  for (Vec3& v : m.V) v = {12 * v[0], 8 * v[1], 5 * v[2]};
+  test::write_off(dir.path("ellipsoid.off"), m);
+  const KitStretch k = unfold_kit(dir.path("ellipsoid.off"));
+  EXPECT_GE(k.pieces, 1);
+  EXPECT_LE(k.worst_p95, 0.02);
+  EXPECT_LE(k.worst_max, 0.05);
+}
+
+}  // namespace
+}  // namespace qc

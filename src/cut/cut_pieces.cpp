@@ -68,14 +68,23 @@ bool gets_level_cuts(QuadricType t) {
 /// A planar chart of a quadric: (u, v) ↔ plane point (s, t).
 struct PlaneChart {
   const CanonicalQuadric* q = nullptr;
-  enum Kind { plain, polar, exponential, projected } kind = plain;
+  enum Kind { plain, polar, stereographic, exponential, projected } kind = plain;
   Vec3 o{}, e1{1, 0, 0}, e2{0, 1, 0};  // projected: the region's best plane
   double su = 1, sv = 1;             // plain: (s, t) = (su u, sv v)
-  double vc = 0, L = 1, dir = 1;     // polar: g = L dir (v − vc)
+  double vc = 0, L = 1, dir = 1;     // polar: g = L dir (v − vc); stereographic: g = 2L tan(dir (v − vc) / 2)
   double R = 1, k = 1, vm = 0;       // exponential: g = R exp(k (v − vm))
 
-  double g(double v) const { return kind == polar ? L * dir * (v - vc) : R * std::exp(k * (v - vm)); }
-  double v_of(double g) const { return kind == polar ? vc + dir * g / L : vm + std::log(std::max(g, 1e-300) / R) / k; }
+  bool centred() const { return kind == polar || kind == stereographic; }
+  double g(double v) const {
+    if (kind == polar) return L * dir * (v - vc);
+    if (kind == stereographic) return 2 * L * std::tan(0.5 * dir * (v - vc));
+    return R * std::exp(k * (v - vm));
+  }
+  double v_of(double g) const {
+    if (kind == polar) return vc + dir * g / L;
+    if (kind == stereographic) return vc + dir * 2 * std::atan(0.5 * g / L);
+    return vm + std::log(std::max(g, 1e-300) / R) / k;
+  }
   Vec2 to_plane(const Vec2& uv) const {
     if (kind == plain) return {su * uv[0], sv * uv[1]};
     const double r = g(uv[1]);
@@ -252,6 +261,26 @@ double surface_length(const PlaneChart& chart, const std::vector<Vec2>& line, do
     prev = p;
   }
   return len;
+}
+
+/// The arc length along the chart polyline, between s0 and s1, at which `share` of the
+/// surface length from s0 to s1 lies behind.
+double at_surface_share(const PlaneChart& chart, const std::vector<Vec2>& line, double s0, double s1, double share,
+                        int samples = 256) {
+  std::vector<double> acc{0};
+  Vec3 prev = chart.lift(at_length(line, s0));
+  for (int i = 1; i <= samples; ++i) {
+    const Vec3 p = chart.lift(at_length(line, s0 + (s1 - s0) * i / samples));
+    acc.push_back(acc.back() + distance(prev, p));
+    prev = p;
+  }
+  const double want = share * acc.back();
+  for (int i = 1; i <= samples; ++i)
+    if (acc[i] >= want) {
+      const double t = acc[i] > acc[i - 1] ? (want - acc[i - 1]) / (acc[i] - acc[i - 1]) : 0;
+      return s0 + (s1 - s0) * (i - 1 + t) / samples;
+    }
+  return s1;
 }
 
 /// |∂X/∂u| and |∂X/∂v| at (u, v), by central differences.
@@ -492,6 +521,12 @@ struct ChartCut {
   double v_lo = kInf, v_hi = -kInf;
   bool far_pole = false;
   static constexpr double rim_v = -kPi / 2;
+  /// Where the far pole's rim sits: at the pole, or for the stereographic chart (where the pole
+  /// is at infinity) a quarter edge length short of it on the surface.
+  double far_rim_v() const {
+    if (chart.kind != PlaneChart::stereographic) return rim_v;
+    return rim_v + 0.25 * opt.edge_length / std::max(chart_speeds(q, {0.0, rim_v})[1], 1e-9);
+  }
   cgal::Domain dom;
   std::vector<Vec3> exact;  // per domain point: 3D position if fixed (seam point), else NaN
   std::vector<char> is_rim;
@@ -625,7 +660,9 @@ void ChartCut::make_chart() {
     chart.su = std::max(speed[0], 1e-9);
     chart.sv = std::max(speed[1], 1e-9);
   } else if (!poles_inside.empty()) {
-    chart.kind = PlaneChart::polar;
+    // Both poles inside (a closed ellipsoid): conformal about the near pole, so that the far
+    // pole's neighbourhood, squeezed round the rim, still meshes into well-shaped triangles.
+    chart.kind = poles_inside.size() == 2 ? PlaneChart::stereographic : PlaneChart::polar;
     chart.vc = poles_inside.size() == 2 ? kPi / 2 : poles_inside[0];
     chart.dir = mv >= chart.vc ? 1.0 : -1.0;
     chart.L = std::max(speed[1], 1e-9);
@@ -665,8 +702,10 @@ bool ChartCut::add_boundary() {
     plane.index.push_back(idx);
   }
   if (far_pole) {
-    const double g = chart.g(rim_v);
-    const int n = std::max(64, static_cast<int>(std::ceil(2 * kPi * g / opt.edge_length)));
+    const double g = chart.g(far_rim_v());
+    const double around = 2 * kPi * chart_speeds(q, {0.0, far_rim_v()})[0];  // the rim's length on the surface
+    const int n = std::max(64, static_cast<int>(std::ceil(
+                                   (chart.kind == PlaneChart::stereographic ? around : 2 * kPi * g) / opt.edge_length)));
     std::vector<Vec2> pts;
     std::vector<int> idx;
     const Vec3 pole = from_uv(q, {0.0, rim_v});
@@ -707,15 +746,26 @@ void ChartCut::measure_extent() {
       hi = {std::max(hi[0], p[0]), std::max(hi[1], p[1])};
     }
   step = 0.5 * opt.edge_length;
-  ray_g0 = chart.kind == PlaneChart::polar ? 0.0 : 0.9 * gmin;
+  ray_g0 = chart.centred() ? 0.0 : 0.9 * gmin;
 }
 
 /// A meridian u = const of the angular chart, as a ray from ray_g0 past the domain.
 std::vector<Vec2> ChartCut::ray(double u) const {
   const double g0 = ray_g0;
   const double g1 = 1.05 * gmax + step;
-  const int n = std::max(8, static_cast<int>(std::ceil((g1 - g0) / step)));
   std::vector<Vec2> line;
+  if (chart.kind == PlaneChart::stereographic) {
+    // Evenly in v, about `step` apart on the surface: the chart's scale grows without bound
+    // towards the far pole.
+    const double v0 = chart.v_of(g0), v1 = chart.v_of(g1);
+    const int n = std::max(8, static_cast<int>(std::ceil(std::abs(v1 - v0) * chart.L / step)));
+    for (int i = 0; i <= n; ++i) {
+      const double g = chart.g(v0 + (v1 - v0) * i / n);
+      line.push_back({g * std::cos(u), g * std::sin(u)});
+    }
+    return line;
+  }
+  const int n = std::max(8, static_cast<int>(std::ceil((g1 - g0) / step)));
   for (int i = 0; i <= n; ++i) {
     const double g = g0 + (g1 - g0) * i / n;
     line.push_back({g * std::cos(u), g * std::sin(u)});
@@ -728,7 +778,9 @@ std::vector<Vec2> ChartCut::ray(double u) const {
 std::vector<Vec2> ChartCut::level_circle(double v, double a0) const {
   std::vector<Vec2> line;
   const double g = chart.g(v);
-  const int n = std::max(64, static_cast<int>(std::ceil(2 * kPi * g / step)));
+  // About `step` apart on the surface (in the stereographic chart g grows faster than the circle).
+  const double around = chart.kind == PlaneChart::stereographic ? chart_speeds(q, {0.0, v})[0] : g;
+  const int n = std::max(64, static_cast<int>(std::ceil(2 * kPi * around / step)));
   for (int i = 0; i <= n; ++i) line.push_back({g * std::cos(a0 + 2 * kPi * i / n), g * std::sin(a0 + 2 * kPi * i / n)});
   line.back() = line.front();
   return line;
@@ -853,8 +905,10 @@ void ChartCut::add_rule_cuts(const std::vector<CutCandidate>& cands) {
       const Crossing* start = iv.c0;
       const Crossing* end = iv.c1;
       if (cand.bridged) {
-        // Leave the bridge at the end nearer the chart's centre (the start of the ray).
-        s0 += opt.bridge * (s1 - s0);
+        // Leave the bridge at the end nearer the chart's centre (the start of the ray): a share
+        // of the segment's length in the chart, on the surface where the chart's scale varies.
+        s0 = chart.kind == PlaneChart::stereographic ? at_surface_share(chart, cand.line, s0, s1, opt.bridge)
+                                                     : s0 + opt.bridge * (s1 - s0);
         start = nullptr;
       }
       if (closed_line && xs.empty()) {
@@ -876,9 +930,20 @@ void ChartCut::add_rule_cuts(const std::vector<CutCandidate>& cands) {
         path.points.push_back(e);
       }
       // Samples along the cut, plus (for a ray) the exact points where level circles cross it.
-      const int n = std::max(2, static_cast<int>(std::ceil((s1 - s0) / step)));
       std::vector<double> at_s;
-      for (int i = start ? 1 : 0; i <= (end ? n - 1 : n); ++i) at_s.push_back(s0 + (s1 - s0) * i / n);
+      if (chart.kind == PlaneChart::stereographic && cand.is_ray) {
+        // The ray's own samples, `step` apart on the surface (the chart's are not).
+        if (!start) at_s.push_back(s0);
+        double acc = 0;
+        for (std::size_t j = 0; j + 1 < cand.line.size(); ++j) {
+          acc += dist2d(cand.line[j], cand.line[j + 1]);
+          if (acc > s0 && acc < s1) at_s.push_back(acc);
+        }
+        if (!end) at_s.push_back(s1);
+      } else {
+        const int n = std::max(2, static_cast<int>(std::ceil((s1 - s0) / step)));
+        for (int i = start ? 1 : 0; i <= (end ? n - 1 : n); ++i) at_s.push_back(s0 + (s1 - s0) * i / n);
+      }
       if (cand.is_ray && cand.rule == "band")
         for (double v : levels) {
           const double sl = chart.g(v) - cand.g0;
