@@ -283,13 +283,6 @@ double at_surface_share(const PlaneChart& chart, const std::vector<Vec2>& line, 
   return s1;
 }
 
-/// |∂X/∂u| and |∂X/∂v| at (u, v), by central differences.
-std::array<double, 2> chart_speeds(const CanonicalQuadric& q, const Vec2& uv) {
-  const double h = 1e-6;
-  const Vec3 du = from_uv(q, {uv[0] + h, uv[1]}) - from_uv(q, {uv[0] - h, uv[1]});
-  const Vec3 dv = from_uv(q, {uv[0], uv[1] + h}) - from_uv(q, {uv[0], uv[1] - h});
-  return {norm(du) / (2 * h), norm(dv) / (2 * h)};
-}
 
 /// The cut polylines of a region, in the plane, before clipping to the domain.
 struct CutCandidate {

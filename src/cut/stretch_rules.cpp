@@ -15,14 +15,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-/// (|∂X/∂u|, |∂X/∂v|) at (u, v), by central differences.
-std::array<double, 2> speeds(const CanonicalQuadric& q, const Vec2& uv) {
-  const double h = 1e-6;
-  const Vec3 du = from_uv(q, {uv[0] + h, uv[1]}) - from_uv(q, {uv[0] - h, uv[1]});
-  const Vec3 dv = from_uv(q, {uv[0], uv[1] + h}) - from_uv(q, {uv[0], uv[1] - h});
-  return {norm(du) / (2 * h), norm(dv) / (2 * h)};
-}
-
 /// The ellipsoid q with its canonical axes turned so that axis `k` (0, 1, 2) becomes z; the
 /// frame stays right-handed (x, y, z a cyclic turn of the old axes).
 CanonicalQuadric with_z_axis(const CanonicalQuadric& q, int k) {
@@ -58,7 +50,7 @@ double gore_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv, int g
   double worst = 0;
   for (const Vec2& p : uv) {
     const double K = gaussian_curvature(f, from_uv(q, p));
-    worst = std::max(worst, strip_strain(K, alpha * speeds(q, p)[0]));
+    worst = std::max(worst, strip_strain(K, alpha * chart_speeds(q, p)[0]));
   }
   return worst;
 }
@@ -115,7 +107,7 @@ std::vector<double> levels_for_strain(const CanonicalQuadric& q, const std::vect
   for (const Vec2& p : uv) {
     const int b = std::clamp(static_cast<int>((p[1] - v_lo) / dv), 0, bins - 1);
     root_k[b] = std::max(root_k[b], std::sqrt(std::abs(gaussian_curvature(f, from_uv(q, p)))));
-    speed[b] = std::max(speed[b], speeds(q, p)[1]);
+    speed[b] = std::max(speed[b], chart_speeds(q, p)[1]);
   }
   // Bins without a point take the nearest bin's figures (the band between two sampled rings).
   for (int pass = 0; pass < 2; ++pass)

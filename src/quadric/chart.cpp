@@ -128,4 +128,11 @@ Vec2 to_uv(const CanonicalQuadric& q, const Vec3& p, double u_origin) {
   }
 }
 
+std::array<double, 2> chart_speeds(const CanonicalQuadric& q, const Vec2& uv) {
+  const double h = 1e-6;
+  const Vec3 du = from_uv(q, {uv[0] + h, uv[1]}) - from_uv(q, {uv[0] - h, uv[1]});
+  const Vec3 dv = from_uv(q, {uv[0], uv[1] + h}) - from_uv(q, {uv[0], uv[1] - h});
+  return {norm(du) / (2 * h), norm(dv) / (2 * h)};
+}
+
 }  // namespace qc

@@ -4,6 +4,8 @@
 /// (the thesis's tables 3.5/3.6 are garbled in the OCR copy; these are derived in
 /// docs/quadrics.md).
 
+#include <array>
+
 #include "quadric/classify.h"
 
 namespace qc {
@@ -47,6 +49,11 @@ Vec3 from_uv(const CanonicalQuadric& q, const Vec2& uv, double u_origin = 0);
 /// nearby surface point; project first when it matters). Periodic u is returned in [−π, π).
 /// \throw qc::SolverError if the type has no chart
 Vec2 to_uv(const CanonicalQuadric& q, const Vec3& p, double u_origin = 0);
+
+/// The chart's speeds (|∂X/∂u|, |∂X/∂v|) at (u, v), by central differences (step 10⁻⁶): the
+/// surface length per unit of u and of v there.
+/// \throw qc::SolverError if the type has no chart
+std::array<double, 2> chart_speeds(const CanonicalQuadric& q, const Vec2& uv);
 
 /// u wrapped into [−π, π).
 double wrap_angle(double u);
