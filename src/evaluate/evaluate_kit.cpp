@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/percentile.h"
 #include "core/polygon2d.h"
 #include "mesh/mesh_distance.h"
 #include "unfold/measure.h"
@@ -266,27 +267,11 @@ void measure_distances(const std::vector<ObjPiece>& pieces, const LoadedMesh& in
                            sampled_mean_distance(input.mesh, all, s_input, opt.max_distance));
 }
 
-struct Sample {
-  double stretch, area;
-};
-
-/// (area-weighted 95th percentile, largest) stretch of some triangles; (0, 0) without any.
-std::array<double, 2> p95_and_max(std::vector<Sample> samples) {
-  double total = 0;
-  for (const Sample& s : samples) total += s.area;
-  if (samples.empty() || !(total > 0)) return {0, 0};
-  std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.stretch < b.stretch; });
-  double acc = 0;
-  for (const Sample& s : samples)
-    if ((acc += s.area) >= 0.95 * total) return {s.stretch, samples.back().stretch};
-  return {samples.back().stretch, samples.back().stretch};
-}
-
 /// Stretch |σ − 1| of every triangle's 3D → paper map at the print scale, and the triangles
 /// turned over (against their piece's majority) or flat on paper.
 void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, const EvaluateOptions& opt,
                                KitEvaluation& e) {
-  std::vector<Sample> samples;
+  std::vector<std::array<double, 2>> samples;  // (stretch, 3D area) per triangle
   double total_area = 0;
   for (const ObjPiece& p : pieces) {
     int positive = 0, negative = 0;
@@ -316,20 +301,15 @@ void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, c
     // Paper pieces keep one orientation; triangles against the majority (or flat) are flipped.
     const bool up = positive >= negative;
     for (double sa : signed_areas) e.flipped += up ? sa <= 0 : sa >= 0;
-    std::vector<Sample> own(samples.begin() + static_cast<std::ptrdiff_t>(first), samples.end());
-    e.piece_stretch.push_back(p95_and_max(own));
+    std::vector<std::array<double, 2>> own(samples.begin() + static_cast<std::ptrdiff_t>(first), samples.end());
+    e.piece_stretch.push_back(weighted_p95_and_max(own));
   }
   if (total_area > 0) {
-    std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.stretch < b.stretch; });
-    double acc = 0, mean = 0;
-    bool p95 = false;
-    for (const Sample& s : samples) {
-      mean += s.stretch * s.area;
-      acc += s.area;
-      if (!p95 && acc >= 0.95 * total_area) e.stretch_p95 = s.stretch, p95 = true;
-    }
+    const std::array<double, 2> p95_max = weighted_p95_and_max(samples);  // sorts them by stretch
+    double mean = 0;
+    for (const auto& s : samples) mean += s[0] * s[1];
     e.stretch_mean = mean / total_area;
-    e.stretch_max = samples.back().stretch;
+    e.stretch_p95 = p95_max[0], e.stretch_max = p95_max[1];
   }
 }
 

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <tuple>
-#include <utility>
 
 #include "core/errors.h"
+#include "core/percentile.h"
 #include "core/polygon2d.h"
 #include "unfold/piece.h"
 
@@ -81,25 +80,6 @@ std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop)
   return crossings;
 }
 
-namespace {
-
-/// (95th percentile by area, largest) of (value, area) samples; (0, 0) without area.
-std::pair<double, double> area_weighted_p95_and_max(std::vector<std::array<double, 2>>& samples) {
-  double total = 0;
-  for (const auto& s : samples) total += s[1];
-  if (!(total > 0)) return {0, 0};
-  std::sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
-  double acc = 0, p95 = samples.back()[0];
-  for (const auto& s : samples)
-    if ((acc += s[1]) >= 0.95 * total) {
-      p95 = s[0];
-      break;
-    }
-  return {p95, samples.back()[0]};
-}
-
-}  // namespace
-
 UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
   const unfold_detail::DiskPiece piece = unfold_detail::make_disk_piece(mesh);
   if (uv.size() != mesh.V.size())
@@ -144,7 +124,8 @@ UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
   q.mean_conformal /= area3;
   q.mean_area /= area3;
   q.area_ratio = area2 / area3;
-  std::tie(q.strain_p95, q.strain_max) = area_weighted_p95_and_max(strains);
+  const std::array<double, 2> p95_max = weighted_p95_and_max(strains);
+  q.strain_p95 = p95_max[0], q.strain_max = p95_max[1];
 
   const std::size_t nb = piece.boundary.size();
   std::vector<double> l3(nb), l2(nb);
