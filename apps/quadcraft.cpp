@@ -336,6 +336,8 @@ struct UnfoldArgs {
   double tab_width_mm = 6;
   std::string tabs = "one";
   bool legend = false;
+  std::string surface = "over-budget";
+  double max_shape_error = 0.02;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -464,6 +466,7 @@ int run_unfold(UnfoldArgs& a) {
   fo.method = *qc::parse_unfold_method(a.method);
   fo.max_strain_p95 = budget[0];
   fo.max_strain_max = budget[1];
+  fo.surface = *qc::parse_piece_surface(a.surface);
   {
     // Every piece must fit the printable area with room for its tabs and the packing gap.
     const auto area = qc::printable_area(lo);
@@ -473,6 +476,7 @@ int run_unfold(UnfoldArgs& a) {
   }
   // No cut of the flattening leaves a piece smaller than the smallest region.
   fo.min_piece_area = a.cut.seams.segment.min_region_mm2 / (mm_per_normalised * mm_per_normalised);
+  fo.max_shape_error = a.max_shape_error;
   const qc::FlatSet flat = qc::flatten_pieces(pieces, fo);
   timings["unfold"] = seconds_since(t1);
 
@@ -712,6 +716,17 @@ int main(int argc, char** argv) {
   unfold_cmd->add_option("--tabs", unfold.tabs, "glue tabs on one side of each glued pair, both, or none")
       ->capture_default_str()
       ->check(CLI::IsMember({"none", "one", "both"}));
+  unfold_cmd->add_option("--surface", unfold.surface,
+                         "what a piece is printed for: exact (the model's surface; stretch as the cuts leave it), "
+                         "over-budget (pieces still beyond --max-stretch bent into the developable surface their "
+                         "paper makes: no stretch, a shape error instead) or developable (every piece so)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"exact", "over-budget", "developable"}));
+  unfold_cmd->add_option("--max-shape-error", unfold.max_shape_error,
+                         "a piece is bent only where no point of it moves farther than this off the model "
+                         "(fraction of the bounding-box diagonal)")
+      ->capture_default_str()
+      ->check(qc::cli::number_in(0, 1000));
   unfold_cmd->add_flag("--legend", unfold.legend,
                        "add a page listing the pieces, their surface types and the build order to patterns.pdf");
 

@@ -47,6 +47,7 @@ add_library(quadcraft_core STATIC
   unfold/abf.cpp
   unfold/bff.cpp
   unfold/arap.cpp
+  unfold/developable_surface.cpp
   unfold/measure.cpp
   unfold/choose.cpp
   unfold/flatten_pieces.cpp

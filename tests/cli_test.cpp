@@ -605,3 +605,67 @@ TEST(Cli, AClosedEllipsoidsGoresMeetAtItsFarPoleWithinTheBudget) {
 
 }  // namespace
 }  // namespace qc
+
+namespace qc {
+namespace {
+
+/// The kit's figures as `evaluate --json` gives them, and report.json's developable pieces.
+struct KitFigures {
+  int pieces = 0, developable = 0;
+  double p95 = 0, hausdorff = 0, worst_shape_error_mm = 0, diagonal_mm = 0;
+};
+
+KitFigures unfold_and_evaluate(const std::string& mesh, const std::string& options) {
+  test::TempDir out;
+  const RunResult r = run_cli("unfold --quiet " + options + " " + mesh + " -o " + out.dir());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  KitFigures k;
+  if (r.exit_code != 0) return k;
+  const RunResult e = run_cli("evaluate --json " + out.dir() + " --input " + mesh);
+  EXPECT_EQ(e.exit_code, 0) << e.err;
+  const nlohmann::json ev = nlohmann::json::parse(e.out);
+  k.p95 = ev.at("stretch").at("p95").get<double>();
+  k.hausdorff = ev.at("hausdorff_relative").get<double>();
+  const nlohmann::json report = nlohmann::json::parse(test::slurp(out.path("report.json")));
+  for (const auto& p : report.at("pieces")) {
+    ++k.pieces;
+    k.developable += p.at("developable").get<bool>();
+    k.worst_shape_error_mm = std::max(k.worst_shape_error_mm, p.at("shape_error_mm").get<double>());
+  }
+  k.diagonal_mm = report.at("scale_mm_per_unit").get<double>() *
+                  (report.at("coverage").at("hausdorff").get<double>() / report.at("coverage").at("hausdorff_relative").get<double>());
+  return k;
+}
+
+TEST(Cli, AnOrganicShapesPiecesBendIntoDevelopableSurfacesInsteadOfStretching) {
+  // A lumpy ellipsoid, like a scan: its pieces lie on quadrics only roughly, and a
+  // boundary-exact map of many strains beyond the budget. Bent into developable surfaces
+  // through their outlines, the kit strains within 3 % at the 95th percentile in fewer pieces
+  // than cutting alone makes, each piece within the shape error it reports.
+  test::TempDir dir;
+  Mesh m = test::uv_sphere(1.0, 36, 72);
+  for (Vec3& v : m.V) {
+    const double t = std::acos(std::clamp(v[2], -1.0, 1.0)), p = std::atan2(v[1], v[0]);
+    const double r = 1 + 0.18 * std::sin(3 * t) * std::cos(2 * p) + 0.1 * std::cos(5 * p) * std::sin(t) * std::sin(t);
+    v = {r * v[0], 0.8 * r * v[1], 1.3 * r * v[2]};
+  }
+  test::write_off(dir.path("lumps.off"), m);
+  const KitFigures bent = unfold_and_evaluate(dir.path("lumps.off"), "");
+  const KitFigures exact = unfold_and_evaluate(dir.path("lumps.off"), "--surface exact");
+  EXPECT_GT(bent.developable, 0);
+  EXPECT_EQ(exact.developable, 0);
+  EXPECT_EQ(exact.worst_shape_error_mm, 0.0);
+  EXPECT_LE(bent.p95, 0.03);
+  EXPECT_LT(bent.p95, exact.p95);
+  EXPECT_LE(bent.pieces, exact.pieces);
+  EXPECT_GT(bent.worst_shape_error_mm, 0.0);
+  EXPECT_LE(bent.worst_shape_error_mm, 0.02 * bent.diagonal_mm * (1 + 1e-9));
+  EXPECT_LE(bent.hausdorff, exact.hausdorff + 0.02);
+  test::TempDir out;
+  const RunResult r = run_cli("unfold --quiet --surface curved " + dir.path("lumps.off") + " -o " + out.dir());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--surface"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace qc

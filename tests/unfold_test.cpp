@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <numbers>
 
 #include "core/errors.h"
@@ -19,6 +20,7 @@
 #include "unfold/arap.h"
 #include "unfold/bff.h"
 #include "unfold/choose.h"
+#include "unfold/developable_surface.h"
 #include "unfold/lscm.h"
 #include "unfold/measure.h"
 #include "unfold/method.h"
@@ -842,6 +844,112 @@ TEST(ArapHoldBoundary, KeepsEveryBoundaryEdgeAndLowersTheInsidesStrain) {
   EXPECT_LT(after.strain_p95, before.strain_p95);
   EXPECT_NEAR(after.boundary_error, 0, 1e-12);  // every boundary edge as long as in 3D
   EXPECT_NEAR(after.area_ratio, before.area_ratio, 1e-12);  // the outline holds the area
+}
+
+/// A spherical cap of the unit sphere out to `degrees` from its pole, 12 rings.
+Mesh sphere_cap(double degrees) {
+  return disk_surface(12, [degrees](double rho, double phi) {
+    const double a = rho * degrees * kPi / 180;
+    return Vec3{std::sin(a) * std::cos(phi), std::sin(a) * std::sin(phi), std::cos(a)};
+  });
+}
+
+/// The largest |angle defect| at an interior vertex of a disk.
+double largest_interior_defect(const Mesh& m) {
+  std::vector<double> sum(m.V.size(), 0);
+  std::vector<int> boundary(m.V.size(), 0);
+  std::map<std::pair<int, int>, int> edges;
+  for (const Tri& t : m.F)
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 a = m.V[t[(c + 1) % 3]] - m.V[t[c]], b = m.V[t[(c + 2) % 3]] - m.V[t[c]];
+      sum[t[c]] += std::atan2(norm(cross(a, b)), dot(a, b));
+      ++edges[{std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])}];
+    }
+  for (const auto& [e, n] : edges)
+    if (n == 1) boundary[e.first] = boundary[e.second] = 1;
+  double worst = 0;
+  for (std::size_t v = 0; v < m.V.size(); ++v)
+    if (!boundary[v]) worst = std::max(worst, std::abs(2 * kPi - sum[v]));
+  return worst;
+}
+
+TEST(DevelopableSurface, ASphericalCapBendsFlatWithItsRimHeldAndThenUnfoldsWithoutStretch) {
+  // A cap of 35°: every flattening that keeps its rim strains ~ |K| ρ²/4 ≈ 2.8 % inside. The
+  // only developable surface through a plane circle without a cone point is the disk it
+  // bounds: the cap bends down onto it, and its unfolding keeps every length.
+  const Mesh cap = sphere_cap(35);
+  DevelopableReport r;
+  Mesh bent = cap;
+  bent.V = developable_surface(cap, {}, &r);
+  EXPECT_GT(r.initial_defect, 1e-3);
+  EXPECT_LE(r.defect, DevelopableOptions{}.defect_tolerance);
+  EXPECT_LE(largest_interior_defect(bent), 1e-5);
+  const double rim_z = std::cos(35 * kPi / 180), sagitta = 1 - rim_z;
+  for (std::size_t v = 0; v < cap.V.size(); ++v) {
+    if (std::abs(cap.V[v][2] - rim_z) < 1e-12) {
+      EXPECT_EQ(bent.V[v], cap.V[v]);  // the rim, bit for bit
+    }
+    EXPECT_NEAR(bent.V[v][2], rim_z, 0.1 * sagitta) << "vertex " << v;  // near the rim's plane
+  }
+  EXPECT_NEAR(r.max_displacement, sagitta, 0.1 * sagitta);  // the pole came down
+  const UnfoldQuality before = measure_unfolding(cap, bff(cap));
+  const UnfoldQuality after = measure_unfolding(bent, bff(bent));
+  EXPECT_GT(before.strain_p95, 0.015);
+  EXPECT_TRUE(after.valid());
+  EXPECT_LE(after.strain_max, 1e-3);
+  EXPECT_LE(after.max_boundary_error, 1e-12);
+}
+
+TEST(DevelopableSurface, GivesUpWhereItWouldMoveTooFarAndLeavesAFlatPieceAsItIs) {
+  const Mesh cap = sphere_cap(35);
+  DevelopableReport r;
+  DevelopableOptions near;
+  near.max_displacement = 0.01;  // the pole must come down 0.18
+  developable_surface(cap, near, &r);
+  EXPECT_TRUE(r.gave_up);
+  EXPECT_GT(r.defect, near.defect_tolerance);
+  // A flat piece is developable already.
+  const Mesh disk = disk_surface(6, [](double rho, double phi) { return Vec3{rho * std::cos(phi), rho * std::sin(phi), 0}; });
+  EXPECT_EQ(developable_surface(disk, {}, &r), disk.V);
+  EXPECT_EQ(r.iterations, 0);
+}
+
+TEST(UnfoldPieces, APieceOverTheStretchBudgetIsBentIntoADevelopableSurfaceWithinTheShapeError) {
+  // A 25° cap strains over the 2 % budget at the 95th percentile on paper. Bent towards the
+  // rim's disk just far enough to meet the budget (its pole may come down 0.1 of the 0.094 to
+  // the disk), it stays one piece (no dart), its rim where it was, and it says how far it
+  // moved; with PieceSurface::exact it is cut.
+  PieceSet ps;
+  ps.pieces.push_back(border_piece(sphere_cap(25)));
+  EXPECT_GT(measure_unfolding(ps.pieces[0].mesh, bff(ps.pieces[0].mesh)).strain_p95, 0.02);
+  FlattenOptions fo;
+  fo.max_shape_error = 0.1;
+  const FlatSet flat = flatten_pieces(ps, fo);
+  ASSERT_EQ(flat.pieces.pieces.size(), 1u);
+  EXPECT_TRUE(flat.pieces.cuts.empty());
+  const FlatPiece& f = flat.flat[0];
+  EXPECT_TRUE(f.developable);
+  EXPECT_TRUE(f.quality.valid());
+  EXPECT_LE(f.quality.strain_p95, fo.max_strain_p95);
+  EXPECT_LE(f.quality.strain_max, fo.max_strain_max);
+  EXPECT_LE(f.quality.max_boundary_error, 1e-9);
+  const Piece& p = flat.pieces.pieces[0];
+  EXPECT_GT(p.shape_error, 0.0);
+  EXPECT_LT(p.shape_error, 0.9 * (1 - std::cos(25 * kPi / 180)));  // not the whole way down
+  EXPECT_LE(p.shape_error, fo.max_shape_error);
+  double moved = 0;
+  for (std::size_t v = 0; v < p.mesh.V.size(); ++v) moved = std::max(moved, distance(p.mesh.V[v], ps.pieces[0].mesh.V[v]));
+  EXPECT_NEAR(moved, p.shape_error, 1e-12);
+  fo.surface = PieceSurface::exact;
+  const FlatSet exact = flatten_pieces(ps, fo);
+  EXPECT_FALSE(exact.flat[0].developable);
+  EXPECT_FALSE(exact.pieces.cuts.empty());  // a dart instead
+  EXPECT_EQ(exact.pieces.pieces[0].shape_error, 0.0);
+  fo.max_shape_error = 1e-3;  // the budget needs more: not bent, cut
+  fo.surface = PieceSurface::over_budget;
+  EXPECT_FALSE(flatten_pieces(ps, fo).flat[0].developable);
+  EXPECT_EQ(parse_piece_surface("developable"), PieceSurface::developable);
+  EXPECT_EQ(parse_piece_surface("flat"), std::nullopt);
 }
 
 }  // namespace

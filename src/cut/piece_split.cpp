@@ -33,6 +33,7 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
     p.region = piece.region;
     p.surface = piece.surface;
     p.notes = piece.notes;
+    p.shape_error = piece.shape_error;
     std::map<int, int> local;
     std::vector<int> orig;
     for (std::size_t f = 0; f < split.F.size(); ++f) {

@@ -85,6 +85,10 @@ struct Piece {
   std::vector<std::vector<PieceEdge>> boundary;
   std::vector<int> cuts;            ///< ids of the cuts on its boundary
   std::vector<std::string> notes;   ///< rule adjustments and anything unusual
+  /// How far the piece's vertices may lie from the surface it was cut from, normalised units:
+  /// 0 on it; a piece bent into a developable surface (unfold) adds the farthest any vertex
+  /// moved, and its parts and unions keep the largest.
+  double shape_error = 0;
 };
 
 /// A cut line: both of its sides are piece edges.

@@ -379,9 +379,12 @@ std::vector<std::string> legend_lines(const Layout& layout, const FlatSet& flat)
   char buf[200];
   for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
     const UnfoldQuality& q = flat.flat[i].quality;
-    std::snprintf(buf, sizeof buf, "%-6s page %-3d %-14s %8.0f mm2  stretch %.1f / %.1f %%",
-                  layout.pieces[i].name.c_str(), layout.pieces[i].page + 1, to_string(ps.pieces[i].surface.type),
-                  layout.pieces[i].area_mm2, 100 * q.strain_p95, 100 * q.strain_max);
+    const int n = std::snprintf(buf, sizeof buf, "%-6s page %-3d %-14s %8.0f mm2  stretch %.1f / %.1f %%",
+                                layout.pieces[i].name.c_str(), layout.pieces[i].page + 1,
+                                to_string(ps.pieces[i].surface.type), layout.pieces[i].area_mm2, 100 * q.strain_p95,
+                                100 * q.strain_max);
+    if (flat.flat[i].developable && n > 0 && n < static_cast<int>(sizeof buf))
+      std::snprintf(buf + n, sizeof buf - n, "  developable, within %.1f mm", layout.mm_per_unit * ps.pieces[i].shape_error);
     lines.push_back(buf);
   }
   lines.push_back("");

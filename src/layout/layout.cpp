@@ -739,6 +739,7 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   const int np = static_cast<int>(ps.pieces.size());
   Layout out;
   out.paper = o.paper;
+  out.mm_per_unit = mm;
   if (o.landscape) std::swap(out.paper.width_mm, out.paper.height_mm);
   std::vector<Draft> drafts = make_drafts(flat, mm);
 

@@ -100,6 +100,7 @@ struct Layout {
   std::vector<PlacedPiece> pieces;  ///< same order as the FlatSet's pieces
   std::vector<GlueEdge> glue;
   double utilisation = 0;           ///< Σ piece area / (pages × printable area)
+  double mm_per_unit = 0;           ///< the print scale: paper mm per normalised unit
   std::vector<std::string> notes;
 };
 

@@ -19,8 +19,10 @@
 #include "core/polygon2d.h"
 #include "cut/piece_split.h"
 #include "mesh/mesh_facts.h"
+#include "quadric/project.h"
 #include "unfold/arap.h"
 #include "unfold/bff.h"
+#include "unfold/developable_surface.h"
 #include "unfold/measure.h"
 #include "unfold/untangle.h"
 
@@ -387,6 +389,117 @@ bool map_is_good(const FlatPiece& fp, bool ok, const FlattenOptions& opt, bool& 
          !over_stretch_budget(fp.quality, opt) && fits;
 }
 
+/// Distance (normalised units) within which a vertex counts as on its piece's quadric.
+constexpr double kOnQuadric = 1e-6;
+
+/// Whether every vertex of a piece lies on its quadric (within kOnQuadric): an analytic
+/// chart's piece, not one of a discrete chart that follows the mesh (nor one with no quadric).
+bool lies_on_its_quadric(const Piece& piece) {
+  if (piece.surface.type == QuadricType::empty) return false;
+  for (const Vec3& p : piece.mesh.V)
+    if (distance(p, project_to_quadric(piece.surface, p)) > kOnQuadric) return false;
+  return true;
+}
+
+/// How many halvings find the least share of a bend that meets the budget (bend_piece).
+constexpr int kBendBisections = 6;
+
+/// The largest distance between two position lists of the same mesh.
+double farthest_move(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double d = 0;
+  for (std::size_t v = 0; v < a.size(); ++v) d = std::max(d, distance(a[v], b[v]));
+  return d;
+}
+
+/// Whether any triangle of `mesh` turns over when its vertices move to `x`.
+bool turns_a_triangle(const Mesh& mesh, const std::vector<Vec3>& x) {
+  for (const Tri& t : mesh.F) {
+    const Vec3 a = cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]);
+    const Vec3 b = cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]);
+    if (!(dot(a, b) > 0)) return true;
+  }
+  return false;
+}
+
+/// Bends a piece into a developable surface through its outline (developable_surface) and
+/// flattens that again (bff: every length kept). With to_budget only as much of the bend is
+/// taken as meets 80 % of the stretch budget — the positions x₀ + t (x₁ − x₀) for the least t
+/// found by bisection — so the piece leaves the model no more than it must. Kept only if the
+/// new map is one-to-one, keeps the boundary lengths, strains less at the 95th percentile and
+/// at most, fits the page, no triangle turned over and the piece's shape error stays within
+/// max_shape_error; then the piece's mesh holds the bent shape. Returns whether it was kept.
+bool bend_piece(Piece& piece, FlatPiece& fp, const FlattenOptions& opt, bool to_budget) {
+  const UnfoldQuality& q = fp.quality;
+  const double room = opt.max_shape_error - piece.shape_error;
+  if (!q.valid() || q.strain_max <= opt.bend_threshold || !(room > 0)) return false;
+  auto flat_map = [&](const std::vector<Vec3>& x, std::vector<Vec2>& uv, UnfoldQuality& mq) {
+    Mesh m = piece.mesh;
+    m.V = x;
+    try {
+      uv = bff(m, opt.unfold.bff);
+    } catch (const SolverError&) {
+      return false;
+    }
+    mq = measure_unfolding(m, uv);
+    return true;
+  };
+  auto meets = [&](const UnfoldQuality& mq) {
+    return mq.valid() && mq.strain_p95 <= 0.8 * opt.max_strain_p95 && mq.strain_max <= 0.8 * opt.max_strain_max;
+  };
+  DevelopableOptions dop;
+  // Half a bend within the room is the least a budget could take: beyond twice it, give up.
+  dop.max_displacement = (to_budget ? 2 : 1) * room;
+  DevelopableReport report;
+  std::vector<Vec3> bent;
+  try {
+    bent = developable_surface(piece.mesh, dop, &report);
+  } catch (const SolverError&) {
+    return false;
+  }
+  if (report.gave_up) return false;
+  std::vector<Vec2> uv;
+  UnfoldQuality bq;
+  if (!flat_map(bent, uv, bq)) return false;
+  if (to_budget && meets(bq)) {
+    // The least share of the bend that still meets the budget.
+    double lo = 0, hi = 1;
+    std::vector<Vec3> x(bent.size());
+    for (int i = 0; i < kBendBisections; ++i) {
+      const double t = 0.5 * (lo + hi);
+      for (std::size_t v = 0; v < x.size(); ++v) x[v] = piece.mesh.V[v] + t * (bent[v] - piece.mesh.V[v]);
+      std::vector<Vec2> tuv;
+      UnfoldQuality tq;
+      if (flat_map(x, tuv, tq) && meets(tq)) {
+        hi = t, bq = tq, uv = std::move(tuv);
+      } else {
+        lo = t;
+      }
+    }
+    for (std::size_t v = 0; v < x.size(); ++v) x[v] = piece.mesh.V[v] + hi * (bent[v] - piece.mesh.V[v]);
+    bent = std::move(x);
+  }
+  const double moved = farthest_move(bent, piece.mesh.V);
+  if (moved > room || turns_a_triangle(piece.mesh, bent)) return false;
+  if (!bq.valid() || bq.max_boundary_error > opt.max_boundary_error) return false;
+  if (!(bq.strain_p95 < q.strain_p95) || !(bq.strain_max < q.strain_max)) return false;
+  RotatedBox box;
+  if (std::isfinite(opt.max_width + opt.max_height) && !fitting_box(uv, opt.max_width, opt.max_height, box))
+    return false;
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "bent into a developable surface through its outline: stretch %.2f %% → %.2f %% (p95), %.2f %% → "
+                "%.2f %% (max); moved at most %.2g of the diagonal",
+                100 * q.strain_p95, 100 * bq.strain_p95, 100 * q.strain_max, 100 * bq.strain_max, moved);
+  piece.notes.push_back(buf);
+  piece.mesh.V = std::move(bent);
+  fp.uv = std::move(uv);
+  fp.method = UnfoldMethod::bff;
+  fp.quality = bq;
+  fp.developable = true;
+  piece.shape_error += moved;
+  return true;
+}
+
 /// The parts of a piece cut along `path`, or none when the cut would leave the piece whole
 /// and closed; `smallest` is set to the area of the smallest part when there are two or more
 /// (infinite for a dart that opens the piece).
@@ -561,8 +674,21 @@ Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt
     if (w.premapped) fp = std::move(*w.premapped);
     else ok = map_piece(w, opt, budget, fp);
     bool fits = true;
-    const bool good = map_is_good(fp, ok, opt, fits);
+    bool good = map_is_good(fp, ok, opt, fits);
     const bool must = !ok || !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error || !fits;
+    // Stretch alone, on a piece that follows the mesh rather than its quadric: bent into a
+    // developable surface before it is cut, where that meets the budget. A piece on its quadric
+    // is cut by the rules and darted first (its shape is the model's own); it is bent only where
+    // that leaves it over the budget (bend_pieces).
+    if (ok && !good && !must && opt.surface != PieceSurface::exact && !lies_on_its_quadric(w.piece)) {
+      Piece bent = w.piece;
+      FlatPiece bent_fp = fp;
+      if (bend_piece(bent, bent_fp, opt, opt.surface == PieceSurface::over_budget) &&
+          !over_stretch_budget(bent_fp.quality, opt)) {
+        w.piece = std::move(bent), fp = std::move(bent_fp);
+        good = true;
+      }
+    }
     if (ok && !good && (must ? budget.room_to_glue() : budget.room_for_stretch()) &&
         cut_for_problem(w, fp, fits, must, opt, budget, todo, res))
       continue;
@@ -628,6 +754,7 @@ std::optional<Piece> welded(const Piece& q, const Piece& p, bool longest_run_onl
   }
   if (!shared) return std::nullopt;
   Piece u = q;
+  u.shape_error = std::max(p.shape_error, q.shape_error);
   for (std::size_t v = 0; v < p.mesh.V.size(); ++v)
     if (to_q[v] < 0) {
       to_q[v] = static_cast<int>(u.mesh.V.size());
@@ -880,6 +1007,19 @@ class FragmentMerger {
 /// Pieces under min_piece_area, welded onto a neighbour — across a seam or a cut, the one they
 /// share the longest edge with first — where the union flattens well (union_is_good), or cut
 /// again into parts that all do and none small. The cuts' pieces are renumbered.
+/// The final pass: the pieces FlattenOptions::surface names bent (bend_piece) — with
+/// over_budget, those still beyond the budget, bent as far as it takes; with developable,
+/// every piece that strains more than bend_threshold, to no strain.
+void bend_pieces(FlatSet& out, const FlattenOptions& opt) {
+  if (opt.surface == PieceSurface::exact) return;
+  tbb::parallel_for(std::size_t(0), out.flat.size(), [&](std::size_t i) {
+    FlatPiece& fp = out.flat[i];
+    if (fp.developable) return;
+    if (opt.surface == PieceSurface::over_budget && !over_stretch_budget(fp.quality, opt)) return;
+    bend_piece(out.pieces.pieces[i], fp, opt, opt.surface == PieceSurface::over_budget);
+  });
+}
+
 void merge_fragments(FlatSet& out, const FlattenOptions& opt) {
   if (!(opt.min_piece_area > 0)) return;
   FragmentMerger(out, opt).run();
@@ -910,7 +1050,23 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
     }
   }
   merge_fragments(out, opt);
+  bend_pieces(out, opt);
   return out;
+}
+
+const char* to_string(PieceSurface s) {
+  switch (s) {
+    case PieceSurface::exact: return "exact";
+    case PieceSurface::over_budget: return "over-budget";
+    case PieceSurface::developable: return "developable";
+  }
+  return "?";
+}
+
+std::optional<PieceSurface> parse_piece_surface(const std::string& name) {
+  for (PieceSurface s : {PieceSurface::exact, PieceSurface::over_budget, PieceSurface::developable})
+    if (name == to_string(s)) return s;
+  return std::nullopt;
 }
 
 }  // namespace qc

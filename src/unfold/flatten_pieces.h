@@ -4,6 +4,7 @@
 /// best flattening still overlaps are split along a short cut and flattened again.
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,22 @@
 #include "unfold/method.h"
 
 namespace qc {
+
+/// The surface a piece is printed for.
+enum class PieceSurface {
+  /// On the model: its vertices stay where the cut put them and its flat map strains what it
+  /// must (the stretch budget met by cutting alone).
+  exact,
+  /// Pieces whose strain is still beyond the budget after cutting are bent into the
+  /// developable surface their flat map makes when glued at the outline (developable_surface):
+  /// no stretch on paper, a shape error instead (FlatPiece::shape_error).
+  over_budget,
+  /// Every piece that strains at all is bent so.
+  developable,
+};
+const char* to_string(PieceSurface s);
+/// "exact", "over-budget", "developable"; nullopt for anything else.
+std::optional<PieceSurface> parse_piece_surface(const std::string& name);
 
 /// Parameters of flatten_pieces.
 struct FlattenOptions {
@@ -48,6 +65,13 @@ struct FlattenOptions {
   /// boundary edge to this (relative) is kept as it is when every cut would leave a part under
   /// min_piece_area: its glued edges still agree within evaluate's strict tolerance (0.5 %).
   double tolerable_boundary_error = 4e-3;
+  /// Which pieces are bent into developable surfaces once flattened (PieceSurface). A bent
+  /// piece keeps its outline, its flat map and so every glued edge; its interior leaves the
+  /// model by at most max_shape_error (normalised units), or it is not bent. A piece whose
+  /// strain is at most bend_threshold everywhere is never bent (no paper would tell).
+  PieceSurface surface = PieceSurface::over_budget;
+  double max_shape_error = 0.02;
+  double bend_threshold = 2e-3;
 };
 
 /// The flattening of one piece.
@@ -60,6 +84,10 @@ struct FlatPiece {
   UnfoldQuality quality;
   int splits = 0;        ///< how many split cuts made this piece from its original
   int original = -1;     ///< index of the piece it came from in the input PieceSet
+  /// Bent into a developable surface (PieceSurface): the piece's mesh then holds the bent
+  /// shape, `quality` is measured against it, and Piece::shape_error bounds how far it lies
+  /// from the model's surface.
+  bool developable = false;
 };
 
 /// Pieces after splitting, and their flattenings (same order).
@@ -91,7 +119,9 @@ struct FlatSet {
 /// min_piece_area is welded onto the neighbour it shares the longest boundary with (across a
 /// seam of another region or a cut; the same two points on both sides), where the union is one
 /// disk whose map is good (or no worse than that piece's own); up to three rounds, so a fragment refused by all may fit a
-/// neighbour that has grown. The cut ids keep their meaning; their pieces are renumbered. Both sides of every new cut are tagged. Pieces are
+/// neighbour that has grown. With FlattenOptions::surface other than exact, a piece over the stretch budget is bent into a
+/// developable surface (bend_piece: developable_surface, then bff): one that follows the mesh before it is cut for stretch,
+/// one on its quadric after the cuts, only where they leave it over the budget. The cut ids keep their meaning; their pieces are renumbered. Both sides of every new cut are tagged. Pieces are
 /// independent, so they run in parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
 
