@@ -928,7 +928,6 @@ TEST(UnfoldPieces, APieceOverTheStretchBudgetIsBentIntoADevelopableSurfaceWithin
   ASSERT_EQ(flat.pieces.pieces.size(), 1u);
   EXPECT_TRUE(flat.pieces.cuts.empty());
   const FlatPiece& f = flat.flat[0];
-  EXPECT_TRUE(f.developable);
   EXPECT_TRUE(f.quality.valid());
   EXPECT_LE(f.quality.strain_p95, fo.max_strain_p95);
   EXPECT_LE(f.quality.strain_max, fo.max_strain_max);
@@ -942,12 +941,11 @@ TEST(UnfoldPieces, APieceOverTheStretchBudgetIsBentIntoADevelopableSurfaceWithin
   EXPECT_NEAR(moved, p.shape_error, 1e-12);
   fo.surface = PieceSurface::exact;
   const FlatSet exact = flatten_pieces(ps, fo);
-  EXPECT_FALSE(exact.flat[0].developable);
   EXPECT_FALSE(exact.pieces.cuts.empty());  // a dart instead
   EXPECT_EQ(exact.pieces.pieces[0].shape_error, 0.0);
   fo.max_shape_error = 1e-3;  // the budget needs more: not bent, cut
   fo.surface = PieceSurface::over_budget;
-  EXPECT_FALSE(flatten_pieces(ps, fo).flat[0].developable);
+  EXPECT_EQ(flatten_pieces(ps, fo).pieces.pieces[0].shape_error, 0.0);
   EXPECT_EQ(parse_piece_surface("developable"), PieceSurface::developable);
   EXPECT_EQ(parse_piece_surface("flat"), std::nullopt);
 }

@@ -383,7 +383,7 @@ std::vector<std::string> legend_lines(const Layout& layout, const FlatSet& flat)
                                 layout.pieces[i].name.c_str(), layout.pieces[i].page + 1,
                                 to_string(ps.pieces[i].surface.type), layout.pieces[i].area_mm2, 100 * q.strain_p95,
                                 100 * q.strain_max);
-    if (flat.flat[i].developable && n > 0 && n < static_cast<int>(sizeof buf))
+    if (ps.pieces[i].shape_error > 0 && n > 0 && n < static_cast<int>(sizeof buf))
       std::snprintf(buf + n, sizeof buf - n, "  developable, within %.1f mm", layout.mm_per_unit * ps.pieces[i].shape_error);
     lines.push_back(buf);
   }

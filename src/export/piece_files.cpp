@@ -117,7 +117,7 @@ nlohmann::ordered_json flat_pieces_report(const LoadedMesh& m, const FlatSet& fs
     jp["area_ratio"] = f.quality.area_ratio;
     // The surface the piece is printed for: the model's own, or a developable one through its
     // outline that lies within shape_error_mm of it.
-    jp["developable"] = f.developable;
+    jp["developable"] = fs.pieces.pieces[i].shape_error > 0;
     jp["shape_error_mm"] = mm * fs.pieces.pieces[i].shape_error;
   }
   return j;

@@ -495,7 +495,6 @@ bool bend_piece(Piece& piece, FlatPiece& fp, const FlattenOptions& opt, bool to_
   fp.uv = std::move(uv);
   fp.method = UnfoldMethod::bff;
   fp.quality = bq;
-  fp.developable = true;
   piece.shape_error += moved;
   return true;
 }
@@ -523,7 +522,7 @@ constexpr int kStretchCutTries = 4;
 /// next; one that makes it worse does not); where only its largest strain is over max_strain_max, every part's is a
 /// tenth under it and none goes over max_strain_p95. A dart that does not relieve the stretch
 /// (a spike of curvature at one vertex, a dart that only moves it) is not made.
-bool stretch_cut_helps(const std::vector<Piece>& parts, const Work& w, const FlatPiece& fp, const FlattenOptions& opt,
+bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece& fp, const FlattenOptions& opt,
                        const SplitBudget& budget, std::vector<std::optional<FlatPiece>>& maps) {
   const bool p95_over = fp.quality.strain_p95 > opt.max_strain_p95;
   for (std::size_t k = 0; k < parts.size(); ++k) {
@@ -533,6 +532,11 @@ bool stretch_cut_helps(const std::vector<Piece>& parts, const Work& w, const Fla
     m.splits = w.splits + 1;
     if (!map_piece(part, opt, budget, m) || !m.quality.valid() || m.quality.boundary_error > opt.max_boundary_error)
       return false;
+    // A part that follows the mesh is measured as it will be made: bent where it is over the
+    // budget (a dart to a cone point, then the rest bent, where neither alone would do).
+    if (opt.surface != PieceSurface::exact && over_stretch_budget(m.quality, opt) && !lies_on_its_quadric(parts[k]) &&
+        bend_piece(part.piece, m, opt, opt.surface == PieceSurface::over_budget))
+      parts[k] = part.piece;
     const bool helps = p95_over ? m.quality.strain_p95 <= 1.05 * fp.quality.strain_p95
                                 : m.quality.strain_max <= 0.9 * fp.quality.strain_max &&
                                       m.quality.strain_p95 <= opt.max_strain_p95;
@@ -1004,9 +1008,6 @@ class FragmentMerger {
   std::map<PointEdge, int> owner_;  ///< every boundary edge's piece, kept up to date
 };
 
-/// Pieces under min_piece_area, welded onto a neighbour — across a seam or a cut, the one they
-/// share the longest edge with first — where the union flattens well (union_is_good), or cut
-/// again into parts that all do and none small. The cuts' pieces are renumbered.
 /// The final pass: the pieces FlattenOptions::surface names bent (bend_piece) — with
 /// over_budget, those still beyond the budget, bent as far as it takes; with developable,
 /// every piece that strains more than bend_threshold, to no strain.
@@ -1014,12 +1015,14 @@ void bend_pieces(FlatSet& out, const FlattenOptions& opt) {
   if (opt.surface == PieceSurface::exact) return;
   tbb::parallel_for(std::size_t(0), out.flat.size(), [&](std::size_t i) {
     FlatPiece& fp = out.flat[i];
-    if (fp.developable) return;
     if (opt.surface == PieceSurface::over_budget && !over_stretch_budget(fp.quality, opt)) return;
     bend_piece(out.pieces.pieces[i], fp, opt, opt.surface == PieceSurface::over_budget);
   });
 }
 
+/// Pieces under min_piece_area, welded onto a neighbour — across a seam or a cut, the one they
+/// share the longest edge with first — where the union flattens well (union_is_good), or cut
+/// again into parts that all do and none small. The cuts' pieces are renumbered.
 void merge_fragments(FlatSet& out, const FlattenOptions& opt) {
   if (!(opt.min_piece_area > 0)) return;
   FragmentMerger(out, opt).run();

@@ -84,10 +84,8 @@ struct FlatPiece {
   UnfoldQuality quality;
   int splits = 0;        ///< how many split cuts made this piece from its original
   int original = -1;     ///< index of the piece it came from in the input PieceSet
-  /// Bent into a developable surface (PieceSurface): the piece's mesh then holds the bent
-  /// shape, `quality` is measured against it, and Piece::shape_error bounds how far it lies
-  /// from the model's surface.
-  bool developable = false;
+  /// A piece bent into a developable surface (PieceSurface) has its mesh hold the bent shape
+  /// and Piece::shape_error > 0; `quality` is always measured against the mesh it has.
 };
 
 /// Pieces after splitting, and their flattenings (same order).
