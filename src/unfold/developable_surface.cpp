@@ -251,9 +251,10 @@ std::vector<Vec3> developable_surface(const Mesh& mesh, const DevelopableOptions
   DevelopableReport r;
   r.initial_defect = solver.largest_defect();
   if (solver.interior() > 0) {
-    // Along the normals first (cheap); where that stalls, free rounds finish.
+    // Along the normals first (cheap); where that stalls, free rounds go on in a small piece.
     const bool more = solver.run(1, options.max_iterations, r);
-    if (more && !r.gave_up && options.free_rounds) solver.run(3, options.max_iterations - r.iterations, r);
+    if (more && !r.gave_up && solver.interior() <= options.max_free_vertices)
+      solver.run(3, options.max_iterations - r.iterations, r);
   }
   r.defect = solver.largest_defect();
   const std::vector<Vec3>& x = solver.positions();

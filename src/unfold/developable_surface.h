@@ -24,9 +24,10 @@ struct DevelopableOptions {
   double least_angle_share = 0.5;
   /// The rounds move each vertex along its normal (one unknown per vertex instead of three: a
   /// system 9 times smaller), the normals taken anew every round; where that stalls, free
-  /// rounds (three unknowns per vertex) go on if this is set. Off by default: on the organic
-  /// meshes they lowered the stretch little for up to 3 times the time (docs/unfold.md).
-  bool free_rounds = false;
+  /// rounds (three unknowns per vertex) go on in a piece of at most max_free_vertices interior
+  /// vertices: their factorisation's fill grows fast with the piece (docs/unfold.md has the
+  /// figures). 0: never.
+  int max_free_vertices = 1000;
   /// Give up (stop, report `gave_up`) once a vertex has moved farther than this from the
   /// model, in the mesh's length unit: a piece its caller would refuse anyway.
   double max_displacement = std::numeric_limits<double>::infinity();
