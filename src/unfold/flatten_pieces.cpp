@@ -532,11 +532,15 @@ bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece
     m.splits = w.splits + 1;
     if (!map_piece(part, opt, budget, m) || !m.quality.valid() || m.quality.boundary_error > opt.max_boundary_error)
       return false;
-    // A part that follows the mesh is measured as it will be made: bent where it is over the
-    // budget (a dart to a cone point, then the rest bent, where neither alone would do).
-    if (opt.surface != PieceSurface::exact && over_stretch_budget(m.quality, opt) && !lies_on_its_quadric(parts[k]) &&
-        bend_piece(part.piece, m, opt, opt.surface == PieceSurface::over_budget))
-      parts[k] = part.piece;
+    // A part that follows the mesh is measured as it will be made: bent where that brings it
+    // within the budget (a dart to a cone point, then the rest bent, where neither alone would do).
+    if (opt.surface != PieceSurface::exact && over_stretch_budget(m.quality, opt) && !lies_on_its_quadric(parts[k])) {
+      Piece bent = parts[k];
+      FlatPiece bent_map = m;
+      if (bend_piece(bent, bent_map, opt, opt.surface == PieceSurface::over_budget) &&
+          !over_stretch_budget(bent_map.quality, opt))
+        parts[k] = std::move(bent), m = std::move(bent_map);
+    }
     const bool helps = p95_over ? m.quality.strain_p95 <= 1.05 * fp.quality.strain_p95
                                 : m.quality.strain_max <= 0.9 * fp.quality.strain_max &&
                                       m.quality.strain_p95 <= opt.max_strain_p95;
