@@ -1,5 +1,8 @@
 #include "unfold/choose.h"
 
+#include <algorithm>
+#include <limits>
+
 #include <chrono>
 
 #include <tbb/parallel_invoke.h>
@@ -107,13 +110,22 @@ int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double bounda
       found = true;
     }
   if (!found) return -1;
-  int best = -1;
-  for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
-    const UnfoldCandidate& c = candidates[i];
-    if (!eligible(c) || !(c.quality.boundary_error <= least + boundary_tie)) continue;
-    if (best < 0 || c.quality.mean_stretch < candidates[best].quality.mean_stretch) best = i;
-  }
-  return best;
+  auto tied = [&](const UnfoldCandidate& c) { return eligible(c) && c.quality.boundary_error <= least + boundary_tie; };
+  // Of those, edge by edge too: a glued edge is checked on its own.
+  double least_edge = std::numeric_limits<double>::infinity();
+  for (const UnfoldCandidate& c : candidates)
+    if (tied(c)) least_edge = std::min(least_edge, c.quality.max_boundary_error);
+  auto smallest_stretch = [&](bool by_edge) {
+    int best = -1;
+    for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
+      const UnfoldCandidate& c = candidates[i];
+      if (!tied(c) || (by_edge && !(c.quality.max_boundary_error <= least_edge + boundary_tie))) continue;
+      if (best < 0 || c.quality.mean_stretch < candidates[best].quality.mean_stretch) best = i;
+    }
+    return best;
+  };
+  const int best = smallest_stretch(true);
+  return best >= 0 ? best : smallest_stretch(false);  // no edge error to compare (not finite)
 }
 
 UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options,

@@ -47,7 +47,9 @@ struct UnfoldChoice {
 
 /// The choice rule, on measured candidates: among those that returned a map, keep the valid
 /// ones (no flipped triangle, simple outline) if there are any; among those, keep the ones whose
-/// boundary_error is within `boundary_tie` of the smallest; of these, the smallest mean_stretch
+/// boundary_error is within `boundary_tie` of the smallest, and of these the ones whose
+/// max_boundary_error is within `boundary_tie` of their smallest (a glued edge is checked on
+/// its own, so the worst edge counts, not only the mean); of these, the smallest mean_stretch
 /// wins, the earlier candidate on a tie.
 /// \return index into `candidates`, or -1 if none is ok
 int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double boundary_tie);
