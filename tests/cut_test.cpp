@@ -252,6 +252,37 @@ TEST(Cut, SharedCsgModelsAreCoveredWithin1PercentOfTheDiagonal) {
   }
 }
 
+TEST(Cut, APlatesRoundHolesStayHolesOfItsPlanePieces) {
+  // tests/data/csg/bracket.scad: a 60 × 40 × 6 plate with two through holes of radius 3 at
+  // (8, 8) and (8, 32), and a bore of radius 4 at (45, 20). A hole 3 % of the diagonal wide
+  // lies all within the chart's component filter distance of the plate around it: the plate's
+  // faces must not fill it, nor must the plate go to a discrete chart that folds over it.
+  const CutRun r = run_file(std::string(QC_CSG_SET_DIR) + "/bracket.off");
+  for (const std::string& n : r.pieces.notes) EXPECT_EQ(n.find("discrete chart"), std::string::npos) << n;
+  int plane_pieces = 0;
+  for (const Piece& p : r.pieces.pieces) {
+    if (p.surface.type != QuadricType::plane) continue;
+    ++plane_pieces;
+    expect_disk(p, "plane piece of region " + std::to_string(p.region));
+    Vec3 sum{0, 0, 0};
+    std::vector<Vec3> normals;
+    for (const Tri& t : p.mesh.F) {
+      normals.push_back(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
+      sum = sum + normals.back();
+    }
+    int against = 0, in_hole = 0;
+    for (const Vec3& n : normals) against += dot(n, sum) < 0;
+    EXPECT_EQ(against, 0) << "region " << p.region << ": triangles folded over the others";
+    for (const Tri& t : p.mesh.F) {
+      const Vec3 c = r.norm.to_input((1.0 / 3) * (p.mesh.V[t[0]] + p.mesh.V[t[1]] + p.mesh.V[t[2]]));
+      for (const auto& [x, y, radius] : {std::array<double, 3>{8, 8, 3}, {8, 32, 3}, {45, 20, 4}})
+        in_hole += std::hypot(c[0] - x, c[1] - y) < radius - 0.1;
+    }
+    EXPECT_EQ(in_hole, 0) << "region " << p.region << ": triangles inside a hole";
+  }
+  EXPECT_GE(plane_pieces, 8);  // the plate's six faces, the boss's top, the rod's end
+}
+
 TEST(Cut, TorusIsCutIntoDisksOnItsQuadricsOrItsFacesThatCoverIt) {
   // About 50 000 faces: the outer half becomes an oblate ellipsoid band, whose chart past the
   // pole folds back onto the band; that fold must not be taken for part of the region.

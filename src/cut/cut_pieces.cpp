@@ -1104,14 +1104,19 @@ bool ChartCut::triangulate_and_lift() {
   // lift maps back to another plane point lies beyond the chart's range (an ellipsoid chart
   // past its pole folds back onto the far side, which may be the region again).
   const double round_trip_tol = 1e-6 * std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-9});
+  // Filling what the nesting calls a hole takes samples on the region's faces, within the
+  // surface tolerance (or the fit's own error): a hole's inside lies within `near` of the
+  // faces around it too (a hole of a plate, 3 % of the diagonal wide, is all within it).
+  const double on_region = std::max(2 * opt.surface_tolerance, 4 * region.max_face_error);
   const cgal::ComponentFilter filter = [&](const std::vector<Vec2>& samples, bool nesting) {
     int mine = 0, other = 0;
+    const double reach = nesting ? near : std::min(near, on_region);
     for (const Vec2& p : samples) {
       double d = 0;
       const Vec3 x = chart.lift(p);
       const bool one_to_one = chart.kind == PlaneChart::projected || dist2d(chart.plane_of(x), p) <= round_trip_tol;
       const int f = one_to_one ? rc.grid.nearest(x, near, d) : -1;
-      (f >= 0 && rc.seg.face_region[f] == r ? mine : other) += 1;
+      (f >= 0 && d <= reach && rc.seg.face_region[f] == r ? mine : other) += 1;
     }
     // The nesting is right unless the loops cross themselves: overrule it only clearly.
     return nesting ? 2 * mine >= other : mine > 2 * other;
