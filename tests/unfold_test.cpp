@@ -950,5 +950,20 @@ TEST(UnfoldPieces, APieceOverTheStretchBudgetIsBentIntoADevelopableSurfaceWithin
   EXPECT_EQ(parse_piece_surface("flat"), std::nullopt);
 }
 
+TEST(UnfoldPieces, AStretchCutMayLeaveOnePartALittleWorseWhereThePartsStrainLessTogether) {
+  // A hand-like piece straining 33.5 % at its 95th percentile: a cut that moves the stretch
+  // about is made (each part within a twentieth over the piece); one that leaves a third of the
+  // piece within the budget and the rest 12 % worse than the piece is made too (the parts'
+  // area × p95 is 0.3 · 0.014 + 0.7 · 0.376 = 0.27 against 0.335); one that makes a part 30 %
+  // worse, or that only shares the same stretch out over the same area, is not.
+  const PartStrain piece{1.0, 0.335};
+  EXPECT_TRUE(cut_relieves_stretch({{0.6, 0.34}, {0.4, 0.35}}, piece));
+  EXPECT_TRUE(cut_relieves_stretch({{0.3, 0.014}, {0.7, 0.376}}, piece));
+  EXPECT_FALSE(cut_relieves_stretch({{0.3, 0.014}, {0.7, 0.44}}, piece));    // a part 31 % worse
+  EXPECT_FALSE(cut_relieves_stretch({{0.1, 0.02}, {0.9, 0.36}}, piece));     // 0.326: not 15 % less
+  EXPECT_FALSE(cut_relieves_stretch({{1.0, 0.36}}, piece));                  // a dart that makes it worse
+  EXPECT_FALSE(cut_relieves_stretch({}, piece));
+}
+
 }  // namespace
 }  // namespace qc

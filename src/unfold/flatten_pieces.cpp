@@ -421,31 +421,98 @@ bool turns_a_triangle(const Mesh& mesh, const std::vector<Vec3>& x) {
   return false;
 }
 
+/// One share t of a bend: the positions x₀ + t (x₁ − x₀), their bff map and its quality.
+struct BendShare {
+  double t = 0;
+  std::vector<Vec3> x;
+  std::vector<Vec2> uv;
+  UnfoldQuality quality;
+  bool mapped = false;
+};
+
+/// Shares of one bend of a piece (from its model positions x₀ to the developable surface x₁),
+/// each flattened by bff; what bend_piece keeps of them.
+class BendPath {
+ public:
+  BendPath(const Piece& piece, std::vector<Vec3> bent, const FlattenOptions& opt)
+      : piece_(piece), bent_(std::move(bent)), opt_(opt), room_(opt.max_shape_error - piece.shape_error) {}
+
+  BendShare at(double t) const {
+    BendShare s;
+    s.t = t;
+    s.x.resize(bent_.size());
+    for (std::size_t v = 0; v < bent_.size(); ++v) s.x[v] = piece_.mesh.V[v] + t * (bent_[v] - piece_.mesh.V[v]);
+    Mesh m = piece_.mesh;
+    m.V = s.x;
+    try {
+      s.uv = bff(m, opt_.unfold.bff);
+    } catch (const SolverError&) {
+      return s;
+    }
+    s.quality = measure_unfolding(m, s.uv);
+    s.mapped = true;
+    return s;
+  }
+
+  /// Within 80 % of the stretch budget (and one-to-one).
+  bool meets_budget(const BendShare& s) const {
+    return s.mapped && s.quality.valid() && s.quality.strain_p95 <= 0.8 * opt_.max_strain_p95 &&
+           s.quality.strain_max <= 0.8 * opt_.max_strain_max;
+  }
+
+  /// A share a piece may take: within the room its shape error leaves, no triangle turned over,
+  /// its map one-to-one with the boundary lengths kept.
+  bool keepable(const BendShare& s) const {
+    return s.mapped && s.quality.valid() && s.quality.max_boundary_error <= opt_.max_boundary_error &&
+           farthest_move(s.x, piece_.mesh.V) <= room_ && !turns_a_triangle(piece_.mesh, s.x);
+  }
+
+  /// The least share in (0, hi] that meets the budget, by bisection (`best` meets it at hi).
+  BendShare least_meeting_budget(BendShare best) const {
+    double lo = 0;
+    for (int i = 0; i < kBendBisections; ++i) {
+      BendShare s = at(0.5 * (lo + best.t));
+      if (meets_budget(s))
+        best = std::move(s);
+      else
+        lo = s.t;
+    }
+    return best;
+  }
+
+  /// The largest keepable share below `hi` (whose share is not), by bisection; t = 0 (the
+  /// model, unmapped) when none is found.
+  BendShare largest_keepable(double hi) const {
+    BendShare best;
+    for (int i = 0; i < kBendBisections; ++i) {
+      BendShare s = at(0.5 * (best.t + hi));
+      if (keepable(s))
+        best = std::move(s);
+      else
+        hi = s.t;
+    }
+    return best;
+  }
+
+ private:
+  const Piece& piece_;
+  std::vector<Vec3> bent_;
+  const FlattenOptions& opt_;
+  double room_;
+};
+
 /// Bends a piece into a developable surface through its outline (developable_surface) and
 /// flattens that again (bff: every length kept). With to_budget only as much of the bend is
 /// taken as meets 80 % of the stretch budget — the positions x₀ + t (x₁ − x₀) for the least t
-/// found by bisection — so the piece leaves the model no more than it must. Kept only if the
-/// new map is one-to-one, keeps the boundary lengths, strains less at the 95th percentile and
-/// at most, fits the page, no triangle turned over and the piece's shape error stays within
-/// max_shape_error; then the piece's mesh holds the bent shape. Returns whether it was kept.
+/// found by bisection — so the piece leaves the model no more than it must. A bend that cannot
+/// be taken whole (a triangle turned over, a map that flips or changes the boundary lengths,
+/// beyond max_shape_error) is taken as far as it can be: the largest such t. Kept only if the
+/// new map strains less at the 95th percentile and at most and fits the page; then the piece's
+/// mesh holds the bent shape. Returns whether it was kept.
 bool bend_piece(Piece& piece, FlatPiece& fp, const FlattenOptions& opt, bool to_budget) {
   const UnfoldQuality& q = fp.quality;
   const double room = opt.max_shape_error - piece.shape_error;
   if (!q.valid() || q.strain_max <= opt.bend_threshold || !(room > 0)) return false;
-  auto flat_map = [&](const std::vector<Vec3>& x, std::vector<Vec2>& uv, UnfoldQuality& mq) {
-    Mesh m = piece.mesh;
-    m.V = x;
-    try {
-      uv = bff(m, opt.unfold.bff);
-    } catch (const SolverError&) {
-      return false;
-    }
-    mq = measure_unfolding(m, uv);
-    return true;
-  };
-  auto meets = [&](const UnfoldQuality& mq) {
-    return mq.valid() && mq.strain_p95 <= 0.8 * opt.max_strain_p95 && mq.strain_max <= 0.8 * opt.max_strain_max;
-  };
   DevelopableOptions dop;
   // Half a bend within the room is the least a budget could take: beyond twice it, give up.
   dop.max_displacement = (to_budget ? 2 : 1) * room;
@@ -457,42 +524,26 @@ bool bend_piece(Piece& piece, FlatPiece& fp, const FlattenOptions& opt, bool to_
     return false;
   }
   if (report.gave_up) return false;
-  std::vector<Vec2> uv;
-  UnfoldQuality bq;
-  if (!flat_map(bent, uv, bq)) return false;
-  if (to_budget && meets(bq)) {
-    // The least share of the bend that still meets the budget.
-    double lo = 0, hi = 1;
-    std::vector<Vec3> x(bent.size());
-    for (int i = 0; i < kBendBisections; ++i) {
-      const double t = 0.5 * (lo + hi);
-      for (std::size_t v = 0; v < x.size(); ++v) x[v] = piece.mesh.V[v] + t * (bent[v] - piece.mesh.V[v]);
-      std::vector<Vec2> tuv;
-      UnfoldQuality tq;
-      if (flat_map(x, tuv, tq) && meets(tq)) {
-        hi = t, bq = tq, uv = std::move(tuv);
-      } else {
-        lo = t;
-      }
-    }
-    for (std::size_t v = 0; v < x.size(); ++v) x[v] = piece.mesh.V[v] + hi * (bent[v] - piece.mesh.V[v]);
-    bent = std::move(x);
-  }
-  const double moved = farthest_move(bent, piece.mesh.V);
-  if (moved > room || turns_a_triangle(piece.mesh, bent)) return false;
-  if (!bq.valid() || bq.max_boundary_error > opt.max_boundary_error) return false;
+  const BendPath path(piece, std::move(bent), opt);
+  BendShare share = path.at(1);
+  if (to_budget && path.meets_budget(share)) share = path.least_meeting_budget(std::move(share));
+  if (!path.keepable(share)) share = path.largest_keepable(share.t);
+  if (!(share.t > 0)) return false;
+  const UnfoldQuality& bq = share.quality;
   if (!(bq.strain_p95 < q.strain_p95) || !(bq.strain_max < q.strain_max)) return false;
   RotatedBox box;
-  if (std::isfinite(opt.max_width + opt.max_height) && !fitting_box(uv, opt.max_width, opt.max_height, box))
+  if (std::isfinite(opt.max_width + opt.max_height) && !fitting_box(share.uv, opt.max_width, opt.max_height, box))
     return false;
-  char buf[200];
+  const double moved = farthest_move(share.x, piece.mesh.V);
+  char buf[240];
   std::snprintf(buf, sizeof buf,
-                "bent into a developable surface through its outline: stretch %.2f %% → %.2f %% (p95), %.2f %% → "
+                "bent %sinto a developable surface through its outline: stretch %.2f %% → %.2f %% (p95), %.2f %% → "
                 "%.2f %% (max); moved at most %.2g of the diagonal",
-                100 * q.strain_p95, 100 * bq.strain_p95, 100 * q.strain_max, 100 * bq.strain_max, moved);
+                share.t < 1 && !path.meets_budget(share) ? "part of the way " : "", 100 * q.strain_p95,
+                100 * bq.strain_p95, 100 * q.strain_max, 100 * bq.strain_max, moved);
   piece.notes.push_back(buf);
-  piece.mesh.V = std::move(bent);
-  fp.uv = std::move(uv);
+  piece.mesh.V = std::move(share.x);
+  fp.uv = std::move(share.uv);
   fp.method = UnfoldMethod::bff;
   fp.quality = bq;
   piece.shape_error += moved;
@@ -515,16 +566,20 @@ std::vector<Piece> parts_along(const Piece& piece, const std::vector<int>& path,
 
 /// How many cuts for stretch alone are mapped and measured before the piece is left as it is.
 constexpr int kStretchCutTries = 4;
+/// cut_relieves_stretch: how much over the piece one part of an uneven cut may strain, and
+/// the share of the piece's strained area its parts may keep.
+constexpr double kPartStrainGrowth = 1.25;
+constexpr double kStrainedAreaDrop = 0.85;
 
 /// Whether a cut made for stretch alone relieves it (its parts mapped into `maps`): where the
-/// piece strains more than max_strain_p95 at the 95th percentile, no part strains more than a
-/// twentieth over the piece there (a cut that moves the stretch about can open the way for the
-/// next; one that makes it worse does not); where only its largest strain is over max_strain_max, every part's is a
-/// tenth under it and none goes over max_strain_p95. A dart that does not relieve the stretch
-/// (a spike of curvature at one vertex, a dart that only moves it) is not made.
+/// piece strains more than max_strain_p95 at the 95th percentile, by cut_relieves_stretch;
+/// where only its largest strain is over max_strain_max, every part's is a tenth under it and
+/// none goes over max_strain_p95. A dart that does not relieve the stretch (a spike of
+/// curvature at one vertex, a dart that only moves it) is not made.
 bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece& fp, const FlattenOptions& opt,
                        const SplitBudget& budget, std::vector<std::optional<FlatPiece>>& maps) {
   const bool p95_over = fp.quality.strain_p95 > opt.max_strain_p95;
+  std::vector<PartStrain> strains;
   for (std::size_t k = 0; k < parts.size(); ++k) {
     Work part{parts[k], w.original, w.splits + 1};
     FlatPiece m;
@@ -541,13 +596,14 @@ bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece
           !over_stretch_budget(bent_map.quality, opt))
         parts[k] = std::move(bent), m = std::move(bent_map);
     }
-    const bool helps = p95_over ? m.quality.strain_p95 <= 1.05 * fp.quality.strain_p95
+    const bool helps = p95_over ? m.quality.strain_p95 <= kPartStrainGrowth * fp.quality.strain_p95
                                 : m.quality.strain_max <= 0.9 * fp.quality.strain_max &&
                                       m.quality.strain_p95 <= opt.max_strain_p95;
     if (!helps) return false;
+    strains.push_back({piece_area(parts[k]), m.quality.strain_p95});
     maps[k] = std::move(m);
   }
-  return true;
+  return !p95_over || cut_relieves_stretch(strains, {piece_area(w.piece), fp.quality.strain_p95});
 }
 
 /// Cuts a piece whose map is not good by what failed: an outline that runs into itself is
@@ -1033,6 +1089,14 @@ void merge_fragments(FlatSet& out, const FlattenOptions& opt) {
 }
 
 }  // namespace
+
+bool cut_relieves_stretch(const std::vector<PartStrain>& parts, const PartStrain& piece) {
+  if (parts.empty()) return false;
+  double worst = 0, strained = 0;
+  for (const PartStrain& p : parts) worst = std::max(worst, p.p95), strained += p.area * p.p95;
+  if (worst <= 1.05 * piece.p95) return true;
+  return parts.size() >= 2 && worst <= kPartStrainGrowth * piece.p95 && strained <= kStrainedAreaDrop * piece.area * piece.p95;
+}
 
 FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
   FlatSet out;

@@ -123,4 +123,19 @@ struct FlatSet {
 /// independent, so they run in parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
 
+/// A piece or a part of it, by its stretch: its area and its 95th percentile of |σ − 1|.
+struct PartStrain {
+  double area = 0;
+  double p95 = 0;
+};
+
+/// Whether a cut made because `piece` strains over the budget at its 95th percentile relieves
+/// it, given its parts' stretch on paper: when no part strains more than a twentieth over the
+/// piece (a cut that moves the stretch about can open the way for the next), or, when it cuts
+/// the piece in two or more, no part strains more than a quarter over it and the parts'
+/// strained area Σ area × p95 is at most 85 % of the piece's (one part within the budget, the
+/// other a little worse: the curvature the cut could not take is left on less paper).
+bool cut_relieves_stretch(const std::vector<PartStrain>& parts, const PartStrain& piece);
+
+
 }  // namespace qc
