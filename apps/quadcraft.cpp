@@ -337,7 +337,7 @@ struct UnfoldArgs {
   std::string tabs = "one";
   bool legend = false;
   std::string surface = "over-budget";
-  double max_shape_error = 0.02;
+  double max_shape_error = 0.01;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {

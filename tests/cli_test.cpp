@@ -659,8 +659,8 @@ TEST(Cli, AnOrganicShapesPiecesBendIntoDevelopableSurfacesInsteadOfStretching) {
   EXPECT_LT(bent.p95, exact.p95);
   EXPECT_LE(bent.pieces, exact.pieces);
   EXPECT_GT(bent.worst_shape_error_mm, 0.0);
-  EXPECT_LE(bent.worst_shape_error_mm, 0.02 * bent.diagonal_mm * (1 + 1e-9));
-  EXPECT_LE(bent.hausdorff, exact.hausdorff + 0.02);
+  EXPECT_LE(bent.worst_shape_error_mm, 0.01 * bent.diagonal_mm * (1 + 1e-9));
+  EXPECT_LE(bent.hausdorff, exact.hausdorff + 0.01);
   test::TempDir out;
   const RunResult r = run_cli("unfold --quiet --surface curved " + dir.path("lumps.off") + " -o " + out.dir());
   EXPECT_EQ(r.exit_code, 2);

@@ -70,7 +70,7 @@ struct FlattenOptions {
   /// model by at most max_shape_error (normalised units), or it is not bent. A piece whose
   /// strain is at most bend_threshold everywhere is never bent (no paper would tell).
   PieceSurface surface = PieceSurface::over_budget;
-  double max_shape_error = 0.02;
+  double max_shape_error = 0.01;
   double bend_threshold = 2e-3;
 };
 
