@@ -54,6 +54,8 @@ add_library(quadcraft_core STATIC
   core/polygon2d.cpp
   core/deadline.cpp
   layout/pack.cpp
+  layout/text_metrics.cpp
+  layout/label_placement.cpp
   layout/layout.cpp
   evaluate/evaluate_kit.cpp
   cgal/pmp_repair.cpp
@@ -72,7 +74,9 @@ target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Cairo draws the PDF pages and the PNG preview (export/kit_files.cpp only).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-target_link_libraries(quadcraft_core PRIVATE PkgConfig::CAIRO)
+# Pango (pangocairo) lays out and measures the label text (layout/text_metrics.cpp only).
+pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
+target_link_libraries(quadcraft_core PRIVATE PkgConfig::CAIRO PkgConfig::PANGOCAIRO)
 target_link_libraries(quadcraft_core
   PUBLIC qc_warnings
   PRIVATE Eigen3::Eigen CGAL::CGAL assimp::assimp nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)

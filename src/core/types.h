@@ -20,6 +20,12 @@ using Tri = std::array<int, 3>;
 /// A 3x3 matrix, row-major: m[row][col].
 using Mat3 = std::array<std::array<double, 3>, 3>;
 
+inline Vec2 operator+(const Vec2& a, const Vec2& b) { return {a[0] + b[0], a[1] + b[1]}; }
+inline Vec2 operator-(const Vec2& a, const Vec2& b) { return {a[0] - b[0], a[1] - b[1]}; }
+inline Vec2 operator*(double s, const Vec2& a) { return {s * a[0], s * a[1]}; }
+inline double dot(const Vec2& a, const Vec2& b) { return a[0] * b[0] + a[1] * b[1]; }
+/// Euclidean length of a 2D vector.
+inline double length(const Vec2& a) { return std::hypot(a[0], a[1]); }
 inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }

@@ -15,13 +15,12 @@
 #include <queue>
 
 #include "core/errors.h"
+#include "layout/text_metrics.h"
 
 namespace qc {
 namespace {
 
 constexpr double kPtPerMm = 72.0 / 25.4;
-/// Font size per mm of capital-letter height (sans-serif capitals are about 0.72 em).
-constexpr double kEmPerCap = 1 / 0.72;
 
 std::string num(double x) {
   char buf[32];
@@ -85,16 +84,11 @@ void draw_page(cairo_t* cr, const Layout& layout, int page, bool shade) {
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     for (const Label& l : p.labels) {
       cairo_save(cr);
-      cairo_set_font_size(cr, l.size_mm * kEmPerCap);
-      cairo_text_extents_t ext;
-      cairo_text_extents(cr, l.text.c_str(), &ext);
       cairo_translate(cr, l.at[0], l.at[1]);
       cairo_rotate(cr, l.angle);
-      cairo_move_to(cr, -(ext.x_bearing + 0.5 * ext.width), -(ext.y_bearing + 0.5 * ext.height));
-      cairo_show_text(cr, l.text.c_str());
+      draw_text_centred(cr, l.text, l.size_mm * kEmPerCap);
       cairo_restore(cr);
     }
   }
@@ -127,7 +121,7 @@ std::string page_svg(const Layout& layout, int page) {
     for (const Tab& t : p.tabs)
       s += "<path d=\"" + path_d(std::vector<Vec2>(t.outline.begin(), t.outline.begin() + t.base_points), false) + "\"/>\n";
   }
-  s += "</g>\n<g id=\"labels\" font-family=\"sans-serif\" fill=\"#000000\" text-anchor=\"middle\">\n";
+  s += std::string("</g>\n<g id=\"labels\" font-family=\"") + kLabelFont + "\" fill=\"#000000\" text-anchor=\"middle\">\n";
   for (const PlacedPiece& p : layout.pieces) {
     if (p.page != page) continue;
     for (const Label& l : p.labels) {
@@ -157,13 +151,10 @@ std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& l
   if (!legend.empty()) {
     const double line = 5, top = layout.paper.margin_mm + 5;
     const int per_page = std::max(1, static_cast<int>((h - 2 * layout.paper.margin_mm - 5) / line));
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, 3.2 * kEmPerCap);
     cairo_set_source_rgb(cr, 0, 0, 0);
     for (std::size_t i = 0; i < legend.size(); ++i) {
       const int row = static_cast<int>(i % per_page);
-      cairo_move_to(cr, layout.paper.margin_mm, top + row * line);
-      cairo_show_text(cr, legend[i].c_str());
+      draw_text_at(cr, legend[i], 3.2 * kEmPerCap, layout.paper.margin_mm, top + row * line);
       if (row == per_page - 1 || i + 1 == legend.size()) cairo_show_page(cr);
     }
   }
@@ -419,6 +410,8 @@ void add_layout_report(nlohmann::ordered_json& report, const Layout& layout) {
                      {"closed", g.closed},
                      {"length_mm", {g.length_mm[0], g.length_mm[1]}}});
   report["seams"] = seams;
+  report["labels_omitted"] = layout.labels_omitted;
+  report["names_omitted"] = layout.names_omitted;
   report["layout_notes"] = layout.notes;
 }
 

@@ -9,7 +9,9 @@
 #include <set>
 #include <numbers>
 
+#include "layout/label_placement.h"
 #include "layout/pack.h"
+#include "layout/text_metrics.h"
 #include "core/polygon2d.h"
 #include "unfold/measure.h"
 
@@ -18,10 +20,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Vec2 operator+(const Vec2& a, const Vec2& b) { return {a[0] + b[0], a[1] + b[1]}; }
-Vec2 operator-(const Vec2& a, const Vec2& b) { return {a[0] - b[0], a[1] - b[1]}; }
-Vec2 operator*(double s, const Vec2& a) { return {s * a[0], s * a[1]}; }
-double length(const Vec2& a) { return std::hypot(a[0], a[1]); }
 Vec2 unit(const Vec2& a) {
   const double l = length(a);
   return l > 0 ? Vec2{a[0] / l, a[1] / l} : Vec2{1, 0};
@@ -169,6 +167,12 @@ struct Draft {
   std::vector<std::pair<int, int>> tab_span;    // per tab: (loop, first edge index); base runs from there
   std::vector<std::array<int, 2>> tab_owner;    // per tab: (glue pair, side)
   std::vector<Label> labels;
+  /// Per glued edge part on this piece: its glue pair, its side, its polyline (for the label).
+  struct EdgeToLabel {
+    int glue = -1, side = 0;
+    std::vector<Vec2> poly;
+  };
+  std::vector<EdgeToLabel> edges_to_label;
 };
 
 /// The tab's edges that are not its base, with the two end edges shortened at the base so
@@ -309,35 +313,6 @@ double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edg
     run = 0;
   }
   return covered;
-}
-
-/// The label of a segment: centred at its middle, inside the piece, along it.
-Label edge_label(const std::vector<Vec2>& poly, const std::string& text, double size) {
-  const double L = polyline_length(poly);
-  auto [p, dir] = at_length(poly, 0.5 * L);
-  const Vec2 inward = -1.0 * outward(dir);
-  Label l;
-  l.text = text;
-  l.size_mm = size;
-  l.at = p + (0.5 * size + 0.8) * inward;
-  l.angle = std::atan2(dir[1], dir[0]);
-  return l;
-}
-
-/// The piece's vertex farthest from its outline (approximately: sampled), for its name.
-Vec2 name_position(const Draft& d) {
-  std::vector<Vec2> outline;
-  for (const auto& l : d.loops) outline.insert(outline.end(), l.begin(), l.end());
-  const std::size_t so = std::max<std::size_t>(1, outline.size() / 600);
-  const std::size_t sv = std::max<std::size_t>(1, d.uv.size() / 300);
-  Vec2 best = d.uv.empty() ? Vec2{0, 0} : d.uv[0];
-  double best_d = -1;
-  for (std::size_t v = 0; v < d.uv.size(); v += sv) {
-    double m = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < outline.size(); k += so) m = std::min(m, length(d.uv[v] - outline[k]));
-    if (m > best_d) best_d = m, best = d.uv[v];
-  }
-  return best;
 }
 
 /// A closed outline that touches itself (two of its vertices at the same place, as along a cut
@@ -670,7 +645,7 @@ void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments, std::v
     const bool glued = p.seg[0] >= 0 && p.seg[1] >= 0 && !ge.closed;
     if (glued)
       for (int side = 0; side < 2; ++side)
-        drafts[ge.pieces[side]].labels.push_back(edge_label(poly[side], ge.label, o.text_mm));
+        drafts[ge.pieces[side]].edges_to_label.push_back({static_cast<int>(out.glue.size()), side, poly[side]});
     if (glued && o.tabs != TabMode::none) place_tabs(drafts, segments, p, poly, ge, o, static_cast<int>(out.glue.size()));
     out.glue.push_back(ge);
   }
@@ -732,6 +707,54 @@ std::vector<std::vector<Vec2>> cutting_lines(const std::vector<std::vector<Piece
   }
 }
 
+/// Every piece's labels placed (place_labels): its name, and each glued edge's label. A pair
+/// whose label finds no place on one of its sides is given a shorter one on both, its number
+/// among the kit's pairs, and its pieces placed again; a label that still finds none is left
+/// out (counted in `out.labels_omitted`, with a note), never laid over another.
+void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out) {
+  TextMetrics metrics;
+  LabelPlacementOptions lo;
+  const int np = static_cast<int>(drafts.size());
+  auto place = [&](int i, std::vector<int>& failed) {
+    Draft& d = drafts[i];
+    std::vector<LabelRequest> req;
+    req.push_back({"P" + std::to_string(i), {}, 1.5 * o.text_mm, o.text_mm, d.tabs});
+    for (const Draft::EdgeToLabel& e : d.edges_to_label) {
+      std::vector<Tab> own;
+      for (std::size_t t = 0; t < d.tabs.size(); ++t)
+        if (d.tab_owner[t] == std::array<int, 2>{e.glue, e.side}) own.push_back(d.tabs[t]);
+      req.push_back({out.glue[e.glue].label, e.poly, o.text_mm, o.text_mm, std::move(own)});
+    }
+    std::vector<char> ok;
+    std::vector<Label> labels = place_labels(d.loops, req, metrics, lo, ok);
+    d.labels.clear();
+    for (std::size_t k = 0; k < labels.size(); ++k) {
+      if (ok[k]) d.labels.push_back(labels[k]);
+      else if (k > 0) failed.push_back(d.edges_to_label[k - 1].glue);
+      else ++out.names_omitted;
+    }
+  };
+  std::vector<int> failed;
+  for (int i = 0; i < np; ++i) place(i, failed);
+  std::sort(failed.begin(), failed.end());
+  failed.erase(std::unique(failed.begin(), failed.end()), failed.end());
+  if (!failed.empty()) {
+    std::set<int> again;
+    for (int g : failed) {
+      out.glue[g].label = std::to_string(g + 1);
+      again.insert(out.glue[g].pieces[0]), again.insert(out.glue[g].pieces[1]);
+    }
+    out.names_omitted = 0;
+    std::vector<int> still;
+    for (int i = 0; i < np; ++i)
+      if (again.count(i)) place(i, still);
+      else if (drafts[i].labels.empty() || drafts[i].labels[0].text != "P" + std::to_string(i)) ++out.names_omitted;
+    out.labels_omitted = static_cast<int>(still.size());
+  }
+  if (!failed.empty())
+    out.notes.push_back(std::to_string(failed.size()) + " glued pairs are labelled by their number, for want of room");
+}
+
 }  // namespace
 
 Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
@@ -750,14 +773,7 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   pair_leftovers(ps, segments, leftover, o.match_tolerance, pairs);
   glue_edges(ps, segments, pairs, drafts, o, out);
 
-  // Names.
-  for (int i = 0; i < np; ++i) {
-    Label name;
-    name.text = "P" + std::to_string(i);
-    name.size_mm = 1.5 * o.text_mm;
-    name.at = name_position(drafts[i]);
-    drafts[i].labels.insert(drafts[i].labels.begin(), name);
-  }
+  label_pieces(drafts, o, out);
 
   // Turn each piece to its smallest box (with tabs) and pack the boxes.
   const std::array<double, 2> area = printable_area(o);
@@ -828,13 +844,25 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
       d.tabs = std::move(kept);
     }
     pp.tabs = std::move(d.tabs);
-    pp.labels = std::move(d.labels);
+    // A label on a tab the cutting line gave up is left out with it.
+    for (const Label& l : d.labels) {
+      int around = 0;
+      for (const auto& line : pp.cut_lines) around += point_in_polygon(l.at, line);
+      if (around % 2 == 1) pp.labels.push_back(l);
+      else if (l.text == pp.name) ++out.names_omitted;
+      else ++out.labels_omitted;
+    }
     double a2 = 0;
     for (const auto& loop : d.loops) a2 += signed_area(loop);
     pp.area_mm2 = std::abs(a2);
     total_area += pp.area_mm2;
   }
   out.utilisation = pages > 0 ? total_area / (pages * area[0] * area[1]) : 0;
+  if (out.labels_omitted > 0)
+    out.notes.push_back(std::to_string(out.labels_omitted) +
+                        " edge labels found no place clear of the outline and the other labels: left out");
+  if (out.names_omitted > 0)
+    out.notes.push_back(std::to_string(out.names_omitted) + " pieces have no room for their name: left out");
   return out;
 }
 

@@ -101,6 +101,8 @@ struct Layout {
   std::vector<GlueEdge> glue;
   double utilisation = 0;           ///< Σ piece area / (pages × printable area)
   double mm_per_unit = 0;           ///< the print scale: paper mm per normalised unit
+  int labels_omitted = 0;  ///< edge labels with no place clear of the outline and the others
+  int names_omitted = 0;   ///< pieces too small for their name
   std::vector<std::string> notes;
 };
 

@@ -1,0 +1,282 @@
+#include "layout/label_placement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <numeric>
+
+#include "core/polygon2d.h"
+
+namespace qc {
+
+std::array<Vec2, 4> label_box(const Label& label, TextMetrics& metrics, double pad) {
+  const TextExtent& e = metrics.measure(label.text, label.size_mm * kEmPerCap);
+  const double hw = 0.5 * e.width + std::abs(e.ink_x) + pad, hh = 0.5 * e.height + std::abs(e.ink_y) + pad;
+  const Vec2 u{std::cos(label.angle), std::sin(label.angle)}, v{-u[1], u[0]};
+  return {label.at - hw * u - hh * v, label.at + hw * u - hh * v, label.at + hw * u + hh * v,
+          label.at - hw * u + hh * v};
+}
+
+bool boxes_overlap(const std::array<Vec2, 4>& a, const std::array<Vec2, 4>& b) {
+  for (const auto* poly : {&a, &b})
+    for (int i = 0; i < 4; ++i) {
+      const Vec2 e = (*poly)[(i + 1) % 4] - (*poly)[i], n{-e[1], e[0]};
+      double amin = std::numeric_limits<double>::infinity(), amax = -amin, bmin = amin, bmax = -amin;
+      for (const Vec2& p : a) amin = std::min(amin, dot(n, p)), amax = std::max(amax, dot(n, p));
+      for (const Vec2& p : b) bmin = std::min(bmin, dot(n, p)), bmax = std::max(bmax, dot(n, p));
+      if (amax <= bmin || bmax <= amin) return false;
+    }
+  return true;
+}
+
+namespace {
+
+/// The piece's outline edges in a uniform grid, for the edges near a box.
+class OutlineGrid {
+ public:
+  OutlineGrid(const std::vector<std::vector<Vec2>>& loops, double cell) : loops_(loops), cell_(cell) {
+    for (int l = 0; l < static_cast<int>(loops.size()); ++l)
+      for (int i = 0, n = static_cast<int>(loops[l].size()); i < n; ++i) {
+        const Vec2 &a = loops[l][i], &b = loops[l][(i + 1) % n];
+        for (int x = key(std::min(a[0], b[0])); x <= key(std::max(a[0], b[0])); ++x)
+          for (int y = key(std::min(a[1], b[1])); y <= key(std::max(a[1], b[1])); ++y) cells_[{x, y}].push_back({l, i});
+      }
+  }
+
+  /// Whether an outline edge meets the convex quadrilateral `box`.
+  bool crosses(const std::array<Vec2, 4>& box) const {
+    double x0 = box[0][0], x1 = x0, y0 = box[0][1], y1 = y0;
+    for (const Vec2& p : box) x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+    for (int x = key(x0); x <= key(x1); ++x)
+      for (int y = key(y0); y <= key(y1); ++y) {
+        const auto it = cells_.find({x, y});
+        if (it == cells_.end()) continue;
+        for (const auto& [l, i] : it->second) {
+          const auto& L = loops_[l];
+          const Vec2 &a = L[i], &b = L[(i + 1) % L.size()];
+          if (point_in_box(a, box)) return true;
+          for (int k = 0; k < 4; ++k)
+            if (segments_intersect(a, b, box[k], box[(k + 1) % 4])) return true;
+        }
+      }
+    return false;
+  }
+
+ private:
+  static bool point_in_box(const Vec2& p, const std::array<Vec2, 4>& box) {
+    for (int k = 0; k < 4; ++k)
+      if (orient2d(box[k], box[(k + 1) % 4], p) * orient2d(box[0], box[1], box[2]) < 0) return false;
+    return true;
+  }
+  int key(double c) const { return static_cast<int>(std::floor(c / cell_)); }
+
+  const std::vector<std::vector<Vec2>>& loops_;
+  double cell_;
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> cells_;
+};
+
+/// Point and unit direction at arc length s along a polyline (clamped to its ends).
+std::pair<Vec2, Vec2> point_at(const std::vector<Vec2>& p, double s) {
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const Vec2 d = p[i + 1] - p[i];
+    const double l = length(d);
+    if (s <= l || i + 2 == p.size()) {
+      const double t = l > 0 ? std::clamp(s / l, 0.0, 1.0) : 0.0;
+      return {p[i] + t * d, l > 0 ? (1 / l) * d : Vec2{1, 0}};
+    }
+    s -= l;
+  }
+  return {p.empty() ? Vec2{0, 0} : p[0], Vec2{1, 0}};
+}
+
+double polyline_length(const std::vector<Vec2>& p) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) l += length(p[i + 1] - p[i]);
+  return l;
+}
+
+/// Everything one piece's placement needs.
+struct Placer {
+  const std::vector<std::vector<Vec2>>& loops;
+  TextMetrics& metrics;
+  const LabelPlacementOptions& options;
+  OutlineGrid grid;
+  std::vector<std::array<Vec2, 4>> taken;
+
+  bool inside(const Vec2& p) const {
+    int around = 0;
+    for (const auto& l : loops) around += point_in_polygon(p, l);
+    return around % 2 == 1;
+  }
+
+  /// Takes `l` if its box (with the clearance) lies inside the piece, clear of the outline
+  /// and of the labels taken.
+  bool take(const Label& l) {
+    const std::array<Vec2, 4> box = label_box(l, metrics, options.clearance_mm);
+    if (!inside(l.at) || grid.crosses(box)) return false;
+    return take_clear(l, box);
+  }
+
+  bool take_clear(const Label& l, const std::array<Vec2, 4>& box) {
+    for (const auto& t : taken)
+      if (boxes_overlap(box, t)) return false;
+    taken.push_back(label_box(l, metrics, 0));
+    return true;
+  }
+
+  /// Inside one of the request's tabs, along its fold, at its middle first.
+  bool place_on_tab(const LabelRequest& r, Label& out) {
+    for (const Tab& t : r.tabs) {
+      if (t.base_points < 2) continue;
+      const std::vector<Vec2> base(t.outline.begin(), t.outline.begin() + t.base_points);
+      const std::vector<std::vector<Vec2>> tab_loop{t.outline};
+      const OutlineGrid tab_grid(tab_loop, 2 * r.size_mm);
+      const double L = polyline_length(base);
+      for (double size = r.size_mm; size >= r.min_size_mm - 1e-9; size -= 0.25 * r.size_mm) {
+        const TextExtent& e = metrics.measure(r.text, size * kEmPerCap);
+        const double hh = 0.5 * e.height + std::abs(e.ink_y) + options.clearance_mm;
+        for (double f : {0.5, 0.35, 0.65}) {
+          auto [p, dir] = point_at(base, f * L);
+          const Vec2 normal{-dir[1], dir[0]};
+          const double probe = 0.25 * hh;
+          const Vec2 out_dir = point_in_polygon(p + probe * normal, t.outline) ? normal : -1.0 * normal;
+          for (double k : {1.0, 1.3}) {
+            Label l;
+            l.text = r.text;
+            l.size_mm = size;
+            l.angle = std::atan2(dir[1], dir[0]);
+            l.at = p + (k * hh + 0.1) * out_dir;
+            const std::array<Vec2, 4> box = label_box(l, metrics, options.clearance_mm);
+            if (!point_in_polygon(l.at, t.outline) || tab_grid.crosses(box)) continue;
+            if (take_clear(l, box)) {
+              out = l;
+              return true;
+            }
+          }
+        }
+        if (size <= r.min_size_mm) break;
+      }
+    }
+    return false;
+  }
+
+  /// An edge label: along its edge, its middle first, at a few distances in from it.
+  bool place_on_edge(const LabelRequest& r, Label& out) {
+    const double L = polyline_length(r.edge);
+    const TextExtent& e = metrics.measure(r.text, r.size_mm * kEmPerCap);
+    const double hw = 0.5 * e.width, hh = 0.5 * e.height + std::abs(e.ink_y) + options.clearance_mm;
+    for (double f : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8, 0.1, 0.9}) {
+      const double s = f * L;
+      const Vec2 a = point_at(r.edge, s - hw).first, b = point_at(r.edge, s + hw).first;
+      auto [p, dir] = point_at(r.edge, s);
+      if (length(b - a) > 0.25 * hw) dir = (1 / length(b - a)) * (b - a);
+      const Vec2 normal{-dir[1], dir[0]};
+      // The side of the edge the piece is on.
+      const double probe = std::max(0.2, 0.25 * hh);
+      const Vec2 in = inside(p + probe * normal) ? normal : inside(p - probe * normal) ? -1.0 * normal : Vec2{0, 0};
+      if (in[0] == 0 && in[1] == 0) continue;
+      for (double k : {1.0, 3.0}) {
+        Label l;
+        l.text = r.text;
+        l.size_mm = r.size_mm;
+        l.angle = std::atan2(dir[1], dir[0]);
+        l.at = p + (k * hh + 0.2) * in;
+        if (take(l)) {
+          out = l;
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  /// The name: at the piece's points farthest from its outline, at its size or smaller, turned
+  /// along the piece's longer side or across it.
+  bool place_name(const LabelRequest& r, const std::vector<Vec2>& spots, double angle, Label& out) {
+    for (double size = r.size_mm; size >= r.min_size_mm - 1e-9; size -= 0.25 * r.size_mm) {
+      for (const Vec2& p : spots)
+        for (double a : {angle, angle + 0.5 * std::numbers::pi}) {
+          Label l;
+          l.text = r.text;
+          l.size_mm = std::max(size, r.min_size_mm);
+          l.angle = a;
+          l.at = p;
+          if (take(l)) {
+            out = l;
+            return true;
+          }
+        }
+      if (size <= r.min_size_mm) break;
+    }
+    return false;
+  }
+};
+
+/// Points of the piece ordered by their distance from the outline, farthest first: a grid of
+/// samples over its box (about 400), those inside.
+std::vector<Vec2> widest_spots(const std::vector<std::vector<Vec2>>& loops, const Placer& placer) {
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  std::vector<Vec2> outline;
+  for (const auto& l : loops)
+    for (const Vec2& p : l) {
+      x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+      outline.push_back(p);
+    }
+  if (outline.empty()) return {};
+  const double step = std::max(std::sqrt((x1 - x0) * (y1 - y0) / 400), 1e-3);
+  std::vector<std::pair<double, Vec2>> spots;
+  const std::size_t stride = std::max<std::size_t>(1, outline.size() / 800);
+  for (double y = y0 + 0.5 * step; y < y1; y += step)
+    for (double x = x0 + 0.5 * step; x < x1; x += step) {
+      const Vec2 p{x, y};
+      if (!placer.inside(p)) continue;
+      double d = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < outline.size(); k += stride) d = std::min(d, length(p - outline[k]));
+      spots.push_back({-d, p});
+    }
+  std::stable_sort(spots.begin(), spots.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < spots.size() && i < 60; ++i) out.push_back(spots[i].second);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops, const std::vector<LabelRequest>& requests,
+                                TextMetrics& metrics, const LabelPlacementOptions& options, std::vector<char>& placed) {
+  double largest = 3;
+  for (const LabelRequest& r : requests) largest = std::max(largest, r.size_mm);
+  Placer placer{loops, metrics, options, OutlineGrid(loops, 2 * largest), {}};
+  std::vector<int> order(requests.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<double> room(requests.size());
+  for (std::size_t i = 0; i < requests.size(); ++i)
+    room[i] = requests[i].edge.empty() ? std::numeric_limits<double>::infinity() : polyline_length(requests[i].edge);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return room[a] < room[b]; });
+  // The name turned along the piece's longest extent.
+  double angle = 0;
+  {
+    std::vector<Vec2> pts;
+    for (const auto& l : loops) pts.insert(pts.end(), l.begin(), l.end());
+    const std::vector<RotatedBox> boxes = hull_edge_boxes(pts);
+    if (!boxes.empty()) angle = boxes[0].width >= boxes[0].height ? -boxes[0].angle : -boxes[0].angle + 0.5 * std::numbers::pi;
+  }
+  std::vector<Vec2> spots;
+  std::vector<Label> out(requests.size());
+  placed.assign(requests.size(), 0);
+  for (int i : order) {
+    const LabelRequest& r = requests[i];
+    if (r.edge.empty()) {
+      if (spots.empty()) spots = widest_spots(loops, placer);
+      placed[i] = placer.place_name(r, spots, angle, out[i]);
+    } else {
+      placed[i] = placer.place_on_edge(r, out[i]);
+    }
+    if (!placed[i]) placed[i] = placer.place_on_tab(r, out[i]);
+  }
+  return out;
+}
+
+}  // namespace qc
