@@ -3,6 +3,7 @@
 /// Small 2D geometry for laying pieces out on paper: convex hulls, the smallest bounding
 /// rectangle over rotations, segment and polygon intersection tests. Plain Vec2, any unit.
 
+#include <utility>
 #include <vector>
 
 #include "core/types.h"
@@ -49,5 +50,12 @@ bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 
 /// Signed area, positive for counter-clockwise.
 double signed_area(const std::vector<Vec2>& poly);
+
+/// The length of an open polyline.
+double polyline_length(const std::vector<Vec2>& line);
+
+/// The point at arc length s along an open polyline (clamped to its ends) and the unit
+/// direction of the segment it lies on ((1, 0) for a polyline without length).
+std::pair<Vec2, Vec2> point_at_length(const std::vector<Vec2>& line, double s);
 
 }  // namespace qc

@@ -77,26 +77,6 @@ class OutlineGrid {
   std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> cells_;
 };
 
-/// Point and unit direction at arc length s along a polyline (clamped to its ends).
-std::pair<Vec2, Vec2> point_at(const std::vector<Vec2>& p, double s) {
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-    const Vec2 d = p[i + 1] - p[i];
-    const double l = length(d);
-    if (s <= l || i + 2 == p.size()) {
-      const double t = l > 0 ? std::clamp(s / l, 0.0, 1.0) : 0.0;
-      return {p[i] + t * d, l > 0 ? (1 / l) * d : Vec2{1, 0}};
-    }
-    s -= l;
-  }
-  return {p.empty() ? Vec2{0, 0} : p[0], Vec2{1, 0}};
-}
-
-double polyline_length(const std::vector<Vec2>& p) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) l += length(p[i + 1] - p[i]);
-  return l;
-}
-
 /// Everything one piece's placement needs.
 struct Placer {
   const std::vector<std::vector<Vec2>>& loops;
@@ -138,7 +118,7 @@ struct Placer {
         const TextExtent& e = metrics.measure(r.text, size * kEmPerCap);
         const double hh = 0.5 * e.height + std::abs(e.ink_y) + options.clearance_mm;
         for (double f : {0.5, 0.35, 0.65}) {
-          auto [p, dir] = point_at(base, f * L);
+          auto [p, dir] = point_at_length(base, f * L);
           const Vec2 normal{-dir[1], dir[0]};
           const double probe = 0.25 * hh;
           const Vec2 out_dir = point_in_polygon(p + probe * normal, t.outline) ? normal : -1.0 * normal;
@@ -169,8 +149,8 @@ struct Placer {
     const double hw = 0.5 * e.width, hh = 0.5 * e.height + std::abs(e.ink_y) + options.clearance_mm;
     for (double f : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8, 0.1, 0.9}) {
       const double s = f * L;
-      const Vec2 a = point_at(r.edge, s - hw).first, b = point_at(r.edge, s + hw).first;
-      auto [p, dir] = point_at(r.edge, s);
+      const Vec2 a = point_at_length(r.edge, s - hw).first, b = point_at_length(r.edge, s + hw).first;
+      auto [p, dir] = point_at_length(r.edge, s);
       if (length(b - a) > 0.25 * hw) dir = (1 / length(b - a)) * (b - a);
       const Vec2 normal{-dir[1], dir[0]};
       // The side of the edge the piece is on.

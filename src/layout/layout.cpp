@@ -140,25 +140,6 @@ std::vector<int> segment_vertices(const PieceSet& ps, const Segment& s) {
   return v;
 }
 
-double polyline_length(const std::vector<Vec2>& p) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) l += length(p[i + 1] - p[i]);
-  return l;
-}
-
-/// The point at arc length s along p, and the direction of the edge it is on.
-std::pair<Vec2, Vec2> at_length(const std::vector<Vec2>& p, double s) {
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-    const double l = length(p[i + 1] - p[i]);
-    if (s <= l || i + 2 == p.size()) {
-      const double t = l > 0 ? std::clamp(s / l, 0.0, 1.0) : 0.0;
-      return {p[i] + t * (p[i + 1] - p[i]), p[i + 1] - p[i]};
-    }
-    s -= l;
-  }
-  return {p.empty() ? Vec2{0, 0} : p[0], Vec2{1, 0}};
-}
-
 /// Everything about one piece before it is placed, in its own flat frame (mm).
 struct Draft {
   std::vector<Vec2> uv;                         // #V
@@ -254,13 +235,13 @@ Tab make_tab(const std::vector<Vec2>& q, double w) {
   };
   std::vector<Vec2> outer;
   {
-    auto [p, dir] = at_length(q, e);
+    auto [p, dir] = point_at_length(q, e);
     outer.push_back(p + w * outward(dir));
   }
   for (std::size_t i = 1; i + 1 < q.size(); ++i)
     if (s[i] > e && s[i] < L - e) outer.push_back(q[i] + w * normal_at_vertex(i));
   {
-    auto [p, dir] = at_length(q, L - e);
+    auto [p, dir] = point_at_length(q, L - e);
     outer.push_back(p + w * outward(dir));
   }
   for (auto it = outer.rbegin(); it != outer.rend(); ++it) t.outline.push_back(*it);
