@@ -573,6 +573,23 @@ TEST(Cli, ModelsLikeTheThesissKeepItsPieceCountsAndTheStretchBudget) {
   }
 }
 
+TEST(Cli, TheQueensShortCutPartsGetOneTabAlongTheirRunAndEveryGluedPairHasATab) {
+  // The queen's crown: runs of cut parts a few millimetres long between gores, each too short
+  // for a tab of its own; one tab along the run glues them all.
+  test::TempDir out;
+  const RunResult r = run_cli("unfold --quiet " + std::string(QC_CSG_SET_DIR) + "/queen.off -o " + out.dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(test::slurp(out.path("report.json")));
+  int glued = 0, bare = 0;
+  for (const auto& s : report.at("seams")) {
+    if (s.at("closed").get<bool>() || s.at("pieces")[0].get<int>() < 0 || s.at("pieces")[1].get<int>() < 0) continue;
+    ++glued;
+    bare += s.at("tabs")[0].get<int>() + s.at("tabs")[1].get<int>() == 0;
+  }
+  EXPECT_GT(glued, 40);
+  EXPECT_EQ(bare, 0);
+}
+
 TEST(Cli, MaxStretchSetsTheBudgetAndRefusesALargestBelowItsPercentile) {
   const std::string sphere = std::string(QC_CSG_SET_DIR) + "/dome.off";
   const KitStretch tight = unfold_kit(sphere, "--max-stretch 0.8,2");

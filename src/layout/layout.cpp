@@ -147,6 +147,7 @@ struct Draft {
   std::vector<Tab> tabs;
   std::vector<std::pair<int, int>> tab_span;    // per tab: (loop, first edge index); base runs from there
   std::vector<std::array<int, 2>> tab_owner;    // per tab: (glue pair, side)
+  std::map<int, std::vector<std::array<int, 2>>> tab_also;  // a tab along several pairs: the others
   std::vector<Label> labels;
   /// Per glued edge part on this piece: its glue pair, its side, its polyline (for the label).
   struct EdgeToLabel {
@@ -634,6 +635,73 @@ void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments, std::v
     out.notes.push_back(std::to_string(open) + " edge parts of seams or cuts have no partner edge (open seams): no label, no tab");
 }
 
+/// Glued pairs left without a tab on either side (too short for one, or blocked where it would
+/// go): along each boundary loop, a run of consecutive such edge parts gets one tab along the
+/// whole run where it fits (add_tabs: notched, narrower where it must be) — folded under, a tab
+/// glues to every partner along it — instead of a saw-tooth of tiny ones or none. Each pair of
+/// the run counts the tab on that side.
+void tab_bare_runs(const PieceSet& ps, const std::vector<Segment>& segments, const std::vector<GluePair>& pairs,
+                   std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out) {
+  if (o.tabs == TabMode::none) return;
+  std::vector<std::array<int, 2>> glue_of(segments.size(), {-1, 0});
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    for (int side = 0; side < 2; ++side)
+      if (pairs[k].seg[side] >= 0) glue_of[pairs[k].seg[side]] = {static_cast<int>(k), side};
+  auto bare = [&](int s) {
+    const int g = glue_of[s][0];
+    if (g < 0) return false;
+    const GlueEdge& ge = out.glue[g];
+    return !ge.closed && ge.pieces[0] >= 0 && ge.pieces[1] >= 0 && ge.tabs[0] + ge.tabs[1] == 0;
+  };
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> on_loop;  // (piece, loop) → (start, segment)
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    if (segments[s].piece >= 0 && !segments[s].closed)
+      on_loop[{segments[s].piece, segments[s].loop}].push_back({segments[s].start, static_cast<int>(s)});
+  for (auto& [where, list] : on_loop) {
+    std::sort(list.begin(), list.end());
+    const auto [piece, loop] = where;
+    const int n = static_cast<int>(ps.pieces[piece].boundary[loop].size()), m = static_cast<int>(list.size());
+    // Start after a part that is not bare, so that no run is split at the loop's start.
+    int k0 = 0;
+    while (k0 < m && bare(list[k0].second)) ++k0;
+    if (k0 == m) k0 = 0;
+    for (int step = 0; step < m;) {
+      const int s0 = list[(k0 + step) % m].second;
+      if (!bare(s0)) {
+        ++step;
+        continue;
+      }
+      std::vector<int> run{s0};
+      while (step + static_cast<int>(run.size()) < m) {
+        const Segment& last = segments[run.back()];
+        const int next = list[(k0 + step + run.size()) % m].second;
+        if (!bare(next) || (last.start + last.count) % n != segments[next].start) break;
+        run.push_back(next);
+      }
+      std::vector<Vec2> poly;
+      for (int s : run) {
+        const std::vector<int> vs = segment_vertices(ps, segments[s]);
+        // Each part after the first starts where the one before ends.
+        for (std::size_t j = poly.empty() ? 0 : 1; j < vs.size(); ++j) poly.push_back(drafts[piece].uv[vs[j]]);
+      }
+      Draft& d = drafts[piece];
+      const std::size_t before = d.tabs.size();
+      const auto [g0, side0] = glue_of[run[0]];
+      int placed = 0;
+      if (poly.size() >= 2) add_tabs(d, poly, loop, segments[run[0]].start, o, placed, {g0, side0});
+      if (placed > 0) {
+        out.glue[g0].tabs[side0] += placed;
+        for (std::size_t r = 1; r < run.size(); ++r) {
+          const auto [g, side] = glue_of[run[r]];
+          out.glue[g].tabs[side] += 1;
+          for (std::size_t t = before; t < d.tabs.size(); ++t) d.tab_also[static_cast<int>(t)].push_back({g, side});
+        }
+      }
+      step += static_cast<int>(run.size());
+    }
+  }
+}
+
 /// The cutting lines of a piece on its page: each loop with the tabs' outer edges in place
 /// of their bases. A line that crosses itself where tabs meet (tabs are checked one by one,
 /// near their base ends only loosely) loses the tabs at the crossing (`active` set to 0) until
@@ -753,6 +821,7 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   std::vector<GluePair> pairs = pair_exactly(ps, segments, leftover);
   pair_leftovers(ps, segments, leftover, o.match_tolerance, pairs);
   glue_edges(ps, segments, pairs, drafts, o, out);
+  tab_bare_runs(ps, segments, pairs, drafts, o, out);
 
   label_pieces(drafts, o, out);
 
@@ -820,6 +889,8 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
         } else {
           const auto [g, side] = d.tab_owner[t];
           if (g >= 0) --out.glue[g].tabs[side];
+          if (auto it = d.tab_also.find(static_cast<int>(t)); it != d.tab_also.end())
+            for (const auto& [g2, side2] : it->second) --out.glue[g2].tabs[side2];
         }
       }
       d.tabs = std::move(kept);
