@@ -588,6 +588,7 @@ TEST(Cli, TheQueensShortCutPartsGetOneTabAlongTheirRunAndEveryGluedPairHasATab) 
   }
   EXPECT_GT(glued, 40);
   EXPECT_EQ(bare, 0);
+  EXPECT_EQ(report.at("pairs_without_tab").get<int>(), bare);
 }
 
 TEST(Cli, MaxStretchSetsTheBudgetAndRefusesALargestBelowItsPercentile) {

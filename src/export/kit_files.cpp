@@ -410,6 +410,10 @@ void add_layout_report(nlohmann::ordered_json& report, const Layout& layout) {
                      {"closed", g.closed},
                      {"length_mm", {g.length_mm[0], g.length_mm[1]}}});
   report["seams"] = seams;
+  int bare = 0;
+  for (const GlueEdge& g : layout.glue)
+    bare += !g.closed && g.pieces[0] >= 0 && g.pieces[1] >= 0 && g.tabs[0] + g.tabs[1] == 0;
+  report["pairs_without_tab"] = bare;
   report["labels_omitted"] = layout.labels_omitted;
   report["names_omitted"] = layout.names_omitted;
   report["layout_notes"] = layout.notes;
