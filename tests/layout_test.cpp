@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <map>
-#include <regex>
 #include <numbers>
 
 #include "core/polygon2d.h"
@@ -238,10 +237,10 @@ TEST(LabelPlacement, LabelsStayInsideTheirPieceAndClearOfEachOtherOrAreLeftOut) 
   // more than 20 mm can hold side by side.
   const std::vector<std::vector<Vec2>> loops{{{0, 0}, {40, 0}, {40, 20}, {0, 20}}};
   std::vector<LabelRequest> req;
-  req.push_back({"P7", {}, 4.5, 3});
+  req.push_back({"P7", {}, 4.5, 3, {}});
   const std::vector<std::vector<Vec2>> sides{{{0, 0}, {40, 0}}, {{40, 0}, {40, 20}}, {{40, 20}, {0, 20}}, {{0, 20}, {0, 0}}};
-  for (int s = 0; s < 4; ++s) req.push_back({"S" + std::to_string(s), sides[s], 3, 3});
-  for (int k = 0; k < 8; ++k) req.push_back({"C1" + std::to_string(k), sides[3], 3, 3});
+  for (int s = 0; s < 4; ++s) req.push_back({"S" + std::to_string(s), sides[s], 3, 3, {}});
+  for (int k = 0; k < 8; ++k) req.push_back({"C1" + std::to_string(k), sides[3], 3, 3, {}});
   TextMetrics metrics;
   std::vector<char> placed;
   const std::vector<Label> labels = place_labels(loops, req, metrics, LabelPlacementOptions{}, placed);
@@ -286,10 +285,18 @@ struct SvgText {
   double x, y, font, deg;
 };
 std::vector<SvgText> svg_texts(const std::string& svg) {
+  // Each label is written as <text x="…" y="…" font-size="…" … rotate(a …)">text</text>.
+  auto number_after = [&](std::size_t from, const std::string& key) {
+    const std::size_t at = svg.find(key, from);
+    return at == std::string::npos ? 0.0 : std::stod(svg.substr(at + key.size()));
+  };
   std::vector<SvgText> out;
-  const std::regex re("<text x=\"([-0-9.e]+)\" y=\"([-0-9.e]+)\" font-size=\"([-0-9.e]+)\"[^>]*rotate\\(([-0-9.e]+)[^>]*>([^<]*)</text>");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it)
-    out.push_back({(*it)[5], std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), std::stod((*it)[4])});
+  for (std::size_t at = svg.find("<text "); at != std::string::npos; at = svg.find("<text ", at + 1)) {
+    const std::size_t open_end = svg.find('>', at), close = svg.find("</text>", at);
+    if (open_end == std::string::npos || close == std::string::npos) break;
+    out.push_back({svg.substr(open_end + 1, close - open_end - 1), number_after(at, "x=\""), number_after(at, "y=\""),
+                   number_after(at, "font-size=\""), number_after(at, "rotate(")});
+  }
   return out;
 }
 
