@@ -161,4 +161,10 @@ std::pair<Vec2, Vec2> point_at_length(const std::vector<Vec2>& line, double s) {
   return {line.empty() ? Vec2{0, 0} : line[0], Vec2{1, 0}};
 }
 
+bool inside_loops(const Vec2& p, const std::vector<std::vector<Vec2>>& loops) {
+  int around = 0;
+  for (const auto& l : loops) around += point_in_polygon(p, l);
+  return around % 2 == 1;
+}
+
 }  // namespace qc

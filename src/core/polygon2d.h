@@ -44,6 +44,10 @@ bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2&
 /// Whether p lies inside the closed polygon `poly` (even-odd rule; on the edge is undefined).
 bool point_in_polygon(const Vec2& p, const std::vector<Vec2>& poly);
 
+/// Whether p lies inside a region bounded by closed loops (an outline and its holes): an odd
+/// number of them around it.
+bool inside_loops(const Vec2& p, const std::vector<std::vector<Vec2>>& loops);
+
 /// Whether two closed polygons overlap: an edge of one meets an edge of the other, or one
 /// lies inside the other. O(n m) with a bounding-box reject.
 bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);

@@ -85,11 +85,7 @@ struct Placer {
   OutlineGrid grid;
   std::vector<std::array<Vec2, 4>> taken;
 
-  bool inside(const Vec2& p) const {
-    int around = 0;
-    for (const auto& l : loops) around += point_in_polygon(p, l);
-    return around % 2 == 1;
-  }
+  bool inside(const Vec2& p) const { return inside_loops(p, loops); }
 
   /// Takes `l` if its box (with the clearance) lies inside the piece, clear of the outline
   /// and of the labels taken.

@@ -170,13 +170,6 @@ std::vector<std::array<Vec2, 2>> free_edges(const Tab& t) {
   return e;
 }
 
-/// Inside the piece's material: an odd number of its loops around p.
-bool inside_material(const Vec2& p, const std::vector<std::vector<Vec2>>& loops) {
-  int around = 0;
-  for (const auto& l : loops) around += point_in_polygon(p, l);
-  return around % 2 == 1;
-}
-
 bool tab_fits(const Tab& t, const Draft& d) {
   if (count_polygon_crossings(t.outline) > 0) return false;
   // Halfway between each outer point and the base: outside the piece. (This catches a tab on
@@ -186,7 +179,7 @@ bool tab_fits(const Tab& t, const Draft& d) {
     Vec2 nearest = t.outline[0];
     for (int b = 0; b < t.base_points; ++b)
       if (length(t.outline[b] - t.outline[k]) < length(nearest - t.outline[k])) nearest = t.outline[b];
-    if (inside_material(0.5 * (t.outline[k] + nearest), d.loops)) return false;
+    if (inside_loops(0.5 * (t.outline[k] + nearest), d.loops)) return false;
   }
   const std::vector<std::array<Vec2, 2>> mine = free_edges(t);
   double x0 = t.outline[0][0], x1 = x0, y0 = t.outline[0][1], y1 = y0;
@@ -898,9 +891,7 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
     pp.tabs = std::move(d.tabs);
     // A label on a tab the cutting line gave up is left out with it.
     for (const Label& l : d.labels) {
-      int around = 0;
-      for (const auto& line : pp.cut_lines) around += point_in_polygon(l.at, line);
-      if (around % 2 == 1) pp.labels.push_back(l);
+      if (inside_loops(l.at, pp.cut_lines)) pp.labels.push_back(l);
       else if (l.text == pp.name) ++out.names_omitted;
       else ++out.labels_omitted;
     }
