@@ -334,6 +334,8 @@ struct UnfoldArgs {
   bool landscape = false;
   double margin_mm = 10;
   double tab_width_mm = 6;
+  double gap_mm = 2;
+  int turns = 8;
   std::string tabs = "one";
   bool legend = false;
   std::string surface = "over-budget";
@@ -433,6 +435,8 @@ int run_unfold(UnfoldArgs& a) {
     lo.paper.margin_mm = a.margin_mm;
     lo.landscape = a.landscape;
     lo.tab_width_mm = a.tab_width_mm;
+    lo.gap_mm = a.gap_mm;
+    lo.nest_turns = a.turns;
     lo.tabs = *qc::parse_tab_mode(a.tabs);
     const auto area = qc::printable_area(lo);
     if (area[0] < 20 || area[1] < 20)
@@ -713,6 +717,12 @@ int main(int argc, char** argv) {
   unfold_cmd->add_option("--tab-width", unfold.tab_width_mm, "width of the glue tabs, mm")
       ->capture_default_str()
       ->check(qc::cli::number_in(1, 50));
+  unfold_cmd->add_option("--gap", unfold.gap_mm, "least distance between two pieces on a page (room for scissors), mm")
+      ->capture_default_str()
+      ->check(qc::cli::number_in(0, 50));
+  unfold_cmd->add_option("--turns", unfold.turns, "turns tried per piece when nesting the pages (evenly spaced)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 360));
   unfold_cmd->add_option("--tabs", unfold.tabs, "glue tabs on one side of each glued pair, both, or none")
       ->capture_default_str()
       ->check(CLI::IsMember({"none", "one", "both"}));

@@ -53,14 +53,16 @@ add_library(quadcraft_core STATIC
   unfold/flatten_pieces.cpp
   core/polygon2d.cpp
   core/deadline.cpp
-  layout/pack.cpp
   layout/text_metrics.cpp
   layout/label_placement.cpp
+  layout/nest.cpp
   layout/layout.cpp
   evaluate/evaluate_kit.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
   cgal/triangulate_domain.cpp
+  cgal/minkowski_sum.cpp
+  cgal/polygon_boolean.cpp
   export/atomic_file.cpp
   export/kit_folder.cpp
   export/mesh_info.cpp

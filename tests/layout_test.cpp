@@ -1,17 +1,20 @@
-// Tests of src/layout (and core/polygon2d): packing, tabs, labels, pages.
+// Tests of src/layout (and core/polygon2d): nesting, tabs, labels, pages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
+#include "cgal/polygon_boolean.h"
 #include "core/polygon2d.h"
 #include "export/kit_files.h"
 #include "io/read_mesh.h"
 #include "layout/label_placement.h"
 #include "layout/layout.h"
 #include "layout/text_metrics.h"
-#include "layout/pack.h"
+#include "layout/nest.h"
 #include "mesh/mesh_facts.h"
 #include "quadric/moments.h"
 #include "seams/seams.h"
@@ -61,37 +64,188 @@ TEST(Polygon2d, OverlapTests) {
   EXPECT_NEAR(signed_area(a), 4, 1e-12);
 }
 
-TEST(Pack, RectanglesStayOnTheirPagesAndNeverOverlap) {
-  std::vector<double> w, h;
-  for (int i = 0; i < 60; ++i) {
-    w.push_back(10 + std::fmod(37.0 * i, 80));
-    h.push_back(5 + std::fmod(53.0 * i, 120));
-  }
-  w.push_back(300), h.push_back(10);  // fits no page in either turn
-  const double pw = 190, ph = 277;
-  const std::vector<PackedRect> r = pack_rectangles(w, h, pw, ph);
-  ASSERT_EQ(r.size(), w.size());
-  EXPECT_EQ(r.back().page, -1);
-  double area = 0;
-  int pages = 0;
-  for (std::size_t i = 0; i + 1 < r.size(); ++i) {
-    ASSERT_GE(r[i].page, 0);
-    pages = std::max(pages, r[i].page + 1);
-    const double wi = r[i].turned ? h[i] : w[i], hi = r[i].turned ? w[i] : h[i];
-    EXPECT_GE(r[i].x, 0);
-    EXPECT_GE(r[i].y, 0);
-    EXPECT_LE(r[i].x + wi, pw + 1e-9);
-    EXPECT_LE(r[i].y + hi, ph + 1e-9);
-    area += w[i] * h[i];
-    for (std::size_t k = 0; k < i; ++k) {
-      if (r[k].page != r[i].page) continue;
-      const double wk = r[k].turned ? h[k] : w[k], hk = r[k].turned ? w[k] : h[k];
-      const bool apart = r[i].x + wi <= r[k].x || r[k].x + wk <= r[i].x || r[i].y + hi <= r[k].y || r[k].y + hk <= r[i].y;
-      EXPECT_TRUE(apart) << i << " and " << k;
+/// A closed circle of radius r about c, n points, counter-clockwise.
+std::vector<Vec2> circle(const Vec2& c, double r, int n = 96) {
+  std::vector<Vec2> out;
+  for (int k = 0; k < n; ++k) out.push_back({c[0] + r * std::cos(2 * kPi * k / n), c[1] + r * std::sin(2 * kPi * k / n)});
+  return out;
+}
+
+/// The part of the annulus r0 ≤ |p| ≤ r1 with angle in [a0, a1], counter-clockwise.
+std::vector<Vec2> arc(double r0, double r1, double a0, double a1, int n = 48) {
+  std::vector<Vec2> out;
+  for (int k = 0; k <= n; ++k) out.push_back(rotate({r1, 0}, a0 + (a1 - a0) * k / n));
+  for (int k = n; k >= 0; --k) out.push_back(rotate({r0, 0}, a0 + (a1 - a0) * k / n));
+  return out;
+}
+
+/// The shapes' loops where the nesting put them.
+std::vector<std::vector<std::vector<Vec2>>> nested_loops(const std::vector<NestShape>& shapes, const NestResult& r) {
+  std::vector<std::vector<std::vector<Vec2>>> out;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    out.emplace_back();
+    for (const auto& loop : shapes[i].loops) {
+      out.back().emplace_back();
+      for (const Vec2& p : loop) out.back().back().push_back(rotate(p, r.placements[i].angle) + r.placements[i].offset);
     }
   }
-  // No worse than twice the pages the area alone would need, plus one.
-  EXPECT_LE(pages, 2 * static_cast<int>(std::ceil(area / (pw * ph))) + 1);
+  return out;
+}
+
+double segment_distance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  if (segments_intersect(a, b, c, d)) return 0;
+  auto to_segment = [](const Vec2& p, const Vec2& u, const Vec2& v) {
+    const Vec2 e = v - u;
+    const double t = std::clamp(dot(p - u, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
+    return length(p - (u + t * e));
+  };
+  return std::min({to_segment(a, c, d), to_segment(b, c, d), to_segment(c, a, b), to_segment(d, a, b)});
+}
+
+double loops_distance(const std::vector<std::vector<Vec2>>& x, const std::vector<std::vector<Vec2>>& y) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : x)
+    for (const auto& q : y)
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = 0; j < q.size(); ++j)
+          best = std::min(best, segment_distance(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()]));
+  return best;
+}
+
+/// The region as one polygon with holes: the largest loop and the others as its holes.
+PolygonWithHoles as_polygon(std::vector<std::vector<Vec2>> loops) {
+  std::sort(loops.begin(), loops.end(),
+            [](const auto& a, const auto& b) { return std::abs(signed_area(a)) > std::abs(signed_area(b)); });
+  PolygonWithHoles p;
+  p.outer = loops[0];
+  p.holes.assign(loops.begin() + 1, loops.end());
+  return p;
+}
+
+/// Every piece inside the page, and no two on a page overlapping (exact test, CGAL) or
+/// closer than the gap.
+void expect_apart_on_pages(const std::vector<NestShape>& shapes, const NestResult& r, double w, double h,
+                           double gap) {
+  const auto placed = nested_loops(shapes, r);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    ASSERT_GE(r.placements[i].page, 0);
+    ASSERT_LT(r.placements[i].page, r.pages);
+    for (const auto& loop : placed[i])
+      for (const Vec2& p : loop) {
+        EXPECT_GE(p[0], -1e-9) << i;
+        EXPECT_LE(p[0], w + 1e-9) << i;
+        EXPECT_GE(p[1], -1e-9) << i;
+        EXPECT_LE(p[1], h + 1e-9) << i;
+      }
+    for (std::size_t k = 0; k < i; ++k) {
+      if (r.placements[k].page != r.placements[i].page) continue;
+      EXPECT_FALSE(cgal::interiors_intersect(as_polygon(placed[i]), as_polygon(placed[k]))) << i << " and " << k;
+      EXPECT_FALSE(regions_overlap(placed[i], placed[k])) << i << " and " << k;
+      EXPECT_GE(loops_distance(placed[i], placed[k]), gap - 1e-6) << i << " and " << k;
+    }
+  }
+}
+
+TEST(Nest, RowCoversOfADiskAreItsChordsOverEachBand) {
+  // A 400-gon of radius 10: the cover of a band is the widest chord in it (at the band's edge
+  // nearer the centre, or the diameter if the band holds the centre).
+  const std::vector<Vec2> disk = circle({3, -2}, 10, 400);
+  const double h = 0.75;
+  const std::vector<std::vector<Span>> rows = row_covers({disk}, -12.5, h, 34);
+  for (int k = 0; k < 34; ++k) {
+    const double b0 = -12.5 + k * h + 2, b1 = b0 + h;  // about the centre's y = −2
+    if (b1 < -10 || b0 > 10) {
+      EXPECT_TRUE(rows[k].empty()) << k;
+      continue;
+    }
+    ASSERT_EQ(rows[k].size(), 1u) << k;
+    const double y = (b0 <= 0 && b1 >= 0) ? 0 : std::min(std::abs(b0), std::abs(b1));
+    const double half = std::sqrt(std::max(0.0, 100 - y * y));
+    EXPECT_NEAR(rows[k][0].lo, 3 - half, 0.01) << k;  // the 400-gon is within 0.0004 of the circle
+    EXPECT_NEAR(rows[k][0].hi, 3 + half, 0.01) << k;
+  }
+  // A ring: the bands through its hole have two spans.
+  const std::vector<std::vector<Span>> ring = row_covers({circle({0, 0}, 10), circle({0, 0}, 6)}, -1, 2, 1);
+  ASSERT_EQ(ring[0].size(), 2u);
+  EXPECT_NEAR(ring[0][0].hi, -std::sqrt(36.0 - 1), 0.05);
+  EXPECT_NEAR(ring[0][1].lo, std::sqrt(36.0 - 1), 0.05);
+}
+
+TEST(Nest, ADiskGoesIntoARingsHole) {
+  // A ring of radii 40 and 60 fills a 130 × 130 page but for its hole; a disk of radius 30
+  // fits nowhere else.
+  std::vector<NestShape> shapes(2);
+  shapes[0].loops = {circle({0, 0}, 60), circle({0, 0}, 40)};
+  shapes[1].loops = {circle({5, 5}, 30)};
+  const NestResult r = nest_shapes(shapes, 130, 130);
+  EXPECT_EQ(r.pages, 1);
+  expect_apart_on_pages(shapes, r, 130, 130, 2);
+  const Vec2 ring = r.placements[0].offset;
+  const Vec2 disk = rotate({5, 5}, r.placements[1].angle) + r.placements[1].offset;
+  EXPECT_LE(length(disk - ring) + 30, 40 - 2 + 1e-6);
+}
+
+TEST(Nest, TwoConcaveArcsNest) {
+  // Two half rings (radii 40 and 50): each box is 100 × 50; side by side they need 202 mm,
+  // stacked 102 mm. Nested (one arc over the other) they take about 82 mm.
+  std::vector<NestShape> shapes(2);
+  shapes[0].loops = {arc(40, 50, 0, kPi)};
+  shapes[1].loops = {arc(40, 50, 0, kPi)};
+  const NestResult r = nest_shapes(shapes, 110, 92);
+  EXPECT_EQ(r.pages, 1);
+  expect_apart_on_pages(shapes, r, 110, 92, 2);
+}
+
+TEST(Nest, ManyShapesNeverOverlapStayOnTheirPagesAndComeOutTheSameTwice) {
+  // Stars, L shapes, rings and arcs of many sizes, and one too large for the page.
+  std::vector<NestShape> shapes;
+  for (int i = 0; i < 28; ++i) {
+    const double s = 8 + std::fmod(37.0 * i, 45);
+    NestShape sh;
+    switch (i % 4) {
+      case 0: {
+        std::vector<Vec2> star;
+        for (int k = 0; k < 14; ++k) star.push_back(rotate({k % 2 ? s : 0.45 * s, 0}, kPi * k / 7));
+        sh.loops = {star};
+        break;
+      }
+      case 1:
+        sh.loops = {{{0, 0}, {s, 0}, {s, 0.3 * s}, {0.3 * s, 0.3 * s}, {0.3 * s, 1.4 * s}, {0, 1.4 * s}}};
+        break;
+      case 2:
+        sh.loops = {circle({0, 0}, s, 40), circle({0, 0}, 0.6 * s, 40)};
+        break;
+      default:
+        sh.loops = {arc(0.7 * s, s, 0.3, 2.6, 20)};
+    }
+    shapes.push_back(std::move(sh));
+  }
+  shapes.push_back({{{{0, 0}, {300, 0}, {300, 20}, {0, 20}}}});
+  const double w = 190, h = 277;
+  const NestResult r = nest_shapes(shapes, w, h);
+  ASSERT_EQ(r.placements.size(), shapes.size());
+  EXPECT_TRUE(r.placements.back().alone);
+  EXPECT_EQ(r.notes.size(), 1u);
+  std::vector<NestShape> fitting(shapes.begin(), shapes.end() - 1);
+  NestResult fr = r;
+  fr.placements.pop_back();
+  expect_apart_on_pages(fitting, fr, w, h, 2);
+  double area = 0;
+  for (const auto& sh : fitting) {
+    double a = 0;
+    for (const auto& l : sh.loops) a += std::abs(signed_area(l)) * (&l == &sh.loops[0] ? 1 : -1);
+    area += a;
+  }
+  // Fewer pages than the area alone would need, plus the one of the piece too large.
+  EXPECT_LE(r.pages, static_cast<int>(std::ceil(area / (w * h) / 0.5)) + 1);
+  // The same input, the same pages.
+  const NestResult again = nest_shapes(shapes, w, h);
+  ASSERT_EQ(again.pages, r.pages);
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    EXPECT_EQ(again.placements[i].page, r.placements[i].page);
+    EXPECT_EQ(again.placements[i].angle, r.placements[i].angle);
+    EXPECT_EQ(again.placements[i].offset, r.placements[i].offset);
+  }
 }
 
 TEST(Paper, NamesSizesAndTabModes) {
@@ -164,8 +318,7 @@ TEST(Layout, PawnKitLiesInsideTheMarginsWithoutOverlaps) {
   for (std::size_t a = 0; a < L.pieces.size(); ++a)
     for (std::size_t b = 0; b < a; ++b) {
       if (L.pieces[a].page != L.pieces[b].page) continue;
-      for (const auto& la : L.pieces[a].cut_lines)
-        for (const auto& lb : L.pieces[b].cut_lines) EXPECT_FALSE(polygons_overlap(la, lb)) << a << " " << b;
+      EXPECT_FALSE(regions_overlap(L.pieces[a].cut_lines, L.pieces[b].cut_lines)) << a << " " << b;
     }
   // No tab overlaps its own piece or another tab of it: every cutting line is a simple polygon.
   for (const PlacedPiece& p : L.pieces)

@@ -133,6 +133,29 @@ bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   return point_in_polygon(a[0], b) || point_in_polygon(b[0], a);
 }
 
+bool regions_overlap(const std::vector<std::vector<Vec2>>& a, const std::vector<std::vector<Vec2>>& b) {
+  for (const auto& la : a)
+    for (const auto& lb : b) {
+      if (la.size() < 3 || lb.size() < 3) continue;
+      const Bounds ba = bounds(la), bb = bounds(lb);
+      if (ba.x1 < bb.x0 || bb.x1 < ba.x0 || ba.y1 < bb.y0 || bb.y1 < ba.y0) continue;
+      for (std::size_t i = 0; i < la.size(); ++i) {
+        const Vec2 &p = la[i], &q = la[(i + 1) % la.size()];
+        const double x0 = std::min(p[0], q[0]), x1 = std::max(p[0], q[0]);
+        const double y0 = std::min(p[1], q[1]), y1 = std::max(p[1], q[1]);
+        if (x1 < bb.x0 || bb.x1 < x0 || y1 < bb.y0 || bb.y1 < y0) continue;
+        for (std::size_t j = 0; j < lb.size(); ++j)
+          if (segments_intersect(p, q, lb[j], lb[(j + 1) % lb.size()])) return true;
+      }
+    }
+  // No edges meet: one region holds the other only if a point of it is inside.
+  for (const auto& la : a)
+    if (la.size() >= 3 && inside_loops(la[0], b)) return true;
+  for (const auto& lb : b)
+    if (lb.size() >= 3 && inside_loops(lb[0], a)) return true;
+  return false;
+}
+
 double signed_area(const std::vector<Vec2>& poly) {
   double s = 0;
   for (std::size_t i = 0; i < poly.size(); ++i) {

@@ -52,6 +52,17 @@ bool inside_loops(const Vec2& p, const std::vector<std::vector<Vec2>>& loops);
 /// lies inside the other. O(n m) with a bounding-box reject.
 bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 
+/// A region of the plane: one outer loop and the holes inside it.
+struct PolygonWithHoles {
+  std::vector<Vec2> outer;                 ///< counter-clockwise where a function says so
+  std::vector<std::vector<Vec2>> holes;    ///< clockwise where a function says so
+};
+
+/// Whether two regions, each bounded by closed loops (an outline and its holes, even–odd),
+/// overlap: an edge of one meets an edge of the other, or a point of one lies inside the
+/// other. A region inside the other's hole does not overlap it.
+bool regions_overlap(const std::vector<std::vector<Vec2>>& a, const std::vector<std::vector<Vec2>>& b);
+
 /// Signed area, positive for counter-clockwise.
 double signed_area(const std::vector<Vec2>& poly);
 

@@ -443,26 +443,25 @@ void count_overlaps(const std::string& dir, const EvaluateOptions& opt, KitEvalu
   }
   e.svg_pages = static_cast<int>(page_outlines.size());
   for (const auto& outlines : page_outlines) {
+    std::map<std::string, std::vector<std::vector<Vec2>>> regions;  // piece → its loops
     for (std::size_t a = 0; a < outlines.size(); ++a) {
       e.overlaps += crosses_itself(outlines[a].points, opt.crossing_tolerance_mm);
+      regions[outlines[a].piece].push_back(outlines[a].points);
       for (std::size_t b = 0; b < a; ++b) {
-        if (outlines[a].piece != outlines[b].piece) {
-          e.overlaps += polygons_overlap(outlines[a].points, outlines[b].points);
-        } else {
-          // A hole of the piece lies inside its outer loop; it must not cross it.
-          const bool crossing = [&] {
-            const auto& p = outlines[a].points;
-            const auto& q = outlines[b].points;
-            for (std::size_t i = 0; i < p.size(); ++i)
-              for (std::size_t j = 0; j < q.size(); ++j)
-                if (crosses_by(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()], opt.crossing_tolerance_mm))
-                  return true;
-            return false;
-          }();
-          e.overlaps += crossing;
-        }
+        if (outlines[a].piece != outlines[b].piece) continue;
+        // A hole of the piece lies inside its outer loop; it must not cross it.
+        const auto& p = outlines[a].points;
+        const auto& q = outlines[b].points;
+        bool crossing = false;
+        for (std::size_t i = 0; i < p.size() && !crossing; ++i)
+          for (std::size_t j = 0; j < q.size() && !crossing; ++j)
+            crossing = crosses_by(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()], opt.crossing_tolerance_mm);
+        e.overlaps += crossing;
       }
     }
+    // Two pieces overlap where their regions do (a piece inside another's hole does not).
+    for (auto a = regions.begin(); a != regions.end(); ++a)
+      for (auto b = regions.begin(); b != a; ++b) e.overlaps += regions_overlap(a->second, b->second);
   }
 }
 

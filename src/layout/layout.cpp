@@ -10,7 +10,7 @@
 #include <numbers>
 
 #include "layout/label_placement.h"
-#include "layout/pack.h"
+#include "layout/nest.h"
 #include "layout/text_metrics.h"
 #include "core/polygon2d.h"
 #include "unfold/measure.h"
@@ -797,6 +797,69 @@ void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& ou
     out.notes.push_back(std::to_string(failed.size()) + " glued pairs are labelled by their number, for want of room");
 }
 
+/// The cutting lines of piece i in its own coordinates (cutting_lines); the tabs they gave up
+/// are dropped, and the glue pairs' tab counts with them.
+std::vector<std::vector<Vec2>> cut_lines_dropping_tabs(const PieceSet& ps, int i, Draft& d, Layout& out) {
+  std::vector<char> active(d.tabs.size(), 1);
+  std::vector<std::vector<Vec2>> lines = cutting_lines(ps.pieces[i].boundary, d, d.uv, active);
+  std::vector<Tab> kept;
+  std::vector<std::array<int, 2>> kept_owner;
+  std::vector<std::pair<int, int>> kept_span;
+  std::map<int, std::vector<std::array<int, 2>>> kept_also;
+  for (std::size_t t = 0; t < d.tabs.size(); ++t) {
+    if (active[t]) {
+      if (auto it = d.tab_also.find(static_cast<int>(t)); it != d.tab_also.end())
+        kept_also[static_cast<int>(kept.size())] = it->second;
+      kept.push_back(std::move(d.tabs[t]));
+      kept_owner.push_back(d.tab_owner[t]);
+      kept_span.push_back(d.tab_span[t]);
+      continue;
+    }
+    const auto [g, side] = d.tab_owner[t];
+    if (g >= 0) --out.glue[g].tabs[side];
+    if (auto it = d.tab_also.find(static_cast<int>(t)); it != d.tab_also.end())
+      for (const auto& [g2, side2] : it->second) --out.glue[g2].tabs[side2];
+  }
+  d.tabs = std::move(kept);
+  d.tab_owner = std::move(kept_owner);
+  d.tab_span = std::move(kept_span);
+  d.tab_also = std::move(kept_also);
+  return lines;
+}
+
+/// Piece i moved onto its page: every point turned and moved as nested, y flipped to the
+/// page's downward y; labels on tabs the cutting line gave up are left out with them.
+void place_piece(int i, Draft& d, std::vector<std::vector<Vec2>> lines, const NestPlacement& at,
+                 const LayoutOptions& o, Layout& out) {
+  const double page_h = out.paper.height_mm, margin = o.paper.margin_mm;
+  auto to_page = [&](const Vec2& p) {
+    const Vec2 q = rotate(p, at.angle) + at.offset;
+    return Vec2{margin + q[0], page_h - margin - q[1]};
+  };
+  PlacedPiece& pp = out.pieces[i];
+  pp.page = at.page;
+  pp.name = "P" + std::to_string(i);
+  for (const Vec2& p : d.uv) pp.uv.push_back(to_page(p));
+  for (Tab& t : d.tabs)
+    for (Vec2& p : t.outline) p = to_page(p);
+  for (auto& line : lines)
+    for (Vec2& p : line) p = to_page(p);
+  pp.cut_lines = std::move(lines);
+  pp.tabs = std::move(d.tabs);
+  for (Label l : d.labels) {
+    const Vec2 dir{std::cos(l.angle), std::sin(l.angle)};
+    const Vec2 a = to_page(l.at), c = to_page(l.at + dir);
+    l.at = a;
+    l.angle = normalised_angle(std::atan2(c[1] - a[1], c[0] - a[0]));
+    if (inside_loops(l.at, pp.cut_lines)) pp.labels.push_back(l);
+    else if (l.text == pp.name) ++out.names_omitted;
+    else ++out.labels_omitted;
+  }
+  double a2 = 0;
+  for (const auto& loop : d.loops) a2 += signed_area(loop);
+  pp.area_mm2 = std::abs(a2);
+}
+
 }  // namespace
 
 Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
@@ -818,89 +881,27 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
 
   label_pieces(drafts, o, out);
 
-  // Turn each piece to its smallest box (with tabs) and pack the boxes.
-  const std::array<double, 2> area = printable_area(o);
-  std::vector<RotatedBox> boxes(np);
-  std::vector<double> bw(np), bh(np);
-  std::vector<char> too_big(np, 0);
+  // Nest the pieces by their cutting lines (outline and tabs) and move them onto the pages.
+  std::vector<std::vector<std::vector<Vec2>>> lines(np);
+  std::vector<NestShape> shapes(np);
   for (int i = 0; i < np; ++i) {
-    std::vector<Vec2> pts;
-    for (const auto& l : drafts[i].loops) pts.insert(pts.end(), l.begin(), l.end());
-    for (const Tab& t : drafts[i].tabs) pts.insert(pts.end(), t.outline.begin(), t.outline.end());
-    const std::vector<RotatedBox> all = hull_edge_boxes(pts);
-    RotatedBox b = all.empty() ? RotatedBox{} : all[0];
-    const bool fits = (b.width + o.gap_mm <= area[0] && b.height + o.gap_mm <= area[1]) ||
-                      (b.height + o.gap_mm <= area[0] && b.width + o.gap_mm <= area[1]);
-    if (!fits && !fitting_box(pts, area[0] - o.gap_mm, area[1] - o.gap_mm, b)) {
-      too_big[i] = 1;
-      out.notes.push_back("piece " + std::to_string(i) + " is larger than the printable area; it is alone on its page");
-    }
-    boxes[i] = b;
-    bw[i] = b.width + o.gap_mm;
-    bh[i] = b.height + o.gap_mm;
+    lines[i] = cut_lines_dropping_tabs(ps, i, drafts[i], out);
+    shapes[i].loops = lines[i];
   }
-  std::vector<PackedRect> placed = pack_rectangles(bw, bh, area[0], area[1]);
-  int pages = 0;
-  for (const PackedRect& r : placed) pages = std::max(pages, r.page + 1);
-  for (int i = 0; i < np; ++i)
-    if (placed[i].page < 0) placed[i] = {pages++, 0, 0, false};
-
-  out.pages = pages;
+  const std::array<double, 2> area = printable_area(o);
+  NestOptions no;
+  no.gap = o.gap_mm;
+  no.rotations = o.nest_turns;
+  const NestResult nest = nest_shapes(shapes, area[0], area[1], no);
+  out.notes.insert(out.notes.end(), nest.notes.begin(), nest.notes.end());
+  out.pages = nest.pages;
   out.pieces.resize(np);
-  const double page_h = out.paper.height_mm, margin = o.paper.margin_mm;
   double total_area = 0;
   for (int i = 0; i < np; ++i) {
-    const RotatedBox& b = boxes[i];
-    const PackedRect& r = placed[i];
-    auto to_page = [&](const Vec2& p) {
-      Vec2 q = rotate(p, b.angle) - b.min;
-      if (r.turned) q = {b.height - q[1], q[0]};
-      const double x = margin + r.x + 0.5 * o.gap_mm + q[0];
-      const double y_up = margin + r.y + 0.5 * o.gap_mm + q[1];
-      return Vec2{x, page_h - y_up};
-    };
-    Draft& d = drafts[i];
-    PlacedPiece& pp = out.pieces[i];
-    pp.page = r.page;
-    pp.name = "P" + std::to_string(i);
-    for (const Vec2& p : d.uv) pp.uv.push_back(to_page(p));
-    for (Tab& t : d.tabs)
-      for (Vec2& p : t.outline) p = to_page(p);
-    for (Label& l : d.labels) {
-      const Vec2 dir{std::cos(l.angle), std::sin(l.angle)};
-      const Vec2 a = to_page(l.at), c = to_page(l.at + dir);
-      l.at = a;
-      l.angle = normalised_angle(std::atan2(c[1] - a[1], c[0] - a[0]));
-    }
-    std::vector<char> active(d.tabs.size(), 1);
-    pp.cut_lines = cutting_lines(ps.pieces[i].boundary, d, pp.uv, active);
-    {
-      std::vector<Tab> kept;
-      for (std::size_t t = 0; t < d.tabs.size(); ++t) {
-        if (active[t]) {
-          kept.push_back(std::move(d.tabs[t]));
-        } else {
-          const auto [g, side] = d.tab_owner[t];
-          if (g >= 0) --out.glue[g].tabs[side];
-          if (auto it = d.tab_also.find(static_cast<int>(t)); it != d.tab_also.end())
-            for (const auto& [g2, side2] : it->second) --out.glue[g2].tabs[side2];
-        }
-      }
-      d.tabs = std::move(kept);
-    }
-    pp.tabs = std::move(d.tabs);
-    // A label on a tab the cutting line gave up is left out with it.
-    for (const Label& l : d.labels) {
-      if (inside_loops(l.at, pp.cut_lines)) pp.labels.push_back(l);
-      else if (l.text == pp.name) ++out.names_omitted;
-      else ++out.labels_omitted;
-    }
-    double a2 = 0;
-    for (const auto& loop : d.loops) a2 += signed_area(loop);
-    pp.area_mm2 = std::abs(a2);
-    total_area += pp.area_mm2;
+    place_piece(i, drafts[i], std::move(lines[i]), nest.placements[i], o, out);
+    total_area += out.pieces[i].area_mm2;
   }
-  out.utilisation = pages > 0 ? total_area / (pages * area[0] * area[1]) : 0;
+  out.utilisation = out.pages > 0 ? total_area / (out.pages * area[0] * area[1]) : 0;
   if (out.labels_omitted > 0)
     out.notes.push_back(std::to_string(out.labels_omitted) +
                         " edge labels found no place clear of the outline and the other labels: left out");

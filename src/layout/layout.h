@@ -39,6 +39,7 @@ struct LayoutOptions {
   TabMode tabs = TabMode::one;
   double text_mm = 3;         ///< height of the edge labels (piece names are 1.5× this)
   double gap_mm = 2;          ///< least distance between two pieces' outlines with their tabs
+  int nest_turns = 8;         ///< turns tried per piece when nesting (nest_shapes)
   /// A tab is notched (split in two, each with its own angled ends) where its edge turns by
   /// more than this, and at least every max_tab_run_mm, so it folds along a curved edge.
   double notch_angle_deg = 25;
@@ -112,10 +113,11 @@ std::array<double, 2> printable_area(const LayoutOptions& options);
 /// Lays the pieces out: true size at `mm_per_unit` (paper mm per normalised unit), a label on
 /// both edges of every glued pair (edges are matched through their shared 3D points, so a
 /// seam split between several pieces gets one label per part), tabs on one side of each pair
-/// (or both, or none) that overlap neither their own piece nor its other tabs, each piece
-/// turned to its smallest bounding box and packed (MaxRects) inside the margins with gap_mm
-/// between pieces. Pieces that do not fit the printable area in any turn are noted and put
-/// alone on a page (flatten_pieces with page limits prevents this).
+/// (or both, or none) that overlap neither their own piece nor its other tabs, and the pieces
+/// with their tabs nested by their cutting lines (nest_shapes: into each other's concave space
+/// and holes, `nest_turns` turns each) inside the margins with gap_mm between pieces. Pieces
+/// that do not fit the printable area in any turn are noted and put alone on a page
+/// (flatten_pieces with page limits prevents this).
 Layout layout_pieces(const FlatSet& flat, double mm_per_unit, const LayoutOptions& options);
 
 /// A piece that reaches outside the printable area of its page: its index and the size of
