@@ -695,6 +695,65 @@ void tab_bare_runs(const PieceSet& ps, const std::vector<Segment>& segments, con
   }
 }
 
+/// Widens a tab over a bare edge part next to it on the same loop: the tab's base grows by the
+/// part's polyline (`after`: the part follows the tab's base; else it precedes it) and the tab
+/// is made again (full width for its new length, then half, then a quarter) where it still
+/// fits. True if the tab now runs along the part.
+bool extend_tab(Draft& d, int t, const std::vector<Vec2>& part, bool after, const LayoutOptions& o) {
+  const Tab& old = d.tabs[t];
+  std::vector<Vec2> base(old.outline.begin(), old.outline.begin() + old.base_points);
+  if (after) base.insert(base.end(), part.begin() + 1, part.end());
+  else base.insert(base.begin(), part.begin(), part.end() - 1);
+  const double L = polyline_length(base);
+  const double w0 = std::min(o.tab_width_mm, 0.4 * L);
+  Tab kept = std::move(d.tabs[t]);
+  d.tabs.erase(d.tabs.begin() + t);
+  bool ok = false;
+  for (const double w : {w0, 0.5 * w0, 0.25 * w0}) {
+    Tab grown = make_tab(base, w);
+    if (tab_fits(grown, d)) {
+      kept = std::move(grown);
+      ok = true;
+      break;
+    }
+  }
+  d.tabs.insert(d.tabs.begin() + t, std::move(kept));
+  return ok;
+}
+
+/// Glued pairs still without a tab (parts too short for one of their own, under 1.5 mm, lying
+/// alone between tabbed parts): the tab of a neighbouring part of the same loop, on either
+/// side of the pair, is made to run on along this part too, so no run of tiny tabs is needed.
+void extend_tabs_over_bare_parts(const PieceSet& ps, const std::vector<Segment>& segments,
+                                 const std::vector<GluePair>& pairs, std::vector<Draft>& drafts,
+                                 const LayoutOptions& o, Layout& out) {
+  if (o.tabs == TabMode::none) return;
+  for (std::size_t g = 0; g < pairs.size(); ++g) {
+    GlueEdge& ge = out.glue[g];
+    if (ge.closed || ge.pieces[0] < 0 || ge.pieces[1] < 0 || ge.tabs[0] + ge.tabs[1] > 0) continue;
+    for (int side = 0; side < 2 && ge.tabs[0] + ge.tabs[1] == 0; ++side) {
+      const Segment& sg = segments[pairs[g].seg[side]];
+      if (sg.closed) continue;
+      Draft& d = drafts[sg.piece];
+      const int n = static_cast<int>(ps.pieces[sg.piece].boundary[sg.loop].size());
+      std::vector<Vec2> part;
+      for (int v : segment_vertices(ps, sg)) part.push_back(d.uv[v]);
+      for (int t = 0; t < static_cast<int>(d.tabs.size()) && ge.tabs[side] == 0; ++t) {
+        const auto [loop, first] = d.tab_span[t];
+        if (loop != sg.loop) continue;
+        const int last = (first + d.tabs[t].base_points - 1) % n;
+        const bool before_part = last == sg.start;                  // the tab ends where the part starts
+        const bool after_part = first % n == (sg.start + sg.count) % n;  // it starts where the part ends
+        if (!before_part && !after_part) continue;
+        if (!extend_tab(d, t, part, before_part, o)) continue;
+        if (after_part) d.tab_span[t].second = sg.start;
+        d.tab_also[t].push_back({static_cast<int>(g), side});
+        ge.tabs[side] = 1;
+      }
+    }
+  }
+}
+
 /// The cutting lines of a piece on its page: each loop with the tabs' outer edges in place
 /// of their bases. A line that crosses itself where tabs meet (tabs are checked one by one,
 /// near their base ends only loosely) loses the tabs at the crossing (`active` set to 0) until
@@ -878,6 +937,7 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   pair_leftovers(ps, segments, leftover, o.match_tolerance, pairs);
   glue_edges(ps, segments, pairs, drafts, o, out);
   tab_bare_runs(ps, segments, pairs, drafts, o, out);
+  extend_tabs_over_bare_parts(ps, segments, pairs, drafts, o, out);
 
   label_pieces(drafts, o, out);
 
