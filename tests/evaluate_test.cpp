@@ -1,6 +1,7 @@
 // Tests of src/evaluate: a hand-built cube kit with known answers, and broken copies of it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -30,13 +31,15 @@ const std::array<std::array<Vec3, 4>, 6>& cube_faces() {
 
 /// Writes a kit of the unit cube: six square pieces at 10 mm per unit on one A4 page, each
 /// at its own place, counter-clockwise on paper as seen from outside. `stretch` scales piece 0
-/// on paper; `overlap` puts piece 1 on top of piece 0.
-void write_cube_kit(const std::string& dir, double stretch, bool overlap) {
+/// on paper; `overlap` puts piece 1 on top of piece 0; pieces listed in `tabbed` get a tab's
+/// fold line along each of their edges (the page's `score` group).
+void write_cube_kit(const std::string& dir, double stretch, bool overlap, const std::vector<int>& tabbed = {}) {
   std::string obj = "# cube kit\n", svg;
   svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"210mm\" height=\"297mm\" viewBox=\"0 0 210 297\">\n"
         "<g id=\"cut\" fill=\"none\" stroke=\"#ff0000\">\n";
   const std::array<Vec2, 4> square{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}};
   char buf[200];
+  std::string score;
   for (int i = 0; i < 6; ++i) {
     obj += "o piece-" + std::to_string(i) + "\n";
     const Vec2 at{20.0 + 30 * (overlap && i == 1 ? 0 : i), 20};
@@ -58,8 +61,9 @@ void write_cube_kit(const std::string& dir, double stretch, bool overlap) {
                   b + 2, b + 2, b + 3, b + 3);
     obj += buf;
     svg += "<path d=\"" + d + " Z\"/>\n";
+    if (std::find(tabbed.begin(), tabbed.end(), i) != tabbed.end()) score += "<path d=\"" + d + " L" + d.substr(1, d.find(' ', d.find(' ') + 1) - 1) + "\"/>\n";
   }
-  svg += "</g>\n</svg>\n";
+  svg += "</g>\n<g id=\"score\" fill=\"none\" stroke=\"#0000ff\">\n" + score + "</g>\n</svg>\n";
   test::write_text(dir + "/pieces.obj", obj);
   test::write_text(dir + "/page-01.svg", svg);
   std::string report = "{\"scale_mm_per_unit\": 10, \"pages\": 1, \"pieces\": [";
@@ -134,6 +138,22 @@ TEST(Evaluate, OverlappingPiecesAreFlagged) {
   EXPECT_EQ(e.overlaps, 1);
   EXPECT_NEAR(e.max_mismatch, 0, 1e-12);
   EXPECT_FALSE(kit_passes(e));
+}
+
+TEST(Evaluate, GluedPairsWithoutATabAreCountedFromTheFoldLines) {
+  test::TempDir dir;
+  // Fold lines all round the top and bottom faces: their 8 edges have a tab, the 4 upright
+  // edges between the side faces none.
+  write_cube_kit(dir.dir(), 1.0, false, {0, 1});
+  const KitEvaluation e = evaluate_kit(dir.dir(), cube_input(dir));
+  ASSERT_EQ(e.glued.size(), 12u);
+  EXPECT_EQ(e.pairs_without_tab, 4);
+  EXPECT_NEAR(e.glue_without_tab_share, 4.0 / 12, 1e-12);
+  for (const GluedPair& g : e.glued) EXPECT_NEAR(g.tabbed_mm, g.pieces[0] <= 1 ? 10 : 0, 1e-12);
+  // Without any fold line no pair has a tab.
+  test::TempDir bare;
+  write_cube_kit(bare.dir(), 1.0, false);
+  EXPECT_EQ(evaluate_kit(bare.dir(), cube_input(bare)).pairs_without_tab, 12);
 }
 
 TEST(Evaluate, MissingKitFilesNameTheFile) {

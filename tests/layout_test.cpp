@@ -62,6 +62,12 @@ TEST(Polygon2d, OverlapTests) {
   EXPECT_FALSE(polygons_overlap(a, apart));
   EXPECT_TRUE(polygons_overlap(a, crossing));
   EXPECT_NEAR(signed_area(a), 4, 1e-12);
+  // A region inside another's hole does not overlap it; one across the hole's edge does.
+  const std::vector<std::vector<Vec2>> ring{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{2, 2}, {2, 8}, {8, 8}, {8, 2}}};
+  EXPECT_FALSE(regions_overlap(ring, {{{3, 3}, {7, 3}, {7, 7}, {3, 7}}}));
+  EXPECT_TRUE(regions_overlap(ring, {{{1, 3}, {7, 3}, {7, 7}, {1, 7}}}));
+  EXPECT_TRUE(regions_overlap({{{3, 3}, {7, 3}, {7, 7}, {3, 7}}}, {{{4, 4}, {5, 4}, {5, 5}}}));
+  EXPECT_TRUE(polygons_overlap(ring[0], {{3, 3}, {7, 3}, {7, 7}, {3, 7}}));  // outlines alone: inside
 }
 
 /// A closed circle of radius r about c, n points, counter-clockwise.

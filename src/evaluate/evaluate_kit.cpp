@@ -137,6 +137,67 @@ std::vector<CutPath> read_cut_paths(const std::string& path) {
   return paths;
 }
 
+/// The tabs' fold lines of every page (the open paths of its `score` group, written by
+/// quadcraft), looked up by their segments.
+class FoldLines {
+ public:
+  FoldLines(const std::string& dir, int pages) {
+    namespace fs = std::filesystem;
+    pages_.resize(std::max(pages, 0));
+    for (int page = 0; page < pages; ++page) {
+      char name[32];
+      std::snprintf(name, sizeof name, "page-%02d.svg", page + 1);
+      const fs::path svg = fs::path(dir) / name;
+      if (!fs::exists(svg)) continue;
+      std::ifstream in(svg);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      const std::string s = ss.str();
+      const std::size_t g = s.find("<g id=\"score\"");
+      if (g == std::string::npos) continue;
+      const std::size_t end = s.find("</g>", g);
+      for (std::size_t at = g;;) {
+        const std::size_t d = s.find(" d=\"", at);
+        if (d == std::string::npos || d > end) break;
+        const std::size_t close = s.find('"', d + 4);
+        std::string body = s.substr(d + 4, close - d - 4);
+        for (char& c : body)
+          if (c == 'M' || c == 'L' || c == 'Z') c = ' ';
+        std::istringstream ps(body);
+        std::vector<Vec2> line;
+        double x, y;
+        while (ps >> x >> y) line.push_back({x, y});
+        for (std::size_t k = 0; k + 1 < line.size(); ++k) {
+          pages_[page][cell(line[k])].push_back({line[k], line[k + 1]});
+          pages_[page][cell(line[k + 1])].push_back({line[k + 1], line[k]});
+        }
+        at = close;
+      }
+    }
+  }
+
+  /// Whether a fold line on the page runs along the segment ab (both ends within 0.01 mm).
+  bool along(int page, const Vec2& a, const Vec2& b) const {
+    if (page < 0 || page >= static_cast<int>(pages_.size())) return false;
+    const auto c = cell(a);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const auto it = pages_[page].find({c.first + dx, c.second + dy});
+        if (it == pages_[page].end()) continue;
+        for (const auto& [p, q] : it->second)
+          if (length(p - a) <= kTol && length(q - b) <= kTol) return true;
+      }
+    return false;
+  }
+
+ private:
+  static constexpr double kTol = 0.01;
+  static std::pair<long long, long long> cell(const Vec2& p) {
+    return {std::llround(p[0] / (4 * kTol)), std::llround(p[1] / (4 * kTol))};
+  }
+  std::vector<std::map<std::pair<long long, long long>, std::vector<std::pair<Vec2, Vec2>>>> pages_;
+};
+
 using Key = std::pair<Vec3, Vec3>;
 
 /// Whether segments ab and cd cross each other by more than eps: each one's end points lie
@@ -365,11 +426,12 @@ class BorderIndex {
 /// Glued pairs (boundary edges of two pieces with the same 3D end points, their lengths on
 /// paper against each other and against 3D), edges along the input's own border, and open
 /// edges (neither).
-void match_edges(const std::vector<ObjPiece>& pieces, const LoadedMesh& input, double mm, const EvaluateOptions& opt,
-                 KitEvaluation& e) {
+void match_edges(const std::vector<ObjPiece>& pieces, const std::vector<int>& page_of, const FoldLines& folds,
+                 const LoadedMesh& input, double mm, const EvaluateOptions& opt, KitEvaluation& e) {
   struct Side {
     int piece;
     double paper, model;
+    bool tab;  ///< a fold line runs along it
   };
   std::map<Key, std::vector<Side>> edges;
   for (int i = 0; i < static_cast<int>(pieces.size()); ++i) {
@@ -388,7 +450,8 @@ void match_edges(const std::vector<ObjPiece>& pieces, const LoadedMesh& input, d
       const Vec3 &a = p.v[key.first], &b = p.v[key.second];
       const auto [ta, tb] = tex[key];
       const double paper = std::hypot(p.vt[tb][0] - p.vt[ta][0], p.vt[tb][1] - p.vt[ta][1]);
-      edges[a < b ? Key{a, b} : Key{b, a}].push_back({i, paper, mm * distance(a, b)});
+      const bool tab = folds.along(page_of[i], p.vt[ta], p.vt[tb]) || folds.along(page_of[i], p.vt[tb], p.vt[ta]);
+      edges[a < b ? Key{a, b} : Key{b, a}].push_back({i, paper, mm * distance(a, b), tab});
     }
   }
   const BorderIndex border(input.mesh, opt.border_tolerance);
@@ -417,6 +480,7 @@ void match_edges(const std::vector<ObjPiece>& pieces, const LoadedMesh& input, d
     ++g.edges;
     g.paper_mm[0] += s0.paper, g.paper_mm[1] += s1.paper;
     g.model_mm += s0.model;
+    if (s0.tab || s1.tab) g.tabbed_mm += s0.model;
   }
   for (auto& [k, g] : pairs) {
     if (g.model_mm > 0) {
@@ -428,6 +492,13 @@ void match_edges(const std::vector<ObjPiece>& pieces, const LoadedMesh& input, d
     e.max_error_vs_3d = std::max(e.max_error_vs_3d, g.error_vs_3d);
     e.glued.push_back(g);
   }
+  double glued_mm = 0, bare_mm = 0;
+  for (const GluedPair& g : e.glued) {
+    e.pairs_without_tab += g.tabbed_mm <= 0;
+    glued_mm += g.model_mm;
+    bare_mm += g.model_mm - g.tabbed_mm;
+  }
+  e.glue_without_tab_share = glued_mm > 0 ? bare_mm / glued_mm : 0.0;
 }
 
 /// Overlaps on each page: the cutting outlines (pieces with their tabs) of the SVG pages.
@@ -482,7 +553,12 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
   if (const std::string m = input_mismatch(report, input); !m.empty()) e.problems.push_back(m);
   if (opt.distances) measure_distances(pieces, input, opt, e);
   measure_stretch_and_flips(pieces, mm, opt, e);
-  match_edges(pieces, input, mm, opt, e);
+  std::vector<int> page_of(pieces.size(), -1);
+  if (report.contains("pieces") && report["pieces"].is_array())
+    for (std::size_t i = 0; i < pieces.size() && i < report["pieces"].size(); ++i)
+      if (const auto& entry = report["pieces"][i]; entry.is_object() && entry.contains("page") && entry["page"].is_number_integer())
+        page_of[i] = entry["page"].get<int>() - 1;
+  match_edges(pieces, page_of, FoldLines(dir, e.pages), input, mm, opt, e);
   e.open_share = e.boundary_length_mm > 0 ? e.open_length_mm / e.boundary_length_mm : 0.0;
   count_overlaps(dir, opt, e);
   if (e.svg_pages != e.pages)
@@ -532,9 +608,11 @@ std::string evaluation_text(const KitEvaluation& e) {
                 "flipped           %d triangles\n"
                 "overlaps          %d\n"
                 "glued pairs       %zu, largest mismatch %.4g %%, largest error against 3D %.4g %%\n"
+                "without a tab     %d glued pairs; %.3g %% of the glued length has a tab on neither side\n"
                 "open edges        %d (%.1f mm, %.3g %% of the piece boundary), and %d along the input's own border\n",
                 e.pieces, e.pages, e.distances_measured ? hausdorff : "not measured", e.mean_distance, e.stretch_mean, e.stretch_p95, e.stretch_max,
-                e.flipped, e.overlaps, e.glued.size(), 100 * e.max_mismatch, 100 * e.max_error_vs_3d, e.open_edges,
+                e.flipped, e.overlaps, e.glued.size(), 100 * e.max_mismatch, 100 * e.max_error_vs_3d,
+                e.pairs_without_tab, 100 * e.glue_without_tab_share, e.open_edges,
                 e.open_length_mm, 100 * e.open_share, e.border_edges);
   std::string out = buf;
   if (e.distances_measured && !e.hausdorff_capped) {
@@ -597,8 +675,11 @@ std::string evaluation_json(const KitEvaluation& e) {
                  {"paper_mm", {p.paper_mm[0], p.paper_mm[1]}},
                  {"model_mm", p.model_mm},
                  {"mismatch", p.mismatch},
-                 {"error_vs_3d", p.error_vs_3d}});
+                 {"error_vs_3d", p.error_vs_3d},
+                 {"tabbed_mm", p.tabbed_mm}});
   j["glued"] = g;
+  j["pairs_without_tab"] = e.pairs_without_tab;
+  j["glue_without_tab_share"] = e.glue_without_tab_share;
   j["problems"] = e.problems;
   j["strict_failures"] = strict_failures(e);
   j["passes"] = kit_passes(e);

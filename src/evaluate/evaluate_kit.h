@@ -18,6 +18,9 @@ struct GluedPair {
   int edges = 0;             ///< shared boundary edges
   double paper_mm[2] = {0, 0};  ///< Σ length on paper of the shared edges, each piece's side
   double model_mm = 0;          ///< Σ 3D length at the print scale
+  /// Σ 3D length at the print scale of the shared edges with a tab along them on either side
+  /// (a fold line of the page's `score` group on the edge).
+  double tabbed_mm = 0;
   /// |paper_mm[0] − paper_mm[1]| / max(model_mm, min_seam_mm): how much the two edges that
   /// glue differ, relative to their length (but never to less than a millimetre: a 0.01 mm
   /// difference along a 0.02 mm sliver of a seam is no mismatch anyone could glue).
@@ -58,6 +61,9 @@ struct KitEvaluation {
   /// pieces' edges that glue to nothing.
   double open_share = 0;
   std::vector<GluedPair> glued;
+  int pairs_without_tab = 0;      ///< glued pairs with a tab along none of their shared edges
+  /// Share of the glued edges' 3D length with a tab on neither side.
+  double glue_without_tab_share = 0;
   double max_mismatch = 0;        ///< over glued pairs
   double max_error_vs_3d = 0;
   double scale_mm_per_unit = 0;
