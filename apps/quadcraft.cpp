@@ -335,7 +335,7 @@ struct UnfoldArgs {
   double margin_mm = 10;
   double tab_width_mm = 6;
   double gap_mm = 2;
-  int turns = 8;
+  int turns = 24;
   std::string tabs = "one";
   bool legend = false;
   std::string surface = "over-budget";

@@ -226,7 +226,7 @@ TEST(Nest, ManyShapesNeverOverlapStayOnTheirPagesAndComeOutTheSameTwice) {
     }
     shapes.push_back(std::move(sh));
   }
-  shapes.push_back({{{{0, 0}, {300, 0}, {300, 20}, {0, 20}}}});
+  shapes.push_back({{{{0, 0}, {400, 0}, {400, 20}, {0, 20}}}});  // longer than the page's diagonal
   const double w = 190, h = 277;
   const NestResult r = nest_shapes(shapes, w, h);
   ASSERT_EQ(r.placements.size(), shapes.size());

@@ -156,6 +156,18 @@ bool regions_overlap(const std::vector<std::vector<Vec2>>& a, const std::vector<
   return false;
 }
 
+double region_area(const std::vector<std::vector<Vec2>>& loops) {
+  double area = 0;
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    if (loops[i].size() < 3) continue;
+    int depth = 0;
+    for (std::size_t j = 0; j < loops.size(); ++j)
+      if (j != i && loops[j].size() >= 3 && point_in_polygon(loops[i][0], loops[j])) ++depth;
+    area += (depth % 2 ? -1 : 1) * std::abs(signed_area(loops[i]));
+  }
+  return area;
+}
+
 double signed_area(const std::vector<Vec2>& poly) {
   double s = 0;
   for (std::size_t i = 0; i < poly.size(); ++i) {

@@ -63,6 +63,11 @@ struct PolygonWithHoles {
 /// other. A region inside the other's hole does not overlap it.
 bool regions_overlap(const std::vector<std::vector<Vec2>>& a, const std::vector<std::vector<Vec2>>& b);
 
+/// The area of a region bounded by closed loops (an outline and its holes, even–odd): each
+/// loop's area counted positive where it is nested in an even number of the others, negative
+/// where in an odd number. Loops must not cross.
+double region_area(const std::vector<std::vector<Vec2>>& loops);
+
 /// Signed area, positive for counter-clockwise.
 double signed_area(const std::vector<Vec2>& poly);
 

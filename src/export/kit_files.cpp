@@ -396,6 +396,7 @@ void add_layout_report(nlohmann::ordered_json& report, const Layout& layout) {
                      {"height_mm", layout.paper.height_mm},
                      {"margin_mm", layout.paper.margin_mm}};
   report["utilisation"] = layout.utilisation;
+  report["utilisation_with_tabs"] = layout.utilisation_with_tabs;
   for (std::size_t i = 0; i < layout.pieces.size() && i < report["pieces"].size(); ++i) {
     report["pieces"][i]["page"] = layout.pieces[i].page + 1;
     report["pieces"][i]["name"] = layout.pieces[i].name;

@@ -242,6 +242,71 @@ Tab make_tab(const std::vector<Vec2>& q, double w) {
   return t;
 }
 
+/// How far the ray from p along unit direction u runs before it meets an edge of the piece or
+/// of its tabs (infinity if it meets none); hits closer than 1e-6 (where it starts) are skipped.
+double ray_room(const Vec2& p, const Vec2& u, const Draft& d) {
+  double best = std::numeric_limits<double>::infinity();
+  auto hit = [&](const Vec2& a, const Vec2& b) {
+    const Vec2 e = b - a;
+    const double den = u[0] * e[1] - u[1] * e[0];
+    if (std::abs(den) < 1e-15) return;
+    const Vec2 w = a - p;
+    const double t = (w[0] * e[1] - w[1] * e[0]) / den;  // along the ray
+    const double s = (w[0] * u[1] - w[1] * u[0]) / den;  // along the edge
+    if (t > 1e-6 && s >= 0 && s <= 1) best = std::min(best, t);
+  };
+  for (const auto& loop : d.loops)
+    for (std::size_t i = 0; i < loop.size(); ++i) hit(loop[i], loop[(i + 1) % loop.size()]);
+  for (const Tab& t : d.tabs)
+    for (std::size_t i = 0; i < t.outline.size(); ++i) hit(t.outline[i], t.outline[(i + 1) % t.outline.size()]);
+  return best;
+}
+
+/// A tab along base points q that narrows where the room outside the edge does (a gore's
+/// slit, whose two sides close in towards its tip): at each base point its width is at most
+/// 0.45 of the room along the outward normal (so the other side keeps clear), at most w; it
+/// runs only along the stretch where that is 1 mm or more, with 45° ends. Empty if no
+/// stretch of 1.5 mm has the room.
+Tab make_narrowing_tab(const std::vector<Vec2>& q, double w, const Draft& d) {
+  const std::size_t n = q.size();
+  std::vector<double> width(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = i > 0 ? outward(q[i] - q[i - 1]) : outward(q[1] - q[0]);
+    const Vec2 b = i + 1 < n ? outward(q[i + 1] - q[i]) : a;
+    width[i] = std::min(w, 0.45 * ray_room(q[i], unit(a + b), d));
+  }
+  std::size_t first = 0, last = n - 1;
+  while (first < n && width[first] < 1.0) ++first;
+  while (last > first && width[last] < 1.0) --last;
+  if (first >= last) return {};
+  const std::vector<Vec2> base(q.begin() + static_cast<long>(first), q.begin() + static_cast<long>(last) + 1);
+  const std::vector<double> wb(width.begin() + static_cast<long>(first), width.begin() + static_cast<long>(last) + 1);
+  const double L = polyline_length(base);
+  if (L < 1.5) return {};
+  Tab t;
+  t.outline = base;
+  t.base_points = static_cast<int>(base.size());
+  const double e0 = std::min(wb.front(), 0.4 * L), e1 = std::min(wb.back(), 0.4 * L);
+  std::vector<Vec2> outer;
+  {
+    auto [p, dir] = point_at_length(base, e0);
+    outer.push_back(p + e0 * outward(dir));
+  }
+  double s = 0;
+  for (std::size_t i = 1; i + 1 < base.size(); ++i) {
+    s += length(base[i] - base[i - 1]);
+    if (s <= e0 || s >= L - e1) continue;
+    const Vec2 a = outward(base[i] - base[i - 1]), b = outward(base[i + 1] - base[i]);
+    outer.push_back(base[i] + wb[i] * unit(a + b));
+  }
+  {
+    auto [p, dir] = point_at_length(base, L - e1);
+    outer.push_back(p + e1 * outward(dir));
+  }
+  for (auto it = outer.rbegin(); it != outer.rend(); ++it) t.outline.push_back(*it);
+  return t;
+}
+
 /// Tabs along one segment's polyline, notched at sharp bends and every max_run; each tries
 /// the full width, then half; returns the length covered.
 double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edge, const LayoutOptions& o,
@@ -265,17 +330,26 @@ double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edg
       const double L = polyline_length(q);
       if (L < 1.5) return false;
       const double w0 = std::min(o.tab_width_mm, 0.4 * L);
+      auto keep = [&](Tab t, std::size_t from, double length) {
+        d.tabs.push_back(std::move(t));
+        d.tab_span.push_back({loop, first_edge + static_cast<int>(from)});
+        d.tab_owner.push_back(owner);
+        covered += length;
+        ++placed;
+        return true;
+      };
       for (const double w : {w0, 0.5 * w0, 0.25 * w0}) {
         if (w < 1.0 && w != w0) break;
         Tab t = make_tab(q, w);
-        if (tab_fits(t, d)) {
-          d.tabs.push_back(std::move(t));
-          d.tab_span.push_back({loop, first_edge + static_cast<int>(a)});
-          d.tab_owner.push_back(owner);
-          covered += L;
-          ++placed;
-          return true;
-        }
+        if (tab_fits(t, d)) return keep(std::move(t), a, L);
+      }
+      // Where the room outside the edge closes in (a slit): a tab as wide as the room allows.
+      Tab t = make_narrowing_tab(q, w0, d);
+      if (t.base_points >= 2 && tab_fits(t, d)) {
+        std::size_t from = 0;
+        while (from < q.size() && q[from] != t.outline[0]) ++from;
+        const double got = polyline_length({t.outline.begin(), t.outline.begin() + t.base_points});
+        return keep(std::move(t), a + from, got);
       }
       return false;
     };
@@ -956,12 +1030,14 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   out.notes.insert(out.notes.end(), nest.notes.begin(), nest.notes.end());
   out.pages = nest.pages;
   out.pieces.resize(np);
-  double total_area = 0;
+  double total_area = 0, cut_area = 0;
   for (int i = 0; i < np; ++i) {
     place_piece(i, drafts[i], std::move(lines[i]), nest.placements[i], o, out);
     total_area += out.pieces[i].area_mm2;
+    cut_area += region_area(out.pieces[i].cut_lines);
   }
   out.utilisation = out.pages > 0 ? total_area / (out.pages * area[0] * area[1]) : 0;
+  out.utilisation_with_tabs = out.pages > 0 ? cut_area / (out.pages * area[0] * area[1]) : 0;
   if (out.labels_omitted > 0)
     out.notes.push_back(std::to_string(out.labels_omitted) +
                         " edge labels found no place clear of the outline and the other labels: left out");

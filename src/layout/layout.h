@@ -39,7 +39,7 @@ struct LayoutOptions {
   TabMode tabs = TabMode::one;
   double text_mm = 3;         ///< height of the edge labels (piece names are 1.5× this)
   double gap_mm = 2;          ///< least distance between two pieces' outlines with their tabs
-  int nest_turns = 8;         ///< turns tried per piece when nesting (nest_shapes)
+  int nest_turns = 24;        ///< turns tried per piece when nesting (nest_shapes)
   /// A tab is notched (split in two, each with its own angled ends) where its edge turns by
   /// more than this, and at least every max_tab_run_mm, so it folds along a curved edge.
   double notch_angle_deg = 25;
@@ -101,6 +101,9 @@ struct Layout {
   std::vector<PlacedPiece> pieces;  ///< same order as the FlatSet's pieces
   std::vector<GlueEdge> glue;
   double utilisation = 0;           ///< Σ piece area / (pages × printable area)
+  /// Σ area inside the cutting lines (pieces with their tabs) / (pages × printable area): how
+  /// much of the paper the nesting fills.
+  double utilisation_with_tabs = 0;
   double mm_per_unit = 0;           ///< the print scale: paper mm per normalised unit
   int labels_omitted = 0;  ///< edge labels with no place clear of the outline and the others
   int names_omitted = 0;   ///< pieces too small for their name

@@ -225,7 +225,9 @@ class Nester {
 
   const Prepared& piece(int i) const { return prepared_[i]; }
 
-  Outcome nest(const std::vector<int>& order) {
+  /// The pieces placed in this order, each in every `stride`-th of its evenly spaced turns
+  /// (and its best-fitting one).
+  Outcome nest(const std::vector<int>& order, int stride) {
     Outcome out;
     out.placements.assign(prepared_.size(), {});
     std::vector<Page> pages;
@@ -243,7 +245,15 @@ class Nester {
         Page& page = pages[g];
         if (!page.pieces.empty() && page.area + p.area > width_ * height_) continue;
         Placed at;
-        if (!best_spot(page, i, at)) continue;
+        // An empty page holds the piece in some turn (it fits), if not in the coarse ones.
+        if (!best_spot(page, i, stride, at) && !(page.pieces.empty() && best_spot(page, i, 1, at))) {
+          if (page.pieces.empty()) {  // no row offset fits after all: alone, as too large
+            out.placements[i] = alone(i, static_cast<int>(g));
+            page.pieces.push_back({i, 0, 0, 0});
+            break;
+          }
+          continue;
+        }
         add(page, at);
         const Turn& t = p.turns[at.turn];
         out.placements[i] = {static_cast<int>(g), t.angle, {at.x - t.x0, at.row * h_ - t.y0}, false};
@@ -342,12 +352,12 @@ class Nester {
   }
 
   /// The highest (then leftmost) spot for shape i on the page over its turns; false if none.
-  bool best_spot(const Page& page, int i, Placed& best) const {
+  bool best_spot(const Page& page, int i, int stride, Placed& best) const {
     const Prepared& p = prepared_[i];
     bool found = false;
     for (int ti = 0; ti < static_cast<int>(p.turns.size()); ++ti) {
       const Turn& t = p.turns[ti];
-      if (!t.fits) continue;
+      if (!t.fits || (ti < o_.rotations && ti % stride != 0)) continue;
       const int top = static_cast<int>(std::floor((height_ - t.height) / h_ + 1e-9));
       for (int row = top; row >= 0 && (!found || row >= best.row); --row) {
         const double x = leftmost_x(page, t, row);
@@ -427,24 +437,30 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, double width, doubl
   const int n = static_cast<int>(shapes.size());
   if (n == 0) return result;
   Nester nester(shapes, width, height, o);
+  // Each order with the coarse turns and with all of them (neither is always better), then
+  // the best one with its last page's pieces first, which often fills the pages before it.
+  const int turns = std::max(1, o.rotations);
+  std::vector<int> strides{1};
+  if (o.coarse_rotations > 0 && o.coarse_rotations < turns && turns % o.coarse_rotations == 0)
+    strides.insert(strides.begin(), turns / o.coarse_rotations);
   Outcome best;
-  std::size_t best_order = 0;
-  std::vector<std::vector<int>> orders = first_orders(nester, std::max(1, o.orders), n);
-  for (std::size_t k = 0; k < orders.size(); ++k) {
-    Outcome out = nester.nest(orders[k]);
+  std::vector<int> best_order;
+  int best_stride = 1;
+  auto attempt = [&](const std::vector<int>& order, int stride) {
+    Outcome out = nester.nest(order, stride);
     ++result.orders_tried;
-    if (k == 0 || out.better_than(best)) best = std::move(out), best_order = k;
-    // Then: the best order so far with its last page's pieces first, which often fills the
-    // pages before it with them.
-    if (k + 1 == orders.size() && static_cast<int>(orders.size()) < o.orders && best.pages > 1) {
-      std::vector<int> next;
-      const std::vector<int> base = orders[best_order];
-      for (int i : base)
-        if (best.placements[i].page == best.pages - 1) next.push_back(i);
-      for (int i : base)
-        if (best.placements[i].page != best.pages - 1) next.push_back(i);
-      if (std::find(orders.begin(), orders.end(), next) == orders.end()) orders.push_back(std::move(next));
-    }
+    if (result.orders_tried == 1 || out.better_than(best)) best = std::move(out), best_order = order, best_stride = stride;
+  };
+  const std::vector<std::vector<int>> orders = first_orders(nester, std::max(1, o.orders - 1), n);
+  for (int stride : strides)
+    for (const auto& order : orders) attempt(order, stride);
+  if (best.pages > 1 && o.orders > 1) {
+    std::vector<int> next;
+    for (int i : best_order)
+      if (best.placements[i].page == best.pages - 1) next.push_back(i);
+    for (int i : best_order)
+      if (best.placements[i].page != best.pages - 1) next.push_back(i);
+    if (next != best_order) attempt(next, best_stride);
   }
   result.placements = std::move(best.placements);
   result.pages = best.pages;

@@ -27,11 +27,14 @@ struct NestShape {
 /// Parameters of nest_shapes.
 struct NestOptions {
   double gap = 2;           ///< least distance between two pieces (mm: room for scissors)
-  int rotations = 8;        ///< turns tried per piece, evenly spaced from its smallest-box turn
+  int rotations = 24;       ///< turns tried per piece, evenly spaced from its smallest-box turn
+  /// Each order is also tried with only this many of the turns (every rotations/coarse-th;
+  /// 0: not): the finer turns fit pieces closer but their greedy choice is not always better.
+  int coarse_rotations = 8;
   double row_height = 0.5;  ///< the page's rows; the finer, the tighter and the slower
-  /// Orders tried (largest area first, longest side first, largest hull first, then the best
-  /// one with its last page's pieces first); the best kit is kept: fewest pages, then the last
-  /// page's used height the least.
+  /// Orders tried (largest area first, longest side first, largest hull first, each with the
+  /// coarse and the fine turns, then the best one with its last page's pieces first); the best
+  /// kit is kept: fewest pages, then the last page's used height the least.
   int orders = 4;
 };
 
