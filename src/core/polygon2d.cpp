@@ -120,17 +120,7 @@ bool point_in_polygon(const Vec2& p, const std::vector<Vec2>& poly) {
 
 bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   if (a.size() < 3 || b.size() < 3) return false;
-  const Bounds ba = bounds(a), bb = bounds(b);
-  if (ba.x1 < bb.x0 || bb.x1 < ba.x0 || ba.y1 < bb.y0 || bb.y1 < ba.y0) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const Vec2 &p = a[i], &q = a[(i + 1) % a.size()];
-    const double x0 = std::min(p[0], q[0]), x1 = std::max(p[0], q[0]);
-    const double y0 = std::min(p[1], q[1]), y1 = std::max(p[1], q[1]);
-    if (x1 < bb.x0 || bb.x1 < x0 || y1 < bb.y0 || bb.y1 < y0) continue;
-    for (std::size_t j = 0; j < b.size(); ++j)
-      if (segments_intersect(p, q, b[j], b[(j + 1) % b.size()])) return true;
-  }
-  return point_in_polygon(a[0], b) || point_in_polygon(b[0], a);
+  return regions_overlap({a}, {b});
 }
 
 bool regions_overlap(const std::vector<std::vector<Vec2>>& a, const std::vector<std::vector<Vec2>>& b) {

@@ -92,6 +92,18 @@ std::vector<ObjPiece> read_pieces_obj(const std::string& path) {
   return pieces;
 }
 
+/// The points of an SVG path's `d` as quadcraft writes it (M, L and Z with absolute
+/// coordinates).
+std::vector<Vec2> path_points(std::string d) {
+  for (char& c : d)
+    if (c == 'M' || c == 'L' || c == 'Z') c = ' ';
+  std::istringstream ps(d);
+  std::vector<Vec2> points;
+  double x, y;
+  while (ps >> x >> y) points.push_back({x, y});
+  return points;
+}
+
 /// A closed path of a page's `cut` group, and the piece it belongs to (its id up to a '-':
 /// "P7" and "P7-1" are the outer loop and a hole of one piece).
 struct CutPath {
@@ -124,13 +136,7 @@ std::vector<CutPath> read_cut_paths(const std::string& path) {
       }
     }
     const std::size_t close = s.find('"', d + 4);
-    std::string body = s.substr(d + 4, close - d - 4);
-    for (char& c : body)
-      if (c == 'M' || c == 'L' || c == 'Z') c = ' ';
-    std::istringstream ps(body);
-    std::vector<Vec2> poly;
-    double x, y;
-    while (ps >> x >> y) poly.push_back({x, y});
+    std::vector<Vec2> poly = path_points(s.substr(d + 4, close - d - 4));
     if (poly.size() >= 3) paths.push_back({piece.empty() ? std::to_string(paths.size()) : piece, std::move(poly)});
     at = close;
   }
@@ -160,13 +166,7 @@ class FoldLines {
         const std::size_t d = s.find(" d=\"", at);
         if (d == std::string::npos || d > end) break;
         const std::size_t close = s.find('"', d + 4);
-        std::string body = s.substr(d + 4, close - d - 4);
-        for (char& c : body)
-          if (c == 'M' || c == 'L' || c == 'Z') c = ' ';
-        std::istringstream ps(body);
-        std::vector<Vec2> line;
-        double x, y;
-        while (ps >> x >> y) line.push_back({x, y});
+        const std::vector<Vec2> line = path_points(s.substr(d + 4, close - d - 4));
         for (std::size_t k = 0; k + 1 < line.size(); ++k) {
           pages_[page][cell(line[k])].push_back({line[k], line[k + 1]});
           pages_[page][cell(line[k + 1])].push_back({line[k + 1], line[k]});
