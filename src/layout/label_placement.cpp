@@ -77,6 +77,22 @@ class OutlineGrid {
   std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> cells_;
 };
 
+/// A place for a label: the label there and its box with the clearance.
+struct Candidate {
+  Label label;
+  std::array<Vec2, 4> box;
+};
+
+/// Whether two boxes' axis-aligned bounds meet (the quick test before boxes_overlap).
+bool bounds_meet(const std::array<Vec2, 4>& a, const std::array<Vec2, 4>& b) {
+  double ax0 = a[0][0], ax1 = ax0, ay0 = a[0][1], ay1 = ay0, bx0 = b[0][0], bx1 = bx0, by0 = b[0][1], by1 = by0;
+  for (int k = 1; k < 4; ++k) {
+    ax0 = std::min(ax0, a[k][0]), ax1 = std::max(ax1, a[k][0]), ay0 = std::min(ay0, a[k][1]), ay1 = std::max(ay1, a[k][1]);
+    bx0 = std::min(bx0, b[k][0]), bx1 = std::max(bx1, b[k][0]), by0 = std::min(by0, b[k][1]), by1 = std::max(by1, b[k][1]);
+  }
+  return ax0 < bx1 && bx0 < ax1 && ay0 < by1 && by0 < ay1;
+}
+
 /// Everything one piece's placement needs.
 struct Placer {
   const std::vector<std::vector<Vec2>>& loops;
@@ -138,8 +154,11 @@ struct Placer {
     return false;
   }
 
-  /// An edge label: along its edge, its middle first, at a few distances in from it.
-  bool place_on_edge(const LabelRequest& r, Label& out) {
+  /// An edge label's candidates, in order of preference: along its edge (its middle first,
+  /// then outwards), one or three rows in from it, turned along the edge there; those whose
+  /// box lies inside the piece, clear of its outline.
+  std::vector<Candidate> edge_candidates(const LabelRequest& r) {
+    std::vector<Candidate> out;
     const double L = polyline_length(r.edge);
     const TextExtent& e = metrics.measure(r.text, r.size_mm * kEmPerCap);
     const double hw = 0.5 * e.width, hh = 0.5 * e.height + std::abs(e.ink_y) + options.clearance_mm;
@@ -154,18 +173,22 @@ struct Placer {
       const Vec2 in = inside(p + probe * normal) ? normal : inside(p - probe * normal) ? -1.0 * normal : Vec2{0, 0};
       if (in[0] == 0 && in[1] == 0) continue;
       for (double k : {1.0, 3.0}) {
-        Label l;
-        l.text = r.text;
-        l.size_mm = r.size_mm;
-        l.angle = std::atan2(dir[1], dir[0]);
-        l.at = p + (k * hh + 0.2) * in;
-        if (take(l)) {
-          out = l;
-          return true;
-        }
+        Candidate c;
+        c.label.text = r.text;
+        c.label.size_mm = r.size_mm;
+        c.label.angle = std::atan2(dir[1], dir[0]);
+        c.label.at = p + (k * hh + 0.2) * in;
+        c.box = label_box(c.label, metrics, options.clearance_mm);
+        if (inside(c.label.at) && !grid.crosses(c.box)) out.push_back(std::move(c));
       }
     }
-    return false;
+    return out;
+  }
+
+  bool clear_of_taken(const std::array<Vec2, 4>& box) const {
+    for (const auto& t : taken)
+      if (boxes_overlap(box, t)) return false;
+    return true;
   }
 
   /// The name: at the piece's points farthest from its outline, at its size or smaller, turned
@@ -225,13 +248,14 @@ std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops, con
   double largest = 3;
   for (const LabelRequest& r : requests) largest = std::max(largest, r.size_mm);
   Placer placer{loops, metrics, options, OutlineGrid(loops, 2 * largest), {}};
-  std::vector<int> order(requests.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::vector<double> room(requests.size());
-  for (std::size_t i = 0; i < requests.size(); ++i)
-    room[i] = requests[i].edge.empty() ? std::numeric_limits<double>::infinity() : polyline_length(requests[i].edge);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return room[a] < room[b]; });
-  // The name turned along the piece's longest extent.
+  const int n = static_cast<int>(requests.size());
+  std::vector<Label> out(n);
+  placed.assign(n, 0);
+  // Edge labels: each one's places clear of the outline; the one with the fewest goes first,
+  // and takes the free place that blocks the fewest places of those still to come (each
+  // counted as the share of that label's places it takes away), its edge's middle on a tie.
+  // The name, turned along the piece's longest extent, goes where the piece is widest; its
+  // places at full size count among those the edge labels should leave free.
   double angle = 0;
   {
     std::vector<Vec2> pts;
@@ -240,17 +264,60 @@ std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops, con
     if (!boxes.empty()) angle = boxes[0].width >= boxes[0].height ? -boxes[0].angle : -boxes[0].angle + 0.5 * std::numbers::pi;
   }
   std::vector<Vec2> spots;
-  std::vector<Label> out(requests.size());
-  placed.assign(requests.size(), 0);
-  for (int i : order) {
-    const LabelRequest& r = requests[i];
-    if (r.edge.empty()) {
-      if (spots.empty()) spots = widest_spots(loops, placer);
-      placed[i] = placer.place_name(r, spots, angle, out[i]);
-    } else {
-      placed[i] = placer.place_on_edge(r, out[i]);
+  std::vector<std::vector<Candidate>> cand(n);
+  for (int i = 0; i < n; ++i) {
+    if (!requests[i].edge.empty()) {
+      cand[i] = placer.edge_candidates(requests[i]);
+      continue;
     }
-    if (!placed[i]) placed[i] = placer.place_on_tab(r, out[i]);
+    if (spots.empty()) spots = widest_spots(loops, placer);
+    for (const Vec2& p : spots)
+      for (double a : {angle, angle + 0.5 * std::numbers::pi}) {
+        Candidate c;
+        c.label.text = requests[i].text;
+        c.label.size_mm = requests[i].size_mm;
+        c.label.angle = a;
+        c.label.at = p;
+        c.box = label_box(c.label, metrics, options.clearance_mm);
+        if (!placer.grid.crosses(c.box)) cand[i].push_back(std::move(c));
+      }
+  }
+  std::vector<int> order;
+  for (int i = 0; i < n; ++i)
+    if (!requests[i].edge.empty()) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    if (cand[x].size() != cand[y].size()) return cand[x].size() < cand[y].size();
+    return polyline_length(requests[x].edge) < polyline_length(requests[y].edge);
+  });
+  std::vector<char> done(n, 0);
+  for (int i : order) {
+    done[i] = 1;
+    int best = -1;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < static_cast<int>(cand[i].size()); ++c) {
+      const Candidate& here = cand[i][c];
+      if (!placer.clear_of_taken(here.box)) continue;
+      double cost = 0;
+      for (int j = 0; j < n; ++j) {
+        if (done[j] || j == i || cand[j].empty()) continue;
+        int blocked = 0;
+        for (const Candidate& there : cand[j]) blocked += bounds_meet(here.box, there.box) && boxes_overlap(here.box, there.box);
+        cost += static_cast<double>(blocked) / static_cast<double>(cand[j].size());
+      }
+      if (cost < best_cost - 1e-12) best = c, best_cost = cost;
+    }
+    if (best >= 0) {
+      out[i] = cand[i][best].label;
+      placer.taken.push_back(label_box(out[i], metrics, 0));
+      placed[i] = 1;
+    }
+  }
+  for (int i : order)
+    if (!placed[i]) placed[i] = placer.place_on_tab(requests[i], out[i]);
+  for (int i = 0; i < n; ++i) {
+    if (!requests[i].edge.empty()) continue;
+    placed[i] = placer.place_name(requests[i], spots, angle, out[i]);
+    if (!placed[i]) placed[i] = placer.place_on_tab(requests[i], out[i]);
   }
   return out;
 }

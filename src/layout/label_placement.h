@@ -38,14 +38,15 @@ struct LabelPlacementOptions {
   double clearance_mm = 0.4;  ///< least gap between a label's ink and the outline or another label
 };
 
-/// Places the requests in order of how little room they have (edge labels by their edge's
-/// length, the name last): an edge label at the first of a few points along its edge (its
-/// middle first, then outwards) and a few distances in from it where its box lies inside the
-/// piece (an odd number of `loops` around it, no outline edge through it) and clear of the
-/// labels placed already, turned along the edge there; the name at the piece's widest free
-/// spots, at its size or down to min_size_mm; failing that, inside one of its tabs along the
-/// fold, clear of the tab's outline and the other labels. A request with no such place gets
-/// none (`placed` false at its index).
+/// Places the edge labels first, the one with the fewest places first: its places are a few
+/// points along its edge (its middle first, then outwards) at one or three rows in from it,
+/// turned along the edge there, where its box lies inside the piece (an odd number of `loops`
+/// around it, no outline edge through it); of those clear of the labels placed already it
+/// takes the one that blocks the least of the places of the labels still to come (each such
+/// label's blocked share of its places), the earliest on a tie. Then the name at the piece's
+/// widest free spots, at its size or down to min_size_mm. A label with no such place goes
+/// inside one of its tabs along the fold, clear of the tab's outline and the other labels; one
+/// with none gets none (`placed` false at its index).
 /// \param loops the piece's outline, one closed polygon per boundary loop
 std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops, const std::vector<LabelRequest>& requests,
                                 TextMetrics& metrics, const LabelPlacementOptions& options, std::vector<char>& placed);
