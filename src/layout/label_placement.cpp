@@ -126,7 +126,7 @@ struct Placer {
       const std::vector<std::vector<Vec2>> tab_loop{t.outline};
       const OutlineGrid tab_grid(tab_loop, 2 * r.size_mm);
       const double L = polyline_length(base);
-      for (double size = r.size_mm; size >= r.min_size_mm - 1e-9; size -= 0.25 * r.size_mm) {
+      for (double size = r.size_mm;; size = std::max(size - 0.25 * r.size_mm, r.min_size_mm)) {
         const TextExtent& e = metrics.measure(r.text, size * kEmPerCap);
         const double hh = 0.5 * e.height + std::abs(e.ink_y) + options.clearance_mm;
         for (double f : {0.5, 0.35, 0.65}) {
@@ -194,7 +194,7 @@ struct Placer {
   /// The name: at the piece's points farthest from its outline, at its size or smaller, turned
   /// along the piece's longer side or across it.
   bool place_name(const LabelRequest& r, const std::vector<Vec2>& spots, double angle, Label& out) {
-    for (double size = r.size_mm; size >= r.min_size_mm - 1e-9; size -= 0.25 * r.size_mm) {
+    for (double size = r.size_mm;; size = std::max(size - 0.25 * r.size_mm, r.min_size_mm)) {
       for (const Vec2& p : spots)
         for (double a : {angle, angle + 0.5 * std::numbers::pi}) {
           Label l;
