@@ -202,6 +202,18 @@ TEST(Nest, TwoConcaveArcsNest) {
   expect_apart_on_pages(shapes, r, 110, 92, 2);
 }
 
+TEST(Nest, AShapeWithoutAreaTakesNoRoomAndNoPage) {
+  std::vector<NestShape> shapes(3);
+  shapes[0].loops = {circle({0, 0}, 20)};
+  shapes[1].loops = {{{0, 0}, {5, 0}}};  // two points: no region
+  const NestResult r = nest_shapes(shapes, 100, 100);
+  EXPECT_EQ(r.pages, 1);
+  EXPECT_EQ(r.placements[1].page, 0);
+  EXPECT_EQ(r.placements[2].page, 0);
+  EXPECT_FALSE(r.placements[1].alone);
+  for (const double c : {r.placements[0].offset[0], r.placements[0].offset[1]}) EXPECT_TRUE(std::isfinite(c));
+}
+
 TEST(Nest, ManyShapesNeverOverlapStayOnTheirPagesAndComeOutTheSameTwice) {
   // Stars, L shapes, rings and arcs of many sizes, and one too large for the page.
   std::vector<NestShape> shapes;

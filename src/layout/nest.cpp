@@ -234,6 +234,11 @@ class Nester {
     for (int i : order) {
       check_deadline("layout");
       const Prepared& p = prepared_[i];
+      if (p.parts.empty()) {  // nothing to place: on the first page, where it takes no room
+        if (pages.empty()) pages.push_back(empty_page());
+        out.placements[i] = {0, 0, {0, 0}, false};
+        continue;
+      }
       if (!p.fits) {
         out.placements[i] = alone(i, static_cast<int>(pages.size()));
         pages.push_back(empty_page());
@@ -281,6 +286,7 @@ class Nester {
   Prepared prepare(const NestShape& s) const {
     Prepared p;
     p.parts = parts_of(s.loops);
+    if (p.parts.empty()) return p;
     std::vector<Vec2> pts;
     for (const auto& part : p.parts) {
       pts.insert(pts.end(), part.outer.begin(), part.outer.end());
