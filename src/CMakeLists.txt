@@ -82,11 +82,14 @@ target_link_libraries(quadcraft_core PRIVATE PkgConfig::CAIRO PkgConfig::PANGOCA
 target_link_libraries(quadcraft_core
   PUBLIC qc_warnings
   PRIVATE Eigen3::Eigen CGAL::CGAL assimp::assimp nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)
-# GCC 12 at -O1 (the sanitizer build) sees a pair in CGAL's Epic_converter, which the polygon
-# packages instantiate, as maybe uninitialised: a false positive inside CGAL's headers.
+# The two polygon facades instantiate CGAL's Arrangement_2, whose face iterators cast the
+# DCEL's base face to the arrangement's face type: UBSan's vptr check reports that cast
+# ("downcast ... which does not point to an object of type 'Face'") though CGAL only reads the
+# base. And GCC 12 at -O1 (the sanitizer build) sees a pair in CGAL's Epic_converter as maybe
+# uninitialised. Both are false positives inside CGAL's headers; both flags are no-ops elsewhere.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(cgal/minkowski_sum.cpp cgal/polygon_boolean.cpp
-                              PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+                              PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-fno-sanitize=vptr")
 endif()
 # CGAL and assimp headers are third-party: keep their warnings out of -Werror.
 get_target_property(_cgal_inc CGAL::CGAL INTERFACE_INCLUDE_DIRECTORIES)
