@@ -210,13 +210,15 @@ bool tab_fits(const Tab& t, const Draft& d) {
   return true;
 }
 
-/// A tab along base points q (in loop order, piece on their left) of width w with 45° ends.
-Tab make_tab(const std::vector<Vec2>& q, double w) {
+/// A tab along base points q (in loop order, piece on their left), w[i] wide at base point i
+/// (along the mitred normal, so the strip keeps its width across a bend), with 45° ends (cut
+/// back by the end's width, at most 0.4 of the base's length).
+Tab make_tab(const std::vector<Vec2>& q, const std::vector<double>& w) {
   Tab t;
   t.outline = q;
   t.base_points = static_cast<int>(q.size());
   const double L = polyline_length(q);
-  const double e = w;  // 45° ends
+  const double e0 = std::min(w.front(), 0.4 * L), e1 = std::min(w.back(), 0.4 * L);
   std::vector<double> s(q.size(), 0.0);
   for (std::size_t i = 1; i < q.size(); ++i) s[i] = s[i - 1] + length(q[i] - q[i - 1]);
   auto normal_at_vertex = [&](std::size_t i) {
@@ -229,18 +231,21 @@ Tab make_tab(const std::vector<Vec2>& q, double w) {
   };
   std::vector<Vec2> outer;
   {
-    auto [p, dir] = point_at_length(q, e);
-    outer.push_back(p + w * outward(dir));
+    auto [p, dir] = point_at_length(q, e0);
+    outer.push_back(p + e0 * outward(dir));
   }
   for (std::size_t i = 1; i + 1 < q.size(); ++i)
-    if (s[i] > e && s[i] < L - e) outer.push_back(q[i] + w * normal_at_vertex(i));
+    if (s[i] > e0 && s[i] < L - e1) outer.push_back(q[i] + w[i] * normal_at_vertex(i));
   {
-    auto [p, dir] = point_at_length(q, L - e);
-    outer.push_back(p + w * outward(dir));
+    auto [p, dir] = point_at_length(q, L - e1);
+    outer.push_back(p + e1 * outward(dir));
   }
   for (auto it = outer.rbegin(); it != outer.rend(); ++it) t.outline.push_back(*it);
   return t;
 }
+
+/// A tab of one width w along base points q.
+Tab make_tab(const std::vector<Vec2>& q, double w) { return make_tab(q, std::vector<double>(q.size(), w)); }
 
 /// How far the ray from p along unit direction u runs before it meets an edge of the piece or
 /// of its tabs (infinity if it meets none); hits closer than 1e-6 (where it starts) are skipped.
@@ -265,8 +270,8 @@ double ray_room(const Vec2& p, const Vec2& u, const Draft& d) {
 /// A tab along base points q that narrows where the room outside the edge does (a gore's
 /// slit, whose two sides close in towards its tip): at each base point its width is at most
 /// 0.45 of the room along the outward normal (so the other side keeps clear), at most w; it
-/// runs only along the stretch where that is 1 mm or more, with 45° ends. Empty if no
-/// stretch of 1.5 mm has the room.
+/// runs only along the stretch where that is 1 mm or more (make_tab). Empty if no stretch of
+/// 1.5 mm has the room.
 Tab make_narrowing_tab(const std::vector<Vec2>& q, double w, const Draft& d) {
   const std::size_t n = q.size();
   std::vector<double> width(n);
@@ -281,30 +286,8 @@ Tab make_narrowing_tab(const std::vector<Vec2>& q, double w, const Draft& d) {
   if (first >= last) return {};
   const std::vector<Vec2> base(q.begin() + static_cast<long>(first), q.begin() + static_cast<long>(last) + 1);
   const std::vector<double> wb(width.begin() + static_cast<long>(first), width.begin() + static_cast<long>(last) + 1);
-  const double L = polyline_length(base);
-  if (L < 1.5) return {};
-  Tab t;
-  t.outline = base;
-  t.base_points = static_cast<int>(base.size());
-  const double e0 = std::min(wb.front(), 0.4 * L), e1 = std::min(wb.back(), 0.4 * L);
-  std::vector<Vec2> outer;
-  {
-    auto [p, dir] = point_at_length(base, e0);
-    outer.push_back(p + e0 * outward(dir));
-  }
-  double s = 0;
-  for (std::size_t i = 1; i + 1 < base.size(); ++i) {
-    s += length(base[i] - base[i - 1]);
-    if (s <= e0 || s >= L - e1) continue;
-    const Vec2 a = outward(base[i] - base[i - 1]), b = outward(base[i + 1] - base[i]);
-    outer.push_back(base[i] + wb[i] * unit(a + b));
-  }
-  {
-    auto [p, dir] = point_at_length(base, L - e1);
-    outer.push_back(p + e1 * outward(dir));
-  }
-  for (auto it = outer.rbegin(); it != outer.rend(); ++it) t.outline.push_back(*it);
-  return t;
+  if (polyline_length(base) < 1.5) return {};
+  return make_tab(base, wb);
 }
 
 /// Tabs along one segment's polyline, notched at sharp bends and every max_run; each tries
