@@ -92,6 +92,22 @@ std::vector<ObjPiece> read_pieces_obj(const std::string& path) {
   return pieces;
 }
 
+/// A file's whole text. \throws InputError if it cannot be opened
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The path of page `page` (1-based) of a kit: DIR/page-NN.svg.
+std::string page_svg(const std::string& dir, int page) {
+  char name[32];
+  std::snprintf(name, sizeof name, "page-%02d.svg", page);
+  return (std::filesystem::path(dir) / name).string();
+}
+
 /// The points of an SVG path's `d` as quadcraft writes it (M, L and Z with absolute
 /// coordinates).
 std::vector<Vec2> path_points(std::string d) {
@@ -113,11 +129,7 @@ struct CutPath {
 
 /// The closed paths of the `cut` group of a page SVG written by quadcraft.
 std::vector<CutPath> read_cut_paths(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string s = ss.str();
+  const std::string s = read_text(path);
   const std::size_t g = s.find("<g id=\"cut\"");
   if (g == std::string::npos) throw InputError(path + ": no <g id=\"cut\"> group");
   const std::size_t end = s.find("</g>", g);
@@ -148,17 +160,11 @@ std::vector<CutPath> read_cut_paths(const std::string& path) {
 class FoldLines {
  public:
   FoldLines(const std::string& dir, int pages) {
-    namespace fs = std::filesystem;
     pages_.resize(std::max(pages, 0));
     for (int page = 0; page < pages; ++page) {
-      char name[32];
-      std::snprintf(name, sizeof name, "page-%02d.svg", page + 1);
-      const fs::path svg = fs::path(dir) / name;
-      if (!fs::exists(svg)) continue;
-      std::ifstream in(svg);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      const std::string s = ss.str();
+      const std::string svg = page_svg(dir, page + 1);
+      if (!std::filesystem::exists(svg)) continue;
+      const std::string s = read_text(svg);
       const std::size_t g = s.find("<g id=\"score\"");
       if (g == std::string::npos) continue;
       const std::size_t end = s.find("</g>", g);
@@ -506,11 +512,9 @@ void count_overlaps(const std::string& dir, const EvaluateOptions& opt, KitEvalu
   namespace fs = std::filesystem;
   std::vector<std::vector<CutPath>> page_outlines;
   for (int page = 1;; ++page) {
-    char name[32];
-    std::snprintf(name, sizeof name, "page-%02d.svg", page);
-    const fs::path svg = fs::path(dir) / name;
+    const std::string svg = page_svg(dir, page);
     if (!fs::exists(svg)) break;
-    page_outlines.push_back(read_cut_paths(svg.string()));
+    page_outlines.push_back(read_cut_paths(svg));
   }
   e.svg_pages = static_cast<int>(page_outlines.size());
   for (const auto& outlines : page_outlines) {
