@@ -51,6 +51,7 @@ add_library(quadcraft_core STATIC
   unfold/measure.cpp
   unfold/choose.cpp
   unfold/flatten_pieces.cpp
+  unfold/close_cuts.cpp
   core/polygon2d.cpp
   core/deadline.cpp
   layout/text_metrics.cpp

@@ -379,10 +379,18 @@ TEST(Layout, EveryGluedPairHasOneLabelOnEachOfItsTwoEdgesOfEqualLength) {
   }
   EXPECT_EQ(missing, k.layout.labels_omitted);
   EXPECT_LE(missing, static_cast<int>(0.1 * 2 * k.layout.glue.size()));
-  // The pawn has flat rings (planar pieces with a hole), cut open to flatten.
-  EXPECT_GE(closed, 1);
+  // The pawn has flat rings (planar pieces with a hole): cut open to flatten, then closed again
+  // (close_flat_cuts), so their cutting line is an outline and a hole and no pair glues there.
+  EXPECT_EQ(closed, 0);
+  int rings = 0;
+  for (std::size_t i = 0; i < k.flat.pieces.pieces.size(); ++i)
+    if (k.flat.pieces.pieces[i].boundary.size() == 2) {
+      EXPECT_EQ(k.layout.pieces[i].cut_lines.size(), 2u) << k.layout.pieces[i].name;
+      ++rings;
+    }
+  EXPECT_GE(rings, 1);
   // Nearly every pair gets a tab (narrow gore slots may leave a few without).
-  EXPECT_GE(tabs, static_cast<int>(0.9 * (k.layout.glue.size() - closed)));
+  EXPECT_GE(tabs, static_cast<int>(0.9 * k.layout.glue.size()));
   // The build order visits every piece once.
   std::vector<int> order = build_order(k.layout);
   std::sort(order.begin(), order.end());

@@ -19,6 +19,7 @@
 #include "unfold/abf.h"
 #include "unfold/arap.h"
 #include "unfold/bff.h"
+#include "unfold/close_cuts.h"
 #include "unfold/choose.h"
 #include "unfold/developable_surface.h"
 #include "unfold/lscm.h"
@@ -593,6 +594,79 @@ Piece border_piece(Mesh mesh) {
     return e;
   });
   return p;
+}
+
+/// A flat ring of radii 1 and 2 cut open along the positive x axis: a disk whose boundary is
+/// the outer circle, one side of the cut, the inner circle and the other side (cut 0, whose both
+/// sides are this piece), in a FlatSet, laid flat as `turn` of a full turn (1: as it is).
+FlatSet ring_cut_open(double turn) {
+  const int nu = 24, nv = 3;
+  Piece p;
+  p.mesh = grid_surface(nu, nv, [](double s, double t) {
+    return Vec3{(1 + t) * std::cos(2 * kPi * s), (1 + t) * std::sin(2 * kPi * s), 0};
+  });
+  p.uv.assign(p.mesh.V.size(), Vec2{0, 0});
+  p.boundary = labelled_boundary(p.mesh.F, [&](int a, int b) {
+    PieceEdge e;
+    const int ia = a % (nu + 1), ib = b % (nu + 1);
+    e.kind = ia == ib && (ia == 0 || ia == nu) ? EdgeKind::cut : EdgeKind::border;
+    e.id = e.kind == EdgeKind::cut ? 0 : (a / (nu + 1) == 0 ? 1 : 2);
+    e.side = ia == nu;
+    return e;
+  });
+  p.cuts = {0};
+  FlatSet set;
+  FlatPiece fp;
+  for (std::size_t k = 0; k < p.mesh.V.size(); ++k) {
+    const double a = 2 * kPi * turn * static_cast<double>(k % (nu + 1)) / nu, r = 1 + static_cast<double>(k / (nu + 1)) / nv;
+    fp.uv.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  set.flat.push_back(fp);
+  set.pieces.pieces.push_back(p);
+  CutLine c;
+  c.rule = "disk";
+  c.pieces = {0, 0};
+  c.length = 1;
+  set.pieces.cuts.push_back(c);
+  return set;
+}
+
+TEST(CloseFlatCuts, AFlatRingCutOpenIsWeldedBackWithItsHoleAndAnOpenedSlitStays) {
+  FlatSet ring = ring_cut_open(1);
+  const Piece before = ring.pieces.pieces[0];
+  ASSERT_EQ(before.boundary.size(), 1u);
+  ASSERT_EQ(euler_characteristic(before), 1);
+  ASSERT_EQ(close_flat_cuts(ring), 1);
+  const Piece& p = ring.pieces.pieces[0];
+  EXPECT_TRUE(ring.pieces.cuts[0].closed);
+  // One copy of each of the cut's 4 vertices is gone; triangles and geometry are the same.
+  EXPECT_EQ(p.mesh.V.size(), before.mesh.V.size() - 4);
+  EXPECT_EQ(ring.flat[0].uv.size(), p.mesh.V.size());
+  EXPECT_EQ(p.mesh.F.size(), before.mesh.F.size());
+  // An annulus: the outer circle first, then the hole, borders only; no cut left on it.
+  EXPECT_EQ(euler_characteristic(p), 0);
+  ASSERT_EQ(p.boundary.size(), 2u);
+  EXPECT_TRUE(p.cuts.empty());
+  std::array<double, 2> perimeter{0, 0};
+  for (int l = 0; l < 2; ++l)
+    for (const PieceEdge& e : p.boundary[l]) {
+      EXPECT_EQ(e.kind, EdgeKind::border);
+      EXPECT_EQ(e.id, l == 0 ? 2 : 1);
+      perimeter[l] += length(ring.flat[0].uv[e.to] - ring.flat[0].uv[e.from]);
+    }
+  EXPECT_NEAR(perimeter[0], 2 * 24 * 2 * std::sin(kPi / 24), 1e-9);
+  EXPECT_NEAR(perimeter[1], 2 * 24 * std::sin(kPi / 24), 1e-9);
+  for (std::size_t v = 0; v < p.mesh.V.size(); ++v)
+    EXPECT_LT(length(ring.flat[0].uv[v] - Vec2{p.mesh.V[v][0], p.mesh.V[v][1]}), 1e-9);
+  EXPECT_FALSE(p.notes.empty());
+  EXPECT_EQ(close_flat_cuts(ring), 0);  // nothing left to close
+
+  // The same ring laid flat as 95 % of a turn: the slit opens on paper and must be glued.
+  FlatSet opened = ring_cut_open(0.95);
+  EXPECT_EQ(close_flat_cuts(opened), 0);
+  EXPECT_FALSE(opened.pieces.cuts[0].closed);
+  EXPECT_EQ(opened.pieces.pieces[0].boundary.size(), 1u);
+  EXPECT_EQ(opened.pieces.pieces[0].mesh.V.size(), before.mesh.V.size());
 }
 
 TEST(UnfoldPieces, ConeCapOpensWithOneDartAndThenUnrollsExactly) {

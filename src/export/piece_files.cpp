@@ -78,7 +78,8 @@ nlohmann::ordered_json pieces_report(const LoadedMesh& m, const PieceSet& ps) {
                     {"rule", c.rule},
                     {"parameter", c.parameter},
                     {"pieces", {c.pieces[0], c.pieces[1]}},
-                    {"length", n.length_to_input(c.length)}});
+                    {"length", n.length_to_input(c.length)},
+                    {"closed", c.closed}});
   }
   j["cuts"] = cuts;
   j["cut_notes"] = ps.notes;

@@ -18,7 +18,7 @@ std::string pieces3d_obj(const LoadedMesh& mesh, const PieceSet& pieces);
 
 /// The pieces and cuts as report.json entries: {"pieces": [{"id", "region", "type",
 /// "triangles", "vertices", "cuts": [cut ids], "boundary_loops", "area", "notes"}],
-/// "cuts": [{"id", "region", "rule", "parameter", "pieces", "length"}], "cut_notes": [...]}.
+/// "cuts": [{"id", "region", "rule", "parameter", "pieces", "length", "closed"}], "cut_notes": [...]}.
 /// Lengths and areas in input units.
 nlohmann::ordered_json pieces_report(const LoadedMesh& mesh, const PieceSet& pieces);
 

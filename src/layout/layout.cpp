@@ -475,6 +475,47 @@ struct GluePair {
 
 /// Pairs of segments whose glue line and 3D end points agree exactly, in a stable order (by
 /// glue line, then by first appearance); the rest, per glue line and side, in `leftover`.
+/// The point halfway along a segment in 3D.
+Vec3 middle_point(const PieceSet& ps, const Segment& g) {
+  double total = 0;
+  for (int k = 0; k < g.count; ++k) {
+    const PieceEdge& e = edge_at(ps, g, k);
+    total += distance(point3(ps, g.piece, e.from), point3(ps, g.piece, e.to));
+  }
+  double walked = 0;
+  for (int k = 0; k < g.count; ++k) {
+    const PieceEdge& e = edge_at(ps, g, k);
+    const Vec3 &a = point3(ps, g.piece, e.from), &b = point3(ps, g.piece, e.to);
+    const double l = distance(a, b);
+    if (walked + l >= 0.5 * total && l > 0) return a + ((0.5 * total - walked) / l) * (b - a);
+    walked += l;
+  }
+  return point3(ps, g.piece, edge_at(ps, g, 0).from);
+}
+
+/// Parts with the same two ends on both sides of a glue line (a closed seam split at two
+/// points has two, P → Q and Q → P) ordered so that side[1][k], the one whose middle is nearest
+/// side[0][k]'s, glues to side[0][k].
+void match_by_middles(const PieceSet& ps, const std::vector<Segment>& segments, std::vector<int> (&side)[2]) {
+  if (side[0].size() < 2 || side[1].size() < 2) return;
+  std::vector<Vec3> mid1;
+  for (int s : side[1]) mid1.push_back(middle_point(ps, segments[s]));
+  std::vector<int> ordered;
+  std::vector<char> used(side[1].size(), 0);
+  for (int s : side[0]) {
+    const Vec3 m = middle_point(ps, segments[s]);
+    std::size_t best = side[1].size();
+    for (std::size_t k = 0; k < side[1].size(); ++k)
+      if (!used[k] && (best == side[1].size() || distance(mid1[k], m) < distance(mid1[best], m))) best = k;
+    if (best == side[1].size()) break;
+    used[best] = 1;
+    ordered.push_back(side[1][best]);
+  }
+  for (std::size_t k = 0; k < side[1].size(); ++k)
+    if (!used[k]) ordered.push_back(side[1][k]);
+  side[1] = std::move(ordered);
+}
+
 std::vector<GluePair> pair_exactly(const PieceSet& ps, const std::vector<Segment>& segments,
                                    std::map<GlueKey, std::array<std::vector<int>, 2>>& leftover) {
   struct Group {
@@ -497,7 +538,8 @@ std::vector<GluePair> pair_exactly(const PieceSet& ps, const std::vector<Segment
   });
   std::vector<GluePair> pairs;
   for (const auto& key : group_order) {
-    const Group& g = groups[key];
+    Group& g = groups[key];
+    match_by_middles(ps, segments, g.side);
     const std::size_t n = std::min(g.side[0].size(), g.side[1].size());
     for (std::size_t k = 0; k < n; ++k) pairs.push_back({{g.side[0][k], g.side[1][k]}});
     for (int side = 0; side < 2; ++side)

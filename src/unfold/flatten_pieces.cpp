@@ -22,6 +22,7 @@
 #include "quadric/project.h"
 #include "unfold/arap.h"
 #include "unfold/bff.h"
+#include "unfold/close_cuts.h"
 #include "unfold/developable_surface.h"
 #include "unfold/measure.h"
 #include "unfold/untangle.h"
@@ -1122,6 +1123,7 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
   }
   merge_fragments(out, opt);
   bend_pieces(out, opt);
+  close_flat_cuts(out);
   return out;
 }
 

@@ -119,7 +119,8 @@ struct FlatSet {
 /// disk whose map is good (or no worse than that piece's own); up to three rounds, so a fragment refused by all may fit a
 /// neighbour that has grown. With FlattenOptions::surface other than exact, a piece over the stretch budget is bent into a
 /// developable surface (bend_piece: developable_surface, then bff): one that follows the mesh before it is cut for stretch,
-/// one on its quadric after the cuts, only where they leave it over the budget. The cut ids keep their meaning; their pieces are renumbered. Both sides of every new cut are tagged. Pieces are
+/// one on its quadric after the cuts, only where they leave it over the budget. Last, a cut whose two sides lie on each other on
+/// paper (a flat ring cut open to flatten it) is closed again (close_flat_cuts): such a piece has a hole. The cut ids keep their meaning; their pieces are renumbered. Both sides of every new cut are tagged. Pieces are
 /// independent, so they run in parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
 

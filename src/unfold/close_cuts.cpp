@@ -1,0 +1,129 @@
+#include "unfold/close_cuts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cut/piece_split.h"
+
+namespace qc {
+namespace {
+
+/// The diagonal of the bounding box of `uv`.
+double flat_size(const std::vector<Vec2>& uv) {
+  if (uv.empty()) return 0;
+  Vec2 lo = uv[0], hi = uv[0];
+  for (const Vec2& p : uv)
+    for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  return length(hi - lo);
+}
+
+/// For each vertex on side 1 of `cut` but not on side 0, the vertex of side 0 at the same place
+/// in 3D and on paper (within `tol`); -1 elsewhere. Empty when a side-1 vertex has no such
+/// partner, or two share one.
+std::vector<int> partners_across(const Piece& p, const std::vector<Vec2>& uv, int cut, double tol) {
+  std::set<int> side[2];
+  for (const auto& loop : p.boundary)
+    for (const PieceEdge& e : loop)
+      if (e.kind == EdgeKind::cut && e.id == cut) side[e.side].insert(e.from), side[e.side].insert(e.to);
+  if (side[0].empty() || side[1].empty()) return {};
+  std::vector<int> to(p.mesh.V.size(), -1);
+  std::set<int> taken;
+  for (int b : side[1]) {
+    if (side[0].count(b)) continue;  // a vertex both sides share (the end of a dart)
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int a : side[0]) {
+      const double d = distance(p.mesh.V[a], p.mesh.V[b]);
+      if (d < best_d) best_d = d, best = a;
+    }
+    if (best < 0 || best_d > tol || length(uv[best] - uv[b]) > tol || !taken.insert(best).second) return {};
+    to[b] = best;
+  }
+  return to;
+}
+
+/// Piece `p` (with flat positions `uv`) with each vertex v where to[v] ≥ 0 welded onto to[v]
+/// and the edges of `cut` made interior; false (and nothing changed) when the result would not
+/// be a manifold genus-0 piece whose every boundary edge keeps its label.
+bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, int cut) {
+  const int nv = static_cast<int>(p.mesh.V.size());
+  // New indices: the vertices kept, in their order.
+  std::vector<int> index(nv, -1);
+  int kept = 0;
+  for (int v = 0; v < nv; ++v)
+    if (to[v] < 0) index[v] = kept++;
+  for (int v = 0; v < nv; ++v)
+    if (to[v] >= 0) index[v] = index[to[v]];
+  Piece w = p;
+  w.mesh.V.assign(kept, Vec3{});
+  w.uv.assign(kept, Vec2{});
+  std::vector<Vec2> wuv(kept);
+  for (int v = 0; v < nv; ++v)
+    if (to[v] < 0) {
+      w.mesh.V[index[v]] = p.mesh.V[v];
+      if (static_cast<std::size_t>(v) < p.uv.size()) w.uv[index[v]] = p.uv[v];
+      wuv[index[v]] = uv[v];
+    }
+  std::map<std::pair<int, int>, int> directed;
+  for (Tri& t : w.mesh.F) {
+    for (int& v : t) v = index[v];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
+    for (int k = 0; k < 3; ++k)
+      if (++directed[{t[k], t[(k + 1) % 3]}] > 1) return false;  // not manifold or not oriented
+  }
+  std::map<std::pair<int, int>, PieceEdge> label;
+  for (const auto& loop : p.boundary)
+    for (PieceEdge e : loop) {
+      if (e.kind == EdgeKind::cut && e.id == cut) continue;
+      e.from = index[e.from], e.to = index[e.to];
+      label[{e.from, e.to}] = e;
+    }
+  bool unlabelled = false;
+  w.boundary = labelled_boundary(w.mesh.F, [&](int a, int b) {
+    auto it = label.find({a, b});
+    if (it == label.end()) return unlabelled = true, PieceEdge{};
+    return it->second;
+  });
+  if (unlabelled || euler_characteristic(w) != 2 - static_cast<long long>(w.boundary.size())) return false;
+  // The outline first: the loop that bounds the most area on paper (either way round).
+  auto area = [&](const std::vector<PieceEdge>& loop) {
+    double a = 0;
+    for (const PieceEdge& e : loop) a += wuv[e.from][0] * wuv[e.to][1] - wuv[e.to][0] * wuv[e.from][1];
+    return 0.5 * std::abs(a);
+  };
+  std::stable_sort(w.boundary.begin(), w.boundary.end(),
+                   [&](const auto& x, const auto& y) { return area(x) > area(y); });
+  w.cuts = boundary_cuts(w);
+  p = std::move(w);
+  uv = std::move(wuv);
+  return true;
+}
+
+}  // namespace
+
+int close_flat_cuts(FlatSet& set, double tolerance) {
+  int closed = 0;
+  for (std::size_t c = 0; c < set.pieces.cuts.size(); ++c) {
+    CutLine& cut = set.pieces.cuts[c];
+    const int i = cut.pieces[0];
+    if (cut.closed || i < 0 || i != cut.pieces[1] || static_cast<std::size_t>(i) >= set.flat.size()) continue;
+    Piece& p = set.pieces.pieces[i];
+    FlatPiece& fp = set.flat[i];
+    const double tol = tolerance * flat_size(fp.uv);
+    const std::vector<int> to = partners_across(p, fp.uv, static_cast<int>(c), tol);
+    if (to.empty() || !weld_across(p, fp.uv, to, static_cast<int>(c))) continue;
+    cut.closed = true;
+    p.notes.push_back("cut " + std::to_string(c) + " closed again: its two sides lie on each other on paper, so the piece keeps " +
+                      std::to_string(p.boundary.size() - 1) + (p.boundary.size() == 2 ? " hole" : " holes"));
+    ++closed;
+  }
+  return closed;
+}
+
+}  // namespace qc
