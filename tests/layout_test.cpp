@@ -191,6 +191,21 @@ TEST(Nest, ADiskGoesIntoARingsHole) {
   EXPECT_LE(length(disk - ring) + 30, 40 - 2 + 1e-6);
 }
 
+TEST(Nest, TwoSquareFramesShareATallPage) {
+  // Two 95 mm square frames with a round hole, each hole on the left of the first: on a
+  // 190 × 277 page they stack (95 + 2 + 95 < 277).
+  std::vector<NestShape> shapes(2);
+  for (NestShape& s : shapes) {
+    std::vector<Vec2> sq{{0, 0}, {95, 0}, {95, 95}, {0, 95}};
+    std::vector<Vec2> hole = circle({47.5, 47.5}, 30);
+    std::reverse(hole.begin(), hole.end());
+    s.loops = {sq, hole};
+  }
+  const NestResult r = nest_shapes(shapes, 190, 277);
+  EXPECT_EQ(r.pages, 1);
+  expect_apart_on_pages(shapes, r, 190, 277, 2);
+}
+
 TEST(Nest, TwoConcaveArcsNest) {
   // Two half rings (radii 40 and 50): each box is 100 × 50; side by side they need 202 mm,
   // stacked 102 mm. Nested (one arc over the other) they take about 82 mm.

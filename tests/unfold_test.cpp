@@ -636,6 +636,9 @@ TEST(CloseFlatCuts, AFlatRingCutOpenIsWeldedBackWithItsHoleAndAnOpenedSlitStays)
   const Piece before = ring.pieces.pieces[0];
   ASSERT_EQ(before.boundary.size(), 1u);
   ASSERT_EQ(euler_characteristic(before), 1);
+  // Its outline runs along itself at the cut (an overlap, when rounding makes the two sides
+  // touch), but once the cut is closed it is an outer circle and a hole: nothing to split.
+  EXPECT_TRUE(simple_once_closed(before, ring.flat[0].uv));
   ASSERT_EQ(close_flat_cuts(ring), 1);
   const Piece& p = ring.pieces.pieces[0];
   EXPECT_TRUE(ring.pieces.cuts[0].closed);
@@ -663,6 +666,7 @@ TEST(CloseFlatCuts, AFlatRingCutOpenIsWeldedBackWithItsHoleAndAnOpenedSlitStays)
 
   // The same ring laid flat as 95 % of a turn: the slit opens on paper and must be glued.
   FlatSet opened = ring_cut_open(0.95);
+  EXPECT_FALSE(simple_once_closed(opened.pieces.pieces[0], opened.flat[0].uv));
   EXPECT_EQ(close_flat_cuts(opened), 0);
   EXPECT_FALSE(opened.pieces.cuts[0].closed);
   EXPECT_EQ(opened.pieces.pieces[0].boundary.size(), 1u);

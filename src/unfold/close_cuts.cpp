@@ -9,7 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/polygon2d.h"
 #include "cut/piece_split.h"
+#include "unfold/measure.h"
 
 namespace qc {
 namespace {
@@ -105,7 +107,50 @@ bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, in
   return true;
 }
 
+/// Whether two closed polygons' edges cross or touch (bounding boxes first).
+bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec2 &p = a[i], &q = a[(i + 1) % a.size()];
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const Vec2 &r = b[j], &t = b[(j + 1) % b.size()];
+      if (std::max(p[0], q[0]) < std::min(r[0], t[0]) || std::max(r[0], t[0]) < std::min(p[0], q[0]) ||
+          std::max(p[1], q[1]) < std::min(r[1], t[1]) || std::max(r[1], t[1]) < std::min(p[1], q[1]))
+        continue;
+      if (segments_intersect(p, q, r, t)) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
+
+bool close_cut(Piece& piece, std::vector<Vec2>& uv, int cut, double tolerance) {
+  const std::vector<int> to = partners_across(piece, uv, cut, tolerance * flat_size(uv));
+  return !to.empty() && weld_across(piece, uv, to, cut);
+}
+
+bool simple_once_closed(const Piece& piece, const std::vector<Vec2>& uv, double tolerance) {
+  std::set<int> sides[2];
+  for (const auto& loop : piece.boundary)
+    for (const PieceEdge& e : loop)
+      if (e.kind == EdgeKind::cut) sides[std::clamp(e.side, 0, 1)].insert(e.id);
+  Piece p = piece;
+  std::vector<Vec2> q = uv;
+  bool closed = false;
+  for (int c : sides[0])
+    if (sides[1].count(c)) closed = close_cut(p, q, c, tolerance) || closed;
+  if (!closed) return false;
+  std::vector<std::vector<Vec2>> loops;
+  for (const auto& loop : p.boundary) {
+    loops.emplace_back();
+    for (const PieceEdge& e : loop) loops.back().push_back(q[e.from]);
+    if (count_polygon_crossings(loops.back()) > 0) return false;
+  }
+  for (std::size_t a = 0; a < loops.size(); ++a)
+    for (std::size_t b = a + 1; b < loops.size(); ++b)
+      if (loops_meet(loops[a], loops[b])) return false;
+  return true;
+}
 
 int close_flat_cuts(FlatSet& set, double tolerance) {
   int closed = 0;
@@ -114,10 +159,7 @@ int close_flat_cuts(FlatSet& set, double tolerance) {
     const int i = cut.pieces[0];
     if (cut.closed || i < 0 || i != cut.pieces[1] || static_cast<std::size_t>(i) >= set.flat.size()) continue;
     Piece& p = set.pieces.pieces[i];
-    FlatPiece& fp = set.flat[i];
-    const double tol = tolerance * flat_size(fp.uv);
-    const std::vector<int> to = partners_across(p, fp.uv, static_cast<int>(c), tol);
-    if (to.empty() || !weld_across(p, fp.uv, to, static_cast<int>(c))) continue;
+    if (!close_cut(p, set.flat[i].uv, static_cast<int>(c), tolerance)) continue;
     cut.closed = true;
     p.notes.push_back("cut " + std::to_string(c) + " closed again: its two sides lie on each other on paper, so the piece keeps " +
                       std::to_string(p.boundary.size() - 1) + (p.boundary.size() == 2 ? " hole" : " holes"));

@@ -21,4 +21,14 @@ namespace qc {
 /// \returns how many cuts were closed
 int close_flat_cuts(FlatSet& set, double tolerance = 1e-4);
 
+/// The step of close_flat_cuts for one piece and one cut id (whatever the cut list says):
+/// closes it in `piece` and its flat positions `uv` and returns true, or changes nothing.
+bool close_cut(Piece& piece, std::vector<Vec2>& uv, int cut, double tolerance = 1e-4);
+
+/// Whether the outline of `piece` under `uv` — which touches itself along a cut whose two sides
+/// lie on each other — is simple once those cuts are closed: at least one closes, and the loops
+/// then neither cross themselves nor each other. Such a piece needs no split for overlap.
+/// O(n²) in the boundary's length for the loops against each other.
+bool simple_once_closed(const Piece& piece, const std::vector<Vec2>& uv, double tolerance = 1e-4);
+
 }  // namespace qc

@@ -336,6 +336,15 @@ void relax_exact_map(Work& w, std::vector<Vec2>& uv, UnfoldQuality& q, const Fla
   }
 }
 
+/// An outline that touches itself only along cuts whose two sides lie on each other (a flat
+/// ring cut open to a disk) is no overlap: close_flat_cuts welds such cuts shut at the end.
+void forgive_closed_slits(const Piece& piece, FlatPiece& fp) {
+  if (fp.quality.overlap && fp.quality.flipped == 0 && simple_once_closed(piece, fp.uv)) {
+    fp.quality.overlap = false;
+    fp.quality.boundary_crossings = 0;
+  }
+}
+
 /// The flat map of one piece into fp (uv, method, quality). Returns false when no method
 /// could map it (the reason is in the piece's notes).
 bool map_piece(Work& w, const FlattenOptions& opt, const SplitBudget& budget, FlatPiece& fp) {
@@ -359,6 +368,7 @@ bool map_piece(Work& w, const FlattenOptions& opt, const SplitBudget& budget, Fl
         const bool too_stretched = over_stretch_budget(q, opt) && budget.room_for_stretch();
         if (q.valid() && q.boundary_error <= opt.max_boundary_error && (too_large || too_stretched)) {
           fp.uv = std::move(uv), fp.method = UnfoldMethod::bff, fp.quality = q;
+          forgive_closed_slits(w.piece, fp);
           return true;
         }
         exact.emplace(std::move(uv), q);
@@ -372,6 +382,7 @@ bool map_piece(Work& w, const FlattenOptions& opt, const SplitBudget& budget, Fl
       fp.method = opt.method;
       fp.quality = measure_unfolding(w.piece.mesh, fp.uv);
     }
+    forgive_closed_slits(w.piece, fp);
     return true;
   } catch (const SolverError& e) {
     w.piece.notes.push_back(std::string("unfolding failed: ") + e.what());
