@@ -19,6 +19,7 @@
 #include "quadric/moments.h"
 #include "seams/seams.h"
 #include "segment/segmentation.h"
+#include "cut/piece_split.h"
 #include "unfold/flatten_pieces.h"
 #include "unfold/measure.h"
 
@@ -411,6 +412,59 @@ TEST(Layout, EveryGluedPairHasOneLabelOnEachOfItsTwoEdgesOfEqualLength) {
   std::sort(order.begin(), order.end());
   ASSERT_EQ(order.size(), k.layout.pieces.size());
   for (std::size_t i = 0; i < order.size(); ++i) EXPECT_EQ(order[i], static_cast<int>(i));
+}
+
+TEST(Layout, ANarrowDartGetsAFlapInsideItsSlit) {
+  // A 40 mm square with a dart 10 mm deep from the middle of its bottom edge, 0.8 mm wide at
+  // the mouth: no 1 mm tab fits beside either side. Both sides are cut 0 of the one piece (in
+  // 3D the mouth's two corners are one point); the rest of the outline is border.
+  const Vec2 m0{19.6, 0}, tip{20, 10}, m1{20.4, 0};
+  FlatSet set;
+  Piece p;
+  FlatPiece fp;
+  fp.uv = {{0, 0}, m0, tip, m1, {40, 0}, {40, 40}, {0, 40}, {20, 25}};
+  for (const Vec2& q : fp.uv) p.mesh.V.push_back({q[0], q[1], 0});
+  p.mesh.V[3] = p.mesh.V[1];
+  for (int k = 0; k < 7; ++k) p.mesh.F.push_back({k, (k + 1) % 7, 7});
+  p.uv.assign(p.mesh.V.size(), Vec2{0, 0});
+  p.boundary = labelled_boundary(p.mesh.F, [](int a, int) {
+    PieceEdge e;
+    e.kind = a == 1 || a == 2 ? EdgeKind::cut : EdgeKind::border;
+    e.id = 0;
+    e.side = a == 2;
+    return e;
+  });
+  ASSERT_EQ(p.boundary.size(), 1u);
+  set.pieces.pieces.push_back(p);
+  CutLine c;
+  c.rule = "dart";
+  c.pieces = {0, 0};
+  set.pieces.cuts.push_back(c);
+  set.flat.push_back(fp);
+  const Layout L = layout_pieces(set, 1.0, LayoutOptions{});
+  ASSERT_EQ(L.glue.size(), 1u);
+  const GlueEdge& g = L.glue[0];
+  EXPECT_EQ(g.kind, EdgeKind::cut);
+  EXPECT_EQ(g.tabs[0] + g.tabs[1], 1);
+  // The flap lies in the slit (the triangle mouth–tip–mouth, on the page), and the cutting
+  // line stays one simple loop.
+  const PlacedPiece& pp = L.pieces[0];
+  ASSERT_EQ(pp.tabs.size(), 1u);
+  const std::vector<Vec2> slit{pp.uv[1], pp.uv[2], pp.uv[3]};
+  auto in_slit = [&](const Vec2& q) {  // in the closed triangle
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 &a = slit[k], &b = slit[(k + 1) % 3], &o = slit[(k + 2) % 3];
+      const double side = (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0]);
+      const double ref = (b[0] - a[0]) * (o[1] - a[1]) - (b[1] - a[1]) * (o[0] - a[0]);
+      if (side * ref < -1e-9) return false;
+    }
+    return true;
+  };
+  for (const Vec2& q : pp.tabs[0].outline) EXPECT_TRUE(in_slit(q)) << q[0] << " " << q[1];
+  double flap = std::abs(signed_area(pp.tabs[0].outline)), wedge = std::abs(signed_area(slit));
+  EXPECT_NEAR(flap, 0.8 * wedge, 0.05 * wedge);  // 0.8 of the slit's width all along
+  ASSERT_EQ(pp.cut_lines.size(), 1u);
+  EXPECT_EQ(count_polygon_crossings(pp.cut_lines[0]), 0);
 }
 
 TEST(Layout, TabsNoneGivesNoTabsAndTheSameLabels) {

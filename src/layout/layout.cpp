@@ -853,6 +853,57 @@ void extend_tabs_over_bare_parts(const PieceSet& ps, const std::vector<Segment>&
   }
 }
 
+/// A flap along base points q that fills `share` of the slit between q and its other side
+/// `other` (the same number of points, in the opposite direction: other[n − 1 − m] glues to
+/// q[m]): base q, then the outer points q[m] + share (other[n − 1 − m] − q[m]) back, less
+/// those on their base point (a slit's tip). Empty unless q and other have the same size ≥ 2.
+Tab make_slit_flap(const std::vector<Vec2>& q, const std::vector<Vec2>& other, double share) {
+  const std::size_t n = q.size();
+  if (n < 2 || other.size() != n) return {};
+  Tab t;
+  t.outline = q;
+  t.base_points = static_cast<int>(n);
+  for (std::size_t m = n; m-- > 0;) {
+    const Vec2 p = q[m] + share * (other[n - 1 - m] - q[m]);
+    if (length(p - q[m]) > 1e-6) t.outline.push_back(p);
+  }
+  if (t.outline.size() < n + 1) return {};
+  return t;
+}
+
+/// Glued pairs still without a tab whose two sides are on one piece — a dart or a gore slit
+/// too narrow for a 1 mm tab, closing in to its tip: one side gets a flap that fills 0.8 of
+/// the slit (make_slit_flap), where the slit is 0.5 mm wide or more somewhere and 1.5 mm long.
+/// The slit is then cut along its other side and closed by laying that side over the flap
+/// (a dart overlapped rather than butted), instead of held by nothing.
+void tab_narrow_slits(const PieceSet& ps, const std::vector<Segment>& segments, const std::vector<GluePair>& pairs,
+                      std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out) {
+  if (o.tabs == TabMode::none) return;
+  constexpr double kSlitShare = 0.8, kLeastSlit = 0.5, kLeastLength = 1.5;  // share; mm; mm
+  for (std::size_t g = 0; g < pairs.size(); ++g) {
+    GlueEdge& ge = out.glue[g];
+    if (ge.closed || ge.pieces[0] < 0 || ge.pieces[0] != ge.pieces[1] || ge.tabs[0] + ge.tabs[1] > 0) continue;
+    Draft& d = drafts[ge.pieces[0]];
+    std::array<std::vector<Vec2>, 2> poly;
+    for (int side = 0; side < 2; ++side)
+      for (int v : segment_vertices(ps, segments[pairs[g].seg[side]])) poly[side].push_back(d.uv[v]);
+    const std::size_t n = poly[0].size();
+    if (n < 2 || poly[1].size() != n || polyline_length(poly[0]) < kLeastLength) continue;
+    double widest = 0;
+    for (std::size_t m = 0; m < n; ++m) widest = std::max(widest, length(poly[1][n - 1 - m] - poly[0][m]));
+    if (widest < kLeastSlit) continue;
+    for (int side = 0; side < 2 && ge.tabs[0] + ge.tabs[1] == 0; ++side) {
+      const Segment& sg = segments[pairs[g].seg[side]];
+      Tab t = make_slit_flap(poly[side], poly[1 - side], kSlitShare);
+      if (t.base_points < 2 || !tab_fits(t, d)) continue;
+      d.tabs.push_back(std::move(t));
+      d.tab_span.push_back({sg.loop, sg.start});
+      d.tab_owner.push_back({static_cast<int>(g), side});
+      ge.tabs[side] = 1;
+    }
+  }
+}
+
 /// The cutting lines of a piece on its page: each loop with the tabs' outer edges in place
 /// of their bases. A line that crosses itself where tabs meet (tabs are checked one by one,
 /// near their base ends only loosely) loses the tabs at the crossing (`active` set to 0) until
@@ -1037,6 +1088,7 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   glue_edges(ps, segments, pairs, drafts, o, out);
   tab_bare_runs(ps, segments, pairs, drafts, o, out);
   extend_tabs_over_bare_parts(ps, segments, pairs, drafts, o, out);
+  tab_narrow_slits(ps, segments, pairs, drafts, o, out);
 
   label_pieces(drafts, o, out);
 

@@ -338,12 +338,13 @@ void relax_exact_map(Work& w, std::vector<Vec2>& uv, UnfoldQuality& q, const Fla
 
 /// An outline that touches itself only along cuts whose two sides lie on each other (a flat
 /// ring cut open to a disk) is no overlap: close_flat_cuts welds such cuts shut at the end.
-void forgive_closed_slits(const Piece& piece, FlatPiece& fp) {
-  if (fp.quality.overlap && fp.quality.flipped == 0 && simple_once_closed(piece, fp.uv)) {
-    fp.quality.overlap = false;
-    fp.quality.boundary_crossings = 0;
+void forgive_closed_slits(const Piece& piece, const std::vector<Vec2>& uv, UnfoldQuality& q) {
+  if (q.overlap && q.flipped == 0 && simple_once_closed(piece, uv)) {
+    q.overlap = false;
+    q.boundary_crossings = 0;
   }
 }
+void forgive_closed_slits(const Piece& piece, FlatPiece& fp) { forgive_closed_slits(piece, fp.uv, fp.quality); }
 
 /// The flat map of one piece into fp (uv, method, quality). Returns false when no method
 /// could map it (the reason is in the piece's notes).
@@ -362,6 +363,7 @@ bool map_piece(Work& w, const FlattenOptions& opt, const SplitBudget& budget, Fl
         UnfoldQuality q = measure_unfolding(w.piece.mesh, uv);
         untangle_exact_map(w, uv, q);
         relax_exact_map(w, uv, q, opt);
+        forgive_closed_slits(w.piece, uv, q);  // so that the choice below may take it
         RotatedBox box;
         const bool too_large = std::isfinite(opt.max_width + opt.max_height) &&
                                !fitting_box(uv, opt.max_width, opt.max_height, box);
