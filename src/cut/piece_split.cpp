@@ -194,6 +194,18 @@ std::vector<int> cone_cut_tree(const Mesh& mesh, double min_defect, int max_cone
   return walk;
 }
 
+std::optional<std::vector<std::vector<PieceEdge>>> boundary_from_labels(
+    const std::vector<Tri>& F, const std::map<std::pair<int, int>, PieceEdge>& labels) {
+  bool unlabelled = false;
+  auto loops = labelled_boundary(F, [&](int a, int b) {
+    auto it = labels.find({a, b});
+    if (it == labels.end()) return unlabelled = true, PieceEdge{};
+    return it->second;
+  });
+  if (unlabelled) return std::nullopt;
+  return loops;
+}
+
 std::vector<std::vector<PieceEdge>> labelled_boundary(const std::vector<Tri>& F,
                                                       const std::function<PieceEdge(int, int)>& label) {
   // Directed edges, sorted and unique; a boundary edge is one whose reverse is not there.

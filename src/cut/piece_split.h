@@ -3,6 +3,9 @@
 /// Cutting a piece open along a path of its edges.
 
 #include <functional>
+#include <map>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "cut/pieces.h"
@@ -30,6 +33,11 @@ std::vector<int> cone_cut_tree(const Mesh& mesh, double min_defect = 0.3, int ma
 /// kind, id and side; from and to are filled in), chained from → to.
 std::vector<std::vector<PieceEdge>> labelled_boundary(const std::vector<Tri>& F,
                                                       const std::function<PieceEdge(int, int)>& label);
+
+/// labelled_boundary with each edge's label looked up in `labels` by (from, to); nothing when
+/// a boundary edge has none there.
+std::optional<std::vector<std::vector<PieceEdge>>> boundary_from_labels(
+    const std::vector<Tri>& F, const std::map<std::pair<int, int>, PieceEdge>& labels);
 
 /// Makes a piece's periodic u continuous: walking its edges breadth-first from vertex 0, each
 /// vertex's u is moved by a multiple of 2π to within π of its neighbour's.

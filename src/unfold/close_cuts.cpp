@@ -86,13 +86,10 @@ bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, in
       e.from = index[e.from], e.to = index[e.to];
       label[{e.from, e.to}] = e;
     }
-  bool unlabelled = false;
-  w.boundary = labelled_boundary(w.mesh.F, [&](int a, int b) {
-    auto it = label.find({a, b});
-    if (it == label.end()) return unlabelled = true, PieceEdge{};
-    return it->second;
-  });
-  if (unlabelled || euler_characteristic(w) != 2 - static_cast<long long>(w.boundary.size())) return false;
+  auto loops = boundary_from_labels(w.mesh.F, label);
+  if (!loops) return false;
+  w.boundary = std::move(*loops);
+  if (euler_characteristic(w) != 2 - static_cast<long long>(w.boundary.size())) return false;
   // The outline first: the loop that bounds the most area on paper (either way round).
   auto area = [&](const std::vector<PieceEdge>& loop) {
     double a = 0;

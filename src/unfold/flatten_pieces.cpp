@@ -848,13 +848,10 @@ std::optional<Piece> welded(const Piece& q, const Piece& p, bool longest_run_onl
       e.from = to_q[e.from], e.to = to_q[e.to];
       label[{e.from, e.to}] = e;
     }
-  bool unlabelled = false;
-  u.boundary = labelled_boundary(u.mesh.F, [&](int a, int b) {
-    auto it = label.find({a, b});
-    if (it == label.end()) return unlabelled = true, PieceEdge{};
-    return it->second;
-  });
-  if (unlabelled || u.boundary.size() != 1 || euler_characteristic(u) != 1) return std::nullopt;
+  auto loops = boundary_from_labels(u.mesh.F, label);
+  if (!loops || loops->size() != 1) return std::nullopt;
+  u.boundary = std::move(*loops);
+  if (euler_characteristic(u) != 1) return std::nullopt;
   for (const std::string& n : p.notes)
     if (std::find(u.notes.begin(), u.notes.end(), n) == u.notes.end()) u.notes.push_back(n);
   u.notes.erase(std::remove_if(u.notes.begin(), u.notes.end(), is_map_problem_note), u.notes.end());
