@@ -62,8 +62,15 @@ struct InfoArgs {
   bool json = false;
 };
 
+/// The mesh file read (read_mesh), what of its colour could not be read told on stderr.
+qc::LoadedMesh read_input(const std::string& path) {
+  qc::LoadedMesh m = qc::read_mesh(path);
+  for (const std::string& w : m.colour.warnings) std::fprintf(stderr, "quadcraft: warning: %s\n", w.c_str());
+  return m;
+}
+
 int run_info(const InfoArgs& a) {
-  const qc::LoadedMesh m = qc::read_mesh(a.mesh);
+  const qc::LoadedMesh m = read_input(a.mesh);
   const qc::MeshFacts facts = qc::compute_mesh_facts(m.mesh);
   print(a.json ? qc::mesh_info_json(a.mesh, m, facts) : qc::mesh_info_text(a.mesh, m, facts));
   return 0;
@@ -77,7 +84,7 @@ struct FitArgs {
 };
 
 int run_fit(const FitArgs& a) {
-  const qc::LoadedMesh m = qc::read_mesh(a.mesh);
+  const qc::LoadedMesh m = read_input(a.mesh);
   const std::vector<qc::Moments> moments = qc::face_moments(m.mesh);
   const std::vector<int> faces = all_faces(m.mesh);
   const qc::Proxy proxy = qc::fit_proxy(moments, faces, {}, a.proxy);
@@ -118,7 +125,7 @@ Segmented run_segmentation(SegmentArgs& a) {
   qc::check_output_spares_input(a.out_dir, a.mesh);
   if (!a.parts.empty() && a.parts != "groups") qc::check_output_spares_input(a.out_dir, a.parts);
   Segmented s;
-  s.mesh = qc::read_mesh(a.mesh);
+  s.mesh = read_input(a.mesh);
   if (a.check_mesh) a.check_mesh(s.mesh.mesh);
   s.facts = qc::compute_mesh_facts(s.mesh.mesh);
   s.moments = qc::face_moments(s.mesh.mesh);

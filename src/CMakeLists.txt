@@ -10,6 +10,8 @@ add_library(quadcraft_core STATIC
   io/read_stl.cpp
   io/read_ply.cpp
   io/read_assimp.cpp
+  io/image.cpp
+  io/surface_colour.cpp
   io/triangulate_polygon.cpp
   io/repair.cpp
   io/read_file.cpp
@@ -80,6 +82,10 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # Pango (pangocairo) lays out and measures the label text (layout/text_metrics.cpp only).
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 target_link_libraries(quadcraft_core PRIVATE PkgConfig::CAIRO PkgConfig::PANGOCAIRO)
+# Texture images (io/image.cpp only).
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+target_link_libraries(quadcraft_core PRIVATE PNG::PNG JPEG::JPEG)
 target_link_libraries(quadcraft_core
   PUBLIC qc_warnings
   PRIVATE Eigen3::Eigen CGAL::CGAL assimp::assimp nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)

@@ -9,11 +9,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/errors.h"
 #include "fixtures.h"
 #include "export/atomic_file.h"
+#include "io/image.h"
 #include "io/read_mesh.h"
 #include "io/read_parts.h"
 #include "mesh/mesh_facts.h"
@@ -483,6 +485,197 @@ TEST(AtomicFile, FailureThrowsOutputErrorAndWritesNothing) {
   EXPECT_THROW(make_output_dir(dir.path("file")), OutputError);
   make_output_dir(dir.path("out/deeper"));
   EXPECT_TRUE(std::filesystem::is_directory(dir.path("out/deeper")));
+}
+
+// ------------------------------------------------------------------ colour
+
+/// A 2 × 2 RGBA image: red, green on the top row; blue, white below.
+Image four_pixels() {
+  Image img;
+  img.width = img.height = 2;
+  img.rgba = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  return img;
+}
+
+TEST(Image, PngRoundTripAndBilinearSamplesBetweenPixelCentres) {
+  const Image img = four_pixels();
+  const Image back = decode_image("four.png", encode_png(img));
+  EXPECT_EQ(back.width, 2);
+  EXPECT_EQ(back.height, 2);
+  EXPECT_EQ(back.rgba, img.rgba);
+  // Pixel centres at u, v = 0.25 and 0.75 (v up: the top row is v = 0.75).
+  auto near = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(a[k] - b[k]) > 1e-12) return false;
+    return true;
+  };
+  EXPECT_TRUE(near(sample_bilinear(img, 0.25, 0.75), {1, 0, 0}));
+  EXPECT_TRUE(near(sample_bilinear(img, 0.75, 0.75), {0, 1, 0}));
+  EXPECT_TRUE(near(sample_bilinear(img, 0.25, 0.25), {0, 0, 1}));
+  EXPECT_TRUE(near(sample_bilinear(img, 0.5, 0.5), {0.5, 0.5, 0.5}));  // the mean of the four
+  EXPECT_TRUE(near(sample_bilinear(img, 0.5, 0.75), {0.5, 0.5, 0}));    // halfway along the top row
+  EXPECT_TRUE(near(sample_bilinear(img, 1.25, -0.25), {1, 0, 0}));      // coordinates repeat
+}
+
+TEST(Image, AFileThatIsNoImageOrIsCutShortIsAnErrorNamingIt) {
+  EXPECT_THROW(decode_image("notes.png", "hello, not an image"), InputError);
+  try {
+    decode_image("notes.png", "hello");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("notes.png"), std::string::npos) << e.what();
+  }
+  const std::string png = encode_png(four_pixels());
+  EXPECT_THROW(decode_image("cut.png", png.substr(0, png.size() / 2)), InputError);
+  EXPECT_THROW(decode_image("cut.jpg", std::string("\xFF\xD8\xFF\xE0", 4) + "truncated"), InputError);
+  EXPECT_THROW(read_image("/nonexistent/texture.png"), InputError);
+}
+
+/// A 2 × 1 grid of squares in z = 0 (x from 0 to 2, y from 0 to 1) as OBJ text, with `vt` = (x/2,
+/// y) at every corner and `extra` written before the faces.
+std::string textured_strip(const std::string& extra) {
+  std::string s = extra;
+  for (int j = 0; j <= 1; ++j)
+    for (int i = 0; i <= 2; ++i) s += "v " + std::to_string(i) + " " + std::to_string(j) + " 0\n";
+  for (int j = 0; j <= 1; ++j)
+    for (int i = 0; i <= 2; ++i) s += "vt " + std::to_string(0.5 * i) + " " + std::to_string(j) + "\n";
+  s += "usemtl skin\n";
+  s += "f 1/1 2/2 5/5 4/4\nf 2/2 3/3 6/6 5/5\n";
+  return s;
+}
+
+TEST(Colour, AnObjWithAMaterialLibraryAndATextureColoursItsFaces) {
+  TempDir dir;
+  test::write_text(dir.path("tex.png"), encode_png(four_pixels()));
+  test::write_text(dir.path("m.mtl"), "newmtl skin\nKd 1 0.5 1\nmap_Kd -s 1 1 1 tex.png\n");
+  test::write_text(dir.path("strip.obj"), textured_strip("mtllib m.mtl\n"));
+  const LoadedMesh m = read_mesh(dir.path("strip.obj"));
+  const SurfaceColour& c = m.colour;
+  EXPECT_TRUE(c.warnings.empty()) << c.warnings.front();
+  ASSERT_EQ(c.materials.size(), 1u);
+  EXPECT_EQ(c.materials[0].name, "skin");
+  EXPECT_EQ(c.materials[0].diffuse, (std::array<double, 3>{1, 0.5, 1}));
+  EXPECT_EQ(c.materials[0].texture.width, 2);
+  ASSERT_EQ(m.mesh.F.size(), 4u);
+  ASSERT_EQ(c.face_uv.size(), 4u);
+  ASSERT_EQ(c.face_material.size(), 4u);
+  for (std::size_t f = 0; f < m.mesh.F.size(); ++f) {
+    EXPECT_EQ(c.face_material[f], 0);
+    // Every corner keeps the texture coordinates its point had in the file, whatever the
+    // triangulation and the repair did to the faces.
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 p = m.normalization.to_input(m.mesh.V[m.mesh.F[f][j]]);
+      EXPECT_NEAR(c.face_uv[f][j][0], 0.5 * p[0], 1e-9);
+      EXPECT_NEAR(c.face_uv[f][j][1], p[1], 1e-9);
+    }
+    // The colour in the middle of the face: the texture there times Kd.
+    const Vec3 b{1.0 / 3, 1.0 / 3, 1.0 / 3};
+    const auto col = c.colour_at(m.mesh, static_cast<int>(f), b);
+    ASSERT_TRUE(col.has_value());
+    Vec2 uv{0, 0};
+    for (int j = 0; j < 3; ++j) uv = uv + (1.0 / 3) * c.face_uv[f][j];
+    const std::array<double, 3> t = sample_bilinear(c.materials[0].texture, uv[0], uv[1]);
+    EXPECT_NEAR((*col)[0], t[0], 1e-12);
+    EXPECT_NEAR((*col)[1], 0.5 * t[1], 1e-12);
+    EXPECT_NEAR((*col)[2], t[2], 1e-12);
+  }
+}
+
+TEST(Colour, AMissingTextureOrLibraryIsAWarningNamingItAndTheMeshIsRead) {
+  TempDir dir;
+  test::write_text(dir.path("m.mtl"), "newmtl skin\nKd 0.2 0.4 0.6\nmap_Kd gone.png\n");
+  test::write_text(dir.path("strip.obj"), textured_strip("mtllib m.mtl\nmtllib absent.mtl\n"));
+  const LoadedMesh m = read_mesh(dir.path("strip.obj"));
+  EXPECT_EQ(m.mesh.F.size(), 4u);
+  const SurfaceColour& c = m.colour;
+  ASSERT_EQ(c.warnings.size(), 2u);
+  EXPECT_NE(c.warnings[0].find("gone.png"), std::string::npos) << c.warnings[0];
+  EXPECT_NE(c.warnings[1].find("absent.mtl"), std::string::npos) << c.warnings[1];
+  ASSERT_EQ(c.materials.size(), 1u);
+  EXPECT_TRUE(c.materials[0].texture.empty());
+  // Without its texture a face takes the material's diffuse colour.
+  const auto col = c.colour_at(m.mesh, 0, {1.0 / 3, 1.0 / 3, 1.0 / 3});
+  ASSERT_TRUE(col.has_value());
+  EXPECT_NEAR((*col)[2], 0.6, 1e-12);
+  // A material used but defined nowhere is named too.
+  test::write_text(dir.path("bare.obj"), textured_strip(""));
+  const LoadedMesh b = read_mesh(dir.path("bare.obj"));
+  ASSERT_EQ(b.colour.warnings.size(), 1u);
+  EXPECT_NE(b.colour.warnings[0].find("'skin'"), std::string::npos) << b.colour.warnings[0];
+}
+
+TEST(Colour, AGltfExportOfATexturedObjKeepsItsTextureAndCoordinates) {
+  TempDir dir;
+  test::write_text(dir.path("tex.png"), encode_png(four_pixels()));
+  test::write_text(dir.path("m.mtl"), "newmtl skin\nKd 1 1 1\nmap_Kd tex.png\n");
+  test::write_text(dir.path("strip.obj"), textured_strip("mtllib m.mtl\n"));
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(dir.path("strip.obj"), 0);
+  ASSERT_NE(scene, nullptr);
+  Assimp::Exporter exporter;
+  ASSERT_EQ(exporter.Export(scene, "gltf2", dir.path("strip.gltf")), AI_SUCCESS) << exporter.GetErrorString();
+  const LoadedMesh m = read_mesh(dir.path("strip.gltf"));
+  const SurfaceColour& c = m.colour;
+  EXPECT_TRUE(c.warnings.empty()) << c.warnings.front();
+  ASSERT_FALSE(c.materials.empty());
+  ASSERT_EQ(c.face_material.size(), m.mesh.F.size());
+  ASSERT_EQ(c.face_uv.size(), m.mesh.F.size());
+  const SurfaceMaterial& mat = c.materials[c.face_material[0]];
+  EXPECT_EQ(mat.texture.width, 2) << mat.texture_name;
+  for (std::size_t f = 0; f < m.mesh.F.size(); ++f)
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 p = m.normalization.to_input(m.mesh.V[m.mesh.F[f][j]]);
+      EXPECT_NEAR(c.face_uv[f][j][0], 0.5 * p[0], 1e-6);
+      EXPECT_NEAR(c.face_uv[f][j][1], p[1], 1e-6);
+    }
+}
+
+TEST(Colour, VertexColoursFromPlyAndObjFollowTheirPoints) {
+  TempDir dir;
+  // A tetrahedron; point k has colour (k/3, 1 − k/3, 0.5), as uchar in the PLY, floats in the OBJ.
+  const std::array<Vec3, 4> pts{Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  std::string ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                    "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 4\n"
+                    "property list uchar int vertex_indices\nend_header\n";
+  std::string obj;
+  for (int k = 0; k < 4; ++k) {
+    const int r = 85 * k, g = 255 - 85 * k;
+    ply += std::to_string(pts[k][0]) + " " + std::to_string(pts[k][1]) + " " + std::to_string(pts[k][2]) + " " +
+           std::to_string(r) + " " + std::to_string(g) + " 128\n";
+    obj += "v " + std::to_string(pts[k][0]) + " " + std::to_string(pts[k][1]) + " " + std::to_string(pts[k][2]) + " " +
+           std::to_string(r / 255.0) + " " + std::to_string(g / 255.0) + " " + std::to_string(128 / 255.0) + "\n";
+  }
+  const char* faces[4] = {"0 2 1", "0 1 3", "0 3 2", "1 2 3"};
+  for (const char* f : faces) {
+    ply += std::string("3 ") + f + "\n";
+    int a, b, cc;
+    std::sscanf(f, "%d %d %d", &a, &b, &cc);
+    obj += "f " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " + std::to_string(cc + 1) + "\n";
+  }
+  test::write_text(dir.path("t.ply"), ply);
+  test::write_text(dir.path("t.obj"), obj);
+  for (const char* name : {"t.ply", "t.obj"}) {
+    const LoadedMesh m = read_mesh(dir.path(name));
+    ASSERT_EQ(m.colour.vertex.size(), m.mesh.V.size()) << name;
+    EXPECT_TRUE(m.colour.face_material.empty());
+    for (std::size_t v = 0; v < m.mesh.V.size(); ++v) {
+      const Vec3 p = m.normalization.to_input(m.mesh.V[v]);
+      int k = 0;
+      for (int q = 1; q < 4; ++q)
+        if (distance(pts[q], p) < distance(pts[k], p)) k = q;
+      EXPECT_NEAR(m.colour.vertex[v][0], 85 * k / 255.0, 1e-4) << name;
+      EXPECT_NEAR(m.colour.vertex[v][1], (255 - 85 * k) / 255.0, 1e-4) << name;
+      EXPECT_NEAR(m.colour.vertex[v][2], 128 / 255.0, 1e-4) << name;
+    }
+    // Inside a face: the three corners' colours, interpolated.
+    const Tri& t = m.mesh.F[0];
+    const auto col = m.colour.colour_at(m.mesh, 0, {0.2, 0.3, 0.5});
+    ASSERT_TRUE(col.has_value());
+    EXPECT_NEAR((*col)[0], 0.2 * m.colour.vertex[t[0]][0] + 0.3 * m.colour.vertex[t[1]][0] + 0.5 * m.colour.vertex[t[2]][0], 1e-6);
+  }
+  // A mesh without colour has none.
+  test::write_obj(dir.path("plain.obj"), test::uv_sphere(1, 4, 8));
+  EXPECT_FALSE(read_mesh(dir.path("plain.obj")).colour.any());
 }
 
 }  // namespace

@@ -2,10 +2,61 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
 namespace qc {
+namespace {
+
+/// How many faces have texture coordinates on all three corners.
+std::size_t faces_with_uv(const SurfaceColour& c) {
+  std::size_t n = 0;
+  for (const auto& t : c.face_uv) n += std::isfinite(t[0][0]) && std::isfinite(t[1][0]) && std::isfinite(t[2][0]);
+  return n;
+}
+
+nlohmann::ordered_json colour_json(const SurfaceColour& c) {
+  nlohmann::ordered_json j;
+  j["vertex_colours"] = !c.vertex.empty();
+  j["faces_with_uv"] = faces_with_uv(c);
+  std::size_t with_material = 0;
+  for (int m : c.face_material) with_material += m >= 0;
+  j["faces_with_material"] = with_material;
+  nlohmann::ordered_json mats = nlohmann::ordered_json::array();
+  for (const SurfaceMaterial& m : c.materials) {
+    nlohmann::ordered_json jm{{"name", m.name}, {"diffuse", m.diffuse}, {"texture", m.texture_name}};
+    jm["texture_size"] = m.texture.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json{m.texture.width, m.texture.height};
+    mats.push_back(jm);
+  }
+  j["materials"] = mats;
+  j["warnings"] = c.warnings;
+  return j;
+}
+
+std::string colour_text(const SurfaceColour& c) {
+  if (!c.any()) return "colour          none\n";
+  std::ostringstream o;
+  o << "colour         ";
+  if (!c.vertex.empty()) o << " vertex colours";
+  if (!c.materials.empty()) {
+    if (!c.vertex.empty()) o << ";";
+    o << " " << c.materials.size() << (c.materials.size() == 1 ? " material" : " materials");
+    if (!c.face_uv.empty()) o << ", texture coordinates on " << faces_with_uv(c) << " faces";
+  }
+  o << "\n";
+  for (const SurfaceMaterial& m : c.materials) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "  %-22s diffuse %.3g %.3g %.3g", m.name.c_str(), m.diffuse[0], m.diffuse[1], m.diffuse[2]);
+    o << buf;
+    if (!m.texture.empty()) o << ", texture " << m.texture_name << " (" << m.texture.width << " × " << m.texture.height << ")";
+    else if (!m.texture_name.empty()) o << ", texture " << m.texture_name << " not read";
+    o << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace
 
 std::string mesh_info_json(const std::string& path, const LoadedMesh& m, const MeshFacts& facts) {
   const Normalization& n = m.normalization;
@@ -35,6 +86,7 @@ std::string mesh_info_json(const std::string& path, const LoadedMesh& m, const M
                      {"euler", c.euler},
                      {"genus", c.genus}});
   j["component_details"] = comps;
+  j["colour"] = colour_json(m.colour);
   return j.dump(2) + "\n";
 }
 
@@ -69,6 +121,7 @@ std::string mesh_info_text(const std::string& path, const LoadedMesh& m, const M
         o << buf;
       }
   }
+  o << colour_text(m.colour);
   return o.str();
 }
 

@@ -2,10 +2,12 @@
 /// \file polygon_soup.h
 /// What a mesh file holds before repair: points and polygons, exactly as read.
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include "core/types.h"
+#include "io/surface_colour.h"
 
 namespace qc {
 
@@ -21,6 +23,15 @@ struct PolygonSoup {
   std::vector<int> polygon_start{0};
   std::vector<int> polygon_group;
   std::vector<std::string> group_names;
+  /// Colour, where the file has it (all empty otherwise): RGB in [0, 1] per point (PLY red green
+  /// blue, OBJ `v x y z r g b`); texture coordinates (OBJ `vt`) and per corner an index into
+  /// them or −1; per polygon an index into `materials` or −1.
+  std::vector<std::array<float, 3>> point_colour;
+  std::vector<Vec2> uvs;
+  std::vector<int> corner_uv;
+  std::vector<int> polygon_material;
+  std::vector<SurfaceMaterial> materials;
+  std::vector<std::string> warnings;  ///< colour the reader could not read, one line each
 
   std::size_t polygon_count() const { return polygon_start.size() - 1; }
   /// Appends a polygon from its corner indices.

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "core/errors.h"
 #include "io/readers.h"
@@ -53,6 +54,64 @@ void snap_normalised(Mesh& mesh) {
   for (const Tri& t : mesh.F)
     if (snapped[t[0]] == snapped[t[1]] || snapped[t[1]] == snapped[t[2]] || snapped[t[0]] == snapped[t[2]]) return;
   mesh.V = std::move(snapped);
+}
+
+/// What of a soup's colour outlives its repair: the colours, and the corners and points that
+/// tell which input corner each repaired face corner is.
+struct SoupColour {
+  std::vector<Vec3> points;
+  std::vector<int> corners, polygon_start;
+  std::vector<std::array<float, 3>> point_colour;
+  std::vector<Vec2> uvs;
+  std::vector<int> corner_uv, polygon_material;
+  std::vector<SurfaceMaterial> materials;
+  std::vector<std::string> warnings;
+  bool any() const { return !point_colour.empty() || !polygon_material.empty(); }
+};
+
+SoupColour take_colour(PolygonSoup& soup) {
+  SoupColour c;
+  c.point_colour = std::move(soup.point_colour);
+  c.uvs = std::move(soup.uvs);
+  c.corner_uv = std::move(soup.corner_uv);
+  c.polygon_material = std::move(soup.polygon_material);
+  c.materials = std::move(soup.materials);
+  c.warnings = std::move(soup.warnings);
+  if (c.any()) c.points = soup.points, c.corners = soup.corners, c.polygon_start = soup.polygon_start;
+  return c;
+}
+
+/// The soup's colour on the repaired mesh (before it is normalised: its points are still the
+/// file's): each face corner is the corner of its input polygon at the same point.
+SurfaceColour colour_on_mesh(SoupColour c, const RepairedMesh& rep) {
+  SurfaceColour out;
+  out.warnings = std::move(c.warnings);
+  if (!c.any()) return out;
+  const Mesh& m = rep.mesh;
+  const bool uv = !c.corner_uv.empty(), material = !c.polygon_material.empty(), colour = !c.point_colour.empty();
+  if (colour) out.vertex.assign(m.V.size(), {1, 1, 1});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (uv) out.face_uv.assign(m.F.size(), {Vec2{nan, nan}, Vec2{nan, nan}, Vec2{nan, nan}});
+  if (material) out.face_material.assign(m.F.size(), -1);
+  for (std::size_t f = 0; f < m.F.size(); ++f) {
+    const int k = rep.face_polygon[f];
+    if (material) out.face_material[f] = c.polygon_material[k];
+    for (int j = 0; j < 3; ++j) {
+      const Vec3& p = m.V[m.F[f][j]];
+      int corner = -1;
+      double best = std::numeric_limits<double>::infinity();
+      for (int q = c.polygon_start[k]; q < c.polygon_start[k + 1]; ++q) {
+        const double d = distance(c.points[c.corners[q]], p);
+        if (d < best) best = d, corner = q;
+        if (d == 0) break;
+      }
+      if (corner < 0) continue;
+      if (colour) out.vertex[m.F[f][j]] = c.point_colour[c.corners[corner]];
+      if (uv && c.corner_uv[corner] >= 0) out.face_uv[f][j] = c.uvs[c.corner_uv[corner]];
+    }
+  }
+  out.materials = std::move(c.materials);
+  return out;
 }
 
 }  // namespace
@@ -109,10 +168,12 @@ LoadedMesh read_mesh(const std::string& path) {
   std::vector<int> polygon_group = std::move(soup.polygon_group);
   std::vector<std::string> group_names = std::move(soup.group_names);
   const std::size_t polygon_count = soup.polygon_count();
+  SoupColour colour = take_colour(soup);
   RepairedMesh rep = repair_soup(std::move(soup));
   if (rep.mesh.F.empty())
     throw InputError(path + ": no faces left after repair (all " +
                      std::to_string(polygon_count) + " were degenerate or duplicates)");
+  out.colour = colour_on_mesh(std::move(colour), rep);
 
   try {
     out.normalization = normalize_mesh(rep.mesh);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "io/surface_colour.h"
 #include "io/repair.h"
 #include "mesh/mesh.h"
 
@@ -43,6 +44,9 @@ struct LoadedMesh {
   std::vector<int> face_polygon;         ///< #F index of the input polygon of each face
   std::vector<int> face_group;           ///< #F group of each face, empty if the file has none
   std::vector<std::string> group_names;  ///< names of the groups (OBJ g/o, assimp meshes)
+  /// The file's colours on `mesh`'s vertices and faces (empty when it has none), and what of
+  /// them could not be read (warnings naming the file).
+  SurfaceColour colour;
 };
 
 /// Reads a mesh file of any supported format, triangulates, repairs and normalises it.

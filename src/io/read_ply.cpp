@@ -1,9 +1,11 @@
 // Stanford PLY: an ASCII header ("ply", "format ascii|binary_little_endian|binary_big_endian 1.0",
 // "element NAME COUNT", "property TYPE NAME", "property list CTYPE ITYPE NAME", "end_header")
 // followed by the elements in order. Only vertex x, y, z and the face index list are kept; every
-// other element and property is read past.
+// other element and property is read past, but for the vertex colours (red green blue).
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -115,6 +117,17 @@ class AsciiCursor {
   TokenReader tokens_;
 };
 
+/// A colour channel in [0, 1]: integers over their type's range (uchar 0–255, ushort 0–65535),
+/// floats as they are; clamped, and 1 when not finite.
+float colour_channel(double v, Scalar type) {
+  double x = v;
+  if (type == Scalar::u8 || type == Scalar::i8) x = v / 255.0;
+  else if (type == Scalar::u16 || type == Scalar::i16) x = v / 65535.0;
+  else if (type != Scalar::f32 && type != Scalar::f64) x = v / 255.0;
+  if (!std::isfinite(x)) return 1.0f;
+  return static_cast<float>(std::min(1.0, std::max(0.0, x)));
+}
+
 template <class Cursor>
 void read_body(const std::string& name, Cursor& cur, const std::vector<Element>& elements,
                PolygonSoup& soup, const std::function<int()>& line_of) {
@@ -125,12 +138,18 @@ void read_body(const std::string& name, Cursor& cur, const std::vector<Element>&
     const bool is_vertex = el.name == "vertex";
     const bool is_face = el.name == "face";
     int ix = -1, iy = -1, iz = -1, ilist = -1;
+    std::array<int, 3> icolour{-1, -1, -1};
     for (std::size_t k = 0; k < el.props.size(); ++k) {
       const Property& p = el.props[k];
       if (is_vertex && !p.is_list) {
         if (p.name == "x") ix = static_cast<int>(k);
         if (p.name == "y") iy = static_cast<int>(k);
         if (p.name == "z") iz = static_cast<int>(k);
+        for (int c = 0; c < 3; ++c) {
+          static const char* const names[3][3] = {{"red", "r", "diffuse_red"}, {"green", "g", "diffuse_green"}, {"blue", "b", "diffuse_blue"}};
+          for (const char* n : names[c])
+            if (p.name == n) icolour[c] = static_cast<int>(k);
+        }
       }
       if (is_face && p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index"))
         ilist = static_cast<int>(k);
@@ -138,9 +157,11 @@ void read_body(const std::string& name, Cursor& cur, const std::vector<Element>&
     if (is_vertex && (ix < 0 || iy < 0 || iz < 0))
       fail(name, "vertex element lacks x, y or z properties");
     if (is_face && ilist < 0) fail(name, "face element lacks a vertex_indices list");
+    const bool coloured = is_vertex && icolour[0] >= 0 && icolour[1] >= 0 && icolour[2] >= 0;
     if (is_vertex) soup.points.reserve(static_cast<std::size_t>(el.count));
     for (long long i = 0; i < el.count; ++i) {
       Vec3 p{};
+      std::array<float, 3> colour{1, 1, 1};
       for (std::size_t k = 0; k < el.props.size(); ++k) {
         const Property& pr = el.props[k];
         if (!pr.is_list) {
@@ -148,6 +169,8 @@ void read_body(const std::string& name, Cursor& cur, const std::vector<Element>&
           if (static_cast<int>(k) == ix) p[0] = v;
           else if (static_cast<int>(k) == iy) p[1] = v;
           else if (static_cast<int>(k) == iz) p[2] = v;
+          for (int c = 0; c < 3; ++c)
+            if (coloured && static_cast<int>(k) == icolour[c]) colour[c] = colour_channel(v, pr.type);
           continue;
         }
         const double cnt = cur.read(pr.count_type);
@@ -175,6 +198,7 @@ void read_body(const std::string& name, Cursor& cur, const std::vector<Element>&
         if (!is_finite(p))
           fail_at(name, line_of(), "vertex " + std::to_string(i) + " is NaN or infinite");
         soup.points.push_back(p);
+        if (coloured) soup.point_colour.push_back(colour);
       }
     }
   }
