@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +17,7 @@
 
 #include "core/errors.h"
 #include "export/kit_folder.h"
+#include "export/piece_raster.h"
 #include "fixtures.h"
 
 namespace qc {
@@ -138,6 +141,80 @@ TEST(KitFolder, NoRunReplacesItsOwnInput) {
   EXPECT_NO_THROW(check_output_spares_input(out, out + "/cow.obj"));
   write_kit_folder(out, kit("two", 1));
   EXPECT_EQ(slurp(out + "/cow.obj"), "v 0 0 0\n");
+}
+
+/// The square [0, 1]² in z = 0 as an n × n grid of quads, two triangles each.
+Mesh unit_square(int n) {
+  Mesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.V.push_back({static_cast<double>(i) / n, static_cast<double>(j) / n, 0});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i;
+      m.F.push_back({a, a + 1, a + n + 2});
+      m.F.push_back({a, a + n + 2, a + n + 1});
+    }
+  return m;
+}
+
+TEST(PieceRaster, EveryPixelOfAPieceTakesTheModelsTextureAtItsPointAndTheBleedRunsOnPastTheOutline) {
+  // The model: the unit square, textured by a smooth 64 × 64 ramp (red = u, green = v, blue
+  // half), its texture coordinates (u, v) = (x, y). The piece: the same square cut otherwise
+  // (a 3 × 3 grid), laid on paper 50 mm wide, turned by 90°.
+  LoadedMesh model;
+  model.mesh = unit_square(8);
+  SurfaceMaterial mat;
+  mat.name = "ramp";
+  mat.texture.width = mat.texture.height = 64;
+  for (int j = 0; j < 64; ++j)
+    for (int i = 0; i < 64; ++i)
+      for (const int c : {static_cast<int>(std::lround(255.0 * (i + 0.5) / 64)), static_cast<int>(std::lround(255.0 * (63 - j + 0.5) / 64)), 128, 255})
+        mat.texture.rgba.push_back(static_cast<std::uint8_t>(c));
+  model.colour.materials.push_back(mat);
+  model.colour.face_material.assign(model.mesh.F.size(), 0);
+  for (const Tri& t : model.mesh.F)
+    model.colour.face_uv.push_back({Vec2{model.mesh.V[t[0]][0], model.mesh.V[t[0]][1]}, Vec2{model.mesh.V[t[1]][0], model.mesh.V[t[1]][1]},
+                                    Vec2{model.mesh.V[t[2]][0], model.mesh.V[t[2]][1]}});
+  const SurfaceColourSampler sampler(model);
+  ASSERT_TRUE(sampler.any());
+  const Mesh piece = unit_square(3);
+  std::vector<Vec2> uv;
+  for (const Vec3& v : piece.V) uv.push_back({10 + 50 * v[1], 20 - 50 * v[0]});  // turned, moved
+  PieceRasterOptions o;
+  o.dpi = 127.0;  // 0.2 mm pixels
+  o.bleed_mm = 1;
+  const PieceRaster r = rasterise_piece(piece, uv, sampler, o);
+  ASSERT_FALSE(r.image.empty());
+  EXPECT_NEAR(r.pixel_mm, 0.2, 1e-12);
+  EXPECT_GT(r.coloured, 0.95 * (50 / 0.2) * (50 / 0.2));
+  int inside = 0, bled = 0, clear = 0, far_off = 0;
+  double worst = 0;
+  for (int j = 0; j < r.image.height; ++j)
+    for (int i = 0; i < r.image.width; ++i) {
+      const Vec2 p{r.origin[0] + (i + 0.5) * r.pixel_mm, r.origin[1] + (j + 0.5) * r.pixel_mm};
+      // Back to the model: x = (20 − p_y) / 50, y = (p_x − 10) / 50.
+      const double x = (20 - p[1]) / 50, y = (p[0] - 10) / 50;
+      const std::uint8_t* px = &r.image.rgba[4 * (static_cast<std::size_t>(j) * r.image.width + i)];
+      const double out = std::max({-x, x - 1, -y, y - 1}) * 50;  // mm outside the outline (< 0 inside)
+      if (out < -0.5) {  // half a texel (0.39 mm) in: the texture repeats, its edges blend across
+        ++inside;
+        ASSERT_EQ(px[3], 255);
+        worst = std::max({worst, std::abs(px[0] - 255 * x), std::abs(px[1] - 255 * y), std::abs(px[2] - 128.0)});
+      } else if (out > 0.2 && out < 0.8) {
+        bled += px[3] == 255;
+        ++clear;
+      } else if (out > 2) {
+        far_off += px[3] != 0;
+      }
+    }
+  EXPECT_GT(inside, 50000);
+  EXPECT_LT(worst, 3.0);          // the ramp at that point, within its quantisation
+  EXPECT_EQ(bled, clear);         // the bleed covers the first 0.8 mm outside
+  EXPECT_EQ(far_off, 0);          // and stops by 2 mm
+  // An input without colour gives no image.
+  LoadedMesh plain;
+  plain.mesh = unit_square(2);
+  EXPECT_TRUE(rasterise_piece(piece, uv, SurfaceColourSampler(plain), o).image.empty());
 }
 
 }  // namespace
