@@ -347,6 +347,9 @@ struct UnfoldArgs {
   bool legend = false;
   std::string surface = "over-budget";
   double max_shape_error = 0.01;
+  std::string texture = "on";  ///< print the model's colour on the pieces ("on"), or outlines only ("off")
+  double dpi = 300;            ///< of the pieces' colour images
+  double bleed_mm = 1;         ///< how far the colour runs on past a piece's outline
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -497,12 +500,29 @@ int run_unfold(UnfoldArgs& a) {
   timings["layout"] = seconds_since(t1);
   refuse_oversized_pieces(layout, a);
 
+  // The model's colour on each piece, at the print's resolution.
+  std::vector<qc::PieceRaster> colour;
+  if (a.texture == "on") {
+    t1 = std::chrono::steady_clock::now();
+    qc::PieceRasterOptions ro;
+    ro.dpi = a.dpi;
+    ro.bleed_mm = a.bleed_mm;
+    colour = qc::colour_pieces(s.mesh, flat.pieces, layout, ro);
+    timings["colour"] = seconds_since(t1);
+  }
+
   // Everything that can fail or run out of time comes before the first file is written.
   nlohmann::ordered_json report = qc::flat_pieces_report(s.mesh, flat, mm_per_normalised);
   report["scale_mm_per_unit"] = mm_per_input_unit;
   report["size_mm"] = a.size_mm;
   report["unfold_method"] = a.method;
   qc::add_layout_report(report, layout);
+  {
+    int coloured = 0;
+    for (const qc::PieceRaster& r : colour) coloured += !r.image.empty();
+    report["colour"] = {{"texture", a.texture}, {"input_has_colour", s.mesh.colour.any()}, {"pieces_coloured", coloured},
+                        {"dpi", a.dpi}, {"bleed_mm", a.bleed_mm}};
+  }
 
   t1 = std::chrono::steady_clock::now();
   progress.start("write");
@@ -515,11 +535,11 @@ int run_unfold(UnfoldArgs& a) {
   for (int page = 0; page < layout.pages; ++page) {
     char name[32];
     std::snprintf(name, sizeof name, "page-%02d.svg", page + 1);
-    out.add(name, [&layout, page] { return qc::page_svg(layout, page); });
+    out.add(name, [&layout, &colour, page] { return qc::page_svg(layout, page, colour); });
   }
   const std::vector<std::string> legend = a.legend ? qc::legend_lines(layout, flat) : std::vector<std::string>{};
-  out.add("patterns.pdf", [&] { return qc::patterns_pdf(layout, legend); });
-  if (layout.pages > 0) out.add("preview.png", [&] { return qc::page_png(layout, 0, 4.0); });
+  out.add("patterns.pdf", [&] { return qc::patterns_pdf(layout, legend, colour); });
+  if (layout.pages > 0) out.add("preview.png", [&] { return qc::page_png(layout, 0, 4.0, colour); });
   out.add("assembled.obj", [&] { return qc::assembled_obj(s.mesh, flat.pieces, "assembled.mtl"); });
   out.add("assembled.mtl", [&] { return qc::assembled_mtl(flat.pieces.pieces.size()); });
   out.add("assembled.png", [&] { return qc::assembled_png(flat.pieces, 800); });
@@ -746,6 +766,16 @@ int main(int argc, char** argv) {
       ->check(qc::cli::number_in(0, 1000));
   unfold_cmd->add_flag("--legend", unfold.legend,
                        "add a page listing the pieces, their surface types and the build order to patterns.pdf");
+  unfold_cmd->add_option("--texture", unfold.texture,
+                         "print the model's colours (texture, material or vertex colours) on the pieces, or off: outlines only")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  unfold_cmd->add_option("--dpi", unfold.dpi, "resolution of the colour printed on the pieces, pixels per inch")
+      ->capture_default_str()
+      ->check(qc::cli::number_in(10, 1200));
+  unfold_cmd->add_option("--bleed", unfold.bleed_mm, "how far the colour runs on past a piece's cutting line, mm")
+      ->capture_default_str()
+      ->check(qc::cli::number_in(0, 5));
 
   EvaluateArgs evaluate;
   CLI::App* evaluate_cmd = app.add_subcommand(

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "fixtures.h"
+#include "io/image.h"
 #include "io/read_mesh.h"
 #include "quadric/quadric.h"
 
@@ -683,6 +684,179 @@ TEST(Cli, AnOrganicShapesPiecesBendIntoDevelopableSurfacesInsteadOfStretching) {
   const RunResult r = run_cli("unfold --quiet --surface curved " + dir.path("lumps.off") + " -o " + out.dir());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--surface"), std::string::npos) << r.err;
+}
+
+
+// ------------------------------------------------------------------ colour on the pieces
+
+using test::RunResult;
+using test::run_cli;
+using test::TempDir;
+
+/// The colour of the textured test sphere at longitude fraction u ∈ [0, 1) and latitude
+/// fraction v ∈ [0, 1] (south to north pole): smooth, periodic in u, the same all round each pole.
+std::array<double, 3> sphere_paint(double u, double v) {
+  const double pi = 3.14159265358979323846;
+  return {0.5 + 0.4 * std::sin(2 * pi * u) * std::sin(pi * v), 0.15 + 0.7 * v, 0.5 + 0.3 * std::cos(2 * pi * u) * std::sin(pi * v)};
+}
+
+/// (u, v) of a point of the sphere about the origin (sphere_paint's coordinates).
+std::array<double, 2> sphere_uv(double x, double y, double z) {
+  const double pi = 3.14159265358979323846;
+  double u = std::atan2(y, x) / (2 * pi);
+  if (u < 0) u += 1;
+  return {u, std::acos(std::clamp(-z / std::sqrt(x * x + y * y + z * z), -1.0, 1.0)) / pi};
+}
+
+/// Writes a UV sphere of radius 1 (rings × segments) as OBJ with `vt` per corner (the seam
+/// at u = 1 its own coordinates) and a 512 × 256 texture of sphere_paint; or, when `ply`, as a
+/// PLY whose vertices carry sphere_paint as colours.
+void write_painted_sphere(const TempDir& dir, bool ply) {
+  const double pi = 3.14159265358979323846;
+  const int rings = 16, segments = 32;
+  std::vector<std::array<double, 3>> v;
+  for (int j = 0; j <= rings; ++j)
+    for (int i = 0; i < segments; ++i) {
+      const double th = pi * j / rings, ph = 2 * pi * i / segments;
+      v.push_back({std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), -std::cos(th)});
+      if (j == 0 || j == rings) break;  // one vertex per pole
+    }
+  auto id = [&](int j, int i) { return j == 0 ? 0 : j == rings ? 1 + (rings - 1) * segments : 1 + (j - 1) * segments + i % segments; };
+  std::vector<std::array<int, 3>> f;
+  for (int j = 0; j < rings; ++j)
+    for (int i = 0; i < segments; ++i) {
+      if (j > 0) f.push_back({id(j, i), id(j, i + 1), id(j + 1, i + 1)});
+      if (j + 1 < rings) f.push_back({id(j, i), id(j + 1, i + 1), id(j + 1, i)});
+      if (j == 0) f.back() = {id(0, 0), id(1, i + 1), id(1, i)};
+      if (j + 1 == rings) f.back() = {id(j, i), id(j, i + 1), id(rings, 0)};
+    }
+  if (ply) {
+    std::string s = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(v.size()) +
+                    "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\nproperty uchar green\n"
+                    "property uchar blue\nelement face " + std::to_string(f.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+    char buf[200];
+    for (const auto& p : v) {
+      const auto uv = sphere_uv(p[0], p[1], p[2]);
+      const auto c = sphere_paint(uv[0], uv[1]);
+      std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g %d %d %d\n", p[0], p[1], p[2], int(std::lround(255 * c[0])),
+                    int(std::lround(255 * c[1])), int(std::lround(255 * c[2])));
+      s += buf;
+    }
+    for (const auto& t : f) s += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+    test::write_text(dir.path("sphere.ply"), s);
+    return;
+  }
+  qc::Image tex;
+  tex.width = 512, tex.height = 256;
+  for (int y = 0; y < tex.height; ++y)
+    for (int x = 0; x < tex.width; ++x) {
+      const auto c = sphere_paint((x + 0.5) / tex.width, 1 - (y + 0.5) / tex.height);
+      for (double ch : c) tex.rgba.push_back(static_cast<std::uint8_t>(std::lround(255 * ch)));
+      tex.rgba.push_back(255);
+    }
+  test::write_text(dir.path("paint.png"), qc::encode_png(tex));
+  test::write_text(dir.path("sphere.mtl"), "newmtl paint\nKd 1 1 1\nmap_Kd paint.png\n");
+  std::string s = "mtllib sphere.mtl\n";
+  char buf[200];
+  for (const auto& p : v) {
+    std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
+    s += buf;
+  }
+  // Each corner's vt: its (u, v), with u = 1 where a face wraps past the seam.
+  std::string faces;
+  int nvt = 0;
+  for (const auto& t : f) {
+    std::array<std::array<double, 2>, 3> uv;
+    for (int k = 0; k < 3; ++k) uv[k] = sphere_uv(v[t[k]][0], v[t[k]][1], v[t[k]][2]);
+    double umax = 0;
+    for (int k = 0; k < 3; ++k)
+      if (uv[k][1] > 1e-9 && uv[k][1] < 1 - 1e-9) umax = std::max(umax, uv[k][0]);
+    for (int k = 0; k < 3; ++k) {
+      if (uv[k][1] <= 1e-9 || uv[k][1] >= 1 - 1e-9) uv[k][0] = umax;  // a pole takes its face's u
+      if (umax > 0.75 && uv[k][0] < 0.25) uv[k][0] += 1;
+      std::snprintf(buf, sizeof buf, "vt %.17g %.17g\n", uv[k][0], uv[k][1]);
+      s += buf;
+    }
+    faces += "f " + std::to_string(t[0] + 1) + "/" + std::to_string(nvt + 1) + " " + std::to_string(t[1] + 1) + "/" +
+             std::to_string(nvt + 2) + " " + std::to_string(t[2] + 1) + "/" + std::to_string(nvt + 3) + "\n";
+    nvt += 3;
+  }
+  test::write_text(dir.path("sphere.obj"), s + "usemtl paint\n" + faces);
+}
+
+/// The kit of the painted sphere, its pages printed from patterns.pdf at 4 px/mm (pdftoppm), and
+/// at every piece triangle's centroid the printed colour against the sphere's paint at that
+/// point: the share of samples within 30/255 on every channel, and the median error.
+void expect_printed_paint(bool ply) {
+  if (std::system("command -v pdftoppm >/dev/null 2>&1") != 0) GTEST_SKIP() << "pdftoppm (poppler-utils) is not installed";
+  TempDir dir;
+  write_painted_sphere(dir, ply);
+  const std::string in = dir.path(ply ? "sphere.ply" : "sphere.obj"), kit = dir.path("kit");
+  const RunResult r = run_cli("unfold " + in + " -o " + kit + " --size 120 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(std::system(("pdftoppm -r 101.6 -png " + kit + "/patterns.pdf " + dir.path("print")).c_str()), 0);
+  const nlohmann::json report = nlohmann::json::parse(test::slurp(kit + "/report.json"));
+  EXPECT_EQ(report["colour"]["pieces_coloured"].get<int>(), static_cast<int>(report["pieces"].size()));
+  std::vector<qc::Image> pages;
+  for (int p = 1; p <= report["pages"].get<int>(); ++p) {
+    char name[64];
+    std::snprintf(name, sizeof name, "print-%d.png", p);
+    pages.push_back(qc::read_image(dir.path(name)));
+  }
+  // pieces.obj: per piece its v (3D, input units) and vt (page mm), f v/vt.
+  std::vector<double> errors;
+  std::ifstream obj(kit + "/pieces.obj");
+  std::string line;
+  int piece = -1;
+  std::vector<std::array<double, 3>> V;
+  std::vector<std::array<double, 2>> T;
+  while (std::getline(obj, line)) {
+    if (line.rfind("o ", 0) == 0) ++piece;
+    double a, b, c;
+    if (std::sscanf(line.c_str(), "v %lf %lf %lf", &a, &b, &c) == 3) V.push_back({a, b, c});
+    else if (std::sscanf(line.c_str(), "vt %lf %lf", &a, &b) == 2) T.push_back({a, b});
+    long i0, i1, i2;
+    if (std::sscanf(line.c_str(), "f %ld/%*d %ld/%*d %ld/%*d", &i0, &i1, &i2) == 3) {
+      std::array<double, 3> p{0, 0, 0};
+      std::array<double, 2> q{0, 0};
+      for (long k : {i0, i1, i2})
+        for (int d = 0; d < 3; ++d) p[d] += V[k - 1][d] / 3, q[d % 2] += d < 2 ? T[k - 1][d] / 3 : 0;
+      const qc::Image& img = pages[report["pieces"][piece]["page"].get<int>() - 1];
+      const int x = static_cast<int>(q[0] * 4), y = static_cast<int>(q[1] * 4);
+      if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
+      const auto uv = sphere_uv(p[0], p[1], p[2]);
+      const auto want = sphere_paint(uv[0], uv[1]);
+      double e = 0;
+      for (int d = 0; d < 3; ++d) e = std::max(e, std::abs(img.rgba[4 * (static_cast<std::size_t>(y) * img.width + x) + d] - 255 * want[d]));
+      errors.push_back(e);
+    }
+  }
+  ASSERT_GT(errors.size(), 500u);
+  std::sort(errors.begin(), errors.end());
+  const double within = static_cast<double>(std::upper_bound(errors.begin(), errors.end(), 30.0) - errors.begin()) / errors.size();
+  EXPECT_GE(within, 0.85) << "samples within 30/255";
+  EXPECT_LE(errors[errors.size() / 2], 15.0) << "median error";
+  std::printf("printed paint: %zu samples, %.1f %% within 30/255, median %.1f/255\n", errors.size(), 100 * within,
+              errors[errors.size() / 2]);
+}
+
+TEST(CliColour, ATexturedSpheresPrintedPiecesShowItsPaintWhereItIs) { expect_printed_paint(false); }
+
+TEST(CliColour, APlyWithVertexColoursPrintsThemWhereTheyAre) { expect_printed_paint(true); }
+
+TEST(CliColour, TextureOffPrintsOutlinesOnlyAndAnUncolouredMeshAsBefore) {
+  TempDir dir;
+  write_painted_sphere(dir, false);
+  ASSERT_EQ(run_cli("unfold " + dir.path("sphere.obj") + " -o " + dir.path("on") + " --size 80 --quiet").exit_code, 0);
+  ASSERT_EQ(run_cli("unfold " + dir.path("sphere.obj") + " -o " + dir.path("off") + " --size 80 --quiet --texture off").exit_code, 0);
+  const std::string on = test::slurp(dir.path("on/page-01.svg")), off = test::slurp(dir.path("off/page-01.svg"));
+  EXPECT_NE(on.find("<g id=\"colour\">"), std::string::npos);
+  EXPECT_NE(on.find("data:image/png;base64,"), std::string::npos);
+  EXPECT_EQ(off.find("<image"), std::string::npos);
+  // Colour adds the images and the labels' halo; the lines are the same.
+  EXPECT_EQ(test::slurp(dir.path("on/pieces.obj")), test::slurp(dir.path("off/pieces.obj")));
+  const std::size_t cut_on = on.find("<g id=\"cut\""), cut_off = off.find("<g id=\"cut\"");
+  EXPECT_EQ(on.substr(cut_on, on.find("<g id=\"labels\"") - cut_on), off.substr(cut_off, off.find("<g id=\"labels\"") - cut_off));
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <queue>
 
 #include "core/errors.h"
+#include "io/image.h"
 #include "layout/text_metrics.h"
 
 namespace qc {
@@ -30,6 +31,24 @@ std::string num(double x) {
   return s;
 }
 
+/// RFC 4648 base64 of `bytes`, with padding.
+std::string base64(const std::string& bytes) {
+  static const char* const digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t a = static_cast<unsigned char>(bytes[i]);
+    const std::uint32_t b = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0;
+    const std::uint32_t c = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0;
+    const std::uint32_t v = (a << 16) | (b << 8) | c;
+    out += digits[(v >> 18) & 63];
+    out += digits[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? digits[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? digits[v & 63] : '=';
+  }
+  return out;
+}
+
 std::string path_d(const std::vector<Vec2>& p, bool closed) {
   std::string d;
   for (std::size_t i = 0; i < p.size(); ++i) d += (i ? " L" : "M") + num(p[i][0]) + " " + num(p[i][1]);
@@ -42,16 +61,54 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
   return CAIRO_STATUS_SUCCESS;
 }
 
-/// Draws one page in mm units onto a Cairo context.
-void draw_page(cairo_t* cr, const Layout& layout, int page, bool shade) {
+void check(cairo_surface_t* s, const char* what) {
+  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS)
+    throw OutputError(std::string(what) + ": " + cairo_status_to_string(cairo_surface_status(s)));
+}
+
+/// Paints a piece's colour image at its place on the page (mm units), pixels as they are.
+void paint_raster(cairo_t* cr, const PieceRaster& r) {
+  if (r.image.empty()) return;
+  const int w = r.image.width, h = r.image.height;
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  check(img, "piece colour");
+  cairo_surface_flush(img);
+  unsigned char* data = cairo_image_surface_get_data(img);
+  const int stride = cairo_image_surface_get_stride(img);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const std::uint8_t* px = &r.image.rgba[4 * (static_cast<std::size_t>(j) * w + i)];
+      // Cairo's ARGB32: premultiplied alpha, one native-endian 32-bit word per pixel.
+      const std::uint32_t a = px[3];
+      const std::uint32_t word = (a << 24) | ((px[0] * a / 255) << 16) | ((px[1] * a / 255) << 8) | (px[2] * a / 255);
+      std::memcpy(data + static_cast<std::size_t>(j) * stride + 4 * i, &word, 4);
+    }
+  cairo_surface_mark_dirty(img);
+  cairo_save(cr);
+  cairo_translate(cr, r.origin[0], r.origin[1]);
+  cairo_scale(cr, r.pixel_mm, r.pixel_mm);
+  cairo_set_source_surface(cr, img, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(img);
+}
+
+/// Draws one page in mm units onto a Cairo context: each piece's colour (when `colour` has its
+/// raster) or, with `shade`, a flat tint; then the cutting and fold lines and the labels, which
+/// over colour get a white halo.
+void draw_page(cairo_t* cr, const Layout& layout, int page, bool shade, const std::vector<PieceRaster>& colour) {
   if (shade) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
   }
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const PlacedPiece& p : layout.pieces) {
+  for (std::size_t k = 0; k < layout.pieces.size(); ++k) {
+    const PlacedPiece& p = layout.pieces[k];
     if (p.page != page) continue;
-    if (shade) {
+    const bool coloured = k < colour.size() && !colour[k].image.empty();
+    if (coloured) paint_raster(cr, colour[k]);
+    if (shade && !coloured) {
       for (const Tab& t : p.tabs) {
         for (std::size_t i = 0; i < t.outline.size(); ++i)
           (i ? cairo_line_to : cairo_move_to)(cr, t.outline[i][0], t.outline[i][1]);
@@ -83,30 +140,40 @@ void draw_page(cairo_t* cr, const Layout& layout, int page, bool shade) {
     }
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
-    cairo_set_source_rgb(cr, 0, 0, 0);
     for (const Label& l : p.labels) {
       cairo_save(cr);
       cairo_translate(cr, l.at[0], l.at[1]);
       cairo_rotate(cr, l.angle);
+      if (coloured) {
+        cairo_set_source_rgb(cr, 1, 1, 1);
+        draw_text_halo(cr, l.text, l.size_mm * kEmPerCap, 0.5);
+      }
+      cairo_set_source_rgb(cr, 0, 0, 0);
       draw_text_centred(cr, l.text, l.size_mm * kEmPerCap);
       cairo_restore(cr);
     }
   }
 }
 
-void check(cairo_surface_t* s, const char* what) {
-  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS)
-    throw OutputError(std::string(what) + ": " + cairo_status_to_string(cairo_surface_status(s)));
-}
-
 }  // namespace
 
-std::string page_svg(const Layout& layout, int page) {
+std::string page_svg(const Layout& layout, int page, const std::vector<PieceRaster>& colour) {
   const double w = layout.paper.width_mm, h = layout.paper.height_mm;
   std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w) + "mm\" height=\"" + num(h) +
        "mm\" viewBox=\"0 0 " + num(w) + " " + num(h) + "\">\n";
   s += "<title>quadcraft page " + std::to_string(page + 1) + " of " + std::to_string(layout.pages) + "</title>\n";
+  bool coloured = false;
+  for (std::size_t i = 0; i < layout.pieces.size() && i < colour.size(); ++i) {
+    const PieceRaster& r = colour[i];
+    if (layout.pieces[i].page != page || r.image.empty()) continue;
+    if (!coloured) s += "<g id=\"colour\">\n";
+    coloured = true;
+    s += "<image x=\"" + num(r.origin[0]) + "\" y=\"" + num(r.origin[1]) + "\" width=\"" + num(r.pixel_mm * r.image.width) +
+         "\" height=\"" + num(r.pixel_mm * r.image.height) + "\" preserveAspectRatio=\"none\" href=\"data:image/png;base64," +
+         base64(encode_png(r.image)) + "\"/>\n";
+  }
+  if (coloured) s += "</g>\n";
   s += "<g id=\"cut\" fill=\"none\" stroke=\"#ff0000\" stroke-width=\"0.25\" stroke-linejoin=\"round\">\n";
   for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
     const PlacedPiece& p = layout.pieces[i];
@@ -121,7 +188,8 @@ std::string page_svg(const Layout& layout, int page) {
     for (const Tab& t : p.tabs)
       s += "<path d=\"" + path_d(std::vector<Vec2>(t.outline.begin(), t.outline.begin() + t.base_points), false) + "\"/>\n";
   }
-  s += std::string("</g>\n<g id=\"labels\" font-family=\"") + kLabelFont + "\" fill=\"#000000\" text-anchor=\"middle\">\n";
+  s += std::string("</g>\n<g id=\"labels\" font-family=\"") + kLabelFont + "\" fill=\"#000000\" text-anchor=\"middle\"" +
+       (coloured ? " stroke=\"#ffffff\" stroke-width=\"0.5\" stroke-linejoin=\"round\" paint-order=\"stroke\"" : "") + ">\n";
   for (const PlacedPiece& p : layout.pieces) {
     if (p.page != page) continue;
     for (const Label& l : p.labels) {
@@ -135,7 +203,7 @@ std::string page_svg(const Layout& layout, int page) {
   return s;
 }
 
-std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& legend) {
+std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& legend, const std::vector<PieceRaster>& colour) {
   std::string out;
   const double w = layout.paper.width_mm, h = layout.paper.height_mm;
   cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append_to_string, &out, w * kPtPerMm, h * kPtPerMm);
@@ -145,7 +213,7 @@ std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& l
   cairo_t* cr = cairo_create(surface);
   cairo_scale(cr, kPtPerMm, kPtPerMm);
   for (int page = 0; page < layout.pages; ++page) {
-    draw_page(cr, layout, page, false);
+    draw_page(cr, layout, page, false, colour);
     cairo_show_page(cr);
   }
   if (!legend.empty()) {
@@ -165,14 +233,14 @@ std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& l
   return out;
 }
 
-std::string page_png(const Layout& layout, int page, double px_per_mm) {
+std::string page_png(const Layout& layout, int page, double px_per_mm, const std::vector<PieceRaster>& colour) {
   const int w = static_cast<int>(std::ceil(layout.paper.width_mm * px_per_mm));
   const int h = static_cast<int>(std::ceil(layout.paper.height_mm * px_per_mm));
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
   check(surface, "preview.png");
   cairo_t* cr = cairo_create(surface);
   cairo_scale(cr, px_per_mm, px_per_mm);
-  draw_page(cr, layout, page, true);
+  draw_page(cr, layout, page, true, colour);
   cairo_destroy(cr);
   std::string out;
   cairo_surface_write_to_png_stream(surface, append_to_string, &out);

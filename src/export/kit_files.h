@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cut/pieces.h"
+#include "export/piece_raster.h"
 #include "unfold/flatten_pieces.h"
 #include "io/read_mesh.h"
 #include "layout/layout.h"
@@ -19,15 +20,20 @@ namespace qc {
 /// `cut` (red: outlines of pieces with their tabs), group `score` (blue, dashed: tab fold
 /// lines), group `labels` (black text). Numbers printed to 0.0001 mm, so the file depends only
 /// on the layout.
+/// With `colour` (one raster per piece, colour_pieces), group `colour` first holds each
+/// piece's colour as an embedded PNG image under its lines, and the labels get a white halo.
 /// \param page 0-based
-std::string page_svg(const Layout& layout, int page);
+std::string page_svg(const Layout& layout, int page, const std::vector<PieceRaster>& colour = {});
 
 /// Every page in one vector PDF (Cairo), and after them, when `legend` is not empty, a page
 /// listing its lines.
-std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& legend);
+/// With `colour`, each piece's colour image is printed under its lines (labels with a white halo).
+std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& legend,
+                         const std::vector<PieceRaster>& colour = {});
 
-/// One page as a PNG image at `px_per_mm`, pieces shaded.
-std::string page_png(const Layout& layout, int page, double px_per_mm);
+/// One page as a PNG image at `px_per_mm`, pieces shaded, or in their colour where `colour`
+/// has their raster.
+std::string page_png(const Layout& layout, int page, double px_per_mm, const std::vector<PieceRaster>& colour = {});
 
 /// The pieces in 3D (input units), one object and one material per piece, to view the
 /// assembled model; `mtl_name` is the MTL file it refers to.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/parallel_for.h>
+
 #include "core/errors.h"
 #include "mesh/triangle_grid.h"
 
@@ -119,6 +121,17 @@ PieceRaster rasterise_piece(const Mesh& mesh, const std::vector<Vec2>& uv, const
   }
   bleed(r.image, static_cast<int>(std::ceil(o.bleed_mm / r.pixel_mm)));
   return r;
+}
+
+std::vector<PieceRaster> colour_pieces(const LoadedMesh& mesh, const PieceSet& pieces, const Layout& layout,
+                                       const PieceRasterOptions& options) {
+  const SurfaceColourSampler sampler(mesh);
+  if (!sampler.any()) return {};
+  std::vector<PieceRaster> out(layout.pieces.size());
+  tbb::parallel_for(std::size_t(0), out.size(), [&](std::size_t i) {
+    if (i < pieces.pieces.size()) out[i] = rasterise_piece(pieces.pieces[i].mesh, layout.pieces[i].uv, sampler, options);
+  });
+  return out;
 }
 
 }  // namespace qc

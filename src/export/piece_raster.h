@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "io/image.h"
+#include "cut/pieces.h"
 #include "io/read_mesh.h"
+#include "layout/layout.h"
 #include "mesh/mesh.h"
 
 namespace qc {
@@ -63,5 +65,10 @@ struct PieceRaster {
 /// \throws InputError when the image would exceed 16384 pixels on a side (dpi too high)
 PieceRaster rasterise_piece(const Mesh& mesh, const std::vector<Vec2>& uv, const SurfaceColourSampler& colour,
                             const PieceRasterOptions& options = {});
+
+/// Every placed piece's raster (rasterise_piece on its page positions, PlacedPiece::uv), in
+/// parallel; empty when the mesh has no colour.
+std::vector<PieceRaster> colour_pieces(const LoadedMesh& mesh, const PieceSet& pieces, const Layout& layout,
+                                       const PieceRasterOptions& options = {});
 
 }  // namespace qc

@@ -84,7 +84,9 @@ namespace {
 
 /// Draws the layout of `text` with its logical box's top-left corner at (x, y) of a frame
 /// scaled to the reference size, after `place` has moved cairo's origin.
-void draw_reference(cairo_t* cr, const std::string& text, double em_mm, bool centred, double x, double y) {
+/// With halo_mm > 0, strokes the glyphs' outlines that wide (round joins) instead of filling them.
+void draw_reference(cairo_t* cr, const std::string& text, double em_mm, bool centred, double x, double y,
+                    double halo_mm = 0) {
   cairo_save(cr);
   cairo_translate(cr, x, y);
   const double s = em_mm / kReferenceEm;
@@ -100,7 +102,14 @@ void draw_reference(cairo_t* cr, const std::string& text, double em_mm, bool cen
     cairo_move_to(cr, -0.5 * w - static_cast<double>(logical.x) / PANGO_SCALE, -0.5 * h - static_cast<double>(logical.y) / PANGO_SCALE);
   else
     cairo_move_to(cr, 0, -baseline);
-  pango_cairo_show_layout(cr, layout);
+  if (halo_mm > 0) {
+    pango_cairo_layout_path(cr, layout);
+    cairo_set_line_width(cr, halo_mm / s);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_stroke(cr);
+  } else {
+    pango_cairo_show_layout(cr, layout);
+  }
   g_object_unref(layout);
   g_object_unref(ctx);
   cairo_restore(cr);
@@ -109,6 +118,10 @@ void draw_reference(cairo_t* cr, const std::string& text, double em_mm, bool cen
 }  // namespace
 
 void draw_text_centred(cairo_t* cr, const std::string& text, double em_mm) { draw_reference(cr, text, em_mm, true, 0, 0); }
+
+void draw_text_halo(cairo_t* cr, const std::string& text, double em_mm, double halo_mm) {
+  draw_reference(cr, text, em_mm, true, 0, 0, halo_mm);
+}
 
 void draw_text_at(cairo_t* cr, const std::string& text, double em_mm, double x, double y) {
   draw_reference(cr, text, em_mm, false, x, y);

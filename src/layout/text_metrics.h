@@ -53,6 +53,10 @@ TextExtent measure_text(const std::string& text, double em_mm);
 /// logical box at cairo's current origin, set as TextMetrics measures it.
 void draw_text_centred(cairo_t* cr, const std::string& text, double em_mm);
 
+/// The outline of the text draw_text_centred draws, stroked `halo_mm` wide in the current
+/// source (a halo that keeps it legible over a picture, drawn before the text).
+void draw_text_halo(cairo_t* cr, const std::string& text, double em_mm, double halo_mm);
+
 /// Draws text with the left end of its baseline at (x, y).
 void draw_text_at(cairo_t* cr, const std::string& text, double em_mm, double x, double y);
 
