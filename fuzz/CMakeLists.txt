@@ -1,9 +1,13 @@
 # libFuzzer targets (clang only): the mesh readers and the part-labels reader, built with
 # AddressSanitizer and UndefinedBehaviorSanitizer from their own sources (no CGAL, no Eigen).
-# scripts/fuzz builds the `fuzz` preset and runs each target for a bounded time.
+# scripts/fuzz builds the `fuzz` preset and runs each target for a bounded time. The OBJ reader
+# reads the textures its material libraries name: libpng and libjpeg.
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 set(QC_FUZZ_SOURCES
   ${PROJECT_SOURCE_DIR}/src/core/errors.cpp
   ${PROJECT_SOURCE_DIR}/src/io/read_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/image.cpp
   ${PROJECT_SOURCE_DIR}/src/io/read_obj.cpp
   ${PROJECT_SOURCE_DIR}/src/io/read_off.cpp
   ${PROJECT_SOURCE_DIR}/src/io/read_stl.cpp
@@ -20,4 +24,5 @@ foreach(target IN LISTS QC_FUZZ_READERS)
   target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(fuzz_${target} PRIVATE ${QC_FUZZ_FLAGS})
   target_link_options(fuzz_${target} PRIVATE ${QC_FUZZ_FLAGS})
+  target_link_libraries(fuzz_${target} PRIVATE PNG::PNG JPEG::JPEG)
 endforeach()
