@@ -597,6 +597,13 @@ TEST(Colour, AMissingTextureOrLibraryIsAWarningNamingItAndTheMeshIsRead) {
   const auto col = c.colour_at(m.mesh, 0, {1.0 / 3, 1.0 / 3, 1.0 / 3});
   ASSERT_TRUE(col.has_value());
   EXPECT_NEAR((*col)[2], 0.6, 1e-12);
+  // Texture coordinate indices out of range leave those corners without coordinates, and the
+  // shape is read all the same.
+  test::write_text(dir.path("badvt.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0 extra\nvt 0 0\nf 1/1 2/7 3/1\n");
+  const LoadedMesh bad = read_mesh(dir.path("badvt.obj"));
+  EXPECT_EQ(bad.mesh.F.size(), 1u);
+  ASSERT_EQ(bad.colour.warnings.size(), 1u);
+  EXPECT_NE(bad.colour.warnings[0].find("badvt.obj:5"), std::string::npos) << bad.colour.warnings[0];
   // A material used but defined nowhere is named too.
   test::write_text(dir.path("bare.obj"), textured_strip(""));
   const LoadedMesh b = read_mesh(dir.path("bare.obj"));

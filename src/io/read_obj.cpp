@@ -99,7 +99,7 @@ struct ObjState {
   std::vector<int> poly, poly_uv;
   int current_group = -1, current_material = -1;
   std::unordered_map<std::string, int> group_index, material_index;
-  bool any_group = false, any_material = false, any_uv_corner = false, any_colour = false;
+  bool any_group = false, any_material = false, any_uv_corner = false, any_colour = false, warned_uv = false;
   std::set<std::string> used_materials, defined_materials;
 };
 
@@ -107,8 +107,10 @@ void read_vertex(const std::string& name, int ln, std::string_view rest, Polygon
   std::array<double, 7> x{};
   int n = 0;
   for (std::string_view tok = next_token(rest); !tok.empty() && tok.front() != '#' && n < 7; tok = next_token(rest)) {
-    if (!parse_double(tok, x[n]))
+    if (!parse_double(tok, x[n])) {
+      if (n >= 3) break;  // what follows the coordinates is not a colour: left as it was
       fail_at(name, ln, "bad vertex coordinate '" + std::string(tok) + "'");
+    }
     ++n;
   }
   if (n < 3) fail_at(name, ln, "vertex has fewer than 3 coordinates");
@@ -154,9 +156,13 @@ void read_face(const std::string& name, int ln, std::string_view rest, PolygonSo
       fail_at(name, ln, "face index " + std::to_string(idx) + " out of range (" + std::to_string(n) + " vertices defined so far)");
     st.poly.push_back(static_cast<int>(zero_based));
     int t = -1;
-    if (!corner_uv_index(tok, soup.uvs.size(), t))
-      fail_at(name, ln, "texture coordinate index of '" + std::string(tok) + "' out of range (" +
-                            std::to_string(soup.uvs.size()) + " defined so far)");
+    if (!corner_uv_index(tok, soup.uvs.size(), t) && !st.warned_uv) {
+      // The shape is still good: only its texture coordinates are left out there.
+      soup.warnings.push_back(name + ":" + std::to_string(ln) + ": texture coordinate index of '" + std::string(tok) +
+                              "' out of range (" + std::to_string(soup.uvs.size()) +
+                              " defined so far); such corners have no texture coordinates");
+      st.warned_uv = true;
+    }
     st.any_uv_corner |= t >= 0;
     st.poly_uv.push_back(t);
   }
