@@ -22,6 +22,7 @@
 #include "cgal/sdf_parts.h"
 #include "core/deadline.h"
 #include "core/errors.h"
+#include "export/assembled_model.h"
 #include "export/kit_folder.h"
 #include "evaluate/evaluate_kit.h"
 #include "export/fit_report.h"
@@ -434,24 +435,48 @@ std::string paper_problem(const std::string& name) {
   return head + "expected A4, A3, Letter, Legal or WxH in mm (e.g. 300x450)";
 }
 
+/// The layout's options from the command line. \throws UsageError for an unknown paper or a
+/// margin that leaves less than 20 mm to print on.
+qc::LayoutOptions layout_options(const UnfoldArgs& a) {
+  qc::LayoutOptions lo;
+  const auto paper = qc::parse_paper(a.paper);
+  if (!paper) throw qc::UsageError(paper_problem(a.paper));
+  lo.paper = *paper;
+  lo.paper.margin_mm = a.margin_mm;
+  lo.landscape = a.landscape;
+  lo.tab_width_mm = a.tab_width_mm;
+  lo.gap_mm = a.gap_mm;
+  lo.nest_turns = a.turns;
+  lo.tabs = *qc::parse_tab_mode(a.tabs);
+  const auto area = qc::printable_area(lo);
+  if (area[0] < 20 || area[1] < 20)
+    throw qc::UsageError("--margin " + std::to_string(a.margin_mm) + " leaves less than 20 mm of the paper to print on");
+  return lo;
+}
+
+/// The assembled model's files: assembled.obj and .mtl (with assembled-texture.png, the
+/// pages' colour as one texture, when the pieces have colour) and its picture assembled.png.
+/// The lambdas keep references: everything passed must outlive `out.make`.
+void add_assembled_files(OutputFiles& out, const qc::LoadedMesh& mesh, const qc::PieceSet& pieces,
+                         const qc::Layout& layout, const std::vector<qc::PieceRaster>& colour,
+                         const qc::KitTexture& texture) {
+  std::vector<char> textured(pieces.pieces.size(), 0);
+  for (std::size_t i = 0; i < textured.size() && i < colour.size(); ++i) textured[i] = !colour[i].image.empty();
+  const std::string texture_file = texture.image.empty() ? "" : "assembled-texture.png";
+  out.add("assembled.obj", [&] { return qc::assembled_obj(mesh, pieces, "assembled.mtl", &layout, &texture); });
+  out.add("assembled.mtl", [n = pieces.pieces.size(), texture_file, textured] {
+    return qc::assembled_mtl(n, texture_file, textured);
+  });
+  if (!texture.image.empty()) out.add(texture_file, [&texture] { return qc::encode_png(texture.image); });
+  qc::AssembledPictureOptions picture;
+  picture.up_axis = mesh.up_axis;
+  out.add("assembled.png", [&, picture] { return qc::assembled_png(pieces, picture, &layout, colour); });
+}
+
 int run_unfold(UnfoldArgs& a) {
   SegmentArgs& sa = a.cut.seams.segment;
   const std::array<double, 2> budget = a.cut.stretch_budget();
-  qc::LayoutOptions lo;
-  {
-    const auto paper = qc::parse_paper(a.paper);
-    if (!paper) throw qc::UsageError(paper_problem(a.paper));
-    lo.paper = *paper;
-    lo.paper.margin_mm = a.margin_mm;
-    lo.landscape = a.landscape;
-    lo.tab_width_mm = a.tab_width_mm;
-    lo.gap_mm = a.gap_mm;
-    lo.nest_turns = a.turns;
-    lo.tabs = *qc::parse_tab_mode(a.tabs);
-    const auto area = qc::printable_area(lo);
-    if (area[0] < 20 || area[1] < 20)
-      throw qc::UsageError("--margin " + std::to_string(a.margin_mm) + " leaves less than 20 mm of the paper to print on");
-  }
+  const qc::LayoutOptions lo = layout_options(a);
   sa.size_mm = a.size_mm;
   sa.check_mesh = [&](const qc::Mesh& m) { qc::check_triangle_budget(m, a.cut.options); };
   StageProgress progress(sa.quiet, 6);
@@ -540,9 +565,9 @@ int run_unfold(UnfoldArgs& a) {
   const std::vector<std::string> legend = a.legend ? qc::legend_lines(layout, flat) : std::vector<std::string>{};
   out.add("patterns.pdf", [&] { return qc::patterns_pdf(layout, legend, colour); });
   if (layout.pages > 0) out.add("preview.png", [&] { return qc::page_png(layout, 0, 4.0, colour); });
-  out.add("assembled.obj", [&] { return qc::assembled_obj(s.mesh, flat.pieces, "assembled.mtl"); });
-  out.add("assembled.mtl", [&] { return qc::assembled_mtl(flat.pieces.pieces.size()); });
-  out.add("assembled.png", [&] { return qc::assembled_png(flat.pieces, 800); });
+  // The assembled model shows what is printed on its pieces: the pages' colour as one texture.
+  const qc::KitTexture texture = qc::kit_texture(layout, colour);
+  add_assembled_files(out, s.mesh, flat.pieces, layout, colour, texture);
   // The coverage check (report.json only) runs beside the making of the files.
   double coverage_s = 0;
   std::vector<qc::OutputFile> files = out.make([&] {

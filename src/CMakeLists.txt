@@ -75,6 +75,7 @@ add_library(quadcraft_core STATIC
   export/piece_files.cpp
   export/kit_files.cpp
   export/piece_raster.cpp
+  export/assembled_model.cpp
 )
 target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Cairo draws the PDF pages and the PNG preview (export/kit_files.cpp only).

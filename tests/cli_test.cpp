@@ -859,5 +859,49 @@ TEST(CliColour, TextureOffPrintsOutlinesOnlyAndAnUncolouredMeshAsBefore) {
   EXPECT_EQ(on.substr(cut_on, on.find("<g id=\"labels\"") - cut_on), off.substr(cut_off, off.find("<g id=\"labels\"") - cut_off));
 }
 
+TEST(CliColour, TheAssembledModelWearsThePrintedColourAsATexture) {
+  TempDir dir;
+  write_painted_sphere(dir, false);
+  const std::string kit = dir.path("kit");
+  const RunResult r = run_cli("unfold " + dir.path("sphere.obj") + " -o " + kit + " --size 120 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // assembled.obj read back as any textured OBJ: its material's map_Kd is the kit's texture,
+  // and the colour at each face's centre is the sphere's paint at that point.
+  const std::string mtl = test::slurp(kit + "/assembled.mtl");
+  EXPECT_NE(mtl.find("map_Kd assembled-texture.png"), std::string::npos);
+  const qc::LoadedMesh back = qc::read_mesh(kit + "/assembled.obj");
+  ASSERT_TRUE(back.colour.warnings.empty()) << back.colour.warnings.front();
+  ASSERT_FALSE(back.colour.face_uv.empty());
+  std::vector<double> errors;
+  for (int f = 0; f < static_cast<int>(back.mesh.F.size()); ++f) {
+    const auto c = back.colour.colour_at(back.mesh, f, {1.0 / 3, 1.0 / 3, 1.0 / 3});
+    if (!c) continue;
+    const auto& t = back.mesh.F[f];
+    const qc::Vec3 p = back.normalization.to_input((1.0 / 3) * (back.mesh.V[t[0]] + back.mesh.V[t[1]] + back.mesh.V[t[2]]));
+    const auto uv = sphere_uv(p[0], p[1], p[2]);
+    const auto want = sphere_paint(uv[0], uv[1]);
+    double e = 0;
+    for (int d = 0; d < 3; ++d) e = std::max(e, 255 * std::abs((*c)[d] - want[d]));
+    errors.push_back(e);
+  }
+  ASSERT_GT(errors.size(), 0.9 * back.mesh.F.size());
+  std::sort(errors.begin(), errors.end());
+  const double within = static_cast<double>(std::upper_bound(errors.begin(), errors.end(), 30.0) - errors.begin()) / errors.size();
+  EXPECT_GE(within, 0.9) << "faces within 30/255";
+  EXPECT_LE(errors[errors.size() / 2], 10.0) << "median error";
+  std::printf("assembled texture: %zu faces, %.1f %% within 30/255, median %.1f/255\n", errors.size(), 100 * within,
+              errors[errors.size() / 2]);
+  // The picture of it is painted too: not one of the pieces' flat colours of an untextured kit.
+  ASSERT_EQ(run_cli("unfold " + dir.path("sphere.obj") + " -o " + dir.path("off") + " --size 120 --quiet --texture off").exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir.path("off/assembled-texture.png")));
+  EXPECT_EQ(test::slurp(dir.path("off/assembled.mtl")).find("map_Kd"), std::string::npos);
+  const qc::Image on = qc::read_image(kit + "/assembled.png"), off = qc::read_image(dir.path("off/assembled.png"));
+  ASSERT_EQ(on.width, off.width);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i + 3 < on.rgba.size(); i += 4)
+    differ += std::abs(on.rgba[i] - off.rgba[i]) + std::abs(on.rgba[i + 1] - off.rgba[i + 1]) > 40;
+  EXPECT_GT(differ, on.rgba.size() / 4 / 10) << "pixels of the picture that the paint changed";
+}
+
 }  // namespace
 }  // namespace qc

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "export/assembled_model.h"
 #include "export/kit_folder.h"
 #include "export/piece_raster.h"
 #include "fixtures.h"
@@ -155,6 +156,57 @@ Mesh unit_square(int n) {
       m.F.push_back({a, a + n + 2, a + n + 1});
     }
   return m;
+}
+
+TEST(KitTexture, PagesSitInAGridAndEachPiecesColourIsAtItsTextureCoordinate) {
+  // Three pages of 100 × 50 mm, on each one piece whose raster is a solid 10 × 10 mm square
+  // (0.5 mm pixels) at (20, 10) mm: red, green, blue. At 1 px/mm the texture is 2 × 2 pages.
+  Layout layout;
+  layout.paper.width_mm = 100, layout.paper.height_mm = 50;
+  layout.pages = 3;
+  std::vector<PieceRaster> colour;
+  const std::array<std::array<std::uint8_t, 3>, 3> rgb{{{255, 0, 0}, {0, 255, 0}, {0, 0, 255}}};
+  for (int k = 0; k < 3; ++k) {
+    PlacedPiece p;
+    p.page = k;
+    layout.pieces.push_back(p);
+    PieceRaster r;
+    r.origin = {20, 10};
+    r.pixel_mm = 0.5;
+    r.image.width = r.image.height = 20;
+    for (int i = 0; i < 400; ++i) r.image.rgba.insert(r.image.rgba.end(), {rgb[k][0], rgb[k][1], rgb[k][2], 255});
+    colour.push_back(r);
+  }
+  KitTextureOptions o;
+  o.dpi = 25.4;
+  const KitTexture t = kit_texture(layout, colour, o);
+  ASSERT_EQ(t.columns, 2);
+  ASSERT_EQ(t.image.width, 200);
+  ASSERT_EQ(t.image.height, 100);
+  auto pixel_at = [&](int page, Vec2 p) {
+    const Vec2 c = t.coordinate(page, p);
+    EXPECT_GE(c[0], 0);
+    EXPECT_LE(c[1], 1);
+    const int x = static_cast<int>(c[0] * t.image.width), y = static_cast<int>((1 - c[1]) * t.image.height);
+    const std::uint8_t* px = &t.image.rgba[4 * (static_cast<std::size_t>(y) * t.image.width + x)];
+    return std::array<int, 4>{px[0], px[1], px[2], px[3]};
+  };
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(pixel_at(k, {25.2, 15.2}), (std::array<int, 4>{rgb[k][0], rgb[k][1], rgb[k][2], 255})) << "page " << k;
+    // Grown two pixels past the piece for bilinear lookups; white paper beyond.
+    EXPECT_EQ(pixel_at(k, {18.5, 15.2}), (std::array<int, 4>{rgb[k][0], rgb[k][1], rgb[k][2], 255})) << "page " << k;
+    EXPECT_EQ(pixel_at(k, {16.5, 15.2}), (std::array<int, 4>{255, 255, 255, 255})) << "page " << k;
+    EXPECT_EQ(pixel_at(k, {70.5, 40.5}), (std::array<int, 4>{255, 255, 255, 255})) << "page " << k;
+  }
+  // The fourth cell of the grid holds no page: white.
+  EXPECT_EQ(t.image.rgba[4 * (static_cast<std::size_t>(75) * 200 + 150)], 255);
+  // No colour, no texture; a texture too large for max_side_px is made at a lower resolution.
+  EXPECT_TRUE(kit_texture(layout, {}).image.empty());
+  o.dpi = 300;
+  o.max_side_px = 100;
+  const KitTexture small = kit_texture(layout, colour, o);
+  EXPECT_EQ(std::max(small.image.width, small.image.height), 100);
+  EXPECT_NEAR(small.px_per_mm, 0.5, 1e-12);
 }
 
 TEST(PieceRaster, EveryPixelOfAPieceTakesTheModelsTextureAtItsPointAndTheBleedRunsOnPastTheOutline) {

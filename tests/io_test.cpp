@@ -517,6 +517,25 @@ TEST(Image, PngRoundTripAndBilinearSamplesBetweenPixelCentres) {
   EXPECT_TRUE(near(sample_bilinear(img, 1.25, -0.25), {1, 0, 0}));      // coordinates repeat
 }
 
+TEST(Image, GrowOpaqueSpreadsTheNearestColourUpToItsStepsAndNoFurther) {
+  // 9 × 3, transparent but for red at column 1 and blue at column 7 of the middle row.
+  Image img;
+  img.width = 9, img.height = 3;
+  img.rgba.assign(4 * 27, 0);
+  auto px = [&](int x, int y) { return &img.rgba[4 * (static_cast<std::size_t>(y) * 9 + x)]; };
+  std::copy_n(std::array<std::uint8_t, 4>{255, 0, 0, 255}.data(), 4, px(1, 1));
+  std::copy_n(std::array<std::uint8_t, 4>{0, 0, 255, 255}.data(), 4, px(7, 1));
+  grow_opaque(img, 2);
+  for (int y = 0; y < 3; ++y) {
+    for (int x : {0, 1, 2, 3}) EXPECT_EQ(px(x, y)[0], 255) << x << "," << y;   // red's side
+    for (int x : {5, 6, 7, 8}) EXPECT_EQ(px(x, y)[2], 255) << x << "," << y;   // blue's side
+    EXPECT_EQ(px(4, y)[3], 0) << "three steps from either";
+  }
+  grow_opaque(img, 1);
+  EXPECT_EQ(px(4, 1)[3], 255);
+  EXPECT_EQ(px(4, 1)[0], 255) << "a tie goes to the earlier pixel in row order";
+}
+
 TEST(Image, AFileThatIsNoImageOrIsCutShortIsAnErrorNamingIt) {
   EXPECT_THROW(decode_image("notes.png", "hello, not an image"), InputError);
   try {

@@ -35,16 +35,6 @@ std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& l
 /// has their raster.
 std::string page_png(const Layout& layout, int page, double px_per_mm, const std::vector<PieceRaster>& colour = {});
 
-/// The pieces in 3D (input units), one object and one material per piece, to view the
-/// assembled model; `mtl_name` is the MTL file it refers to.
-std::string assembled_obj(const LoadedMesh& mesh, const PieceSet& pieces, const std::string& mtl_name);
-/// The materials of assembled_obj: one distinct colour per piece.
-std::string assembled_mtl(std::size_t pieces);
-
-/// A PNG picture of the assembled model, size_px square: a three-quarter view (z up), each
-/// piece in its assembled_mtl colour.
-std::string assembled_png(const PieceSet& pieces, int size_px);
-
 /// The order to build the model in: from the largest piece, neighbour by neighbour (breadth
 /// first over glued pairs, longer shared edges first).
 std::vector<int> build_order(const Layout& layout);

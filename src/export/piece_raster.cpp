@@ -51,30 +51,6 @@ void put(Image& img, int i, int j, const std::array<double, 3>& c) {
   px[3] = 255;
 }
 
-/// Grows the opaque pixels by `steps` pixels into the transparent ones around them (each step
-/// copies a transparent pixel's first opaque 8-neighbour).
-void bleed(Image& img, int steps) {
-  const int w = img.width, h = img.height;
-  for (int s = 0; s < steps; ++s) {
-    const std::vector<std::uint8_t> was = img.rgba;
-    bool grew = false;
-    for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) {
-        if (was[4 * (static_cast<std::size_t>(j) * w + i) + 3]) continue;
-        for (int dj = -1; dj <= 1; ++dj)
-          for (int di = -1; di <= 1; ++di) {
-            const int x = i + di, y = j + dj;
-            if ((di || dj) && x >= 0 && y >= 0 && x < w && y < h && was[4 * (static_cast<std::size_t>(y) * w + x) + 3]) {
-              std::copy_n(&was[4 * (static_cast<std::size_t>(y) * w + x)], 4, &img.rgba[4 * (static_cast<std::size_t>(j) * w + i)]);
-              grew = true;
-              di = dj = 2;  // done with this pixel
-            }
-          }
-      }
-    if (!grew) return;
-  }
-}
-
 }  // namespace
 
 PieceRaster rasterise_piece(const Mesh& mesh, const std::vector<Vec2>& uv, const SurfaceColourSampler& colour,
@@ -119,7 +95,7 @@ PieceRaster rasterise_piece(const Mesh& mesh, const std::vector<Vec2>& uv, const
         }
       }
   }
-  bleed(r.image, static_cast<int>(std::ceil(o.bleed_mm / r.pixel_mm)));
+  grow_opaque(r.image, static_cast<int>(std::ceil(o.bleed_mm / r.pixel_mm)));
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "io/image.h"
 
+#include <algorithm>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
@@ -151,6 +152,34 @@ std::array<double, 3> sample_bilinear(const Image& image, double u, double v) {
     c[k] = (1 - ty) * ((1 - tx) * at(x0, y0) + tx * at(x1, y0)) + ty * ((1 - tx) * at(x0, y1) + tx * at(x1, y1));
   }
   return c;
+}
+
+void grow_opaque(Image& image, int steps) {
+  const int w = image.width, h = image.height;
+  if (steps <= 0 || image.empty()) return;
+  const auto at = [w](int i, int j) { return 4 * (static_cast<std::size_t>(j) * w + i); };
+  // Breadth first from every opaque pixel, one ring of neighbours per step.
+  std::vector<std::uint8_t> reached(static_cast<std::size_t>(w) * h, 0);
+  std::vector<std::array<int, 2>> ring, next;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+      if (image.rgba[at(i, j) + 3]) {
+        reached[static_cast<std::size_t>(j) * w + i] = 1;
+        ring.push_back({i, j});
+      }
+  for (int s = 0; s < steps && !ring.empty(); ++s) {
+    next.clear();
+    for (const auto& [i, j] : ring)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int x = i + di, y = j + dj;
+          if (x < 0 || y < 0 || x >= w || y >= h || reached[static_cast<std::size_t>(y) * w + x]) continue;
+          reached[static_cast<std::size_t>(y) * w + x] = 1;
+          std::copy_n(&image.rgba[at(i, j)], 4, &image.rgba[at(x, y)]);
+          next.push_back({x, y});
+        }
+    ring.swap(next);
+  }
 }
 
 }  // namespace qc

@@ -36,4 +36,11 @@ std::string encode_png(const Image& image);
 /// \pre !image.empty()
 std::array<double, 3> sample_bilinear(const Image& image, double u, double v);
 
+/// Grows the image's opaque pixels (alpha > 0) by up to `steps` pixels into the transparent
+/// ones around them: a transparent pixel within `steps` 8-neighbour steps of an opaque one
+/// takes the colour of the nearest (breadth first, ties to the earlier pixel in row order).
+/// Linear in the number of pixels. For bleed past a printed outline, and texture atlases whose
+/// bilinear lookups must not reach the background.
+void grow_opaque(Image& image, int steps);
+
 }  // namespace qc

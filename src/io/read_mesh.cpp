@@ -134,6 +134,12 @@ Normalization normalize_mesh(Mesh& mesh) {
   return n;
 }
 
+int up_axis_of_format(const std::string& format) {
+  if (format == "obj") return 1;
+  if (format.rfind("assimp:", 0) == 0) return format == "assimp:3ds" || format == "assimp:blend" ? 2 : 1;
+  return 2;
+}
+
 LoadedMesh read_mesh(const std::string& path) {
   const std::string bytes = read_file_bytes(path);
   if (bytes.empty()) throw InputError(path + ": empty file");
@@ -160,6 +166,7 @@ LoadedMesh read_mesh(const std::string& path) {
 
   LoadedMesh out;
   out.input.format = format;
+  out.up_axis = up_axis_of_format(format);
   out.input.points = static_cast<long long>(soup.points.size());
   out.input.polygons = static_cast<long long>(soup.polygon_count());
   if (soup.polygon_count() == 0)

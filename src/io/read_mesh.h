@@ -47,7 +47,14 @@ struct LoadedMesh {
   /// The file's colours on `mesh`'s vertices and faces (empty when it has none), and what of
   /// them could not be read (warnings naming the file).
   SurfaceColour colour;
+  /// The input axis that points up by its format's convention (0 x, 1 y, 2 z): y for OBJ, glTF
+  /// and most formats read through assimp, z for STL, PLY, OFF and 3DS (up_axis_of_format).
+  int up_axis = 2;
 };
+
+/// The axis a format's files put up: 1 (y) for "obj" and "assimp:EXT" except 3ds and blend,
+/// 2 (z) otherwise. `format` as in InputCounts::format.
+int up_axis_of_format(const std::string& format);
 
 /// Reads a mesh file of any supported format, triangulates, repairs and normalises it.
 ///

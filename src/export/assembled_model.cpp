@@ -1,0 +1,281 @@
+#include "export/assembled_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+
+#include "core/errors.h"
+
+namespace qc {
+namespace {
+
+/// The colour of piece i: hues spread by the golden ratio, soft saturation.
+std::array<double, 3> piece_colour(std::size_t i) {
+  const double hue = std::fmod(0.618033988749895 * static_cast<double>(i), 1.0) * 6;
+  const double s = 0.45, v = 0.95, c = v * s;
+  const double x = c * (1 - std::abs(std::fmod(hue, 2.0) - 1));
+  double r = 0, g = 0, b = 0;
+  switch (static_cast<int>(hue)) {
+    case 0: r = c, g = x; break;
+    case 1: r = x, g = c; break;
+    case 2: g = c, b = x; break;
+    case 3: g = x, b = c; break;
+    case 4: r = x, b = c; break;
+    default: r = c, b = x; break;
+  }
+  const double mn = v - c;
+  return {r + mn, g + mn, b + mn};
+}
+
+bool has_raster(const std::vector<PieceRaster>& colour, std::size_t i) {
+  return i < colour.size() && !colour[i].image.empty();
+}
+
+/// The raster's colour at point p (its uv coordinates, mm): the pixel holding p, when opaque.
+bool raster_colour(const PieceRaster& r, const Vec2& p, std::array<double, 3>& out) {
+  const double x = (p[0] - r.origin[0]) / r.pixel_mm, y = (p[1] - r.origin[1]) / r.pixel_mm;
+  if (!(x >= 0 && y >= 0 && x < r.image.width && y < r.image.height)) return false;
+  const std::uint8_t* px = &r.image.rgba[4 * (static_cast<std::size_t>(y) * r.image.width + static_cast<std::size_t>(x))];
+  if (!px[3]) return false;
+  for (int k = 0; k < 3; ++k) out[k] = px[k] / 255.0;
+  return true;
+}
+
+/// The picture's camera: orthographic, from the front right and above, with a light over the
+/// viewer's shoulder. Set up for z up, then turned so that `up_axis` is up (y up: the front is
+/// +z, as in glTF; x up: the front is +y).
+struct Camera {
+  Vec3 view, right, up, light;
+  explicit Camera(int up_axis) {
+    const Vec3 v{1.0, -1.4, 0.9};
+    view = (1 / norm(v)) * v;
+    const Vec3 r = cross(Vec3{0, 0, 1}, view);
+    right = (1 / norm(r)) * r;
+    up = cross(view, right);
+    const Vec3 l = view + 0.5 * up + 0.3 * right;
+    light = (1 / norm(l)) * l;
+    // A z-up vector (a, b, c) is (a, c, -b) with y up and (c, a, b) with x up.
+    auto turn = [up_axis](const Vec3& w) {
+      return up_axis == 1 ? Vec3{w[0], w[2], -w[1]} : up_axis == 0 ? Vec3{w[2], w[0], w[1]} : w;
+    };
+    view = turn(view), right = turn(right), up = turn(up), light = turn(light);
+  }
+};
+
+/// A depth buffer of n × n samples: depth along the view (nearer is larger) and colour.
+struct DepthBuffer {
+  int n = 0;
+  std::vector<float> depth;
+  std::vector<std::array<float, 3>> colour;
+  explicit DepthBuffer(int size)
+      : n(size),
+        depth(static_cast<std::size_t>(size) * size, -std::numeric_limits<float>::infinity()),
+        colour(static_cast<std::size_t>(size) * size, {1.f, 1.f, 1.f}) {}
+};
+
+/// Draws one piece into the buffer: each sample centre inside a triangle and nearer than what is
+/// there takes the piece's colour (its raster's at the sample's page point, else its own),
+/// times the light.
+void draw_piece(DepthBuffer& buf, const Camera& cam, double scale, const Vec2& offset, const Mesh& m,
+                const std::array<double, 3>& own, const PieceRaster* raster, const std::vector<Vec2>* uv) {
+  for (const Tri& t : m.F) {
+    std::array<Vec2, 3> p;
+    std::array<double, 3> z;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& q = m.V[t[k]];
+      p[k] = {offset[0] + scale * dot(q, cam.right), offset[1] - scale * dot(q, cam.up)};
+      z[k] = dot(q, cam.view);
+    }
+    const double area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
+    if (!(std::abs(area) > 1e-12)) continue;  // edge-on or degenerate: covers no sample centre
+    const Vec3 nrm = cross(m.V[t[1]] - m.V[t[0]], m.V[t[2]] - m.V[t[0]]);
+    const double len = norm(nrm);
+    const double light = 0.3 + 0.7 * (len > 0 ? std::abs(dot(nrm, cam.light)) / len : 0);
+    const int n = buf.n;
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][0], p[1][0], p[2][0]}))));
+    const int x1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][0], p[1][0], p[2][0]}))));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][1], p[1][1], p[2][1]}))));
+    const int y1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][1], p[1][1], p[2][1]}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        // Barycentric weights of the sample centre; inside when all three have area's sign.
+        const double sx = x + 0.5, sy = y + 0.5;
+        const double w0 = ((p[1][0] - sx) * (p[2][1] - sy) - (p[2][0] - sx) * (p[1][1] - sy)) / area;
+        const double w1 = ((p[2][0] - sx) * (p[0][1] - sy) - (p[0][0] - sx) * (p[2][1] - sy)) / area;
+        const double w2 = 1 - w0 - w1;
+        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+        const float d = static_cast<float>(w0 * z[0] + w1 * z[1] + w2 * z[2]);
+        const std::size_t at = static_cast<std::size_t>(y) * n + x;
+        if (d <= buf.depth[at]) continue;
+        buf.depth[at] = d;
+        std::array<double, 3> c = own;
+        if (raster) {
+          const Vec2 q = w0 * (*uv)[t[0]] + w1 * (*uv)[t[1]] + w2 * (*uv)[t[2]];
+          raster_colour(*raster, q, c);
+        }
+        for (int k = 0; k < 3; ++k) buf.colour[at][k] = static_cast<float>(light * c[k]);
+      }
+  }
+}
+
+}  // namespace
+
+Vec2 KitTexture::coordinate(int page, const Vec2& p) const {
+  const int col = page % columns, row = page / columns;
+  const double x = col * page_px[0] + p[0] * px_per_mm, y = row * page_px[1] + p[1] * px_per_mm;
+  return {x / image.width, 1 - y / image.height};
+}
+
+KitTexture kit_texture(const Layout& layout, const std::vector<PieceRaster>& colour, const KitTextureOptions& o) {
+  KitTexture t;
+  bool any = false;
+  for (std::size_t i = 0; i < layout.pieces.size(); ++i) any = any || has_raster(colour, i);
+  if (!any || layout.pages <= 0) return t;
+  t.page_mm = {layout.paper.width_mm, layout.paper.height_mm};
+  t.columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(layout.pages))));
+  const int rows = (layout.pages + t.columns - 1) / t.columns;
+  t.px_per_mm = std::min(o.dpi / 25.4, o.max_side_px / std::max(t.columns * t.page_mm[0], rows * t.page_mm[1]));
+  t.page_px = {std::max(1, static_cast<int>(std::floor(t.page_mm[0] * t.px_per_mm))),
+               std::max(1, static_cast<int>(std::floor(t.page_mm[1] * t.px_per_mm)))};
+  t.image.width = t.columns * t.page_px[0];
+  t.image.height = rows * t.page_px[1];
+  // Sums of the opaque raster pixels falling in each texture pixel, then their means.
+  const std::size_t pixels = static_cast<std::size_t>(t.image.width) * t.image.height;
+  std::vector<std::array<float, 4>> sum(pixels, {0.f, 0.f, 0.f, 0.f});
+  for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
+    if (!has_raster(colour, i)) continue;
+    const PieceRaster& r = colour[i];
+    const int page = layout.pieces[i].page;
+    if (page < 0 || page >= layout.pages) continue;
+    const int col = page % t.columns, row = page / t.columns;
+    for (int j = 0; j < r.image.height; ++j)
+      for (int k = 0; k < r.image.width; ++k) {
+        const std::uint8_t* px = &r.image.rgba[4 * (static_cast<std::size_t>(j) * r.image.width + k)];
+        if (!px[3]) continue;
+        const double xm = r.origin[0] + (k + 0.5) * r.pixel_mm, ym = r.origin[1] + (j + 0.5) * r.pixel_mm;
+        const int x = static_cast<int>(std::floor(xm * t.px_per_mm)), y = static_cast<int>(std::floor(ym * t.px_per_mm));
+        if (x < 0 || y < 0 || x >= t.page_px[0] || y >= t.page_px[1]) continue;
+        auto& s = sum[static_cast<std::size_t>(row * t.page_px[1] + y) * t.image.width + (col * t.page_px[0] + x)];
+        for (int c = 0; c < 3; ++c) s[c] += px[c];
+        s[3] += 1;
+      }
+  }
+  t.image.rgba.assign(4 * pixels, 0);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    if (sum[i][3] <= 0) continue;
+    for (int c = 0; c < 3; ++c) t.image.rgba[4 * i + c] = static_cast<std::uint8_t>(std::lround(sum[i][c] / sum[i][3]));
+    t.image.rgba[4 * i + 3] = 255;
+  }
+  // A bilinear lookup reaches one pixel past a piece's edge: grow the colour two pixels, then
+  // the rest is white paper.
+  grow_opaque(t.image, 2);
+  for (std::size_t i = 0; i < pixels; ++i)
+    if (!t.image.rgba[4 * i + 3]) std::fill_n(&t.image.rgba[4 * i], 4, std::uint8_t{255});
+  return t;
+}
+
+std::string assembled_obj(const LoadedMesh& m, const PieceSet& ps, const std::string& mtl_name, const Layout* layout,
+                          const KitTexture* texture) {
+  const bool textured = layout && texture && !texture->image.empty();
+  std::string out = std::string("# quadcraft: the pieces assembled, input units, ") +
+                    (textured ? "with the colour printed on them" : "one colour each") + "\nmtllib " + mtl_name + "\n";
+  char buf[160];
+  std::size_t base = 1, vt_base = 1;
+  for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
+    const Piece& p = ps.pieces[i];
+    out += "o piece-" + std::to_string(i) + "\nusemtl piece-" + std::to_string(i) + "\n";
+    for (const Vec3& v : p.mesh.V) {
+      const Vec3 q = m.normalization.to_input(v);
+      std::snprintf(buf, sizeof buf, "v %.9g %.9g %.9g\n", q[0], q[1], q[2]);
+      out += buf;
+    }
+    const bool with_vt = textured && i < layout->pieces.size() && layout->pieces[i].uv.size() == p.mesh.V.size() &&
+                         layout->pieces[i].page >= 0;
+    if (with_vt)
+      for (const Vec2& uv : layout->pieces[i].uv) {
+        const Vec2 c = texture->coordinate(layout->pieces[i].page, uv);
+        std::snprintf(buf, sizeof buf, "vt %.7f %.7f\n", c[0], c[1]);
+        out += buf;
+      }
+    for (const Tri& t : p.mesh.F) {
+      if (with_vt)
+        std::snprintf(buf, sizeof buf, "f %zu/%zu %zu/%zu %zu/%zu\n", base + t[0], vt_base + t[0], base + t[1],
+                      vt_base + t[1], base + t[2], vt_base + t[2]);
+      else
+        std::snprintf(buf, sizeof buf, "f %zu %zu %zu\n", base + t[0], base + t[1], base + t[2]);
+      out += buf;
+    }
+    base += p.mesh.V.size();
+    if (with_vt) vt_base += p.mesh.V.size();
+  }
+  return out;
+}
+
+std::string assembled_mtl(std::size_t pieces, const std::string& texture_file, const std::vector<char>& textured) {
+  std::string out = texture_file.empty() ? "# quadcraft: one colour per piece\n"
+                                         : "# quadcraft: the colour printed on the pieces, one colour for the others\n";
+  char buf[200];
+  for (std::size_t i = 0; i < pieces; ++i) {
+    if (!texture_file.empty() && i < textured.size() && textured[i]) {
+      std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd 1 1 1\nKa 0 0 0\nKs 0 0 0\nmap_Kd %s\n", i,
+                    texture_file.c_str());
+    } else {
+      const auto c = piece_colour(i);
+      std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd %.4f %.4f %.4f\nKa 0 0 0\nKs 0 0 0\n", i, c[0], c[1], c[2]);
+    }
+    out += buf;
+  }
+  return out;
+}
+
+std::string assembled_png(const PieceSet& ps, const AssembledPictureOptions& o, const Layout* layout,
+                          const std::vector<PieceRaster>& colour) {
+  // Hidden surfaces by a depth buffer at twice the resolution, averaged down (smooth edges, and
+  // exact where pieces interpenetrate).
+  const int size_px = o.size_px;
+  QC_CHECK(size_px > 0 && size_px <= 8192, "assembled.png: size out of range");
+  QC_CHECK(o.up_axis >= 0 && o.up_axis <= 2, "assembled.png: up axis out of range");
+  const Camera cam(o.up_axis);
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const Piece& p : ps.pieces)
+    for (const Vec3& q : p.mesh.V) {
+      const double x = dot(q, cam.right), y = -dot(q, cam.up);
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  constexpr int kSuper = 2;
+  DepthBuffer buf(size_px * kSuper);
+  const double span = std::max({x1 - x0, y1 - y0, 1e-12});
+  const double scale = 0.9 * buf.n / span;
+  const Vec2 offset{0.5 * buf.n - scale * 0.5 * (x0 + x1), 0.5 * buf.n - scale * 0.5 * (y0 + y1)};
+  for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
+    const Mesh& m = ps.pieces[i].mesh;
+    const bool painted = layout && has_raster(colour, i) && i < layout->pieces.size() &&
+                         layout->pieces[i].uv.size() == m.V.size();
+    draw_piece(buf, cam, scale, offset, m, piece_colour(i), painted ? &colour[i] : nullptr,
+               painted ? &layout->pieces[i].uv : nullptr);
+  }
+  Image picture;
+  picture.width = picture.height = size_px;
+  picture.rgba.assign(4ull * size_px * size_px, 255);
+  for (int y = 0; y < size_px; ++y)
+    for (int x = 0; x < size_px; ++x) {
+      std::array<double, 3> sum{0, 0, 0};
+      for (int dy = 0; dy < kSuper; ++dy)
+        for (int dx = 0; dx < kSuper; ++dx) {
+          const auto& c = buf.colour[static_cast<std::size_t>(y * kSuper + dy) * buf.n + (x * kSuper + dx)];
+          for (int k = 0; k < 3; ++k) sum[k] += c[k];
+        }
+      std::uint8_t* px = &picture.rgba[4 * (static_cast<std::size_t>(y) * size_px + x)];
+      for (int k = 0; k < 3; ++k)
+        px[k] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(sum[k] / (kSuper * kSuper), 0.0, 1.0)));
+    }
+  try {
+    return encode_png(picture);
+  } catch (const InputError& e) {
+    throw OutputError(std::string("assembled.png: ") + e.what());
+  }
+}
+
+}  // namespace qc
