@@ -1,6 +1,7 @@
 # The core library: every pipeline stage. Sources are listed explicitly (no GLOB).
 add_library(quadcraft_core STATIC
   core/errors.cpp
+  core/base64.cpp
   mesh/adjacency.cpp
   mesh/mesh_facts.cpp
   mesh/triangle_grid.cpp
@@ -61,6 +62,7 @@ add_library(quadcraft_core STATIC
   layout/nest.cpp
   layout/layout.cpp
   evaluate/evaluate_kit.cpp
+  evaluate/printed_colour.cpp
   cgal/pmp_repair.cpp
   cgal/sdf_parts.cpp
   cgal/triangulate_domain.cpp

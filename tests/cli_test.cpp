@@ -18,6 +18,7 @@
 #include <string>
 
 #include "fixtures.h"
+#include "core/base64.h"
 #include "io/image.h"
 #include "io/read_mesh.h"
 #include "quadric/quadric.h"
@@ -857,6 +858,34 @@ TEST(CliColour, TextureOffPrintsOutlinesOnlyAndAnUncolouredMeshAsBefore) {
   EXPECT_EQ(test::slurp(dir.path("on/pieces.obj")), test::slurp(dir.path("off/pieces.obj")));
   const std::size_t cut_on = on.find("<g id=\"cut\""), cut_off = off.find("<g id=\"cut\"");
   EXPECT_EQ(on.substr(cut_on, on.find("<g id=\"labels\"") - cut_on), off.substr(cut_off, off.find("<g id=\"labels\"") - cut_off));
+  // evaluate reads the colour back from the pages: right where printed, none where off, and
+  // wrong once an image is painted over.
+  auto evaluate = [&](const std::string& kit) {
+    const RunResult r = run_cli("evaluate " + dir.path(kit) + " --input " + dir.path("sphere.obj") + " --json");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["colour"];
+  };
+  const nlohmann::json c_on = evaluate("on"), c_off = evaluate("off");
+  EXPECT_TRUE(c_on["input_has_colour"].get<bool>());
+  EXPECT_GT(c_on["images"].get<int>(), 0);
+  EXPECT_GT(c_on["samples"].get<int>(), 1000);
+  EXPECT_EQ(c_on["uncovered"].get<int>(), 0);
+  EXPECT_GE(c_on["within_30"].get<double>(), 0.98);
+  EXPECT_EQ(c_off["images"].get<int>(), 0);
+  EXPECT_EQ(c_off["uncovered"].get<int>(), c_off["samples"].get<int>());
+  std::string painted = on;
+  qc::Image grey;
+  grey.width = grey.height = 4;
+  grey.rgba.assign(64, 128);
+  for (std::size_t i = 3; i < grey.rgba.size(); i += 4) grey.rgba[i] = 255;
+  const std::string grey_href = "data:image/png;base64," + qc::base64_encode(qc::encode_png(grey));
+  for (std::size_t at = painted.find("data:image/png;base64,"); at != std::string::npos;
+       at = painted.find("data:image/png;base64,", at + grey_href.size())) {
+    const std::size_t end = painted.find('"', at);
+    painted.replace(at, end - at, grey_href);
+  }
+  test::write_text(dir.path("on/page-01.svg"), painted);
+  EXPECT_LT(evaluate("on")["within_30"].get<double>(), 0.5);
 }
 
 TEST(CliColour, TheAssembledModelWearsThePrintedColourAsATexture) {

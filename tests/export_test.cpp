@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base64.h"
 #include "core/errors.h"
 #include "export/assembled_model.h"
 #include "export/kit_folder.h"
@@ -156,6 +157,23 @@ Mesh unit_square(int n) {
       m.F.push_back({a, a + n + 2, a + n + 1});
     }
   return m;
+}
+
+TEST(Base64, RoundTripsEveryLengthAndRefusesWhatIsNotBase64) {
+  EXPECT_EQ(base64_encode("Man"), "TWFu");
+  EXPECT_EQ(base64_encode("Ma"), "TWE=");
+  EXPECT_EQ(base64_encode("M"), "TQ==");
+  std::string bytes;
+  for (int n = 0; n < 40; ++n) {
+    const auto back = base64_decode(base64_encode(bytes));
+    ASSERT_TRUE(back.has_value()) << n;
+    EXPECT_EQ(*back, bytes) << n;
+    bytes += static_cast<char>((n * 97 + 13) & 0xFF);
+  }
+  EXPECT_EQ(base64_decode("TW\nFu").value_or("?"), "Man");
+  EXPECT_FALSE(base64_decode("TW*u").has_value());
+  EXPECT_FALSE(base64_decode("TQ==TQ").has_value());
+  EXPECT_FALSE(base64_decode("T").has_value());
 }
 
 TEST(KitTexture, PagesSitInAGridAndEachPiecesColourIsAtItsTextureCoordinate) {

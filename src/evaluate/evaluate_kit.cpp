@@ -540,6 +540,24 @@ void count_overlaps(const std::string& dir, const EvaluateOptions& opt, KitEvalu
   }
 }
 
+/// Every piece triangle's centroid, on its page and on the model.
+std::vector<PrintedPoint> centroids(const std::vector<ObjPiece>& pieces, const std::vector<int>& page_of) {
+  std::vector<PrintedPoint> out;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const ObjPiece& p = pieces[i];
+    for (std::size_t f = 0; f < p.fv.size(); ++f) {
+      PrintedPoint q;
+      q.page = page_of[i];
+      for (int k = 0; k < 3; ++k) {
+        q.point = q.point + (1.0 / 3) * p.v[p.fv[f][k]];
+        q.at_mm = q.at_mm + (1.0 / 3) * p.vt[p.ft[f][k]];
+      }
+      out.push_back(q);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, const EvaluateOptions& opt) {
@@ -565,6 +583,7 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
   match_edges(pieces, page_of, FoldLines(dir, e.pages), input, mm, opt, e);
   e.open_share = e.boundary_length_mm > 0 ? e.open_length_mm / e.boundary_length_mm : 0.0;
   count_overlaps(dir, opt, e);
+  if (opt.colour && input.colour.any()) e.colour = measure_printed_colour(dir, e.pages, centroids(pieces, page_of), input);
   if (e.svg_pages != e.pages)
     e.problems.push_back(report_path + " gives " + std::to_string(e.pages) + " pages, the folder has " +
                          std::to_string(e.svg_pages) + " page SVG files");
@@ -643,6 +662,14 @@ std::string evaluation_text(const KitEvaluation& e) {
     out += buf;
   }
   out += "\n";
+  if (e.colour.input_has_colour) {
+    std::snprintf(buf, sizeof buf,
+                  "printed colour    %d images; %.1f %% of %d piece points within 30/255 of the model's colour, "
+                  "median %.1f, 95th percentile %.1f; %d points not coloured\n",
+                  e.colour.images, 100 * e.colour.within_30, e.colour.samples - e.colour.uncovered, e.colour.median_error,
+                  e.colour.p95_error, e.colour.uncovered);
+    out += buf;
+  }
   for (const std::string& p : e.problems) out += "problem           " + p + "\n";
   return out;
 }
@@ -684,6 +711,10 @@ std::string evaluation_json(const KitEvaluation& e) {
   j["glued"] = g;
   j["pairs_without_tab"] = e.pairs_without_tab;
   j["glue_without_tab_share"] = e.glue_without_tab_share;
+  j["colour"] = {{"input_has_colour", e.colour.input_has_colour}, {"images", e.colour.images},
+                 {"samples", e.colour.samples},           {"uncovered", e.colour.uncovered},
+                 {"within_30", e.colour.within_30},       {"median_error", e.colour.median_error},
+                 {"p95_error", e.colour.p95_error}};
   j["problems"] = e.problems;
   j["strict_failures"] = strict_failures(e);
   j["passes"] = kit_passes(e);

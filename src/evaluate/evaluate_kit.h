@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "evaluate/printed_colour.h"
 #include "io/read_mesh.h"
 
 namespace qc {
@@ -68,6 +69,9 @@ struct KitEvaluation {
   double max_error_vs_3d = 0;
   double scale_mm_per_unit = 0;
   int svg_pages = 0;              ///< page-NN.svg files found
+  /// The colour printed on the pages against the input's (measure_printed_colour at every
+  /// piece triangle's centroid), when the input has colour and EvaluateOptions::colour.
+  PrintedColour colour;
   /// What does not fit together: the kit was made from another mesh, the page count differs
   /// from the page files. Each fails the strict check.
   std::vector<std::string> problems;
@@ -92,6 +96,8 @@ struct EvaluateOptions {
   double border_tolerance = 0.004;
   /// Measure the distances (the slowest part); off, `hausdorff` and `mean_distance` stay 0.
   bool distances = true;
+  /// Compare the pages' printed colour with the input's (only when the input has colour).
+  bool colour = true;
 };
 
 /// The limits of the strict check.

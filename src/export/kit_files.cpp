@@ -14,6 +14,7 @@
 #include <numbers>
 #include <queue>
 
+#include "core/base64.h"
 #include "core/errors.h"
 #include "io/image.h"
 #include "layout/text_metrics.h"
@@ -29,24 +30,6 @@ std::string num(double x) {
   std::string s = buf;
   if (s == "-0.0000") s = "0.0000";
   return s;
-}
-
-/// RFC 4648 base64 of `bytes`, with padding.
-std::string base64(const std::string& bytes) {
-  static const char* const digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t a = static_cast<unsigned char>(bytes[i]);
-    const std::uint32_t b = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0;
-    const std::uint32_t c = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0;
-    const std::uint32_t v = (a << 16) | (b << 8) | c;
-    out += digits[(v >> 18) & 63];
-    out += digits[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? digits[(v >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? digits[v & 63] : '=';
-  }
-  return out;
 }
 
 std::string path_d(const std::vector<Vec2>& p, bool closed) {
@@ -171,7 +154,7 @@ std::string page_svg(const Layout& layout, int page, const std::vector<PieceRast
     coloured = true;
     s += "<image x=\"" + num(r.origin[0]) + "\" y=\"" + num(r.origin[1]) + "\" width=\"" + num(r.pixel_mm * r.image.width) +
          "\" height=\"" + num(r.pixel_mm * r.image.height) + "\" preserveAspectRatio=\"none\" href=\"data:image/png;base64," +
-         base64(encode_png(r.image)) + "\"/>\n";
+         base64_encode(encode_png(r.image)) + "\"/>\n";
   }
   if (coloured) s += "</g>\n";
   s += "<g id=\"cut\" fill=\"none\" stroke=\"#ff0000\" stroke-width=\"0.25\" stroke-linejoin=\"round\">\n";
