@@ -24,6 +24,7 @@
 #include "core/errors.h"
 #include "export/assembled_model.h"
 #include "export/kit_folder.h"
+#include "export/viewer_page.h"
 #include "evaluate/evaluate_kit.h"
 #include "export/fit_report.h"
 #include "export/kit_files.h"
@@ -455,13 +456,12 @@ qc::LayoutOptions layout_options(const UnfoldArgs& a) {
 }
 
 /// The assembled model's files: assembled.obj and .mtl (with assembled-texture.png, the
-/// pages' colour as one texture, when the pieces have colour) and its picture assembled.png.
+/// pages' colour as one texture, when the pieces have colour; `textured` marks the pieces
+/// that have it) and its picture assembled.png.
 /// The lambdas keep references: everything passed must outlive `out.make`.
 void add_assembled_files(OutputFiles& out, const qc::LoadedMesh& mesh, const qc::PieceSet& pieces,
                          const qc::Layout& layout, const std::vector<qc::PieceRaster>& colour,
-                         const qc::KitTexture& texture) {
-  std::vector<char> textured(pieces.pieces.size(), 0);
-  for (std::size_t i = 0; i < textured.size() && i < colour.size(); ++i) textured[i] = !colour[i].image.empty();
+                         const qc::KitTexture& texture, const std::vector<char>& textured) {
   const std::string texture_file = texture.image.empty() ? "" : "assembled-texture.png";
   out.add("assembled.obj", [&] { return qc::assembled_obj(mesh, pieces, "assembled.mtl", &layout, &texture); });
   out.add("assembled.mtl", [n = pieces.pieces.size(), texture_file, textured] {
@@ -567,7 +567,15 @@ int run_unfold(UnfoldArgs& a) {
   if (layout.pages > 0) out.add("preview.png", [&] { return qc::page_png(layout, 0, 4.0, colour); });
   // The assembled model shows what is printed on its pieces: the pages' colour as one texture.
   const qc::KitTexture texture = qc::kit_texture(layout, colour);
-  add_assembled_files(out, s.mesh, flat.pieces, layout, colour, texture);
+  std::vector<char> textured(flat.pieces.pieces.size(), 0);
+  for (std::size_t i = 0; i < textured.size() && i < colour.size(); ++i) textured[i] = !colour[i].image.empty();
+  add_assembled_files(out, s.mesh, flat.pieces, layout, colour, texture, textured);
+  // The viewer reads the pieces' part of the report as it is now (the coverage check adds to
+  // the report while the files are made).
+  out.add("viewer.html", [&, textured, pieces_report = report,
+                          title = std::filesystem::path(sa.mesh).filename().string()] {
+    return qc::viewer_html(s.mesh, flat.pieces, layout, pieces_report, texture, textured, title);
+  });
   // The coverage check (report.json only) runs beside the making of the files.
   double coverage_s = 0;
   std::vector<qc::OutputFile> files = out.make([&] {

@@ -78,8 +78,32 @@ add_library(quadcraft_core STATIC
   export/kit_files.cpp
   export/piece_raster.cpp
   export/assembled_model.cpp
+  export/viewer_page.cpp
 )
 target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The viewer page (export/viewer_page.cpp) carries its template and its script, viewer/src/viewer.js
+# bundled with three.js (npm, pinned in viewer/package-lock.json) by esbuild; scripts/setup
+# installs both into viewer/node_modules.
+set(QC_VIEWER_DIR ${PROJECT_SOURCE_DIR}/viewer)
+find_program(QC_ESBUILD esbuild PATHS ${QC_VIEWER_DIR}/node_modules/.bin NO_DEFAULT_PATH)
+if(NOT QC_ESBUILD OR NOT EXISTS ${QC_VIEWER_DIR}/node_modules/three/package.json)
+  message(FATAL_ERROR "the viewer's npm packages are missing (three, esbuild in viewer/node_modules): run scripts/setup")
+endif()
+set(QC_VIEWER_SCRIPT ${CMAKE_CURRENT_BINARY_DIR}/viewer.bundle.js)
+add_custom_command(
+  OUTPUT ${QC_VIEWER_SCRIPT}
+  COMMAND ${QC_ESBUILD} ${QC_VIEWER_DIR}/src/viewer.js --bundle --format=iife --minify --target=es2020
+          --legal-comments=eof --log-level=warning --outfile=${QC_VIEWER_SCRIPT}
+  DEPENDS ${QC_VIEWER_DIR}/src/viewer.js ${QC_VIEWER_DIR}/package-lock.json
+  WORKING_DIRECTORY ${QC_VIEWER_DIR}
+  COMMENT "Bundling the viewer's script with three.js (esbuild)"
+  VERBATIM)
+add_custom_target(qc_viewer_bundle DEPENDS ${QC_VIEWER_SCRIPT})
+add_dependencies(quadcraft_core qc_viewer_bundle)
+set_source_files_properties(export/viewer_page.cpp PROPERTIES
+  COMPILE_DEFINITIONS "QC_VIEWER_TEMPLATE=\"${QC_VIEWER_DIR}/src/viewer.html\";QC_VIEWER_SCRIPT=\"${QC_VIEWER_SCRIPT}\""
+  OBJECT_DEPENDS "${QC_VIEWER_DIR}/src/viewer.html;${QC_VIEWER_SCRIPT}")
+
 # Cairo draws the PDF pages and the PNG preview (export/kit_files.cpp only).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)

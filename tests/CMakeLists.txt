@@ -27,3 +27,9 @@ target_compile_definitions(quadcraft_tests PRIVATE
   QC_CLI_PATH="$<TARGET_FILE:quadcraft>")
 add_dependencies(quadcraft_tests quadcraft)
 gtest_discover_tests(quadcraft_tests DISCOVERY_TIMEOUT 60)
+
+# The viewer page in a real browser: headless Chromium driven by puppeteer-core
+# (tests/viewer/viewer_test.mjs) on the kits of a CSG model, an organic one and a coloured one.
+add_test(NAME Viewer.ThreeKitsInHeadlessChromium
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/viewer/run_viewer_tests.sh $<TARGET_FILE:quadcraft> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Viewer.ThreeKitsInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -11,24 +11,6 @@
 namespace qc {
 namespace {
 
-/// The colour of piece i: hues spread by the golden ratio, soft saturation.
-std::array<double, 3> piece_colour(std::size_t i) {
-  const double hue = std::fmod(0.618033988749895 * static_cast<double>(i), 1.0) * 6;
-  const double s = 0.45, v = 0.95, c = v * s;
-  const double x = c * (1 - std::abs(std::fmod(hue, 2.0) - 1));
-  double r = 0, g = 0, b = 0;
-  switch (static_cast<int>(hue)) {
-    case 0: r = c, g = x; break;
-    case 1: r = x, g = c; break;
-    case 2: g = c, b = x; break;
-    case 3: g = x, b = c; break;
-    case 4: r = x, b = c; break;
-    default: r = c, b = x; break;
-  }
-  const double mn = v - c;
-  return {r + mn, g + mn, b + mn};
-}
-
 bool has_raster(const std::vector<PieceRaster>& colour, std::size_t i) {
   return i < colour.size() && !colour[i].image.empty();
 }
@@ -121,6 +103,23 @@ void draw_piece(DepthBuffer& buf, const Camera& cam, double scale, const Vec2& o
 }
 
 }  // namespace
+
+std::array<double, 3> assembled_colour(std::size_t i) {
+  const double hue = std::fmod(0.618033988749895 * static_cast<double>(i), 1.0) * 6;
+  const double s = 0.45, v = 0.95, c = v * s;
+  const double x = c * (1 - std::abs(std::fmod(hue, 2.0) - 1));
+  double r = 0, g = 0, b = 0;
+  switch (static_cast<int>(hue)) {
+    case 0: r = c, g = x; break;
+    case 1: r = x, g = c; break;
+    case 2: g = c, b = x; break;
+    case 3: g = x, b = c; break;
+    case 4: r = x, b = c; break;
+    default: r = c, b = x; break;
+  }
+  const double mn = v - c;
+  return {r + mn, g + mn, b + mn};
+}
 
 Vec2 KitTexture::coordinate(int page, const Vec2& p) const {
   const int col = page % columns, row = page / columns;
@@ -222,7 +221,7 @@ std::string assembled_mtl(std::size_t pieces, const std::string& texture_file, c
       std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd 1 1 1\nKa 0 0 0\nKs 0 0 0\nmap_Kd %s\n", i,
                     texture_file.c_str());
     } else {
-      const auto c = piece_colour(i);
+      const auto c = assembled_colour(i);
       std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd %.4f %.4f %.4f\nKa 0 0 0\nKs 0 0 0\n", i, c[0], c[1], c[2]);
     }
     out += buf;
@@ -253,7 +252,7 @@ std::string assembled_png(const PieceSet& ps, const AssembledPictureOptions& o, 
     const Mesh& m = ps.pieces[i].mesh;
     const bool painted = layout && has_raster(colour, i) && i < layout->pieces.size() &&
                          layout->pieces[i].uv.size() == m.V.size();
-    draw_piece(buf, cam, scale, offset, m, piece_colour(i), painted ? &colour[i] : nullptr,
+    draw_piece(buf, cam, scale, offset, m, assembled_colour(i), painted ? &colour[i] : nullptr,
                painted ? &layout->pieces[i].uv : nullptr);
   }
   Image picture;

@@ -15,6 +15,10 @@
 
 namespace qc {
 
+/// The flat colour of piece k in the assembled model (and the viewer): hues spread by the
+/// golden ratio, soft saturation; sRGB in [0, 1].
+std::array<double, 3> assembled_colour(std::size_t k);
+
 /// Parameters of kit_texture.
 struct KitTextureOptions {
   double dpi = 150;         ///< pixels per inch of paper in the texture, at most

@@ -153,6 +153,7 @@ struct Draft {
   struct EdgeToLabel {
     int glue = -1, side = 0;
     std::vector<Vec2> poly;
+    std::vector<int> vertices;  // the piece's vertices along it
   };
   std::vector<EdgeToLabel> edges_to_label;
 };
@@ -700,11 +701,13 @@ void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments, std::v
     if (parts_of[k] > 1) ge.label += "." + std::to_string(++part_no[k]);
     open += p.seg[0] < 0 || p.seg[1] < 0;
     std::vector<Vec2> poly[2];
+    std::vector<int> verts[2];
     for (int side = 0; side < 2; ++side) {
       if (p.seg[side] < 0) continue;
       const Segment& g = segments[p.seg[side]];
       ge.pieces[side] = g.piece;
-      for (int v : segment_vertices(ps, g)) poly[side].push_back(drafts[g.piece].uv[v]);
+      verts[side] = segment_vertices(ps, g);
+      for (int v : verts[side]) poly[side].push_back(drafts[g.piece].uv[v]);
       ge.length_mm[side] = polyline_length(poly[side]);
     }
     // A cut whose two sides lie on each other on paper (a flat ring cut open to flatten it)
@@ -719,7 +722,7 @@ void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments, std::v
     const bool glued = p.seg[0] >= 0 && p.seg[1] >= 0 && !ge.closed;
     if (glued)
       for (int side = 0; side < 2; ++side)
-        drafts[ge.pieces[side]].edges_to_label.push_back({static_cast<int>(out.glue.size()), side, poly[side]});
+        drafts[ge.pieces[side]].edges_to_label.push_back({static_cast<int>(out.glue.size()), side, poly[side], verts[side]});
     if (glued && o.tabs != TabMode::none) place_tabs(drafts, segments, p, poly, ge, o, static_cast<int>(out.glue.size()));
     out.glue.push_back(ge);
   }
@@ -980,6 +983,7 @@ void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& ou
     std::vector<Label> labels = place_labels(d.loops, req, metrics, lo, ok);
     d.labels.clear();
     for (std::size_t k = 0; k < labels.size(); ++k) {
+      labels[k].glue = k == 0 ? -1 : d.edges_to_label[k - 1].glue;
       if (ok[k]) d.labels.push_back(labels[k]);
       else if (k > 0) failed.push_back(d.edges_to_label[k - 1].glue);
       else ++out.names_omitted;
@@ -1055,6 +1059,11 @@ void place_piece(int i, Draft& d, std::vector<std::vector<Vec2>> lines, const Ne
     for (Vec2& p : line) p = to_page(p);
   pp.cut_lines = std::move(lines);
   pp.tabs = std::move(d.tabs);
+  for (const Draft::EdgeToLabel& e : d.edges_to_label) {
+    GluePart g{e.glue, e.side, e.vertices, {}};
+    for (const Vec2& p : e.poly) g.poly.push_back(to_page(p));
+    pp.edges.push_back(std::move(g));
+  }
   for (Label l : d.labels) {
     const Vec2 dir{std::cos(l.angle), std::sin(l.angle)};
     const Vec2 a = to_page(l.at), c = to_page(l.at + dir);

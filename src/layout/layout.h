@@ -64,6 +64,16 @@ struct Label {
   Vec2 at{0, 0};       ///< centre of the text on the page
   double angle = 0;    ///< radians, of the text's baseline on the page (y down), in (−π/2, π/2]
   double size_mm = 3;  ///< text height
+  int glue = -1;       ///< the glue pair (Layout::glue) an edge label names; −1 for the piece's name
+};
+
+/// One side of a glued pair on its piece: the piece's boundary vertices along it and where they
+/// are on the page.
+struct GluePart {
+  int glue = -1;               ///< index in Layout::glue
+  int side = 0;                ///< which of the pair's sides (GlueEdge::pieces) this is
+  std::vector<int> vertices;   ///< the piece mesh's vertices along the edge, in order
+  std::vector<Vec2> poly;      ///< the same on the page, mm
 };
 
 /// One pair of edges that glue together (a seam's or a cut's two sides, or the part of them
@@ -91,6 +101,7 @@ struct PlacedPiece {
   std::vector<std::vector<Vec2>> cut_lines;
   std::vector<Tab> tabs;
   std::vector<Label> labels;  ///< its name first, then one per glued edge part
+  std::vector<GluePart> edges;  ///< its sides of glued pairs (closed ones aside)
   double area_mm2 = 0;        ///< of the piece itself, without tabs
 };
 
