@@ -58,15 +58,20 @@ async function inkShare(page, pngBase64) {
   }, pngBase64);
 }
 
-const browser = await puppeteer.launch({
+// Each kit with WebGL (SwiftShader), and the first once more with WebGL turned off: the page
+// then paints the model on a 2D canvas, and every check must hold the same.
+const launch = (webgl) => puppeteer.launch({
   executablePath: chromium,
   headless: true,
-  args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--window-size=1400,800'],
+  args: ['--no-sandbox', '--window-size=1400,800',
+         ...(webgl ? ['--enable-unsafe-swiftshader', '--use-angle=swiftshader'] : ['--disable-3d-apis'])],
   defaultViewport: { width: 1400, height: 800 },
 });
+for (const [webgl, list] of [[true, kits], [false, kits.slice(0, 1)]]) {
+const browser = await launch(webgl);
 try {
-  for (const kit of kits) {
-    const name = path.basename(kit);
+  for (const kit of list) {
+    const name = path.basename(kit) + (webgl ? '' : ' (no WebGL)');
     const file = path.resolve(kit, 'viewer.html');
     const report = JSON.parse(fs.readFileSync(path.join(kit, 'report.json'), 'utf8'));
     const expected = report.pieces.length;
@@ -85,6 +90,8 @@ try {
       fail(name, 'body never got data-ready="true"');
     }
     const pieces = await page.evaluate(() => document.body.dataset.pieces);
+    const drawnBy = await page.evaluate(() => window.quadcraftViewer && window.quadcraftViewer.renderer);
+    if (drawnBy !== (webgl ? 'webgl' : 'canvas')) fail(name, `the model is drawn by ${drawnBy}`);
     if (pieces !== String(expected)) fail(name, `data-pieces is ${pieces}, report.json has ${expected} pieces`);
 
     // Both views draw.
@@ -139,7 +146,7 @@ try {
       fail(name, 'no edge label on any page');
     }
 
-    if (screenshot && kit === kits[0]) {
+    if (screenshot && webgl && kit === kits[0]) {
       await page.mouse.move(0, 0);
       const at = await page.evaluate(() => window.quadcraftViewer.screenPointOf(0));
       if (at) await page.mouse.move(at.x, at.y);
@@ -151,6 +158,7 @@ try {
   }
 } finally {
   await browser.close();
+}
 }
 if (failures) {
   console.error(`${failures} failures`);

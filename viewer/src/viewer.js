@@ -21,7 +21,96 @@ for (const g of kit.glue) {
 
 // ------------------------------------------------------------------ the 3D view
 const modelBox = document.getElementById('model');
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+
+// Without WebGL (a browser with 3D turned off, no GPU and no software fallback) the model is
+// painted on a 2D canvas instead: every triangle projected by the same camera, far ones first,
+// flat-shaded in its piece's colour. Orbit, zoom and pointing work the same (they are three.js
+// maths, not WebGL).
+function webglWorks() {
+  try {
+    const c = document.createElement('canvas');
+    return !!(c.getContext('webgl2') || c.getContext('webgl'));
+  } catch {
+    return false;
+  }
+}
+class CanvasRenderer {
+  constructor() {
+    this.domElement = document.createElement('canvas');
+    this.ratio = 1;
+    this.cache = new Map();  // mesh -> its triangles' corners and normals in world space
+  }
+  setPixelRatio(r) {
+    this.ratio = r;
+  }
+  setSize(w, h) {
+    this.domElement.width = Math.round(w * this.ratio);
+    this.domElement.height = Math.round(h * this.ratio);
+  }
+  triangles(mesh) {
+    let t = this.cache.get(mesh);
+    if (t) return t;
+    const pos = mesh.geometry.getAttribute('position'), idx = mesh.geometry.getIndex();
+    t = [];
+    const v = (i) => new THREE.Vector3(pos.getX(i), pos.getY(i), pos.getZ(i)).applyMatrix4(mesh.matrixWorld);
+    for (let f = 0; f < idx.count; f += 3) {
+      const a = v(idx.getX(f)), b = v(idx.getX(f + 1)), c = v(idx.getX(f + 2));
+      const n = b.clone().sub(a).cross(c.clone().sub(a));
+      if (n.lengthSq() > 0) t.push([a, b, c, n.normalize()]);
+    }
+    this.cache.set(mesh, t);
+    return t;
+  }
+  render(scene, camera) {
+    const g = this.domElement.getContext('2d'), w = this.domElement.width, h = this.domElement.height;
+    g.fillStyle = '#' + scene.background.getHexString();
+    g.fillRect(0, 0, w, h);
+    scene.updateMatrixWorld();
+    camera.updateMatrixWorld();
+    const eye = camera.getWorldDirection(new THREE.Vector3()).negate();
+    const faces = [];
+    const screen = (p) => {
+      const q = p.clone().project(camera);
+      return [(q.x + 1) * 0.5 * w, (1 - q.y) * 0.5 * h, q.z];
+    };
+    for (const mesh of meshes) {
+      const m = mesh.material, base = new THREE.Color(m.map ? 0xdddddd : m.color), glow = m.emissive;
+      for (const [a, b, c, n] of this.triangles(mesh)) {
+        const A = screen(a), B = screen(b), C = screen(c);
+        if (A[2] > 1 || B[2] > 1 || C[2] > 1 || A[2] < -1 || B[2] < -1 || C[2] < -1) continue;
+        const k = 0.35 + 0.65 * Math.abs(n.dot(eye));
+        const col = new THREE.Color(base.r * k + glow.r, base.g * k + glow.g, base.b * k + glow.b);
+        faces.push([A[2] + B[2] + C[2], A, B, C, '#' + col.getHexString()]);
+      }
+    }
+    faces.sort((x, y) => y[0] - x[0]);
+    for (const [, A, B, C, style] of faces) {
+      g.beginPath();
+      g.moveTo(A[0], A[1]);
+      g.lineTo(B[0], B[1]);
+      g.lineTo(C[0], C[1]);
+      g.closePath();
+      g.fillStyle = style;
+      g.strokeStyle = style;
+      g.fill();
+      g.stroke();
+    }
+    g.strokeStyle = '#ff00aa';
+    g.lineWidth = 2 * this.ratio;
+    for (const line of edgeLines.children) {
+      const p = line.geometry.getAttribute('position');
+      g.beginPath();
+      for (let i = 0; i < p.count; ++i) {
+        const [x, y] = screen(new THREE.Vector3(p.getX(i), p.getY(i), p.getZ(i)));
+        if (i) g.lineTo(x, y);
+        else g.moveTo(x, y);
+      }
+      g.stroke();
+    }
+  }
+}
+const webgl = webglWorks();
+const renderer = webgl ? new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true }) : new CanvasRenderer();
 renderer.setPixelRatio(window.devicePixelRatio || 1);
 modelBox.appendChild(renderer.domElement);
 const scene = new THREE.Scene();
@@ -300,6 +389,7 @@ function screenPointOf(k) {
 
 window.quadcraftViewer = {
   pieces: N,
+  renderer: webgl ? 'webgl' : 'canvas',
   state: () => ({ ...state }),
   highlight: pin,
   highlightGlue: pointGlue,
