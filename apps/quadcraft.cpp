@@ -22,9 +22,8 @@
 #include "cgal/sdf_parts.h"
 #include "core/deadline.h"
 #include "core/errors.h"
-#include "export/assembled_model.h"
 #include "export/kit_folder.h"
-#include "export/viewer_page.h"
+#include "kit/make_kit.h"
 #include "evaluate/evaluate_kit.h"
 #include "export/fit_report.h"
 #include "export/kit_files.h"
@@ -122,13 +121,37 @@ struct Segmented {
   qc::Segmentation segmentation;
 };
 
-Segmented run_segmentation(SegmentArgs& a) {
+/// Reads the input for a stage that segments it: the time limit set, the outputs checked not
+/// to overwrite the inputs, the mesh read and checked (SegmentArgs::check_mesh), and the part
+/// labels from --parts (a file, or "groups") in a.options.face_part.
+qc::LoadedMesh load_input(SegmentArgs& a) {
   qc::set_time_limit(a.time_limit_s);
   qc::check_output_spares_input(a.out_dir, a.mesh);
   if (!a.parts.empty() && a.parts != "groups") qc::check_output_spares_input(a.out_dir, a.parts);
+  qc::LoadedMesh mesh = read_input(a.mesh);
+  if (a.check_mesh) a.check_mesh(mesh.mesh);
+  if (!a.parts.empty() && a.auto_parts)
+    throw qc::InputError("--parts and --auto-parts exclude each other");
+  if (a.parts == "groups") a.options.face_part = qc::part_labels_from_groups(mesh, a.mesh);
+  else if (!a.parts.empty()) a.options.face_part = qc::read_part_labels(a.parts, mesh);
+  return mesh;
+}
+
+/// The segmentation's progress on stderr (one line per iteration, rewritten on a terminal),
+/// unless quiet.
+void print_segment_progress(SegmentArgs& a, const qc::Normalization& norm) {
+  if (a.quiet) return;
+  const bool tty = ::isatty(2);
+  a.options.progress = [tty, norm](const qc::SegmentProgress& p) {
+    std::fprintf(stderr, "%ssegment: iteration %d (%s): %d regions, rms %.4g%s", tty ? "\r" : "", p.iteration,
+                 p.phase.c_str(), p.regions, norm.length_to_input(p.rms), tty ? "   " : "\n");
+    std::fflush(stderr);
+  };
+}
+
+Segmented run_segmentation(SegmentArgs& a) {
   Segmented s;
-  s.mesh = read_input(a.mesh);
-  if (a.check_mesh) a.check_mesh(s.mesh.mesh);
+  s.mesh = load_input(a);
   s.facts = qc::compute_mesh_facts(s.mesh.mesh);
   s.moments = qc::face_moments(s.mesh.mesh);
   {
@@ -136,22 +159,10 @@ Segmented run_segmentation(SegmentArgs& a) {
     const double mm_per_normalised = a.size_mm / std::max({ext[0], ext[1], ext[2], 1e-300});
     a.options.min_region_area = a.min_region_mm2 / (mm_per_normalised * mm_per_normalised);
   }
-  if (!a.parts.empty() && a.auto_parts)
-    throw qc::InputError("--parts and --auto-parts exclude each other");
-  if (a.parts == "groups") a.options.face_part = qc::part_labels_from_groups(s.mesh, a.mesh);
-  else if (!a.parts.empty()) a.options.face_part = qc::read_part_labels(a.parts, s.mesh);
-  else if (a.auto_parts) a.options.face_part = qc::cgal::sdf_parts(s.mesh.mesh);
-  const bool tty = ::isatty(2);
-  const qc::Normalization norm = s.mesh.normalization;
-  if (!a.quiet)
-    a.options.progress = [tty, norm](const qc::SegmentProgress& p) {
-      std::fprintf(stderr, "%ssegment: iteration %d (%s): %d regions, rms %.4g%s", tty ? "\r" : "",
-                   p.iteration, p.phase.c_str(), p.regions, norm.length_to_input(p.rms),
-                   tty ? "   " : "\n");
-      std::fflush(stderr);
-    };
+  if (a.auto_parts) a.options.face_part = qc::cgal::sdf_parts(s.mesh.mesh);
+  print_segment_progress(a, s.mesh.normalization);
   s.segmentation = qc::segment_quadrics(s.mesh.mesh, s.facts, s.moments, a.options);
-  if (!a.quiet && tty) std::fprintf(stderr, "\n");
+  if (!a.quiet && ::isatty(2)) std::fprintf(stderr, "\n");
   return s;
 }
 
@@ -273,21 +284,6 @@ struct CutArgs {
   }
 };
 
-/// report["coverage"]: how closely the pieces cover the input, as the two-sided Hausdorff
-/// distance sampled every 0.004 of the diagonal (searched up to 0.2 of it). Returns it relative
-/// to the diagonal.
-double add_coverage(nlohmann::ordered_json& report, const qc::LoadedMesh& mesh, const qc::PieceSet& pieces) {
-  const qc::Mesh all = qc::merged_pieces(pieces.pieces);
-  const double to_input = qc::sampled_hausdorff(all, mesh.mesh, 0.004, 0.2);
-  const double to_pieces = qc::sampled_hausdorff(mesh.mesh, all, 0.004, 0.2);
-  const double h = std::max(to_input, to_pieces);
-  report["coverage"] = {{"hausdorff", mesh.normalization.length_to_input(h)},
-                        {"hausdorff_relative", h},
-                        {"pieces_to_input_relative", to_input},
-                        {"input_to_pieces_relative", to_pieces}};
-  return h;
-}
-
 int run_cut(CutArgs& a) {
   a.stretch_budget();
   a.seams.segment.check_mesh = [&](const qc::Mesh& m) { qc::check_triangle_budget(m, a.options); };
@@ -295,7 +291,7 @@ int run_cut(CutArgs& a) {
   const qc::SeamNetwork net = run_seam_stage(a.seams, s);
   const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.options);
   nlohmann::ordered_json report = qc::pieces_report(s.mesh, pieces);
-  const double coverage = add_coverage(report, s.mesh, pieces);
+  const double coverage = qc::add_coverage(report, s.mesh, pieces);
   qc::check_deadline("coverage");
   OutputFiles out(a.seams.segment.out_dir);
   add_seam_files(out, a.seams, s, net.graph);
@@ -381,44 +377,6 @@ class StageProgress {
   int stages_, done_ = 0;
 };
 
-/// The kit as written, checked as `evaluate --strict` checks it (the distances from the
-/// report's coverage, measured the same way): why it fails, or empty.
-std::string check_written_kit(const std::string& dir, const qc::LoadedMesh& mesh, const nlohmann::ordered_json& report) {
-  qc::check_deadline("write");
-  qc::EvaluateOptions options;
-  options.distances = false;
-  qc::KitEvaluation e = qc::evaluate_kit(dir, mesh, options);
-  qc::check_deadline("write");
-  e.hausdorff = report.at("coverage").at("hausdorff_relative").get<double>();
-  e.hausdorff_capped = e.hausdorff >= options.max_distance;
-  e.distances_measured = true;
-  const std::vector<std::string> failures = qc::strict_failures(e);
-  if (failures.empty()) return {};
-  std::string why;
-  for (const std::string& f : failures) why += (why.empty() ? "" : "; ") + f;
-  return why;
-}
-
-/// A kit whose pieces do not fit its paper is refused, not printed off the page.
-/// \throw qc::UsageError naming the largest such piece, its size and the printable area
-void refuse_oversized_pieces(const qc::Layout& layout, const UnfoldArgs& a) {
-  const std::vector<qc::OversizedPiece> big = qc::pieces_outside_printable_area(layout);
-  if (big.empty()) return;
-  const qc::OversizedPiece& p = *std::max_element(big.begin(), big.end(), [](const auto& x, const auto& y) {
-    return x.width_mm * x.height_mm < y.width_mm * y.height_mm;
-  });
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%zu of %zu pieces do not fit the printable area of %.0f x %.0f mm (--paper %s less --margin %g, "
-                "and no split made them small enough): piece %d is %.0f x %.0f mm with its tabs; use larger paper, "
-                "a smaller --size or a narrower --margin",
-                big.size(), layout.pieces.size(), layout.paper.width_mm - 2 * layout.paper.margin_mm,
-                layout.paper.height_mm - 2 * layout.paper.margin_mm, qc::printable(a.paper, 40).c_str(), a.margin_mm,
-                p.piece, p.width_mm, p.height_mm);
-  throw qc::UsageError(buf);
-}
-
-/// Why `--paper NAME` is refused: a size out of range, or not a paper name at all.
 std::string paper_problem(const std::string& name) {
   const std::string head = "--paper " + qc::printable(name, 40) + ": ";
   const std::size_t x = name.find_first_of("xX");
@@ -455,164 +413,78 @@ qc::LayoutOptions layout_options(const UnfoldArgs& a) {
   return lo;
 }
 
-/// The assembled model's files: assembled.obj and .mtl (with assembled-texture.png, the
-/// pages' colour as one texture, when the pieces have colour; `textured` marks the pieces
-/// that have it) and its picture assembled.png.
-/// The lambdas keep references: everything passed must outlive `out.make`.
-void add_assembled_files(OutputFiles& out, const qc::LoadedMesh& mesh, const qc::PieceSet& pieces,
-                         const qc::Layout& layout, const std::vector<qc::PieceRaster>& colour,
-                         const qc::KitTexture& texture, const std::vector<char>& textured) {
-  const std::string texture_file = texture.image.empty() ? "" : "assembled-texture.png";
-  out.add("assembled.obj", [&] { return qc::assembled_obj(mesh, pieces, "assembled.mtl", &layout, &texture); });
-  out.add("assembled.mtl", [n = pieces.pieces.size(), texture_file, textured] {
-    return qc::assembled_mtl(n, texture_file, textured);
-  });
-  if (!texture.image.empty()) out.add(texture_file, [&texture] { return qc::encode_png(texture.image); });
-  qc::AssembledPictureOptions picture;
-  picture.up_axis = mesh.up_axis;
-  out.add("assembled.png", [&, picture] { return qc::assembled_png(pieces, picture, &layout, colour); });
+/// The kit's options from the command line.
+/// \throws UsageError for a stretch budget, paper or margin out of range
+qc::KitOptions kit_options(UnfoldArgs& a) {
+  qc::KitOptions o;
+  const std::array<double, 2> budget = a.cut.stretch_budget();
+  o.max_strain_p95 = budget[0];
+  o.max_strain_max = budget[1];
+  o.layout = layout_options(a);
+  const SegmentArgs& sa = a.cut.seams.segment;
+  o.size_mm = a.size_mm;
+  o.min_region_mm2 = sa.min_region_mm2;
+  o.segment = sa.options;
+  o.auto_parts = sa.auto_parts;
+  o.seams = a.cut.seams.options;
+  o.seams.marching = a.cut.seams.method == "marching";
+  o.cut = a.cut.options;
+  o.method = *qc::parse_unfold_method(a.method);
+  o.method_name = a.method;
+  o.surface = *qc::parse_piece_surface(a.surface);
+  o.max_shape_error = a.max_shape_error;
+  o.texture = a.texture == "on";
+  o.colour.dpi = a.dpi;
+  o.colour.bleed_mm = a.bleed_mm;
+  o.legend = a.legend;
+  return o;
+}
+
+/// The closing line on stderr: pieces, pages, stretch, scale, time, files.
+void print_unfold_summary(const qc::Kit& kit, const UnfoldArgs& a, double seconds) {
+  double worst = 0, worst_boundary = 0;
+  int bad = 0;
+  for (const qc::FlatPiece& f : kit.flat.flat) {
+    worst = std::max(worst, f.quality.strain_max);
+    worst_boundary = std::max(worst_boundary, f.quality.boundary_error);
+    bad += !f.quality.valid();
+  }
+  std::fprintf(stderr,
+               "unfold: %zu pieces on %d %s pages (%.0f %% used), largest stretch %.3g, largest boundary-length error "
+               "%.2g %%, %d with flips or overlaps, %.3g mm per unit, %.1f s; wrote %s/patterns.pdf, page-*.svg, "
+               "pieces.obj and report.json\n",
+               kit.flat.pieces.pieces.size(), kit.layout.pages, a.paper.c_str(), 100 * kit.layout.utilisation, worst,
+               100 * worst_boundary, bad, kit.mm_per_input_unit, seconds, a.cut.seams.segment.out_dir.c_str());
 }
 
 int run_unfold(UnfoldArgs& a) {
   SegmentArgs& sa = a.cut.seams.segment;
-  const std::array<double, 2> budget = a.cut.stretch_budget();
-  const qc::LayoutOptions lo = layout_options(a);
+  qc::KitOptions o = kit_options(a);
   sa.size_mm = a.size_mm;
-  sa.check_mesh = [&](const qc::Mesh& m) { qc::check_triangle_budget(m, a.cut.options); };
+  sa.check_mesh = [&](const qc::Mesh& m) {
+    qc::CutOptions cut = o.cut;
+    cut.max_strain = o.max_strain_p95;
+    qc::check_triangle_budget(m, cut);
+  };
   StageProgress progress(sa.quiet, 6);
-  nlohmann::ordered_json timings;
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   progress.start("segment");
-  const Segmented s = run_segmentation(sa);
-  timings["load_and_segment"] = seconds_since(t0);
-  auto t1 = std::chrono::steady_clock::now();
-  progress.start("seams");
-  const qc::SeamNetwork net = run_seam_stage(a.cut.seams, s);
-  timings["seams"] = seconds_since(t1);
-  t1 = std::chrono::steady_clock::now();
-  progress.start("cut");
-  const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.cut.options);
-  timings["cut"] = seconds_since(t1);
-  // True size: the model's largest extent (input units) prints as size_mm.
-  // From the normalised extent alone, so that the pages do not depend on the input's units.
-  const qc::Vec3 ext = qc::operator-(s.facts.bbox_max, s.facts.bbox_min);
-  const double mm_per_normalised = a.size_mm / std::max({ext[0], ext[1], ext[2]});
-  const double mm_per_input_unit = mm_per_normalised * s.mesh.normalization.scale;
-
-  t1 = std::chrono::steady_clock::now();
-  progress.start("unfold");
-  qc::FlattenOptions fo;
-  fo.method = *qc::parse_unfold_method(a.method);
-  fo.max_strain_p95 = budget[0];
-  fo.max_strain_max = budget[1];
-  fo.surface = *qc::parse_piece_surface(a.surface);
-  {
-    // Every piece must fit the printable area with room for its tabs and the packing gap.
-    const auto area = qc::printable_area(lo);
-    const double room = 2 * (lo.tabs == qc::TabMode::none ? 0.0 : lo.tab_width_mm) + lo.gap_mm;
-    fo.max_width = std::max(1.0, area[0] - room) / mm_per_normalised;
-    fo.max_height = std::max(1.0, area[1] - room) / mm_per_normalised;
-  }
-  // No cut of the flattening leaves a piece smaller than the smallest region.
-  fo.min_piece_area = a.cut.seams.segment.min_region_mm2 / (mm_per_normalised * mm_per_normalised);
-  fo.max_shape_error = a.max_shape_error;
-  const qc::FlatSet flat = qc::flatten_pieces(pieces, fo);
-  timings["unfold"] = seconds_since(t1);
-
-  t1 = std::chrono::steady_clock::now();
-  progress.start("layout");
-  const qc::Layout layout = qc::layout_pieces(flat, mm_per_normalised, lo);
-  timings["layout"] = seconds_since(t1);
-  refuse_oversized_pieces(layout, a);
-
-  // The model's colour on each piece, at the print's resolution.
-  std::vector<qc::PieceRaster> colour;
-  if (a.texture == "on") {
-    t1 = std::chrono::steady_clock::now();
-    qc::PieceRasterOptions ro;
-    ro.dpi = a.dpi;
-    ro.bleed_mm = a.bleed_mm;
-    colour = qc::colour_pieces(s.mesh, flat.pieces, layout, ro);
-    timings["colour"] = seconds_since(t1);
-  }
-
-  // Everything that can fail or run out of time comes before the first file is written.
-  nlohmann::ordered_json report = qc::flat_pieces_report(s.mesh, flat, mm_per_normalised);
-  report["scale_mm_per_unit"] = mm_per_input_unit;
-  report["size_mm"] = a.size_mm;
-  report["unfold_method"] = a.method;
-  qc::add_layout_report(report, layout);
-  {
-    int coloured = 0;
-    for (const qc::PieceRaster& r : colour) coloured += !r.image.empty();
-    report["colour"] = {{"texture", a.texture}, {"input_has_colour", s.mesh.colour.any()}, {"pieces_coloured", coloured},
-                        {"dpi", a.dpi}, {"bleed_mm", a.bleed_mm}};
-  }
-
-  t1 = std::chrono::steady_clock::now();
-  progress.start("write");
-  OutputFiles out(sa.out_dir);
-  add_seam_files(out, a.cut.seams, s, net.graph);
-  out.add("pieces3d.obj", [&] { return qc::pieces3d_obj(s.mesh, flat.pieces); });
-  std::vector<std::vector<qc::Vec2>> page_uv;
-  for (const qc::PlacedPiece& p : layout.pieces) page_uv.push_back(p.uv);
-  out.add("pieces.obj", [&] { return qc::pieces_on_pages_obj(s.mesh, flat.pieces, page_uv); });
-  for (int page = 0; page < layout.pages; ++page) {
-    char name[32];
-    std::snprintf(name, sizeof name, "page-%02d.svg", page + 1);
-    out.add(name, [&layout, &colour, page] { return qc::page_svg(layout, page, colour); });
-  }
-  const std::vector<std::string> legend = a.legend ? qc::legend_lines(layout, flat) : std::vector<std::string>{};
-  out.add("patterns.pdf", [&] { return qc::patterns_pdf(layout, legend, colour); });
-  if (layout.pages > 0) out.add("preview.png", [&] { return qc::page_png(layout, 0, 4.0, colour); });
-  // The assembled model shows what is printed on its pieces: the pages' colour as one texture.
-  const qc::KitTexture texture = qc::kit_texture(layout, colour);
-  std::vector<char> textured(flat.pieces.pieces.size(), 0);
-  for (std::size_t i = 0; i < textured.size() && i < colour.size(); ++i) textured[i] = !colour[i].image.empty();
-  add_assembled_files(out, s.mesh, flat.pieces, layout, colour, texture, textured);
-  // The viewer reads the pieces' part of the report as it is now (the coverage check adds to
-  // the report while the files are made).
-  out.add("viewer.html", [&, textured, pieces_report = report,
-                          title = std::filesystem::path(sa.mesh).filename().string()] {
-    return qc::viewer_html(s.mesh, flat.pieces, layout, pieces_report, texture, textured, title);
-  });
-  // The coverage check (report.json only) runs beside the making of the files.
-  double coverage_s = 0;
-  std::vector<qc::OutputFile> files = out.make([&] {
-    const auto tc = std::chrono::steady_clock::now();
-    qc::check_deadline("coverage");
-    add_coverage(report, s.mesh, flat.pieces);
-    coverage_s = seconds_since(tc);
-    qc::check_deadline("coverage");
-  });
-  qc::check_deadline("write");
-  timings["coverage"] = coverage_s;
-  timings["write"] = seconds_since(t1);
-  timings["total"] = seconds_since(t0);
-  report["timings_s"] = timings;
-  files.push_back({"report.json", report.dump(1) + "\n"});
-  // The kit is checked as written, before it moves into place; one that fails is still written
-  // whole (to be looked at) but the run does not end as a success.
-  std::string failed_check;
-  qc::write_kit_folder(sa.out_dir, files,
-                       [&](const std::string& written) { failed_check = check_written_kit(written, s.mesh, report); });
-  if (!sa.quiet) {
-    double worst = 0, worst_boundary = 0;
-    int bad = 0;
-    for (const qc::FlatPiece& f : flat.flat) {
-      worst = std::max(worst, f.quality.strain_max);
-      worst_boundary = std::max(worst_boundary, f.quality.boundary_error);
-      bad += !f.quality.valid();
-    }
-    std::fprintf(stderr,
-                 "unfold: %zu pieces on %d %s pages (%.0f %% used), largest stretch %.3g, largest boundary-length error "
-                 "%.2g %%, %d with flips or overlaps, %.3g mm per unit, %.1f s; wrote %s/patterns.pdf, page-*.svg, "
-                 "pieces.obj and report.json\n",
-                 flat.pieces.pieces.size(), layout.pages, a.paper.c_str(), 100 * layout.utilisation, worst,
-                 100 * worst_boundary, bad, mm_per_input_unit, seconds_since(t0), sa.out_dir.c_str());
-  }
-  if (!failed_check.empty())
-    throw qc::KitCheckError("wrote " + sa.out_dir + ", but the kit fails its own strict check: " + failed_check);
+  const qc::LoadedMesh mesh = load_input(sa);
+  const double load_s = seconds_since(t0);
+  print_segment_progress(sa, mesh.normalization);
+  o.segment.face_part = sa.options.face_part;
+  o.segment.progress = sa.options.progress;
+  const bool tty = ::isatty(2);
+  o.progress = [&](const qc::KitProgress& p) {
+    if (p.index == 2 && !sa.quiet && tty) std::fprintf(stderr, "\n");  // after the segmentation's own line
+    if (p.index > 1) progress.start(p.stage);
+  };
+  qc::Kit kit = qc::make_kit(mesh, o);
+  kit.timings["load_and_segment"] = load_s + kit.timings["load_and_segment"].get<double>();
+  const qc::KitWritten written = qc::write_kit(sa.out_dir, mesh, sa.mesh, kit, o, seconds_since(t0));
+  if (!sa.quiet) print_unfold_summary(kit, a, seconds_since(t0));
+  if (!written.failed_check.empty())
+    throw qc::KitCheckError("wrote " + sa.out_dir + ", but the kit fails its own strict check: " + written.failed_check);
   return 0;
 }
 

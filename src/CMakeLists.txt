@@ -79,6 +79,7 @@ add_library(quadcraft_core STATIC
   export/piece_raster.cpp
   export/assembled_model.cpp
   export/viewer_page.cpp
+  kit/make_kit.cpp
 )
 target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The viewer page (export/viewer_page.cpp) carries its template and its script, viewer/src/viewer.js

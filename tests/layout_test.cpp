@@ -21,6 +21,7 @@
 #include "segment/segmentation.h"
 #include "cut/piece_split.h"
 #include "unfold/flatten_pieces.h"
+#include "kit/make_kit.h"
 #include "unfold/measure.h"
 
 namespace qc {
@@ -303,28 +304,26 @@ TEST(Paper, NamesSizesAndTabModes) {
   EXPECT_EQ(area[1], 190);
 }
 
-/// The pawn through the whole pipeline, flattened to fit A4 with tabs, laid out.
+/// The pawn's kit (make_kit) at 300 mm, so that its pieces need several A4 pages.
 struct PawnKit {
   FlatSet flat;
   Layout layout;
   LayoutOptions options;
+  double mm_per_unit = 0;  ///< the print scale make_kit chose
 };
 
 const PawnKit& pawn_kit() {
   static const PawnKit kit = [] {
     PawnKit k;
     const LoadedMesh lm = read_mesh(std::string(QC_EXAMPLES_DIR) + "/pawn.stl");
-    const MeshFacts facts = compute_mesh_facts(lm.mesh);
-    const auto moments = face_moments(lm.mesh);
-    const Segmentation seg = segment_quadrics(lm.mesh, facts, moments, SegmentOptions{});
-    const SeamNetwork net = compute_seams(lm.mesh, facts, moments, seg);
-    const double mm = 400;  // 400 mm per normalised unit: the pawn's pieces need several pages
-    const auto area = printable_area(k.options);
-    FlattenOptions fo;
-    fo.max_width = (area[0] - 2 * k.options.tab_width_mm - k.options.gap_mm) / mm;
-    fo.max_height = (area[1] - 2 * k.options.tab_width_mm - k.options.gap_mm) / mm;
-    k.flat = flatten_pieces(cut_pieces(lm.mesh, seg, net), fo);
-    k.layout = layout_pieces(k.flat, mm, k.options);
+    KitOptions o;
+    o.size_mm = 300;
+    o.texture = false;
+    Kit made = make_kit(lm, o);
+    k.flat = std::move(made.flat);
+    k.layout = std::move(made.layout);
+    k.options = o.layout;
+    k.mm_per_unit = made.mm_per_normalised;
     return k;
   }();
   return kit;
@@ -471,7 +470,7 @@ TEST(Layout, TabsNoneGivesNoTabsAndTheSameLabels) {
   const PawnKit& k = pawn_kit();
   LayoutOptions o = k.options;
   o.tabs = TabMode::none;
-  const Layout none = layout_pieces(k.flat, 400, o);
+  const Layout none = layout_pieces(k.flat, k.mm_per_unit, o);
   ASSERT_EQ(none.glue.size(), k.layout.glue.size());
   for (std::size_t i = 0; i < none.glue.size(); ++i) {
     EXPECT_EQ(none.glue[i].label, k.layout.glue[i].label);

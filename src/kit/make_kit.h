@@ -1,0 +1,115 @@
+#pragma once
+/// \file make_kit.h
+/// The whole job as one call: a loaded mesh in, a papercraft kit out (segment → seams → cut →
+/// unfold → layout → colour), then its files (write_kit). The command line's `unfold`, the
+/// tests and the benchmarks call these; every stage's options are inside KitOptions.
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "cut/pieces.h"
+#include "export/assembled_model.h"
+#include "export/piece_raster.h"
+#include "io/read_mesh.h"
+#include "layout/layout.h"
+#include "mesh/mesh_facts.h"
+#include "seams/seams.h"
+#include "segment/segmentation.h"
+#include "unfold/flatten_pieces.h"
+#include "unfold/method.h"
+
+namespace qc {
+
+/// Where make_kit is: stage `index` of `count` (1-based) has begun.
+struct KitProgress {
+  const char* stage = "";  ///< "segment", "seams", "cut", "unfold", "layout", "write"
+  int index = 0;
+  int count = 6;
+};
+
+/// Every stage's parameters. Lengths on paper in mm; the stages' own options keep their units.
+struct KitOptions {
+  double size_mm = 150;         ///< the model's largest extent on paper; every piece at this scale
+  double min_region_mm2 = 100;  ///< regions (and pieces left by cuts) smaller on paper are merged
+  /// segment_quadrics' options; min_region_area is set from min_region_mm2 and size_mm.
+  SegmentOptions segment;
+  bool auto_parts = false;      ///< parts by CGAL's shape diameter function (segment.face_part unset)
+  SeamOptions seams;
+  /// cut_pieces' options; max_strain is set from max_strain_p95.
+  CutOptions cut;
+  double max_strain_p95 = 0.02;  ///< stretch budget: strain |σ − 1| at the 95th percentile of a piece's area
+  double max_strain_max = 0.05;  ///< and at most
+  UnfoldMethod method = UnfoldMethod::best;
+  std::string method_name = "best";  ///< as report.json's "unfold_method" gives it
+  PieceSurface surface = PieceSurface::over_budget;
+  double max_shape_error = 0.01;  ///< of the diagonal, for pieces bent onto developable surfaces
+  LayoutOptions layout;
+  bool texture = true;            ///< print the model's colour on the pieces
+  PieceRasterOptions colour;      ///< dpi and bleed of the colour images
+  bool legend = false;            ///< patterns.pdf ends with a legend page
+  /// Called as each stage begins (from the calling thread).
+  std::function<void(const KitProgress&)> progress;
+  /// Polled between stages (from the calling thread): returning true ends make_kit or
+  /// write_kit with CancelledError. The stages' own loops also stop at the time limit
+  /// (set_time_limit).
+  std::function<bool()> cancelled;
+};
+
+/// The job was cancelled through KitOptions::cancelled.
+class CancelledError : public Error {
+ public:
+  using Error::Error;
+  ExitCode exit_code() const override { return ExitCode::time_limit; }
+};
+
+/// A kit in memory: what every stage made, and the report so far (report.json without the
+/// coverage and the write timings, which write_kit adds).
+struct Kit {
+  MeshFacts facts;
+  SegmentOptions segment_options;  ///< as used (min_region_area and face_part set)
+  Segmentation segmentation;
+  SeamNetwork seams;
+  FlatSet flat;
+  Layout layout;
+  std::vector<PieceRaster> colour;  ///< one per piece, empty when the mesh has no colour or texture is off
+  KitTexture texture;               ///< the pages' colour as one texture (kit_texture)
+  double mm_per_normalised = 0;     ///< the print scale
+  double mm_per_input_unit = 0;
+  nlohmann::ordered_json report;
+  nlohmann::ordered_json timings;   ///< seconds per stage so far
+};
+
+/// Makes the kit of `mesh` (read_mesh).
+/// \throws the stages' errors (InputError for a mesh the cut cannot take, SolverError, …),
+///         UsageError when a piece does not fit the paper, TimeLimitError, CancelledError
+Kit make_kit(const LoadedMesh& mesh, const KitOptions& options);
+
+/// What write_kit did.
+struct KitWritten {
+  std::vector<std::string> files;  ///< names written into the folder
+  /// Why the written kit fails its own strict check (as `evaluate --strict`), or empty. A kit
+  /// that fails is still written whole, to be looked at.
+  std::string failed_check;
+  double total_s = 0;  ///< make_kit's stages and the writing, as report.json's timings_s.total
+};
+
+/// Writes every file of the kit into `dir` as one unit (write_kit_folder): the segments and
+/// seams, pieces.obj and pieces3d.obj, page-NN.svg, patterns.pdf, preview.png, the assembled
+/// model, viewer.html and report.json (with the coverage, measured beside the making of the
+/// other files). `mesh_path` names the input in segments.json and the viewer's title;
+/// `seconds_so_far` is the time the job took before (reading, make_kit), for timings_s.total.
+/// \throws OutputError when the folder cannot be written, TimeLimitError, CancelledError
+KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::string& mesh_path, Kit& kit,
+                     const KitOptions& options, double seconds_so_far = 0);
+
+/// report["coverage"]: how closely the pieces cover the input, as the two-sided Hausdorff
+/// distance sampled every 0.004 of the diagonal (searched up to 0.2 of it). Returns it
+/// relative to the diagonal.
+double add_coverage(nlohmann::ordered_json& report, const LoadedMesh& mesh, const PieceSet& pieces);
+
+}  // namespace qc
