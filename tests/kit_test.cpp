@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fixtures.h"
+#include "io/read_mesh.h"
+#include "kit/make_kit.h"
+
+namespace qc {
+namespace {
+
+LoadedMesh cylinder() { return read_mesh(std::string(QC_EXAMPLES_DIR) + "/cylinder.off"); }
+
+TEST(MakeKit, RunsEveryStageInOrderAndWritesTheWholeKit) {
+  const LoadedMesh mesh = cylinder();
+  KitOptions o;
+  o.size_mm = 100;
+  std::vector<std::string> stages;
+  std::vector<int> indices;
+  o.progress = [&](const KitProgress& p) {
+    stages.push_back(p.stage);
+    indices.push_back(p.index);
+    EXPECT_EQ(p.count, 6);
+  };
+  Kit kit = make_kit(mesh, o);
+  EXPECT_EQ(stages, (std::vector<std::string>{"segment", "seams", "cut", "unfold", "layout"}));
+  EXPECT_EQ(indices, (std::vector<int>{1, 2, 3, 4, 5}));
+  ASSERT_FALSE(kit.flat.pieces.pieces.empty());
+  EXPECT_EQ(kit.layout.pieces.size(), kit.flat.pieces.pieces.size());
+  EXPECT_GE(kit.layout.pages, 1);
+  // The largest extent prints as size_mm: the cylinder's bounding box at this scale.
+  const Vec3 ext = kit.facts.bbox_max - kit.facts.bbox_min;
+  EXPECT_NEAR(kit.mm_per_normalised * std::max({ext[0], ext[1], ext[2]}), 100, 1e-9);
+  EXPECT_EQ(kit.report["pieces"].size(), kit.flat.pieces.pieces.size());
+  EXPECT_FALSE(kit.report.contains("coverage"));  // write_kit measures it
+
+  test::TempDir dir;
+  const std::string out = dir.path("kit");
+  const KitWritten w = write_kit(out, mesh, "cylinder.off", kit, o, 1.0);
+  EXPECT_EQ(stages.back(), "write");
+  EXPECT_TRUE(w.failed_check.empty()) << w.failed_check;
+  EXPECT_GE(w.total_s, 1.0);
+  for (const char* f : {"pieces.obj", "page-01.svg", "patterns.pdf", "assembled.obj", "viewer.html", "report.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+    EXPECT_NE(std::find(w.files.begin(), w.files.end(), f), w.files.end()) << f;
+  }
+  const nlohmann::json report = nlohmann::json::parse(test::slurp(out + "/report.json"));
+  EXPECT_TRUE(report.contains("coverage"));
+  EXPECT_LT(report["coverage"]["hausdorff_relative"].get<double>(), 0.05);
+  for (const char* t : {"load_and_segment", "seams", "cut", "unfold", "layout", "coverage", "write", "total"})
+    EXPECT_TRUE(report["timings_s"].contains(t)) << t;
+}
+
+TEST(MakeKit, ACancelledJobStopsBeforeItsNextStageAndWritesNothing) {
+  const LoadedMesh mesh = cylinder();
+  KitOptions o;
+  std::vector<std::string> stages;
+  o.progress = [&](const KitProgress& p) { stages.push_back(p.stage); };
+  o.cancelled = [&] { return !stages.empty() && stages.back() == "cut"; };
+  EXPECT_THROW(make_kit(mesh, o), CancelledError);
+  EXPECT_EQ(stages, (std::vector<std::string>{"segment", "seams", "cut"}));
+
+  // Cancelled once made: write_kit writes no folder.
+  o.cancelled = nullptr;
+  Kit kit = make_kit(mesh, o);
+  o.cancelled = [] { return true; };
+  test::TempDir dir;
+  EXPECT_THROW(write_kit(dir.path("kit"), mesh, "cylinder.off", kit, o), CancelledError);
+  EXPECT_FALSE(std::filesystem::exists(dir.path("kit")));
+}
+
+}  // namespace
+}  // namespace qc
