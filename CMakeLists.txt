@@ -38,8 +38,25 @@ add_library(qc_warnings INTERFACE)
 target_compile_options(qc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
                        $<$<BOOL:${QC_WERROR}>:-Werror>)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(apps)
+
+# cmake --install: the quadcraft program, libquadcraft with its header, and the CMake package
+# (find_package(quadcraft CONFIG), target quadcraft::core).
+include(CMakePackageConfigHelpers)
+install(TARGETS quadcraft RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS quadcraft_lib EXPORT quadcraftTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/quadcraft DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT quadcraftTargets NAMESPACE quadcraft:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadcraft)
+configure_package_config_file(cmake/quadcraftConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/quadcraftConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadcraft)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quadcraftConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quadcraftConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/quadcraftConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadcraft)
 
 if(QC_BUILD_TESTS)
   enable_testing()

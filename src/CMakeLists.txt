@@ -150,3 +150,16 @@ elseif(QC_UNFOLD_SOLVER STREQUAL "cholmod")
 else()
   message(STATUS "unfold: sparse Cholesky by Eigen::SimplicialLDLT (QC_UNFOLD_SOLVER=${QC_UNFOLD_SOLVER})")
 endif()
+
+# The installable library: libquadcraft.so, whose one public header is include/quadcraft/quadcraft.h
+# (the pipeline's own headers and its dependencies stay inside). Exported as quadcraft::core.
+set_target_properties(quadcraft_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(quadcraft_lib SHARED kit/quadcraft_api.cpp)
+target_link_libraries(quadcraft_lib PRIVATE quadcraft_core qc_warnings)
+target_include_directories(quadcraft_lib PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(quadcraft_lib PRIVATE QC_VERSION="${PROJECT_VERSION}")
+target_compile_features(quadcraft_lib PUBLIC cxx_std_20)
+set_target_properties(quadcraft_lib PROPERTIES OUTPUT_NAME quadcraft EXPORT_NAME core VERSION ${PROJECT_VERSION}
+                                               SOVERSION ${PROJECT_VERSION_MAJOR})
+add_library(quadcraft::core ALIAS quadcraft_lib)

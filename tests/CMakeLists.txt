@@ -34,3 +34,10 @@ gtest_discover_tests(quadcraft_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME Viewer.ThreeKitsInHeadlessChromium
          COMMAND ${PROJECT_SOURCE_DIR}/tests/viewer/run_viewer_tests.sh $<TARGET_FILE:quadcraft> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Viewer.ThreeKitsInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# The library as another program uses it: installed into a prefix, found with find_package from
+# a clean project (examples/consumer), run on a mesh.
+add_test(NAME Consumer.InstalledPackageBuildsAndRunsTheExample
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
+set_tests_properties(Consumer.InstalledPackageBuildsAndRunsTheExample PROPERTIES TIMEOUT 900)
