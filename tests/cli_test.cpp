@@ -785,6 +785,19 @@ void write_painted_sphere(const TempDir& dir, bool ply) {
   test::write_text(dir.path("sphere.obj"), s + "usemtl paint\n" + faces);
 }
 
+/// Colour errors (largest channel difference, 0–255) summed up: the share within 30, the median.
+struct ColourErrors {
+  double within_30 = 0, median = 0;
+};
+ColourErrors colour_errors(std::vector<double> errors) {
+  std::sort(errors.begin(), errors.end());
+  ColourErrors c;
+  if (errors.empty()) return c;
+  c.within_30 = static_cast<double>(std::upper_bound(errors.begin(), errors.end(), 30.0) - errors.begin()) / errors.size();
+  c.median = errors[errors.size() / 2];
+  return c;
+}
+
 /// The kit of the painted sphere, its pages printed from patterns.pdf at 4 px/mm (pdftoppm), and
 /// at every piece triangle's centroid the printed colour against the sphere's paint at that
 /// point: the share of samples within 30/255 on every channel, and the median error.
@@ -833,12 +846,11 @@ void expect_printed_paint(bool ply) {
     }
   }
   ASSERT_GT(errors.size(), 500u);
-  std::sort(errors.begin(), errors.end());
-  const double within = static_cast<double>(std::upper_bound(errors.begin(), errors.end(), 30.0) - errors.begin()) / errors.size();
-  EXPECT_GE(within, 0.85) << "samples within 30/255";
-  EXPECT_LE(errors[errors.size() / 2], 15.0) << "median error";
-  std::printf("printed paint: %zu samples, %.1f %% within 30/255, median %.1f/255\n", errors.size(), 100 * within,
-              errors[errors.size() / 2]);
+  const ColourErrors c = colour_errors(errors);
+  EXPECT_GE(c.within_30, 0.85) << "samples within 30/255";
+  EXPECT_LE(c.median, 15.0) << "median error";
+  std::printf("printed paint: %zu samples, %.1f %% within 30/255, median %.1f/255\n", errors.size(), 100 * c.within_30,
+              c.median);
 }
 
 TEST(CliColour, ATexturedSpheresPrintedPiecesShowItsPaintWhereItIs) { expect_printed_paint(false); }
@@ -914,12 +926,11 @@ TEST(CliColour, TheAssembledModelWearsThePrintedColourAsATexture) {
     errors.push_back(e);
   }
   ASSERT_GT(errors.size(), 0.9 * back.mesh.F.size());
-  std::sort(errors.begin(), errors.end());
-  const double within = static_cast<double>(std::upper_bound(errors.begin(), errors.end(), 30.0) - errors.begin()) / errors.size();
-  EXPECT_GE(within, 0.9) << "faces within 30/255";
-  EXPECT_LE(errors[errors.size() / 2], 10.0) << "median error";
-  std::printf("assembled texture: %zu faces, %.1f %% within 30/255, median %.1f/255\n", errors.size(), 100 * within,
-              errors[errors.size() / 2]);
+  const ColourErrors c = colour_errors(errors);
+  EXPECT_GE(c.within_30, 0.9) << "faces within 30/255";
+  EXPECT_LE(c.median, 10.0) << "median error";
+  std::printf("assembled texture: %zu faces, %.1f %% within 30/255, median %.1f/255\n", errors.size(), 100 * c.within_30,
+              c.median);
   // The picture of it is painted too: not one of the pieces' flat colours of an untextured kit.
   ASSERT_EQ(run_cli("unfold " + dir.path("sphere.obj") + " -o " + dir.path("off") + " --size 120 --quiet --texture off").exit_code, 0);
   EXPECT_FALSE(std::filesystem::exists(dir.path("off/assembled-texture.png")));
