@@ -128,7 +128,8 @@ try {
         fail(name, `pointing at piece ${k} in 3D: ${JSON.stringify(seen)}`);
       else ++lit;
     }
-    if (tried < Math.min(3, expected)) fail(name, `only ${tried} pieces could be pointed at in the 3D view`);
+    // Some pieces may lie hidden behind others from the first view (a bottom cap): two must show.
+    if (tried < Math.min(2, expected)) fail(name, `only ${tried} pieces could be pointed at in the 3D view`);
     console.log(`${name}: ${lit} of ${tried} pieces pointed at in 3D lit up on their pages`);
 
     // Pointing at an edge label marks the two edges of its glued pair.
