@@ -102,6 +102,39 @@ void draw_piece(DepthBuffer& buf, const Camera& cam, double scale, const Vec2& o
   }
 }
 
+/// Writes one piece's raster into its page's cell of the texture: each texture pixel the mean
+/// of the raster's opaque pixels whose centres fall in it. The sums are kept over the piece's
+/// own box only, so that memory follows the piece, not the texture.
+void put_piece_raster(KitTexture& t, int page, const PieceRaster& r) {
+  const int col = page % t.columns, row = page / t.columns;
+  auto cell = [&](double mm) { return static_cast<int>(std::floor(mm * t.px_per_mm)); };
+  const int x0 = std::max(0, cell(r.origin[0])), y0 = std::max(0, cell(r.origin[1]));
+  const int x1 = std::min(t.page_px[0] - 1, cell(r.origin[0] + r.image.width * r.pixel_mm));
+  const int y1 = std::min(t.page_px[1] - 1, cell(r.origin[1] + r.image.height * r.pixel_mm));
+  if (x1 < x0 || y1 < y0) return;
+  const int w = x1 - x0 + 1;
+  std::vector<std::array<std::uint32_t, 4>> sum(static_cast<std::size_t>(w) * (y1 - y0 + 1), {0, 0, 0, 0});
+  for (int j = 0; j < r.image.height; ++j)
+    for (int k = 0; k < r.image.width; ++k) {
+      const std::uint8_t* px = &r.image.rgba[4 * (static_cast<std::size_t>(j) * r.image.width + k)];
+      if (!px[3]) continue;
+      const int x = cell(r.origin[0] + (k + 0.5) * r.pixel_mm), y = cell(r.origin[1] + (j + 0.5) * r.pixel_mm);
+      if (x < x0 || y < y0 || x > x1 || y > y1) continue;
+      auto& s = sum[static_cast<std::size_t>(y - y0) * w + (x - x0)];
+      for (int c = 0; c < 3; ++c) s[c] += px[c];
+      s[3] += 1;
+    }
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const auto& s = sum[static_cast<std::size_t>(y - y0) * w + (x - x0)];
+      if (!s[3]) continue;
+      std::uint8_t* out = &t.image.rgba[4 * (static_cast<std::size_t>(row * t.page_px[1] + y) * t.image.width +
+                                             (col * t.page_px[0] + x))];
+      for (int c = 0; c < 3; ++c) out[c] = static_cast<std::uint8_t>((s[c] + s[3] / 2) / s[3]);
+      out[3] = 255;
+    }
+}
+
 }  // namespace
 
 std::array<double, 3> assembled_colour(std::size_t i) {
@@ -140,32 +173,11 @@ KitTexture kit_texture(const Layout& layout, const std::vector<PieceRaster>& col
                std::max(1, static_cast<int>(std::floor(t.page_mm[1] * t.px_per_mm)))};
   t.image.width = t.columns * t.page_px[0];
   t.image.height = rows * t.page_px[1];
-  // Sums of the opaque raster pixels falling in each texture pixel, then their means.
   const std::size_t pixels = static_cast<std::size_t>(t.image.width) * t.image.height;
-  std::vector<std::array<float, 4>> sum(pixels, {0.f, 0.f, 0.f, 0.f});
-  for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
-    if (!has_raster(colour, i)) continue;
-    const PieceRaster& r = colour[i];
-    const int page = layout.pieces[i].page;
-    if (page < 0 || page >= layout.pages) continue;
-    const int col = page % t.columns, row = page / t.columns;
-    for (int j = 0; j < r.image.height; ++j)
-      for (int k = 0; k < r.image.width; ++k) {
-        const std::uint8_t* px = &r.image.rgba[4 * (static_cast<std::size_t>(j) * r.image.width + k)];
-        if (!px[3]) continue;
-        const double xm = r.origin[0] + (k + 0.5) * r.pixel_mm, ym = r.origin[1] + (j + 0.5) * r.pixel_mm;
-        const int x = static_cast<int>(std::floor(xm * t.px_per_mm)), y = static_cast<int>(std::floor(ym * t.px_per_mm));
-        if (x < 0 || y < 0 || x >= t.page_px[0] || y >= t.page_px[1]) continue;
-        auto& s = sum[static_cast<std::size_t>(row * t.page_px[1] + y) * t.image.width + (col * t.page_px[0] + x)];
-        for (int c = 0; c < 3; ++c) s[c] += px[c];
-        s[3] += 1;
-      }
-  }
   t.image.rgba.assign(4 * pixels, 0);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    if (sum[i][3] <= 0) continue;
-    for (int c = 0; c < 3; ++c) t.image.rgba[4 * i + c] = static_cast<std::uint8_t>(std::lround(sum[i][c] / sum[i][3]));
-    t.image.rgba[4 * i + 3] = 255;
+  for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
+    const int page = layout.pieces[i].page;
+    if (has_raster(colour, i) && page >= 0 && page < layout.pages) put_piece_raster(t, page, colour[i]);
   }
   // A bilinear lookup reaches one pixel past a piece's edge: grow the colour two pixels, then
   // the rest is white paper.
