@@ -1,61 +1,39 @@
-// quadcraft: mesh in, papercraft kit out. This file only parses the command line and wires the
-// stages together; every algorithm lives in src/<stage>/.
+// quadcraft: mesh in, papercraft kit out. This file parses the command line, calls the library
+// (make_kit, fit_mesh, evaluate_kit, ...) and tells on stderr what they did; every algorithm
+// and every step of the job lives in src/.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 
+#include <algorithm>
+#include <array>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <chrono>
-#include <filesystem>
-#include <algorithm>
 #include <functional>
 #include <iostream>
 #include <memory>
 #include <new>
 #include <string>
 
-#include "cgal/sdf_parts.h"
 #include "core/deadline.h"
 #include "core/errors.h"
-#include "export/kit_folder.h"
-#include "kit/make_kit.h"
 #include "evaluate/evaluate_kit.h"
 #include "export/fit_report.h"
-#include "export/kit_files.h"
+#include "export/kit_folder.h"
 #include "export/mesh_info.h"
-#include "export/piece_files.h"
-#include "export/seam_files.h"
-#include "export/segmentation_files.h"
 #include "io/read_mesh.h"
 #include "io/read_parts.h"
+#include "kit/make_kit.h"
 #include "mesh/mesh_facts.h"
-#include "quadric/distance.h"
-#include "quadric/moments.h"
-#include "quadric/proxy.h"
-#include <nlohmann/json.hpp>
-
-#include "layout/layout.h"
 #include "option_checks.h"
-#include "mesh/mesh_distance.h"
-#include "cut/pieces.h"
-#include "unfold/flatten_pieces.h"
-#include "seams/seams.h"
-#include "segment/segmentation.h"
+#include "quadric/proxy.h"
 
 namespace {
 
 void print(const std::string& s) { std::fwrite(s.data(), 1, s.size(), stdout); }
-
-std::vector<int> all_faces(const qc::Mesh& m) {
-  std::vector<int> f(m.F.size());
-  for (std::size_t i = 0; i < f.size(); ++i) f[i] = static_cast<int>(i);
-  return f;
-}
 
 // ------------------------------------------------------------------ info
 struct InfoArgs {
@@ -86,12 +64,9 @@ struct FitArgs {
 
 int run_fit(const FitArgs& a) {
   const qc::LoadedMesh m = read_input(a.mesh);
-  const std::vector<qc::Moments> moments = qc::face_moments(m.mesh);
-  const std::vector<int> faces = all_faces(m.mesh);
-  const qc::Proxy proxy = qc::fit_proxy(moments, faces, {}, a.proxy);
-  const double error = qc::region_error(m.mesh, proxy.quadric, faces);
-  print(a.json ? qc::fit_report_json(a.mesh, m, proxy, error, a.proxy)
-               : qc::fit_report_text(a.mesh, m, proxy, error, a.proxy));
+  const qc::MeshFit fit = qc::fit_mesh(m.mesh, a.proxy);
+  print(a.json ? qc::fit_report_json(a.mesh, m, fit.proxy, fit.error, a.proxy)
+               : qc::fit_report_text(a.mesh, m, fit.proxy, fit.error, a.proxy));
   return 0;
 }
 
@@ -109,27 +84,16 @@ struct SegmentArgs {
   /// merged into a neighbour.
   double size_mm = 150;
   double min_region_mm2 = 100;
-  /// A check of the mesh as read, before any work on it (e.g. the cut's triangle budget).
-  std::function<void(const qc::Mesh&)> check_mesh;
-};
-
-/// Runs io + segment and returns what later stages need.
-struct Segmented {
-  qc::LoadedMesh mesh;
-  qc::MeshFacts facts;
-  std::vector<qc::Moments> moments;
-  qc::Segmentation segmentation;
 };
 
 /// Reads the input for a stage that segments it: the time limit set, the outputs checked not
-/// to overwrite the inputs, the mesh read and checked (SegmentArgs::check_mesh), and the part
-/// labels from --parts (a file, or "groups") in a.options.face_part.
+/// to overwrite the inputs, the mesh read, and the part labels from --parts (a file, or
+/// "groups") in a.options.face_part.
 qc::LoadedMesh load_input(SegmentArgs& a) {
   qc::set_time_limit(a.time_limit_s);
   qc::check_output_spares_input(a.out_dir, a.mesh);
   if (!a.parts.empty() && a.parts != "groups") qc::check_output_spares_input(a.out_dir, a.parts);
   qc::LoadedMesh mesh = read_input(a.mesh);
-  if (a.check_mesh) a.check_mesh(mesh.mesh);
   if (!a.parts.empty() && a.auto_parts)
     throw qc::InputError("--parts and --auto-parts exclude each other");
   if (a.parts == "groups") a.options.face_part = qc::part_labels_from_groups(mesh, a.mesh);
@@ -149,107 +113,12 @@ void print_segment_progress(SegmentArgs& a, const qc::Normalization& norm) {
   };
 }
 
-Segmented run_segmentation(SegmentArgs& a) {
-  Segmented s;
-  s.mesh = load_input(a);
-  s.facts = qc::compute_mesh_facts(s.mesh.mesh);
-  s.moments = qc::face_moments(s.mesh.mesh);
-  {
-    const qc::Vec3 ext = qc::operator-(s.facts.bbox_max, s.facts.bbox_min);
-    const double mm_per_normalised = a.size_mm / std::max({ext[0], ext[1], ext[2], 1e-300});
-    a.options.min_region_area = a.min_region_mm2 / (mm_per_normalised * mm_per_normalised);
-  }
-  if (a.auto_parts) a.options.face_part = qc::cgal::sdf_parts(s.mesh.mesh);
-  print_segment_progress(a, s.mesh.normalization);
-  s.segmentation = qc::segment_quadrics(s.mesh.mesh, s.facts, s.moments, a.options);
-  if (!a.quiet && ::isatty(2)) std::fprintf(stderr, "\n");
-  return s;
-}
-
-/// A stage's output files: their contents are made side by side once everything has been
-/// computed, and the folder is written as one unit (qc::write_kit_folder) only when all of
-/// them are ready.
-class OutputFiles {
- public:
-  explicit OutputFiles(std::string dir) : dir_(std::move(dir)) {}
-  void add(std::string name, std::function<std::string()> make) { files_.push_back({std::move(name), std::move(make)}); }
-  /// Makes every file's contents.
-  /// \param alongside more work run beside the making of the contents, before anything is
-  /// written (so it may still fail or run out of time and leave no file)
-  std::vector<qc::OutputFile> make(const std::function<void()>& alongside = {}) const {
-    std::vector<qc::OutputFile> out(files_.size());
-    tbb::parallel_invoke(
-        [&] {
-          tbb::parallel_for(std::size_t(0), files_.size(), [&](std::size_t i) {
-            out[i] = {files_[i].first, files_[i].second()};
-          });
-        },
-        [&] {
-          if (alongside) alongside();
-        });
-    return out;
-  }
-  /// Makes the files and writes the folder.
-  void write() const { qc::write_kit_folder(dir_, make()); }
-
- private:
-  std::string dir_;
-  std::vector<std::pair<std::string, std::function<std::string()>>> files_;
-};
-
-void add_segment_files(OutputFiles& out, const SegmentArgs& a, const Segmented& s) {
-  out.add("segments.json", [&] { return qc::segments_json(a.mesh, s.mesh, s.segmentation, a.options); });
-  out.add("segmentation.ply", [&] { return qc::segmentation_ply(s.mesh, s.segmentation); });
-}
-
-int run_segment(SegmentArgs& a) {
-  const Segmented s = run_segmentation(a);
-  OutputFiles out(a.out_dir);
-  add_segment_files(out, a, s);
-  out.write();
-  if (!a.quiet) {
-    std::fprintf(stderr, "segment: %zu regions, rms %.4g, wrote %s/segments.json and segmentation.ply\n",
-                 s.segmentation.regions.size(),
-                 s.mesh.normalization.length_to_input(std::sqrt(s.segmentation.total_error)),
-                 a.out_dir.c_str());
-  }
-  return 0;
-}
-
 // ------------------------------------------------------------------ seams
 struct SeamArgs {
   SegmentArgs segment;
   std::string method = "projection";
   qc::SeamOptions options;
 };
-
-qc::SeamNetwork run_seam_stage(SeamArgs& a, const Segmented& s) {
-  a.options.marching = a.method == "marching";
-  return qc::compute_seams(s.mesh.mesh, s.facts, s.moments, s.segmentation, a.options);
-}
-
-/// Everything `seams` writes: the segment files, seams.json and seams.obj.
-void add_seam_files(OutputFiles& out, const SeamArgs& a, const Segmented& s, const qc::SeamGraph& graph) {
-  add_segment_files(out, a.segment, s);
-  out.add("seams.json", [&] { return qc::seams_json(s.mesh, graph); });
-  out.add("seams.obj", [&] { return qc::seams_obj(s.mesh, graph); });
-}
-
-int run_seams(SeamArgs& a) {
-  const Segmented s = run_segmentation(a.segment);
-  const qc::SeamNetwork net = run_seam_stage(a, s);
-  const qc::SeamGraph& graph = net.graph;
-  OutputFiles out(a.segment.out_dir);
-  add_seam_files(out, a, s, graph);
-  out.write();
-  if (!a.segment.quiet) {
-    int fallbacks = 0;
-    for (const qc::Seam& seam : graph.seams) fallbacks += seam.method == qc::SeamMethod::fallback;
-    std::fprintf(stderr, "seams: %zu seams, %zu junctions, %d fallbacks, wrote %s/seams.json and seams.obj\n",
-                 graph.seams.size(), graph.junctions.size(), fallbacks, a.segment.out_dir.c_str());
-  }
-  return 0;
-}
 
 // ------------------------------------------------------------------ cut
 struct CutArgs {
@@ -284,28 +153,91 @@ struct CutArgs {
   }
 };
 
+// ------------------------------------------------------------------ the stage commands
+/// The segmentation's options into the kit's.
+void set_segment_options(qc::KitOptions& o, const SegmentArgs& a) {
+  o.size_mm = a.size_mm;
+  o.min_region_mm2 = a.min_region_mm2;
+  o.segment = a.options;
+  o.auto_parts = a.auto_parts;
+}
+
+/// The segmentation's and the seams' options into the kit's.
+void set_seam_options(qc::KitOptions& o, const SeamArgs& a) {
+  set_segment_options(o, a.segment);
+  o.seams = a.options;
+  o.seams.marching = a.method == "marching";
+}
+
+/// The options up to the cut into the kit's.
+/// \throws UsageError for a stretch budget out of range
+void set_cut_options(qc::KitOptions& o, CutArgs& a) {
+  set_seam_options(o, a.seams);
+  const std::array<double, 2> budget = a.stretch_budget();
+  o.max_strain_p95 = budget[0];
+  o.max_strain_max = budget[1];
+  o.cut = a.options;
+}
+
+/// Runs `segment`, `seams` or `cut` (o.last_stage): the kit made up to that stage, its files
+/// written.
+/// \param summary prints the closing line on stderr (unless quiet)
+int run_stage(SegmentArgs& sa, qc::KitOptions o,
+              const std::function<void(const qc::LoadedMesh&, const qc::Kit&, const qc::KitWritten&)>& summary) {
+  const qc::LoadedMesh mesh = load_input(sa);
+  print_segment_progress(sa, mesh.normalization);
+  o.segment.face_part = sa.options.face_part;
+  o.segment.progress = sa.options.progress;
+  if (!sa.quiet && ::isatty(2)) {
+    o.progress = [](const qc::KitProgress& p) {
+      if (p.index == 2) std::fprintf(stderr, "\n");  // after the segmentation's own line
+    };
+  }
+  qc::Kit kit = qc::make_kit(mesh, o);
+  if (!sa.quiet && ::isatty(2) && o.last_stage == qc::KitStage::segment) std::fprintf(stderr, "\n");
+  const qc::KitWritten written = qc::write_kit(sa.out_dir, mesh, sa.mesh, kit, o);
+  if (!sa.quiet) summary(mesh, kit, written);
+  return 0;
+}
+
+int run_segment(SegmentArgs& a) {
+  qc::KitOptions o;
+  set_segment_options(o, a);
+  o.last_stage = qc::KitStage::segment;
+  return run_stage(a, o, [&](const qc::LoadedMesh& mesh, const qc::Kit& kit, const qc::KitWritten&) {
+    std::fprintf(stderr, "segment: %zu regions, rms %.4g, wrote %s/segments.json and segmentation.ply\n",
+                 kit.segmentation.regions.size(), mesh.normalization.length_to_input(std::sqrt(kit.segmentation.total_error)),
+                 a.out_dir.c_str());
+  });
+}
+
+int run_seams(SeamArgs& a) {
+  qc::KitOptions o;
+  set_seam_options(o, a);
+  o.last_stage = qc::KitStage::seams;
+  return run_stage(a.segment, o, [&](const qc::LoadedMesh&, const qc::Kit& kit, const qc::KitWritten&) {
+    const qc::SeamGraph& graph = kit.seams.graph;
+    int fallbacks = 0;
+    for (const qc::Seam& seam : graph.seams) fallbacks += seam.method == qc::SeamMethod::fallback;
+    std::fprintf(stderr, "seams: %zu seams, %zu junctions, %d fallbacks, wrote %s/seams.json and seams.obj\n",
+                 graph.seams.size(), graph.junctions.size(), fallbacks, a.segment.out_dir.c_str());
+  });
+}
+
 int run_cut(CutArgs& a) {
-  a.stretch_budget();
-  a.seams.segment.check_mesh = [&](const qc::Mesh& m) { qc::check_triangle_budget(m, a.options); };
-  const Segmented s = run_segmentation(a.seams.segment);
-  const qc::SeamNetwork net = run_seam_stage(a.seams, s);
-  const qc::PieceSet pieces = qc::cut_pieces(s.mesh.mesh, s.segmentation, net, a.options);
-  nlohmann::ordered_json report = qc::pieces_report(s.mesh, pieces);
-  const double coverage = qc::add_coverage(report, s.mesh, pieces);
-  qc::check_deadline("coverage");
-  OutputFiles out(a.seams.segment.out_dir);
-  add_seam_files(out, a.seams, s, net.graph);
-  out.add("pieces3d.obj", [&] { return qc::pieces3d_obj(s.mesh, pieces); });
-  out.add("report.json", [&] { return report.dump(1) + "\n"; });
-  out.write();
-  if (!a.seams.segment.quiet) {
+  qc::KitOptions o;
+  set_cut_options(o, a);
+  o.last_stage = qc::KitStage::cut;
+  return run_stage(a.seams.segment, o, [&](const qc::LoadedMesh&, const qc::Kit& kit, const qc::KitWritten& written) {
+    const qc::PieceSet& pieces = kit.pieces;
     std::size_t triangles = 0, not_disks = 0;
     for (const qc::Piece& p : pieces.pieces) triangles += p.mesh.F.size(), not_disks += !p.notes.empty();
-    std::fprintf(stderr, "cut: %zu regions -> %zu pieces (%zu cuts, %zu triangles, %zu not disks), Hausdorff %.2g of the diagonal, wrote %s/pieces3d.obj and report.json\n",
-                 s.segmentation.regions.size(), pieces.pieces.size(), pieces.cuts.size(), triangles, not_disks,
-                 coverage, a.seams.segment.out_dir.c_str());
-  }
-  return 0;
+    std::fprintf(stderr,
+                 "cut: %zu regions -> %zu pieces (%zu cuts, %zu triangles, %zu not disks), Hausdorff %.2g of the "
+                 "diagonal, wrote %s/pieces3d.obj and report.json\n",
+                 kit.segmentation.regions.size(), pieces.pieces.size(), pieces.cuts.size(), triangles, not_disks,
+                 written.coverage, a.seams.segment.out_dir.c_str());
+  });
 }
 
 void add_cut_options(CLI::App* cmd, CutArgs& a) {
@@ -417,18 +349,9 @@ qc::LayoutOptions layout_options(const UnfoldArgs& a) {
 /// \throws UsageError for a stretch budget, paper or margin out of range
 qc::KitOptions kit_options(UnfoldArgs& a) {
   qc::KitOptions o;
-  const std::array<double, 2> budget = a.cut.stretch_budget();
-  o.max_strain_p95 = budget[0];
-  o.max_strain_max = budget[1];
+  a.cut.seams.segment.size_mm = a.size_mm;
+  set_cut_options(o, a.cut);
   o.layout = layout_options(a);
-  const SegmentArgs& sa = a.cut.seams.segment;
-  o.size_mm = a.size_mm;
-  o.min_region_mm2 = sa.min_region_mm2;
-  o.segment = sa.options;
-  o.auto_parts = sa.auto_parts;
-  o.seams = a.cut.seams.options;
-  o.seams.marching = a.cut.seams.method == "marching";
-  o.cut = a.cut.options;
   o.method = *qc::parse_unfold_method(a.method);
   o.method_name = a.method;
   o.surface = *qc::parse_piece_surface(a.surface);
@@ -460,12 +383,6 @@ void print_unfold_summary(const qc::Kit& kit, const UnfoldArgs& a, double second
 int run_unfold(UnfoldArgs& a) {
   SegmentArgs& sa = a.cut.seams.segment;
   qc::KitOptions o = kit_options(a);
-  sa.size_mm = a.size_mm;
-  sa.check_mesh = [&](const qc::Mesh& m) {
-    qc::CutOptions cut = o.cut;
-    cut.max_strain = o.max_strain_p95;
-    qc::check_triangle_budget(m, cut);
-  };
   StageProgress progress(sa.quiet, 6);
   const auto t0 = std::chrono::steady_clock::now();
   progress.start("segment");

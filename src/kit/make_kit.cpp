@@ -27,6 +27,10 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+/// How many stages report progress when the kit goes up to `last`: the whole kit's six
+/// (segment, seams, cut, unfold, layout, write), or the stages up to `last`.
+int stage_count(KitStage last) { return last == KitStage::kit ? 6 : static_cast<int>(last) + 1; }
+
 /// Stage bookkeeping: progress, cancellation and the time each stage takes.
 class Stages {
  public:
@@ -34,7 +38,7 @@ class Stages {
   void start(const char* name) {
     if (o_.cancelled && o_.cancelled()) throw CancelledError(std::string("cancelled before ") + name);
     ++index_;
-    if (o_.progress) o_.progress({name, index_, 6});
+    if (o_.progress) o_.progress({name, index_, stage_count(o_.last_stage)});
   }
   void time(const char* key, Clock::time_point since) { timings_[key] = seconds_since(since); }
 
@@ -120,16 +124,24 @@ struct FileMaker {
   std::function<std::string()> make;
 };
 
-/// Every file but report.json, in the order they are listed in the folder.
-std::vector<FileMaker> kit_file_makers(const LoadedMesh& mesh, const std::string& mesh_path, const Kit& kit,
-                                       const KitOptions& o, const SegmentOptions& segment) {
+/// The segmentation's files, and the seams' when the kit went as far.
+std::vector<FileMaker> stage_file_makers(const LoadedMesh& mesh, const std::string& mesh_path, const Kit& kit,
+                                         KitStage last) {
   std::vector<FileMaker> f;
-  const FlatSet& flat = kit.flat;
-  const Layout& layout = kit.layout;
-  f.push_back({"segments.json", [&, segment] { return segments_json(mesh_path, mesh, kit.segmentation, segment); }});
+  f.push_back({"segments.json", [&] { return segments_json(mesh_path, mesh, kit.segmentation, kit.segment_options); }});
   f.push_back({"segmentation.ply", [&] { return segmentation_ply(mesh, kit.segmentation); }});
+  if (last == KitStage::segment) return f;
   f.push_back({"seams.json", [&] { return seams_json(mesh, kit.seams.graph); }});
   f.push_back({"seams.obj", [&] { return seams_obj(mesh, kit.seams.graph); }});
+  return f;
+}
+
+/// Every file but report.json, in the order they are listed in the folder.
+std::vector<FileMaker> kit_file_makers(const LoadedMesh& mesh, const std::string& mesh_path, const Kit& kit,
+                                       const KitOptions& o) {
+  std::vector<FileMaker> f = stage_file_makers(mesh, mesh_path, kit, KitStage::kit);
+  const FlatSet& flat = kit.flat;
+  const Layout& layout = kit.layout;
   f.push_back({"pieces3d.obj", [&] { return pieces3d_obj(mesh, flat.pieces); }});
   f.push_back({"pieces.obj", [&] {
                  std::vector<std::vector<Vec2>> page_uv;
@@ -186,7 +198,7 @@ Kit make_kit(const LoadedMesh& mesh, const KitOptions& o) {
   Stages stages(o, kit.timings);
   CutOptions cut = o.cut;
   cut.max_strain = o.max_strain_p95;
-  check_triangle_budget(mesh.mesh, cut);
+  if (o.last_stage >= KitStage::cut) check_triangle_budget(mesh.mesh, cut);
 
   // Segment: regions of one quadric each, none smaller on paper than min_region_mm2.
   auto t = Clock::now();
@@ -203,16 +215,22 @@ Kit make_kit(const LoadedMesh& mesh, const KitOptions& o) {
   if (o.auto_parts && kit.segment_options.face_part.empty()) kit.segment_options.face_part = cgal::sdf_parts(mesh.mesh);
   kit.segmentation = segment_quadrics(mesh.mesh, kit.facts, moments, kit.segment_options);
   stages.time("load_and_segment", t);
+  if (o.last_stage == KitStage::segment) return kit;
 
   t = Clock::now();
   stages.start("seams");
   kit.seams = compute_seams(mesh.mesh, kit.facts, moments, kit.segmentation, o.seams);
   stages.time("seams", t);
+  if (o.last_stage == KitStage::seams) return kit;
 
   t = Clock::now();
   stages.start("cut");
-  const PieceSet pieces = cut_pieces(mesh.mesh, kit.segmentation, kit.seams, cut);
+  PieceSet pieces = cut_pieces(mesh.mesh, kit.segmentation, kit.seams, cut);
   stages.time("cut", t);
+  if (o.last_stage == KitStage::cut) {
+    kit.pieces = std::move(pieces);
+    return kit;
+  }
 
   t = Clock::now();
   stages.start("unfold");
@@ -236,23 +254,61 @@ Kit make_kit(const LoadedMesh& mesh, const KitOptions& o) {
   return kit;
 }
 
+namespace {
+
+/// Makes every file of `makers` side by side.
+std::vector<OutputFile> make_files(const std::vector<FileMaker>& makers) {
+  std::vector<OutputFile> files(makers.size());
+  tbb::parallel_for(std::size_t(0), makers.size(), [&](std::size_t i) { files[i] = {makers[i].name, makers[i].make()}; });
+  return files;
+}
+
+/// write_kit for a kit that stopped before the flattening: the stages' files, and after the
+/// cut pieces3d.obj and report.json (the pieces and their coverage).
+KitWritten write_stage_files(const std::string& dir, const LoadedMesh& mesh, const std::string& mesh_path,
+                             const Kit& kit, KitStage last) {
+  const auto t = Clock::now();
+  std::vector<FileMaker> makers = stage_file_makers(mesh, mesh_path, kit, last);
+  nlohmann::ordered_json report;
+  double coverage = 0;
+  if (last == KitStage::cut) {
+    report = pieces_report(mesh, kit.pieces);
+    coverage = add_coverage(report, mesh, kit.pieces);
+    check_deadline("coverage");
+    makers.push_back({"pieces3d.obj", [&] { return pieces3d_obj(mesh, kit.pieces); }});
+    makers.push_back({"report.json", [&] { return report.dump(1) + "\n"; }});
+  }
+  std::vector<OutputFile> files = make_files(makers);
+  write_kit_folder(dir, files);
+  KitWritten out;
+  for (const OutputFile& f : files) out.files.push_back(f.name);
+  out.total_s = seconds_since(t);
+  out.coverage = coverage;
+  return out;
+}
+
+}  // namespace
+
 KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::string& mesh_path, Kit& kit,
                      const KitOptions& o, double seconds_so_far) {
   const auto t = Clock::now();
   if (o.cancelled && o.cancelled()) throw CancelledError("cancelled before write");
+  if (o.last_stage != KitStage::kit) {
+    KitWritten out = write_stage_files(dir, mesh, mesh_path, kit, o.last_stage);
+    out.total_s += seconds_so_far;
+    return out;
+  }
   if (o.progress) o.progress({"write", 6, 6});
-  const std::vector<FileMaker> makers = kit_file_makers(mesh, mesh_path, kit, o, kit.segment_options);
+  const std::vector<FileMaker> makers = kit_file_makers(mesh, mesh_path, kit, o);
   // The coverage check (report.json only) runs beside the making of the files.
-  std::vector<OutputFile> files(makers.size());
-  double coverage_s = 0;
+  std::vector<OutputFile> files;
+  double coverage_s = 0, coverage = 0;
   tbb::parallel_invoke(
-      [&] {
-        tbb::parallel_for(std::size_t(0), makers.size(), [&](std::size_t i) { files[i] = {makers[i].name, makers[i].make()}; });
-      },
+      [&] { files = make_files(makers); },
       [&] {
         const auto tc = Clock::now();
         check_deadline("coverage");
-        add_coverage(kit.report, mesh, kit.flat.pieces);
+        coverage = add_coverage(kit.report, mesh, kit.flat.pieces);
         coverage_s = seconds_since(tc);
         check_deadline("coverage");
       });
@@ -261,6 +317,7 @@ KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::
   kit.timings["coverage"] = coverage_s;
   kit.timings["write"] = seconds_since(t);
   KitWritten out;
+  out.coverage = coverage;
   out.total_s = seconds_so_far + seconds_since(t);
   kit.timings["total"] = out.total_s;
   kit.report["timings_s"] = kit.timings;

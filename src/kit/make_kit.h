@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 #include "export/assembled_model.h"
 #include "export/piece_raster.h"
 #include "io/read_mesh.h"
@@ -24,6 +24,15 @@
 #include "unfold/method.h"
 
 namespace qc {
+
+/// How far make_kit goes: the stage commands (`quadcraft segment|seams|cut`) stop early, and
+/// write_kit then writes that stage's files only.
+enum class KitStage {
+  segment,  ///< regions: segments.json, segmentation.ply
+  seams,    ///< and the seams: seams.json, seams.obj
+  cut,      ///< and the 3D pieces: pieces3d.obj, report.json (the pieces, their coverage)
+  kit,      ///< the whole kit
+};
 
 /// Where make_kit is: stage `index` of `count` (1-based) has begun.
 struct KitProgress {
@@ -52,6 +61,7 @@ struct KitOptions {
   bool texture = true;            ///< print the model's colour on the pieces
   PieceRasterOptions colour;      ///< dpi and bleed of the colour images
   bool legend = false;            ///< patterns.pdf ends with a legend page
+  KitStage last_stage = KitStage::kit;  ///< the last stage run (and written)
   /// Called as each stage begins (from the calling thread).
   std::function<void(const KitProgress&)> progress;
   /// Polled between stages (from the calling thread): returning true ends make_kit or
@@ -74,6 +84,9 @@ struct Kit {
   SegmentOptions segment_options;  ///< as used (min_region_area and face_part set)
   Segmentation segmentation;
   SeamNetwork seams;
+  /// The cut's pieces, kept only when the kit stops after the cut (last_stage cut); otherwise
+  /// flat.pieces holds them as flattened (split where they did not fit or stretched too much).
+  PieceSet pieces;
   FlatSet flat;
   Layout layout;
   std::vector<PieceRaster> colour;  ///< one per piece, empty when the mesh has no colour or texture is off
@@ -84,8 +97,9 @@ struct Kit {
   nlohmann::ordered_json timings;   ///< seconds per stage so far
 };
 
-/// Makes the kit of `mesh` (read_mesh).
-/// \throws the stages' errors (InputError for a mesh the cut cannot take, SolverError, …),
+/// Makes the kit of `mesh` (read_mesh), up to options.last_stage.
+/// \throws the stages' errors (InputError for a mesh the cut cannot take (checked before the
+///         segmentation when the cut is to run), SolverError, …),
 ///         UsageError when a piece does not fit the paper, TimeLimitError, CancelledError
 Kit make_kit(const LoadedMesh& mesh, const KitOptions& options);
 
@@ -96,12 +110,16 @@ struct KitWritten {
   /// that fails is still written whole, to be looked at.
   std::string failed_check;
   double total_s = 0;  ///< make_kit's stages and the writing, as report.json's timings_s.total
+  /// How closely the pieces cover the input (add_coverage), relative to the diagonal; 0 for a
+  /// kit that stopped before the cut.
+  double coverage = 0;
 };
 
 /// Writes every file of the kit into `dir` as one unit (write_kit_folder): the segments and
 /// seams, pieces.obj and pieces3d.obj, page-NN.svg, patterns.pdf, preview.png, the assembled
 /// model, viewer.html and report.json (with the coverage, measured beside the making of the
-/// other files). `mesh_path` names the input in segments.json and the viewer's title;
+/// other files). A kit that stopped early (KitOptions::last_stage) writes its stages' files
+/// (KitStage) and is not checked. `mesh_path` names the input in segments.json and the viewer's title;
 /// `seconds_so_far` is the time the job took before (reading, make_kit), for timings_s.total.
 /// \throws OutputError when the folder cannot be written, TimeLimitError, CancelledError
 KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::string& mesh_path, Kit& kit,

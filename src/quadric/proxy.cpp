@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "quadric/chart.h"
+#include "quadric/distance.h"
 
 namespace qc {
 
@@ -57,6 +58,15 @@ Proxy fit_proxy(const Moments& m, const ProxyOptions& options) {
     out.quadric = cq.to_quadric();
     out.error = out.quadric_error;
   }
+  return out;
+}
+
+MeshFit fit_mesh(const Mesh& mesh, const ProxyOptions& options) {
+  std::vector<int> faces(mesh.F.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) faces[i] = static_cast<int>(i);
+  MeshFit out;
+  out.proxy = fit_proxy(face_moments(mesh), faces, {}, options);
+  out.error = region_error(mesh, out.proxy.quadric, faces);
   return out;
 }
 

@@ -59,6 +59,16 @@ Proxy fit_proxy(const std::vector<Moments>& moments, const std::vector<int>& fac
 /// \throw qc::SolverError if the moments have no area
 Proxy fit_proxy(const Moments& region, const ProxyOptions& options = {});
 
+/// One proxy for a whole mesh (`quadcraft fit`).
+struct MeshFit {
+  Proxy proxy;       ///< fit_proxy over every face
+  double error = 0;  ///< region_error of the proxy's quadric over every face
+};
+
+/// Fits one proxy to every face of `mesh` (fit_proxy) and measures it (region_error).
+/// \throw qc::SolverError if the mesh has no area
+MeshFit fit_mesh(const Mesh& mesh, const ProxyOptions& options = {});
+
 /// ∫ f² / ∫ |∇f|² of a quadric over a region, from the region's moments: the mean squared
 /// first-order distance (exact for a plane). Infinite if ∇f vanishes on the region.
 double first_order_error(const Quadric& q, const Moments& m);
