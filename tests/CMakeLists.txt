@@ -18,6 +18,7 @@ add_executable(quadcraft_tests
   bad_input_test.cpp
   export_test.cpp
   kit_test.cpp
+  core_test.cpp
 )
 target_link_libraries(quadcraft_tests PRIVATE quadcraft_core GTest::gtest assimp::assimp nlohmann_json::nlohmann_json qc_warnings)
 target_compile_definitions(quadcraft_tests PRIVATE

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "core/deadline.h"
+#include "core/edge_key.h"
 #include "core/errors.h"
 
 namespace qc::cgal {
@@ -118,12 +119,12 @@ DomainTriangulation triangulate_domain(const Domain& domain, const std::function
   for (std::size_t i = 0; i < domain.segments.size(); ++i)
     if (i >= domain.is_boundary.size() || domain.is_boundary[i]) {
       const int a = handles[domain.segments[i][0]]->info().id, b = handles[domain.segments[i][1]]->info().id;
-      boundary_pairs.insert({std::min(a, b), std::max(a, b)});
+      boundary_pairs.insert(edge_key(a, b));
     }
   auto is_boundary_edge = [&](CDT::Face_handle f, int k) {
     const int a = f->vertex(CDT::cw(k))->info().id, b = f->vertex(CDT::ccw(k))->info().id;
     if (a < 0 || b < 0) return true;  // a vertex made where two segments cross
-    return boundary_pairs.count({std::min(a, b), std::max(a, b)}) > 0;
+    return boundary_pairs.count(edge_key(a, b)) > 0;
   };
   std::map<CDT::Face_handle, int> parity;
   std::vector<CDT::Face_handle> stack;

@@ -32,7 +32,7 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
   if (p.size() < 3) return p;
   // Points within rounding of a hull edge's line count as on it (a turned straight side stays
   // one edge).
-  const double span = std::hypot(p.back()[0] - p.front()[0], p.back()[1] - p.front()[1]) +
+  const double span = distance(p.front(), p.back()) +
                       std::abs(p.back()[1] - p.front()[1]);
   const double eps = 1e-12 * span * span;
   auto turn = [eps](const Vec2& o, const Vec2& a, const Vec2& b) {
@@ -165,25 +165,6 @@ double signed_area(const std::vector<Vec2>& poly) {
     s += a[0] * b[1] - a[1] * b[0];
   }
   return 0.5 * s;
-}
-
-double polyline_length(const std::vector<Vec2>& line) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) l += length(line[i + 1] - line[i]);
-  return l;
-}
-
-std::pair<Vec2, Vec2> point_at_length(const std::vector<Vec2>& line, double s) {
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Vec2 d = line[i + 1] - line[i];
-    const double l = length(d);
-    if (s <= l || i + 2 == line.size()) {
-      const double t = l > 0 ? std::clamp(s / l, 0.0, 1.0) : 0.0;
-      return {line[i] + t * d, l > 0 ? (1 / l) * d : Vec2{1, 0}};
-    }
-    s -= l;
-  }
-  return {line.empty() ? Vec2{0, 0} : line[0], Vec2{1, 0}};
 }
 
 bool inside_loops(const Vec2& p, const std::vector<std::vector<Vec2>>& loops) {

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/polyline.h"
 #include "core/types.h"
 
 namespace qc {
@@ -70,12 +71,5 @@ double region_area(const std::vector<std::vector<Vec2>>& loops);
 
 /// Signed area, positive for counter-clockwise.
 double signed_area(const std::vector<Vec2>& poly);
-
-/// The length of an open polyline.
-double polyline_length(const std::vector<Vec2>& line);
-
-/// The point at arc length s along an open polyline (clamped to its ends) and the unit
-/// direction of the segment it lies on ((1, 0) for a polyline without length).
-std::pair<Vec2, Vec2> point_at_length(const std::vector<Vec2>& line, double s);
 
 }  // namespace qc

@@ -24,8 +24,11 @@ inline Vec2 operator+(const Vec2& a, const Vec2& b) { return {a[0] + b[0], a[1] 
 inline Vec2 operator-(const Vec2& a, const Vec2& b) { return {a[0] - b[0], a[1] - b[1]}; }
 inline Vec2 operator*(double s, const Vec2& a) { return {s * a[0], s * a[1]}; }
 inline double dot(const Vec2& a, const Vec2& b) { return a[0] * b[0] + a[1] * b[1]; }
+/// The z component of the cross product of a and b (twice the signed area of o, a, b).
+inline double cross(const Vec2& a, const Vec2& b) { return a[0] * b[1] - a[1] * b[0]; }
 /// Euclidean length of a 2D vector.
 inline double length(const Vec2& a) { return std::hypot(a[0], a[1]); }
+inline double distance(const Vec2& a, const Vec2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
 inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }

@@ -13,8 +13,10 @@
 
 #include "core/deadline.h"
 #include "cgal/triangulate_domain.h"
+#include "core/edge_key.h"
 #include "core/errors.h"
-#include "cut/pieces.h"
+#include "core/polyline.h"
+#include "cut/cut_pieces.h"
 #include "cut/discrete_chart.h"
 #include "cut/remove_folds.h"
 #include "cut/piece_split.h"
@@ -46,9 +48,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kThesisGores = 12;
 constexpr double kThesisVSpacing = 0.4;
 
-Vec2 sub2(const Vec2& a, const Vec2& b) { return {a[0] - b[0], a[1] - b[1]}; }
-double cross2(const Vec2& a, const Vec2& b) { return a[0] * b[1] - a[1] * b[0]; }
-double dist2d(const Vec2& a, const Vec2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
 
 std::vector<double> poles_of(QuadricType t) {
   switch (t) {
@@ -183,16 +182,16 @@ std::vector<Crossing> crossings(const PlaneLoops& loops, const std::vector<Vec2>
   double s0 = 0;
   for (std::size_t j = 0; j + 1 < line.size(); ++j) {
     if ((j & 63) == 63) check_deadline("cut");
-    const Vec2 p = line[j], r = sub2(line[j + 1], line[j]);
+    const Vec2 p = line[j], r = line[j + 1] - line[j];
     const double seg = std::hypot(r[0], r[1]);
     for (std::size_t l = 0; l < loops.pts.size(); ++l) {
       const auto& L = loops.pts[l];
       for (std::size_t i = 0, n = L.size(); i < n; ++i) {
-        const Vec2 q = L[i], e = sub2(L[(i + 1) % n], L[i]);
-        const double den = cross2(r, e);
+        const Vec2 q = L[i], e = L[(i + 1) % n] - L[i];
+        const double den = cross(r, e);
         if (std::abs(den) < 1e-300) continue;
-        const Vec2 qp = sub2(q, p);
-        const double t = cross2(qp, e) / den, lam = cross2(qp, r) / den;
+        const Vec2 qp = q - p;
+        const double t = cross(qp, e) / den, lam = cross(qp, r) / den;
         // Closed tolerances: a line through a loop vertex meets one of its two edges at least
         // (the duplicates are merged below).
         const double eps = 1e-9;
@@ -209,26 +208,6 @@ std::vector<Crossing> crossings(const PlaneLoops& loops, const std::vector<Vec2>
   return unique;
 }
 
-/// Point at arc length s along a polyline.
-Vec2 at_length(const std::vector<Vec2>& line, double s) {
-  double acc = 0;
-  for (std::size_t j = 0; j + 1 < line.size(); ++j) {
-    const double seg = dist2d(line[j], line[j + 1]);
-    if (acc + seg >= s || j + 2 == line.size()) {
-      const double a = seg > 0 ? std::clamp((s - acc) / seg, 0.0, 1.0) : 0.0;
-      return {line[j][0] + a * (line[j + 1][0] - line[j][0]), line[j][1] + a * (line[j + 1][1] - line[j][1])};
-    }
-    acc += seg;
-  }
-  return line.back();
-}
-
-double polyline_length(const std::vector<Vec2>& line) {
-  double s = 0;
-  for (std::size_t j = 0; j + 1 < line.size(); ++j) s += dist2d(line[j], line[j + 1]);
-  return s;
-}
-
 /// One inside interval of a cut line: [s0, s1] with the loop edge each end crosses (-1: the
 /// end lies inside the domain, e.g. at the chart's centre pole).
 struct Interval {
@@ -236,6 +215,23 @@ struct Interval {
   const Crossing* c0;
   const Crossing* c1;
 };
+
+/// The point at arc length s along a chart polyline (clamped to its ends). Not core's
+/// point_at_length: this one measures s from the start of each segment (s − the length before
+/// it) rather than subtracting segment by segment, and the cut lines' points (hence the kits)
+/// depend on that rounding.
+Vec2 point_on_cut(const std::vector<Vec2>& line, double s) {
+  double walked = 0;  // the length up to line[j]
+  for (std::size_t j = 0; j + 1 < line.size(); ++j) {
+    const double seg = distance(line[j], line[j + 1]);
+    if (walked + seg >= s || j + 2 == line.size()) {
+      const double a = seg > 0 ? std::clamp((s - walked) / seg, 0.0, 1.0) : 0.0;
+      return line[j] + a * (line[j + 1] - line[j]);
+    }
+    walked += seg;
+  }
+  return line.back();
+}
 
 std::vector<Interval> inside_intervals(const PlaneLoops& loops, const std::vector<Vec2>& line,
                                        const std::vector<Crossing>& xs) {
@@ -245,7 +241,7 @@ std::vector<Interval> inside_intervals(const PlaneLoops& loops, const std::vecto
   std::vector<Interval> out;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     if (cuts[i + 1] - cuts[i] <= 1e-12) continue;
-    if (!inside(loops, at_length(line, 0.5 * (cuts[i] + cuts[i + 1])))) continue;
+    if (!inside(loops, point_on_cut(line, 0.5 * (cuts[i] + cuts[i + 1])))) continue;
     out.push_back({cuts[i], cuts[i + 1], i > 0 ? &xs[i - 1] : nullptr, i < xs.size() ? &xs[i] : nullptr});
   }
   return out;
@@ -254,9 +250,9 @@ std::vector<Interval> inside_intervals(const PlaneLoops& loops, const std::vecto
 /// Surface length of the chart polyline between arc lengths s0 and s1.
 double surface_length(const PlaneChart& chart, const std::vector<Vec2>& line, double s0, double s1, int samples = 32) {
   double len = 0;
-  Vec3 prev = chart.lift(at_length(line, s0));
+  Vec3 prev = chart.lift(point_on_cut(line, s0));
   for (int i = 1; i <= samples; ++i) {
-    const Vec3 p = chart.lift(at_length(line, s0 + (s1 - s0) * i / samples));
+    const Vec3 p = chart.lift(point_on_cut(line, s0 + (s1 - s0) * i / samples));
     len += distance(prev, p);
     prev = p;
   }
@@ -268,9 +264,9 @@ double surface_length(const PlaneChart& chart, const std::vector<Vec2>& line, do
 double at_surface_share(const PlaneChart& chart, const std::vector<Vec2>& line, double s0, double s1, double share,
                         int samples = 256) {
   std::vector<double> acc{0};
-  Vec3 prev = chart.lift(at_length(line, s0));
+  Vec3 prev = chart.lift(point_on_cut(line, s0));
   for (int i = 1; i <= samples; ++i) {
-    const Vec3 p = chart.lift(at_length(line, s0 + (s1 - s0) * i / samples));
+    const Vec3 p = chart.lift(point_on_cut(line, s0 + (s1 - s0) * i / samples));
     acc.push_back(acc.back() + distance(prev, p));
     prev = p;
   }
@@ -295,7 +291,7 @@ struct CutCandidate {
   /// The point at arc length s, computed from the formula for rays (so that points a ray
   /// shares with a level circle are bit-identical).
   Vec2 at(double s) const {
-    if (!is_ray) return at_length(line, s);
+    if (!is_ray) return point_on_cut(line, s);
     const double g = g0 + s;
     return {g * std::cos(parameter), g * std::sin(parameter)};
   }
@@ -372,12 +368,12 @@ void RegionCutter::mesh_region(int r) {
     const std::size_t n = sm.chain.size();
     for (std::size_t i = 0; i + 1 < n + (sm.closed ? 1 : 0); ++i) {
       const int a = sm.chain[i], b = sm.chain[(i + 1) % n];
-      chain_label[{std::min(a, b), std::max(a, b)}] = lab;
+      chain_label[edge_key(a, b)] = lab;
     }
   }
   p.boundary = labelled_boundary(p.mesh.F, [&](int a, int b) {
     PieceEdge e;
-    auto it = chain_label.find({std::min(orig[a], orig[b]), std::max(orig[a], orig[b])});
+    auto it = chain_label.find(edge_key(orig[a], orig[b]));
     if (it != chain_label.end()) e.kind = it->second.kind, e.id = it->second.id, e.side = it->second.side;
     else e.kind = EdgeKind::border;
     return e;
@@ -391,7 +387,7 @@ void RegionCutter::mesh_region(int r) {
       for (const PieceEdge& e : p.boundary[l]) loop_of[e.from] = static_cast<int>(l);
     std::set<std::pair<int, int>> bedges;
     for (const auto& l : p.boundary)
-      for (const PieceEdge& e : l) bedges.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
+      for (const PieceEdge& e : l) bedges.insert(edge_key(e.from, e.to));
     std::vector<std::vector<int>> nb(nv);
     for (const Tri& t : p.mesh.F)
       for (int k = 0; k < 3; ++k) {
@@ -428,7 +424,7 @@ void RegionCutter::mesh_region(int r) {
     CutLine cl;
     cl.region = r;
     cl.rule = "disk";
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) cl.length += distance(p.mesh.V[path[i]], p.mesh.V[path[i + 1]]);
+    cl.length = polyline_length(p.mesh.V, path);
     const int cid = static_cast<int>(out.cuts.size());
     out.cuts.push_back(cl);
     std::vector<Piece> parts = split_piece(p, path, cid);
@@ -929,7 +925,7 @@ void ChartCut::add_rule_cuts(const std::vector<CutCandidate>& cands) {
         if (!start) at_s.push_back(s0);
         double acc = 0;
         for (std::size_t j = 0; j + 1 < cand.line.size(); ++j) {
-          acc += dist2d(cand.line[j], cand.line[j + 1]);
+          acc += distance(cand.line[j], cand.line[j + 1]);
           if (acc > s0 && acc < s1) at_s.push_back(acc);
         }
         if (!end) at_s.push_back(s1);
@@ -1015,10 +1011,10 @@ void ChartCut::join_loops_by_cuts() {
         for (std::size_t i = 0, n = L.size(); i < n; ++i) {
           const int j0 = I[i], j1 = I[(i + 1) % n];
           if (j0 == ia || j1 == ia || j0 == ib || j1 == ib) continue;
-          const Vec2 dir = sub2(b, a), e = sub2(L[(i + 1) % n], L[i]), qp = sub2(L[i], a);
-          const double den = cross2(dir, e);
+          const Vec2 dir = b - a, e = L[(i + 1) % n] - L[i], qp = L[i] - a;
+          const double den = cross(dir, e);
           if (std::abs(den) < 1e-300) continue;
-          const double t = cross2(qp, e) / den, lam = cross2(qp, dir) / den;
+          const double t = cross(qp, e) / den, lam = cross(qp, dir) / den;
           if (t >= 0 && t <= 1 && lam >= 0 && lam <= 1) return true;
         }
       }
@@ -1042,7 +1038,7 @@ void ChartCut::join_loops_by_cuts() {
             if (find(lb) == find(la)) continue;
             for (int ib : plane.index[lb]) {
               if (used_ends.count(ib)) continue;
-              const double d = dist2d(dom.points[ia], dom.points[ib]);
+              const double d = distance(dom.points[ia], dom.points[ib]);
               if (d < best.d) best = {d, ia, ib};
             }
           }
@@ -1114,7 +1110,7 @@ bool ChartCut::triangulate_and_lift() {
     for (const Vec2& p : samples) {
       double d = 0;
       const Vec3 x = chart.lift(p);
-      const bool one_to_one = chart.kind == PlaneChart::projected || dist2d(chart.plane_of(x), p) <= round_trip_tol;
+      const bool one_to_one = chart.kind == PlaneChart::projected || distance(chart.plane_of(x), p) <= round_trip_tol;
       const int f = one_to_one ? rc.grid.nearest(x, near, d) : -1;
       (f >= 0 && d <= reach && rc.seg.face_region[f] == r ? mine : other) += 1;
     }
@@ -1148,7 +1144,7 @@ bool ChartCut::triangulate_and_lift() {
     for (std::size_t i = 0; i + 1 < p.points.size(); ++i) {
       const int a = vid(p.points[i]), b = vid(p.points[i + 1]);
       if (a == b) continue;
-      cut_edge[{std::min(a, b), std::max(a, b)}] = {p.edge_cut[i], a < b};
+      cut_edge[edge_key(a, b)] = {p.edge_cut[i], a < b};
     }
   return true;
 }
@@ -1175,7 +1171,7 @@ std::vector<Tri> ChartCut::oriented_triangles() const {
 /// Splits along the cuts, collapses the far pole's rim, and makes each component a piece.
 void ChartCut::split_into_pieces(const std::vector<Tri>& T) {
   const SplitMesh split = split_along_edges(T, [&](int a, int b) {
-    return cut_edge.count({std::min(a, b), std::max(a, b)}) > 0;
+    return cut_edge.count(edge_key(a, b)) > 0;
   });
   std::vector<int> merged(split.origin.size());
   for (std::size_t i = 0; i < merged.size(); ++i) merged[i] = static_cast<int>(i);
@@ -1240,7 +1236,7 @@ void ChartCut::add_piece(const SplitMesh& split, const std::vector<std::vector<i
   auto find_cut = [&](int a, int b, int& oa, int& ob) {
     for (int x : *all_of[a])
       for (int y : *all_of[b]) {
-        auto ce = cut_edge.find({std::min(x, y), std::max(x, y)});
+        auto ce = cut_edge.find(edge_key(x, y));
         if (ce != cut_edge.end()) {
           oa = x, ob = y;
           return ce;

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "cgal/triangulate_domain.h"
+#include "core/edge_key.h"
 #include "core/errors.h"
 #include "cut/piece_split.h"
 #include "cut/remove_folds.h"
@@ -27,9 +28,6 @@ namespace qc {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-using EdgeKey = std::pair<int, int>;
-EdgeKey undirected(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 /// The point of segment ab nearest p, as the fraction along it.
 double nearest_fraction(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -156,7 +154,7 @@ struct DiskCuts {
   void add(std::vector<int> path) {
     const int id = static_cast<int>(paths.size());
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
-      edge.emplace(undirected(path[i], path[i + 1]), std::make_pair(id, path[i] < path[i + 1]));
+      edge.emplace(edge_key(path[i], path[i + 1]), std::make_pair(id, path[i] < path[i + 1]));
     paths.push_back(std::move(path));
   }
 };
@@ -175,7 +173,7 @@ bool join_loops(const Mesh& m, const std::vector<int>& next, const std::vector<c
   }
   std::set<EdgeKey> boundary_edges;
   for (int v = 0; v < nv; ++v)
-    if (next[v] >= 0) boundary_edges.insert(undirected(v, next[v]));
+    if (next[v] >= 0) boundary_edges.insert(edge_key(v, next[v]));
   std::vector<std::vector<int>> nb(nv);
   for (const Tri& t : m.F)
     for (int k = 0; k < 3; ++k) {
@@ -229,9 +227,9 @@ class ChartLift {
     for (const Vec2& p : chart) plane_.V.push_back({p[0], p[1], 0});
     Vec2 lo{kInf, kInf}, hi{-kInf, -kInf};
     double edges = 0;
-    for (const Tri& t : region.F) edges += std::hypot(chart[t[1]][0] - chart[t[0]][0], chart[t[1]][1] - chart[t[0]][1]);
+    for (const Tri& t : region.F) edges += distance(chart[t[0]], chart[t[1]]);
     for (const Vec2& p : chart) lo = {std::min(lo[0], p[0]), std::min(lo[1], p[1])}, hi = {std::max(hi[0], p[0]), std::max(hi[1], p[1])};
-    reach_ = std::hypot(hi[0] - lo[0], hi[1] - lo[1]) + 1e-12;
+    reach_ = distance(lo, hi) + 1e-12;
     const double mean = region.F.empty() ? reach_ : edges / static_cast<double>(region.F.size());
     grid_.emplace(plane_, std::max(2 * mean, 1e-9 * reach_));
   }
@@ -408,7 +406,7 @@ bool DiscreteChart::cut_to_disk() {
       return false;
     }
   }
-  const SplitMesh split = split_along_edges(m.F, [&](int a, int b) { return cuts.edge.count(undirected(a, b)) > 0; });
+  const SplitMesh split = split_along_edges(m.F, [&](int a, int b) { return cuts.edge.count(edge_key(a, b)) > 0; });
   disk.F = split.F;
   disk_origin = split.origin;
   for (int o : split.origin) disk.V.push_back(m.V[o]);
@@ -461,7 +459,7 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
   int start = -1;
   for (std::size_t v = 0; v < next.size(); ++v)
     if (next[v] >= 0) prev[next[v]] = static_cast<int>(v), start = start < 0 ? static_cast<int>(v) : start;
-  auto is_cut = [&](int x, int y) { return cuts.edge.count(undirected(disk_origin[x], disk_origin[y])) > 0; };
+  auto is_cut = [&](int x, int y) { return cuts.edge.count(edge_key(disk_origin[x], disk_origin[y])) > 0; };
   // Points that stand at a cut's end are placed there, not on their edge.
   std::set<int> at_cut_end;
   for (int x = start;;) {
@@ -672,7 +670,7 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
     const DomainPoint& b = poly[(i + 1) % n];
     PieceEdge& e = labels[i];
     if (a.cut_after) {
-      auto it = cuts.edge.find(undirected(a.vertex, b.vertex));
+      auto it = cuts.edge.find(edge_key(a.vertex, b.vertex));
       if (b.vertex < 0 || it == cuts.edge.end()) {
         failure = "a cut edge of the boundary is not on its cut";
         return out;

@@ -8,6 +8,7 @@
 #include <queue>
 #include <set>
 
+#include "core/edge_key.h"
 #include "cut/split_mesh.h"
 #include "quadric/chart.h"
 
@@ -17,13 +18,13 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
   std::map<std::pair<int, int>, bool> on_path;  // undirected → runs along the path's direction
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const int a = path[i], b = path[i + 1];
-    on_path[{std::min(a, b), std::max(a, b)}] = a < b;
+    on_path[edge_key(a, b)] = a < b;
   }
   std::map<std::pair<int, int>, PieceEdge> old_boundary;
   for (const auto& loop : piece.boundary)
     for (const PieceEdge& e : loop) old_boundary[{e.from, e.to}] = e;
   const SplitMesh split = split_along_edges(piece.mesh.F, [&](int a, int b) {
-    return on_path.count({std::min(a, b), std::max(a, b)}) > 0;
+    return on_path.count(edge_key(a, b)) > 0;
   });
   int count = 0;
   const std::vector<int> comp = triangle_components(split.F, count);
@@ -59,7 +60,7 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
       if (it != old_boundary.end()) {
         e = it->second;
       } else {
-        auto pe = on_path.find({std::min(oa, ob), std::max(oa, ob)});
+        auto pe = on_path.find(edge_key(oa, ob));
         e.kind = EdgeKind::cut;
         e.id = cut_id;
         e.side = pe != on_path.end() && ((oa < ob) == pe->second) ? 0 : 1;

@@ -1,5 +1,7 @@
 #include "cut/remove_folds.h"
 
+#include "core/edge_key.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -23,11 +25,6 @@ double segment_gap(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
   return distance(p + sc * d1, r + tc * d2);
 }
 
-std::uint64_t edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
-
 /// The piece's triangles with the faces of each edge, kept up to date through flips.
 class FoldMesh {
  public:
@@ -35,7 +32,7 @@ class FoldMesh {
     for (const auto& loop : piece.boundary)
       for (const PieceEdge& e : loop) on_boundary_[e.from] = on_boundary_[e.to] = 1;
     for (int f = 0; f < static_cast<int>(p_.mesh.F.size()); ++f)
-      for (int k = 0; k < 3; ++k) add(edge_key(p_.mesh.F[f][k], p_.mesh.F[f][(k + 1) % 3]), f);
+      for (int k = 0; k < 3; ++k) add(packed_edge_key(p_.mesh.F[f][k], p_.mesh.F[f][(k + 1) % 3]), f);
     star_.resize(p_.mesh.V.size());
     for (int f = 0; f < static_cast<int>(p_.mesh.F.size()); ++f)
       for (int v : p_.mesh.F[f]) star_[v].push_back(f);
@@ -50,7 +47,7 @@ class FoldMesh {
 
   /// The other face across edge (a, b) from f, or -1.
   int across(int f, int a, int b) const {
-    const auto it = faces_.find(edge_key(a, b));
+    const auto it = faces_.find(packed_edge_key(a, b));
     if (it == faces_.end()) return -1;
     return it->second[0] == f ? it->second[1] : it->second[0];
   }
@@ -84,7 +81,7 @@ class FoldMesh {
     int d = -1;
     for (int v : t2)
       if (v != a && v != b) d = v;
-    if (d < 0 || d == c || faces_.count(edge_key(c, d))) return false;
+    if (d < 0 || d == c || faces_.count(packed_edge_key(c, d))) return false;
     const std::array<int, 2> pair{f, g};
     const double before = std::isnan(least) ? agreement(pair) + 1e-12 : least;
     const Tri old1 = t1, old2 = t2;
@@ -93,10 +90,10 @@ class FoldMesh {
     const auto& V = p_.mesh.V;
     const bool thin = is_sliver_triangle(V[a], V[d], V[c]) || is_sliver_triangle(V[d], V[b], V[c]);
     // The edge map as it would be after the flip.
-    faces_.erase(edge_key(a, b));
-    faces_[edge_key(c, d)] = {f, g};
-    replace(edge_key(b, c), f, g);
-    replace(edge_key(a, d), g, f);
+    faces_.erase(packed_edge_key(a, b));
+    faces_[packed_edge_key(c, d)] = {f, g};
+    replace(packed_edge_key(b, c), f, g);
+    replace(packed_edge_key(a, d), g, f);
     if (!thin && agreement(pair) > before) {
       move_star(a, g, f), move_star(b, f, g), star_[c].push_back(g), star_[d].push_back(f);
       std::sort(star_[c].begin(), star_[c].end()), std::sort(star_[d].begin(), star_[d].end());
@@ -104,10 +101,10 @@ class FoldMesh {
       star_[d].erase(std::unique(star_[d].begin(), star_[d].end()), star_[d].end());
       return true;
     }
-    replace(edge_key(a, d), f, g);
-    replace(edge_key(b, c), g, f);
-    faces_.erase(edge_key(c, d));
-    faces_[edge_key(a, b)] = {f, g};
+    replace(packed_edge_key(a, d), f, g);
+    replace(packed_edge_key(b, c), g, f);
+    faces_.erase(packed_edge_key(c, d));
+    faces_[packed_edge_key(a, b)] = {f, g};
     t1 = old1, t2 = old2;
     return false;
   }
@@ -235,8 +232,8 @@ class FoldMesh {
   bool is_boundary_edge(int a, int b) const {
     if (boundary_edges_.empty())
       for (const auto& loop : p_.boundary)
-        for (const PieceEdge& e : loop) boundary_edges_.insert(edge_key(e.from, e.to));
-    return boundary_edges_.count(edge_key(a, b)) > 0;
+        for (const PieceEdge& e : loop) boundary_edges_.insert(packed_edge_key(e.from, e.to));
+    return boundary_edges_.count(packed_edge_key(a, b)) > 0;
   }
 
   Piece& p_;

@@ -1,24 +1,12 @@
 #include "cut/split_mesh.h"
 
+#include "core/union_find.h"
+
 #include <algorithm>
 #include <tuple>
-#include <numeric>
 
 namespace qc {
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 /// One use of an undirected edge: its triangle and the corner of the edge's first vertex.
 struct EdgeUse {

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/edge_key.h"
 #include "core/errors.h"
 #include "core/percentile.h"
 #include "core/polygon2d.h"
@@ -387,7 +388,7 @@ class BorderIndex {
   BorderIndex(const Mesh& m, double tolerance) : tol_(tolerance), cell_(std::max(4 * tolerance, 1e-6)) {
     std::map<std::pair<int, int>, int> count;
     for (const Tri& t : m.F)
-      for (int k = 0; k < 3; ++k) ++count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+      for (int k = 0; k < 3; ++k) ++count[edge_key(t[k], t[(k + 1) % 3])];
     for (const auto& [k, c] : count) {
       if (c != 1) continue;
       const Vec3 &a = m.V[k.first], &b = m.V[k.second];
@@ -447,7 +448,7 @@ void match_edges(const std::vector<ObjPiece>& pieces, const std::vector<int>& pa
     for (std::size_t f = 0; f < p.fv.size(); ++f)
       for (int k = 0; k < 3; ++k) {
         const int a = p.fv[f][k], b = p.fv[f][(k + 1) % 3];
-        const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+        const EdgeKey key = edge_key(a, b);
         ++count[key];
         tex[key] = a < b ? std::make_pair(p.ft[f][k], p.ft[f][(k + 1) % 3]) : std::make_pair(p.ft[f][(k + 1) % 3], p.ft[f][k]);
       }
@@ -455,7 +456,7 @@ void match_edges(const std::vector<ObjPiece>& pieces, const std::vector<int>& pa
       if (c != 1) continue;
       const Vec3 &a = p.v[key.first], &b = p.v[key.second];
       const auto [ta, tb] = tex[key];
-      const double paper = std::hypot(p.vt[tb][0] - p.vt[ta][0], p.vt[tb][1] - p.vt[ta][1]);
+      const double paper = distance(p.vt[ta], p.vt[tb]);
       const bool tab = folds.along(page_of[i], p.vt[ta], p.vt[tb]) || folds.along(page_of[i], p.vt[tb], p.vt[ta]);
       edges[a < b ? Key{a, b} : Key{b, a}].push_back({i, paper, mm * distance(a, b), tab});
     }

@@ -1,24 +1,21 @@
+#include "io/triangulate_polygon.h"
+
 #include <algorithm>
 #include <cmath>
 
-#include "io/repair.h"
+#include "core/polygon2d.h"
 
 namespace qc {
 namespace {
 
-double cross2(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-
 bool inside_triangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c) {
-  return cross2(a, b, p) > 0 && cross2(b, c, p) > 0 && cross2(c, a, p) > 0;
+  return orient2d(a, b, p) > 0 && orient2d(b, c, p) > 0 && orient2d(c, a, p) > 0;
 }
 
 /// Smallest angle of a 2D triangle, as a cosine-free proxy: min over corners of sin(angle).
 double min_sine(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double area2 = std::abs(cross2(a, b, c));
-  auto len = [](const Vec2& p, const Vec2& q) { return std::hypot(p[0] - q[0], p[1] - q[1]); };
-  const double ab = len(a, b), bc = len(b, c), ca = len(c, a);
+  const double area2 = std::abs(orient2d(a, b, c));
+  const double ab = distance(a, b), bc = distance(b, c), ca = distance(c, a);
   const double s1 = area2 / std::max(ab * ca, 1e-300);
   const double s2 = area2 / std::max(ab * bc, 1e-300);
   const double s3 = area2 / std::max(bc * ca, 1e-300);
@@ -67,7 +64,7 @@ bool triangulate_polygon(const std::vector<Vec3>& points, const int* corners, in
     double best_quality = -1;
     for (int i = 0; i < m; ++i) {
       const int a = ring[(i + m - 1) % m], b = ring[i], c = ring[(i + 1) % m];
-      if (cross2(p2[a], p2[b], p2[c]) <= 0) continue;  // reflex or flat corner
+      if (orient2d(p2[a], p2[b], p2[c]) <= 0) continue;  // reflex or flat corner
       bool empty = true;
       for (int j = 0; j < m && empty; ++j) {
         const int v = ring[j];

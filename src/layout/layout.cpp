@@ -332,7 +332,7 @@ double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edg
       if (t.base_points >= 2 && tab_fits(t, d)) {
         std::size_t from = 0;
         while (from < q.size() && q[from] != t.outline[0]) ++from;
-        const double got = polyline_length({t.outline.begin(), t.outline.begin() + t.base_points});
+        const double got = polyline_length(std::vector<Vec2>(t.outline.begin(), t.outline.begin() + t.base_points));
         return keep(std::move(t), a + from, got);
       }
       return false;

@@ -151,13 +151,36 @@ CanonicalQuadric canonical_plane(const PlaneFit& plane) {
   return cq;
 }
 
-CanonicalQuadric classify_quadric(const Quadric& q_in, const Moments& m,
-                                  const ClassifyOptions& options) {
-  const Quadric q = q_in.normalized();
+namespace {
+
+/// A quadric in the eigenframe of its quadratic part, its negligible terms snapped away: the
+/// first step of classify_quadric. In that frame f = Σ d_i Y_i² + Σ e_i Y_i + c0, with
+/// Y_i = r_i · p.
+struct PrincipalForm {
+  Vec3 centroid;                  ///< of the region
+  Eigen::Matrix3d C;              ///< the region's covariance
+  double tol = 0;                 ///< |Δf| below this moves the surface by < relative_tolerance · h
+  double d[3], e[3], cy[3], var[3];  ///< eigenvalues, linear terms, centroid coordinates, spreads
+  Vec3 r[3];                      ///< eigenvectors
+  double c0 = 0;
+  bool sig[3];                    ///< quadratic term i is significant
+  int rank = 0;                   ///< how many are
+  std::vector<int> s, z;          ///< significant and null axes
+  /// Centre coordinates along significant axes (the centroid's along null ones), and
+  /// r_const = Σ d y0² − c0 so that Σ d Y² = r_const.
+  double y0[3];
+  double r_const = 0;
+  Vec3 point(const double* yc) const { return yc[0] * r[0] + yc[1] * r[1] + yc[2] * r[2]; }
+};
+
+/// The region's centroid and covariance, and the tolerance on f: relative_tolerance of the
+/// region's RMS radius times the quadric's RMS gradient over it.
+void region_frame(const Quadric& q, const Moments& m, const ClassifyOptions& options, PrincipalForm& f) {
   const double area = m.area();
   QC_CHECK(area > 0, "classify_quadric: region has no area");
-  const Vec3 centroid{m(1, 0, 0) / area, m(0, 1, 0) / area, m(0, 0, 1) / area};
-  Eigen::Matrix3d C;
+  f.centroid = {m(1, 0, 0) / area, m(0, 1, 0) / area, m(0, 0, 1) / area};
+  const Vec3& centroid = f.centroid;
+  Eigen::Matrix3d& C = f.C;
   C(0, 0) = m(2, 0, 0) / area - centroid[0] * centroid[0];
   C(1, 1) = m(0, 2, 0) / area - centroid[1] * centroid[1];
   C(2, 2) = m(0, 0, 2) / area - centroid[2] * centroid[2];
@@ -174,213 +197,248 @@ CanonicalQuadric classify_quadric(const Quadric& q_in, const Moments& m,
     for (int j = 0; j < 10; ++j) g2 += q.c[i] * Nm[i * 10 + j] * q.c[j];
   const double g = std::sqrt(std::max(g2 / area, 0.0));
   // |Δf| below tol moves the surface by less than relative_tolerance · h.
-  const double tol = options.relative_tolerance * h * g;
+  f.tol = options.relative_tolerance * h * g;
+}
 
+/// The quadric in its eigenframe, insignificant terms snapped, and its centre.
+PrincipalForm principal_form(const Quadric& q, const Moments& m, const ClassifyOptions& options) {
+  PrincipalForm f;
+  region_frame(q, m, options, f);
   const Mat3 Aq = q.quadratic_part();
   Eigen::Matrix3d A;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) A(i, j) = Aq[i][j];
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(A);
-  double d[3], e[3], cy[3], var[3];
-  Vec3 r[3];
-  double c0 = q.c[0];
+  f.c0 = q.c[0];
   const Vec3 b = q.linear_part();
   for (int i = 0; i < 3; ++i) {
-    d[i] = es.eigenvalues()(i);
-    r[i] = {es.eigenvectors()(0, i), es.eigenvectors()(1, i), es.eigenvectors()(2, i)};
-    e[i] = dot(r[i], b);
-    cy[i] = dot(r[i], centroid);
-    const Eigen::Vector3d ri(r[i][0], r[i][1], r[i][2]);
-    var[i] = std::max(ri.dot(C * ri), 0.0);
+    f.d[i] = es.eigenvalues()(i);
+    f.r[i] = {es.eigenvectors()(0, i), es.eigenvectors()(1, i), es.eigenvectors()(2, i)};
+    f.e[i] = dot(f.r[i], b);
+    f.cy[i] = dot(f.r[i], f.centroid);
+    const Eigen::Vector3d ri(f.r[i][0], f.r[i][1], f.r[i][2]);
+    f.var[i] = std::max(ri.dot(f.C * ri), 0.0);
   }
   // Snap insignificant quadratic terms to their tangent line at the region centroid.
-  bool sig[3];
-  int rank = 0;
   for (int i = 0; i < 3; ++i) {
-    sig[i] = std::abs(d[i]) * var[i] > tol && d[i] != 0;
-    if (!sig[i]) {
-      e[i] += 2 * d[i] * cy[i];
-      c0 -= d[i] * cy[i] * cy[i];
-      d[i] = 0;
+    f.sig[i] = std::abs(f.d[i]) * f.var[i] > f.tol && f.d[i] != 0;
+    if (!f.sig[i]) {
+      f.e[i] += 2 * f.d[i] * f.cy[i];
+      f.c0 -= f.d[i] * f.cy[i] * f.cy[i];
+      f.d[i] = 0;
     } else {
-      ++rank;
+      ++f.rank;
     }
   }
   // Snap insignificant linear terms along null axes to their value at the centroid.
   for (int i = 0; i < 3; ++i)
-    if (!sig[i] && std::abs(e[i]) * std::sqrt(var[i]) <= tol) {
-      c0 += e[i] * cy[i];
-      e[i] = 0;
+    if (!f.sig[i] && std::abs(f.e[i]) * std::sqrt(f.var[i]) <= f.tol) {
+      f.c0 += f.e[i] * f.cy[i];
+      f.e[i] = 0;
     }
-
-  CanonicalQuadric cq;
-  cq.rotation = frame_from_columns(r[0], r[1], r[2]);  // refined by each case below
-  std::vector<int> s, z;  // significant and null axes
-  for (int i = 0; i < 3; ++i) (sig[i] ? s : z).push_back(i);
-  // Centre coordinates along significant axes; r_const = Σ d y0² − c0 so that Σ d Y² = r_const.
-  double y0[3] = {cy[0], cy[1], cy[2]};
-  double r_const = -c0;
-  for (int i : s) {
-    y0[i] = -e[i] / (2 * d[i]);
-    r_const += d[i] * y0[i] * y0[i];
+  for (int i = 0; i < 3; ++i) (f.sig[i] ? f.s : f.z).push_back(i);
+  f.r_const = -f.c0;
+  for (int i = 0; i < 3; ++i) f.y0[i] = f.cy[i];
+  for (int i : f.s) {
+    f.y0[i] = -f.e[i] / (2 * f.d[i]);
+    f.r_const += f.d[i] * f.y0[i] * f.y0[i];
   }
-  auto center_from = [&](const double* yc) {
-    return yc[0] * r[0] + yc[1] * r[1] + yc[2] * r[2];
-  };
+  return f;
+}
 
-  if (rank == 3) {
-    int npos = 0;
-    for (int i = 0; i < 3; ++i) npos += d[i] > 0;
-    if (npos < 2) {  // make positive terms the majority
-      for (double& v : d) v = -v;
-      r_const = -r_const;
-      npos = 3 - npos;
-    }
-    cq.center = center_from(y0);
-    if (npos == 3) {
-      if (std::abs(r_const) <= tol) cq.type = QuadricType::point;
-      else if (r_const < 0) cq.type = QuadricType::empty;
-      else {
-        cq.type = QuadricType::ellipsoid;
-        double sa[3];
-        for (int i = 0; i < 3; ++i) sa[i] = std::sqrt(r_const / d[i]);
-        int order[3] = {0, 1, 2};
-        std::sort(order, order + 3, [&](int a, int bb) { return sa[a] < sa[bb]; });
-        // z: the semi-axis that differs most (in ratio) from the other two.
-        int iz, ix, iy;
-        if (std::log(sa[order[1]] / sa[order[0]]) <= std::log(sa[order[2]] / sa[order[1]])) {
-          iz = order[2], ix = order[1], iy = order[0];
-        } else {
-          iz = order[0], ix = order[2], iy = order[1];
-        }
-        cq.rotation = frame_from_columns(r[ix], r[iy], r[iz]);
-        cq.axes = {sa[ix], sa[iy], sa[iz]};
-      }
-    } else {
-      int in = 0;
-      while (d[in] > 0) ++in;
-      int ip[2], k = 0;
-      for (int i = 0; i < 3; ++i)
-        if (i != in) ip[k++] = i;
-      if (d[ip[0]] > d[ip[1]]) std::swap(ip[0], ip[1]);  // x: the larger semi-axis
-      cq.rotation = frame_from_columns(r[ip[0]], r[ip[1]], r[in]);
-      if (std::abs(r_const) <= tol) {
-        cq.type = QuadricType::elliptic_cone;
-        const double dz = -d[in];
-        cq.axes = {std::sqrt(dz / d[ip[0]]), std::sqrt(dz / d[ip[1]])};
+/// Three significant quadratic terms: ellipsoid, hyperboloids, cone, point or empty.
+void classify_rank3(PrincipalForm& f, CanonicalQuadric& cq) {
+  double* d = f.d;
+  const Vec3* r = f.r;
+  const double tol = f.tol;
+  double& r_const = f.r_const;
+  int npos = 0;
+  for (int i = 0; i < 3; ++i) npos += d[i] > 0;
+  if (npos < 2) {  // make positive terms the majority
+    for (int i = 0; i < 3; ++i) d[i] = -d[i];
+    r_const = -r_const;
+    npos = 3 - npos;
+  }
+  cq.center = f.point(f.y0);
+  if (npos == 3) {
+    if (std::abs(r_const) <= tol) cq.type = QuadricType::point;
+    else if (r_const < 0) cq.type = QuadricType::empty;
+    else {
+      cq.type = QuadricType::ellipsoid;
+      double sa[3];
+      for (int i = 0; i < 3; ++i) sa[i] = std::sqrt(r_const / d[i]);
+      int order[3] = {0, 1, 2};
+      std::sort(order, order + 3, [&](int a, int bb) { return sa[a] < sa[bb]; });
+      // z: the semi-axis that differs most (in ratio) from the other two.
+      int iz, ix, iy;
+      if (std::log(sa[order[1]] / sa[order[0]]) <= std::log(sa[order[2]] / sa[order[1]])) {
+        iz = order[2], ix = order[1], iy = order[0];
       } else {
-        const double rr = std::abs(r_const);
-        cq.type = r_const > 0 ? QuadricType::hyperboloid1 : QuadricType::hyperboloid2;
-        cq.axes = {std::sqrt(rr / d[ip[0]]), std::sqrt(rr / d[ip[1]]), std::sqrt(rr / -d[in])};
+        iz = order[0], ix = order[2], iy = order[1];
       }
+      cq.rotation = frame_from_columns(r[ix], r[iy], r[iz]);
+      cq.axes = {sa[ix], sa[iy], sa[iz]};
     }
-  } else if (rank == 2) {
-    const int i = s[0], j = s[1], k = z[0];
-    if (e[k] != 0) {
-      // Paraboloid: d_i Y_i² + d_j Y_j² + e_k (y_k − y_k0) = 0.
-      const double cprime = c0 - d[i] * y0[i] * y0[i] - d[j] * y0[j] * y0[j];
-      double yc[3];
-      yc[i] = y0[i];
-      yc[j] = y0[j];
-      yc[k] = -cprime / e[k];
-      cq.center = center_from(yc);
-      double ai = -d[i] / e[k], aj = -d[j] / e[k];  // Z = ai X² + aj Y², Z along r_k
-      Vec3 zdir = r[k];
-      if (ai + aj < 0) {  // open towards +z
-        ai = -ai;
-        aj = -aj;
-        zdir = -1.0 * zdir;
-      }
-      if (ai > 0 && aj > 0) {
-        cq.type = QuadricType::elliptic_paraboloid;
-        int ix = i, iy = j;
-        if (ai > aj) std::swap(ix, iy), std::swap(ai, aj);  // x: the wider opening
-        cq.rotation = frame_from_columns(r[ix], r[iy], zdir);
-        cq.axes = {1 / std::sqrt(ai), 1 / std::sqrt(aj)};
-      } else {
-        cq.type = QuadricType::hyperbolic_paraboloid;
-        int ix = ai > 0 ? i : j, iy = ai > 0 ? j : i;
-        const double ax = std::max(ai, aj), ay = std::min(ai, aj);
-        cq.rotation = frame_from_columns(r[ix], r[iy], zdir);
-        cq.axes = {1 / std::sqrt(ax), 1 / std::sqrt(-ay)};
-      }
-    } else {
-      double di = d[i], dj = d[j], rc = r_const;
-      if ((di < 0 && dj < 0) || (di * dj < 0 && rc < 0)) di = -di, dj = -dj, rc = -rc;
-      cq.center = center_from(y0);
-      if (di > 0 && dj > 0) {
-        int ix = i, iy = j;
-        if (di > dj) std::swap(ix, iy), std::swap(di, dj);
-        cq.rotation = frame_from_columns(r[ix], r[iy], r[k]);
-        if (std::abs(rc) <= tol) {
-          cq.type = QuadricType::line;
-          cq.axes = {1.0, std::sqrt(di / dj)};
-        } else if (rc < 0) {
-          cq.type = QuadricType::empty;
-        } else {
-          cq.type = QuadricType::elliptic_cylinder;
-          cq.axes = {std::sqrt(rc / di), std::sqrt(rc / dj)};
-        }
-      } else {
-        const int ix = di > 0 ? i : j, iy = di > 0 ? j : i;
-        const double dx = std::max(di, dj), dy = std::min(di, dj);
-        cq.rotation = frame_from_columns(r[ix], r[iy], r[k]);
-        if (std::abs(rc) <= tol) {
-          cq.type = QuadricType::intersecting_planes;
-          cq.axes = {1.0, std::sqrt(dx / -dy)};
-        } else {
-          cq.type = QuadricType::hyperbolic_cylinder;
-          cq.axes = {std::sqrt(rc / dx), std::sqrt(rc / -dy)};
-        }
-      }
-    }
-  } else if (rank == 1) {
-    const int i = s[0], j = z[0], k = z[1];
-    const double wn = std::hypot(e[j], e[k]);
-    if (wn > 0) {
-      // Parabolic cylinder: d_i Y_i² + |w| t + c'' = 0, t along ŵ in the null plane.
-      const Vec3 w = (1.0 / wn) * (e[j] * r[j] + e[k] * r[k]);
-      const double cpp = c0 - d[i] * y0[i] * y0[i];
-      const double t0 = -cpp / wn;
-      const Vec3 ruling = cross(w, r[i]);
-      cq.center = y0[i] * r[i] + t0 * w + dot(centroid, ruling) * ruling;
-      const Vec3 zdir = d[i] > 0 ? -1.0 * w : w;  // z = |d_i|/|w| x²
-      cq.type = QuadricType::parabolic_cylinder;
-      cq.rotation = frame_from_columns(r[i], cross(zdir, r[i]), zdir);
-      cq.axes = {std::sqrt(wn / std::abs(d[i]))};
-    } else {
-      double di = d[i], rc = r_const;
-      if (di < 0) di = -di, rc = -rc;
-      cq.center = center_from(y0);
-      cq.rotation = frame_from_columns(r[i], r[j], r[k]);
-      if (std::abs(rc) <= tol) cq.type = QuadricType::coincident_planes;
-      else if (rc < 0) cq.type = QuadricType::empty;
-      else {
-        cq.type = QuadricType::parallel_planes;
-        cq.axes = {std::sqrt(rc / di)};
-      }
-    }
+    return;
+  }
+  int in = 0;
+  while (d[in] > 0) ++in;
+  int ip[2], k = 0;
+  for (int i = 0; i < 3; ++i)
+    if (i != in) ip[k++] = i;
+  if (d[ip[0]] > d[ip[1]]) std::swap(ip[0], ip[1]);  // x: the larger semi-axis
+  cq.rotation = frame_from_columns(r[ip[0]], r[ip[1]], r[in]);
+  if (std::abs(r_const) <= tol) {
+    cq.type = QuadricType::elliptic_cone;
+    const double dz = -d[in];
+    cq.axes = {std::sqrt(dz / d[ip[0]]), std::sqrt(dz / d[ip[1]])};
   } else {
-    const Vec3 lin = e[0] * r[0] + e[1] * r[1] + e[2] * r[2];
-    const double ln = norm(lin);
-    if (ln == 0) {
-      cq.type = QuadricType::empty;
-      cq.center = centroid;
-    } else {
-      // n·p + c0/|lin| = 0, origin at the centroid's foot point.
-      const Vec3 n = (1.0 / ln) * lin;
-      cq.type = QuadricType::plane;
-      cq.center = centroid - ((dot(n, centroid) * ln + c0) / ln) * n;
-      // In-plane x: the region's direction of largest spread, projected.
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> cs(C);
-      Vec3 u{cs.eigenvectors()(0, 2), cs.eigenvectors()(1, 2), cs.eigenvectors()(2, 2)};
-      u = u - dot(u, n) * n;
-      if (norm(u) < 1e-9) u = any_perpendicular(n);
-      u = (1.0 / norm(u)) * u;
-      cq.rotation = frame_from_columns(u, cross(n, u), n);
-    }
+    const double rr = std::abs(r_const);
+    cq.type = r_const > 0 ? QuadricType::hyperboloid1 : QuadricType::hyperboloid2;
+    cq.axes = {std::sqrt(rr / d[ip[0]]), std::sqrt(rr / d[ip[1]]), std::sqrt(rr / -d[in])};
   }
-  const Vec3 qc_centroid = cq.to_canonical(centroid);
+}
+
+/// Two significant quadratic terms and a linear term along the third axis: the paraboloids.
+void classify_paraboloid(const PrincipalForm& f, CanonicalQuadric& cq) {
+  const double* d = f.d;
+  const double* e = f.e;
+  const double* y0 = f.y0;
+  const Vec3* r = f.r;
+  const int i = f.s[0], j = f.s[1], k = f.z[0];
+  // d_i Y_i² + d_j Y_j² + e_k (y_k − y_k0) = 0.
+  const double cprime = f.c0 - d[i] * y0[i] * y0[i] - d[j] * y0[j] * y0[j];
+  double yc[3];
+  yc[i] = y0[i];
+  yc[j] = y0[j];
+  yc[k] = -cprime / e[k];
+  cq.center = f.point(yc);
+  double ai = -d[i] / e[k], aj = -d[j] / e[k];  // Z = ai X² + aj Y², Z along r_k
+  Vec3 zdir = r[k];
+  if (ai + aj < 0) {  // open towards +z
+    ai = -ai;
+    aj = -aj;
+    zdir = -1.0 * zdir;
+  }
+  if (ai > 0 && aj > 0) {
+    cq.type = QuadricType::elliptic_paraboloid;
+    int ix = i, iy = j;
+    if (ai > aj) std::swap(ix, iy), std::swap(ai, aj);  // x: the wider opening
+    cq.rotation = frame_from_columns(r[ix], r[iy], zdir);
+    cq.axes = {1 / std::sqrt(ai), 1 / std::sqrt(aj)};
+  } else {
+    cq.type = QuadricType::hyperbolic_paraboloid;
+    int ix = ai > 0 ? i : j, iy = ai > 0 ? j : i;
+    const double ax = std::max(ai, aj), ay = std::min(ai, aj);
+    cq.rotation = frame_from_columns(r[ix], r[iy], zdir);
+    cq.axes = {1 / std::sqrt(ax), 1 / std::sqrt(-ay)};
+  }
+}
+
+/// Two significant quadratic terms and none linear along the third axis: the cylinders over a
+/// conic, a line, two crossing planes or empty.
+void classify_cylinder(const PrincipalForm& f, CanonicalQuadric& cq) {
+  const Vec3* r = f.r;
+  const int i = f.s[0], j = f.s[1], k = f.z[0];
+  double di = f.d[i], dj = f.d[j], rc = f.r_const;
+  if ((di < 0 && dj < 0) || (di * dj < 0 && rc < 0)) di = -di, dj = -dj, rc = -rc;
+  cq.center = f.point(f.y0);
+  if (di > 0 && dj > 0) {
+    int ix = i, iy = j;
+    if (di > dj) std::swap(ix, iy), std::swap(di, dj);
+    cq.rotation = frame_from_columns(r[ix], r[iy], r[k]);
+    if (std::abs(rc) <= f.tol) {
+      cq.type = QuadricType::line;
+      cq.axes = {1.0, std::sqrt(di / dj)};
+    } else if (rc < 0) {
+      cq.type = QuadricType::empty;
+    } else {
+      cq.type = QuadricType::elliptic_cylinder;
+      cq.axes = {std::sqrt(rc / di), std::sqrt(rc / dj)};
+    }
+    return;
+  }
+  const int ix = di > 0 ? i : j, iy = di > 0 ? j : i;
+  const double dx = std::max(di, dj), dy = std::min(di, dj);
+  cq.rotation = frame_from_columns(r[ix], r[iy], r[k]);
+  if (std::abs(rc) <= f.tol) {
+    cq.type = QuadricType::intersecting_planes;
+    cq.axes = {1.0, std::sqrt(dx / -dy)};
+  } else {
+    cq.type = QuadricType::hyperbolic_cylinder;
+    cq.axes = {std::sqrt(rc / dx), std::sqrt(rc / -dy)};
+  }
+}
+
+/// One significant quadratic term: the parabolic cylinder, or parallel, coincident or no planes.
+void classify_rank1(const PrincipalForm& f, CanonicalQuadric& cq) {
+  const double* d = f.d;
+  const double* e = f.e;
+  const Vec3* r = f.r;
+  const int i = f.s[0], j = f.z[0], k = f.z[1];
+  const double wn = std::hypot(e[j], e[k]);
+  if (wn > 0) {
+    // Parabolic cylinder: d_i Y_i² + |w| t + c'' = 0, t along ŵ in the null plane.
+    const Vec3 w = (1.0 / wn) * (e[j] * r[j] + e[k] * r[k]);
+    const double cpp = f.c0 - d[i] * f.y0[i] * f.y0[i];
+    const double t0 = -cpp / wn;
+    const Vec3 ruling = cross(w, r[i]);
+    cq.center = f.y0[i] * r[i] + t0 * w + dot(f.centroid, ruling) * ruling;
+    const Vec3 zdir = d[i] > 0 ? -1.0 * w : w;  // z = |d_i|/|w| x²
+    cq.type = QuadricType::parabolic_cylinder;
+    cq.rotation = frame_from_columns(r[i], cross(zdir, r[i]), zdir);
+    cq.axes = {std::sqrt(wn / std::abs(d[i]))};
+    return;
+  }
+  double di = d[i], rc = f.r_const;
+  if (di < 0) di = -di, rc = -rc;
+  cq.center = f.point(f.y0);
+  cq.rotation = frame_from_columns(r[i], r[j], r[k]);
+  if (std::abs(rc) <= f.tol) cq.type = QuadricType::coincident_planes;
+  else if (rc < 0) cq.type = QuadricType::empty;
+  else {
+    cq.type = QuadricType::parallel_planes;
+    cq.axes = {std::sqrt(rc / di)};
+  }
+}
+
+/// No significant quadratic term: a plane (or nothing).
+void classify_rank0(const PrincipalForm& f, CanonicalQuadric& cq) {
+  const Vec3 lin = f.e[0] * f.r[0] + f.e[1] * f.r[1] + f.e[2] * f.r[2];
+  const double ln = norm(lin);
+  const Vec3& centroid = f.centroid;
+  if (ln == 0) {
+    cq.type = QuadricType::empty;
+    cq.center = centroid;
+    return;
+  }
+  // n·p + c0/|lin| = 0, origin at the centroid's foot point.
+  const Vec3 n = (1.0 / ln) * lin;
+  cq.type = QuadricType::plane;
+  cq.center = centroid - ((dot(n, centroid) * ln + f.c0) / ln) * n;
+  // In-plane x: the region's direction of largest spread, projected.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> cs(f.C);
+  Vec3 u{cs.eigenvectors()(0, 2), cs.eigenvectors()(1, 2), cs.eigenvectors()(2, 2)};
+  u = u - dot(u, n) * n;
+  if (norm(u) < 1e-9) u = any_perpendicular(n);
+  u = (1.0 / norm(u)) * u;
+  cq.rotation = frame_from_columns(u, cross(n, u), n);
+}
+
+}  // namespace
+
+CanonicalQuadric classify_quadric(const Quadric& q_in, const Moments& m,
+                                  const ClassifyOptions& options) {
+  PrincipalForm f = principal_form(q_in.normalized(), m, options);
+  CanonicalQuadric cq;
+  cq.rotation = frame_from_columns(f.r[0], f.r[1], f.r[2]);  // refined by each case below
+  if (f.rank == 3) classify_rank3(f, cq);
+  else if (f.rank == 2 && f.e[f.z[0]] != 0) classify_paraboloid(f, cq);
+  else if (f.rank == 2) classify_cylinder(f, cq);
+  else if (f.rank == 1) classify_rank1(f, cq);
+  else classify_rank0(f, cq);
+  // The sheet (or half) the region lies on, for the surfaces of two.
+  const Vec3 qc_centroid = cq.to_canonical(f.centroid);
   if (cq.type == QuadricType::hyperboloid2 || cq.type == QuadricType::elliptic_cone)
     cq.branch = qc_centroid[2] < 0 ? -1 : 1;
   if (cq.type == QuadricType::hyperbolic_cylinder) cq.branch = qc_centroid[0] < 0 ? -1 : 1;

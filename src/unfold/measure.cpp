@@ -24,7 +24,7 @@ std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop)
   for (int i = 0; i < n; ++i) {
     x0 = std::min(x0, loop[i][0]), x1 = std::max(x1, loop[i][0]);
     y0 = std::min(y0, loop[i][1]), y1 = std::max(y1, loop[i][1]);
-    perimeter += std::hypot(at(i + 1)[0] - at(i)[0], at(i + 1)[1] - at(i)[1]);
+    perimeter += distance(at(i), at(i + 1));
   }
   // Cells about n in number, but never smaller than the mean edge, so an edge covers O(1) cells.
   const double wx = x1 - x0, wy = y1 - y0;
@@ -133,7 +133,7 @@ UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
   for (std::size_t i = 0; i < nb; ++i) {
     const int a = piece.boundary[i], b = piece.boundary[(i + 1) % nb];
     l3[i] = distance(mesh.V[a], mesh.V[b]);
-    l2[i] = std::hypot(uv[b][0] - uv[a][0], uv[b][1] - uv[a][1]);
+    l2[i] = distance(uv[a], uv[b]);
     q.boundary_length_3d += l3[i];
     q.boundary_length_2d += l2[i];
     outline[i] = uv[a];

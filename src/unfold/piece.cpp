@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/polyline.h"
 #include "mesh/adjacency.h"
 
 namespace qc::unfold_detail {
@@ -95,22 +96,11 @@ DiskPiece make_disk_piece(const Mesh& mesh) {
 }
 
 double boundary_length_3d(const Mesh& mesh, const DiskPiece& piece) {
-  const std::size_t n = piece.boundary.size();
-  double sum = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    sum += distance(mesh.V[piece.boundary[i]], mesh.V[piece.boundary[(i + 1) % n]]);
-  return sum;
+  return polyline_length(mesh.V, piece.boundary, true);
 }
 
 double boundary_length_2d(const std::vector<Vec2>& uv, const DiskPiece& piece) {
-  const std::size_t n = piece.boundary.size();
-  double sum = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& a = uv[piece.boundary[i]];
-    const Vec2& b = uv[piece.boundary[(i + 1) % n]];
-    sum += std::hypot(b[0] - a[0], b[1] - a[1]);
-  }
-  return sum;
+  return polyline_length(uv, piece.boundary, true);
 }
 
 void scale_to_boundary_length(std::vector<Vec2>& uv, const Mesh& mesh, const DiskPiece& piece) {

@@ -1,0 +1,90 @@
+// The shared small helpers of src/core: edge keys, union-find, polyline lengths, 2D vectors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <unordered_set>
+
+#include "core/edge_key.h"
+#include "core/polyline.h"
+#include "core/types.h"
+#include "core/union_find.h"
+
+namespace qc {
+namespace {
+
+TEST(EdgeKey, BothDirectionsOfAnEdgeGiveOneKeyAndOtherEdgesOthers) {
+  EXPECT_EQ(edge_key(7, 3), EdgeKey(3, 7));
+  EXPECT_EQ(edge_key(3, 7), edge_key(7, 3));
+  EXPECT_EQ(packed_edge_key(3, 7), packed_edge_key(7, 3));
+  std::set<EdgeKey> keys;
+  std::unordered_set<std::uint64_t> packed;
+  for (int a = 0; a < 20; ++a)
+    for (int b = 0; b < 20; ++b)
+      if (a != b) keys.insert(edge_key(a, b)), packed.insert(packed_edge_key(a, b));
+  EXPECT_EQ(keys.size(), 190u);  // 20 choose 2
+  EXPECT_EQ(packed.size(), 190u);
+  EXPECT_NE(packed_edge_key(0, 1 << 20), packed_edge_key(1, 0));
+}
+
+TEST(UnionFind, JoinsSetsAndNamesEachByItsSmallestMember) {
+  UnionFind uf(10);
+  EXPECT_EQ(uf.unite(9, 4), 4);
+  EXPECT_EQ(uf.unite(4, 7), 4);
+  EXPECT_EQ(uf.unite(2, 3), 2);
+  EXPECT_EQ(uf.unite(7, 3), 2);
+  for (int x : {2, 3, 4, 7, 9}) EXPECT_EQ(uf.find(x), 2) << x;
+  for (int x : {0, 1, 5, 6, 8}) EXPECT_EQ(uf.find(x), x) << x;
+  EXPECT_EQ(uf.unite(9, 2), 2);  // already joined
+  const int e = uf.add();
+  EXPECT_EQ(e, 10);
+  EXPECT_EQ(uf.size(), 11);
+  EXPECT_EQ(uf.find(e), e);
+  EXPECT_EQ(uf.unite(e, 0), 0);
+  EXPECT_EQ(uf.find(10), 0);
+}
+
+TEST(UnionFind, LongChainsFlattenAndKeepTheirRoot) {
+  const int n = 100000;
+  UnionFind uf(n);
+  for (int i = n - 1; i > 0; --i) uf.unite(i, i - 1);
+  EXPECT_EQ(uf.find(n - 1), 0);
+  EXPECT_EQ(uf.find(n / 2), 0);
+}
+
+TEST(Polyline, LengthsOpenClosedAndThroughIndices) {
+  const std::vector<Vec2> square{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  EXPECT_DOUBLE_EQ(polyline_length(square), 6);
+  EXPECT_DOUBLE_EQ(polyline_length(square, true), 8);
+  const std::vector<Vec3> helix{{1, 0, 0}, {0, 1, 1}, {-1, 0, 2}};
+  EXPECT_DOUBLE_EQ(polyline_length(helix), 2 * std::sqrt(3.0));
+  EXPECT_DOUBLE_EQ(polyline_length(helix, true), 2 * std::sqrt(3.0) + std::sqrt(8.0));
+  EXPECT_DOUBLE_EQ(polyline_length(square, std::vector<int>{3, 1}), std::sqrt(8.0));
+  EXPECT_DOUBLE_EQ(polyline_length(square, std::vector<int>{0, 1, 2}, true), 4 + std::sqrt(8.0));
+  EXPECT_EQ(polyline_length(std::vector<Vec2>{{5, 5}}, true), 0);
+  EXPECT_EQ(polyline_length(std::vector<Vec3>{}), 0);
+}
+
+TEST(Polyline, PointAtLengthWalksTheSegmentsAndClampsAtTheEnds) {
+  const std::vector<Vec2> l{{0, 0}, {2, 0}, {2, 3}};
+  auto [p, d] = point_at_length(l, 3);
+  EXPECT_NEAR(p[0], 2, 1e-15);
+  EXPECT_NEAR(p[1], 1, 1e-15);
+  EXPECT_NEAR(d[0], 0, 1e-15);
+  EXPECT_NEAR(d[1], 1, 1e-15);
+  EXPECT_NEAR(point_at_length(l, -1).first[0], 0, 1e-15);
+  EXPECT_NEAR(point_at_length(l, 9).first[1], 3, 1e-15);
+  EXPECT_NEAR(point_at_length(l, 1).second[0], 1, 1e-15);
+  EXPECT_EQ(point_at_length({}, 1).first, (Vec2{0, 0}));
+}
+
+TEST(Vec2, CrossAndDistance) {
+  EXPECT_EQ(cross(Vec2{1, 0}, Vec2{0, 1}), 1);
+  EXPECT_EQ(cross(Vec2{0, 1}, Vec2{1, 0}), -1);
+  EXPECT_EQ(cross(Vec2{2, 4}, Vec2{1, 2}), 0);
+  EXPECT_DOUBLE_EQ(distance(Vec2{1, 1}, Vec2{4, 5}), 5);
+  EXPECT_EQ(distance(Vec2{1, 1}, Vec2{4, 5}), distance(Vec2{4, 5}, Vec2{1, 1}));
+}
+
+}  // namespace
+}  // namespace qc
