@@ -8,7 +8,10 @@
 
 #include "core/errors.h"
 #include "io/read_parts.h"
-#include "io/readers.h"
+#include "io/read_obj.h"
+#include "io/read_off.h"
+#include "io/read_ply.h"
+#include "io/read_stl.h"
 
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -7,6 +7,7 @@ add_library(quadcraft_core STATIC
   mesh/triangle_grid.cpp
   mesh/mesh_distance.cpp
   io/read_obj.cpp
+  io/read_error.cpp
   io/read_off.cpp
   io/read_stl.cpp
   io/read_ply.cpp
@@ -30,7 +31,7 @@ add_library(quadcraft_core STATIC
   quadric/select.cpp
   quadric/intersect.cpp
   segment/fuzzy.cpp
-  segment/segment.cpp
+  segment/segmentation.cpp
   seams/seam_graph.cpp
   seams/seam_curves.cpp
   seams/marching.cpp
@@ -56,6 +57,7 @@ add_library(quadcraft_core STATIC
   unfold/flatten_pieces.cpp
   unfold/close_cuts.cpp
   core/polygon2d.cpp
+  core/polyline.cpp
   core/deadline.cpp
   layout/text_metrics.cpp
   layout/label_placement.cpp
@@ -154,7 +156,7 @@ endif()
 # The installable library: libquadcraft.so, whose one public header is include/quadcraft/quadcraft.h
 # (the pipeline's own headers and its dependencies stay inside). Exported as quadcraft::core.
 set_target_properties(quadcraft_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_library(quadcraft_lib SHARED kit/quadcraft_api.cpp)
+add_library(quadcraft_lib SHARED kit/quadcraft.cpp)
 target_link_libraries(quadcraft_lib PRIVATE quadcraft_core qc_warnings)
 target_include_directories(quadcraft_lib PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -13,7 +13,7 @@
 #include "core/errors.h"
 #include "cut/discrete_chart.h"
 #include "cut/piece_split.h"
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 #include "cut/remove_folds.h"
 #include "cut/stretch_rules.h"
 #include "fixtures.h"

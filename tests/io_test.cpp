@@ -16,6 +16,7 @@
 #include "fixtures.h"
 #include "export/atomic_file.h"
 #include "io/image.h"
+#include "io/read_file.h"
 #include "io/read_mesh.h"
 #include "io/read_parts.h"
 #include "mesh/mesh_facts.h"

@@ -8,6 +8,7 @@
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
 #include "quadric/project.h"
+#include "seams/seam_curves.h"
 #include "seams/seams.h"
 #include "segment/segmentation.h"
 

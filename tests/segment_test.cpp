@@ -18,6 +18,7 @@
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
 #include "quadric/intersect.h"
+#include "segment/fuzzy.h"
 #include "segment/segmentation.h"
 
 namespace qc {

@@ -1,5 +1,5 @@
 #pragma once
-/// \file pieces.h
+/// \file cut_pieces.h
 /// Paper pieces (thesis §3.5–3.6): each region's seam loops mapped into a planar chart of its
 /// quadric, cut by the thesis's rules, triangulated (CGAL Mesh_2) and lifted back onto the
 /// quadric. Every piece is a topological disk whose boundary edges know what they glue to

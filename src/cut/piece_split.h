@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 
 namespace qc {
 

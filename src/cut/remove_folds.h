@@ -5,7 +5,7 @@
 /// flattening maps them without a flip. A lift from a chart leaves such folds where the chart
 /// and the surface disagree near the seams.
 
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 
 namespace qc {
 

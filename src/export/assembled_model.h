@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 #include "export/piece_raster.h"
 #include "io/image.h"
 #include "io/read_mesh.h"

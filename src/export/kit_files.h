@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 #include "export/piece_raster.h"
 #include "unfold/flatten_pieces.h"
 #include "io/read_mesh.h"

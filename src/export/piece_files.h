@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 #include "io/read_mesh.h"
 #include "unfold/flatten_pieces.h"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "io/image.h"
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 #include "io/read_mesh.h"
 #include "layout/layout.h"
 #include "mesh/mesh.h"

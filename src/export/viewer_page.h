@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 #include "export/assembled_model.h"
 #include "io/read_mesh.h"
 #include "layout/layout.h"

@@ -10,6 +10,7 @@
 #include <png.h>
 
 #include "core/errors.h"
+#include "io/read_file.h"
 #include "io/read_mesh.h"
 
 namespace qc {

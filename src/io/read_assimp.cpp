@@ -1,6 +1,8 @@
 // Every other format goes through assimp. Node transforms are baked in (PreTransformVertices)
 // and polygons are kept as polygons: triangulation and welding happen in our own repair step,
 // so that its record of repairs covers these formats too.
+#include "io/read_assimp.h"
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -11,7 +13,7 @@
 
 #include "core/errors.h"
 #include "io/image.h"
-#include "io/readers.h"
+#include "io/read_error.h"
 
 namespace qc::io_detail {
 namespace {

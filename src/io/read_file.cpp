@@ -1,10 +1,11 @@
+#include "io/read_file.h"
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "core/errors.h"
-#include "io/read_mesh.h"
 
 namespace qc {
 namespace fs = std::filesystem;

@@ -9,7 +9,12 @@
 #include <limits>
 
 #include "core/errors.h"
-#include "io/readers.h"
+#include "io/read_assimp.h"
+#include "io/read_file.h"
+#include "io/read_obj.h"
+#include "io/read_off.h"
+#include "io/read_ply.h"
+#include "io/read_stl.h"
 
 namespace qc {
 namespace fs = std::filesystem;

@@ -68,8 +68,4 @@ int up_axis_of_format(const std::string& format);
 ///        repair, or when all its points coincide.
 LoadedMesh read_mesh(const std::string& path);
 
-/// Reads a whole file into memory.
-/// \throw qc::InputError when it is missing, not a regular file, or unreadable.
-std::string read_file_bytes(const std::string& path);
-
 }  // namespace qc

@@ -2,6 +2,8 @@
 // `f a b c ...` with a, a/t, a//n or a/t/n, negative indices relative to the end, `g`/`o`
 // groups, `mtllib` files (MTL: `newmtl`, `Kd`, `map_Kd`) and `usemtl`. Everything else (vn, s,
 // l, ...) is skipped.
+#include "io/read_obj.h"
+
 #include <filesystem>
 #include <algorithm>
 #include <cmath>
@@ -10,8 +12,9 @@
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "io/read_file.h"
 #include "io/read_mesh.h"
-#include "io/readers.h"
+#include "io/read_error.h"
 #include "io/text_scan.h"
 
 namespace qc::io_detail {
@@ -262,14 +265,4 @@ PolygonSoup read_obj(const std::string& name, std::string_view text) {
   finish(name, soup, st);
   return soup;
 }
-
-void fail_at(const std::string& name, int line, const std::string& problem) {
-  if (line <= 0) fail(name, problem);
-  throw InputError(name + ":" + std::to_string(line) + ": " + printable(problem));
-}
-
-void fail(const std::string& name, const std::string& problem) {
-  throw InputError(name + ": " + printable(problem));
-}
-
 }  // namespace qc::io_detail

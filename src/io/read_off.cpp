@@ -2,10 +2,12 @@
 // extras, and "OFF" followed by counts on the same line), counts "V F E", V vertex lines (extra
 // values after x y z are colours or normals and are skipped), F face lines "n i0 ... i(n-1)"
 // (followed by an optional colour). '#' starts a comment.
+#include "io/read_off.h"
+
 #include <cstdio>
 #include <string>
 
-#include "io/readers.h"
+#include "io/read_error.h"
 #include "io/text_scan.h"
 
 namespace qc::io_detail {

@@ -1,6 +1,7 @@
 #include "io/read_parts.h"
 
 #include "core/errors.h"
+#include "io/read_file.h"
 #include "io/text_scan.h"
 
 namespace qc {

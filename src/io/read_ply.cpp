@@ -2,6 +2,8 @@
 // "element NAME COUNT", "property TYPE NAME", "property list CTYPE ITYPE NAME", "end_header")
 // followed by the elements in order. Only vertex x, y, z and the face index list are kept; every
 // other element and property is read past, but for the vertex colours (red green blue).
+#include "io/read_ply.h"
+
 #include <cmath>
 #include <cstdio>
 #include <algorithm>
@@ -12,7 +14,7 @@
 #include <functional>
 #include <string>
 
-#include "io/readers.h"
+#include "io/read_error.h"
 #include "io/text_scan.h"
 
 namespace qc::io_detail {

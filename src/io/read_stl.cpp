@@ -1,11 +1,13 @@
 // STL, ASCII and binary. A binary file is 80 header bytes, a little-endian uint32 triangle count
 // and 50 bytes per triangle; many binary files start with "solid" too, so the size decides.
 // Every triangle brings its own three points: vertices are welded later, in repair.
+#include "io/read_stl.h"
+
 #include <cstdint>
 #include <cstring>
 #include <string>
 
-#include "io/readers.h"
+#include "io/read_error.h"
 #include "io/text_scan.h"
 
 namespace qc::io_detail {

@@ -3,6 +3,7 @@
 // orientation, collapsing zero-area faces) are CGAL's, and run only when the fast checks find a
 // problem, so that a clean 1M-face file does not pay for them.
 #include "io/repair.h"
+#include "io/triangulate_polygon.h"
 
 #include <algorithm>
 #include <cstring>

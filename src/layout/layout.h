@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/types.h"
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 #include "unfold/flatten_pieces.h"
 
 namespace qc {

@@ -10,12 +10,14 @@
 #include <Eigen/Dense>
 
 #include "core/deadline.h"
+#include "core/polyline.h"
 #include "mesh/triangle_grid.h"
 #include "quadric/fit.h"
 #include "quadric/intersect.h"
 #include "quadric/proxy.h"
 #include "quadric/project.h"
 #include "seams/marching.h"
+#include "seams/seam_curves.h"
 #include "seams/seam_graph.h"
 
 namespace qc {
@@ -408,8 +410,7 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
       std::vector<Vec3> curve = pts;
       bool ok = false;
       if (opt.marching && !boxes.empty()) {
-        double chain_length = 0;
-        for (std::size_t i = 0; i + 1 < chain.size(); ++i) chain_length += distance(chain[i], chain[i + 1]);
+        const double chain_length = polyline_length(chain);
         const int max_steps = static_cast<int>(8 * (chain_length + 1) / opt.spacing) + 100;
         const MarchResult mr = march_intersection(surfaces[a], surfaces[b], chain.front(), opt.spacing,
                                                   max_steps, boxes[a], boxes[b], opt.marching_ratio);
@@ -457,9 +458,7 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
       if (b >= 0) s.max_residual = std::max(s.max_residual, surface_distance(surfaces[b], p));
     }
     s.max_deviation = deviation_from(s.points, chain, s.closed);
-    s.length = 0;
-    for (std::size_t i = 0; i + 1 < s.points.size(); ++i) s.length += distance(s.points[i], s.points[i + 1]);
-    if (s.closed && s.points.size() > 1) s.length += distance(s.points.back(), s.points.front());
+    s.length = polyline_length(s.points, s.closed);
   }
 }
 

@@ -1,3 +1,4 @@
+#include "seams/seam_curves.h"
 #include "seams/seams.h"
 
 namespace qc {

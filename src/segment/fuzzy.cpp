@@ -15,7 +15,7 @@
 #include <queue>
 #include <unordered_map>
 
-#include "segment/segmentation.h"
+#include "segment/fuzzy.h"
 
 namespace qc {
 

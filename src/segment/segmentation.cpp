@@ -14,7 +14,9 @@
 
 #include "core/deadline.h"
 #include "core/errors.h"
+#include "core/union_find.h"
 #include "quadric/distance.h"
+#include "segment/fuzzy.h"
 #include "segment/segmentation.h"
 
 namespace qc {
@@ -79,13 +81,15 @@ void measure(const Context& c, Region& r) {
   r.max_face_error = worst;
   // The longest chain of sharp edges inside the region (edges between two of its faces, chained
   // through shared vertices). Scattered sharp edges are noise; a long chain is a crease.
-  std::unordered_map<int, int> parent;
-  std::unordered_map<int, double> chain_length;
-  auto find = [&](int v) {
-    auto it = parent.find(v);
-    if (it == parent.end()) return parent[v] = v;
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
+  // Chains as disjoint sets of the region's sharp-edge vertices (numbered as first met), each
+  // root holding its chain's length.
+  std::unordered_map<int, int> local;
+  UnionFind chains;
+  std::vector<double> chain_length;
+  auto element = [&](int v) {
+    const auto [it, added] = local.try_emplace(v, chains.size());
+    if (added) chains.add(), chain_length.push_back(0);
+    return it->second;
   };
   for (int f : r.faces)
     for (int k = 0; k < 3; ++k) {
@@ -93,16 +97,19 @@ void measure(const Context& c, Region& r) {
       if (!c.sharp[f][k] || g < f || !std::binary_search(r.faces.begin(), r.faces.end(), g)) continue;
       const int a = c.mesh.F[f][k], b = c.mesh.F[f][(k + 1) % 3];
       const double len = distance(c.mesh.V[a], c.mesh.V[b]);
-      int ra = find(a), rb = find(b);
+      const int ea = element(a), eb = element(b);
+      const int ra = chains.find(ea), rb = chains.find(eb);
+      int root = ra;
       if (ra != rb) {
-        parent[rb] = ra;
-        chain_length[ra] += chain_length[rb];
-        chain_length.erase(rb);
+        root = chains.unite(ra, rb);
+        const double joined = chain_length[ra] + chain_length[rb];
+        chain_length[ra] = chain_length[rb] = 0;
+        chain_length[root] = joined;
       }
-      chain_length[ra] += len;
+      chain_length[root] += len;
     }
   double longest = 0;
-  for (const auto& [root, len] : chain_length) longest = std::max(longest, len);
+  for (double len : chain_length) longest = std::max(longest, len);
   r.crease_length = area > 0 ? longest / std::sqrt(area) : 0.0;
   r.seed = seed;
 }

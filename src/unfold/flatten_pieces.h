@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cut/pieces.h"
+#include "cut/cut_pieces.h"
 #include "unfold/choose.h"
 #include "unfold/method.h"
 
