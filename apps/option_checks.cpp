@@ -16,7 +16,8 @@ std::string number_text(double v) {
 }
 
 std::string range_text(double lo, double hi, bool lo_open) {
-  return (lo_open ? "more than " + number_text(lo) + " and at most " : number_text(lo) + " to ") + number_text(hi);
+  return (lo_open ? "more than " + number_text(lo) + " and at most " : number_text(lo) + " to ") +
+         number_text(hi);
 }
 
 }  // namespace
@@ -31,7 +32,8 @@ CLI::Validator number_in(double lo, double hi, bool lo_open) {
         const auto r = std::from_chars(begin, end, v);
         if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v))
           return "'" + printable(s, 40) + "' is not a finite number (expected " + range + ")";
-        if (v < lo || v > hi || (lo_open && v == lo)) return s + " is out of range (expected " + range + ")";
+        if (v < lo || v > hi || (lo_open && v == lo))
+          return s + " is out of range (expected " + range + ")";
         return {};
       },
       "NUMBER in " + range, "number_in");
@@ -45,7 +47,8 @@ CLI::Validator whole_number_in(long long lo, long long hi) {
         const char* end = s.data() + s.size();
         const char* begin = s.data() + (!s.empty() && s.front() == '+');
         const auto r = std::from_chars(begin, end, v);
-        if (r.ec != std::errc() || r.ptr != end) return "'" + printable(s, 40) + "' is not a whole number (expected " + range + ")";
+        if (r.ec != std::errc() || r.ptr != end)
+          return "'" + printable(s, 40) + "' is not a whole number (expected " + range + ")";
         if (v < lo || v > hi) return s + " is out of range (expected " + range + ")";
         return {};
       },
@@ -53,8 +56,9 @@ CLI::Validator whole_number_in(long long lo, long long hi) {
 }
 
 CLI::Validator non_empty_path() {
-  return CLI::Validator([](std::string& s) -> std::string { return s.empty() ? "an empty path" : std::string(); },
-                        "PATH", "non_empty_path");
+  return CLI::Validator(
+      [](std::string& s) -> std::string { return s.empty() ? "an empty path" : std::string(); },
+      "PATH", "non_empty_path");
 }
 
 }  // namespace qc::cli

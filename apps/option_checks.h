@@ -2,7 +2,6 @@
 // Checks of command-line values for CLI11: every number finite and within its range, with a
 // message that names the option, the value and the range as a person reads them.
 #include <CLI/CLI.hpp>
-
 #include <string>
 
 namespace qc::cli {

@@ -29,7 +29,8 @@ double since(std::chrono::steady_clock::time_point t) {
 bool is_disk(const qc::Mesh& m) {
   std::map<std::pair<int, int>, int> edges;
   for (const qc::Tri& t : m.F)
-    for (int k = 0; k < 3; ++k) ++edges[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+    for (int k = 0; k < 3; ++k)
+      ++edges[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
   long long border = 0;
   for (const auto& [e, c] : edges) {
     if (c > 2) return false;
@@ -60,7 +61,8 @@ struct StretchSum {
     for (qc::Vec2& x : uv) x = {s * x[0], s * x[1]};
     try {
       const qc::UnfoldQuality q = qc::measure_unfolding(m, uv);
-      weighted += q.mean_stretch * a3, area += a3, max = std::max(max, q.max_stretch), flipped += q.flipped;
+      weighted += q.mean_stretch * a3, area += a3, max = std::max(max, q.max_stretch),
+                                                   flipped += q.flipped;
     } catch (const std::exception&) {
       ++failed;
     }
@@ -134,14 +136,18 @@ int main(int argc, char** argv) {
         ++arap_stretch.failed;  // CGAL's ARAP threw (a degenerate patch)
       }
     }
-    std::printf("{\"faces\": %zu, \"load_s\": %.3f, \"vsa_s\": %.3f, \"proxies\": %d, \"patches\": %d, \"disks\": %d, "
-                "\"lscm_ok\": %d, \"lscm_s\": %.3f, \"patches_s\": %.3f, \"total_s\": %.3f, "
-                "\"lscm_mean_stretch\": %.4g, \"lscm_max_stretch\": %.4g, \"lscm_flipped\": %d, "
-                "\"arap_ok\": %d, \"arap_s\": %.3f, \"arap_mean_stretch\": %.4g, \"arap_max_stretch\": %.4g, "
-                "\"arap_flipped\": %d, \"lscm_unmeasured\": %d, \"arap_unmeasured\": %d}\n",
-                lm.mesh.F.size(), load, vsa_s, vsa.proxies, patches, disks, unfolded, lscm_s, patches_s, total_s,
-                lscm_stretch.mean(), lscm_stretch.max, lscm_stretch.flipped, arap_ok, arap_s, arap_stretch.mean(),
-                arap_stretch.max, arap_stretch.flipped, lscm_stretch.failed, arap_stretch.failed);
+    std::printf(
+        "{\"faces\": %zu, \"load_s\": %.3f, \"vsa_s\": %.3f, \"proxies\": %d, \"patches\": %d, "
+        "\"disks\": %d, "
+        "\"lscm_ok\": %d, \"lscm_s\": %.3f, \"patches_s\": %.3f, \"total_s\": %.3f, "
+        "\"lscm_mean_stretch\": %.4g, \"lscm_max_stretch\": %.4g, \"lscm_flipped\": %d, "
+        "\"arap_ok\": %d, \"arap_s\": %.3f, \"arap_mean_stretch\": %.4g, \"arap_max_stretch\": "
+        "%.4g, "
+        "\"arap_flipped\": %d, \"lscm_unmeasured\": %d, \"arap_unmeasured\": %d}\n",
+        lm.mesh.F.size(), load, vsa_s, vsa.proxies, patches, disks, unfolded, lscm_s, patches_s,
+        total_s, lscm_stretch.mean(), lscm_stretch.max, lscm_stretch.flipped, arap_ok, arap_s,
+        arap_stretch.mean(), arap_stretch.max, arap_stretch.flipped, lscm_stretch.failed,
+        arap_stretch.failed);
     return 0;
   } catch (const qc::Error& e) {
     std::fprintf(stderr, "qc_cgal_baseline: %s\n", e.what());

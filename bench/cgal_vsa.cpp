@@ -13,7 +13,8 @@ VsaTiming time_cgal_vsa(const Mesh& mesh, int proxies, int iterations) {
   return cgal_vsa_partition(mesh, proxies, iterations, unused);
 }
 
-VsaTiming cgal_vsa_partition(const Mesh& mesh, int proxies, int iterations, std::vector<int>& face_proxy) {
+VsaTiming cgal_vsa_partition(const Mesh& mesh, int proxies, int iterations,
+                             std::vector<int>& face_proxy) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
   SurfaceMesh sm;

@@ -1,10 +1,10 @@
 // Load + repair + facts of a 1M-face mesh, against assimp reading the same file.
 //   quadcraft_bench --benchmark_filter=Io
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <benchmark/benchmark.h>
 
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -68,9 +68,10 @@ const std::string& ply_path() {
   static const std::string path = [] {
     const std::string p = (std::filesystem::temp_directory_path() / "qc_bench_1m.ply").string();
     const qc::Mesh m = make_torus();
-    std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(m.V.size()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                    std::to_string(m.F.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+    std::string s =
+        "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(m.V.size()) +
+        "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+        std::to_string(m.F.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
     for (const qc::Vec3& v : m.V)
       for (int k = 0; k < 3; ++k) put<float>(s, static_cast<float>(v[k]));
     for (const qc::Tri& t : m.F) {
@@ -118,4 +119,3 @@ BENCHMARK(BM_Io_Ply1M_AssimpRead)->Unit(benchmark::kMillisecond)->Iterations(3);
 }  // namespace
 
 BENCHMARK_MAIN();
-

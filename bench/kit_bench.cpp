@@ -25,7 +25,8 @@ void BM_Kit_MakeKit(benchmark::State& state) {
   state.counters["pages"] = kit.layout.pages;
   state.counters["utilisation"] = kit.layout.utilisation;
   for (const char* stage : {"load_and_segment", "seams", "cut", "unfold", "layout"})
-    if (kit.timings.contains(stage)) state.counters[std::string(stage) + "_s"] = kit.timings[stage].get<double>();
+    if (kit.timings.contains(stage))
+      state.counters[std::string(stage) + "_s"] = kit.timings[stage].get<double>();
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ qc::Mesh ellipsoid_mesh(int rings, int segments) {
   for (int i = 0; i <= rings; ++i)
     for (int j = 0; j < segments; ++j) {
       const double v = -pi / 2 + pi * (i + 0.5) / (rings + 1), u = 2 * pi * j / segments;
-      m.V.push_back({3 * std::cos(v) * std::cos(u), 2 * std::cos(v) * std::sin(u), 1.2 * std::sin(v)});
+      m.V.push_back(
+          {3 * std::cos(v) * std::cos(u), 2 * std::cos(v) * std::sin(u), 1.2 * std::sin(v)});
     }
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < segments; ++j) {

@@ -30,7 +30,8 @@ const qc::Mesh& ellipsoid_patch(int size) {
   for (int j = 0; j <= rows; ++j)
     for (int i = 0; i <= cols; ++i) {
       const double th = kPi * (0.2 + 0.6 * j / rows), ph = 1.5 * kPi * i / cols;
-      m.V.push_back({std::sin(th) * std::cos(ph), 0.7 * std::sin(th) * std::sin(ph), 0.5 * std::cos(th)});
+      m.V.push_back(
+          {std::sin(th) * std::cos(ph), 0.7 * std::sin(th) * std::sin(ph), 0.5 * std::cos(th)});
     }
   auto id = [&](int i, int j) { return j * (cols + 1) + i; };
   for (int j = 0; j < rows; ++j)

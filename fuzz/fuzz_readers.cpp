@@ -7,12 +7,11 @@
 #include <string_view>
 
 #include "core/errors.h"
-#include "io/read_parts.h"
 #include "io/read_obj.h"
 #include "io/read_off.h"
+#include "io/read_parts.h"
 #include "io/read_ply.h"
 #include "io/read_stl.h"
-
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

@@ -1,24 +1,23 @@
 // The quadcraft program as a user meets it: exit codes, one-line errors, JSON output.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
-#include <iterator>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <sstream>
-#include <cstdio>
 #include <string>
 
-#include "fixtures.h"
 #include "core/base64.h"
+#include "fixtures.h"
 #include "io/image.h"
 #include "io/read_mesh.h"
 #include "quadric/quadric.h"
@@ -80,8 +79,8 @@ TEST(Cli, BadInputExitsWithThreeAndOneLineNamingTheFile) {
   test::TempDir dir;
   test::write_text(dir.path("bad.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
   test::write_text(dir.path("empty.off"), "");
-  for (const std::string& f : {dir.path("bad.obj"), dir.path("empty.off"), dir.path("missing.stl"),
-                               dir.dir()}) {
+  for (const std::string& f :
+       {dir.path("bad.obj"), dir.path("empty.off"), dir.path("missing.stl"), dir.dir()}) {
     const RunResult r = run_cli("info --json " + f);
     EXPECT_EQ(r.exit_code, 3) << f;
     EXPECT_EQ(line_count(r.err), 1) << r.err;
@@ -264,7 +263,8 @@ TEST(CliSegment, WritesSegmentsJsonAndColouredPly) {
   double fraction = 0;
   int faces = 0;
   for (const auto& reg : regions) {
-    for (const char* key : {"id", "type", "faces", "area", "area_fraction", "fit_rms", "axes", "coefficients"})
+    for (const char* key :
+         {"id", "type", "faces", "area", "area_fraction", "fit_rms", "axes", "coefficients"})
       EXPECT_TRUE(reg.contains(key)) << key;
     fraction += reg.at("area_fraction").get<double>();
     faces += reg.at("faces").get<int>();
@@ -274,7 +274,8 @@ TEST(CliSegment, WritesSegmentsJsonAndColouredPly) {
   // The wall is a cylinder of radius 6 in input units.
   bool wall = false;
   for (const auto& reg : regions)
-    if (reg.at("type") == "elliptic_cylinder") wall = std::abs(reg.at("axes")[0].get<double>() - 6.0) < 0.02;
+    if (reg.at("type") == "elliptic_cylinder")
+      wall = std::abs(reg.at("axes")[0].get<double>() - 6.0) < 0.02;
   EXPECT_TRUE(wall);
   // segmentation.ply reads back as the same mesh.
   const LoadedMesh ply = read_mesh(out + "/segmentation.ply");
@@ -291,7 +292,8 @@ TEST(CliSegment, QuietPartsAndBadPartsFile) {
     for (int v = 0; v < 8; ++v)
       obj += "v " + std::to_string((v & 1) + 2 * c) + " " + std::to_string((v >> 1) & 1) + " " +
              std::to_string((v >> 2) & 1) + "\n";
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (int c = 0; c < 2; ++c) {
     obj += std::string("g ") + (c ? "b" : "a") + "\n";
     for (const auto& q : quads) {
@@ -310,13 +312,15 @@ TEST(CliSegment, QuietPartsAndBadPartsFile) {
   // A parts file with the wrong count is bad input, and writes nothing.
   test::write_text(dir.path("parts.txt"), "0 1 0\n");
   const std::string out2 = dir.path("out2");
-  r = run_cli("segment --quiet --parts " + dir.path("parts.txt") + " " + dir.path("cubes.obj") + " -o " + out2);
+  r = run_cli("segment --quiet --parts " + dir.path("parts.txt") + " " + dir.path("cubes.obj") +
+              " -o " + out2);
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("parts.txt"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out2));
   // A label per face of the file (12 quads) is accepted.
   test::write_text(dir.path("parts.txt"), "0 0 0 0 0 0\n1 1 1 1 1 1\n");
-  r = run_cli("segment --quiet --parts " + dir.path("parts.txt") + " " + dir.path("cubes.obj") + " -o " + out2);
+  r = run_cli("segment --quiet --parts " + dir.path("parts.txt") + " " + dir.path("cubes.obj") +
+              " -o " + out2);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(run_cli("segment --proxies -3 " + dir.path("cubes.obj")).exit_code, 2);
 }
@@ -330,14 +334,16 @@ namespace {
 TEST(CliSeams, WritesSeamsJsonAndObjForTheTower) {
   test::TempDir dir;
   const std::string out = dir.path("out");
-  const RunResult r = run_cli(std::string("seams --quiet ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out);
+  const RunResult r =
+      run_cli(std::string("seams --quiet ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(out + "/seams.json");
   const auto j = nlohmann::json::parse(in);
   const double diag = std::sqrt(15.0 * 15.0 + 15.0 * 15.0 + 30.0 * 30.0);
   ASSERT_EQ(j.at("seams").size(), 3u);  // floor-wall, wall-ring, ring-roof
   for (const auto& s : j.at("seams")) {
-    for (const char* key : {"id", "regions", "closed", "length", "max_residual", "max_deviation", "method"})
+    for (const char* key :
+         {"id", "regions", "closed", "length", "max_residual", "max_deviation", "method"})
       EXPECT_TRUE(s.contains(key)) << key;
     EXPECT_EQ(s.at("method"), "projection");
     EXPECT_TRUE(s.at("closed").get<bool>());
@@ -358,7 +364,8 @@ TEST(CliSeams, WritesSeamsJsonAndObjForTheTower) {
   EXPECT_EQ(objects, 3);
   EXPECT_EQ(polylines, 3);
   EXPECT_TRUE(std::filesystem::exists(out + "/segments.json"));
-  EXPECT_EQ(run_cli(std::string("seams --seams bogus ") + QC_EXAMPLES_DIR + "/tower.stl").exit_code, 2);
+  EXPECT_EQ(run_cli(std::string("seams --seams bogus ") + QC_EXAMPLES_DIR + "/tower.stl").exit_code,
+            2);
 }
 
 }  // namespace
@@ -384,14 +391,16 @@ std::array<int, 4> obj_counts(const std::string& path) {
 TEST(CliCut, WritesPieces3dObjAndTheirReport) {
   test::TempDir dir;
   const std::string out = dir.path("out");
-  const RunResult r = run_cli(std::string("cut --quiet ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out);
+  const RunResult r =
+      run_cli(std::string("cut --quiet ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(out + "/report.json");
   const auto j = nlohmann::json::parse(in);
   ASSERT_EQ(j.at("pieces").size(), 4u);  // floor, wall (one band cut), cone roof, ring
   std::size_t triangles = 0;
   for (const auto& p : j.at("pieces")) {
-    for (const char* key : {"id", "region", "type", "triangles", "cuts"}) EXPECT_TRUE(p.contains(key)) << key;
+    for (const char* key : {"id", "region", "type", "triangles", "cuts"})
+      EXPECT_TRUE(p.contains(key)) << key;
     triangles += p.at("triangles").get<std::size_t>();
   }
   EXPECT_LE(j.at("coverage").at("hausdorff_relative").get<double>(), 0.01);
@@ -399,14 +408,18 @@ TEST(CliCut, WritesPieces3dObjAndTheirReport) {
   EXPECT_EQ(n[0], 4);
   EXPECT_EQ(n[1], n[2]);  // one vt per v
   EXPECT_EQ(static_cast<std::size_t>(n[3]), triangles);
-  for (const char* f : {"segments.json", "seams.json", "seams.obj"}) EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
-  EXPECT_EQ(run_cli(std::string("cut --gore-angle 0 ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out).exit_code, 2);
+  for (const char* f : {"segments.json", "seams.json", "seams.obj"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  EXPECT_EQ(run_cli(std::string("cut --gore-angle 0 ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out)
+                .exit_code,
+            2);
 }
 
 TEST(CliUnfold, WritesTrueSizePiecesAndTheReportContract) {
   test::TempDir dir;
   const std::string out = dir.path("out");
-  const RunResult r = run_cli(std::string("unfold --quiet --size 120 ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out);
+  const RunResult r =
+      run_cli(std::string("unfold --quiet --size 120 ") + QC_EXAMPLES_DIR + "/tower.stl -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(out + "/report.json");
   const auto j = nlohmann::json::parse(in);
@@ -415,7 +428,8 @@ TEST(CliUnfold, WritesTrueSizePiecesAndTheReportContract) {
   for (const char* stage : {"load_and_segment", "seams", "cut", "unfold", "total"})
     EXPECT_TRUE(j.at("timings_s").contains(stage)) << stage;
   for (const auto& p : j.at("pieces")) {
-    for (const char* key : {"id", "region", "type", "method", "stretch_max", "stretch_mean", "boundary_error", "D", "splits"})
+    for (const char* key : {"id", "region", "type", "method", "stretch_max", "stretch_mean",
+                            "boundary_error", "D", "splits"})
       EXPECT_TRUE(p.contains(key)) << key;
     EXPECT_FALSE(p.at("flipped").get<int>());
     EXPECT_FALSE(p.at("overlap").get<bool>());
@@ -454,8 +468,10 @@ TEST(CliUnfold, WritesTrueSizePiecesAndTheReportContract) {
     }
   }
   ASSERT_GT(area3d, 0);
-  EXPECT_NEAR(area2d / (area3d * 16.0), 1.0, 0.02);  // mm² = 16 × units²; the cone stretches a little
-  EXPECT_EQ(run_cli(std::string("unfold --unfold bogus ") + QC_EXAMPLES_DIR + "/tower.stl").exit_code, 2);
+  EXPECT_NEAR(area2d / (area3d * 16.0), 1.0,
+              0.02);  // mm² = 16 × units²; the cone stretches a little
+  EXPECT_EQ(
+      run_cli(std::string("unfold --unfold bogus ") + QC_EXAMPLES_DIR + "/tower.stl").exit_code, 2);
 }
 
 std::string file_bytes(const std::string& path) {
@@ -466,10 +482,12 @@ std::string file_bytes(const std::string& path) {
 TEST(CliKit, OneCommandWritesTheKitAndTwoRunsAreIdentical) {
   test::TempDir dir;
   const std::string a = dir.path("a"), b = dir.path("b");
-  const std::string args = std::string("unfold --quiet --size 100 --paper A5x ") + QC_EXAMPLES_DIR + "/tower.stl -o ";
+  const std::string args =
+      std::string("unfold --quiet --size 100 --paper A5x ") + QC_EXAMPLES_DIR + "/tower.stl -o ";
   EXPECT_EQ(run_cli(args + a).exit_code, 2);  // an unknown paper is a usage error
-  const std::string good = std::string("unfold --quiet --size 100 --paper A4 --landscape --legend ") + QC_EXAMPLES_DIR +
-                           "/tower.stl -o ";
+  const std::string good =
+      std::string("unfold --quiet --size 100 --paper A4 --landscape --legend ") + QC_EXAMPLES_DIR +
+      "/tower.stl -o ";
   const RunResult r = run_cli(good + a);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(run_cli(good + b).exit_code, 0);
@@ -483,7 +501,8 @@ TEST(CliKit, OneCommandWritesTheKitAndTwoRunsAreIdentical) {
   ASSERT_FALSE(j.at("seams").empty());
   for (const auto& s : j.at("seams"))
     for (const char* key : {"id", "label", "pieces"}) EXPECT_TRUE(s.contains(key)) << key;
-  for (const char* f : {"patterns.pdf", "page-01.svg", "preview.png", "assembled.obj", "assembled.mtl", "pieces.obj"})
+  for (const char* f : {"patterns.pdf", "page-01.svg", "preview.png", "assembled.obj",
+                        "assembled.mtl", "pieces.obj"})
     EXPECT_TRUE(std::filesystem::exists(a + "/" + f)) << f;
   EXPECT_EQ(file_bytes(a + "/patterns.pdf").substr(0, 5), "%PDF-");
   EXPECT_EQ(file_bytes(a + "/preview.png").substr(1, 3), "PNG");
@@ -509,7 +528,8 @@ TEST(CliKit, SameFilesWhateverTheThreadCount) {
   const std::string args = std::string(" unfold --quiet ") + QC_EXAMPLES_DIR + "/pawn.stl -o ";
   ASSERT_EQ(run_cli("--threads 1" + args + one).exit_code, 0);
   ASSERT_EQ(run_cli("--threads 2" + args + two).exit_code, 0);
-  for (const char* f : {"pieces.obj", "pieces3d.obj", "seams.json", "segments.json", "assembled.obj", "page-01.svg"})
+  for (const char* f : {"pieces.obj", "pieces3d.obj", "seams.json", "segments.json",
+                        "assembled.obj", "page-01.svg"})
     EXPECT_EQ(file_bytes(one + "/" + f), file_bytes(two + "/" + f)) << f;
   std::ifstream a(one + "/report.json"), b(two + "/report.json");
   auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
@@ -579,12 +599,15 @@ TEST(Cli, TheQueensShortCutPartsGetOneTabAlongTheirRunAndEveryGluedPairHasATab) 
   // The queen's crown: runs of cut parts a few millimetres long between gores, each too short
   // for a tab of its own; one tab along the run glues them all.
   test::TempDir out;
-  const RunResult r = run_cli("unfold --quiet " + std::string(QC_CSG_SET_DIR) + "/queen.off -o " + out.dir());
+  const RunResult r =
+      run_cli("unfold --quiet " + std::string(QC_CSG_SET_DIR) + "/queen.off -o " + out.dir());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json report = nlohmann::json::parse(test::slurp(out.path("report.json")));
   int glued = 0, bare = 0;
   for (const auto& s : report.at("seams")) {
-    if (s.at("closed").get<bool>() || s.at("pieces")[0].get<int>() < 0 || s.at("pieces")[1].get<int>() < 0) continue;
+    if (s.at("closed").get<bool>() || s.at("pieces")[0].get<int>() < 0 ||
+        s.at("pieces")[1].get<int>() < 0)
+      continue;
     ++glued;
     bare += s.at("tabs")[0].get<int>() + s.at("tabs")[1].get<int>() == 0;
   }
@@ -653,7 +676,8 @@ KitFigures unfold_and_evaluate(const std::string& mesh, const std::string& optio
     k.worst_shape_error_mm = std::max(k.worst_shape_error_mm, p.at("shape_error_mm").get<double>());
   }
   k.diagonal_mm = report.at("scale_mm_per_unit").get<double>() *
-                  (report.at("coverage").at("hausdorff").get<double>() / report.at("coverage").at("hausdorff_relative").get<double>());
+                  (report.at("coverage").at("hausdorff").get<double>() /
+                   report.at("coverage").at("hausdorff_relative").get<double>());
   return k;
 }
 
@@ -666,7 +690,8 @@ TEST(Cli, AnOrganicShapesPiecesBendIntoDevelopableSurfacesInsteadOfStretching) {
   Mesh m = test::uv_sphere(1.0, 36, 72);
   for (Vec3& v : m.V) {
     const double t = std::acos(std::clamp(v[2], -1.0, 1.0)), p = std::atan2(v[1], v[0]);
-    const double r = 1 + 0.18 * std::sin(3 * t) * std::cos(2 * p) + 0.1 * std::cos(5 * p) * std::sin(t) * std::sin(t);
+    const double r = 1 + 0.18 * std::sin(3 * t) * std::cos(2 * p) +
+                     0.1 * std::cos(5 * p) * std::sin(t) * std::sin(t);
     v = {r * v[0], 0.8 * r * v[1], 1.3 * r * v[2]};
   }
   test::write_off(dir.path("lumps.off"), m);
@@ -682,23 +707,24 @@ TEST(Cli, AnOrganicShapesPiecesBendIntoDevelopableSurfacesInsteadOfStretching) {
   EXPECT_LE(bent.worst_shape_error_mm, 0.01 * bent.diagonal_mm * (1 + 1e-9));
   EXPECT_LE(bent.hausdorff, exact.hausdorff + 0.01);
   test::TempDir out;
-  const RunResult r = run_cli("unfold --quiet --surface curved " + dir.path("lumps.off") + " -o " + out.dir());
+  const RunResult r =
+      run_cli("unfold --quiet --surface curved " + dir.path("lumps.off") + " -o " + out.dir());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--surface"), std::string::npos) << r.err;
 }
 
-
 // ------------------------------------------------------------------ colour on the pieces
 
-using test::RunResult;
 using test::run_cli;
+using test::RunResult;
 using test::TempDir;
 
 /// The colour of the textured test sphere at longitude fraction u ∈ [0, 1) and latitude
 /// fraction v ∈ [0, 1] (south to north pole): smooth, periodic in u, the same all round each pole.
 std::array<double, 3> sphere_paint(double u, double v) {
   const double pi = 3.14159265358979323846;
-  return {0.5 + 0.4 * std::sin(2 * pi * u) * std::sin(pi * v), 0.15 + 0.7 * v, 0.5 + 0.3 * std::cos(2 * pi * u) * std::sin(pi * v)};
+  return {0.5 + 0.4 * std::sin(2 * pi * u) * std::sin(pi * v), 0.15 + 0.7 * v,
+          0.5 + 0.3 * std::cos(2 * pi * u) * std::sin(pi * v)};
 }
 
 /// (u, v) of a point of the sphere about the origin (sphere_paint's coordinates).
@@ -722,7 +748,11 @@ void write_painted_sphere(const TempDir& dir, bool ply) {
       v.push_back({std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), -std::cos(th)});
       if (j == 0 || j == rings) break;  // one vertex per pole
     }
-  auto id = [&](int j, int i) { return j == 0 ? 0 : j == rings ? 1 + (rings - 1) * segments : 1 + (j - 1) * segments + i % segments; };
+  auto id = [&](int j, int i) {
+    return j == 0       ? 0
+           : j == rings ? 1 + (rings - 1) * segments
+                        : 1 + (j - 1) * segments + i % segments;
+  };
   std::vector<std::array<int, 3>> f;
   for (int j = 0; j < rings; ++j)
     for (int i = 0; i < segments; ++i) {
@@ -733,17 +763,23 @@ void write_painted_sphere(const TempDir& dir, bool ply) {
     }
   if (ply) {
     std::string s = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(v.size()) +
-                    "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\nproperty uchar green\n"
-                    "property uchar blue\nelement face " + std::to_string(f.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+                    "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar "
+                    "red\nproperty uchar green\n"
+                    "property uchar blue\nelement face " +
+                    std::to_string(f.size()) +
+                    "\nproperty list uchar int vertex_indices\nend_header\n";
     char buf[200];
     for (const auto& p : v) {
       const auto uv = sphere_uv(p[0], p[1], p[2]);
       const auto c = sphere_paint(uv[0], uv[1]);
-      std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g %d %d %d\n", p[0], p[1], p[2], int(std::lround(255 * c[0])),
-                    int(std::lround(255 * c[1])), int(std::lround(255 * c[2])));
+      std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g %d %d %d\n", p[0], p[1], p[2],
+                    int(std::lround(255 * c[0])), int(std::lround(255 * c[1])),
+                    int(std::lround(255 * c[2])));
       s += buf;
     }
-    for (const auto& t : f) s += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+    for (const auto& t : f)
+      s += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+           "\n";
     test::write_text(dir.path("sphere.ply"), s);
     return;
   }
@@ -778,8 +814,9 @@ void write_painted_sphere(const TempDir& dir, bool ply) {
       std::snprintf(buf, sizeof buf, "vt %.17g %.17g\n", uv[k][0], uv[k][1]);
       s += buf;
     }
-    faces += "f " + std::to_string(t[0] + 1) + "/" + std::to_string(nvt + 1) + " " + std::to_string(t[1] + 1) + "/" +
-             std::to_string(nvt + 2) + " " + std::to_string(t[2] + 1) + "/" + std::to_string(nvt + 3) + "\n";
+    faces += "f " + std::to_string(t[0] + 1) + "/" + std::to_string(nvt + 1) + " " +
+             std::to_string(t[1] + 1) + "/" + std::to_string(nvt + 2) + " " +
+             std::to_string(t[2] + 1) + "/" + std::to_string(nvt + 3) + "\n";
     nvt += 3;
   }
   test::write_text(dir.path("sphere.obj"), s + "usemtl paint\n" + faces);
@@ -793,7 +830,9 @@ ColourErrors colour_errors(std::vector<double> errors) {
   std::sort(errors.begin(), errors.end());
   ColourErrors c;
   if (errors.empty()) return c;
-  c.within_30 = static_cast<double>(std::upper_bound(errors.begin(), errors.end(), 30.0) - errors.begin()) / errors.size();
+  c.within_30 =
+      static_cast<double>(std::upper_bound(errors.begin(), errors.end(), 30.0) - errors.begin()) /
+      errors.size();
   c.median = errors[errors.size() / 2];
   return c;
 }
@@ -802,15 +841,19 @@ ColourErrors colour_errors(std::vector<double> errors) {
 /// at every piece triangle's centroid the printed colour against the sphere's paint at that
 /// point: the share of samples within 30/255 on every channel, and the median error.
 void expect_printed_paint(bool ply) {
-  if (std::system("command -v pdftoppm >/dev/null 2>&1") != 0) GTEST_SKIP() << "pdftoppm (poppler-utils) is not installed";
+  if (std::system("command -v pdftoppm >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "pdftoppm (poppler-utils) is not installed";
   TempDir dir;
   write_painted_sphere(dir, ply);
   const std::string in = dir.path(ply ? "sphere.ply" : "sphere.obj"), kit = dir.path("kit");
   const RunResult r = run_cli("unfold " + in + " -o " + kit + " --size 120 --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  ASSERT_EQ(std::system(("pdftoppm -r 101.6 -png " + kit + "/patterns.pdf " + dir.path("print")).c_str()), 0);
+  ASSERT_EQ(
+      std::system(("pdftoppm -r 101.6 -png " + kit + "/patterns.pdf " + dir.path("print")).c_str()),
+      0);
   const nlohmann::json report = nlohmann::json::parse(test::slurp(kit + "/report.json"));
-  EXPECT_EQ(report["colour"]["pieces_coloured"].get<int>(), static_cast<int>(report["pieces"].size()));
+  EXPECT_EQ(report["colour"]["pieces_coloured"].get<int>(),
+            static_cast<int>(report["pieces"].size()));
   std::vector<qc::Image> pages;
   for (int p = 1; p <= report["pages"].get<int>(); ++p) {
     char name[64];
@@ -827,21 +870,26 @@ void expect_printed_paint(bool ply) {
   while (std::getline(obj, line)) {
     if (line.rfind("o ", 0) == 0) ++piece;
     double a, b, c;
-    if (std::sscanf(line.c_str(), "v %lf %lf %lf", &a, &b, &c) == 3) V.push_back({a, b, c});
-    else if (std::sscanf(line.c_str(), "vt %lf %lf", &a, &b) == 2) T.push_back({a, b});
+    if (std::sscanf(line.c_str(), "v %lf %lf %lf", &a, &b, &c) == 3)
+      V.push_back({a, b, c});
+    else if (std::sscanf(line.c_str(), "vt %lf %lf", &a, &b) == 2)
+      T.push_back({a, b});
     long i0, i1, i2;
     if (std::sscanf(line.c_str(), "f %ld/%*d %ld/%*d %ld/%*d", &i0, &i1, &i2) == 3) {
       std::array<double, 3> p{0, 0, 0};
       std::array<double, 2> q{0, 0};
       for (long k : {i0, i1, i2})
-        for (int d = 0; d < 3; ++d) p[d] += V[k - 1][d] / 3, q[d % 2] += d < 2 ? T[k - 1][d] / 3 : 0;
+        for (int d = 0; d < 3; ++d)
+          p[d] += V[k - 1][d] / 3, q[d % 2] += d < 2 ? T[k - 1][d] / 3 : 0;
       const qc::Image& img = pages[report["pieces"][piece]["page"].get<int>() - 1];
       const int x = static_cast<int>(q[0] * 4), y = static_cast<int>(q[1] * 4);
       if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
       const auto uv = sphere_uv(p[0], p[1], p[2]);
       const auto want = sphere_paint(uv[0], uv[1]);
       double e = 0;
-      for (int d = 0; d < 3; ++d) e = std::max(e, std::abs(img.rgba[4 * (static_cast<std::size_t>(y) * img.width + x) + d] - 255 * want[d]));
+      for (int d = 0; d < 3; ++d)
+        e = std::max(e, std::abs(img.rgba[4 * (static_cast<std::size_t>(y) * img.width + x) + d] -
+                                 255 * want[d]));
       errors.push_back(e);
     }
   }
@@ -849,8 +897,8 @@ void expect_printed_paint(bool ply) {
   const ColourErrors c = colour_errors(errors);
   EXPECT_GE(c.within_30, 0.85) << "samples within 30/255";
   EXPECT_LE(c.median, 15.0) << "median error";
-  std::printf("printed paint: %zu samples, %.1f %% within 30/255, median %.1f/255\n", errors.size(), 100 * c.within_30,
-              c.median);
+  std::printf("printed paint: %zu samples, %.1f %% within 30/255, median %.1f/255\n", errors.size(),
+              100 * c.within_30, c.median);
 }
 
 TEST(CliColour, ATexturedSpheresPrintedPiecesShowItsPaintWhereItIs) { expect_printed_paint(false); }
@@ -860,20 +908,29 @@ TEST(CliColour, APlyWithVertexColoursPrintsThemWhereTheyAre) { expect_printed_pa
 TEST(CliColour, TextureOffPrintsOutlinesOnlyAndAnUncolouredMeshAsBefore) {
   TempDir dir;
   write_painted_sphere(dir, false);
-  ASSERT_EQ(run_cli("unfold " + dir.path("sphere.obj") + " -o " + dir.path("on") + " --size 80 --quiet").exit_code, 0);
-  ASSERT_EQ(run_cli("unfold " + dir.path("sphere.obj") + " -o " + dir.path("off") + " --size 80 --quiet --texture off").exit_code, 0);
-  const std::string on = test::slurp(dir.path("on/page-01.svg")), off = test::slurp(dir.path("off/page-01.svg"));
+  ASSERT_EQ(
+      run_cli("unfold " + dir.path("sphere.obj") + " -o " + dir.path("on") + " --size 80 --quiet")
+          .exit_code,
+      0);
+  ASSERT_EQ(run_cli("unfold " + dir.path("sphere.obj") + " -o " + dir.path("off") +
+                    " --size 80 --quiet --texture off")
+                .exit_code,
+            0);
+  const std::string on = test::slurp(dir.path("on/page-01.svg")),
+                    off = test::slurp(dir.path("off/page-01.svg"));
   EXPECT_NE(on.find("<g id=\"colour\">"), std::string::npos);
   EXPECT_NE(on.find("data:image/png;base64,"), std::string::npos);
   EXPECT_EQ(off.find("<image"), std::string::npos);
   // Colour adds the images and the labels' halo; the lines are the same.
   EXPECT_EQ(test::slurp(dir.path("on/pieces.obj")), test::slurp(dir.path("off/pieces.obj")));
   const std::size_t cut_on = on.find("<g id=\"cut\""), cut_off = off.find("<g id=\"cut\"");
-  EXPECT_EQ(on.substr(cut_on, on.find("<g id=\"labels\"") - cut_on), off.substr(cut_off, off.find("<g id=\"labels\"") - cut_off));
+  EXPECT_EQ(on.substr(cut_on, on.find("<g id=\"labels\"") - cut_on),
+            off.substr(cut_off, off.find("<g id=\"labels\"") - cut_off));
   // evaluate reads the colour back from the pages: right where printed, none where off, and
   // wrong once an image is painted over.
   auto evaluate = [&](const std::string& kit) {
-    const RunResult r = run_cli("evaluate " + dir.path(kit) + " --input " + dir.path("sphere.obj") + " --json");
+    const RunResult r =
+        run_cli("evaluate " + dir.path(kit) + " --input " + dir.path("sphere.obj") + " --json");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return nlohmann::json::parse(r.out)["colour"];
   };
@@ -904,7 +961,8 @@ TEST(CliColour, TheAssembledModelWearsThePrintedColourAsATexture) {
   TempDir dir;
   write_painted_sphere(dir, false);
   const std::string kit = dir.path("kit");
-  const RunResult r = run_cli("unfold " + dir.path("sphere.obj") + " -o " + kit + " --size 120 --quiet");
+  const RunResult r =
+      run_cli("unfold " + dir.path("sphere.obj") + " -o " + kit + " --size 120 --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // assembled.obj read back as any textured OBJ: its material's map_Kd is the kit's texture,
   // and the colour at each face's centre is the sphere's paint at that point.
@@ -918,7 +976,8 @@ TEST(CliColour, TheAssembledModelWearsThePrintedColourAsATexture) {
     const auto c = back.colour.colour_at(back.mesh, f, {1.0 / 3, 1.0 / 3, 1.0 / 3});
     if (!c) continue;
     const auto& t = back.mesh.F[f];
-    const qc::Vec3 p = back.normalization.to_input((1.0 / 3) * (back.mesh.V[t[0]] + back.mesh.V[t[1]] + back.mesh.V[t[2]]));
+    const qc::Vec3 p = back.normalization.to_input(
+        (1.0 / 3) * (back.mesh.V[t[0]] + back.mesh.V[t[1]] + back.mesh.V[t[2]]));
     const auto uv = sphere_uv(p[0], p[1], p[2]);
     const auto want = sphere_paint(uv[0], uv[1]);
     double e = 0;
@@ -929,13 +988,17 @@ TEST(CliColour, TheAssembledModelWearsThePrintedColourAsATexture) {
   const ColourErrors c = colour_errors(errors);
   EXPECT_GE(c.within_30, 0.9) << "faces within 30/255";
   EXPECT_LE(c.median, 10.0) << "median error";
-  std::printf("assembled texture: %zu faces, %.1f %% within 30/255, median %.1f/255\n", errors.size(), 100 * c.within_30,
-              c.median);
+  std::printf("assembled texture: %zu faces, %.1f %% within 30/255, median %.1f/255\n",
+              errors.size(), 100 * c.within_30, c.median);
   // The picture of it is painted too: not one of the pieces' flat colours of an untextured kit.
-  ASSERT_EQ(run_cli("unfold " + dir.path("sphere.obj") + " -o " + dir.path("off") + " --size 120 --quiet --texture off").exit_code, 0);
+  ASSERT_EQ(run_cli("unfold " + dir.path("sphere.obj") + " -o " + dir.path("off") +
+                    " --size 120 --quiet --texture off")
+                .exit_code,
+            0);
   EXPECT_FALSE(std::filesystem::exists(dir.path("off/assembled-texture.png")));
   EXPECT_EQ(test::slurp(dir.path("off/assembled.mtl")).find("map_Kd"), std::string::npos);
-  const qc::Image on = qc::read_image(kit + "/assembled.png"), off = qc::read_image(dir.path("off/assembled.png"));
+  const qc::Image on = qc::read_image(kit + "/assembled.png"),
+                  off = qc::read_image(dir.path("off/assembled.png"));
   ASSERT_EQ(on.width, off.width);
   std::size_t differ = 0;
   for (std::size_t i = 0; i + 3 < on.rgba.size(); i += 4)

@@ -11,9 +11,9 @@
 #include "cgal/triangulate_domain.h"
 #include "core/deadline.h"
 #include "core/errors.h"
+#include "cut/cut_pieces.h"
 #include "cut/discrete_chart.h"
 #include "cut/piece_split.h"
-#include "cut/cut_pieces.h"
 #include "cut/remove_folds.h"
 #include "cut/stretch_rules.h"
 #include "fixtures.h"
@@ -76,7 +76,8 @@ void expect_disk(const Piece& p, const std::string& what) {
   for (const auto& [a, b] : directed)
     if (!directed.count({b, a})) ++boundary, next[a] = b;
   const long long E = (3 * static_cast<long long>(p.mesh.F.size()) + boundary) / 2;
-  const long long chi = static_cast<long long>(p.mesh.V.size()) - E + static_cast<long long>(p.mesh.F.size());
+  const long long chi =
+      static_cast<long long>(p.mesh.V.size()) - E + static_cast<long long>(p.mesh.F.size());
   EXPECT_EQ(chi, 1) << what;
   // One loop: following `next` from any boundary vertex visits every boundary edge.
   ASSERT_FALSE(next.empty()) << what;
@@ -174,11 +175,13 @@ TEST(Cut, HyperboloidBandGetsNHLevelCuts) {
   const int rings = 60, seg = 120;
   for (int i = 0; i <= rings; ++i) {
     const double z = -2 + 4.0 * i / rings, rho = std::sqrt(1 + z * z / (c * c));
-    for (int j = 0; j < seg; ++j) m.V.push_back({rho * std::cos(2 * kPi * j / seg), rho * std::sin(2 * kPi * j / seg), z});
+    for (int j = 0; j < seg; ++j)
+      m.V.push_back({rho * std::cos(2 * kPi * j / seg), rho * std::sin(2 * kPi * j / seg), z});
   }
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < seg; ++j) {
-      const int a = i * seg + j, b = i * seg + (j + 1) % seg, d = (i + 1) * seg + j, e = (i + 1) * seg + (j + 1) % seg;
+      const int a = i * seg + j, b = i * seg + (j + 1) % seg, d = (i + 1) * seg + j,
+                e = (i + 1) * seg + (j + 1) % seg;
       m.F.push_back({a, b, e});
       m.F.push_back({a, e, d});
     }
@@ -206,7 +209,8 @@ TEST(Cut, HyperboloidBandGetsNHLevelCuts) {
   // Three rings evenly spaced in v = asinh(z / c).
   for (const Piece& p : r.pieces.pieces) {
     double lo = 1e9, hi = -1e9;
-    for (const Vec3& v : p.mesh.V) lo = std::min(lo, r.norm.to_input(v)[2]), hi = std::max(hi, r.norm.to_input(v)[2]);
+    for (const Vec3& v : p.mesh.V)
+      lo = std::min(lo, r.norm.to_input(v)[2]), hi = std::max(hi, r.norm.to_input(v)[2]);
     EXPECT_NEAR(std::asinh(hi / c) - std::asinh(lo / c), 2 * std::asinh(2 / c) / 3, 0.02);
   }
 }
@@ -233,7 +237,8 @@ TEST(Cut, BundledCsgModelsGiveDisksOnTheirQuadricsWithMatchingSeams) {
     std::map<int, std::array<double, 2>> len;
     for (const Piece& p : r.pieces.pieces)
       for (const PieceEdge& e : p.boundary[0])
-        if (e.kind == EdgeKind::cut) len[e.id][e.side] += distance(p.mesh.V[e.from], p.mesh.V[e.to]);
+        if (e.kind == EdgeKind::cut)
+          len[e.id][e.side] += distance(p.mesh.V[e.from], p.mesh.V[e.to]);
     EXPECT_EQ(len.size(), r.pieces.cuts.size()) << name;
     for (const auto& [id, l] : len) EXPECT_NEAR(l[0], l[1], 1e-12) << name << " cut " << id;
   }
@@ -242,12 +247,14 @@ TEST(Cut, BundledCsgModelsGiveDisksOnTheirQuadricsWithMatchingSeams) {
 TEST(Cut, SharedCsgModelsAreCoveredWithin1PercentOfTheDiagonal) {
   const std::filesystem::path dir = std::filesystem::path(QC_SHARED_MESHES_DIR) / "scad";
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no shared mesh folder";
-  for (const char* name : {"capsule.stl", "capsule_csg.stl", "ellipsoid.stl", "snowman.stl", "tower.stl", "pawn.stl"}) {
+  for (const char* name : {"capsule.stl", "capsule_csg.stl", "ellipsoid.stl", "snowman.stl",
+                           "tower.stl", "pawn.stl"}) {
     const CutRun r = run_file((dir / name).string());
     const Mesh all = merged_pieces(r.pieces.pieces);
     for (const Piece& p : r.pieces.pieces) expect_disk(p, name);
     expect_matching_seams(r, name);
-    const double h = std::max(sampled_hausdorff(all, r.mesh, 0.004, 0.1), sampled_hausdorff(r.mesh, all, 0.004, 0.1));
+    const double h = std::max(sampled_hausdorff(all, r.mesh, 0.004, 0.1),
+                              sampled_hausdorff(r.mesh, all, 0.004, 0.1));
     EXPECT_LE(h, 0.01) << name;  // the mesh is normalised: diagonal 1
   }
 }
@@ -258,7 +265,8 @@ TEST(Cut, APlatesRoundHolesStayHolesOfItsPlanePieces) {
   // lies all within the chart's component filter distance of the plate around it: the plate's
   // faces must not fill it, nor must the plate go to a discrete chart that folds over it.
   const CutRun r = run_file(std::string(QC_CSG_SET_DIR) + "/bracket.off");
-  for (const std::string& n : r.pieces.notes) EXPECT_EQ(n.find("discrete chart"), std::string::npos) << n;
+  for (const std::string& n : r.pieces.notes)
+    EXPECT_EQ(n.find("discrete chart"), std::string::npos) << n;
   int plane_pieces = 0;
   for (const Piece& p : r.pieces.pieces) {
     if (p.surface.type != QuadricType::plane) continue;
@@ -274,7 +282,8 @@ TEST(Cut, APlatesRoundHolesStayHolesOfItsPlanePieces) {
     for (const Vec3& n : normals) against += dot(n, sum) < 0;
     EXPECT_EQ(against, 0) << "region " << p.region << ": triangles folded over the others";
     for (const Tri& t : p.mesh.F) {
-      const Vec3 c = r.norm.to_input((1.0 / 3) * (p.mesh.V[t[0]] + p.mesh.V[t[1]] + p.mesh.V[t[2]]));
+      const Vec3 c =
+          r.norm.to_input((1.0 / 3) * (p.mesh.V[t[0]] + p.mesh.V[t[1]] + p.mesh.V[t[2]]));
       for (const auto& [x, y, radius] : {std::array<double, 3>{8, 8, 3}, {8, 32, 3}, {45, 20, 4}})
         in_hole += std::hypot(c[0] - x, c[1] - y) < radius - 0.1;
     }
@@ -300,10 +309,12 @@ TEST(Cut, TorusIsCutIntoDisksOnItsQuadricsOrItsFacesThatCoverIt) {
   for (const std::string& n : r.pieces.notes) {
     EXPECT_EQ(n.find("projection"), std::string::npos) << n;
     EXPECT_EQ(n.find("no chart fits"), std::string::npos) << n;
-    if (n.find("discrete chart of its own mesh faces") != std::string::npos) discrete.insert(std::stoi(n.substr(7)));
+    if (n.find("discrete chart of its own mesh faces") != std::string::npos)
+      discrete.insert(std::stoi(n.substr(7)));
   }
   CutRun on_quadrics = r;
-  std::erase_if(on_quadrics.pieces.pieces, [&](const Piece& p) { return discrete.count(p.region) > 0; });
+  std::erase_if(on_quadrics.pieces.pieces,
+                [&](const Piece& p) { return discrete.count(p.region) > 0; });
   EXPECT_FALSE(on_quadrics.pieces.pieces.empty());
   expect_on_quadrics(on_quadrics, 1e-9, "torus");
   expect_matching_seams(r, "torus");
@@ -347,16 +358,18 @@ TEST(Cut, AClosedRegionBecomesADiskPieceThatUnfolds) {
   for (int i = 0; i < 3; ++i) {
     const int b = static_cast<int>(m.V.size());
     const Vec3 o{3.0 * i, 0, 0};
-    m.V.push_back(o), m.V.push_back(o + Vec3{1, 0, 0}), m.V.push_back(o + Vec3{0, 1, 0}), m.V.push_back(o + Vec3{0, 0, 1});
-    m.F.push_back({b, b + 2, b + 1}), m.F.push_back({b, b + 1, b + 3}), m.F.push_back({b, b + 3, b + 2}),
-        m.F.push_back({b + 1, b + 2, b + 3});
+    m.V.push_back(o), m.V.push_back(o + Vec3{1, 0, 0}), m.V.push_back(o + Vec3{0, 1, 0}),
+        m.V.push_back(o + Vec3{0, 0, 1});
+    m.F.push_back({b, b + 2, b + 1}), m.F.push_back({b, b + 1, b + 3}),
+        m.F.push_back({b, b + 3, b + 2}), m.F.push_back({b + 1, b + 2, b + 3});
   }
   const CutRun r = run_pipeline(m, {}, 3);  // three regions: one a solid
   ASSERT_EQ(r.seg.regions.size(), 3u);
   int disk_cuts = 0;
   for (const CutLine& c : r.pieces.cuts) disk_cuts += c.rule == "disk";
   EXPECT_GE(disk_cuts, 1);
-  for (const Piece& p : r.pieces.pieces) expect_disk(p, "piece of region " + std::to_string(p.region));
+  for (const Piece& p : r.pieces.pieces)
+    expect_disk(p, "piece of region " + std::to_string(p.region));
 }
 
 TEST(Cut, TheTriangleBudgetRefusesAnEdgeLengthThatWouldMakeTooManyTriangles) {
@@ -379,7 +392,8 @@ TEST(Cut, TheTriangleBudgetRefusesAnEdgeLengthThatWouldMakeTooManyTriangles) {
 TEST(DiscreteChart, SeamPointsArePlacedAlongTheirChainInOrder) {
   // A chain of four unit edges along x; points beside it (0.1 off), two of them at one place.
   const std::vector<Vec3> chain{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}};
-  const std::vector<Vec3> points{{0, 0, 0}, {0.5, 0.1, 0}, {1.5, -0.1, 0}, {1.5, 0.1, 0}, {3.25, 0.1, 0}};
+  const std::vector<Vec3> points{
+      {0, 0, 0}, {0.5, 0.1, 0}, {1.5, -0.1, 0}, {1.5, 0.1, 0}, {3.25, 0.1, 0}};
   const std::vector<ChainPosition> at = positions_on_chain(chain, points);
   ASSERT_EQ(at.size(), points.size());
   EXPECT_EQ(at[0].edge, 0);
@@ -418,7 +432,8 @@ TEST(DiscreteChart, EveryRegionOfABumpySheetGetsADiskThatGluesToItsNeighboursExa
   PieceSet all;
   for (int g = 0; g < static_cast<int>(r.seg.regions.size()); ++g) {
     const PieceSet ps = discrete_chart_pieces(r.mesh, r.seg, r.net, g, CutOptions{});
-    ASSERT_EQ(ps.pieces.size(), 1u) << "region " << g << ": " << (ps.notes.empty() ? "" : ps.notes.back());
+    ASSERT_EQ(ps.pieces.size(), 1u)
+        << "region " << g << ": " << (ps.notes.empty() ? "" : ps.notes.back());
     EXPECT_TRUE(glues_exactly(ps, r.net.graph, g)) << "region " << g;
     expect_disk(ps.pieces[0], "region " + std::to_string(g));
     double area = 0;
@@ -440,7 +455,8 @@ TEST(DiscreteChart, EveryRegionOfABumpySheetGetsADiskThatGluesToItsNeighboursExa
     EXPECT_TRUE(glues_exactly(mine, r.net.graph, g));
   }
   const PieceSet cut = cut_pieces(r.mesh, r.seg, r.net, CutOptions{});
-  for (const std::string& note : cut.notes) EXPECT_EQ(note.find("flat-faceted"), std::string::npos) << note;
+  for (const std::string& note : cut.notes)
+    EXPECT_EQ(note.find("flat-faceted"), std::string::npos) << note;
 }
 
 TEST(TriangulateDomain, RefinementStopsAtTheDeadline) {
@@ -450,7 +466,10 @@ TEST(TriangulateDomain, RefinementStopsAtTheDeadline) {
   for (int side = 0; side < 4; ++side)
     for (int i = 0; i < n; ++i) {
       const double t = static_cast<double>(i) / n;
-      const Vec2 p = side == 0 ? Vec2{t, 0} : side == 1 ? Vec2{1, t} : side == 2 ? Vec2{1 - t, 1} : Vec2{0, 1 - t};
+      const Vec2 p = side == 0   ? Vec2{t, 0}
+                     : side == 1 ? Vec2{1, t}
+                     : side == 2 ? Vec2{1 - t, 1}
+                                 : Vec2{0, 1 - t};
       d.points.push_back(p);
     }
   for (int i = 0; i < 4 * n; ++i) {
@@ -505,14 +524,20 @@ namespace {
 Piece flat_grid_piece(int n) {
   Piece p;
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) p.mesh.V.push_back({double(i), double(j), 0}), p.uv.push_back({double(i), double(j)});
+    for (int i = 0; i <= n; ++i)
+      p.mesh.V.push_back({double(i), double(j), 0}), p.uv.push_back({double(i), double(j)});
   auto id = [n](int i, int j) { return j * (n + 1) + i; };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       p.mesh.F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
       p.mesh.F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
-  p.boundary = labelled_boundary(p.mesh.F, [](int, int) { PieceEdge e; e.kind = EdgeKind::seam; e.id = 0; return e; });
+  p.boundary = labelled_boundary(p.mesh.F, [](int, int) {
+    PieceEdge e;
+    e.kind = EdgeKind::seam;
+    e.id = 0;
+    return e;
+  });
   return p;
 }
 
@@ -520,7 +545,8 @@ int folded_edges(const Piece& p) {
   std::map<std::pair<int, int>, std::vector<Vec3>> normals;
   for (const Tri& t : p.mesh.F) {
     const Vec3 n = cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]);
-    for (int k = 0; k < 3; ++k) normals[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}].push_back(n);
+    for (int k = 0; k < 3; ++k)
+      normals[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}].push_back(n);
   }
   int folded = 0;
   for (const auto& [e, ns] : normals) folded += ns.size() == 2 && dot(ns[0], ns[1]) < 0;
@@ -554,14 +580,19 @@ TEST(RemoveFolds, AThinTriangleAtTheBoundaryBecomesTwoFullerOnesByAFlip) {
   Piece p;
   p.mesh.V = {{0, 0, 0}, {1, 0.02, 0}, {2, 0, 0}, {1, 1, 0}};
   p.mesh.F = {{0, 1, 2}, {0, 2, 3}};
-  p.boundary = labelled_boundary(p.mesh.F, [](int, int) { PieceEdge e; e.kind = EdgeKind::seam; return e; });
+  p.boundary = labelled_boundary(p.mesh.F, [](int, int) {
+    PieceEdge e;
+    e.kind = EdgeKind::seam;
+    return e;
+  });
   // Mirror the needle so that it faces the same way as its neighbour (counter-clockwise from +z).
   p.mesh.V[1] = {1, -0.02, 0};
   const FoldRepair r = remove_folds(p);
   EXPECT_EQ(r.delaunay_flips, 1);
   std::set<std::pair<int, int>> edges;
   for (const Tri& t : p.mesh.F)
-    for (int k = 0; k < 3; ++k) edges.insert({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+    for (int k = 0; k < 3; ++k)
+      edges.insert({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
   EXPECT_TRUE(edges.count({1, 3}));
   EXPECT_FALSE(edges.count({0, 2}));
   for (const Tri& t : p.mesh.F)
@@ -573,7 +604,11 @@ TEST(RemoveFolds, ARealCreaseOfAPieceIsNotFlattenedByAFlip) {
   Piece p;
   p.mesh.V = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, 0, -1}};
   p.mesh.F = {{0, 1, 2}, {1, 0, 3}};
-  p.boundary = labelled_boundary(p.mesh.F, [](int, int) { PieceEdge e; e.kind = EdgeKind::seam; return e; });
+  p.boundary = labelled_boundary(p.mesh.F, [](int, int) {
+    PieceEdge e;
+    e.kind = EdgeKind::seam;
+    return e;
+  });
   const Piece before = p;
   const FoldRepair r = remove_folds(p);
   EXPECT_EQ(r.folded_before, 0);
@@ -644,21 +679,26 @@ TEST(StretchRules, LevelCutsShareTheCurvatureEvenlyAndACapTakesItsShare) {
   // three bands, cuts at v = ±1/6.
   const CanonicalQuadric q = canonical(QuadricType::ellipsoid, {1, 1, 1});
   const double strain = 0.016;
-  const std::vector<double> band = levels_for_strain(q, uv_grid(-kPi, kPi, -0.5, 0.5), -0.5, 0.5, {}, strain, 48);
+  const std::vector<double> band =
+      levels_for_strain(q, uv_grid(-kPi, kPi, -0.5, 0.5), -0.5, 0.5, {}, strain, 48);
   ASSERT_EQ(band.size(), 2u);
   EXPECT_NEAR(band[0], -1.0 / 6, 0.01);
   EXPECT_NEAR(band[1], 1.0 / 6, 0.01);
-  for (std::size_t k = 0; k + 1 < band.size(); ++k) EXPECT_LE(strip_strain(1, band[k + 1] - band[k]), strain);
+  for (std::size_t k = 0; k + 1 < band.size(); ++k)
+    EXPECT_LE(strip_strain(1, band[k + 1] - band[k]), strain);
   // From v = 0.2 up to the pole: a cap of geodesic radius x and bands of x √2, each at the
   // strain.
   const double top = kPi / 2;
-  const std::vector<double> cap = levels_for_strain(q, uv_grid(-kPi, kPi, 0.2, top), 0.2, top, {top}, strain, 48);
+  const std::vector<double> cap =
+      levels_for_strain(q, uv_grid(-kPi, kPi, 0.2, top), 0.2, top, {top}, strain, 48);
   ASSERT_EQ(cap.size(), 4u);
   EXPECT_LE(cap_strain(1, top - cap.back()), strain * 1.02);
   EXPECT_NEAR(cap_strain(1, top - cap.back()), strip_strain(1, cap[1] - cap[0]), 0.02 * strain);
-  for (std::size_t k = 0; k + 1 < cap.size(); ++k) EXPECT_LE(strip_strain(1, cap[k + 1] - cap[k]), strain * 1.02);
+  for (std::size_t k = 0; k + 1 < cap.size(); ++k)
+    EXPECT_LE(strip_strain(1, cap[k + 1] - cap[k]), strain * 1.02);
   // Flat enough: no cut. A cylinder has no curvature to share.
-  EXPECT_TRUE(levels_for_strain(q, uv_grid(-kPi, kPi, -0.1, 0.1), -0.1, 0.1, {}, strain, 48).empty());
+  EXPECT_TRUE(
+      levels_for_strain(q, uv_grid(-kPi, kPi, -0.1, 0.1), -0.1, 0.1, {}, strain, 48).empty());
   const CanonicalQuadric c = canonical(QuadricType::elliptic_cylinder, {1, 1});
   EXPECT_TRUE(levels_for_strain(c, uv_grid(-kPi, kPi, -5, 5), -5, 5, {}, strain, 48).empty());
 }

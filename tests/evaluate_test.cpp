@@ -33,10 +33,13 @@ const std::array<std::array<Vec3, 4>, 6>& cube_faces() {
 /// at its own place, counter-clockwise on paper as seen from outside. `stretch` scales piece 0
 /// on paper; `overlap` puts piece 1 on top of piece 0; pieces listed in `tabbed` get a tab's
 /// fold line along each of their edges (the page's `score` group).
-void write_cube_kit(const std::string& dir, double stretch, bool overlap, const std::vector<int>& tabbed = {}) {
+void write_cube_kit(const std::string& dir, double stretch, bool overlap,
+                    const std::vector<int>& tabbed = {}) {
   std::string obj = "# cube kit\n", svg;
-  svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"210mm\" height=\"297mm\" viewBox=\"0 0 210 297\">\n"
-        "<g id=\"cut\" fill=\"none\" stroke=\"#ff0000\">\n";
+  svg =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"210mm\" height=\"297mm\" viewBox=\"0 0 "
+      "210 297\">\n"
+      "<g id=\"cut\" fill=\"none\" stroke=\"#ff0000\">\n";
   const std::array<Vec2, 4> square{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}};
   char buf[200];
   std::string score;
@@ -57,23 +60,27 @@ void write_cube_kit(const std::string& dir, double stretch, bool overlap, const 
       d += buf;
     }
     const int b = 4 * i + 1;
-    std::snprintf(buf, sizeof buf, "f %d/%d %d/%d %d/%d\nf %d/%d %d/%d %d/%d\n", b, b, b + 1, b + 1, b + 2, b + 2, b, b,
-                  b + 2, b + 2, b + 3, b + 3);
+    std::snprintf(buf, sizeof buf, "f %d/%d %d/%d %d/%d\nf %d/%d %d/%d %d/%d\n", b, b, b + 1, b + 1,
+                  b + 2, b + 2, b, b, b + 2, b + 2, b + 3, b + 3);
     obj += buf;
     svg += "<path d=\"" + d + " Z\"/>\n";
-    if (std::find(tabbed.begin(), tabbed.end(), i) != tabbed.end()) score += "<path d=\"" + d + " L" + d.substr(1, d.find(' ', d.find(' ') + 1) - 1) + "\"/>\n";
+    if (std::find(tabbed.begin(), tabbed.end(), i) != tabbed.end())
+      score += "<path d=\"" + d + " L" + d.substr(1, d.find(' ', d.find(' ') + 1) - 1) + "\"/>\n";
   }
   svg += "</g>\n<g id=\"score\" fill=\"none\" stroke=\"#0000ff\">\n" + score + "</g>\n</svg>\n";
   test::write_text(dir + "/pieces.obj", obj);
   test::write_text(dir + "/page-01.svg", svg);
   std::string report = "{\"scale_mm_per_unit\": 10, \"pages\": 1, \"pieces\": [";
-  for (int i = 0; i < 6; ++i) report += std::string(i ? ", " : "") + "{\"id\": " + std::to_string(i) + ", \"page\": 1}";
+  for (int i = 0; i < 6; ++i)
+    report += std::string(i ? ", " : "") + "{\"id\": " + std::to_string(i) + ", \"page\": 1}";
   test::write_text(dir + "/report.json", report + "]}\n");
 }
 
 LoadedMesh cube_input(const test::TempDir& dir) {
   std::string off = "OFF\n8 6 0\n";
-  for (int i = 0; i < 8; ++i) off += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + "\n";
+  for (int i = 0; i < 8; ++i)
+    off += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " +
+           std::to_string(i >> 2) + "\n";
   // The same faces by corner index (x + 2y + 4z).
   for (const auto& f : cube_faces()) {
     off += "4";

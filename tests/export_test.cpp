@@ -1,9 +1,8 @@
 // The output folder as one unit (src/export/kit_folder): a kit replaces the one before it whole,
 // a failed or interrupted write leaves the folder as it was, and no run replaces its own input.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,13 +34,16 @@ std::set<std::string> names_in(const std::string& dir) {
 }
 
 std::vector<OutputFile> kit(const std::string& mark, int pages) {
-  std::vector<OutputFile> files = {{"report.json", "{\"mark\": \"" + mark + "\"}\n"}, {"pieces.obj", "# " + mark + "\n"}};
-  for (int p = 1; p <= pages; ++p) files.push_back({"page-0" + std::to_string(p) + ".svg", "<svg>" + mark + "</svg>"});
+  std::vector<OutputFile> files = {{"report.json", "{\"mark\": \"" + mark + "\"}\n"},
+                                   {"pieces.obj", "# " + mark + "\n"}};
+  for (int p = 1; p <= pages; ++p)
+    files.push_back({"page-0" + std::to_string(p) + ".svg", "<svg>" + mark + "</svg>"});
   return files;
 }
 
 TEST(KitFolder, KitFileNames) {
-  for (const char* n : {"report.json", "pieces.obj", "page-01.svg", "page-123.svg", "patterns.pdf", "pieces.obj.tmp.42"})
+  for (const char* n : {"report.json", "pieces.obj", "page-01.svg", "page-123.svg", "patterns.pdf",
+                        "pieces.obj.tmp.42"})
     EXPECT_TRUE(is_kit_file_name(n)) << n;
   for (const char* n : {"mesh.obj", "page-.svg", "page-0a.svg", "notes.txt", "report.json~"})
     EXPECT_FALSE(is_kit_file_name(n)) << n;
@@ -51,7 +53,8 @@ TEST(KitFolder, ANewKitReplacesTheOldOneWholeWithItsParentsMade) {
   test::TempDir dir;
   const std::string out = dir.path("a/b/kit");
   write_kit_folder(out, kit("one", 3));
-  EXPECT_EQ(names_in(out), (std::set<std::string>{"report.json", "pieces.obj", "page-01.svg", "page-02.svg", "page-03.svg"}));
+  EXPECT_EQ(names_in(out), (std::set<std::string>{"report.json", "pieces.obj", "page-01.svg",
+                                                  "page-02.svg", "page-03.svg"}));
   write_kit_folder(out, kit("two", 1));
   // The shorter kit's folder has no page of the longer one.
   EXPECT_EQ(names_in(out), (std::set<std::string>{"report.json", "pieces.obj", "page-01.svg"}));
@@ -65,7 +68,8 @@ TEST(KitFolder, TheUsersOwnFilesStayAndOldPagesGo) {
   write_kit_folder(out, kit("one", 3));
   test::write_text(out + "/my notes.txt", "mine");
   write_kit_folder(out, kit("two", 2));
-  EXPECT_EQ(names_in(out), (std::set<std::string>{"my notes.txt", "report.json", "pieces.obj", "page-01.svg", "page-02.svg"}));
+  EXPECT_EQ(names_in(out), (std::set<std::string>{"my notes.txt", "report.json", "pieces.obj",
+                                                  "page-01.svg", "page-02.svg"}));
   EXPECT_EQ(slurp(out + "/my notes.txt"), "mine");
   EXPECT_EQ(slurp(out + "/page-02.svg"), "<svg>two</svg>");
 }
@@ -78,9 +82,11 @@ TEST(KitFolder, AFailedWriteLeavesTheFolderAsItWas) {
   std::vector<OutputFile> bad = kit("two", 1);
   bad.push_back({"no/such/folder.txt", "x"});
   EXPECT_THROW(write_kit_folder(out, bad), OutputError);
-  EXPECT_THROW(write_kit_folder(out, kit("three", 1), [](const std::string&) { throw KitCheckError("no"); }),
-               KitCheckError);
-  EXPECT_EQ(names_in(out), (std::set<std::string>{"report.json", "pieces.obj", "page-01.svg", "page-02.svg"}));
+  EXPECT_THROW(
+      write_kit_folder(out, kit("three", 1), [](const std::string&) { throw KitCheckError("no"); }),
+      KitCheckError);
+  EXPECT_EQ(names_in(out),
+            (std::set<std::string>{"report.json", "pieces.obj", "page-01.svg", "page-02.svg"}));
   EXPECT_EQ(slurp(out + "/pieces.obj"), "# one\n");
   EXPECT_EQ(names_in(dir.dir()), std::set<std::string>{"kit"});
   // A failed write into a new folder leaves none of the parents it made behind, and a folder
@@ -149,7 +155,8 @@ TEST(KitFolder, NoRunReplacesItsOwnInput) {
 Mesh unit_square(int n) {
   Mesh m;
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) m.V.push_back({static_cast<double>(i) / n, static_cast<double>(j) / n, 0});
+    for (int i = 0; i <= n; ++i)
+      m.V.push_back({static_cast<double>(i) / n, static_cast<double>(j) / n, 0});
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const int a = j * (n + 1) + i;
@@ -192,7 +199,8 @@ TEST(KitTexture, PagesSitInAGridAndEachPiecesColourIsAtItsTextureCoordinate) {
     r.origin = {20, 10};
     r.pixel_mm = 0.5;
     r.image.width = r.image.height = 20;
-    for (int i = 0; i < 400; ++i) r.image.rgba.insert(r.image.rgba.end(), {rgb[k][0], rgb[k][1], rgb[k][2], 255});
+    for (int i = 0; i < 400; ++i)
+      r.image.rgba.insert(r.image.rgba.end(), {rgb[k][0], rgb[k][1], rgb[k][2], 255});
     colour.push_back(r);
   }
   KitTextureOptions o;
@@ -205,14 +213,17 @@ TEST(KitTexture, PagesSitInAGridAndEachPiecesColourIsAtItsTextureCoordinate) {
     const Vec2 c = t.coordinate(page, p);
     EXPECT_GE(c[0], 0);
     EXPECT_LE(c[1], 1);
-    const int x = static_cast<int>(c[0] * t.image.width), y = static_cast<int>((1 - c[1]) * t.image.height);
+    const int x = static_cast<int>(c[0] * t.image.width),
+              y = static_cast<int>((1 - c[1]) * t.image.height);
     const std::uint8_t* px = &t.image.rgba[4 * (static_cast<std::size_t>(y) * t.image.width + x)];
     return std::array<int, 4>{px[0], px[1], px[2], px[3]};
   };
   for (int k = 0; k < 3; ++k) {
-    EXPECT_EQ(pixel_at(k, {25.2, 15.2}), (std::array<int, 4>{rgb[k][0], rgb[k][1], rgb[k][2], 255})) << "page " << k;
+    EXPECT_EQ(pixel_at(k, {25.2, 15.2}), (std::array<int, 4>{rgb[k][0], rgb[k][1], rgb[k][2], 255}))
+        << "page " << k;
     // Grown two pixels past the piece for bilinear lookups; white paper beyond.
-    EXPECT_EQ(pixel_at(k, {18.5, 15.2}), (std::array<int, 4>{rgb[k][0], rgb[k][1], rgb[k][2], 255})) << "page " << k;
+    EXPECT_EQ(pixel_at(k, {18.5, 15.2}), (std::array<int, 4>{rgb[k][0], rgb[k][1], rgb[k][2], 255}))
+        << "page " << k;
     EXPECT_EQ(pixel_at(k, {16.5, 15.2}), (std::array<int, 4>{255, 255, 255, 255})) << "page " << k;
     EXPECT_EQ(pixel_at(k, {70.5, 40.5}), (std::array<int, 4>{255, 255, 255, 255})) << "page " << k;
   }
@@ -227,7 +238,8 @@ TEST(KitTexture, PagesSitInAGridAndEachPiecesColourIsAtItsTextureCoordinate) {
   EXPECT_NEAR(small.px_per_mm, 0.5, 1e-12);
 }
 
-TEST(PieceRaster, EveryPixelOfAPieceTakesTheModelsTextureAtItsPointAndTheBleedRunsOnPastTheOutline) {
+TEST(PieceRaster,
+     EveryPixelOfAPieceTakesTheModelsTextureAtItsPointAndTheBleedRunsOnPastTheOutline) {
   // The model: the unit square, textured by a smooth 64 × 64 ramp (red = u, green = v, blue
   // half), its texture coordinates (u, v) = (x, y). The piece: the same square cut otherwise
   // (a 3 × 3 grid), laid on paper 50 mm wide, turned by 90°.
@@ -238,12 +250,14 @@ TEST(PieceRaster, EveryPixelOfAPieceTakesTheModelsTextureAtItsPointAndTheBleedRu
   mat.texture.width = mat.texture.height = 64;
   for (int j = 0; j < 64; ++j)
     for (int i = 0; i < 64; ++i)
-      for (const int c : {static_cast<int>(std::lround(255.0 * (i + 0.5) / 64)), static_cast<int>(std::lround(255.0 * (63 - j + 0.5) / 64)), 128, 255})
+      for (const int c : {static_cast<int>(std::lround(255.0 * (i + 0.5) / 64)),
+                          static_cast<int>(std::lround(255.0 * (63 - j + 0.5) / 64)), 128, 255})
         mat.texture.rgba.push_back(static_cast<std::uint8_t>(c));
   model.colour.materials.push_back(mat);
   model.colour.face_material.assign(model.mesh.F.size(), 0);
   for (const Tri& t : model.mesh.F)
-    model.colour.face_uv.push_back({Vec2{model.mesh.V[t[0]][0], model.mesh.V[t[0]][1]}, Vec2{model.mesh.V[t[1]][0], model.mesh.V[t[1]][1]},
+    model.colour.face_uv.push_back({Vec2{model.mesh.V[t[0]][0], model.mesh.V[t[0]][1]},
+                                    Vec2{model.mesh.V[t[1]][0], model.mesh.V[t[1]][1]},
                                     Vec2{model.mesh.V[t[2]][0], model.mesh.V[t[2]][1]}});
   const SurfaceColourSampler sampler(model);
   ASSERT_TRUE(sampler.any());
@@ -265,11 +279,13 @@ TEST(PieceRaster, EveryPixelOfAPieceTakesTheModelsTextureAtItsPointAndTheBleedRu
       // Back to the model: x = (20 − p_y) / 50, y = (p_x − 10) / 50.
       const double x = (20 - p[1]) / 50, y = (p[0] - 10) / 50;
       const std::uint8_t* px = &r.image.rgba[4 * (static_cast<std::size_t>(j) * r.image.width + i)];
-      const double out = std::max({-x, x - 1, -y, y - 1}) * 50;  // mm outside the outline (< 0 inside)
+      const double out =
+          std::max({-x, x - 1, -y, y - 1}) * 50;  // mm outside the outline (< 0 inside)
       if (out < -0.5) {  // half a texel (0.39 mm) in: the texture repeats, its edges blend across
         ++inside;
         ASSERT_EQ(px[3], 255);
-        worst = std::max({worst, std::abs(px[0] - 255 * x), std::abs(px[1] - 255 * y), std::abs(px[2] - 128.0)});
+        worst = std::max(
+            {worst, std::abs(px[0] - 255 * x), std::abs(px[1] - 255 * y), std::abs(px[2] - 128.0)});
       } else if (out > 0.2 && out < 0.8) {
         bled += px[3] == 255;
         ++clear;
@@ -278,9 +294,9 @@ TEST(PieceRaster, EveryPixelOfAPieceTakesTheModelsTextureAtItsPointAndTheBleedRu
       }
     }
   EXPECT_GT(inside, 50000);
-  EXPECT_LT(worst, 3.0);          // the ramp at that point, within its quantisation
-  EXPECT_EQ(bled, clear);         // the bleed covers the first 0.8 mm outside
-  EXPECT_EQ(far_off, 0);          // and stops by 2 mm
+  EXPECT_LT(worst, 3.0);   // the ramp at that point, within its quantisation
+  EXPECT_EQ(bled, clear);  // the bleed covers the first 0.8 mm outside
+  EXPECT_EQ(far_off, 0);   // and stops by 2 mm
   // An input without colour gives no image.
   LoadedMesh plain;
   plain.mesh = unit_square(2);

@@ -4,10 +4,9 @@
 #include <unistd.h>
 
 #include <array>
-#include <cstdio>
-
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -26,7 +25,8 @@ Mesh uv_sphere(double r, int rings, int segments) {
     const double th = pi * i / rings;
     for (int j = 0; j < segments; ++j) {
       const double ph = 2 * pi * j / segments;
-      m.V.push_back({r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
+      m.V.push_back(
+          {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
     }
   }
   m.V.push_back({0, 0, -r});  // south pole
@@ -38,7 +38,8 @@ Mesh uv_sphere(double r, int rings, int segments) {
       m.F.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
       m.F.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
     }
-  for (int j = 0; j < segments; ++j) m.F.push_back({south, ring(rings - 1, j + 1), ring(rings - 1, j)});
+  for (int j = 0; j < segments; ++j)
+    m.F.push_back({south, ring(rings - 1, j + 1), ring(rings - 1, j)});
   return m;
 }
 
@@ -48,7 +49,8 @@ Mesh torus(double R, double r, int rings, int segments) {
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < segments; ++j) {
       const double u = 2 * pi * i / rings, v = 2 * pi * j / segments;
-      m.V.push_back({(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
+      m.V.push_back({(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
+                     r * std::sin(v)});
     }
   auto id = [&](int i, int j) { return (i % rings) * segments + (j % segments); };
   for (int i = 0; i < rings; ++i)
@@ -134,7 +136,8 @@ void write_obj(const std::string& path, const Mesh& m) {
   std::string s = "# test mesh\n";
   for (const Vec3& p : m.V) s += "v " + num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
   for (const Tri& t : m.F)
-    s += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
+    s += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " +
+         std::to_string(t[2] + 1) + "\n";
   write_text(path, s);
 }
 
@@ -142,7 +145,8 @@ void write_off(const std::string& path, const Mesh& m) {
   std::string s = "OFF\n" + std::to_string(m.V.size()) + " " + std::to_string(m.F.size()) + " 0\n";
   for (const Vec3& p : m.V) s += num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
   for (const Tri& t : m.F)
-    s += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+    s += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+         "\n";
   write_text(path, s);
 }
 
@@ -150,7 +154,8 @@ void write_stl_ascii(const std::string& path, const Mesh& m) {
   std::string s = "solid test\n";
   for (const Tri& t : m.F) {
     s += "  facet normal 0 0 0\n    outer loop\n";
-    for (int v : t) s += "      vertex " + num(m.V[v][0]) + " " + num(m.V[v][1]) + " " + num(m.V[v][2]) + "\n";
+    for (int v : t)
+      s += "      vertex " + num(m.V[v][0]) + " " + num(m.V[v][1]) + " " + num(m.V[v][2]) + "\n";
     s += "    endloop\n  endfacet\n";
   }
   s += "endsolid test\n";
@@ -171,21 +176,25 @@ void write_stl_binary(const std::string& path, const Mesh& m) {
 }
 
 void write_ply_ascii(const std::string& path, const Mesh& m) {
-  std::string s = "ply\nformat ascii 1.0\ncomment test\nelement vertex " + std::to_string(m.V.size()) +
-                  "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\n"
-                  "element face " + std::to_string(m.F.size()) +
-                  "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string s =
+      "ply\nformat ascii 1.0\ncomment test\nelement vertex " + std::to_string(m.V.size()) +
+      "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\n"
+      "element face " +
+      std::to_string(m.F.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   for (const Vec3& p : m.V) s += num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + " 255\n";
   for (const Tri& t : m.F)
-    s += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+    s += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+         "\n";
   write_text(path, s);
 }
 
 void write_ply_binary(const std::string& path, const Mesh& m, bool big) {
-  std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
-                  " 1.0\nelement vertex " + std::to_string(m.V.size()) +
+  std::string s = std::string("ply\nformat ") +
+                  (big ? "binary_big_endian" : "binary_little_endian") + " 1.0\nelement vertex " +
+                  std::to_string(m.V.size()) +
                   "\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\n"
-                  "element face " + std::to_string(m.F.size()) +
+                  "element face " +
+                  std::to_string(m.F.size()) +
                   "\nproperty list uchar uint vertex_indices\nproperty ushort flags\nend_header\n";
   for (const Vec3& p : m.V) {
     for (int k = 0; k < 3; ++k) put<float>(s, static_cast<float>(p[k]), big);

@@ -1,20 +1,19 @@
 // Reading every format, each repair kind, and each kind of bad input.
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "core/errors.h"
-#include "fixtures.h"
 #include "export/atomic_file.h"
+#include "fixtures.h"
 #include "io/image.h"
 #include "io/read_file.h"
 #include "io/read_mesh.h"
@@ -64,7 +63,8 @@ TEST_F(FormatTest, StlAsciiIsWelded) {
   expect_sphere(dir.path("s.stl"), sphere, 1e-7);
   const LoadedMesh m = read_mesh(dir.path("s.stl"));
   EXPECT_EQ(m.input.points, static_cast<long long>(3 * sphere.F.size()));
-  EXPECT_EQ(m.repairs.merged_vertices, static_cast<long long>(3 * sphere.F.size() - sphere.V.size()));
+  EXPECT_EQ(m.repairs.merged_vertices,
+            static_cast<long long>(3 * sphere.F.size() - sphere.V.size()));
 }
 
 TEST_F(FormatTest, StlBinaryStartingWithSolidIsWelded) {
@@ -97,7 +97,8 @@ TEST_F(FormatTest, AssimpFormatsReadThroughAssimp) {
       {"glb2", "glb"}, {"gltf2", "gltf"}, {"collada", "dae"}, {"3ds", "3ds"}};
   for (const auto& [fmt, ext] : formats) {
     const std::string out = dir.path(std::string("s.") + ext);
-    ASSERT_EQ(exporter.Export(scene, fmt, out), AI_SUCCESS) << fmt << ": " << exporter.GetErrorString();
+    ASSERT_EQ(exporter.Export(scene, fmt, out), AI_SUCCESS)
+        << fmt << ": " << exporter.GetErrorString();
     const LoadedMesh m = read_mesh(out);
     EXPECT_EQ(m.input.format, std::string("assimp:") + ext);
     EXPECT_EQ(m.mesh.F.size(), sphere.F.size()) << ext;
@@ -360,10 +361,12 @@ TEST(BadInput, ParseErrorsGiveLineNumbers) {
   expect_input_error(dir.path("a.obj"), ":3: bad vertex coordinate 'x'");
   test::write_text(dir.path("b.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1\n3 0 1 2\n");
   expect_input_error(dir.path("b.off"), ":5: vertex has fewer than 3 coordinates");
-  test::write_text(dir.path("c.stl"), "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nbogus\n");
+  test::write_text(dir.path("c.stl"),
+                   "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nbogus\n");
   expect_input_error(dir.path("c.stl"), ":5: unexpected 'bogus'");
-  test::write_text(dir.path("d.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
-                                      "property float y\nproperty float z\nend_header\n0 0 zz\n");
+  test::write_text(dir.path("d.ply"),
+                   "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                   "property float y\nproperty float z\nend_header\n0 0 zz\n");
   expect_input_error(dir.path("d.ply"), ":8: bad number 'zz'");
   test::write_text(dir.path("e.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty blob x\n");
   expect_input_error(dir.path("e.ply"), ":4: unknown property type 'blob'");
@@ -404,7 +407,8 @@ TEST(BadInput, TruncatedBinaryFiles) {
   std::filesystem::resize_file(dir.path("t.stl"), 84 + 50 * 10 + 7);
   expect_input_error(dir.path("t.stl"), "binary STL header announces");
   test::write_ply_binary(dir.path("t.ply"), s, false);
-  std::filesystem::resize_file(dir.path("t.ply"), std::filesystem::file_size(dir.path("t.ply")) - 5);
+  std::filesystem::resize_file(dir.path("t.ply"),
+                               std::filesystem::file_size(dir.path("t.ply")) - 5);
   expect_input_error(dir.path("t.ply"), "truncated");
 }
 
@@ -438,13 +442,21 @@ TEST(Readers, EveryTextReaderStripsAByteOrderMark) {
   const std::vector<std::pair<std::string, std::string>> files = {
       {"t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"},
       {"t.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
-      {"t.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
-                "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
-      {"t.stl", "solid t\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
-                "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
-                "facet normal 0 0 0\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
-                "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n"},
+      {"t.ply",
+       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty "
+       "float z\n"
+       "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 "
+       "0 1\n"
+       "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
+      {"t.stl",
+       "solid t\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 "
+       "0\nendloop\nendfacet\n"
+       "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 "
+       "1\nendloop\nendfacet\n"
+       "facet normal 0 0 0\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 "
+       "1\nendloop\nendfacet\n"
+       "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 "
+       "0\nendloop\nendfacet\nendsolid t\n"},
   };
   TempDir dir;
   for (const auto& [name, text] : files) {
@@ -462,7 +474,8 @@ TEST(Readers, EveryTextReaderStripsAByteOrderMark) {
 
 TEST(ObjReader, ATrailingCommentEndsAFaceLine) {
   TempDir dir;
-  test::write_text(dir.path("c.obj"), "v 0 0 0 # origin\nv 1 0 0\nv 0 1 0\nf 1 2 3 # the only face\n");
+  test::write_text(dir.path("c.obj"),
+                   "v 0 0 0 # origin\nv 1 0 0\nv 0 1 0\nf 1 2 3 # the only face\n");
   const LoadedMesh m = read_mesh(dir.path("c.obj"));
   EXPECT_EQ(m.mesh.F.size(), 1u);
 }
@@ -514,8 +527,8 @@ TEST(Image, PngRoundTripAndBilinearSamplesBetweenPixelCentres) {
   EXPECT_TRUE(near(sample_bilinear(img, 0.75, 0.75), {0, 1, 0}));
   EXPECT_TRUE(near(sample_bilinear(img, 0.25, 0.25), {0, 0, 1}));
   EXPECT_TRUE(near(sample_bilinear(img, 0.5, 0.5), {0.5, 0.5, 0.5}));  // the mean of the four
-  EXPECT_TRUE(near(sample_bilinear(img, 0.5, 0.75), {0.5, 0.5, 0}));    // halfway along the top row
-  EXPECT_TRUE(near(sample_bilinear(img, 1.25, -0.25), {1, 0, 0}));      // coordinates repeat
+  EXPECT_TRUE(near(sample_bilinear(img, 0.5, 0.75), {0.5, 0.5, 0}));   // halfway along the top row
+  EXPECT_TRUE(near(sample_bilinear(img, 1.25, -0.25), {1, 0, 0}));     // coordinates repeat
 }
 
 TEST(Image, GrowOpaqueSpreadsTheNearestColourUpToItsStepsAndNoFurther) {
@@ -528,8 +541,8 @@ TEST(Image, GrowOpaqueSpreadsTheNearestColourUpToItsStepsAndNoFurther) {
   std::copy_n(std::array<std::uint8_t, 4>{0, 0, 255, 255}.data(), 4, px(7, 1));
   grow_opaque(img, 2);
   for (int y = 0; y < 3; ++y) {
-    for (int x : {0, 1, 2, 3}) EXPECT_EQ(px(x, y)[0], 255) << x << "," << y;   // red's side
-    for (int x : {5, 6, 7, 8}) EXPECT_EQ(px(x, y)[2], 255) << x << "," << y;   // blue's side
+    for (int x : {0, 1, 2, 3}) EXPECT_EQ(px(x, y)[0], 255) << x << "," << y;  // red's side
+    for (int x : {5, 6, 7, 8}) EXPECT_EQ(px(x, y)[2], 255) << x << "," << y;  // blue's side
     EXPECT_EQ(px(4, y)[3], 0) << "three steps from either";
   }
   grow_opaque(img, 1);
@@ -547,7 +560,8 @@ TEST(Image, AFileThatIsNoImageOrIsCutShortIsAnErrorNamingIt) {
   }
   const std::string png = encode_png(four_pixels());
   EXPECT_THROW(decode_image("cut.png", png.substr(0, png.size() / 2)), InputError);
-  EXPECT_THROW(decode_image("cut.jpg", std::string("\xFF\xD8\xFF\xE0", 4) + "truncated"), InputError);
+  EXPECT_THROW(decode_image("cut.jpg", std::string("\xFF\xD8\xFF\xE0", 4) + "truncated"),
+               InputError);
   EXPECT_THROW(read_image("/nonexistent/texture.png"), InputError);
 }
 
@@ -558,7 +572,8 @@ std::string textured_strip(const std::string& extra) {
   for (int j = 0; j <= 1; ++j)
     for (int i = 0; i <= 2; ++i) s += "v " + std::to_string(i) + " " + std::to_string(j) + " 0\n";
   for (int j = 0; j <= 1; ++j)
-    for (int i = 0; i <= 2; ++i) s += "vt " + std::to_string(0.5 * i) + " " + std::to_string(j) + "\n";
+    for (int i = 0; i <= 2; ++i)
+      s += "vt " + std::to_string(0.5 * i) + " " + std::to_string(j) + "\n";
   s += "usemtl skin\n";
   s += "f 1/1 2/2 5/5 4/4\nf 2/2 3/3 6/6 5/5\n";
   return s;
@@ -619,11 +634,13 @@ TEST(Colour, AMissingTextureOrLibraryIsAWarningNamingItAndTheMeshIsRead) {
   EXPECT_NEAR((*col)[2], 0.6, 1e-12);
   // Texture coordinate indices out of range leave those corners without coordinates, and the
   // shape is read all the same.
-  test::write_text(dir.path("badvt.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0 extra\nvt 0 0\nf 1/1 2/7 3/1\n");
+  test::write_text(dir.path("badvt.obj"),
+                   "v 0 0 0\nv 1 0 0\nv 0 1 0 extra\nvt 0 0\nf 1/1 2/7 3/1\n");
   const LoadedMesh bad = read_mesh(dir.path("badvt.obj"));
   EXPECT_EQ(bad.mesh.F.size(), 1u);
   ASSERT_EQ(bad.colour.warnings.size(), 1u);
-  EXPECT_NE(bad.colour.warnings[0].find("badvt.obj:5"), std::string::npos) << bad.colour.warnings[0];
+  EXPECT_NE(bad.colour.warnings[0].find("badvt.obj:5"), std::string::npos)
+      << bad.colour.warnings[0];
   // A material used but defined nowhere is named too.
   test::write_text(dir.path("bare.obj"), textured_strip(""));
   const LoadedMesh b = read_mesh(dir.path("bare.obj"));
@@ -640,7 +657,8 @@ TEST(Colour, AGltfExportOfATexturedObjKeepsItsTextureAndCoordinates) {
   const aiScene* scene = importer.ReadFile(dir.path("strip.obj"), 0);
   ASSERT_NE(scene, nullptr);
   Assimp::Exporter exporter;
-  ASSERT_EQ(exporter.Export(scene, "gltf2", dir.path("strip.gltf")), AI_SUCCESS) << exporter.GetErrorString();
+  ASSERT_EQ(exporter.Export(scene, "gltf2", dir.path("strip.gltf")), AI_SUCCESS)
+      << exporter.GetErrorString();
   const LoadedMesh m = read_mesh(dir.path("strip.gltf"));
   const SurfaceColour& c = m.colour;
   EXPECT_TRUE(c.warnings.empty()) << c.warnings.front();
@@ -661,23 +679,27 @@ TEST(Colour, VertexColoursFromPlyAndObjFollowTheirPoints) {
   TempDir dir;
   // A tetrahedron; point k has colour (k/3, 1 − k/3, 0.5), as uchar in the PLY, floats in the OBJ.
   const std::array<Vec3, 4> pts{Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
-  std::string ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                    "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 4\n"
-                    "property list uchar int vertex_indices\nend_header\n";
+  std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float "
+      "z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 4\n"
+      "property list uchar int vertex_indices\nend_header\n";
   std::string obj;
   for (int k = 0; k < 4; ++k) {
     const int r = 85 * k, g = 255 - 85 * k;
-    ply += std::to_string(pts[k][0]) + " " + std::to_string(pts[k][1]) + " " + std::to_string(pts[k][2]) + " " +
-           std::to_string(r) + " " + std::to_string(g) + " 128\n";
-    obj += "v " + std::to_string(pts[k][0]) + " " + std::to_string(pts[k][1]) + " " + std::to_string(pts[k][2]) + " " +
-           std::to_string(r / 255.0) + " " + std::to_string(g / 255.0) + " " + std::to_string(128 / 255.0) + "\n";
+    ply += std::to_string(pts[k][0]) + " " + std::to_string(pts[k][1]) + " " +
+           std::to_string(pts[k][2]) + " " + std::to_string(r) + " " + std::to_string(g) + " 128\n";
+    obj += "v " + std::to_string(pts[k][0]) + " " + std::to_string(pts[k][1]) + " " +
+           std::to_string(pts[k][2]) + " " + std::to_string(r / 255.0) + " " +
+           std::to_string(g / 255.0) + " " + std::to_string(128 / 255.0) + "\n";
   }
   const char* faces[4] = {"0 2 1", "0 1 3", "0 3 2", "1 2 3"};
   for (const char* f : faces) {
     ply += std::string("3 ") + f + "\n";
     int a, b, cc;
     std::sscanf(f, "%d %d %d", &a, &b, &cc);
-    obj += "f " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " + std::to_string(cc + 1) + "\n";
+    obj += "f " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " +
+           std::to_string(cc + 1) + "\n";
   }
   test::write_text(dir.path("t.ply"), ply);
   test::write_text(dir.path("t.obj"), obj);
@@ -698,7 +720,10 @@ TEST(Colour, VertexColoursFromPlyAndObjFollowTheirPoints) {
     const Tri& t = m.mesh.F[0];
     const auto col = m.colour.colour_at(m.mesh, 0, {0.2, 0.3, 0.5});
     ASSERT_TRUE(col.has_value());
-    EXPECT_NEAR((*col)[0], 0.2 * m.colour.vertex[t[0]][0] + 0.3 * m.colour.vertex[t[1]][0] + 0.5 * m.colour.vertex[t[2]][0], 1e-6);
+    EXPECT_NEAR((*col)[0],
+                0.2 * m.colour.vertex[t[0]][0] + 0.3 * m.colour.vertex[t[1]][0] +
+                    0.5 * m.colour.vertex[t[2]][0],
+                1e-6);
   }
   // A mesh without colour has none.
   test::write_obj(dir.path("plain.obj"), test::uv_sphere(1, 4, 8));

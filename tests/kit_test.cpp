@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -43,14 +43,16 @@ TEST(MakeKit, RunsEveryStageInOrderAndWritesTheWholeKit) {
   EXPECT_EQ(stages.back(), "write");
   EXPECT_TRUE(w.failed_check.empty()) << w.failed_check;
   EXPECT_GE(w.total_s, 1.0);
-  for (const char* f : {"pieces.obj", "page-01.svg", "patterns.pdf", "assembled.obj", "viewer.html", "report.json"}) {
+  for (const char* f : {"pieces.obj", "page-01.svg", "patterns.pdf", "assembled.obj", "viewer.html",
+                        "report.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
     EXPECT_NE(std::find(w.files.begin(), w.files.end(), f), w.files.end()) << f;
   }
   const nlohmann::json report = nlohmann::json::parse(test::slurp(out + "/report.json"));
   EXPECT_TRUE(report.contains("coverage"));
   EXPECT_LT(report["coverage"]["hausdorff_relative"].get<double>(), 0.05);
-  for (const char* t : {"load_and_segment", "seams", "cut", "unfold", "layout", "coverage", "write", "total"})
+  for (const char* t :
+       {"load_and_segment", "seams", "cut", "unfold", "layout", "coverage", "write", "total"})
     EXPECT_TRUE(report["timings_s"].contains(t)) << t;
 }
 

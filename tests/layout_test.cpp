@@ -1,4 +1,6 @@
 // Tests of src/layout (and core/polygon2d): nesting, tabs, labels, pages.
+#include "layout/layout.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,19 +11,18 @@
 
 #include "cgal/polygon_boolean.h"
 #include "core/polygon2d.h"
+#include "cut/piece_split.h"
 #include "export/kit_files.h"
 #include "io/read_mesh.h"
+#include "kit/make_kit.h"
 #include "layout/label_placement.h"
-#include "layout/layout.h"
-#include "layout/text_metrics.h"
 #include "layout/nest.h"
+#include "layout/text_metrics.h"
 #include "mesh/mesh_facts.h"
 #include "quadric/moments.h"
 #include "seams/seams.h"
 #include "segment/segmentation.h"
-#include "cut/piece_split.h"
 #include "unfold/flatten_pieces.h"
-#include "kit/make_kit.h"
 #include "unfold/measure.h"
 
 namespace qc {
@@ -33,7 +34,8 @@ TEST(Polygon2d, SmallestBoxOfATurnedRectangleIsTheRectangle) {
   // A 40 × 10 rectangle turned by 30°, with points along its sides.
   std::vector<Vec2> pts;
   for (int i = 0; i <= 8; ++i)
-    for (const Vec2 p : {Vec2{5.0 * i, 0}, Vec2{5.0 * i, 10}, Vec2{0, 1.25 * i}, Vec2{40, 1.25 * i}})
+    for (const Vec2 p :
+         {Vec2{5.0 * i, 0}, Vec2{5.0 * i, 10}, Vec2{0, 1.25 * i}, Vec2{40, 1.25 * i}})
       pts.push_back(rotate(p, kPi / 6));
   EXPECT_EQ(convex_hull(pts).size(), 4u);
   const std::vector<RotatedBox> boxes = hull_edge_boxes(pts);
@@ -65,17 +67,20 @@ TEST(Polygon2d, OverlapTests) {
   EXPECT_TRUE(polygons_overlap(a, crossing));
   EXPECT_NEAR(signed_area(a), 4, 1e-12);
   // A region inside another's hole does not overlap it; one across the hole's edge does.
-  const std::vector<std::vector<Vec2>> ring{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{2, 2}, {2, 8}, {8, 8}, {8, 2}}};
+  const std::vector<std::vector<Vec2>> ring{{{0, 0}, {10, 0}, {10, 10}, {0, 10}},
+                                            {{2, 2}, {2, 8}, {8, 8}, {8, 2}}};
   EXPECT_FALSE(regions_overlap(ring, {{{3, 3}, {7, 3}, {7, 7}, {3, 7}}}));
   EXPECT_TRUE(regions_overlap(ring, {{{1, 3}, {7, 3}, {7, 7}, {1, 7}}}));
   EXPECT_TRUE(regions_overlap({{{3, 3}, {7, 3}, {7, 7}, {3, 7}}}, {{{4, 4}, {5, 4}, {5, 5}}}));
-  EXPECT_TRUE(polygons_overlap(ring[0], {{3, 3}, {7, 3}, {7, 7}, {3, 7}}));  // outlines alone: inside
+  EXPECT_TRUE(
+      polygons_overlap(ring[0], {{3, 3}, {7, 3}, {7, 7}, {3, 7}}));  // outlines alone: inside
 }
 
 /// A closed circle of radius r about c, n points, counter-clockwise.
 std::vector<Vec2> circle(const Vec2& c, double r, int n = 96) {
   std::vector<Vec2> out;
-  for (int k = 0; k < n; ++k) out.push_back({c[0] + r * std::cos(2 * kPi * k / n), c[1] + r * std::sin(2 * kPi * k / n)});
+  for (int k = 0; k < n; ++k)
+    out.push_back({c[0] + r * std::cos(2 * kPi * k / n), c[1] + r * std::sin(2 * kPi * k / n)});
   return out;
 }
 
@@ -88,13 +93,15 @@ std::vector<Vec2> arc(double r0, double r1, double a0, double a1, int n = 48) {
 }
 
 /// The shapes' loops where the nesting put them.
-std::vector<std::vector<std::vector<Vec2>>> nested_loops(const std::vector<NestShape>& shapes, const NestResult& r) {
+std::vector<std::vector<std::vector<Vec2>>> nested_loops(const std::vector<NestShape>& shapes,
+                                                         const NestResult& r) {
   std::vector<std::vector<std::vector<Vec2>>> out;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     out.emplace_back();
     for (const auto& loop : shapes[i].loops) {
       out.back().emplace_back();
-      for (const Vec2& p : loop) out.back().back().push_back(rotate(p, r.placements[i].angle) + r.placements[i].offset);
+      for (const Vec2& p : loop)
+        out.back().back().push_back(rotate(p, r.placements[i].angle) + r.placements[i].offset);
     }
   }
   return out;
@@ -107,23 +114,27 @@ double segment_distance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2&
     const double t = std::clamp(dot(p - u, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
     return length(p - (u + t * e));
   };
-  return std::min({to_segment(a, c, d), to_segment(b, c, d), to_segment(c, a, b), to_segment(d, a, b)});
+  return std::min(
+      {to_segment(a, c, d), to_segment(b, c, d), to_segment(c, a, b), to_segment(d, a, b)});
 }
 
-double loops_distance(const std::vector<std::vector<Vec2>>& x, const std::vector<std::vector<Vec2>>& y) {
+double loops_distance(const std::vector<std::vector<Vec2>>& x,
+                      const std::vector<std::vector<Vec2>>& y) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& p : x)
     for (const auto& q : y)
       for (std::size_t i = 0; i < p.size(); ++i)
         for (std::size_t j = 0; j < q.size(); ++j)
-          best = std::min(best, segment_distance(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()]));
+          best = std::min(
+              best, segment_distance(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()]));
   return best;
 }
 
 /// The region as one polygon with holes: the largest loop and the others as its holes.
 PolygonWithHoles as_polygon(std::vector<std::vector<Vec2>> loops) {
-  std::sort(loops.begin(), loops.end(),
-            [](const auto& a, const auto& b) { return std::abs(signed_area(a)) > std::abs(signed_area(b)); });
+  std::sort(loops.begin(), loops.end(), [](const auto& a, const auto& b) {
+    return std::abs(signed_area(a)) > std::abs(signed_area(b));
+  });
   PolygonWithHoles p;
   p.outer = loops[0];
   p.holes.assign(loops.begin() + 1, loops.end());
@@ -132,8 +143,8 @@ PolygonWithHoles as_polygon(std::vector<std::vector<Vec2>> loops) {
 
 /// Every piece inside the page, and no two on a page overlapping (exact test, CGAL) or
 /// closer than the gap.
-void expect_apart_on_pages(const std::vector<NestShape>& shapes, const NestResult& r, double w, double h,
-                           double gap) {
+void expect_apart_on_pages(const std::vector<NestShape>& shapes, const NestResult& r, double w,
+                           double h, double gap) {
   const auto placed = nested_loops(shapes, r);
   for (std::size_t i = 0; i < placed.size(); ++i) {
     ASSERT_GE(r.placements[i].page, 0);
@@ -147,7 +158,8 @@ void expect_apart_on_pages(const std::vector<NestShape>& shapes, const NestResul
       }
     for (std::size_t k = 0; k < i; ++k) {
       if (r.placements[k].page != r.placements[i].page) continue;
-      EXPECT_FALSE(cgal::interiors_intersect(as_polygon(placed[i]), as_polygon(placed[k]))) << i << " and " << k;
+      EXPECT_FALSE(cgal::interiors_intersect(as_polygon(placed[i]), as_polygon(placed[k])))
+          << i << " and " << k;
       EXPECT_FALSE(regions_overlap(placed[i], placed[k])) << i << " and " << k;
       EXPECT_GE(loops_distance(placed[i], placed[k]), gap - 1e-6) << i << " and " << k;
     }
@@ -173,7 +185,8 @@ TEST(Nest, RowCoversOfADiskAreItsChordsOverEachBand) {
     EXPECT_NEAR(rows[k][0].hi, 3 + half, 0.01) << k;
   }
   // A ring: the bands through its hole have two spans.
-  const std::vector<std::vector<Span>> ring = row_covers({circle({0, 0}, 10), circle({0, 0}, 6)}, -1, 2, 1);
+  const std::vector<std::vector<Span>> ring =
+      row_covers({circle({0, 0}, 10), circle({0, 0}, 6)}, -1, 2, 1);
   ASSERT_EQ(ring[0].size(), 2u);
   EXPECT_NEAR(ring[0][0].hi, -std::sqrt(36.0 - 1), 0.05);
   EXPECT_NEAR(ring[0][1].lo, std::sqrt(36.0 - 1), 0.05);
@@ -228,7 +241,8 @@ TEST(Nest, AShapeWithoutAreaTakesNoRoomAndNoPage) {
   EXPECT_EQ(r.placements[1].page, 0);
   EXPECT_EQ(r.placements[2].page, 0);
   EXPECT_FALSE(r.placements[1].alone);
-  for (const double c : {r.placements[0].offset[0], r.placements[0].offset[1]}) EXPECT_TRUE(std::isfinite(c));
+  for (const double c : {r.placements[0].offset[0], r.placements[0].offset[1]})
+    EXPECT_TRUE(std::isfinite(c));
 }
 
 TEST(Nest, ManyShapesNeverOverlapStayOnTheirPagesAndComeOutTheSameTwice) {
@@ -245,7 +259,8 @@ TEST(Nest, ManyShapesNeverOverlapStayOnTheirPagesAndComeOutTheSameTwice) {
         break;
       }
       case 1:
-        sh.loops = {{{0, 0}, {s, 0}, {s, 0.3 * s}, {0.3 * s, 0.3 * s}, {0.3 * s, 1.4 * s}, {0, 1.4 * s}}};
+        sh.loops = {
+            {{0, 0}, {s, 0}, {s, 0.3 * s}, {0.3 * s, 0.3 * s}, {0.3 * s, 1.4 * s}, {0, 1.4 * s}}};
         break;
       case 2:
         sh.loops = {circle({0, 0}, s, 40), circle({0, 0}, 0.6 * s, 40)};
@@ -334,7 +349,8 @@ TEST(Layout, PawnKitLiesInsideTheMarginsWithoutOverlaps) {
   const Layout& L = k.layout;
   ASSERT_EQ(L.pieces.size(), k.flat.pieces.pieces.size());
   EXPECT_GE(L.pages, 1);
-  for (const std::string& n : L.notes) EXPECT_EQ(n.find("larger than the printable area"), std::string::npos) << n;
+  for (const std::string& n : L.notes)
+    EXPECT_EQ(n.find("larger than the printable area"), std::string::npos) << n;
   const double m = k.options.paper.margin_mm;
   for (const PlacedPiece& p : L.pieces) {
     ASSERT_GE(p.page, 0);
@@ -378,7 +394,8 @@ TEST(Layout, EveryGluedPairHasOneLabelOnEachOfItsTwoEdgesOfEqualLength) {
       EXPECT_EQ(g.pieces[0], g.pieces[1]) << g.label;
       EXPECT_EQ(printed[g.label], 0) << g.label;
       EXPECT_EQ(g.tabs[0] + g.tabs[1], 0) << g.label;
-      EXPECT_GE(k.layout.pieces[g.pieces[0]].cut_lines.size(), 2u) << g.label;  // outer loop and hole
+      EXPECT_GE(k.layout.pieces[g.pieces[0]].cut_lines.size(), 2u)
+          << g.label;  // outer loop and hole
       ++closed;
       continue;
     }
@@ -485,12 +502,14 @@ TEST(LabelPlacement, LabelsStayInsideTheirPieceAndClearOfEachOtherOrAreLeftOut) 
   const std::vector<std::vector<Vec2>> loops{{{0, 0}, {40, 0}, {40, 20}, {0, 20}}};
   std::vector<LabelRequest> req;
   req.push_back({"P7", {}, 4.5, 3, {}});
-  const std::vector<std::vector<Vec2>> sides{{{0, 0}, {40, 0}}, {{40, 0}, {40, 20}}, {{40, 20}, {0, 20}}, {{0, 20}, {0, 0}}};
+  const std::vector<std::vector<Vec2>> sides{
+      {{0, 0}, {40, 0}}, {{40, 0}, {40, 20}}, {{40, 20}, {0, 20}}, {{0, 20}, {0, 0}}};
   for (int s = 0; s < 4; ++s) req.push_back({"S" + std::to_string(s), sides[s], 3, 3, {}});
   for (int k = 0; k < 8; ++k) req.push_back({"C1" + std::to_string(k), sides[3], 3, 3, {}});
   TextMetrics metrics;
   std::vector<char> placed;
-  const std::vector<Label> labels = place_labels(loops, req, metrics, LabelPlacementOptions{}, placed);
+  const std::vector<Label> labels =
+      place_labels(loops, req, metrics, LabelPlacementOptions{}, placed);
   ASSERT_EQ(labels.size(), req.size());
   for (int s = 0; s < 5; ++s) EXPECT_TRUE(placed[s]) << req[s].text;  // the name and the four sides
   int left = 0;
@@ -538,11 +557,13 @@ std::vector<SvgText> svg_texts(const std::string& svg) {
     return at == std::string::npos ? 0.0 : std::stod(svg.substr(at + key.size()));
   };
   std::vector<SvgText> out;
-  for (std::size_t at = svg.find("<text "); at != std::string::npos; at = svg.find("<text ", at + 1)) {
+  for (std::size_t at = svg.find("<text "); at != std::string::npos;
+       at = svg.find("<text ", at + 1)) {
     const std::size_t open_end = svg.find('>', at), close = svg.find("</text>", at);
     if (open_end == std::string::npos || close == std::string::npos) break;
-    out.push_back({svg.substr(open_end + 1, close - open_end - 1), number_after(at, "x=\""), number_after(at, "y=\""),
-                   number_after(at, "font-size=\""), number_after(at, "rotate(")});
+    out.push_back({svg.substr(open_end + 1, close - open_end - 1), number_after(at, "x=\""),
+                   number_after(at, "y=\""), number_after(at, "font-size=\""),
+                   number_after(at, "rotate(")});
   }
   return out;
 }
@@ -567,8 +588,8 @@ TEST(Layout, NoTwoLabelsOnAPawnPageOverlapAndEachLiesInsideItsCuttingLine) {
       exact.push_back(label_box(l, metrics, 0));
       const double w = 0.55 * s.font * static_cast<double>(s.text.size()), h = 0.75 * s.font;
       const Vec2 u{std::cos(l.angle), std::sin(l.angle)}, v{-u[1], u[0]};
-      rough.push_back({l.at - 0.5 * w * u - 0.5 * h * v, l.at + 0.5 * w * u - 0.5 * h * v, l.at + 0.5 * w * u + 0.5 * h * v,
-                       l.at - 0.5 * w * u + 0.5 * h * v});
+      rough.push_back({l.at - 0.5 * w * u - 0.5 * h * v, l.at + 0.5 * w * u - 0.5 * h * v,
+                       l.at + 0.5 * w * u + 0.5 * h * v, l.at - 0.5 * w * u + 0.5 * h * v});
     }
     for (std::size_t a = 0; a < t.size(); ++a)
       for (std::size_t b = 0; b < a; ++b) {
@@ -592,7 +613,8 @@ TEST(Layout, NoTwoLabelsOnAPawnPageOverlapAndEachLiesInsideItsCuttingLine) {
       for (const auto& o : p.cut_lines)
         for (std::size_t m = 0; m < o.size(); ++m)
           for (int e = 0; e < 4; ++e)
-            EXPECT_FALSE(segments_intersect(o[m], o[(m + 1) % o.size()], box[e], box[(e + 1) % 4])) << p.name << " " << l.text;
+            EXPECT_FALSE(segments_intersect(o[m], o[(m + 1) % o.size()], box[e], box[(e + 1) % 4]))
+                << p.name << " " << l.text;
     }
   }
   EXPECT_EQ(texts, labels);

@@ -107,9 +107,12 @@ TEST(TriangleGrid, NearestAgreesWithBruteForceNearAndFarWithAndWithoutARadius) {
   for (double cell : {0.05, 0.3, 2.0}) {
     const TriangleGrid grid(m, cell);
     for (int q = 0; q < 400; ++q) {
-      const Vec3 p = q % 4 == 0 ? Vec3{3 * u(rng), 3 * u(rng), 3 * u(rng)} : Vec3{u(rng), u(rng), 0.3 * u(rng)};
+      const Vec3 p = q % 4 == 0 ? Vec3{3 * u(rng), 3 * u(rng), 3 * u(rng)}
+                                : Vec3{u(rng), u(rng), 0.3 * u(rng)};
       double exact = 1e300;
-      for (const Tri& t : m.F) exact = std::min(exact, distance(p, closest_point_on_triangle(p, m.V[t[0]], m.V[t[1]], m.V[t[2]])));
+      for (const Tri& t : m.F)
+        exact = std::min(
+            exact, distance(p, closest_point_on_triangle(p, m.V[t[0]], m.V[t[1]], m.V[t[2]])));
       for (double radius : {0.2, 1.0, 100.0}) {
         double d = 0;
         const int f = grid.nearest(p, radius, d);
@@ -117,7 +120,8 @@ TEST(TriangleGrid, NearestAgreesWithBruteForceNearAndFarWithAndWithoutARadius) {
           ASSERT_GE(f, 0) << "cell " << cell << " radius " << radius;
           EXPECT_NEAR(d, exact, 1e-12);
           const Tri& t = m.F[f];
-          EXPECT_NEAR(distance(p, closest_point_on_triangle(p, m.V[t[0]], m.V[t[1]], m.V[t[2]])), exact, 1e-12);
+          EXPECT_NEAR(distance(p, closest_point_on_triangle(p, m.V[t[0]], m.V[t[1]], m.V[t[2]])),
+                      exact, 1e-12);
         } else {
           EXPECT_EQ(f, -1);
           EXPECT_EQ(d, radius);

@@ -49,7 +49,8 @@ Mesh grid(const Param& X, double u0, double u1, double v0, double v1, int nu, in
   }
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
-      const int a = id[j][i], b = id[j][(i + 1) % cols], c = id[j + 1][(i + 1) % cols], d = id[j + 1][i];
+      const int a = id[j][i], b = id[j][(i + 1) % cols], c = id[j + 1][(i + 1) % cols],
+                d = id[j + 1][i];
       if (a != b && b != c && a != c) m.F.push_back({a, b, c});
       if (a != c && c != d && a != d) m.F.push_back({a, c, d});
     }
@@ -84,61 +85,99 @@ std::vector<QuadricFixture> quadric_fixtures(Rng& rng, double noise) {
   {
     const double r = 1.0;
     add("sphere", QuadricType::ellipsoid, {r, r, r},
-        grid([&](double u, double v) { return Vec3{r * cos(v) * cos(u), r * cos(v) * sin(u), r * sin(v)}; },
-             -pi, pi, -pi / 2, pi / 2, 48, 24, true, true, true));
+        grid(
+            [&](double u, double v) {
+              return Vec3{r * cos(v) * cos(u), r * cos(v) * sin(u), r * sin(v)};
+            },
+            -pi, pi, -pi / 2, pi / 2, 48, 24, true, true, true));
   }
   {
     const double a = 3, b = 2, c = 1.2;
     add("ellipsoid", QuadricType::ellipsoid, {a, b, c},
-        grid([&](double u, double v) { return Vec3{a * cos(v) * cos(u), b * cos(v) * sin(u), c * sin(v)}; },
-             -pi, pi, -pi / 2, pi / 2, 48, 24, true, true, true));
+        grid(
+            [&](double u, double v) {
+              return Vec3{a * cos(v) * cos(u), b * cos(v) * sin(u), c * sin(v)};
+            },
+            -pi, pi, -pi / 2, pi / 2, 48, 24, true, true, true));
   }
   {
     const double a = 1, b = 0.8, c = 1.5;
     add("hyperboloid1", QuadricType::hyperboloid1, {a, b, c},
-        grid([&](double u, double v) { return Vec3{a * cosh(v) * cos(u), b * cosh(v) * sin(u), c * sinh(v)}; },
-             -pi, pi, -1, 1, 48, 20, true));
+        grid(
+            [&](double u, double v) {
+              return Vec3{a * cosh(v) * cos(u), b * cosh(v) * sin(u), c * sinh(v)};
+            },
+            -pi, pi, -1, 1, 48, 20, true));
   }
   {
     const double a = 1.2, b = 1, c = 0.8;
     add("hyperboloid2", QuadricType::hyperboloid2, {a, b, c},
-        grid([&](double u, double v) { return Vec3{a * sinh(v) * cos(u), b * sinh(v) * sin(u), c * cosh(v)}; },
-             -pi, pi, 0, 1.3, 48, 20, true, true));
+        grid(
+            [&](double u, double v) {
+              return Vec3{a * sinh(v) * cos(u), b * sinh(v) * sin(u), c * cosh(v)};
+            },
+            -pi, pi, 0, 1.3, 48, 20, true, true));
   }
   {
     const double a = 0.6, b = 0.4;
     add("cone", QuadricType::elliptic_cone, {a, b},
-        grid([&](double u, double v) { return Vec3{a * v * cos(u), b * v * sin(u), v}; },
-             -pi, pi, 0.5, 2, 48, 20, true));
+        grid(
+            [&](double u, double v) {
+              return Vec3{a * v * cos(u), b * v * sin(u), v};
+            },
+            -pi, pi, 0.5, 2, 48, 20, true));
   }
   {
     const double a = 1.5, b = 1;
     add("elliptic_paraboloid", QuadricType::elliptic_paraboloid, {a, b},
-        grid([&](double u, double v) { return Vec3{a * v * cos(u), b * v * sin(u), v * v}; },
-             -pi, pi, 0, 1.2, 48, 20, true, true));
+        grid(
+            [&](double u, double v) {
+              return Vec3{a * v * cos(u), b * v * sin(u), v * v};
+            },
+            -pi, pi, 0, 1.2, 48, 20, true, true));
   }
   {
     const double a = 1, b = 1.3;
     add("hyperbolic_paraboloid", QuadricType::hyperbolic_paraboloid, {a, b},
-        grid([&](double u, double v) { return Vec3{a * u, b * v, u * u - v * v}; }, -1, 1, -1, 1, 30, 30, false));
+        grid(
+            [&](double u, double v) {
+              return Vec3{a * u, b * v, u * u - v * v};
+            },
+            -1, 1, -1, 1, 30, 30, false));
   }
   {
     const double a = 1, b = 0.6;
     add("elliptic_cylinder", QuadricType::elliptic_cylinder, {a, b},
-        grid([&](double u, double v) { return Vec3{a * cos(u), b * sin(u), v}; }, -pi, pi, -1.5, 1.5, 48, 12, true));
+        grid(
+            [&](double u, double v) {
+              return Vec3{a * cos(u), b * sin(u), v};
+            },
+            -pi, pi, -1.5, 1.5, 48, 12, true));
   }
   {
     const double a = 1, b = 0.7;
     add("hyperbolic_cylinder", QuadricType::hyperbolic_cylinder, {a, b},
-        grid([&](double u, double v) { return Vec3{a * cosh(u), b * sinh(u), v}; }, -1.2, 1.2, -1, 1, 30, 12, false));
+        grid(
+            [&](double u, double v) {
+              return Vec3{a * cosh(u), b * sinh(u), v};
+            },
+            -1.2, 1.2, -1, 1, 30, 12, false));
   }
   {
     const double a = 1;
     add("parabolic_cylinder", QuadricType::parabolic_cylinder, {a},
-        grid([&](double u, double v) { return Vec3{u, v, u * u / (a * a)}; }, -1, 1, -1, 1, 30, 12, false));
+        grid(
+            [&](double u, double v) {
+              return Vec3{u, v, u * u / (a * a)};
+            },
+            -1, 1, -1, 1, 30, 12, false));
   }
   add("plane", QuadricType::plane, {},
-      grid([](double u, double v) { return Vec3{u, v, 0}; }, -1, 1, -0.7, 0.7, 12, 8, false));
+      grid(
+          [](double u, double v) {
+            return Vec3{u, v, 0};
+          },
+          -1, 1, -0.7, 0.7, 12, 8, false));
   return out;
 }
 

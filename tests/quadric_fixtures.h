@@ -13,7 +13,8 @@ namespace qc::test {
 /// A small deterministic random generator (the same numbers on every platform).
 class Rng {
  public:
-  explicit Rng(unsigned long long seed) : state_(seed * 6364136223846793005ull + 1442695040888963407ull) {}
+  explicit Rng(unsigned long long seed)
+      : state_(seed * 6364136223846793005ull + 1442695040888963407ull) {}
   /// Uniform in [0, 1).
   double uniform() {
     state_ = state_ * 6364136223846793005ull + 1442695040888963407ull;

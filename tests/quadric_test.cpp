@@ -10,6 +10,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "fixtures.h"
 #include "io/read_mesh.h"
 #include "quadric/chart.h"
 #include "quadric/classify.h"
@@ -19,7 +20,6 @@
 #include "quadric/moments.h"
 #include "quadric/project.h"
 #include "quadric/proxy.h"
-#include "fixtures.h"
 #include "quadric_fixtures.h"
 
 namespace qc {
@@ -108,7 +108,8 @@ double exact_moment(const Vec3& p1, const Vec3& p2, int a, int b, int c) {
   const double area = 0.5 * norm(cross(p1, p2));
   auto fact = [](int n) { return std::tgamma(n + 1.0); };
   double sum = 0;
-  for (const auto& [e, v] : poly) sum += v * 2 * area * fact(e.first) * fact(e.second) / fact(e.first + e.second + 2);
+  for (const auto& [e, v] : poly)
+    sum += v * 2 * area * fact(e.first) * fact(e.second) / fact(e.first + e.second + 2);
   return sum;
 }
 
@@ -205,7 +206,8 @@ FitCase fit_fixture(QuadricFixture f) {
 
 void expect_type_and_axes(const FitCase& c, const std::string& label) {
   const QuadricFixture& f = c.fixture;
-  EXPECT_EQ(to_string(c.proxy.surface.type), std::string(to_string(f.type))) << label << " " << f.name;
+  EXPECT_EQ(to_string(c.proxy.surface.type), std::string(to_string(f.type)))
+      << label << " " << f.name;
   if (c.proxy.surface.type != f.type) return;
   std::vector<double> got = c.proxy.surface.axes_in_units(c.norm.scale);
   std::vector<double> want = f.axes;
@@ -284,7 +286,8 @@ TEST(Fit, ConstrainedFitPassesExactlyThroughACircleOffTheSurface) {
   }
   const QuadricFit fit = fit_quadric_through(mom, circle);
   ASSERT_TRUE(fit.valid);
-  for (const Vec3& p : circle) EXPECT_LT(std::abs(fit.quadric.value(p)) / norm(fit.quadric.gradient(p)), 1e-12);
+  for (const Vec3& p : circle)
+    EXPECT_LT(std::abs(fit.quadric.value(p)) / norm(fit.quadric.gradient(p)), 1e-12);
   const CanonicalQuadric c = classify_quadric(fit.quadric, mom);
   EXPECT_EQ(c.type, QuadricType::ellipsoid);
   EXPECT_NEAR(c.axes[1] / c.axes[0], 1.0, 1e-9);  // still round about z
@@ -319,7 +322,8 @@ TEST(Fit, PlanePreferenceTakesAFlatEnoughPatchAsPlane) {
   // diagonal, under δ_plane = 0.005; with δ_plane = 0 the curved fit wins. (So shallow a cap
   // differs from its osculating paraboloid by 1e-6 of its size: either type is supported.)
   const double R = 50;
-  Mesh m = height_field(20, 20, 2.0, [&](double x, double y) { return std::sqrt(R * R - x * x - y * y) - R; });
+  Mesh m = height_field(20, 20, 2.0,
+                        [&](double x, double y) { return std::sqrt(R * R - x * x - y * y) - R; });
   normalize_mesh(m);
   const auto fm = face_moments(m);
   const Proxy lenient = fit_proxy(fm, all_faces(m), {});
@@ -332,7 +336,8 @@ TEST(Fit, PlanePreferenceTakesAFlatEnoughPatchAsPlane) {
               picky.surface.type == QuadricType::elliptic_paraboloid)
       << to_string(picky.surface.type);
   EXPECT_LT(picky.error, lenient.error);
-  EXPECT_LT(region_error(m, picky.quadric, all_faces(m)), region_error(m, lenient.quadric, all_faces(m)));
+  EXPECT_LT(region_error(m, picky.quadric, all_faces(m)),
+            region_error(m, lenient.quadric, all_faces(m)));
 }
 
 TEST(Fit, TwoPlanesAtAnAngleAreIntersectingPlanesAndTheProxyFallsBackToAPlane) {
@@ -351,7 +356,8 @@ TEST(Fit, TwoPlanesAtAnAngleAreIntersectingPlanesAndTheProxyFallsBackToAPlane) {
 
 /// A surface of revolution about z made like a CSG export: one facet row per profile segment,
 /// `segments` facets around (each facet two triangles), rotated by `tilt` radians about x and y.
-Mesh revolved_facets(const std::vector<std::array<double, 2>>& profile, int segments, double tilt = 0) {
+Mesh revolved_facets(const std::vector<std::array<double, 2>>& profile, int segments,
+                     double tilt = 0) {
   Mesh m;
   const double pi = std::numbers::pi;
   const double c = std::cos(tilt), s = std::sin(tilt);
@@ -359,7 +365,7 @@ Mesh revolved_facets(const std::vector<std::array<double, 2>>& profile, int segm
     for (int j = 0; j < segments; ++j) {
       const double a = 2 * pi * j / segments;
       Vec3 p{r * std::cos(a), r * std::sin(a), z};
-      p = {p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]};  // about x
+      p = {p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]};   // about x
       p = {c * p[0] + s * p[2], p[1], -s * p[0] + c * p[2]};  // about y
       m.V.push_back(p);
     }
@@ -506,7 +512,8 @@ TEST(Chart, RoundTripsAreExactAwayFromSingularities) {
     const ChartInfo info = chart_info(q);
     for (int i = 0; i < 200; ++i) {
       const double u = info.periodic_u ? rng.uniform(-3.1, 3.1) : rng.uniform(-1.5, 1.5);
-      double v = std::isinf(info.v_min) ? rng.uniform(-1.5, 1.5) : rng.uniform(info.v_min, std::min(info.v_max, 1.5));
+      double v = std::isinf(info.v_min) ? rng.uniform(-1.5, 1.5)
+                                        : rng.uniform(info.v_min, std::min(info.v_max, 1.5));
       bool near_singular = false;
       for (double s : info.singular_v) near_singular |= std::abs(v - s) < 1e-3;
       if (q.type == QuadricType::ellipsoid) v = std::clamp(v, -1.5, 1.5);
@@ -528,9 +535,12 @@ TEST(Chart, PeriodicUWrapsAndPolesCollapse) {
   Rng rng(8);
   const auto qs = charted_quadrics(rng);
   const CanonicalQuadric& ell = qs[1];
-  EXPECT_NEAR(distance(from_uv(ell, {3.0, 0.2}), from_uv(ell, {3.0 - 2 * std::numbers::pi, 0.2})), 0, 1e-14);
+  EXPECT_NEAR(distance(from_uv(ell, {3.0, 0.2}), from_uv(ell, {3.0 - 2 * std::numbers::pi, 0.2})),
+              0, 1e-14);
   // Every u at v = π/2 is the same point (the pole).
-  EXPECT_NEAR(distance(from_uv(ell, {0.1, std::numbers::pi / 2}), from_uv(ell, {2.0, std::numbers::pi / 2})), 0, 1e-15);
+  EXPECT_NEAR(distance(from_uv(ell, {0.1, std::numbers::pi / 2}),
+                       from_uv(ell, {2.0, std::numbers::pi / 2})),
+              0, 1e-15);
   EXPECT_TRUE(chart_info(ell).periodic_u);
   EXPECT_FALSE(chart_info(qs[6]).periodic_u);  // hyperbolic paraboloid
   EXPECT_THROW(chart_info(CanonicalQuadric{}), SolverError);
@@ -551,7 +561,8 @@ void expect_foot_point(const CanonicalQuadric& q, const Vec3& p, const Vec3& x,
   if (norm(d) > 1e-9) {
     EXPECT_LT(norm(cross(d, g)) / (norm(d) * gn), 1e-8) << label << " not normal";
   }
-  for (const Vec3& s : samples) EXPECT_LE(distance(p, x), distance(p, s) + 1e-10) << label << " not closest";
+  for (const Vec3& s : samples)
+    EXPECT_LE(distance(p, x), distance(p, s) + 1e-10) << label << " not closest";
 }
 
 TEST(Project, FootPointsOnEveryChartedType) {
@@ -561,15 +572,18 @@ TEST(Project, FootPointsOnEveryChartedType) {
     std::vector<Vec3> samples;
     for (int i = 0; i <= 60; ++i)
       for (int j = 0; j <= 60; ++j) {
-        const double u = info.periodic_u ? -std::numbers::pi + 2 * std::numbers::pi * i / 60 : -2 + 4.0 * i / 60;
+        const double u =
+            info.periodic_u ? -std::numbers::pi + 2 * std::numbers::pi * i / 60 : -2 + 4.0 * i / 60;
         const double v = q.type == QuadricType::ellipsoid ? -1.5707 + 3.1414 * j / 60
                          : std::isinf(info.v_min)         ? -2 + 4.0 * j / 60
                                                           : 2.0 * j / 60;
         samples.push_back(from_uv(q, {u, v}));
       }
     for (int i = 0; i < 100; ++i) {
-      const Vec3 s = samples[static_cast<std::size_t>(rng.uniform(0, static_cast<double>(samples.size()) - 1))];
-      const Vec3 p = s + Vec3{rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)};
+      const Vec3 s = samples[static_cast<std::size_t>(
+          rng.uniform(0, static_cast<double>(samples.size()) - 1))];
+      const Vec3 p =
+          s + Vec3{rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)};
       expect_foot_point(q, p, project_to_quadric(q, p), samples, to_string(q.type));
     }
   }
@@ -661,8 +675,10 @@ TEST(GaussianCurvature, MatchesTheClosedFormsOfSpheresEllipsoidsHyperboloidsAndC
   }
   // An ellipsoid at the end of its a axis: a² / (b² c²); at the end of c: c² / (a² b²).
   const CanonicalQuadric e = placed(QuadricType::ellipsoid, {3, 2, 1.5}, rng);
-  EXPECT_NEAR(gaussian_curvature(e.to_quadric(), e.from_canonical({3, 0, 0})), 9.0 / (4 * 2.25), 1e-9);
-  EXPECT_NEAR(gaussian_curvature(e.to_quadric(), e.from_canonical({0, 0, 1.5})), 2.25 / (9 * 4), 1e-9);
+  EXPECT_NEAR(gaussian_curvature(e.to_quadric(), e.from_canonical({3, 0, 0})), 9.0 / (4 * 2.25),
+              1e-9);
+  EXPECT_NEAR(gaussian_curvature(e.to_quadric(), e.from_canonical({0, 0, 1.5})), 2.25 / (9 * 4),
+              1e-9);
   // x² + y² − z² = 1 at its waist: principal curvatures 1 and −1.
   const CanonicalQuadric h = placed(QuadricType::hyperboloid1, {1, 1, 1}, rng);
   EXPECT_NEAR(gaussian_curvature(h.to_quadric(), h.from_canonical({1, 0, 0})), -1, 1e-9);

@@ -1,4 +1,6 @@
 // Seam curves: shared by both sides, on both surfaces, near the mesh; junctions at corners.
+#include "seams/seams.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include "mesh/mesh_facts.h"
 #include "quadric/project.h"
 #include "seams/seam_curves.h"
-#include "seams/seams.h"
 #include "segment/segmentation.h"
 
 namespace qc {
@@ -38,8 +39,8 @@ CanonicalQuadric plane(const Vec3& point, const Vec3& normal) {
 
 /// Seams of a labelled mesh with given proxies. These meshes are a few units across (not
 /// normalised), so a sample may move up to 0.1 (a face or two) to reach the intersection.
-SeamGraph seams_of(const Mesh& m, const std::vector<int>& label, const std::vector<CanonicalQuadric>& s,
-                   double border_reach = 0.01) {
+SeamGraph seams_of(const Mesh& m, const std::vector<int>& label,
+                   const std::vector<CanonicalQuadric>& s, double border_reach = 0.01) {
   const MeshFacts facts = compute_mesh_facts(m);
   SeamGraph g = build_seam_graph(m, facts, label, static_cast<int>(s.size()));
   SeamOptions o;
@@ -64,7 +65,8 @@ void expect_closed_loops(const SeamGraph& g) {
         ends.push_back(r.reversed ? std::make_pair(s.junctions[1], s.junctions[0])
                                   : std::make_pair(s.junctions[0], s.junctions[1]));
       }
-      for (std::size_t i = 0; i < ends.size(); ++i) EXPECT_EQ(ends[i].second, ends[(i + 1) % ends.size()].first);
+      for (std::size_t i = 0; i < ends.size(); ++i)
+        EXPECT_EQ(ends[i].second, ends[(i + 1) % ends.size()].first);
     }
 }
 
@@ -184,7 +186,7 @@ TEST(Seams, CapsuleSeamsAreTwoCirclesFromTheFullPipeline) {
   const int nt = 64, nz = 80;
   auto profile = [&](int i, double& rho, double& z) {
     const double t = -pi / 2 + pi * i / nz;  // the arc from the bottom pole to the top pole
-    const double zc = t < 0 ? -10 : 10;       // lower half: bottom hemisphere; upper: top
+    const double zc = t < 0 ? -10 : 10;      // lower half: bottom hemisphere; upper: top
     rho = 5 * std::cos(t);
     z = zc + 5 * std::sin(t);
   };
@@ -196,12 +198,14 @@ TEST(Seams, CapsuleSeamsAreTwoCirclesFromTheFullPipeline) {
     if (i == nz / 2) {  // the equator ring duplicates into the cylinder's two end rings
       for (double zz : {-10.0, -5.0, 0.0, 5.0, 10.0}) {
         zs.push_back(zz);
-        for (int j = 0; j < nt; ++j) m.V.push_back({5 * std::cos(2 * pi * j / nt), 5 * std::sin(2 * pi * j / nt), zz});
+        for (int j = 0; j < nt; ++j)
+          m.V.push_back({5 * std::cos(2 * pi * j / nt), 5 * std::sin(2 * pi * j / nt), zz});
       }
       continue;
     }
     zs.push_back(z);
-    for (int j = 0; j < nt; ++j) m.V.push_back({rho * std::cos(2 * pi * j / nt), rho * std::sin(2 * pi * j / nt), z});
+    for (int j = 0; j < nt; ++j)
+      m.V.push_back({rho * std::cos(2 * pi * j / nt), rho * std::sin(2 * pi * j / nt), z});
   }
   m.V.push_back({0, 0, 15});
   const int rings = static_cast<int>(zs.size()), top = static_cast<int>(m.V.size()) - 1;
@@ -275,11 +279,12 @@ SeamGraph pipeline_seams(const std::string& path, int proxies) {
 TEST(Seams, SharedCsgModelsHaveExactSeamsNearTheMesh) {
   const std::filesystem::path dir = std::filesystem::path(QC_SHARED_MESHES_DIR) / "scad";
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no shared mesh folder";
-  for (const char* file : {"capsule.stl", "capsule_csg.stl", "ellipsoid.stl", "snowman.stl", "tower.stl", "pawn.stl"}) {
+  for (const char* file : {"capsule.stl", "capsule_csg.stl", "ellipsoid.stl", "snowman.stl",
+                           "tower.stl", "pawn.stl"}) {
     const SeamGraph g = pipeline_seams((dir / file).string(), 0);
     for (const Seam& s : g.seams) {
       EXPECT_NE(s.method, SeamMethod::fallback) << file;
-      EXPECT_LE(s.max_residual, 1e-6) << file;   // of the diagonal
+      EXPECT_LE(s.max_residual, 1e-6) << file;  // of the diagonal
       EXPECT_LE(s.max_deviation, 0.01) << file;
     }
     for (const Junction& j : g.junctions) EXPECT_TRUE(j.solved) << file;
@@ -288,7 +293,8 @@ TEST(Seams, SharedCsgModelsHaveExactSeamsNearTheMesh) {
 }
 
 TEST(Seams, SharedArmadilloRegionsAreBoundedByClosedChainsOfSeams) {
-  const std::filesystem::path file = std::filesystem::path(QC_SHARED_MESHES_DIR) / "cgal" / "armadillo.off";
+  const std::filesystem::path file =
+      std::filesystem::path(QC_SHARED_MESHES_DIR) / "cgal" / "armadillo.off";
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared mesh folder";
   const SeamGraph g = pipeline_seams(file.string(), 20);
   for (const RegionBoundary& rb : g.regions) EXPECT_GE(rb.loops.size(), 1u);
@@ -334,7 +340,8 @@ TEST(SeamCurves, AnIntersectionFartherFromTheMeshThanMaxDistanceFallsBackOntoThe
 
 TEST(SeamCurves, PointsThatTurnBackAreDroppedAndTheEndsStay) {
   // Along x with two samples out of order (a hairpin) and one repeated point.
-  std::vector<Vec3> pts{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1.5, 0.01, 0}, {3, 0, 0}, {3, 0, 0}, {4, 0, 0}};
+  std::vector<Vec3> pts{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1.5, 0.01, 0},
+                        {3, 0, 0}, {3, 0, 0}, {4, 0, 0}};
   const int dropped = drop_reversals(pts, true);
   EXPECT_GE(dropped, 2);
   ASSERT_GE(pts.size(), 3u);
@@ -346,7 +353,8 @@ TEST(SeamCurves, PointsThatTurnBackAreDroppedAndTheEndsStay) {
   }
   // A smooth closed curve (a circle of 24 samples) loses nothing.
   std::vector<Vec3> circle;
-  for (int k = 0; k < 24; ++k) circle.push_back({std::cos(k * std::numbers::pi / 12), std::sin(k * std::numbers::pi / 12), 0});
+  for (int k = 0; k < 24; ++k)
+    circle.push_back({std::cos(k * std::numbers::pi / 12), std::sin(k * std::numbers::pi / 12), 0});
   EXPECT_EQ(drop_reversals(circle, false), 0);
   EXPECT_EQ(circle.size(), 24u);
 }

@@ -7,11 +7,10 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "fixtures.h"
@@ -125,7 +124,8 @@ TEST(Segment, CsgPawnComesOutAsItsEightSurfaces) {
   for (const Region& r : s.seg.regions)
     if (r.proxy.surface.type == QuadricType::ellipsoid) {
       const auto ax = r.proxy.surface.axes_in_units(scale);
-      if (std::abs(ax[0] - 5) < 0.05 && std::abs(ax[1] - 5) < 0.05 && std::abs(ax[2] - 5) < 0.05) head = true;
+      if (std::abs(ax[0] - 5) < 0.05 && std::abs(ax[1] - 5) < 0.05 && std::abs(ax[2] - 5) < 0.05)
+        head = true;
     }
   EXPECT_TRUE(head);
   const Region* band = largest_of(s, QuadricType::elliptic_cylinder);
@@ -152,8 +152,9 @@ TEST(Segment, SharedCsgModelsComeOutAsTheirPrimitives) {
       {"ellipsoid.stl", {"ellipsoid"}},
       {"snowman.stl", {"ellipsoid", "ellipsoid"}},
       {"tower.stl", {"elliptic_cone", "elliptic_cylinder", "plane", "plane"}},
-      {"pawn.stl", {"ellipsoid", "ellipsoid", "elliptic_cone", "elliptic_cone", "elliptic_cylinder",
-                    "plane", "plane", "plane"}}};
+      {"pawn.stl",
+       {"ellipsoid", "ellipsoid", "elliptic_cone", "elliptic_cone", "elliptic_cylinder", "plane",
+        "plane", "plane"}}};
   for (const auto& [file, types] : want) {
     const Segmented s = segment_file((dir / file).string());
     EXPECT_EQ(big_types(s), sorted(types)) << file;
@@ -243,7 +244,8 @@ TEST(Segment, RegionsNeverCrossPartBoundaries) {
   SegmentOptions o;
   o.proxies = 6;
   o.face_part.resize(m.mesh.F.size());
-  for (std::size_t f = 0; f < m.mesh.F.size(); ++f) o.face_part[f] = facts.face_centroid[f][0] > 0.05;
+  for (std::size_t f = 0; f < m.mesh.F.size(); ++f)
+    o.face_part[f] = facts.face_centroid[f][0] > 0.05;
   const Segmentation seg = segment_quadrics(m.mesh, facts, face_moments(m.mesh), o);
   for (const Region& r : seg.regions)
     for (int f : r.faces) EXPECT_EQ(o.face_part[f], r.part);
@@ -260,7 +262,8 @@ Mesh revolve(const std::function<double(double)>& rho, double z0, double z1, int
   m.V.push_back({0, 0, z0});
   for (int i = 1; i < nz; ++i) {
     const double z = z0 + (z1 - z0) * i / nz, r = rho(z);
-    for (int j = 0; j < nt; ++j) m.V.push_back({r * std::cos(2 * pi * j / nt), r * std::sin(2 * pi * j / nt), z});
+    for (int j = 0; j < nt; ++j)
+      m.V.push_back({r * std::cos(2 * pi * j / nt), r * std::sin(2 * pi * j / nt), z});
   }
   m.V.push_back({0, 0, z1});
   const int top = static_cast<int>(m.V.size()) - 1;
@@ -282,7 +285,10 @@ TEST(Fuzzy, NeighbouringEllipsoidFitsMeetOnlyWithTheFuzzyBand) {
   //    /    \______/    \   (profile)
   //    \____/      \____/   .
   const double d = 1.1, k = 0.6;
-  auto lobe = [&](double z, double s) { const double u = z - s * d; return 1 - u * u; };
+  auto lobe = [&](double z, double s) {
+    const double u = z - s * d;
+    return 1 - u * u;
+  };
   auto rho = [&](double z) {
     const double p = lobe(z, 1), q = lobe(z, -1);
     return std::sqrt(std::max(0.5 * (p + q + std::sqrt((p - q) * (p - q) + k * k)), 0.0));
@@ -294,7 +300,8 @@ TEST(Fuzzy, NeighbouringEllipsoidFitsMeetOnlyWithTheFuzzyBand) {
   const MeshFacts facts = compute_mesh_facts(m);
   const auto moments = face_moments(m);
   std::vector<int> top, bottom;
-  for (std::size_t f = 0; f < m.F.size(); ++f) (facts.face_centroid[f][2] > 0 ? top : bottom).push_back(static_cast<int>(f));
+  for (std::size_t f = 0; f < m.F.size(); ++f)
+    (facts.face_centroid[f][2] > 0 ? top : bottom).push_back(static_cast<int>(f));
 
   // How many of the vertices on the shared boundary (the ring z = 0) lead, by Gauss-Newton, to
   // a point on both proxies near them.
@@ -321,7 +328,8 @@ TEST(Fuzzy, NeighbouringEllipsoidFitsMeetOnlyWithTheFuzzyBand) {
     weights.insert(weights.end(), w.begin(), w.end());
     return fit_proxy(moments, faces, weights);
   };
-  const Proxy plain_top = fit_proxy(moments, top, {}), plain_bottom = fit_proxy(moments, bottom, {});
+  const Proxy plain_top = fit_proxy(moments, top, {}),
+              plain_bottom = fit_proxy(moments, bottom, {});
   EXPECT_EQ(plain_top.surface.type, QuadricType::ellipsoid);
   EXPECT_EQ(meeting(plain_top.quadric, plain_bottom.quadric), 0);
   const Proxy fuzzy_top = fuzzy_fit(top), fuzzy_bottom = fuzzy_fit(bottom);
@@ -347,7 +355,8 @@ TEST(Fuzzy, BandWeighsAFixedShareAndStopsAtCreases) {
   std::vector<int> cap;
   double cap_area = 0;
   for (std::size_t f = 0; f < s.F.size(); ++f)
-    if (sf.face_centroid[f][2] > 0.5) cap.push_back(static_cast<int>(f)), cap_area += sf.face_area[f];
+    if (sf.face_centroid[f][2] > 0.5)
+      cap.push_back(static_cast<int>(f)), cap_area += sf.face_area[f];
   fuzzy_band(s, sf, cap, o, band, w);
   ASSERT_FALSE(band.empty());
   double band_mass = 0;
@@ -357,7 +366,8 @@ TEST(Fuzzy, BandWeighsAFixedShareAndStopsAtCreases) {
   }
   EXPECT_NEAR(band_mass, o.fuzzy_mass * cap_area, 1e-12);
   // Weights fall with distance: the faces next to the cap weigh most.
-  const double near = *std::max_element(w.begin(), w.end()), far = *std::min_element(w.begin(), w.end());
+  const double near = *std::max_element(w.begin(), w.end()),
+               far = *std::min_element(w.begin(), w.end());
   EXPECT_NEAR(far / near, 0.25, 1e-12);  // 1.5·0.5³ over 1.5·0.5¹ for κ = 3
 }
 
@@ -391,7 +401,8 @@ namespace qc {
 namespace {
 
 TEST(Segment, SharedArmadilloWithTwentyProxiesHasConnectedRegionsAndFallingError) {
-  const std::filesystem::path file = std::filesystem::path(QC_SHARED_MESHES_DIR) / "cgal" / "armadillo.off";
+  const std::filesystem::path file =
+      std::filesystem::path(QC_SHARED_MESHES_DIR) / "cgal" / "armadillo.off";
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared mesh folder";
   SegmentOptions o;
   o.proxies = 20;
@@ -414,7 +425,8 @@ namespace {
 // Two CSG models that were not used to choose any default (written after the defaults were set).
 TEST(Segment, CsgBottleComesOutAsItsFiveSurfaces) {
   const Segmented s = segment_file(std::string(QC_EXAMPLES_DIR) + "/bottle.stl");
-  EXPECT_EQ(big_types(s), sorted({"plane", "plane", "elliptic_cylinder", "elliptic_cylinder", "elliptic_cone"}));
+  EXPECT_EQ(big_types(s),
+            sorted({"plane", "plane", "elliptic_cylinder", "elliptic_cylinder", "elliptic_cone"}));
   const Region* shoulder = largest_of(s, QuadricType::elliptic_cone);
   ASSERT_NE(shoulder, nullptr);
   EXPECT_NEAR(shoulder->proxy.surface.axes[0], 4.0 / 6.0, 0.01);  // radius 6 → 2 over height 6

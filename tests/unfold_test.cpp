@@ -15,13 +15,13 @@
 #include "quadric/moments.h"
 #include "seams/seams.h"
 #include "segment/segmentation.h"
-#include "unfold/flatten_pieces.h"
 #include "unfold/abf.h"
 #include "unfold/arap.h"
 #include "unfold/bff.h"
-#include "unfold/close_cuts.h"
 #include "unfold/choose.h"
+#include "unfold/close_cuts.h"
 #include "unfold/developable_surface.h"
+#include "unfold/flatten_pieces.h"
 #include "unfold/lscm.h"
 #include "unfold/measure.h"
 #include "unfold/method.h"
@@ -39,7 +39,8 @@ using Surface = std::function<Vec3(double, double)>;
 Mesh grid_surface(int nu, int nv, const Surface& f) {
   Mesh m;
   for (int j = 0; j <= nv; ++j)
-    for (int i = 0; i <= nu; ++i) m.V.push_back(f(static_cast<double>(i) / nu, static_cast<double>(j) / nv));
+    for (int i = 0; i <= nu; ++i)
+      m.V.push_back(f(static_cast<double>(i) / nu, static_cast<double>(j) / nv));
   auto id = [&](int i, int j) { return j * (nu + 1) + i; };
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
@@ -110,7 +111,8 @@ Mesh cone_patch() {
   const double half = kPi / 6;
   return grid_surface(36, 12, [&](double s, double t) {
     const double a = 1.5 * kPi * s, r = 0.5 + 1.5 * t;
-    return Vec3{r * std::sin(half) * std::cos(a), r * std::sin(half) * std::sin(a), r * std::cos(half)};
+    return Vec3{r * std::sin(half) * std::cos(a), r * std::sin(half) * std::sin(a),
+                r * std::cos(half)};
   });
 }
 
@@ -118,7 +120,8 @@ Mesh cone_patch() {
 Mesh hemisphere_cap() {
   return disk_surface(16, [](double rho, double phi) {
     const double th = 0.5 * kPi * rho;
-    return Vec3{2 * std::sin(th) * std::cos(phi), 2 * std::sin(th) * std::sin(phi), 2 * std::cos(th)};
+    return Vec3{2 * std::sin(th) * std::cos(phi), 2 * std::sin(th) * std::sin(phi),
+                2 * std::cos(th)};
   });
 }
 
@@ -168,14 +171,17 @@ TEST(Tutte, MapsASaddleOneToOneWithItsBoundaryOnACircleOfItsLength) {
   for (int j = 0; j < nv; ++j) border.push_back(id(nu, j));
   for (int i = nu; i > 0; --i) border.push_back(id(i, nv));
   for (int j = nv; j > 0; --j) border.push_back(id(0, j));
-  for (std::size_t k = 0; k < border.size(); ++k) length += distance(m.V[border[k]], m.V[border[(k + 1) % border.size()]]);
+  for (std::size_t k = 0; k < border.size(); ++k)
+    length += distance(m.V[border[k]], m.V[border[(k + 1) % border.size()]]);
   const double radius = length / (2 * kPi);
   for (int v : border) EXPECT_NEAR(std::hypot(uv[v][0], uv[v][1]), radius, 1e-12 * radius);
 }
 
 TEST(MeanValueLayout, PutsAFlatGridsFreeVerticesBackWhereTheyWere) {
   // Floater's weights reproduce a flat mesh: vertices freed and scattered come back exactly.
-  const Mesh m = grid_surface(6, 5, [](double s, double t) { return Vec3{2 * s + 0.3 * t * t, t, 0}; });
+  const Mesh m = grid_surface(6, 5, [](double s, double t) {
+    return Vec3{2 * s + 0.3 * t * t, t, 0};
+  });
   std::vector<Vec2> uv;
   for (const Vec3& x : m.V) uv.push_back({x[0], x[1]});
   const std::vector<Vec2> truth = uv;
@@ -246,7 +252,8 @@ TEST(UnfoldMeasure, StretchedTriangleByHand) {
   EXPECT_NEAR(q.max_boundary_error, 1.0, 1e-14);  // the edge of length 1 became 2
   const double s = (2 + r2) / (2.5 + d);
   EXPECT_NEAR(q.D, std::abs(2 * s - 1) + std::abs(d * s - r2) + std::abs(0.5 * s - 1), 1e-14);
-  EXPECT_NEAR(q.D_mean, (std::abs(2 * s - 1) + std::abs(d * s / r2 - 1) + std::abs(0.5 * s - 1)) / 3, 1e-14);
+  EXPECT_NEAR(q.D_mean,
+              (std::abs(2 * s - 1) + std::abs(d * s / r2 - 1) + std::abs(0.5 * s - 1)) / 3, 1e-14);
   EXPECT_EQ(q.flipped, 0);
   EXPECT_FALSE(q.overlap);
   EXPECT_TRUE(q.valid());
@@ -519,15 +526,27 @@ TEST(UnfoldChoose, RuleOrder) {
     return c;
   };
   // A flipped map loses even with the best boundary.
-  EXPECT_EQ(pick_unfolding({cand(UnfoldMethod::lscm, 0, 0.2, 0.1), cand(UnfoldMethod::bff, 3, 0.0, 0.1)}, 1e-4), 0);
+  EXPECT_EQ(
+      pick_unfolding({cand(UnfoldMethod::lscm, 0, 0.2, 0.1), cand(UnfoldMethod::bff, 3, 0.0, 0.1)},
+                     1e-4),
+      0);
   // Smaller boundary error wins over smaller stretch...
-  EXPECT_EQ(pick_unfolding({cand(UnfoldMethod::arap, 0, 0.01, 0.01), cand(UnfoldMethod::bff, 0, 0.0, 0.1)}, 1e-4), 1);
+  EXPECT_EQ(
+      pick_unfolding(
+          {cand(UnfoldMethod::arap, 0, 0.01, 0.01), cand(UnfoldMethod::bff, 0, 0.0, 0.1)}, 1e-4),
+      1);
   // ...unless within the tie, where stretch decides.
-  EXPECT_EQ(pick_unfolding({cand(UnfoldMethod::arap, 0, 5e-5, 0.01), cand(UnfoldMethod::bff, 0, 0.0, 0.1)}, 1e-4), 0);
+  EXPECT_EQ(
+      pick_unfolding(
+          {cand(UnfoldMethod::arap, 0, 5e-5, 0.01), cand(UnfoldMethod::bff, 0, 0.0, 0.1)}, 1e-4),
+      0);
   // All invalid: the same rule among them; failed runs never win.
   UnfoldCandidate failed = cand(UnfoldMethod::abf, 0, 0, 0);
   failed.ok = false;
-  EXPECT_EQ(pick_unfolding({failed, cand(UnfoldMethod::lscm, 2, 0.3, 0.2), cand(UnfoldMethod::bff, 1, 0.1, 0.5)}, 1e-4), 2);
+  EXPECT_EQ(pick_unfolding({failed, cand(UnfoldMethod::lscm, 2, 0.3, 0.2),
+                            cand(UnfoldMethod::bff, 1, 0.1, 0.5)},
+                           1e-4),
+            2);
   EXPECT_EQ(pick_unfolding({failed}, 1e-4), -1);
 }
 
@@ -543,7 +562,8 @@ TEST(UnfoldChoose, DevelopablePieceTiesOnBoundaryAndEveryMethodIsExact) {
 }  // namespace
 }  // namespace qc
 
-// ---------------------------------------------------------------- pieces of a model, in the pipeline
+// ---------------------------------------------------------------- pieces of a model, in the
+// pipeline
 
 namespace qc {
 namespace {
@@ -553,7 +573,8 @@ TEST(UnfoldPieces, SplitPieceCutsADiskIntoTwoDisksWithBothSidesTagged) {
   Piece p;
   const int n = 6;
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) p.mesh.V.push_back({double(i) / n, double(j) / n, 0}), p.uv.push_back({0, 0});
+    for (int i = 0; i <= n; ++i)
+      p.mesh.V.push_back({double(i) / n, double(j) / n, 0}), p.uv.push_back({0, 0});
   auto id = [&](int i, int j) { return j * (n + 1) + i; };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -618,7 +639,8 @@ FlatSet ring_cut_open(double turn) {
   FlatSet set;
   FlatPiece fp;
   for (std::size_t k = 0; k < p.mesh.V.size(); ++k) {
-    const double a = 2 * kPi * turn * static_cast<double>(k % (nu + 1)) / nu, r = 1 + static_cast<double>(k / (nu + 1)) / nv;
+    const double a = 2 * kPi * turn * static_cast<double>(k % (nu + 1)) / nu,
+                 r = 1 + static_cast<double>(k / (nu + 1)) / nv;
     fp.uv.push_back({r * std::cos(a), r * std::sin(a)});
   }
   set.flat.push_back(fp);
@@ -735,10 +757,12 @@ TEST(UnfoldPieces, StrongSaddleIsCutUntilEveryPieceIsOneToOneAndKeepsItsLengths)
     EXPECT_LE(f.quality.mean_stretch, FlattenOptions{}.max_mean_stretch);
   }
   for (const Piece& p : flat.pieces.pieces)
-    for (const Tri& t : p.mesh.F) area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
+    for (const Tri& t : p.mesh.F)
+      area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
   double area0 = 0;
   for (const Tri& t : ps.pieces[0].mesh.F)
-    area0 += 0.5 * norm(cross(ps.pieces[0].mesh.V[t[1]] - ps.pieces[0].mesh.V[t[0]], ps.pieces[0].mesh.V[t[2]] - ps.pieces[0].mesh.V[t[0]]));
+    area0 += 0.5 * norm(cross(ps.pieces[0].mesh.V[t[1]] - ps.pieces[0].mesh.V[t[0]],
+                              ps.pieces[0].mesh.V[t[2]] - ps.pieces[0].mesh.V[t[0]]));
   EXPECT_NEAR(area, area0, 1e-9 * area0);  // cutting loses nothing
   // Both sides of every new cut are on some piece.
   for (const CutLine& c : flat.pieces.cuts) EXPECT_TRUE(c.pieces[0] >= 0 && c.pieces[1] >= 0);
@@ -839,7 +863,9 @@ TEST(UnfoldPieces, AFragmentIsJoinedEvenWhereTheUnionStretchesMoreThanEitherPiec
   EXPECT_TRUE(flat.flat[0].quality.valid());
   EXPECT_LE(flat.flat[0].quality.max_boundary_error, 1e-9);
   EXPECT_NE(std::find_if(p.notes.begin(), p.notes.end(),
-                         [](const std::string& n) { return n.find("took in a piece") != std::string::npos; }),
+                         [](const std::string& n) {
+                           return n.find("took in a piece") != std::string::npos;
+                         }),
             p.notes.end());
 }
 
@@ -917,10 +943,11 @@ TEST(ArapHoldBoundary, KeepsEveryBoundaryEdgeAndLowersTheInsidesStrain) {
   ArapOptions o;
   o.hold_boundary = true;
   const std::vector<Vec2> relaxed = arap(cap, exact, o);
-  const UnfoldQuality before = measure_unfolding(cap, exact), after = measure_unfolding(cap, relaxed);
+  const UnfoldQuality before = measure_unfolding(cap, exact),
+                      after = measure_unfolding(cap, relaxed);
   EXPECT_TRUE(after.valid());
   EXPECT_LT(after.strain_p95, before.strain_p95);
-  EXPECT_NEAR(after.boundary_error, 0, 1e-12);  // every boundary edge as long as in 3D
+  EXPECT_NEAR(after.boundary_error, 0, 1e-12);              // every boundary edge as long as in 3D
   EXPECT_NEAR(after.area_ratio, before.area_ratio, 1e-12);  // the outline holds the area
 }
 
@@ -987,7 +1014,9 @@ TEST(DevelopableSurface, GivesUpWhereItWouldMoveTooFarAndLeavesAFlatPieceAsItIs)
   EXPECT_TRUE(r.gave_up);
   EXPECT_GT(r.defect, near.defect_tolerance);
   // A flat piece is developable already.
-  const Mesh disk = disk_surface(6, [](double rho, double phi) { return Vec3{rho * std::cos(phi), rho * std::sin(phi), 0}; });
+  const Mesh disk = disk_surface(6, [](double rho, double phi) {
+    return Vec3{rho * std::cos(phi), rho * std::sin(phi), 0};
+  });
   EXPECT_EQ(developable_surface(disk, {}, &r), disk.V);
   EXPECT_EQ(r.iterations, 0);
 }
@@ -1015,7 +1044,8 @@ TEST(UnfoldPieces, APieceOverTheStretchBudgetIsBentIntoADevelopableSurfaceWithin
   EXPECT_LT(p.shape_error, 0.9 * (1 - std::cos(25 * kPi / 180)));  // not the whole way down
   EXPECT_LE(p.shape_error, fo.max_shape_error);
   double moved = 0;
-  for (std::size_t v = 0; v < p.mesh.V.size(); ++v) moved = std::max(moved, distance(p.mesh.V[v], ps.pieces[0].mesh.V[v]));
+  for (std::size_t v = 0; v < p.mesh.V.size(); ++v)
+    moved = std::max(moved, distance(p.mesh.V[v], ps.pieces[0].mesh.V[v]));
   EXPECT_NEAR(moved, p.shape_error, 1e-12);
   fo.surface = PieceSurface::exact;
   const FlatSet exact = flatten_pieces(ps, fo);
@@ -1037,9 +1067,9 @@ TEST(UnfoldPieces, AStretchCutMayLeaveOnePartALittleWorseWhereThePartsStrainLess
   const PartStrain piece{1.0, 0.335};
   EXPECT_TRUE(cut_relieves_stretch({{0.6, 0.34}, {0.4, 0.35}}, piece));
   EXPECT_TRUE(cut_relieves_stretch({{0.3, 0.014}, {0.7, 0.376}}, piece));
-  EXPECT_FALSE(cut_relieves_stretch({{0.3, 0.014}, {0.7, 0.44}}, piece));    // a part 31 % worse
-  EXPECT_FALSE(cut_relieves_stretch({{0.1, 0.02}, {0.9, 0.36}}, piece));     // 0.326: not 15 % less
-  EXPECT_FALSE(cut_relieves_stretch({{1.0, 0.36}}, piece));                  // a dart that makes it worse
+  EXPECT_FALSE(cut_relieves_stretch({{0.3, 0.014}, {0.7, 0.44}}, piece));  // a part 31 % worse
+  EXPECT_FALSE(cut_relieves_stretch({{0.1, 0.02}, {0.9, 0.36}}, piece));   // 0.326: not 15 % less
+  EXPECT_FALSE(cut_relieves_stretch({{1.0, 0.36}}, piece));  // a dart that makes it worse
   EXPECT_FALSE(cut_relieves_stretch({}, piece));
 }
 

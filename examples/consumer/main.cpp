@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
   };
   try {
     const quadcraft::KitSummary kit = quadcraft::make_kit_files(argv[1], argv[2], options);
-    std::printf("quadcraft %s: %d pieces on %d pages, %zu files in %s\n", quadcraft::version().c_str(), kit.pieces,
-                kit.pages, kit.files.size(), argv[2]);
+    std::printf("quadcraft %s: %d pieces on %d pages, %zu files in %s\n",
+                quadcraft::version().c_str(), kit.pieces, kit.pages, kit.files.size(), argv[2]);
     return kit.failed_check.empty() ? 0 : 7;
   } catch (const quadcraft::Error& e) {
     std::fprintf(stderr, "consumer: %s\n", e.what());

@@ -17,20 +17,21 @@ namespace quadcraft {
 
 /// The kit's parameters, as `quadcraft unfold` takes them (its options of the same names).
 struct KitOptions {
-  double size_mm = 150;            ///< the model's largest extent on paper, mm
-  std::string paper = "A4";        ///< "A4", "A3", "Letter", "Legal" or "WxH" in mm
+  double size_mm = 150;      ///< the model's largest extent on paper, mm
+  std::string paper = "A4";  ///< "A4", "A3", "Letter", "Legal" or "WxH" in mm
   bool landscape = false;
-  double margin_mm = 10;           ///< nothing is printed closer to a paper edge, mm
+  double margin_mm = 10;  ///< nothing is printed closer to a paper edge, mm
   double tab_width_mm = 6;
-  std::string tabs = "one";        ///< glue tabs on "one" side of each glued pair, "both" or "none"
-  double gap_mm = 2;               ///< least distance between two pieces on a page, mm
-  double max_stretch_p95 = 0.02;   ///< strain |σ − 1| allowed at the 95th percentile of a piece's area
-  double max_stretch_max = 0.05;   ///< and at most
-  std::string method = "best";     ///< flattening: "lscm", "abf", "bff", "arap" or "best"
-  bool texture = true;             ///< print the model's colour (texture, materials, vertex colours)
-  double dpi = 300;                ///< of the printed colour
-  double bleed_mm = 1;             ///< how far the colour runs on past a piece's outline, mm
-  bool legend = false;             ///< patterns.pdf ends with a legend page
+  std::string tabs = "one";  ///< glue tabs on "one" side of each glued pair, "both" or "none"
+  double gap_mm = 2;         ///< least distance between two pieces on a page, mm
+  double max_stretch_p95 =
+      0.02;  ///< strain |σ − 1| allowed at the 95th percentile of a piece's area
+  double max_stretch_max = 0.05;  ///< and at most
+  std::string method = "best";    ///< flattening: "lscm", "abf", "bff", "arap" or "best"
+  bool texture = true;            ///< print the model's colour (texture, materials, vertex colours)
+  double dpi = 300;               ///< of the printed colour
+  double bleed_mm = 1;            ///< how far the colour runs on past a piece's outline, mm
+  bool legend = false;            ///< patterns.pdf ends with a legend page
   /// Called as each stage begins: its name ("segment", "seams", "cut", "unfold", "layout",
   /// "write"), its number from 1 and the number of stages.
   std::function<void(const std::string& stage, int index, int count)> progress;
@@ -42,8 +43,8 @@ struct KitOptions {
 struct KitSummary {
   int pieces = 0;
   int pages = 0;
-  double utilisation = 0;       ///< piece area over the printable area of all pages
-  double largest_stretch = 0;   ///< the largest strain on paper over all pieces
+  double utilisation = 0;      ///< piece area over the printable area of all pages
+  double largest_stretch = 0;  ///< the largest strain on paper over all pieces
   double seconds = 0;
   std::vector<std::string> files;  ///< written into the kit's folder
   /// Why the kit fails its own strict check (`quadcraft evaluate --strict`), or empty. Such a
@@ -67,7 +68,8 @@ class Error : public std::runtime_error {
 /// its kit and writes it into the folder `out_dir` (created or replaced as one unit).
 /// \throws Error for a bad option, an unreadable or unusable mesh, a folder that cannot be
 ///         written, a solver failure or cancellation; nothing is written then
-KitSummary make_kit_files(const std::string& mesh_path, const std::string& out_dir, const KitOptions& options = {});
+KitSummary make_kit_files(const std::string& mesh_path, const std::string& out_dir,
+                          const KitOptions& options = {});
 
 /// The library's version, "MAJOR.MINOR.PATCH".
 std::string version();

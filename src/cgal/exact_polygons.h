@@ -27,7 +27,8 @@ inline Polygon to_cgal(const std::vector<Vec2>& loop, bool ccw) {
     const K::Point_2 q(v[0], v[1]);
     if (p.is_empty() || q != *(p.vertices_end() - 1)) p.push_back(q);
   }
-  while (p.size() > 1 && *p.vertices_begin() == *(p.vertices_end() - 1)) p.erase(p.vertices_end() - 1);
+  while (p.size() > 1 && *p.vertices_begin() == *(p.vertices_end() - 1))
+    p.erase(p.vertices_end() - 1);
   if (p.size() < 3 || p.area() == 0) return Polygon();
   if (p.is_counterclockwise_oriented() != ccw) p.reverse_orientation();
   return p;
@@ -50,7 +51,8 @@ inline PolygonH covering(const PolygonWithHoles& a) {
     if (!hole.is_empty() && hole.is_simple()) p.add_hole(hole);
   }
   CGAL::Gps_segment_traits_2<K> traits;
-  if (p.number_of_holes() > 0 && !CGAL::is_valid_polygon_with_holes(p, traits)) return PolygonH(outer);
+  if (p.number_of_holes() > 0 && !CGAL::is_valid_polygon_with_holes(p, traits))
+    return PolygonH(outer);
   return p;
 }
 

@@ -47,9 +47,7 @@ void repair_triangle_soup(std::vector<Vec3>& points, std::vector<Tri>& tris,
   const std::size_t points_before = pts.size();
   PMP::orient_polygon_soup(pts, polys);
   report.non_manifold_splits += static_cast<long long>(pts.size() - points_before);
-  auto pos = [&](std::size_t i) {
-    return Vec3{pts[i].x(), pts[i].y(), pts[i].z()};
-  };
+  auto pos = [&](std::size_t i) { return Vec3{pts[i].x(), pts[i].y(), pts[i].z()}; };
   for (std::size_t i = 0; i < polys.size(); ++i) {
     const Vec3 a = points[tris[i][0]], b = points[tris[i][1]], c = points[tris[i][2]];
     if (!same_cycle(a, b, c, pos(polys[i][0]), pos(polys[i][1]), pos(polys[i][2])))

@@ -47,14 +47,20 @@ class LiftedCriteria : public CGAL::Delaunay_mesh_size_criteria_2<CDT> {
   using Quality = Base::Quality;
 
   LiftedCriteria(double shape_bound, double max_edge, const std::function<Vec3(const Vec2&)>* lift)
-      : CGAL::Delaunay_mesh_criteria_2<CDT>(shape_bound), Base(shape_bound, 0), max_edge_(max_edge), lift_(lift) {}
+      : CGAL::Delaunay_mesh_criteria_2<CDT>(shape_bound),
+        Base(shape_bound, 0),
+        max_edge_(max_edge),
+        lift_(lift) {}
 
   class Is_bad : public Base::Is_bad {
    public:
-    Is_bad(double shape_bound, double max_edge, const std::function<Vec3(const Vec2&)>* lift, const K& traits)
+    Is_bad(double shape_bound, double max_edge, const std::function<Vec3(const Vec2&)>* lift,
+           const K& traits)
         : Base::Is_bad(shape_bound, 0, traits), sq_bound_(max_edge * max_edge), lift_(lift) {}
 
-    CGAL::Mesh_2::Face_badness operator()(const Quality q) const { return Base::Is_bad::operator()(q); }
+    CGAL::Mesh_2::Face_badness operator()(const Quality q) const {
+      return Base::Is_bad::operator()(q);
+    }
 
     CGAL::Mesh_2::Face_badness operator()(const CDT::Face_handle& fh, Quality& q) const {
       const Point& pa = fh->vertex(0)->point();
@@ -62,8 +68,12 @@ class LiftedCriteria : public CGAL::Delaunay_mesh_size_criteria_2<CDT> {
       const Point& pc = fh->vertex(2)->point();
       q.second = 0;
       if (sq_bound_ > 0) {
-        const Vec3 &a = lifted(*lift_, fh->vertex(0)), &b = lifted(*lift_, fh->vertex(1)), &c = lifted(*lift_, fh->vertex(2));
-        auto d2 = [](const Vec3& x, const Vec3& y) { const Vec3 e = x - y; return dot(e, e); };
+        const Vec3 &a = lifted(*lift_, fh->vertex(0)), &b = lifted(*lift_, fh->vertex(1)),
+                   &c = lifted(*lift_, fh->vertex(2));
+        auto d2 = [](const Vec3& x, const Vec3& y) {
+          const Vec3 e = x - y;
+          return dot(e, e);
+        };
         const double longest = std::max({d2(a, b), d2(b, c), d2(c, a)});
         q.second = longest / sq_bound_;
         if (q.size() > 1) {
@@ -94,8 +104,10 @@ class LiftedCriteria : public CGAL::Delaunay_mesh_size_criteria_2<CDT> {
 
 }  // namespace
 
-DomainTriangulation triangulate_domain(const Domain& domain, const std::function<Vec3(const Vec2&)>& lift,
-                                       const RefineCriteria& criteria, const ComponentFilter& filter) {
+DomainTriangulation triangulate_domain(const Domain& domain,
+                                       const std::function<Vec3(const Vec2&)>& lift,
+                                       const RefineCriteria& criteria,
+                                       const ComponentFilter& filter) {
   CDT cdt;
   std::vector<CDT::Vertex_handle> handles;
   handles.reserve(domain.points.size());
@@ -118,7 +130,8 @@ DomainTriangulation triangulate_domain(const Domain& domain, const std::function
   std::set<std::pair<int, int>> boundary_pairs;
   for (std::size_t i = 0; i < domain.segments.size(); ++i)
     if (i >= domain.is_boundary.size() || domain.is_boundary[i]) {
-      const int a = handles[domain.segments[i][0]]->info().id, b = handles[domain.segments[i][1]]->info().id;
+      const int a = handles[domain.segments[i][0]]->info().id,
+                b = handles[domain.segments[i][1]]->info().id;
       boundary_pairs.insert(edge_key(a, b));
     }
   auto is_boundary_edge = [&](CDT::Face_handle f, int k) {
@@ -153,7 +166,8 @@ DomainTriangulation triangulate_domain(const Domain& domain, const std::function
       int p = -1;
       for (int k = 0; k < 3 && p < 0; ++k) {
         auto it = parity.find(g->neighbor(k));
-        if (it != parity.end() && cdt.is_constrained({g, k}) && is_boundary_edge(g, k)) p = 1 - it->second;
+        if (it != parity.end() && cdt.is_constrained({g, k}) && is_boundary_edge(g, k))
+          p = 1 - it->second;
       }
       parity[g] = p < 0 ? 0 : p;
       stack.push_back(g);
@@ -183,16 +197,20 @@ DomainTriangulation triangulate_domain(const Domain& domain, const std::function
     double odd = 0, even = 0;
     std::vector<std::pair<double, Point>> by_area;
     for (CDT::Face_handle g : component) {
-      const double a = std::abs(CGAL::area(g->vertex(0)->point(), g->vertex(1)->point(), g->vertex(2)->point()));
+      const double a =
+          std::abs(CGAL::area(g->vertex(0)->point(), g->vertex(1)->point(), g->vertex(2)->point()));
       (parity[g] == 1 ? odd : even) += a;
-      by_area.push_back({a, CGAL::centroid(g->vertex(0)->point(), g->vertex(1)->point(), g->vertex(2)->point())});
+      by_area.push_back(
+          {a, CGAL::centroid(g->vertex(0)->point(), g->vertex(1)->point(), g->vertex(2)->point())});
     }
-    std::sort(by_area.begin(), by_area.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::sort(by_area.begin(), by_area.end(),
+              [](const auto& x, const auto& y) { return x.first > y.first; });
     const bool nesting = odd > even;
     bool mesh_it = nesting;
     if (filter) {
       std::vector<Vec2> samples;
-      for (std::size_t i = 0; i < by_area.size() && i < 16; ++i) samples.push_back({by_area[i].second.x(), by_area[i].second.y()});
+      for (std::size_t i = 0; i < by_area.size() && i < 16; ++i)
+        samples.push_back({by_area[i].second.x(), by_area[i].second.y()});
       mesh_it = filter(samples, nesting);
     }
     if (mesh_it) seeds.push_back(by_area.front().second);
@@ -201,7 +219,8 @@ DomainTriangulation triangulate_domain(const Domain& domain, const std::function
       cdt, LiftedCriteria(criteria.shape_bound, criteria.max_edge, &lift));
   mesher.set_seeds(seeds.begin(), seeds.end(), true);
   mesher.init();
-  for (std::size_t step = 1; !mesher.is_refinement_done() && cdt.number_of_vertices() < criteria.max_points; ++step) {
+  for (std::size_t step = 1;
+       !mesher.is_refinement_done() && cdt.number_of_vertices() < criteria.max_points; ++step) {
     mesher.step_by_step_refine_mesh();
     if ((step & 1023) == 0) check_deadline("cut");
   }
@@ -210,14 +229,16 @@ DomainTriangulation triangulate_domain(const Domain& domain, const std::function
   out.points = domain.points;
   out.input_vertex.resize(domain.points.size());
   for (std::size_t i = 0; i < handles.size(); ++i) out.input_vertex[i] = handles[i]->info().id;
-  for (CDT::Finite_vertices_iterator v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+  for (CDT::Finite_vertices_iterator v = cdt.finite_vertices_begin();
+       v != cdt.finite_vertices_end(); ++v)
     if (v->info().id < 0 || v->info().id >= static_cast<int>(domain.points.size())) {
       v->info().id = static_cast<int>(out.points.size());
       out.points.push_back({v->point().x(), v->point().y()});
     }
   for (CDT::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
     if (f->is_in_domain())
-      out.triangles.push_back({f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id});
+      out.triangles.push_back(
+          {f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id});
   return out;
 }
 

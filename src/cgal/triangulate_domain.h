@@ -52,7 +52,9 @@ struct RefineCriteria {
 using ComponentFilter = std::function<bool(const std::vector<Vec2>& samples, bool odd_nesting)>;
 
 /// \param lift maps a plane point to the surface the size criterion is measured on
-DomainTriangulation triangulate_domain(const Domain& domain, const std::function<Vec3(const Vec2&)>& lift,
-                                       const RefineCriteria& criteria, const ComponentFilter& filter = {});
+DomainTriangulation triangulate_domain(const Domain& domain,
+                                       const std::function<Vec3(const Vec2&)>& lift,
+                                       const RefineCriteria& criteria,
+                                       const ComponentFilter& filter = {});
 
 }  // namespace qc::cgal

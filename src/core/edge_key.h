@@ -16,7 +16,8 @@ inline EdgeKey edge_key(int a, int b) { return a < b ? EdgeKey{a, b} : EdgeKey{b
 /// The same packed into 64 bits (smaller index high), for hash maps. Indices ≥ 0.
 inline std::uint64_t packed_edge_key(int a, int b) {
   if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
 }
 
 }  // namespace qc

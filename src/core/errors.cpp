@@ -14,10 +14,10 @@ std::size_t utf8_sequence(std::string_view s, std::size_t i) {
   if (n == 0 || i + n > s.size()) return 0;
   for (std::size_t k = 1; k < n; ++k)
     if ((b(i + k) & 0xC0) != 0x80) return 0;
-  if (n == 3 && c == 0xE0 && b(i + 1) < 0xA0) return 0;  // overlong
-  if (n == 3 && c == 0xED && b(i + 1) >= 0xA0) return 0; // surrogate
-  if (n == 4 && c == 0xF0 && b(i + 1) < 0x90) return 0;  // overlong
-  if (n == 4 && c == 0xF4 && b(i + 1) >= 0x90) return 0; // beyond U+10FFFF
+  if (n == 3 && c == 0xE0 && b(i + 1) < 0xA0) return 0;   // overlong
+  if (n == 3 && c == 0xED && b(i + 1) >= 0xA0) return 0;  // surrogate
+  if (n == 4 && c == 0xF0 && b(i + 1) < 0x90) return 0;   // overlong
+  if (n == 4 && c == 0xF4 && b(i + 1) >= 0x90) return 0;  // beyond U+10FFFF
   return n;
 }
 
@@ -50,8 +50,8 @@ std::string printable(std::string_view text, std::size_t max_bytes) {
 
 void throw_check_failure(const char* cond, const char* file, int line, const std::string& msg) {
   throw InternalError(std::string("internal check failed: ") + cond + " (" +
-                      std::filesystem::path(file).filename().string() + ":" +
-                      std::to_string(line) + "): " + msg);
+                      std::filesystem::path(file).filename().string() + ":" + std::to_string(line) +
+                      "): " + msg);
 }
 
 }  // namespace qc

@@ -85,7 +85,7 @@ std::string printable(std::string_view text, std::size_t max_bytes = 200);
 
 /// Checks an internal invariant; stays on in release builds. Throws qc::InternalError with the
 /// file and line.
-#define QC_CHECK(cond, msg)                                         \
-  do {                                                              \
+#define QC_CHECK(cond, msg)                                                   \
+  do {                                                                        \
     if (!(cond)) ::qc::throw_check_failure(#cond, __FILE__, __LINE__, (msg)); \
   } while (0)

@@ -15,7 +15,8 @@ inline std::array<double, 2> weighted_p95_and_max(std::vector<std::array<double,
   double total = 0;
   for (const auto& s : samples) total += s[1];
   if (samples.empty() || !(total > 0)) return {0, 0};
-  std::sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+  std::sort(samples.begin(), samples.end(),
+            [](const auto& a, const auto& b) { return a[0] < b[0]; });
   double acc = 0;
   for (const auto& s : samples)
     if ((acc += s[1]) >= 0.95 * total) return {s[0], samples.back()[0]};

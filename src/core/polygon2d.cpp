@@ -7,8 +7,8 @@ namespace qc {
 namespace {
 
 bool on_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
-  return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) && std::min(a[1], b[1]) <= p[1] &&
-         p[1] <= std::max(a[1], b[1]);
+  return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) &&
+         std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
 }
 
 struct Bounds {
@@ -32,8 +32,7 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
   if (p.size() < 3) return p;
   // Points within rounding of a hull edge's line count as on it (a turned straight side stays
   // one edge).
-  const double span = distance(p.front(), p.back()) +
-                      std::abs(p.back()[1] - p.front()[1]);
+  const double span = distance(p.front(), p.back()) + std::abs(p.back()[1] - p.front()[1]);
   const double eps = 1e-12 * span * span;
   auto turn = [eps](const Vec2& o, const Vec2& a, const Vec2& b) {
     const double c = orient2d(o, a, b);
@@ -77,8 +76,9 @@ std::vector<RotatedBox> hull_edge_boxes(const std::vector<Vec2>& points) {
     box.height = bb.y1 - bb.y0;
     boxes.push_back(box);
   }
-  std::stable_sort(boxes.begin(), boxes.end(),
-                   [](const RotatedBox& x, const RotatedBox& y) { return x.width * x.height < y.width * y.height; });
+  std::stable_sort(boxes.begin(), boxes.end(), [](const RotatedBox& x, const RotatedBox& y) {
+    return x.width * x.height < y.width * y.height;
+  });
   return boxes;
 }
 
@@ -101,10 +101,12 @@ bool fitting_box(const std::vector<Vec2>& points, double width, double height, R
 }
 
 bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = orient2d(c, d, a), d2 = orient2d(c, d, b), d3 = orient2d(a, b, c), d4 = orient2d(a, b, d);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
-  return (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) || (d3 == 0 && on_segment(a, b, c)) ||
-         (d4 == 0 && on_segment(a, b, d));
+  const double d1 = orient2d(c, d, a), d2 = orient2d(c, d, b), d3 = orient2d(a, b, c),
+               d4 = orient2d(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
+  return (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) ||
+         (d3 == 0 && on_segment(a, b, c)) || (d4 == 0 && on_segment(a, b, d));
 }
 
 bool point_in_polygon(const Vec2& p, const std::vector<Vec2>& poly) {
@@ -112,7 +114,8 @@ bool point_in_polygon(const Vec2& p, const std::vector<Vec2>& poly) {
   const std::size_t n = poly.size();
   for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
     const Vec2 &a = poly[i], &b = poly[j];
-    if ((a[1] > p[1]) != (b[1] > p[1]) && p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0])
+    if ((a[1] > p[1]) != (b[1] > p[1]) &&
+        p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0])
       inside = !inside;
   }
   return inside;
@@ -123,7 +126,8 @@ bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   return regions_overlap({a}, {b});
 }
 
-bool regions_overlap(const std::vector<std::vector<Vec2>>& a, const std::vector<std::vector<Vec2>>& b) {
+bool regions_overlap(const std::vector<std::vector<Vec2>>& a,
+                     const std::vector<std::vector<Vec2>>& b) {
   for (const auto& la : a)
     for (const auto& lb : b) {
       if (la.size() < 3 || lb.size() < 3) continue;

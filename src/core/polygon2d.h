@@ -22,10 +22,10 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> points);
 
 /// A rotation of a point set and the axis-aligned box of the rotated points.
 struct RotatedBox {
-  double angle = 0;      ///< radians: the points are turned by this about the origin
-  Vec2 min{0, 0};        ///< the box's lower corner after turning
-  double width = 0;      ///< extent along x after turning
-  double height = 0;     ///< extent along y after turning
+  double angle = 0;   ///< radians: the points are turned by this about the origin
+  Vec2 min{0, 0};     ///< the box's lower corner after turning
+  double width = 0;   ///< extent along x after turning
+  double height = 0;  ///< extent along y after turning
 };
 
 /// p turned by `angle` about the origin.
@@ -55,14 +55,15 @@ bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 
 /// A region of the plane: one outer loop and the holes inside it.
 struct PolygonWithHoles {
-  std::vector<Vec2> outer;                 ///< counter-clockwise where a function says so
-  std::vector<std::vector<Vec2>> holes;    ///< clockwise where a function says so
+  std::vector<Vec2> outer;               ///< counter-clockwise where a function says so
+  std::vector<std::vector<Vec2>> holes;  ///< clockwise where a function says so
 };
 
 /// Whether two regions, each bounded by closed loops (an outline and its holes, even–odd),
 /// overlap: an edge of one meets an edge of the other, or a point of one lies inside the
 /// other. A region inside the other's hole does not overlap it.
-bool regions_overlap(const std::vector<std::vector<Vec2>>& a, const std::vector<std::vector<Vec2>>& b);
+bool regions_overlap(const std::vector<std::vector<Vec2>>& a,
+                     const std::vector<std::vector<Vec2>>& b);
 
 /// The area of a region bounded by closed loops (an outline and its holes, even–odd): each
 /// loop's area counted positive where it is nested in an even number of the others, negative

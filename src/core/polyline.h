@@ -22,9 +22,11 @@ double polyline_length(const std::vector<Point>& points, bool closed = false) {
 
 /// The same for the polyline through points[chain[0]], points[chain[1]], …
 template <class Point>
-double polyline_length(const std::vector<Point>& points, const std::vector<int>& chain, bool closed = false) {
+double polyline_length(const std::vector<Point>& points, const std::vector<int>& chain,
+                       bool closed = false) {
   double l = 0;
-  for (std::size_t i = 0; i + 1 < chain.size(); ++i) l += distance(points[chain[i]], points[chain[i + 1]]);
+  for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+    l += distance(points[chain[i]], points[chain[i + 1]]);
   if (closed && chain.size() > 1) l += distance(points[chain.back()], points[chain.front()]);
   return l;
 }

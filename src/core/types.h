@@ -28,9 +28,15 @@ inline double dot(const Vec2& a, const Vec2& b) { return a[0] * b[0] + a[1] * b[
 inline double cross(const Vec2& a, const Vec2& b) { return a[0] * b[1] - a[1] * b[0]; }
 /// Euclidean length of a 2D vector.
 inline double length(const Vec2& a) { return std::hypot(a[0], a[1]); }
-inline double distance(const Vec2& a, const Vec2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
-inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline double distance(const Vec2& a, const Vec2& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1]);
+}
+inline Vec3 operator+(const Vec3& a, const Vec3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+inline Vec3 operator-(const Vec3& a, const Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
 inline Vec3 operator*(const Vec3& a, double s) { return s * a; }
 inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -54,9 +60,7 @@ inline bool is_sliver_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 /// m · v
-inline Vec3 mul(const Mat3& m, const Vec3& v) {
-  return {dot(m[0], v), dot(m[1], v), dot(m[2], v)};
-}
+inline Vec3 mul(const Mat3& m, const Vec3& v) { return {dot(m[0], v), dot(m[1], v), dot(m[2], v)}; }
 /// mᵀ · v
 inline Vec3 mul_transposed(const Mat3& m, const Vec3& v) {
   return {m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2],

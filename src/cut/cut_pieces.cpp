@@ -1,5 +1,9 @@
 // Regions → paper pieces: planar charts, the thesis's cutting rules, Mesh_2 triangulation,
 // lifting, splitting along the cuts.
+#include "cut/cut_pieces.h"
+
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,17 +13,14 @@
 #include <set>
 #include <string>
 
-#include <tbb/parallel_for.h>
-
-#include "core/deadline.h"
 #include "cgal/triangulate_domain.h"
+#include "core/deadline.h"
 #include "core/edge_key.h"
 #include "core/errors.h"
 #include "core/polyline.h"
-#include "cut/cut_pieces.h"
 #include "cut/discrete_chart.h"
-#include "cut/remove_folds.h"
 #include "cut/piece_split.h"
+#include "cut/remove_folds.h"
 #include "cut/split_mesh.h"
 #include "cut/stretch_rules.h"
 #include "mesh/mesh_facts.h"
@@ -33,9 +34,12 @@ namespace qc {
 
 const char* to_string(EdgeKind k) {
   switch (k) {
-    case EdgeKind::seam: return "seam";
-    case EdgeKind::cut: return "cut";
-    case EdgeKind::border: return "border";
+    case EdgeKind::seam:
+      return "seam";
+    case EdgeKind::cut:
+      return "cut";
+    case EdgeKind::border:
+      return "border";
   }
   return "unknown";
 }
@@ -48,14 +52,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kThesisGores = 12;
 constexpr double kThesisVSpacing = 0.4;
 
-
 std::vector<double> poles_of(QuadricType t) {
   switch (t) {
-    case QuadricType::ellipsoid: return {kPi / 2, -kPi / 2};
+    case QuadricType::ellipsoid:
+      return {kPi / 2, -kPi / 2};
     case QuadricType::hyperboloid2:
     case QuadricType::elliptic_cone:
-    case QuadricType::elliptic_paraboloid: return {0.0};
-    default: return {};
+    case QuadricType::elliptic_paraboloid:
+      return {0.0};
+    default:
+      return {};
   }
 }
 
@@ -69,9 +75,10 @@ struct PlaneChart {
   const CanonicalQuadric* q = nullptr;
   enum Kind { plain, polar, stereographic, exponential, projected } kind = plain;
   Vec3 o{}, e1{1, 0, 0}, e2{0, 1, 0};  // projected: the region's best plane
-  double su = 1, sv = 1;             // plain: (s, t) = (su u, sv v)
-  double vc = 0, L = 1, dir = 1;     // polar: g = L dir (v − vc); stereographic: g = 2L tan(dir (v − vc) / 2)
-  double R = 1, k = 1, vm = 0;       // exponential: g = R exp(k (v − vm))
+  double su = 1, sv = 1;               // plain: (s, t) = (su u, sv v)
+  double vc = 0, L = 1,
+         dir = 1;  // polar: g = L dir (v − vc); stereographic: g = 2L tan(dir (v − vc) / 2)
+  double R = 1, k = 1, vm = 0;  // exponential: g = R exp(k (v − vm))
 
   bool centred() const { return kind == polar || kind == stereographic; }
   double g(double v) const {
@@ -196,7 +203,8 @@ std::vector<Crossing> crossings(const PlaneLoops& loops, const std::vector<Vec2>
         // (the duplicates are merged below).
         const double eps = 1e-9;
         if (t >= -eps && t <= 1 + eps && lam >= -eps && lam <= 1 + eps)
-          out.push_back({s0 + std::clamp(t, 0.0, 1.0) * seg, static_cast<int>(l), static_cast<int>(i), std::clamp(lam, 0.0, 1.0)});
+          out.push_back({s0 + std::clamp(t, 0.0, 1.0) * seg, static_cast<int>(l),
+                         static_cast<int>(i), std::clamp(lam, 0.0, 1.0)});
       }
     }
     s0 += seg;
@@ -242,13 +250,15 @@ std::vector<Interval> inside_intervals(const PlaneLoops& loops, const std::vecto
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     if (cuts[i + 1] - cuts[i] <= 1e-12) continue;
     if (!inside(loops, point_on_cut(line, 0.5 * (cuts[i] + cuts[i + 1])))) continue;
-    out.push_back({cuts[i], cuts[i + 1], i > 0 ? &xs[i - 1] : nullptr, i < xs.size() ? &xs[i] : nullptr});
+    out.push_back(
+        {cuts[i], cuts[i + 1], i > 0 ? &xs[i - 1] : nullptr, i < xs.size() ? &xs[i] : nullptr});
   }
   return out;
 }
 
 /// Surface length of the chart polyline between arc lengths s0 and s1.
-double surface_length(const PlaneChart& chart, const std::vector<Vec2>& line, double s0, double s1, int samples = 32) {
+double surface_length(const PlaneChart& chart, const std::vector<Vec2>& line, double s0, double s1,
+                      int samples = 32) {
   double len = 0;
   Vec3 prev = chart.lift(point_on_cut(line, s0));
   for (int i = 1; i <= samples; ++i) {
@@ -261,8 +271,8 @@ double surface_length(const PlaneChart& chart, const std::vector<Vec2>& line, do
 
 /// The arc length along the chart polyline, between s0 and s1, at which `share` of the
 /// surface length from s0 to s1 lies behind.
-double at_surface_share(const PlaneChart& chart, const std::vector<Vec2>& line, double s0, double s1, double share,
-                        int samples = 256) {
+double at_surface_share(const PlaneChart& chart, const std::vector<Vec2>& line, double s0,
+                        double s1, double share, int samples = 256) {
   std::vector<double> acc{0};
   Vec3 prev = chart.lift(point_on_cut(line, s0));
   for (int i = 1; i <= samples; ++i) {
@@ -279,13 +289,12 @@ double at_surface_share(const PlaneChart& chart, const std::vector<Vec2>& line, 
   return s1;
 }
 
-
 /// The cut polylines of a region, in the plane, before clipping to the domain.
 struct CutCandidate {
   std::string rule;
   double parameter;
   std::vector<Vec2> line;
-  bool bridged;  // gore: leave `bridge` uncut at the end nearer the chart centre
+  bool bridged;         // gore: leave `bridge` uncut at the end nearer the chart centre
   bool is_ray = false;  // a meridian: line = g (cos u, sin u), g = g0 + arc length
   double g0 = 0;
   /// The point at arc length s, computed from the formula for rays (so that points a ray
@@ -305,13 +314,16 @@ struct RegionCutter {
   const CutOptions& opt;
   PieceSet out;  // the current attempt's pieces (cut ids local to it)
 
-  void note(int r, const std::string& s) { out.notes.push_back("region " + std::to_string(r) + ": " + s); }
+  void note(int r, const std::string& s) {
+    out.notes.push_back("region " + std::to_string(r) + ": " + s);
+  }
 
   std::vector<Loop> region_loops(int r) const { return seam_loops(net.graph, r); }
 
   /// Whether the pole point (0, v) of the surface lies within the region: the nearest mesh vertex
   /// belongs to it and is close.
-  bool pole_in_region(int r, const CanonicalQuadric& q, double v, const std::vector<std::vector<int>>& vertex_faces) const {
+  bool pole_in_region(int r, const CanonicalQuadric& q, double v,
+                      const std::vector<std::vector<int>>& vertex_faces) const {
     const Vec3 p = from_uv(q, {0.0, v});
     double best = kInf;
     int bv = -1;
@@ -374,8 +386,10 @@ void RegionCutter::mesh_region(int r) {
   p.boundary = labelled_boundary(p.mesh.F, [&](int a, int b) {
     PieceEdge e;
     auto it = chain_label.find(edge_key(orig[a], orig[b]));
-    if (it != chain_label.end()) e.kind = it->second.kind, e.id = it->second.id, e.side = it->second.side;
-    else e.kind = EdgeKind::border;
+    if (it != chain_label.end())
+      e.kind = it->second.kind, e.id = it->second.id, e.side = it->second.side;
+    else
+      e.kind = EdgeKind::border;
     return e;
   });
   if (p.boundary.empty() && euler_characteristic(p) == 2) open_closed_piece(p, r);
@@ -397,7 +411,9 @@ void RegionCutter::mesh_region(int r) {
     std::vector<double> dist(nv, kInf);
     std::vector<int> prev(nv, -1);
     std::vector<std::pair<double, int>> heap;
-    auto cmp = [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second > y.second); };
+    auto cmp = [](const auto& x, const auto& y) {
+      return x.first > y.first || (x.first == y.first && x.second > y.second);
+    };
     for (int v = 0; v < nv; ++v)
       if (loop_of[v] == 0) dist[v] = 0, heap.push_back({0.0, v});
     std::make_heap(heap.begin(), heap.end(), cmp);
@@ -414,7 +430,9 @@ void RegionCutter::mesh_region(int r) {
       if (loop_of[a] == 0 && d > 0) continue;
       for (int b : nb[a]) {
         const double nd = d + distance(p.mesh.V[a], p.mesh.V[b]);
-        if (nd < dist[b]) dist[b] = nd, prev[b] = a, heap.push_back({nd, b}), std::push_heap(heap.begin(), heap.end(), cmp);
+        if (nd < dist[b])
+          dist[b] = nd, prev[b] = a, heap.push_back({nd, b}),
+          std::push_heap(heap.begin(), heap.end(), cmp);
       }
     }
     if (hit < 0) break;
@@ -438,7 +456,8 @@ void RegionCutter::mesh_region(int r) {
                       std::to_string(p.boundary.size()) + " boundary loops");
   for (const auto& l : p.boundary)
     for (const PieceEdge& e : l)
-      if (e.kind == EdgeKind::cut) out.cuts[e.id].pieces[e.side] = static_cast<int>(out.pieces.size());
+      if (e.kind == EdgeKind::cut)
+        out.cuts[e.id].pieces[e.side] = static_cast<int>(out.pieces.size());
   p.cuts = boundary_cuts(p);
   out.pieces.push_back(std::move(p));
 }
@@ -451,7 +470,8 @@ void RegionCutter::open_closed_piece(Piece& p, int r) {
   CutLine cl;
   cl.region = r;
   cl.rule = "disk";
-  for (std::size_t i = 0; i + 1 < walk.size(); ++i) cl.length += 0.5 * distance(p.mesh.V[walk[i]], p.mesh.V[walk[i + 1]]);
+  for (std::size_t i = 0; i + 1 < walk.size(); ++i)
+    cl.length += 0.5 * distance(p.mesh.V[walk[i]], p.mesh.V[walk[i + 1]]);
   const int cid = static_cast<int>(out.cuts.size());
   std::vector<Piece> parts = split_piece(p, walk, cid);
   if (parts.size() != 1) return;
@@ -467,7 +487,8 @@ CanonicalQuadric cutting_surface(const RegionCutter& rc, int r) {
   std::vector<Vec3> points;
   for (int f : rc.seg.regions[r].faces) {
     const Tri& t = rc.mesh.F[f];
-    points.push_back(project_to_quadric(q, (1.0 / 3) * (rc.mesh.V[t[0]] + rc.mesh.V[t[1]] + rc.mesh.V[t[2]])));
+    points.push_back(
+        project_to_quadric(q, (1.0 / 3) * (rc.mesh.V[t[0]] + rc.mesh.V[t[1]] + rc.mesh.V[t[2]])));
   }
   std::vector<std::vector<Vec3>> loops;
   for (const Loop& L : rc.region_loops(r)) loops.push_back(L.points);
@@ -499,10 +520,10 @@ struct ChartCut {
 
   // The region on its surface.
   bool periodic = false;
-  double mu = 0, mv = 0;          // its middle in (u, v)
-  std::vector<double> region_v;   // v of its faces' centroids
-  std::vector<Vec2> region_uv;    // (u, v) of its faces' centroids
-  int winding_loops = 0;          // loops that wind about the axis
+  double mu = 0, mv = 0;         // its middle in (u, v)
+  std::vector<double> region_v;  // v of its faces' centroids
+  std::vector<Vec2> region_uv;   // (u, v) of its faces' centroids
+  int winding_loops = 0;         // loops that wind about the axis
   double winding_mean_v = 0;
   std::vector<double> poles_inside;
   // The chart and the domain in it.
@@ -538,12 +559,18 @@ struct ChartCut {
   std::vector<Vec3> X;
   std::vector<Vec2> UV;
   std::vector<char> rim_vertex;
-  std::map<std::pair<int, int>, EdgeLabel> label;                // on triangulation vertices, directed
+  std::map<std::pair<int, int>, EdgeLabel> label;  // on triangulation vertices, directed
   std::map<std::pair<int, int>, std::pair<int, bool>> cut_edge;  // undirected → (cut, forward?)
 
   ChartCut(RegionCutter& cutter, int region_index, bool in_plane)
-      : rc(cutter), r(region_index), projected(in_plane), mesh(cutter.mesh), opt(cutter.opt), out(cutter.out),
-        q(cutting_surface(cutter, region_index)), region(cutter.seg.regions[region_index]),
+      : rc(cutter),
+        r(region_index),
+        projected(in_plane),
+        mesh(cutter.mesh),
+        opt(cutter.opt),
+        out(cutter.out),
+        q(cutting_surface(cutter, region_index)),
+        region(cutter.seg.regions[region_index]),
         loops(cutter.region_loops(region_index)) {}
 
   void find_middle();
@@ -560,8 +587,8 @@ struct ChartCut {
   bool triangulate_and_lift();
   std::vector<Tri> oriented_triangles() const;
   void split_into_pieces(const std::vector<Tri>& T);
-  void add_piece(const SplitMesh& split, const std::vector<std::vector<int>>& origins, const std::vector<Tri>& F2,
-                 const std::vector<int>& comp, int c);
+  void add_piece(const SplitMesh& split, const std::vector<std::vector<int>>& origins,
+                 const std::vector<Tri>& F2, const std::vector<int>& comp, int c);
 };
 
 /// The region's middle in (u, v), and its faces' v.
@@ -601,19 +628,22 @@ bool ChartCut::find_poles(const std::vector<std::vector<int>>& vertex_faces) {
     if (winding[l] != 0) ++winding_loops, winding_mean_v = vsum / static_cast<double>(uv.size());
   }
 
-
   // Which poles the region contains.
   if (!periodic) return true;
   const std::vector<double> poles = poles_of(q.type);
   if (winding_loops == 1 && !poles.empty()) {
-    if (poles.size() == 2) poles_inside.push_back(mv > winding_mean_v ? poles[0] : poles[1]);
-    else poles_inside.push_back(poles[0]);
+    if (poles.size() == 2)
+      poles_inside.push_back(mv > winding_mean_v ? poles[0] : poles[1]);
+    else
+      poles_inside.push_back(poles[0]);
   } else if (winding_loops == 0) {
     for (double v : poles)
       if (loops.empty() || rc.pole_in_region(r, q, v, vertex_faces)) poles_inside.push_back(v);
-    if (poles.size() == 2 && poles_inside.size() == 1) poles_inside.clear();  // not a consistent topology
+    if (poles.size() == 2 && poles_inside.size() == 1)
+      poles_inside.clear();  // not a consistent topology
   }
-  if (winding_loops > 2) rc.note(r, "its boundary winds about the axis " + std::to_string(winding_loops) + " times");
+  if (winding_loops > 2)
+    rc.note(r, "its boundary winds about the axis " + std::to_string(winding_loops) + " times");
   if (winding_loops == 1 && poles_inside.empty()) {
     // One loop about an axis with no pole inside: the surface does not close there, so the
     // region is not a band or a cap of it.
@@ -692,9 +722,12 @@ bool ChartCut::add_boundary() {
   }
   if (far_pole) {
     const double g = chart.g(far_rim_v());
-    const double around = 2 * kPi * chart_speeds(q, {0.0, far_rim_v()})[0];  // the rim's length on the surface
-    const int n = std::max(64, static_cast<int>(std::ceil(
-                                   (chart.kind == PlaneChart::stereographic ? around : 2 * kPi * g) / opt.edge_length)));
+    const double around =
+        2 * kPi * chart_speeds(q, {0.0, far_rim_v()})[0];  // the rim's length on the surface
+    const int n = std::max(
+        64,
+        static_cast<int>(std::ceil(
+            (chart.kind == PlaneChart::stereographic ? around : 2 * kPi * g) / opt.edge_length)));
     std::vector<Vec2> pts;
     std::vector<int> idx;
     const Vec3 pole = from_uv(q, {0.0, rim_v});
@@ -770,7 +803,8 @@ std::vector<Vec2> ChartCut::level_circle(double v, double a0) const {
   // About `step` apart on the surface (in the stereographic chart g grows faster than the circle).
   const double around = chart.kind == PlaneChart::stereographic ? chart_speeds(q, {0.0, v})[0] : g;
   const int n = std::max(64, static_cast<int>(std::ceil(2 * kPi * around / step)));
-  for (int i = 0; i <= n; ++i) line.push_back({g * std::cos(a0 + 2 * kPi * i / n), g * std::sin(a0 + 2 * kPi * i / n)});
+  for (int i = 0; i <= n; ++i)
+    line.push_back({g * std::cos(a0 + 2 * kPi * i / n), g * std::sin(a0 + 2 * kPi * i / n)});
   line.back() = line.front();
   return line;
 }
@@ -789,8 +823,9 @@ std::vector<CutCandidate> ChartCut::rule_candidates() {
   if (ellipsoid && !projected) {
     // From the budget, never fewer than the thesis's 30° gores: the estimate is of the
     // quadric, and a region that follows its mesh may bend more.
-    gores = opt.gore_angle > 0 ? std::max(1, static_cast<int>(std::lround(360.0 / opt.gore_angle)))
-                               : std::max(kThesisGores, gores_for_strain(q, region_uv, target, opt.max_gores));
+    gores = opt.gore_angle > 0
+                ? std::max(1, static_cast<int>(std::lround(360.0 / opt.gore_angle)))
+                : std::max(kThesisGores, gores_for_strain(q, region_uv, target, opt.max_gores));
     ellipsoid_rings = opt.gore_angle <= 0 && gore_strain(q, region_uv, gores) > target;
     if (ellipsoid_rings) gores = 0;
   }
@@ -809,7 +844,8 @@ std::vector<CutCandidate> ChartCut::rule_candidates() {
     const int nh = std::max(0, static_cast<int>(std::ceil(H / spacing)) - 1);
     for (int j = 1; j <= nh; ++j) levels.push_back(v_lo + (v_hi - v_lo) * j / (nh + 1));
     if (opt.min_vspacing <= 0) {
-      std::vector<double> budget = levels_for_strain(q, region_uv, v_lo, v_hi, poles_inside, target, opt.max_levels);
+      std::vector<double> budget =
+          levels_for_strain(q, region_uv, v_lo, v_hi, poles_inside, target, opt.max_levels);
       if (budget.size() > levels.size()) levels = std::move(budget);
     }
   }
@@ -817,12 +853,14 @@ std::vector<CutCandidate> ChartCut::rule_candidates() {
   if (periodic)
     for (double v : levels) {
       const std::vector<Vec2> c = level_circle(v, -kPi);
-      if (crossings(plane, c).empty() && inside(plane, c.front())) level_rings = true, inner_ring_g = std::min(inner_ring_g, chart.g(v));
+      if (crossings(plane, c).empty() && inside(plane, c.front()))
+        level_rings = true, inner_ring_g = std::min(inner_ring_g, chart.g(v));
     }
   std::vector<double> gore_u;
   for (int k = 0; k < gores; ++k) gore_u.push_back(-kPi + 2 * kPi * k / gores);
-  if (ellipsoid_rings) rc.note(r, std::to_string(levels.size()) + " level cuts: gores would be narrower than " +
-                                      std::to_string(360 / opt.max_gores) + "°");
+  if (ellipsoid_rings)
+    rc.note(r, std::to_string(levels.size()) + " level cuts: gores would be narrower than " +
+                   std::to_string(360 / opt.max_gores) + "°");
   // A closed band, or rings made by level cuts around the axis, needs one opening cut along
   // the shortest ruling (for an ellipsoid, the shortest of its gore meridians).
   // A cone cap holds the apex, where all the curvature is: like a band it opens along its
@@ -896,8 +934,9 @@ void ChartCut::add_rule_cuts(const std::vector<CutCandidate>& cands) {
       if (cand.bridged) {
         // Leave the bridge at the end nearer the chart's centre (the start of the ray): a share
         // of the segment's length in the chart, on the surface where the chart's scale varies.
-        s0 = chart.kind == PlaneChart::stereographic ? at_surface_share(chart, cand.line, s0, s1, opt.bridge)
-                                                     : s0 + opt.bridge * (s1 - s0);
+        s0 = chart.kind == PlaneChart::stereographic
+                 ? at_surface_share(chart, cand.line, s0, s1, opt.bridge)
+                 : s0 + opt.bridge * (s1 - s0);
         start = nullptr;
       }
       if (closed_line && xs.empty()) {
@@ -905,8 +944,8 @@ void ChartCut::add_rule_cuts(const std::vector<CutCandidate>& cands) {
       }
       const double len3d = surface_length(chart, cand.line, s0, s1);
       if (len3d < min_cut) {
-        rc.note(r, cand.rule + " cut at " + std::to_string(cand.parameter) + " dropped: " + std::to_string(len3d) +
-                    " long, it would leave a sliver");
+        rc.note(r, cand.rule + " cut at " + std::to_string(cand.parameter) +
+                       " dropped: " + std::to_string(len3d) + " long, it would leave a sliver");
         continue;
       }
       CutPath path;
@@ -931,7 +970,8 @@ void ChartCut::add_rule_cuts(const std::vector<CutCandidate>& cands) {
         if (!end) at_s.push_back(s1);
       } else {
         const int n = std::max(2, static_cast<int>(std::ceil((s1 - s0) / step)));
-        for (int i = start ? 1 : 0; i <= (end ? n - 1 : n); ++i) at_s.push_back(s0 + (s1 - s0) * i / n);
+        for (int i = start ? 1 : 0; i <= (end ? n - 1 : n); ++i)
+          at_s.push_back(s0 + (s1 - s0) * i / n);
       }
       if (cand.is_ray && cand.rule == "band")
         for (double v : levels) {
@@ -942,16 +982,21 @@ void ChartCut::add_rule_cuts(const std::vector<CutCandidate>& cands) {
       std::vector<double> kept;
       for (double x : at_s) {
         bool level_point = false;
-        for (double v : levels) level_point = level_point || (cand.is_ray && cand.rule == "band" && x == chart.g(v) - cand.g0);
+        for (double v : levels)
+          level_point =
+              level_point || (cand.is_ray && cand.rule == "band" && x == chart.g(v) - cand.g0);
         if (!kept.empty() && x - kept.back() < 0.25 * step && !level_point) continue;
-        if (!kept.empty() && x - kept.back() < 0.25 * step && level_point) kept.back() = x;
-        else kept.push_back(x);
+        if (!kept.empty() && x - kept.back() < 0.25 * step && level_point)
+          kept.back() = x;
+        else
+          kept.push_back(x);
       }
       std::set<int> level_points;  // where a band cut crosses level rings: its records split there
       for (double x : kept) {
         path.points.push_back(add_point(cand.at(x)));
         for (double v : levels)
-          if (cand.is_ray && cand.rule == "band" && x == chart.g(v) - cand.g0) level_points.insert(path.points.back());
+          if (cand.is_ray && cand.rule == "band" && x == chart.g(v) - cand.g0)
+            level_points.insert(path.points.back());
       }
       if (end) {
         const int e = snap(*end);
@@ -961,7 +1006,8 @@ void ChartCut::add_rule_cuts(const std::vector<CutCandidate>& cands) {
         }
         path.points.push_back(e);
       }
-      if (closed_line && xs.empty() && path.points.size() > 2 && path.points.back() != path.points.front()) {
+      if (closed_line && xs.empty() && path.points.size() > 2 &&
+          path.points.back() != path.points.front()) {
         path.points.back() = path.points.front();  // the ring closes on itself
       }
       if (start) used_ends.insert(path.points.front());
@@ -977,7 +1023,8 @@ void ChartCut::add_rule_cuts(const std::vector<CutCandidate>& cands) {
           out.cuts.push_back(cl);
         }
         path.edge_cut.push_back(current);
-        out.cuts[current].length += distance(chart.lift(dom.points[path.points[i]]), chart.lift(dom.points[path.points[i + 1]]));
+        out.cuts[current].length += distance(chart.lift(dom.points[path.points[i]]),
+                                             chart.lift(dom.points[path.points[i + 1]]));
         if (path.points[i] == path.points[i + 1]) continue;
         dom.segments.push_back({path.points[i], path.points[i + 1]});
         dom.is_boundary.push_back(0);
@@ -999,7 +1046,9 @@ void ChartCut::join_loops_by_cuts() {
       for (int id : plane.index[l]) loop_of[id] = l;
     std::vector<int> comp(nloops);
     for (int l = 0; l < nloops; ++l) comp[l] = l;
-    std::function<int(int)> find = [&](int x) { return comp[x] == x ? x : comp[x] = find(comp[x]); };
+    std::function<int(int)> find = [&](int x) {
+      return comp[x] == x ? x : comp[x] = find(comp[x]);
+    };
     for (const CutPath& p : paths) {
       auto a = loop_of.find(p.points.front()), b = loop_of.find(p.points.back());
       if (a != loop_of.end() && b != loop_of.end()) comp[find(a->second)] = find(b->second);
@@ -1044,7 +1093,9 @@ void ChartCut::join_loops_by_cuts() {
           }
           if (best.a >= 0) pairs.push_back(best);
         }
-      std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.d < y.d || (x.d == y.d && x.a < y.a); });
+      std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+        return x.d < y.d || (x.d == y.d && x.a < y.a);
+      });
       bool joined = false;
       for (const Pair& pr : pairs) {
         const Vec2 a = dom.points[pr.a], b = dom.points[pr.b];
@@ -1053,7 +1104,8 @@ void ChartCut::join_loops_by_cuts() {
         path.points.push_back(pr.a);
         const int n = std::max(1, static_cast<int>(std::ceil(pr.d / step)));
         for (int i = 1; i < n; ++i)
-          path.points.push_back(add_point({a[0] + (b[0] - a[0]) * i / n, a[1] + (b[1] - a[1]) * i / n}));
+          path.points.push_back(
+              add_point({a[0] + (b[0] - a[0]) * i / n, a[1] + (b[1] - a[1]) * i / n}));
         path.points.push_back(pr.b);
         used_ends.insert(pr.a), used_ends.insert(pr.b);
         CutLine cl;
@@ -1090,8 +1142,9 @@ bool ChartCut::triangulate_and_lift() {
   crit.max_edge = opt.edge_length;
   crit.shape_bound = opt.shape_bound;
   // A domain that maps to far more surface than the region has is a broken chart: stop early.
-  crit.max_points = static_cast<std::size_t>(20 * region.area / (0.433 * opt.edge_length * opt.edge_length)) + 20000 +
-                    dom.points.size();
+  crit.max_points =
+      static_cast<std::size_t>(20 * region.area / (0.433 * opt.edge_length * opt.edge_length)) +
+      20000 + dom.points.size();
   // Which components of the domain are the region: where the lifted surface lies over the
   // region's own faces (robust to boundary loops that cross themselves in the chart, as
   // fallback seams on organic models can).
@@ -1110,7 +1163,8 @@ bool ChartCut::triangulate_and_lift() {
     for (const Vec2& p : samples) {
       double d = 0;
       const Vec3 x = chart.lift(p);
-      const bool one_to_one = chart.kind == PlaneChart::projected || distance(chart.plane_of(x), p) <= round_trip_tol;
+      const bool one_to_one =
+          chart.kind == PlaneChart::projected || distance(chart.plane_of(x), p) <= round_trip_tol;
       const int f = one_to_one ? rc.grid.nearest(x, near, d) : -1;
       (f >= 0 && d <= reach && rc.seg.face_region[f] == r ? mine : other) += 1;
     }
@@ -1157,7 +1211,8 @@ std::vector<Tri> ChartCut::oriented_triangles() const {
   for (int face : region.faces) {
     const Tri& t = mesh.F[face];
     const Vec3 c = (1.0 / 3) * (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]);
-    region_sign += dot(cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]), f.gradient(c));
+    region_sign +=
+        dot(cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]), f.gradient(c));
   }
   for (const Tri& t : T) {
     const Vec3 c = (1.0 / 3) * (X[t[0]] + X[t[1]] + X[t[2]]);
@@ -1170,13 +1225,14 @@ std::vector<Tri> ChartCut::oriented_triangles() const {
 
 /// Splits along the cuts, collapses the far pole's rim, and makes each component a piece.
 void ChartCut::split_into_pieces(const std::vector<Tri>& T) {
-  const SplitMesh split = split_along_edges(T, [&](int a, int b) {
-    return cut_edge.count(edge_key(a, b)) > 0;
-  });
+  const SplitMesh split =
+      split_along_edges(T, [&](int a, int b) { return cut_edge.count(edge_key(a, b)) > 0; });
   std::vector<int> merged(split.origin.size());
   for (std::size_t i = 0; i < merged.size(); ++i) merged[i] = static_cast<int>(i);
   if (far_pole) {
-    std::function<int(int)> find = [&](int x) { return merged[x] == x ? x : merged[x] = find(merged[x]); };
+    std::function<int(int)> find = [&](int x) {
+      return merged[x] == x ? x : merged[x] = find(merged[x]);
+    };
     for (const Tri& t : split.F)
       for (int k = 0; k < 3; ++k) {
         const int a = t[k], b = t[(k + 1) % 3];
@@ -1277,7 +1333,8 @@ void ChartCut::add_piece(const SplitMesh& split, const std::vector<std::vector<i
   out.pieces.push_back(std::move(piece));
 }
 
-void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex_faces, bool projected) {
+void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex_faces,
+                              bool projected) {
   const CanonicalQuadric& q = net.surfaces[r];
   if (!has_chart(q.type)) {
     note(r, std::string("no chart for a ") + to_string(q.type) + "; region skipped");
@@ -1287,7 +1344,9 @@ void RegionCutter::cut_region(int r, const std::vector<std::vector<int>>& vertex
   c.find_middle();
   if (!c.find_poles(vertex_faces)) {
     cut_region(r, vertex_faces, true);
-    note(r, "one boundary loop winds about the axis of a surface with no pole there: cut in its best plane");
+    note(r,
+         "one boundary loop winds about the axis of a surface with no pole there: cut in its best "
+         "plane");
     return;
   }
   c.make_chart();
@@ -1320,10 +1379,11 @@ void check_triangle_budget(const Mesh& mesh, const CutOptions& options) {
   if (!(n <= options.max_triangles)) {
     const double least = options.edge_length * std::sqrt(n / options.max_triangles);
     char buf[320];
-    std::snprintf(buf, sizeof buf,
-                  "--edge-length %g: the pieces would have about %.2g triangles, more than the %.2g one run "
-                  "may make; the least edge length for this mesh is %.2g",
-                  options.edge_length, n, options.max_triangles, std::ceil(least * 1e4) / 1e4);
+    std::snprintf(
+        buf, sizeof buf,
+        "--edge-length %g: the pieces would have about %.2g triangles, more than the %.2g one run "
+        "may make; the least edge length for this mesh is %.2g",
+        options.edge_length, n, options.max_triangles, std::ceil(least * 1e4) / 1e4);
     throw UsageError(buf);
   }
 }
@@ -1342,7 +1402,8 @@ void drop_slivers(PieceSet& ps, const Region& region, int r) {
     kept.push_back(std::move(p));
   }
   if (kept.size() < ps.pieces.size()) {
-    ps.notes.push_back("region " + std::to_string(r) + ": " + std::to_string(ps.pieces.size() - kept.size()) +
+    ps.notes.push_back("region " + std::to_string(r) + ": " +
+                       std::to_string(ps.pieces.size() - kept.size()) +
                        " sliver pieces dropped (its boundary crosses itself in the chart)");
     // Piece ids in the cut records refer to the old list: rebuild them.
     for (CutLine& c : ps.cuts) c.pieces = {-1, -1};
@@ -1375,8 +1436,8 @@ struct Nearness {
   double stray = 0, stray_limit = 0;
 };
 
-Nearness nearness_to_pieces(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet& ps, const Region& reg,
-                            const CutOptions& options) {
+Nearness nearness_to_pieces(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet& ps,
+                            const Region& reg, const CutOptions& options) {
   Nearness n;
   const Mesh all = merged_pieces(ps.pieces);
   if (all.F.empty() || reg.faces.empty()) return n;
@@ -1412,7 +1473,8 @@ bool folded(const Piece& p) {
   int with = 0, against = 0;
   for (const Tri& t : p.mesh.F) {
     const Vec3 c = (1.0 / 3) * (p.mesh.V[t[0]] + p.mesh.V[t[1]] + p.mesh.V[t[2]]);
-    const double d = dot(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]), f.gradient(c));
+    const double d =
+        dot(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]), f.gradient(c));
     (d >= 0 ? with : against) += 1;
   }
   return std::min(with, against) > 0.005 * static_cast<double>(p.mesh.F.size());
@@ -1435,7 +1497,7 @@ bool glues_exactly(const PieceSet& ps, const SeamGraph& graph, int r) {
       for (const PieceEdge& e : loop) {
         if (e.kind == EdgeKind::cut) {
           if (e.id < 0 || e.side < 0 || e.side > 1) {
-              return false;
+            return false;
           }
           cut_sides[e.id][e.side] += distance(p.mesh.V[e.from], p.mesh.V[e.to]);
           continue;
@@ -1457,8 +1519,9 @@ namespace {
 /// the region's seam edges and cuts, cover about the region's area and the region itself, are
 /// not folded, and are no more than the level cuts make.
 /// `nearness`, when given, gets the pieces' nearness to the region (if the test got that far).
-bool acceptable(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet& ps, const SeamGraph& graph, int r,
-                const Region& region, const CutOptions& options, bool check_folds, Nearness* nearness = nullptr) {
+bool acceptable(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet& ps,
+                const SeamGraph& graph, int r, const Region& region, const CutOptions& options,
+                bool check_folds, Nearness* nearness = nullptr) {
   if (ps.pieces.empty()) return false;
   double area = 0;
   int levels = 0;
@@ -1469,8 +1532,8 @@ bool acceptable(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet&
     if (!std::isfinite(a)) return false;
     area += a;
   }
-  if (!(area >= 0.5 * region.area && area <= 2.0 * region.area && static_cast<int>(ps.pieces.size()) <= 1 + levels &&
-        glues_exactly(ps, graph, r)))
+  if (!(area >= 0.5 * region.area && area <= 2.0 * region.area &&
+        static_cast<int>(ps.pieces.size()) <= 1 + levels && glues_exactly(ps, graph, r)))
     return false;
   const Nearness n = nearness_to_pieces(mesh, mesh_grid, ps, region, options);
   if (nearness) *nearness = n;
@@ -1479,7 +1542,8 @@ bool acceptable(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet&
 
 /// Appends one region's pieces and cuts (ids local to them) to `out`, offsetting the ids.
 void append_region(PieceSet& out, PieceSet&& part) {
-  const int cut_base = static_cast<int>(out.cuts.size()), piece_base = static_cast<int>(out.pieces.size());
+  const int cut_base = static_cast<int>(out.cuts.size()),
+            piece_base = static_cast<int>(out.pieces.size());
   for (Piece& p : part.pieces) {
     for (auto& loop : p.boundary)
       for (PieceEdge& e : loop)
@@ -1499,7 +1563,8 @@ void append_region(PieceSet& out, PieceSet&& part) {
 /// its own mesh faces keeps them as they are: its creases are the mesh's. (What folds remain
 /// are mostly such creases inside a region, which a flattening opens along with the piece.)
 void remove_all_folds(PieceSet& set) {
-  tbb::parallel_for(std::size_t(0), set.pieces.size(), [&](std::size_t i) { remove_folds(set.pieces[i]); });
+  tbb::parallel_for(std::size_t(0), set.pieces.size(),
+                    [&](std::size_t i) { remove_folds(set.pieces[i]); });
 }
 
 }  // namespace
@@ -1507,10 +1572,11 @@ void remove_all_folds(PieceSet& set) {
 PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
                     const CutOptions& options) {
   QC_CHECK(network.surfaces.size() == segmentation.regions.size(), "one surface per region");
-  if (!(options.edge_length > 0 && options.gore_angle >= 0 && options.min_vspacing >= 0 && options.max_strain > 0 &&
-        options.budget_share > 0 && options.max_gores >= 1 && options.max_levels >= 0) ||
-      !std::isfinite(options.edge_length + options.gore_angle + options.min_vspacing + options.bridge +
-                     options.max_strain + options.budget_share))
+  if (!(options.edge_length > 0 && options.gore_angle >= 0 && options.min_vspacing >= 0 &&
+        options.max_strain > 0 && options.budget_share > 0 && options.max_gores >= 1 &&
+        options.max_levels >= 0) ||
+      !std::isfinite(options.edge_length + options.gore_angle + options.min_vspacing +
+                     options.bridge + options.max_strain + options.budget_share))
     throw UsageError("cut options must be finite, the edge length and the stretch budget positive");
   check_triangle_budget(mesh, options);
   PieceSet out;
@@ -1531,7 +1597,8 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     cutter.cut_region(r, vertex_faces, false);
     drop_slivers(cutter.out, region, r);
     Nearness nearness;
-    const bool own_chart = acceptable(mesh, grid, cutter.out, graph, r, region, options, true, &nearness);
+    const bool own_chart =
+        acceptable(mesh, grid, cutter.out, graph, r, region, options, true, &nearness);
     if (own_chart && nearness.follows()) {
       remove_all_folds(cutter.out);
       append_region(out, std::move(cutter.out));
@@ -1553,7 +1620,8 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
       continue;
     }
     if (!discrete.pieces.empty())
-      tried.push_back("region " + std::to_string(r) + ": its discrete chart's piece is off its area, off the region "
+      tried.push_back("region " + std::to_string(r) +
+                      ": its discrete chart's piece is off its area, off the region "
                       "or does not glue to its seams");
     else
       for (std::string& n : discrete.notes) tried.push_back(std::move(n));
@@ -1561,8 +1629,9 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     cutter.cut_region(r, vertex_faces, true);
     drop_slivers(cutter.out, region, r);
     if (acceptable(mesh, grid, cutter.out, graph, r, region, options, true)) {
-      cutter.note(r, "cut in the projection onto its best plane, without the type's rule cuts "
-                     "(neither its own chart nor a discrete chart glued to its seams)");
+      cutter.note(r,
+                  "cut in the projection onto its best plane, without the type's rule cuts "
+                  "(neither its own chart nor a discrete chart glued to its seams)");
       remove_all_folds(cutter.out);
       append_region(out, std::move(cutter.out));
       continue;
@@ -1570,8 +1639,10 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
     cutter.out = {};
     cutter.mesh_region(r);
     for (std::string& n : tried) cutter.out.notes.push_back(std::move(n));
-    cutter.note(r, "no chart fits it (pieces off its area, folded, not disks or not glued to its seams): its own "
-                   "mesh faces are its piece, flat-faceted, its seams along the mesh chains");
+    cutter.note(r,
+                "no chart fits it (pieces off its area, folded, not disks or not glued to its "
+                "seams): its own "
+                "mesh faces are its piece, flat-faceted, its seams along the mesh chains");
     append_region(out, std::move(cutter.out));
   }
   return out;

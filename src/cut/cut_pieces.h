@@ -47,7 +47,7 @@ struct CutOptions {
   /// the region's quadric where the quadric is within this distance of the mesh, stays on the
   /// mesh beyond twice it, and is blended between. The segmentation's RMS tolerance.
   double surface_tolerance = 0.005;
-  double shape_bound = 0.125; ///< Mesh_2's bound on sin² of the smallest angle (≈ 20.7°)
+  double shape_bound = 0.125;  ///< Mesh_2's bound on sin² of the smallest angle (≈ 20.7°)
   /// A cut segment shorter than this many edge lengths on the surface is dropped (it would only
   /// leave a sliver).
   double min_cut_edges = 3;
@@ -69,7 +69,7 @@ const char* to_string(EdgeKind k);
 struct PieceEdge {
   int from = -1, to = -1;
   EdgeKind kind = EdgeKind::seam;
-  int id = -1;    ///< seam id (seam, border) or cut id (cut)
+  int id = -1;  ///< seam id (seam, border) or cut id (cut)
   /// seam: 0 if the piece's region is the seam's regions[0], 1 if regions[1]. cut: 0 on the
   /// side that runs along the cut's own direction, 1 on the other.
   int side = 0;
@@ -84,8 +84,8 @@ struct Piece {
   /// The boundary as one closed loop (two or more when the piece is not a disk, which
   /// `notes` then says), each loop in order.
   std::vector<std::vector<PieceEdge>> boundary;
-  std::vector<int> cuts;            ///< ids of the cuts on its boundary
-  std::vector<std::string> notes;   ///< rule adjustments and anything unusual
+  std::vector<int> cuts;           ///< ids of the cuts on its boundary
+  std::vector<std::string> notes;  ///< rule adjustments and anything unusual
   /// How far the piece's vertices may lie from the surface it was cut from, normalised units:
   /// 0 on it; a piece bent into a developable surface (unfold) adds the farthest any vertex
   /// moved, and its parts and unions keep the largest.
@@ -100,9 +100,9 @@ struct CutLine {
   /// a piece larger than the page) and "dart" (from the boundary to an interior point; both
   /// sides on the same piece).
   std::string rule;
-  double parameter = 0;  ///< u of a band or gore cut, v of a level cut
+  double parameter = 0;               ///< u of a band or gore cut, v of a level cut
   std::array<int, 2> pieces{-1, -1};  ///< the piece on side 0 and on side 1
-  double length = 0;  ///< on the surface, normalised units
+  double length = 0;                  ///< on the surface, normalised units
   /// Welded shut again after flattening (close_flat_cuts): its two sides lay on each other on
   /// paper, so its piece keeps a hole there and no edge of any piece runs along it.
   bool closed = false;
@@ -143,11 +143,10 @@ double estimated_piece_triangles(const Mesh& mesh, double edge_length);
 /// \throw UsageError with the estimate and the least edge length the budget allows
 void check_triangle_budget(const Mesh& mesh, const CutOptions& options);
 
-/// Whether one region's pieces glue exactly: every boundary edge is a cut edge, every cut with both of
-/// its sides there, or two consecutive points of the region's seams (its loops
-/// walked as the seam graph orients them, points compared bit for bit), and each such seam edge is
-/// used exactly once. Then the region's neighbour, if it glues exactly too, has the very same
-/// edges in reverse.
+/// Whether one region's pieces glue exactly: every boundary edge is a cut edge, every cut with both
+/// of its sides there, or two consecutive points of the region's seams (its loops walked as the
+/// seam graph orients them, points compared bit for bit), and each such seam edge is used exactly
+/// once. Then the region's neighbour, if it glues exactly too, has the very same edges in reverse.
 bool glues_exactly(const PieceSet& pieces, const SeamGraph& graph, int region);
 
 /// Every piece's triangles in one mesh (pieces in order, each one's vertices after the last's;

@@ -41,13 +41,14 @@ struct BoundaryPoint {
   Vec3 x;
   EdgeKind kind = EdgeKind::seam;
   int id = -1, side = 0;  ///< seam id and side (PieceEdge's meaning)
-  int a = -1, b = -1;     ///< mesh vertices of the chain edge it sits on (a → b, region on the left)
-  double t = 0;           ///< fraction along that edge
+  int a = -1, b = -1;  ///< mesh vertices of the chain edge it sits on (a → b, region on the left)
+  double t = 0;        ///< fraction along that edge
 };
 
 /// The region's boundary loops as seam points placed on their mesh chains. Consecutive points
 /// that coincide are kept once (as the analytic charts do).
-std::vector<std::vector<BoundaryPoint>> located_loops(const Mesh& mesh, const SeamGraph& graph, int r) {
+std::vector<std::vector<BoundaryPoint>> located_loops(const Mesh& mesh, const SeamGraph& graph,
+                                                      int r) {
   std::vector<std::vector<BoundaryPoint>> loops;
   for (const auto& refs : graph.regions[r].loops) {
     std::vector<BoundaryPoint> loop;
@@ -131,7 +132,8 @@ RegionMesh region_mesh(const Mesh& mesh, const std::vector<int>& faces) {
 std::vector<std::vector<int>> vertex_neighbours(const std::vector<Tri>& T, std::size_t vertices) {
   std::vector<std::vector<int>> nb(vertices);
   for (const Tri& t : T)
-    for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
+    for (int k = 0; k < 3; ++k)
+      nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
   return nb;
 }
 
@@ -162,7 +164,8 @@ struct DiskCuts {
 /// Joins the boundary loops of `m` by shortest interior edge paths between `eligible` boundary
 /// vertices (from the loops joined so far to another loop), one path per loop beyond the first;
 /// a path passes through no boundary vertex and no earlier path. False if a loop cannot be reached.
-bool join_loops(const Mesh& m, const std::vector<int>& next, const std::vector<char>& eligible, DiskCuts& cuts) {
+bool join_loops(const Mesh& m, const std::vector<int>& next, const std::vector<char>& eligible,
+                DiskCuts& cuts) {
   const int nv = static_cast<int>(m.V.size());
   std::vector<int> loop_of(nv, -1);
   int loops = 0;
@@ -188,7 +191,8 @@ bool join_loops(const Mesh& m, const std::vector<int>& next, const std::vector<c
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
     for (int v = 0; v < nv; ++v)
-      if (loop_of[v] >= 0 && joined[loop_of[v]] && eligible[v] && !used[v]) dist[v] = 0, heap.push({0.0, v});
+      if (loop_of[v] >= 0 && joined[loop_of[v]] && eligible[v] && !used[v])
+        dist[v] = 0, heap.push({0.0, v});
     int hit = -1;
     while (!heap.empty()) {
       const auto [d, a] = heap.top();
@@ -228,7 +232,9 @@ class ChartLift {
     Vec2 lo{kInf, kInf}, hi{-kInf, -kInf};
     double edges = 0;
     for (const Tri& t : region.F) edges += distance(chart[t[0]], chart[t[1]]);
-    for (const Vec2& p : chart) lo = {std::min(lo[0], p[0]), std::min(lo[1], p[1])}, hi = {std::max(hi[0], p[0]), std::max(hi[1], p[1])};
+    for (const Vec2& p : chart)
+      lo = {std::min(lo[0], p[0]), std::min(lo[1], p[1])},
+      hi = {std::max(hi[0], p[0]), std::max(hi[1], p[1])};
     reach_ = distance(lo, hi) + 1e-12;
     const double mean = region.F.empty() ? reach_ : edges / static_cast<double>(region.F.size());
     grid_.emplace(plane_, std::max(2 * mean, 1e-9 * reach_));
@@ -249,11 +255,15 @@ class ChartLift {
     // under p; beyond its boundary (a seam that runs outside the region's faces) the nearest
     // triangle's plane carried on, at most one triangle beyond it (each coordinate ≥ −1), so a
     // point beyond a part of the chart the map has shrunk does not lift far away.
-    const Vec3 at = extrapolate ? x : closest_point_on_triangle(x, plane_.V[t[0]], plane_.V[t[1]], plane_.V[t[2]]);
-    const Vec3 e1 = plane_.V[t[1]] - plane_.V[t[0]], e2 = plane_.V[t[2]] - plane_.V[t[0]], w = at - plane_.V[t[0]];
+    const Vec3 at =
+        extrapolate ? x
+                    : closest_point_on_triangle(x, plane_.V[t[0]], plane_.V[t[1]], plane_.V[t[2]]);
+    const Vec3 e1 = plane_.V[t[1]] - plane_.V[t[0]], e2 = plane_.V[t[2]] - plane_.V[t[0]],
+               w = at - plane_.V[t[0]];
     const double det = e1[0] * e2[1] - e1[1] * e2[0];
     double b1 = 0, b2 = 0;
-    if (std::abs(det) > 0) b1 = (w[0] * e2[1] - w[1] * e2[0]) / det, b2 = (e1[0] * w[1] - e1[1] * w[0]) / det;
+    if (std::abs(det) > 0)
+      b1 = (w[0] * e2[1] - w[1] * e2[0]) / det, b2 = (e1[0] * w[1] - e1[1] * w[0]) / det;
     std::array<double, 3> b{1 - b1 - b2, b1, b2};
     double sum = 0;
     for (double& c : b) c = std::max(c, -1.0), sum += c;
@@ -280,12 +290,12 @@ Vec3 onto_surface(const CanonicalQuadric& q, const Vec3& x, double tol) {
 
 /// A point of the domain's boundary polygon.
 struct DomainPoint {
-  Vec2 st;             ///< in the chart: between `on_chain` and `offset` (untangle)
+  Vec2 st;              ///< in the chart: between `on_chain` and `offset` (untangle)
   Vec2 on_chain{0, 0};  ///< its place along the chain (a cut vertex: its chart point)
   Vec2 offset{0, 0};    ///< where the face beside its chain edge maps it
   Vec3 x;
-  int seam_point = -1;  ///< index into the flat list of boundary points, or -1 (a cut vertex)
-  int vertex = -1;      ///< region-mesh vertex it stands at (a cut vertex or cut end), or -1
+  int seam_point = -1;     ///< index into the flat list of boundary points, or -1 (a cut vertex)
+  int vertex = -1;         ///< region-mesh vertex it stands at (a cut vertex or cut end), or -1
   bool cut_after = false;  ///< the polygon edge to the next point runs along a cut
 };
 
@@ -323,22 +333,23 @@ struct DiscreteChart {
   const CanonicalQuadric& q;
   CutOptions opt;  ///< a copy: its edge length is refined where the lift folds
   int r;
-  std::vector<BoundaryPoint> points;           ///< all loops' points, flat
-  std::vector<int> successor;                  ///< per point: the next point of its loop
-  RegionMesh region;                           ///< the region's faces, pinches split
-  double area = 0;                             ///< the region mesh's area
-  std::map<EdgeKey, std::vector<int>> on_edge; ///< region-mesh directed edge → its points, by t
-  std::vector<int> snap;                       ///< per region-mesh vertex: the point it may end a cut at, or -1
+  std::vector<BoundaryPoint> points;            ///< all loops' points, flat
+  std::vector<int> successor;                   ///< per point: the next point of its loop
+  RegionMesh region;                            ///< the region's faces, pinches split
+  double area = 0;                              ///< the region mesh's area
+  std::map<EdgeKey, std::vector<int>> on_edge;  ///< region-mesh directed edge → its points, by t
+  std::vector<int> snap;  ///< per region-mesh vertex: the point it may end a cut at, or -1
   DiskCuts cuts;
-  Mesh disk;                                   ///< the region mesh cut open
-  std::vector<int> disk_origin;                ///< per disk vertex: region-mesh vertex
+  Mesh disk;                     ///< the region mesh cut open
+  std::vector<int> disk_origin;  ///< per disk vertex: region-mesh vertex
   std::string failure;
 
   bool locate(const std::vector<std::vector<BoundaryPoint>>& loops);
   bool cut_to_disk();
   std::vector<DomainPoint> boundary_polygon(const std::vector<Vec2>& chart);
   PieceSet triangulate(const std::vector<DomainPoint>& poly, const ChartLift& lift);
-  void relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed, const std::vector<std::vector<int>>& nb) const;
+  void relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed,
+                      const std::vector<std::vector<int>>& nb) const;
   void lift_onto_quadric(std::vector<Vec3>& X, const std::vector<char>& fixed,
                          const std::vector<std::vector<int>>& nb) const;
   void smooth_within_tolerance(std::vector<Vec3>& X, const std::vector<char>& fixed,
@@ -380,7 +391,8 @@ bool DiscreteChart::locate(const std::vector<std::vector<BoundaryPoint>>& loops)
     if (d < snap_d[v]) snap_d[v] = d, snap[v] = static_cast<int>(i);
   }
   for (auto& [e, list] : on_edge)
-    std::stable_sort(list.begin(), list.end(), [&](int x, int y) { return points[x].t < points[y].t; });
+    std::stable_sort(list.begin(), list.end(),
+                     [&](int x, int y) { return points[x].t < points[y].t; });
   return true;
 }
 
@@ -406,7 +418,8 @@ bool DiscreteChart::cut_to_disk() {
       return false;
     }
   }
-  const SplitMesh split = split_along_edges(m.F, [&](int a, int b) { return cuts.edge.count(edge_key(a, b)) > 0; });
+  const SplitMesh split =
+      split_along_edges(m.F, [&](int a, int b) { return cuts.edge.count(edge_key(a, b)) > 0; });
   disk.F = split.F;
   disk_origin = split.origin;
   for (int o : split.origin) disk.V.push_back(m.V[o]);
@@ -425,8 +438,8 @@ bool DiscreteChart::cut_to_disk() {
   int comps = 0;
   triangle_components(disk.F, comps);
   if (chi != 1 || loops != 1 || comps != 1) {
-    failure = "its faces do not open to one disk (Euler characteristic " + std::to_string(chi) + ", " +
-              std::to_string(loops) + " boundary loops)";
+    failure = "its faces do not open to one disk (Euler characteristic " + std::to_string(chi) +
+              ", " + std::to_string(loops) + " boundary loops)";
     return false;
   }
   return true;
@@ -441,12 +454,15 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
   // at their place along the chain.
   std::map<EdgeKey, int> face_of;  // directed disk edge → its face
   for (std::size_t f = 0; f < disk.F.size(); ++f)
-    for (int k = 0; k < 3; ++k) face_of[{disk.F[f][k], disk.F[f][(k + 1) % 3]}] = static_cast<int>(f);
+    for (int k = 0; k < 3; ++k)
+      face_of[{disk.F[f][k], disk.F[f][(k + 1) % 3]}] = static_cast<int>(f);
   auto affine = [&](const Vec3& p, int f) -> Vec2 {
     const Tri& t = disk.F[f];
-    const Vec3 e1 = disk.V[t[1]] - disk.V[t[0]], e2 = disk.V[t[2]] - disk.V[t[0]], w = p - disk.V[t[0]];
+    const Vec3 e1 = disk.V[t[1]] - disk.V[t[0]], e2 = disk.V[t[2]] - disk.V[t[0]],
+               w = p - disk.V[t[0]];
     // Barycentric coordinates of p's projection onto the face's plane (normal equations).
-    const double a11 = dot(e1, e1), a12 = dot(e1, e2), a22 = dot(e2, e2), r1 = dot(w, e1), r2 = dot(w, e2);
+    const double a11 = dot(e1, e1), a12 = dot(e1, e2), a22 = dot(e2, e2), r1 = dot(w, e1),
+                 r2 = dot(w, e2);
     const double det = a11 * a22 - a12 * a12;
     if (!(std::abs(det) > 1e-300)) return {kInf, kInf};
     const double b1 = (r1 * a22 - r2 * a12) / det, b2 = (a11 * r2 - a12 * r1) / det;
@@ -458,8 +474,11 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
   std::vector<int> prev(disk.V.size(), -1);
   int start = -1;
   for (std::size_t v = 0; v < next.size(); ++v)
-    if (next[v] >= 0) prev[next[v]] = static_cast<int>(v), start = start < 0 ? static_cast<int>(v) : start;
-  auto is_cut = [&](int x, int y) { return cuts.edge.count(edge_key(disk_origin[x], disk_origin[y])) > 0; };
+    if (next[v] >= 0)
+      prev[next[v]] = static_cast<int>(v), start = start < 0 ? static_cast<int>(v) : start;
+  auto is_cut = [&](int x, int y) {
+    return cuts.edge.count(edge_key(disk_origin[x], disk_origin[y])) > 0;
+  };
   // Points that stand at a cut's end are placed there, not on their edge.
   std::set<int> at_cut_end;
   for (int x = start;;) {
@@ -499,7 +518,8 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
           if (at_cut_end.count(sp)) continue;
           const double t = points[sp].t;
           DomainPoint p;
-          p.on_chain = {(1 - t) * chart[x][0] + t * chart[y][0], (1 - t) * chart[x][1] + t * chart[y][1]};
+          p.on_chain = {(1 - t) * chart[x][0] + t * chart[y][0],
+                        (1 - t) * chart[x][1] + t * chart[y][1]};
           auto f = face_of.find({x, y});
           const Vec2 st = f == face_of.end() ? Vec2{kInf, kInf} : affine(points[sp].x, f->second);
           p.offset = std::isfinite(st[0]) && std::isfinite(st[1]) ? st : p.on_chain;
@@ -569,7 +589,8 @@ void DiscreteChart::relax_interior(std::vector<Vec3>& X, const std::vector<char>
       const int f = grid.nearest(m, 4 * opt.edge_length + 4 * mean, d);
       if (f < 0) continue;
       const Tri& t = region.mesh.F[f];
-      next[v] = closest_point_on_triangle(m, region.mesh.V[t[0]], region.mesh.V[t[1]], region.mesh.V[t[2]]);
+      next[v] = closest_point_on_triangle(m, region.mesh.V[t[0]], region.mesh.V[t[1]],
+                                          region.mesh.V[t[2]]);
     }
     X = std::move(next);
   }
@@ -631,7 +652,8 @@ void DiscreteChart::smooth_within_tolerance(std::vector<Vec3>& X, const std::vec
 /// aside) facing against the mesh face under their centre, and no more than four times the
 /// triangles 10·A/h² estimates (a chart that squeezes part of the region refines without end
 /// there). Sets `failure` when not.
-bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X, const std::vector<Vec2>& chart_points,
+bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X,
+                                        const std::vector<Vec2>& chart_points,
                                         const std::vector<Tri>& triangles, const ChartLift& lift) {
   const double expected = 10 * area / (opt.edge_length * opt.edge_length);
   if (static_cast<double>(triangles.size()) > 4 * expected + 2000) {
@@ -653,7 +675,8 @@ bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X, const std::v
     against += dot(nm, np) < 0;
   }
   if (against > 0.05 * counted) {
-    failure = "its lifted triangles fold (" + std::to_string(against) + " of " + std::to_string(counted) + ")";
+    failure = "its lifted triangles fold (" + std::to_string(against) + " of " +
+              std::to_string(counted) + ")";
     return false;
   }
   return true;
@@ -707,9 +730,10 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   cgal::RefineCriteria crit;
   crit.max_edge = opt.edge_length;
   crit.shape_bound = opt.shape_bound;
-  crit.max_points = static_cast<std::size_t>(20 * area / (0.433 * opt.edge_length * opt.edge_length)) + 20000 + n;
-  const cgal::DomainTriangulation tri =
-      cgal::triangulate_domain(dom, [&](const Vec2& p) { return lift(p, nullptr, false); }, crit);
+  crit.max_points =
+      static_cast<std::size_t>(20 * area / (0.433 * opt.edge_length * opt.edge_length)) + 20000 + n;
+  const cgal::DomainTriangulation tri = cgal::triangulate_domain(
+      dom, [&](const Vec2& p) { return lift(p, nullptr, false); }, crit);
   if (tri.triangles.empty()) {
     failure = "its boundary polygon has no area in the chart";
     return out;
@@ -745,7 +769,8 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   }
   if (!faces_like_the_mesh(X, tri.points, triangles, lift)) return out;
   std::map<EdgeKey, PieceEdge> label;
-  for (std::size_t i = 0; i < n; ++i) label[{tri.input_vertex[i], tri.input_vertex[(i + 1) % n]}] = labels[i];
+  for (std::size_t i = 0; i < n; ++i)
+    label[{tri.input_vertex[i], tri.input_vertex[(i + 1) % n]}] = labels[i];
 
   Piece piece;
   piece.region = r;
@@ -778,7 +803,8 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   });
   std::size_t boundary_edges = 0;
   for (const auto& l : piece.boundary) boundary_edges += l.size();
-  if (unlabelled || piece.boundary.size() != 1 || boundary_edges != n || euler_characteristic(piece) != 1) {
+  if (unlabelled || piece.boundary.size() != 1 || boundary_edges != n ||
+      euler_characteristic(piece) != 1) {
     failure = "its triangulation is not one disk bounded by the polygon";
     return out;
   }
@@ -790,7 +816,8 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
     cl.rule = "disk";
     cl.pieces = {0, 0};
     for (std::size_t i = 0; i < n; ++i)
-      if (labels[i].kind == EdgeKind::cut && labels[i].id == static_cast<int>(c) && labels[i].side == 0)
+      if (labels[i].kind == EdgeKind::cut && labels[i].id == static_cast<int>(c) &&
+          labels[i].side == 0)
         cl.length += distance(poly[i].x, poly[(i + 1) % n].x);
     out.cuts.push_back(cl);
   }
@@ -800,18 +827,22 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
 
 }  // namespace
 
-std::vector<ChainPosition> positions_on_chain(const std::vector<Vec3>& chain, const std::vector<Vec3>& points) {
+std::vector<ChainPosition> positions_on_chain(const std::vector<Vec3>& chain,
+                                              const std::vector<Vec3>& points) {
   const std::size_t m = chain.size() - 1;  // edges
   std::vector<double> arc(chain.size(), 0.0);
   for (std::size_t i = 0; i < m; ++i) arc[i + 1] = arc[i] + distance(chain[i], chain[i + 1]);
   std::vector<double> along(points.size(), 0.0);
-  for (std::size_t j = 1; j < points.size(); ++j) along[j] = along[j - 1] + distance(points[j - 1], points[j]);
+  for (std::size_t j = 1; j < points.size(); ++j)
+    along[j] = along[j - 1] + distance(points[j - 1], points[j]);
   // The polyline's length to its end (the chain's end) is not known from `points` alone when the
   // last point is left out: scale by the chain's length over the polyline's, with the last gap
   // taken as the mean gap.
-  const double gap = points.size() > 1 ? along.back() / static_cast<double>(points.size() - 1) : arc[m];
+  const double gap =
+      points.size() > 1 ? along.back() / static_cast<double>(points.size() - 1) : arc[m];
   const double total = along.back() + gap;
-  const double window = 0.2 * arc[m] + 2 * arc[m] / static_cast<double>(std::max<std::size_t>(m, 1));
+  const double window =
+      0.2 * arc[m] + 2 * arc[m] / static_cast<double>(std::max<std::size_t>(m, 1));
   std::vector<double> s(points.size(), 0.0);  // edge + t
   for (std::size_t j = 1; j < points.size(); ++j) {
     const double target = along[j] / total * arc[m];
@@ -844,10 +875,23 @@ std::vector<ChainPosition> positions_on_chain(const std::vector<Vec3>& chain, co
   return out;
 }
 
-PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
-                               int r, const CutOptions& options) {
+PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentation,
+                               const SeamNetwork& network, int r, const CutOptions& options) {
   const Region& reg = segmentation.regions[r];
-  DiscreteChart dc{mesh, network.surfaces[r], options, r, {}, {}, region_mesh(mesh, reg.faces), 0, {}, {}, {}, {}, {}, {}};
+  DiscreteChart dc{mesh,
+                   network.surfaces[r],
+                   options,
+                   r,
+                   {},
+                   {},
+                   region_mesh(mesh, reg.faces),
+                   0,
+                   {},
+                   {},
+                   {},
+                   {},
+                   {},
+                   {}};
   dc.area = surface_area(dc.region.mesh);
   PieceSet failed;
   auto fail = [&](const std::string& why) {
@@ -898,16 +942,18 @@ PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentatio
     // (a claw, a narrow ridge): finer triangles, down to half the region mesh's own edges.
     const double finest = 0.5 * mean_edge_length(dc.region.mesh);
     PieceSet ps = dc.triangulate(poly, lift);
-    for (int finer = 0; ps.pieces.empty() && finer < 2 && dc.failure.find("fold") != std::string::npos &&
-                        dc.opt.edge_length / 2 >= finest;
+    for (int finer = 0;
+         ps.pieces.empty() && finer < 2 && dc.failure.find("fold") != std::string::npos &&
+         dc.opt.edge_length / 2 >= finest;
          ++finer) {
       dc.opt.edge_length /= 2;
       ps = dc.triangulate(poly, lift);
     }
     dc.opt.edge_length = options.edge_length;
     if (!ps.pieces.empty()) {
-      ps.notes.push_back("region " + std::to_string(r) + ": cut in a discrete chart of its own mesh faces (" +
-                         kMaps[attempt] + "), lifted onto its surface where it fits the mesh");
+      ps.notes.push_back("region " + std::to_string(r) +
+                         ": cut in a discrete chart of its own mesh faces (" + kMaps[attempt] +
+                         "), lifted onto its surface where it fits the mesh");
       return ps;
     }
     failed_map(attempt);

@@ -28,7 +28,8 @@ struct ChainPosition {
 /// \param chain the chain's points in order (at least two)
 /// \param points the polyline's points in order (at least one)
 /// \return one position per point
-std::vector<ChainPosition> positions_on_chain(const std::vector<Vec3>& chain, const std::vector<Vec3>& points);
+std::vector<ChainPosition> positions_on_chain(const std::vector<Vec3>& chain,
+                                              const std::vector<Vec3>& points);
 
 /// The pieces of one region from its discrete chart (see the file comment). Boundary vertices are
 /// the seam points themselves (bit for bit) and the vertices of the cuts that make the region a
@@ -39,7 +40,7 @@ std::vector<ChainPosition> positions_on_chain(const std::vector<Vec3>& chain, co
 /// cut edge.
 /// \param region index of the region in `segmentation`
 /// \return the piece (cut ids local to the result), or no piece and a note saying why not
-PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
-                               int region, const CutOptions& options);
+PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentation,
+                               const SeamNetwork& network, int region, const CutOptions& options);
 
 }  // namespace qc

@@ -23,9 +23,8 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
   std::map<std::pair<int, int>, PieceEdge> old_boundary;
   for (const auto& loop : piece.boundary)
     for (const PieceEdge& e : loop) old_boundary[{e.from, e.to}] = e;
-  const SplitMesh split = split_along_edges(piece.mesh.F, [&](int a, int b) {
-    return on_path.count(edge_key(a, b)) > 0;
-  });
+  const SplitMesh split = split_along_edges(
+      piece.mesh.F, [&](int a, int b) { return on_path.count(edge_key(a, b)) > 0; });
   int count = 0;
   const std::vector<int> comp = triangle_components(split.F, count);
   std::vector<Piece> out;
@@ -88,8 +87,8 @@ std::vector<double> angle_defects(const Mesh& m) {
 }
 
 /// Shortest edge paths from every vertex with dist 0 (the sources): distance and predecessor.
-void shortest_paths(const Mesh& m, const std::vector<std::vector<int>>& nb, std::vector<double>& dist,
-                    std::vector<int>& prev) {
+void shortest_paths(const Mesh& m, const std::vector<std::vector<int>>& nb,
+                    std::vector<double>& dist, std::vector<int>& prev) {
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
   for (std::size_t v = 0; v < dist.size(); ++v)
@@ -114,7 +113,8 @@ std::vector<int> cone_cut_tree(const Mesh& mesh, double min_defect, int max_cone
   for (const Tri& t : mesh.F)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      if (std::find(nb[a].begin(), nb[a].end(), b) == nb[a].end()) nb[a].push_back(b), nb[b].push_back(a);
+      if (std::find(nb[a].begin(), nb[a].end(), b) == nb[a].end())
+        nb[a].push_back(b), nb[b].push_back(a);
     }
   const double inf = std::numeric_limits<double>::infinity();
   const std::vector<double> defect = angle_defects(mesh);
@@ -130,15 +130,21 @@ std::vector<int> cone_cut_tree(const Mesh& mesh, double min_defect, int max_cone
     std::vector<int> prev(nv, -1);
     dist[0] = 0;
     shortest_paths(mesh, nb, dist, prev);
-    const int a = static_cast<int>(std::max_element(dist.begin(), dist.end(), [](double x, double y) {
-                                     return (std::isfinite(x) ? x : -1) < (std::isfinite(y) ? y : -1);
-                                   }) - dist.begin());
+    const int a = static_cast<int>(std::max_element(dist.begin(), dist.end(),
+                                                    [](double x, double y) {
+                                                      return (std::isfinite(x) ? x : -1) <
+                                                             (std::isfinite(y) ? y : -1);
+                                                    }) -
+                                   dist.begin());
     std::fill(dist.begin(), dist.end(), inf);
     dist[a] = 0;
     shortest_paths(mesh, nb, dist, prev);
-    const int b = static_cast<int>(std::max_element(dist.begin(), dist.end(), [](double x, double y) {
-                                     return (std::isfinite(x) ? x : -1) < (std::isfinite(y) ? y : -1);
-                                   }) - dist.begin());
+    const int b = static_cast<int>(std::max_element(dist.begin(), dist.end(),
+                                                    [](double x, double y) {
+                                                      return (std::isfinite(x) ? x : -1) <
+                                                             (std::isfinite(y) ? y : -1);
+                                                    }) -
+                                   dist.begin());
     cones = {a, b};
   }
   // The tree: from the first cone, add the shortest path to the nearest cone not yet in it.
@@ -154,7 +160,8 @@ std::vector<int> cone_cut_tree(const Mesh& mesh, double min_defect, int max_cone
     shortest_paths(mesh, nb, dist, prev);
     int target = -1;
     for (int c : cones)
-      if (!in_tree[c] && std::isfinite(dist[c]) && (target < 0 || dist[c] < dist[target])) target = c;
+      if (!in_tree[c] && std::isfinite(dist[c]) && (target < 0 || dist[c] < dist[target]))
+        target = c;
     if (target < 0) break;
     for (int v = target; !in_tree[v]; v = prev[v]) {
       in_tree[v] = 1;
@@ -207,14 +214,15 @@ std::optional<std::vector<std::vector<PieceEdge>>> boundary_from_labels(
   return loops;
 }
 
-std::vector<std::vector<PieceEdge>> labelled_boundary(const std::vector<Tri>& F,
-                                                      const std::function<PieceEdge(int, int)>& label) {
+std::vector<std::vector<PieceEdge>> labelled_boundary(
+    const std::vector<Tri>& F, const std::function<PieceEdge(int, int)>& label) {
   // Directed edges, sorted and unique; a boundary edge is one whose reverse is not there.
   std::vector<std::pair<int, int>> directed;
   directed.reserve(3 * F.size());
   int max_vertex = -1;
   for (const Tri& t : F)
-    for (int k = 0; k < 3; ++k) directed.push_back({t[k], t[(k + 1) % 3]}), max_vertex = std::max(max_vertex, t[k]);
+    for (int k = 0; k < 3; ++k)
+      directed.push_back({t[k], t[(k + 1) % 3]}), max_vertex = std::max(max_vertex, t[k]);
   std::sort(directed.begin(), directed.end());
   directed.erase(std::unique(directed.begin(), directed.end()), directed.end());
   std::vector<PieceEdge> outgoing;  // boundary edges by (from, to)
@@ -256,7 +264,8 @@ void unwrap_periodic_u(Piece& piece) {
   if (piece.uv.empty()) return;
   std::vector<std::vector<int>> nb(piece.mesh.V.size());
   for (const Tri& t : piece.mesh.F)
-    for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
+    for (int k = 0; k < 3; ++k)
+      nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[(k + 1) % 3]].push_back(t[k]);
   std::vector<char> seen(piece.uv.size(), 0);
   std::vector<int> queue{0};
   seen[0] = 1;

@@ -31,8 +31,8 @@ std::vector<int> cone_cut_tree(const Mesh& mesh, double min_defect = 0.3, int ma
 /// The boundary of a set of triangles as closed loops of labelled edges: every directed edge
 /// without its reverse (the triangles on its left), labelled by `label(from, to)` (which sets
 /// kind, id and side; from and to are filled in), chained from → to.
-std::vector<std::vector<PieceEdge>> labelled_boundary(const std::vector<Tri>& F,
-                                                      const std::function<PieceEdge(int, int)>& label);
+std::vector<std::vector<PieceEdge>> labelled_boundary(
+    const std::vector<Tri>& F, const std::function<PieceEdge(int, int)>& label);
 
 /// labelled_boundary with each edge's label looked up in `labels` by (from, to); nothing when
 /// a boundary edge has none there.

@@ -1,7 +1,5 @@
 #include "cut/remove_folds.h"
 
-#include "core/edge_key.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,6 +8,8 @@
 #include <numbers>
 #include <unordered_map>
 #include <unordered_set>
+
+#include "core/edge_key.h"
 
 namespace qc {
 namespace {
@@ -32,7 +32,8 @@ class FoldMesh {
     for (const auto& loop : piece.boundary)
       for (const PieceEdge& e : loop) on_boundary_[e.from] = on_boundary_[e.to] = 1;
     for (int f = 0; f < static_cast<int>(p_.mesh.F.size()); ++f)
-      for (int k = 0; k < 3; ++k) add(packed_edge_key(p_.mesh.F[f][k], p_.mesh.F[f][(k + 1) % 3]), f);
+      for (int k = 0; k < 3; ++k)
+        add(packed_edge_key(p_.mesh.F[f][k], p_.mesh.F[f][(k + 1) % 3]), f);
     star_.resize(p_.mesh.V.size());
     for (int f = 0; f < static_cast<int>(p_.mesh.F.size()); ++f)
       for (int v : p_.mesh.F[f]) star_[v].push_back(f);
@@ -65,7 +66,8 @@ class FoldMesh {
       const Vec3 n = normal(f);
       const Tri& t = p_.mesh.F[f];
       for (int k = 0; k < 3; ++k)
-        if (const int g = across(f, t[k], t[(k + 1) % 3]); g >= 0) least = std::min(least, dot(n, normal(g)));
+        if (const int g = across(f, t[k], t[(k + 1) % 3]); g >= 0)
+          least = std::min(least, dot(n, normal(g)));
     }
     return least;
   }
@@ -198,7 +200,8 @@ class FoldMesh {
       const Tri& t = p_.mesh.F[f];
       for (int k = 0; k < 3; ++k) {
         const int g = across(f, t[k], t[(k + 1) % 3]);
-        if (g > f && interior_edge(f, t[k], t[(k + 1) % 3]) && dot(normal(f), normal(g)) < 0) out.emplace_back(f, k);
+        if (g > f && interior_edge(f, t[k], t[(k + 1) % 3]) && dot(normal(f), normal(g)) < 0)
+          out.emplace_back(f, k);
       }
     }
     return out;

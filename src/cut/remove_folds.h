@@ -11,11 +11,12 @@ namespace qc {
 
 /// What remove_folds did.
 struct FoldRepair {
-  int folded_before = 0;  ///< interior edges whose two triangles' normals have a negative dot product
+  int folded_before =
+      0;  ///< interior edges whose two triangles' normals have a negative dot product
   int folded_after = 0;
-  int delaunay_flips = 0; ///< edges flipped because the angles facing them sum to more than π
-  int flips = 0;          ///< edges flipped to undo a fold
-  int moves = 0;          ///< interior vertices moved
+  int delaunay_flips = 0;  ///< edges flipped because the angles facing them sum to more than π
+  int flips = 0;           ///< edges flipped to undo a fold
+  int moves = 0;           ///< interior vertices moved
 };
 
 /// Removes folds from `piece.mesh` where it can without touching the piece's boundary.

@@ -1,9 +1,9 @@
 #include "cut/split_mesh.h"
 
-#include "core/union_find.h"
-
 #include <algorithm>
 #include <tuple>
+
+#include "core/union_find.h"
 
 namespace qc {
 namespace {
@@ -42,7 +42,8 @@ void for_each_edge(const std::vector<EdgeUse>& uses, Fn&& fn) {
 
 }  // namespace
 
-SplitMesh split_along_edges(const std::vector<Tri>& F, const std::function<bool(int, int)>& is_cut) {
+SplitMesh split_along_edges(const std::vector<Tri>& F,
+                            const std::function<bool(int, int)>& is_cut) {
   // Corners are (triangle, k) → 3f + k; corners of the same vertex across an uncut edge unite.
   UnionFind uf(static_cast<int>(3 * F.size()));
   for_each_edge(edge_uses(F), [&](const EdgeUse* use, std::size_t n) {

@@ -11,8 +11,8 @@ namespace qc {
 
 /// Result of split_along_edges.
 struct SplitMesh {
-  std::vector<Tri> F;        ///< the triangles on the new vertices
-  std::vector<int> origin;   ///< per new vertex, the old vertex it copies
+  std::vector<Tri> F;       ///< the triangles on the new vertices
+  std::vector<int> origin;  ///< per new vertex, the old vertex it copies
 };
 
 /// Splits a manifold triangle mesh along the marked edges: around every vertex, the triangles

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <cstdlib>
+#include <numbers>
 
 #include "quadric/chart.h"
 #include "quadric/curvature.h"
@@ -40,9 +40,13 @@ double v_at(const std::vector<double>& W, const std::vector<double>& v, double w
 
 }  // namespace
 
-double strip_strain(double gaussian_curvature, double width) { return std::abs(gaussian_curvature) * width * width / 8; }
+double strip_strain(double gaussian_curvature, double width) {
+  return std::abs(gaussian_curvature) * width * width / 8;
+}
 
-double cap_strain(double gaussian_curvature, double radius) { return std::abs(gaussian_curvature) * radius * radius / 4; }
+double cap_strain(double gaussian_curvature, double radius) {
+  return std::abs(gaussian_curvature) * radius * radius / 4;
+}
 
 double gore_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv, int gores) {
   const Quadric f = q.to_quadric();
@@ -55,7 +59,8 @@ double gore_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv, int g
   return worst;
 }
 
-int gores_for_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv, double strain, int max_gores) {
+int gores_for_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv, double strain,
+                     int max_gores) {
   // Strain falls with the square of the gore count: solve from one count, then check upwards.
   const double at_one = gore_strain(q, uv, 1);
   if (!(strain > 0) || !std::isfinite(at_one)) return max_gores;
@@ -96,8 +101,9 @@ CanonicalQuadric gore_frame(const CanonicalQuadric& q, const std::vector<Vec3>& 
   return best;
 }
 
-std::vector<double> levels_for_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv, double v_lo, double v_hi,
-                                      const std::vector<double>& poles, double strain, int max_levels) {
+std::vector<double> levels_for_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv,
+                                      double v_lo, double v_hi, const std::vector<double>& poles,
+                                      double strain, int max_levels) {
   if (!(v_hi > v_lo) || uv.empty() || !(strain > 0)) return {};
   // Per v bin: the largest √|K| and |∂X/∂v| of the region's points in it.
   const int bins = 128;
@@ -113,7 +119,8 @@ std::vector<double> levels_for_strain(const CanonicalQuadric& q, const std::vect
   for (int pass = 0; pass < 2; ++pass)
     for (int i = 0; i < bins; ++i) {
       const int b = pass == 0 ? i : bins - 1 - i, prev = pass == 0 ? b - 1 : b + 1;
-      if (root_k[b] < 0 && prev >= 0 && prev < bins && root_k[prev] >= 0) root_k[b] = root_k[prev], speed[b] = speed[prev];
+      if (root_k[b] < 0 && prev >= 0 && prev < bins && root_k[prev] >= 0)
+        root_k[b] = root_k[prev], speed[b] = speed[prev];
     }
   std::vector<double> W{0}, V{v_lo};
   for (int b = 0; b < bins; ++b) {
@@ -124,15 +131,18 @@ std::vector<double> levels_for_strain(const CanonicalQuadric& q, const std::vect
   bool cap_lo = false, cap_hi = false;
   for (double p : poles) {
     const double tol = 1e-3 * (v_hi - v_lo);
-    if (std::abs(p - v_lo) <= tol) cap_lo = true;
-    else if (std::abs(p - v_hi) <= tol) cap_hi = true;
+    if (std::abs(p - v_lo) <= tol)
+      cap_lo = true;
+    else if (std::abs(p - v_hi) <= tol)
+      cap_hi = true;
   }
   const int caps = cap_lo + cap_hi;
   // Bands of weighed height y and caps of y / √2 (the same strain): the fewest bands with
   // caps · 2√strain + bands · 2√(2 strain) ≥ total, then the height shared out evenly.
   const double band = 2 * std::sqrt(2 * strain), cap = 2 * std::sqrt(strain);
   if (total <= (caps > 0 ? cap : band)) return {};
-  const int n_bands = std::max(caps > 0 ? 0 : 1, static_cast<int>(std::ceil((total - caps * cap) / band - 1e-9)));
+  const int n_bands =
+      std::max(caps > 0 ? 0 : 1, static_cast<int>(std::ceil((total - caps * cap) / band - 1e-9)));
   const double y = total / (n_bands + caps / std::sqrt(2.0)), x = y / std::sqrt(2.0);
   std::vector<double> segments;
   if (cap_lo) segments.push_back(x);
@@ -149,7 +159,8 @@ std::vector<double> levels_for_strain(const CanonicalQuadric& q, const std::vect
   if (static_cast<int>(levels.size()) > max_levels) {
     // Too many for the rule: as many, evenly spread over the weighed height.
     levels.clear();
-    for (int k = 1; k <= max_levels; ++k) levels.push_back(v_at(W, V, total * k / (max_levels + 1)));
+    for (int k = 1; k <= max_levels; ++k)
+      levels.push_back(v_at(W, V, total * k / (max_levels + 1)));
   }
   return levels;
 }

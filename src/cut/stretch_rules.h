@@ -32,7 +32,8 @@ double gore_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv, int g
 
 /// The fewest gores (1 … max_gores) whose gore_strain is at most `strain`; max_gores when
 /// none is.
-int gores_for_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv, double strain, int max_gores);
+int gores_for_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv, double strain,
+                     int max_gores);
 
 /// The same ellipsoid in the frame whose z axis (the gores' axis: meridians run from pole to
 /// pole about it) makes its gores strain least over `points` (3D points of the region): on a
@@ -52,7 +53,8 @@ CanonicalQuadric gore_frame(const CanonicalQuadric& q, const std::vector<Vec3>& 
 /// about a pole in `poles` (one of v_lo, v_hi) 2√strain (cap_strain). At most max_levels,
 /// sorted; none where the region needs none.
 /// \param q a surface with a chart; \param uv points of the region in its chart
-std::vector<double> levels_for_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv, double v_lo, double v_hi,
-                                      const std::vector<double>& poles, double strain, int max_levels);
+std::vector<double> levels_for_strain(const CanonicalQuadric& q, const std::vector<Vec2>& uv,
+                                      double v_lo, double v_hi, const std::vector<double>& poles,
+                                      double strain, int max_levels);
 
 }  // namespace qc

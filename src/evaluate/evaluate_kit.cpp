@@ -6,9 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/edge_key.h"
 #include "core/errors.h"
@@ -66,7 +65,8 @@ std::vector<ObjPiece> read_pieces_obj(const std::string& path) {
         } catch (const std::exception&) {
           throw bad("a face corner is not v/vt");
         }
-        if (a[k] < 0 || a[k] >= static_cast<int>(v.size()) || b[k] < 0 || b[k] >= static_cast<int>(vt.size()))
+        if (a[k] < 0 || a[k] >= static_cast<int>(v.size()) || b[k] < 0 ||
+            b[k] >= static_cast<int>(vt.size()))
           throw bad("a face refers to a vertex not defined before it");
       }
       pieces.back().fv.push_back(a);
@@ -150,7 +150,8 @@ std::vector<CutPath> read_cut_paths(const std::string& path) {
     }
     const std::size_t close = s.find('"', d + 4);
     std::vector<Vec2> poly = path_points(s.substr(d + 4, close - d - 4));
-    if (poly.size() >= 3) paths.push_back({piece.empty() ? std::to_string(paths.size()) : piece, std::move(poly)});
+    if (poly.size() >= 3)
+      paths.push_back({piece.empty() ? std::to_string(paths.size()) : piece, std::move(poly)});
     at = close;
   }
   return paths;
@@ -216,7 +217,8 @@ bool crosses_by(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, doub
     return l > 0 ? ((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])) / l : 0.0;
   };
   const double d1 = side(c, d, a), d2 = side(c, d, b), d3 = side(a, b, c), d4 = side(a, b, d);
-  return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
+  return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) &&
+         ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
 }
 
 /// An outline crosses itself by more than eps (mm).
@@ -241,7 +243,8 @@ nlohmann::json read_report(const std::string& path) {
     throw InputError(path + ": no \"scale_mm_per_unit\" (written by quadcraft unfold)");
   const double mm = report["scale_mm_per_unit"].get<double>();
   if (!(mm > 0) || !std::isfinite(mm))
-    throw InputError(path + ": \"scale_mm_per_unit\" is " + report["scale_mm_per_unit"].dump() + ", not a positive number");
+    throw InputError(path + ": \"scale_mm_per_unit\" is " + report["scale_mm_per_unit"].dump() +
+                     ", not a positive number");
   return report;
 }
 
@@ -253,15 +256,17 @@ void check_pieces_against_report(const std::vector<ObjPiece>& pieces, const nloh
   if (!report.contains("pieces") || !report["pieces"].is_array()) return;
   const nlohmann::json& listed = report["pieces"];
   if (listed.size() != pieces.size())
-    throw InputError(obj_path + ": " + std::to_string(pieces.size()) + " pieces, but " + report_path + " lists " +
-                     std::to_string(listed.size()) + " (a file cut short, or files of two kits?)");
+    throw InputError(obj_path + ": " + std::to_string(pieces.size()) + " pieces, but " +
+                     report_path + " lists " + std::to_string(listed.size()) +
+                     " (a file cut short, or files of two kits?)");
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const nlohmann::json& p = listed[i];
     if (!p.is_object() || !p.contains("triangles") || !p["triangles"].is_number_integer()) continue;
     const long long want = p["triangles"].get<long long>();
     if (want != static_cast<long long>(pieces[i].fv.size()))
-      throw InputError(obj_path + ": piece " + std::to_string(i) + " has " + std::to_string(pieces[i].fv.size()) +
-                       " triangles, but " + report_path + " says " + std::to_string(want) +
+      throw InputError(obj_path + ": piece " + std::to_string(i) + " has " +
+                       std::to_string(pieces[i].fv.size()) + " triangles, but " + report_path +
+                       " says " + std::to_string(want) +
                        " (a file cut short, or files of two kits?)");
   }
 }
@@ -272,11 +277,12 @@ void check_pieces_against_report(const std::vector<ObjPiece>& pieces, const nloh
 std::string input_mismatch(const nlohmann::json& report, const LoadedMesh& input) {
   if (!report.contains("input") || !report["input"].is_object()) return {};
   const nlohmann::json& in = report["input"];
-  const long long faces = static_cast<long long>(input.mesh.F.size()), vertices = static_cast<long long>(input.mesh.V.size());
+  const long long faces = static_cast<long long>(input.mesh.F.size()),
+                  vertices = static_cast<long long>(input.mesh.V.size());
   if (in.value("faces", faces) != faces || in.value("vertices", vertices) != vertices)
-    return "the kit was made from a mesh of " + std::to_string(in.value("faces", 0LL)) + " faces and " +
-           std::to_string(in.value("vertices", 0LL)) + " vertices, the input has " + std::to_string(faces) + " and " +
-           std::to_string(vertices);
+    return "the kit was made from a mesh of " + std::to_string(in.value("faces", 0LL)) +
+           " faces and " + std::to_string(in.value("vertices", 0LL)) + " vertices, the input has " +
+           std::to_string(faces) + " and " + std::to_string(vertices);
   if (in.contains("bbox") && in["bbox"].is_object()) {
     const double diag = input.normalization.length_to_input(1.0);
     Vec3 lo{}, hi{};
@@ -286,7 +292,8 @@ std::string input_mismatch(const nlohmann::json& report, const LoadedMesh& input
       for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
     }
     try {
-      const auto rmin = in["bbox"].at("min").get<std::vector<double>>(), rmax = in["bbox"].at("max").get<std::vector<double>>();
+      const auto rmin = in["bbox"].at("min").get<std::vector<double>>(),
+                 rmax = in["bbox"].at("max").get<std::vector<double>>();
       for (int k = 0; k < 3 && rmin.size() == 3 && rmax.size() == 3; ++k)
         if (std::abs(rmin[k] - lo[k]) > 1e-6 * diag || std::abs(rmax[k] - hi[k]) > 1e-6 * diag)
           return "the kit was made from a mesh with another bounding box than the input's";
@@ -298,8 +305,8 @@ std::string input_mismatch(const nlohmann::json& report, const LoadedMesh& input
 }
 
 /// Two-sided sampled Hausdorff and mean distances between the pieces and the input.
-void measure_distances(const std::vector<ObjPiece>& pieces, const LoadedMesh& input, const EvaluateOptions& opt,
-                       KitEvaluation& e) {
+void measure_distances(const std::vector<ObjPiece>& pieces, const LoadedMesh& input,
+                       const EvaluateOptions& opt, KitEvaluation& e) {
   Mesh all;
   for (const ObjPiece& p : pieces) {
     const int base = static_cast<int>(all.V.size());
@@ -311,7 +318,9 @@ void measure_distances(const std::vector<ObjPiece>& pieces, const LoadedMesh& in
   // distance is beyond the cap, and sampling it would take forever.
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   for (std::size_t i = 0; i < all.V.size(); ++i)
-    for (int k = 0; k < 3; ++k) lo[k] = i ? std::min(lo[k], all.V[i][k]) : all.V[i][k], hi[k] = i ? std::max(hi[k], all.V[i][k]) : all.V[i][k];
+    for (int k = 0; k < 3; ++k)
+      lo[k] = i ? std::min(lo[k], all.V[i][k]) : all.V[i][k],
+      hi[k] = i ? std::max(hi[k], all.V[i][k]) : all.V[i][k];
   if (!(distance(lo, hi) <= 10)) {
     e.hausdorff = e.mean_distance = opt.max_distance;
     e.hausdorff_capped = true;
@@ -320,7 +329,8 @@ void measure_distances(const std::vector<ObjPiece>& pieces, const LoadedMesh& in
   // At most about 4·10⁶ samples on each side, whatever the meshes' areas.
   auto spacing_for = [&](const Mesh& m) {
     double area = 0;
-    for (const Tri& t : m.F) area += 0.5 * norm(cross(m.V[t[1]] - m.V[t[0]], m.V[t[2]] - m.V[t[0]]));
+    for (const Tri& t : m.F)
+      area += 0.5 * norm(cross(m.V[t[1]] - m.V[t[0]], m.V[t[2]] - m.V[t[0]]));
     return std::max(opt.sample_spacing, std::sqrt(area / 2e6));
   };
   const double s_kit = spacing_for(all), s_input = spacing_for(input.mesh);
@@ -337,8 +347,8 @@ void measure_distances(const std::vector<ObjPiece>& pieces, const LoadedMesh& in
 
 /// Stretch |σ − 1| of every triangle's 3D → paper map at the print scale, and the triangles
 /// turned over (against their piece's majority) or flat on paper.
-void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, const EvaluateOptions& opt,
-                               KitEvaluation& e) {
+void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm,
+                               const EvaluateOptions& opt, KitEvaluation& e) {
   std::vector<std::array<double, 2>> samples;  // (stretch, 3D area) per triangle
   double total_area = 0;
   for (const ObjPiece& p : pieces) {
@@ -350,7 +360,8 @@ void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, c
       const Vec2 &u0 = p.vt[p.ft[f][0]], &u1 = p.vt[p.ft[f][1]], &u2 = p.vt[p.ft[f][2]];
       const Vec3 e1 = b - a, e2 = c - a;
       const double l1 = norm(e1), area3 = 0.5 * norm(cross(e1, e2));
-      const double sa = 0.5 * ((u1[0] - u0[0]) * (u2[1] - u0[1]) - (u2[0] - u0[0]) * (u1[1] - u0[1]));
+      const double sa =
+          0.5 * ((u1[0] - u0[0]) * (u2[1] - u0[1]) - (u2[0] - u0[0]) * (u1[1] - u0[1]));
       // A triangle without area in 3D (a sliver of the input) has none on paper either: it
       // cannot be turned over.
       if (!(area3 > opt.min_triangle_mm2) || is_sliver_triangle(a, b, c)) continue;
@@ -358,8 +369,10 @@ void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, c
       (sa > 0 ? positive : negative) += 1;
       if (!(l1 > 0)) continue;
       const double x = dot(e1, e2) / l1, y = 2 * area3 / l1;
-      const double p00 = u1[0] - u0[0], p01 = u2[0] - u0[0], p10 = u1[1] - u0[1], p11 = u2[1] - u0[1];
-      const double j00 = p00 / l1, j01 = (p01 - p00 * x / l1) / y, j10 = p10 / l1, j11 = (p11 - p10 * x / l1) / y;
+      const double p00 = u1[0] - u0[0], p01 = u2[0] - u0[0], p10 = u1[1] - u0[1],
+                   p11 = u2[1] - u0[1];
+      const double j00 = p00 / l1, j01 = (p01 - p00 * x / l1) / y, j10 = p10 / l1,
+                   j11 = (p11 - p10 * x / l1) / y;
       const double s1 = 0.5 * (std::hypot(j00 + j11, j10 - j01) + std::hypot(j00 - j11, j10 + j01));
       const double s2 = s1 > 0 ? std::abs(j00 * j11 - j01 * j10) / s1 : 0;
       const double st = std::max(std::abs(s1 - 1), std::abs(s2 - 1));
@@ -369,7 +382,8 @@ void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, c
     // Paper pieces keep one orientation; triangles against the majority (or flat) are flipped.
     const bool up = positive >= negative;
     for (double sa : signed_areas) e.flipped += up ? sa <= 0 : sa >= 0;
-    std::vector<std::array<double, 2>> own(samples.begin() + static_cast<std::ptrdiff_t>(first), samples.end());
+    std::vector<std::array<double, 2>> own(samples.begin() + static_cast<std::ptrdiff_t>(first),
+                                           samples.end());
     e.piece_stretch.push_back(weighted_p95_and_max(own));
   }
   if (total_area > 0) {
@@ -385,7 +399,8 @@ void measure_stretch_and_flips(const std::vector<ObjPiece>& pieces, double mm, c
 /// passes through, so that any point near an edge finds it among the 27 cells around it.
 class BorderIndex {
  public:
-  BorderIndex(const Mesh& m, double tolerance) : tol_(tolerance), cell_(std::max(4 * tolerance, 1e-6)) {
+  BorderIndex(const Mesh& m, double tolerance)
+      : tol_(tolerance), cell_(std::max(4 * tolerance, 1e-6)) {
     std::map<std::pair<int, int>, int> count;
     for (const Tri& t : m.F)
       for (int k = 0; k < 3; ++k) ++count[edge_key(t[k], t[(k + 1) % 3])];
@@ -433,8 +448,9 @@ class BorderIndex {
 /// Glued pairs (boundary edges of two pieces with the same 3D end points, their lengths on
 /// paper against each other and against 3D), edges along the input's own border, and open
 /// edges (neither).
-void match_edges(const std::vector<ObjPiece>& pieces, const std::vector<int>& page_of, const FoldLines& folds,
-                 const LoadedMesh& input, double mm, const EvaluateOptions& opt, KitEvaluation& e) {
+void match_edges(const std::vector<ObjPiece>& pieces, const std::vector<int>& page_of,
+                 const FoldLines& folds, const LoadedMesh& input, double mm,
+                 const EvaluateOptions& opt, KitEvaluation& e) {
   struct Side {
     int piece;
     double paper, model;
@@ -450,21 +466,24 @@ void match_edges(const std::vector<ObjPiece>& pieces, const std::vector<int>& pa
         const int a = p.fv[f][k], b = p.fv[f][(k + 1) % 3];
         const EdgeKey key = edge_key(a, b);
         ++count[key];
-        tex[key] = a < b ? std::make_pair(p.ft[f][k], p.ft[f][(k + 1) % 3]) : std::make_pair(p.ft[f][(k + 1) % 3], p.ft[f][k]);
+        tex[key] = a < b ? std::make_pair(p.ft[f][k], p.ft[f][(k + 1) % 3])
+                         : std::make_pair(p.ft[f][(k + 1) % 3], p.ft[f][k]);
       }
     for (const auto& [key, c] : count) {
       if (c != 1) continue;
       const Vec3 &a = p.v[key.first], &b = p.v[key.second];
       const auto [ta, tb] = tex[key];
       const double paper = distance(p.vt[ta], p.vt[tb]);
-      const bool tab = folds.along(page_of[i], p.vt[ta], p.vt[tb]) || folds.along(page_of[i], p.vt[tb], p.vt[ta]);
+      const bool tab = folds.along(page_of[i], p.vt[ta], p.vt[tb]) ||
+                       folds.along(page_of[i], p.vt[tb], p.vt[ta]);
       edges[a < b ? Key{a, b} : Key{b, a}].push_back({i, paper, mm * distance(a, b), tab});
     }
   }
   const BorderIndex border(input.mesh, opt.border_tolerance);
   auto on_border = [&](const Vec3& a_in, const Vec3& b_in) {
     if (border.empty()) return false;
-    const Vec3 a = input.normalization.to_normalized(a_in), b = input.normalization.to_normalized(b_in);
+    const Vec3 a = input.normalization.to_normalized(a_in),
+               b = input.normalization.to_normalized(b_in);
     return border.near(a) && border.near(b) && border.near(0.5 * (a + b));
   };
   std::map<std::pair<int, int>, GluedPair> pairs;
@@ -493,7 +512,9 @@ void match_edges(const std::vector<ObjPiece>& pieces, const std::vector<int>& pa
     if (g.model_mm > 0) {
       const double base = std::max(g.model_mm, opt.min_seam_mm);
       g.mismatch = std::abs(g.paper_mm[0] - g.paper_mm[1]) / base;
-      g.error_vs_3d = std::max(std::abs(g.paper_mm[0] - g.model_mm), std::abs(g.paper_mm[1] - g.model_mm)) / base;
+      g.error_vs_3d =
+          std::max(std::abs(g.paper_mm[0] - g.model_mm), std::abs(g.paper_mm[1] - g.model_mm)) /
+          base;
     }
     e.max_mismatch = std::max(e.max_mismatch, g.mismatch);
     e.max_error_vs_3d = std::max(e.max_error_vs_3d, g.error_vs_3d);
@@ -531,18 +552,21 @@ void count_overlaps(const std::string& dir, const EvaluateOptions& opt, KitEvalu
         bool crossing = false;
         for (std::size_t i = 0; i < p.size() && !crossing; ++i)
           for (std::size_t j = 0; j < q.size() && !crossing; ++j)
-            crossing = crosses_by(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()], opt.crossing_tolerance_mm);
+            crossing = crosses_by(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()],
+                                  opt.crossing_tolerance_mm);
         e.overlaps += crossing;
       }
     }
     // Two pieces overlap where their regions do (a piece inside another's hole does not).
     for (auto a = regions.begin(); a != regions.end(); ++a)
-      for (auto b = regions.begin(); b != a; ++b) e.overlaps += regions_overlap(a->second, b->second);
+      for (auto b = regions.begin(); b != a; ++b)
+        e.overlaps += regions_overlap(a->second, b->second);
   }
 }
 
 /// Every piece triangle's centroid, on its page and on the model.
-std::vector<PrintedPoint> centroids(const std::vector<ObjPiece>& pieces, const std::vector<int>& page_of) {
+std::vector<PrintedPoint> centroids(const std::vector<ObjPiece>& pieces,
+                                    const std::vector<int>& page_of) {
   std::vector<PrintedPoint> out;
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const ObjPiece& p = pieces[i];
@@ -561,7 +585,8 @@ std::vector<PrintedPoint> centroids(const std::vector<ObjPiece>& pieces, const s
 
 }  // namespace
 
-KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, const EvaluateOptions& opt) {
+KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input,
+                           const EvaluateOptions& opt) {
   namespace fs = std::filesystem;
   const std::string report_path = (fs::path(dir) / "report.json").string();
   const std::string obj_path = (fs::path(dir) / "pieces.obj").string();
@@ -579,15 +604,18 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, cons
   std::vector<int> page_of(pieces.size(), -1);
   if (report.contains("pieces") && report["pieces"].is_array())
     for (std::size_t i = 0; i < pieces.size() && i < report["pieces"].size(); ++i)
-      if (const auto& entry = report["pieces"][i]; entry.is_object() && entry.contains("page") && entry["page"].is_number_integer())
+      if (const auto& entry = report["pieces"][i];
+          entry.is_object() && entry.contains("page") && entry["page"].is_number_integer())
         page_of[i] = entry["page"].get<int>() - 1;
   match_edges(pieces, page_of, FoldLines(dir, e.pages), input, mm, opt, e);
   e.open_share = e.boundary_length_mm > 0 ? e.open_length_mm / e.boundary_length_mm : 0.0;
   count_overlaps(dir, opt, e);
-  if (opt.colour && input.colour.any()) e.colour = measure_printed_colour(dir, e.pages, centroids(pieces, page_of), input);
+  if (opt.colour && input.colour.any())
+    e.colour = measure_printed_colour(dir, e.pages, centroids(pieces, page_of), input);
   if (e.svg_pages != e.pages)
-    e.problems.push_back(report_path + " gives " + std::to_string(e.pages) + " pages, the folder has " +
-                         std::to_string(e.svg_pages) + " page SVG files");
+    e.problems.push_back(report_path + " gives " + std::to_string(e.pages) +
+                         " pages, the folder has " + std::to_string(e.svg_pages) +
+                         " page SVG files");
   return e;
 }
 
@@ -597,17 +625,19 @@ std::vector<std::string> strict_failures(const KitEvaluation& e, const StrictLim
   if (e.overlaps > 0) out.push_back(std::to_string(e.overlaps) + " overlaps on the pages");
   if (e.flipped > 0) out.push_back(std::to_string(e.flipped) + " flipped triangles");
   if (e.max_mismatch > limits.max_mismatch) {
-    std::snprintf(buf, sizeof buf, "largest glued-edge mismatch %.3g %% > %.3g %%", 100 * e.max_mismatch,
-                  100 * limits.max_mismatch);
+    std::snprintf(buf, sizeof buf, "largest glued-edge mismatch %.3g %% > %.3g %%",
+                  100 * e.max_mismatch, 100 * limits.max_mismatch);
     out.push_back(buf);
   }
   if (e.open_share > limits.max_open_share) {
-    std::snprintf(buf, sizeof buf, "%.3g %% of the piece boundary glues to nothing (open edges; at most %.3g %%)",
+    std::snprintf(buf, sizeof buf,
+                  "%.3g %% of the piece boundary glues to nothing (open edges; at most %.3g %%)",
                   100 * e.open_share, 100 * limits.max_open_share);
     out.push_back(buf);
   }
   if (e.distances_measured && e.hausdorff > limits.max_hausdorff) {
-    std::snprintf(buf, sizeof buf, "the pieces are %s%.3g of the diagonal from the input (at most %.3g)",
+    std::snprintf(buf, sizeof buf,
+                  "the pieces are %s%.3g of the diagonal from the input (at most %.3g)",
                   e.hausdorff_capped ? "more than " : "", e.hausdorff, limits.max_hausdorff);
     out.push_back(buf);
   }
@@ -624,28 +654,32 @@ std::string evaluation_text(const KitEvaluation& e) {
   char buf[2048];
   char hausdorff[64];
   std::snprintf(hausdorff, sizeof hausdorff, "%s%.4g", e.hausdorff_capped ? "> " : "", e.hausdorff);
-  std::snprintf(buf, sizeof buf,
-                "pieces            %d on %d pages\n"
-                "hausdorff         %s of the diagonal (two-sided)\n"
-                "mean distance     %.4g of the diagonal\n"
-                "stretch |s-1|     mean %.4g, 95th percentile %.4g, max %.4g\n"
-                "flipped           %d triangles\n"
-                "overlaps          %d\n"
-                "glued pairs       %zu, largest mismatch %.4g %%, largest error against 3D %.4g %%\n"
-                "without a tab     %d glued pairs; %.3g %% of the glued length has a tab on neither side\n"
-                "open edges        %d (%.1f mm, %.3g %% of the piece boundary), and %d along the input's own border\n",
-                e.pieces, e.pages, e.distances_measured ? hausdorff : "not measured", e.mean_distance, e.stretch_mean, e.stretch_p95, e.stretch_max,
-                e.flipped, e.overlaps, e.glued.size(), 100 * e.max_mismatch, 100 * e.max_error_vs_3d,
-                e.pairs_without_tab, 100 * e.glue_without_tab_share, e.open_edges,
-                e.open_length_mm, 100 * e.open_share, e.border_edges);
+  std::snprintf(
+      buf, sizeof buf,
+      "pieces            %d on %d pages\n"
+      "hausdorff         %s of the diagonal (two-sided)\n"
+      "mean distance     %.4g of the diagonal\n"
+      "stretch |s-1|     mean %.4g, 95th percentile %.4g, max %.4g\n"
+      "flipped           %d triangles\n"
+      "overlaps          %d\n"
+      "glued pairs       %zu, largest mismatch %.4g %%, largest error against 3D %.4g %%\n"
+      "without a tab     %d glued pairs; %.3g %% of the glued length has a tab on neither side\n"
+      "open edges        %d (%.1f mm, %.3g %% of the piece boundary), and %d along the input's own "
+      "border\n",
+      e.pieces, e.pages, e.distances_measured ? hausdorff : "not measured", e.mean_distance,
+      e.stretch_mean, e.stretch_p95, e.stretch_max, e.flipped, e.overlaps, e.glued.size(),
+      100 * e.max_mismatch, 100 * e.max_error_vs_3d, e.pairs_without_tab,
+      100 * e.glue_without_tab_share, e.open_edges, e.open_length_mm, 100 * e.open_share,
+      e.border_edges);
   std::string out = buf;
   if (e.distances_measured && !e.hausdorff_capped) {
-    std::snprintf(buf, sizeof buf,
-                  "farthest          pieces from input %.4g at (%.6g, %.6g, %.6g), input from pieces %.4g at "
-                  "(%.6g, %.6g, %.6g)\n",
-                  e.hausdorff_from_kit, e.farthest_kit_point[0], e.farthest_kit_point[1], e.farthest_kit_point[2],
-                  e.hausdorff_from_input, e.farthest_input_point[0], e.farthest_input_point[1],
-                  e.farthest_input_point[2]);
+    std::snprintf(
+        buf, sizeof buf,
+        "farthest          pieces from input %.4g at (%.6g, %.6g, %.6g), input from pieces %.4g at "
+        "(%.6g, %.6g, %.6g)\n",
+        e.hausdorff_from_kit, e.farthest_kit_point[0], e.farthest_kit_point[1],
+        e.farthest_kit_point[2], e.hausdorff_from_input, e.farthest_input_point[0],
+        e.farthest_input_point[1], e.farthest_input_point[2]);
     out += buf;
   }
   // The pieces that strain most (by their 95th percentile), as a person would look them up.
@@ -655,20 +689,22 @@ std::string evaluation_text(const KitEvaluation& e) {
                    [&](int a, int b) { return e.piece_stretch[a][0] > e.piece_stretch[b][0]; });
   int over = 0;
   for (const auto& ps : e.piece_stretch) over += ps[0] > 0.02 || ps[1] > 0.05;
-  std::snprintf(buf, sizeof buf, "stretch by piece  %d of %zu over 2 %% (p95) or 5 %% (max)", over, e.piece_stretch.size());
+  std::snprintf(buf, sizeof buf, "stretch by piece  %d of %zu over 2 %% (p95) or 5 %% (max)", over,
+                e.piece_stretch.size());
   out += buf;
   for (std::size_t k = 0; k < order.size() && k < 3; ++k) {
-    std::snprintf(buf, sizeof buf, "%s piece %d %.3g / %.3g", k == 0 ? "; most:" : ",", order[k] + 1,
-                  e.piece_stretch[order[k]][0], e.piece_stretch[order[k]][1]);
+    std::snprintf(buf, sizeof buf, "%s piece %d %.3g / %.3g", k == 0 ? "; most:" : ",",
+                  order[k] + 1, e.piece_stretch[order[k]][0], e.piece_stretch[order[k]][1]);
     out += buf;
   }
   out += "\n";
   if (e.colour.input_has_colour) {
     std::snprintf(buf, sizeof buf,
-                  "printed colour    %d images; %.1f %% of %d piece points within 30/255 of the model's colour, "
+                  "printed colour    %d images; %.1f %% of %d piece points within 30/255 of the "
+                  "model's colour, "
                   "median %.1f, 95th percentile %.1f; %d points not coloured\n",
-                  e.colour.images, 100 * e.colour.within_30, e.colour.samples - e.colour.uncovered, e.colour.median_error,
-                  e.colour.p95_error, e.colour.uncovered);
+                  e.colour.images, 100 * e.colour.within_30, e.colour.samples - e.colour.uncovered,
+                  e.colour.median_error, e.colour.p95_error, e.colour.uncovered);
     out += buf;
   }
   for (const std::string& p : e.problems) out += "problem           " + p + "\n";
@@ -683,8 +719,10 @@ std::string evaluation_json(const KitEvaluation& e) {
   j["hausdorff_capped"] = e.hausdorff_capped;
   if (e.distances_measured && !e.hausdorff_capped) {
     auto at = [](const Vec3& p) { return nlohmann::json::array({p[0], p[1], p[2]}); };
-    j["hausdorff_from_kit"] = {{"relative", e.hausdorff_from_kit}, {"at", at(e.farthest_kit_point)}};
-    j["hausdorff_from_input"] = {{"relative", e.hausdorff_from_input}, {"at", at(e.farthest_input_point)}};
+    j["hausdorff_from_kit"] = {{"relative", e.hausdorff_from_kit},
+                               {"at", at(e.farthest_kit_point)}};
+    j["hausdorff_from_input"] = {{"relative", e.hausdorff_from_input},
+                                 {"at", at(e.farthest_input_point)}};
   }
   j["mean_distance_relative"] = e.mean_distance;
   j["stretch"] = {{"mean", e.stretch_mean}, {"p95", e.stretch_p95}, {"max", e.stretch_max}};
@@ -712,9 +750,12 @@ std::string evaluation_json(const KitEvaluation& e) {
   j["glued"] = g;
   j["pairs_without_tab"] = e.pairs_without_tab;
   j["glue_without_tab_share"] = e.glue_without_tab_share;
-  j["colour"] = {{"input_has_colour", e.colour.input_has_colour}, {"images", e.colour.images},
-                 {"samples", e.colour.samples},           {"uncovered", e.colour.uncovered},
-                 {"within_30", e.colour.within_30},       {"median_error", e.colour.median_error},
+  j["colour"] = {{"input_has_colour", e.colour.input_has_colour},
+                 {"images", e.colour.images},
+                 {"samples", e.colour.samples},
+                 {"uncovered", e.colour.uncovered},
+                 {"within_30", e.colour.within_30},
+                 {"median_error", e.colour.median_error},
                  {"p95_error", e.colour.p95_error}};
   j["problems"] = e.problems;
   j["strict_failures"] = strict_failures(e);

@@ -16,7 +16,7 @@ namespace qc {
 /// One pair of pieces that glue along edges shared in 3D.
 struct GluedPair {
   int pieces[2] = {-1, -1};
-  int edges = 0;             ///< shared boundary edges
+  int edges = 0;                ///< shared boundary edges
   double paper_mm[2] = {0, 0};  ///< Σ length on paper of the shared edges, each piece's side
   double model_mm = 0;          ///< Σ 3D length at the print scale
   /// Σ 3D length at the print scale of the shared edges with a tab along them on either side
@@ -34,26 +34,29 @@ struct GluedPair {
 struct KitEvaluation {
   int pieces = 0;
   int pages = 0;
-  double hausdorff = 0;           ///< two-sided, relative
-  bool hausdorff_capped = false;  ///< some samples lie farther than EvaluateOptions::max_distance: "> max"
+  double hausdorff = 0;  ///< two-sided, relative
+  bool hausdorff_capped =
+      false;  ///< some samples lie farther than EvaluateOptions::max_distance: "> max"
   /// The two sides of `hausdorff` (relative) and where each is attained (input units): the
   /// piece point farthest from the input (pieces that stray), the input point farthest from the
   /// pieces (input not covered).
   double hausdorff_from_kit = 0, hausdorff_from_input = 0;
   Vec3 farthest_kit_point{0, 0, 0}, farthest_input_point{0, 0, 0};
   bool distances_measured = false;  ///< EvaluateOptions::distances
-  double mean_distance = 0;       ///< mean of the two one-sided area-weighted means, relative
+  double mean_distance = 0;         ///< mean of the two one-sided area-weighted means, relative
   /// |σ − 1| over both singular values of every triangle's 3D → paper map at the print scale.
-  double stretch_mean = 0;        ///< area-weighted
-  double stretch_p95 = 0;         ///< area-weighted 95th percentile
+  double stretch_mean = 0;  ///< area-weighted
+  double stretch_p95 = 0;   ///< area-weighted 95th percentile
   double stretch_max = 0;
   /// The same per piece, in pieces.obj's order: (p95, max), as report.json's stretch_p95 and
   /// stretch_max give them.
   std::vector<std::array<double, 2>> piece_stretch;
-  int flipped = 0;                ///< triangles turned over on paper, or flattened to no area (3D slivers aside)
-  int overlaps = 0;               ///< pairs of cutting outlines on a page that overlap, plus self-crossing outlines
-  int open_edges = 0;             ///< piece boundary edges with no partner edge in 3D (not on the input's border)
-  int border_edges = 0;           ///< piece boundary edges along the input mesh's own border
+  int flipped = 0;  ///< triangles turned over on paper, or flattened to no area (3D slivers aside)
+  int overlaps =
+      0;  ///< pairs of cutting outlines on a page that overlap, plus self-crossing outlines
+  int open_edges =
+      0;  ///< piece boundary edges with no partner edge in 3D (not on the input's border)
+  int border_edges = 0;  ///< piece boundary edges along the input mesh's own border
   double open_length_mm = 0;
   /// Boundary length of all pieces in 3D at print scale (mm), edges along the input's own
   /// border aside: what open_length_mm is a share of.
@@ -62,13 +65,13 @@ struct KitEvaluation {
   /// pieces' edges that glue to nothing.
   double open_share = 0;
   std::vector<GluedPair> glued;
-  int pairs_without_tab = 0;      ///< glued pairs with a tab along none of their shared edges
+  int pairs_without_tab = 0;  ///< glued pairs with a tab along none of their shared edges
   /// Share of the glued edges' 3D length with a tab on neither side.
   double glue_without_tab_share = 0;
-  double max_mismatch = 0;        ///< over glued pairs
+  double max_mismatch = 0;  ///< over glued pairs
   double max_error_vs_3d = 0;
   double scale_mm_per_unit = 0;
-  int svg_pages = 0;              ///< page-NN.svg files found
+  int svg_pages = 0;  ///< page-NN.svg files found
   /// The colour printed on the pages against the input's (measure_printed_colour at every
   /// piece triangle's centroid), when the input has colour and EvaluateOptions::colour.
   PrintedColour colour;
@@ -79,8 +82,8 @@ struct KitEvaluation {
 
 /// Parameters of evaluate_kit.
 struct EvaluateOptions {
-  double sample_spacing = 0.004;   ///< of the diagonal, for the distances
-  double max_distance = 0.2;       ///< of the diagonal: farther samples count as this
+  double sample_spacing = 0.004;  ///< of the diagonal, for the distances
+  double max_distance = 0.2;      ///< of the diagonal: farther samples count as this
   /// An outline crossing itself (or a hole crossing its piece's outer loop) counts as an
   /// overlap only where the crossing exceeds this, in mm: the SVG files are rounded to
   /// 0.0001 mm, and a touch that close is no overlap of paper.
@@ -117,7 +120,8 @@ struct StrictLimits {
 /// other pieces or triangle counts than the report lists (cut short, or from another kit) are
 /// malformed.
 /// \throws InputError naming the file when one is missing or malformed
-KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input, const EvaluateOptions& options = {});
+KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input,
+                           const EvaluateOptions& options = {});
 
 /// Why a kit fails the strict check, one reason each; empty when it passes: no overlap, no
 /// flipped triangle, every glued pair's mismatch within the limit, open edges within their share

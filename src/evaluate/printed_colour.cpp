@@ -51,7 +51,8 @@ std::vector<PageImage> read_page_images(const std::string& path) {
   if (g == std::string::npos) return {};
   const std::size_t end = s.find("</g>", g);
   std::vector<PageImage> out;
-  for (std::size_t at = s.find("<image", g); at != std::string::npos && at < end; at = s.find("<image", at + 1)) {
+  for (std::size_t at = s.find("<image", g); at != std::string::npos && at < end;
+       at = s.find("<image", at + 1)) {
     const std::size_t close = s.find("/>", at);
     if (close == std::string::npos) throw InputError(path + ": an <image> element is not closed");
     const std::string el = s.substr(at, close - at);
@@ -62,7 +63,8 @@ std::vector<PageImage> read_page_images(const std::string& path) {
     if (!href) href = attribute(el, "xlink:href");
     const std::string prefix = "data:image/png;base64,";
     if (!x || !y || !w || !h || !(*w > 0 && *h > 0) || !href || href->rfind(prefix, 0) != 0)
-      throw InputError(path + ": an image of the colour group needs x, y, width, height and an embedded PNG");
+      throw InputError(
+          path + ": an image of the colour group needs x, y, width, height and an embedded PNG");
     const auto bytes = base64_decode(std::string_view(*href).substr(prefix.size()));
     if (!bytes) throw InputError(path + ": an embedded image is not base64");
     img.image = decode_image(path + " (embedded image)", *bytes);
@@ -73,13 +75,15 @@ std::vector<PageImage> read_page_images(const std::string& path) {
 }
 
 /// The printed colour (0–255) at p: the last image drawn over p with an opaque pixel there.
-std::optional<std::array<double, 3>> printed_at(const std::vector<PageImage>& images, const Vec2& p) {
+std::optional<std::array<double, 3>> printed_at(const std::vector<PageImage>& images,
+                                                const Vec2& p) {
   for (auto it = images.rbegin(); it != images.rend(); ++it) {
     const double fx = (p[0] - it->x) / it->width, fy = (p[1] - it->y) / it->height;
     if (!(fx >= 0 && fy >= 0 && fx < 1 && fy < 1)) continue;
     const int i = std::min(it->image.width - 1, static_cast<int>(fx * it->image.width));
     const int j = std::min(it->image.height - 1, static_cast<int>(fy * it->image.height));
-    const std::uint8_t* px = &it->image.rgba[4 * (static_cast<std::size_t>(j) * it->image.width + i)];
+    const std::uint8_t* px =
+        &it->image.rgba[4 * (static_cast<std::size_t>(j) * it->image.width + i)];
     if (px[3] < 128) continue;
     return std::array<double, 3>{double(px[0]), double(px[1]), double(px[2])};
   }
@@ -88,7 +92,8 @@ std::optional<std::array<double, 3>> printed_at(const std::vector<PageImage>& im
 
 }  // namespace
 
-PrintedColour measure_printed_colour(const std::string& dir, int pages, const std::vector<PrintedPoint>& points,
+PrintedColour measure_printed_colour(const std::string& dir, int pages,
+                                     const std::vector<PrintedPoint>& points,
                                      const LoadedMesh& input) {
   PrintedColour out;
   out.input_has_colour = input.colour.any();
@@ -106,7 +111,8 @@ PrintedColour measure_printed_colour(const std::string& dir, int pages, const st
     const auto want = sampler.colour_near(input.normalization.to_normalized(q.point));
     if (!want) continue;
     ++out.samples;
-    const auto got = q.page >= 0 && q.page < pages ? printed_at(images[q.page], q.at_mm) : std::nullopt;
+    const auto got =
+        q.page >= 0 && q.page < pages ? printed_at(images[q.page], q.at_mm) : std::nullopt;
     if (!got) {
       ++out.uncovered;
       continue;
@@ -117,7 +123,9 @@ PrintedColour measure_printed_colour(const std::string& dir, int pages, const st
   }
   if (!errors.empty()) {
     std::sort(errors.begin(), errors.end());
-    out.within_30 = static_cast<double>(std::upper_bound(errors.begin(), errors.end(), 30.0) - errors.begin()) / errors.size();
+    out.within_30 =
+        static_cast<double>(std::upper_bound(errors.begin(), errors.end(), 30.0) - errors.begin()) /
+        errors.size();
     out.median_error = errors[errors.size() / 2];
     out.p95_error = errors[std::min(errors.size() - 1, errors.size() * 95 / 100)];
   }

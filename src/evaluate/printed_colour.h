@@ -22,12 +22,12 @@ struct PrintedPoint {
 /// What measure_printed_colour finds.
 struct PrintedColour {
   bool input_has_colour = false;
-  int images = 0;          ///< images in the pages' `colour` groups
-  int samples = 0;         ///< points given whose model point has a colour
-  int uncovered = 0;       ///< of those, points no image covers with an opaque pixel
+  int images = 0;     ///< images in the pages' `colour` groups
+  int samples = 0;    ///< points given whose model point has a colour
+  int uncovered = 0;  ///< of those, points no image covers with an opaque pixel
   /// Over the covered samples: the largest channel difference (0–255) between the printed
   /// pixel and the model's colour at the nearest surface point.
-  double within_30 = 0;    ///< share with every channel within 30/255
+  double within_30 = 0;  ///< share with every channel within 30/255
   double median_error = 0;
   double p95_error = 0;
 };
@@ -37,7 +37,8 @@ struct PrintedColour {
 /// image on its page that covers it with an opaque pixel) with the input's colour at the
 /// surface point nearest `point`. Pages without the group count as uncoloured.
 /// \throws InputError naming the file when an image cannot be decoded
-PrintedColour measure_printed_colour(const std::string& dir, int pages, const std::vector<PrintedPoint>& points,
+PrintedColour measure_printed_colour(const std::string& dir, int pages,
+                                     const std::vector<PrintedPoint>& points,
                                      const LoadedMesh& input);
 
 }  // namespace qc

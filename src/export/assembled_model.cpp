@@ -19,7 +19,9 @@ bool has_raster(const std::vector<PieceRaster>& colour, std::size_t i) {
 bool raster_colour(const PieceRaster& r, const Vec2& p, std::array<double, 3>& out) {
   const double x = (p[0] - r.origin[0]) / r.pixel_mm, y = (p[1] - r.origin[1]) / r.pixel_mm;
   if (!(x >= 0 && y >= 0 && x < r.image.width && y < r.image.height)) return false;
-  const std::uint8_t* px = &r.image.rgba[4 * (static_cast<std::size_t>(y) * r.image.width + static_cast<std::size_t>(x))];
+  const std::uint8_t* px =
+      &r.image
+           .rgba[4 * (static_cast<std::size_t>(y) * r.image.width + static_cast<std::size_t>(x))];
   if (!px[3]) return false;
   for (int k = 0; k < 3; ++k) out[k] = px[k] / 255.0;
   return true;
@@ -60,8 +62,9 @@ struct DepthBuffer {
 /// Draws one piece into the buffer: each sample centre inside a triangle and nearer than what is
 /// there takes the piece's colour (its raster's at the sample's page point, else its own),
 /// times the light.
-void draw_piece(DepthBuffer& buf, const Camera& cam, double scale, const Vec2& offset, const Mesh& m,
-                const std::array<double, 3>& own, const PieceRaster* raster, const std::vector<Vec2>* uv) {
+void draw_piece(DepthBuffer& buf, const Camera& cam, double scale, const Vec2& offset,
+                const Mesh& m, const std::array<double, 3>& own, const PieceRaster* raster,
+                const std::vector<Vec2>* uv) {
   for (const Tri& t : m.F) {
     std::array<Vec2, 3> p;
     std::array<double, 3> z;
@@ -70,22 +73,27 @@ void draw_piece(DepthBuffer& buf, const Camera& cam, double scale, const Vec2& o
       p[k] = {offset[0] + scale * dot(q, cam.right), offset[1] - scale * dot(q, cam.up)};
       z[k] = dot(q, cam.view);
     }
-    const double area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
+    const double area =
+        (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
     if (!(std::abs(area) > 1e-12)) continue;  // edge-on or degenerate: covers no sample centre
     const Vec3 nrm = cross(m.V[t[1]] - m.V[t[0]], m.V[t[2]] - m.V[t[0]]);
     const double len = norm(nrm);
     const double light = 0.3 + 0.7 * (len > 0 ? std::abs(dot(nrm, cam.light)) / len : 0);
     const int n = buf.n;
     const int x0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][0], p[1][0], p[2][0]}))));
-    const int x1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][0], p[1][0], p[2][0]}))));
+    const int x1 =
+        std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][0], p[1][0], p[2][0]}))));
     const int y0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][1], p[1][1], p[2][1]}))));
-    const int y1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][1], p[1][1], p[2][1]}))));
+    const int y1 =
+        std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][1], p[1][1], p[2][1]}))));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         // Barycentric weights of the sample centre; inside when all three have area's sign.
         const double sx = x + 0.5, sy = y + 0.5;
-        const double w0 = ((p[1][0] - sx) * (p[2][1] - sy) - (p[2][0] - sx) * (p[1][1] - sy)) / area;
-        const double w1 = ((p[2][0] - sx) * (p[0][1] - sy) - (p[0][0] - sx) * (p[2][1] - sy)) / area;
+        const double w0 =
+            ((p[1][0] - sx) * (p[2][1] - sy) - (p[2][0] - sx) * (p[1][1] - sy)) / area;
+        const double w1 =
+            ((p[2][0] - sx) * (p[0][1] - sy) - (p[0][0] - sx) * (p[2][1] - sy)) / area;
         const double w2 = 1 - w0 - w1;
         if (w0 < 0 || w1 < 0 || w2 < 0) continue;
         const float d = static_cast<float>(w0 * z[0] + w1 * z[1] + w2 * z[2]);
@@ -113,12 +121,14 @@ void put_piece_raster(KitTexture& t, int page, const PieceRaster& r) {
   const int y1 = std::min(t.page_px[1] - 1, cell(r.origin[1] + r.image.height * r.pixel_mm));
   if (x1 < x0 || y1 < y0) return;
   const int w = x1 - x0 + 1;
-  std::vector<std::array<std::uint32_t, 4>> sum(static_cast<std::size_t>(w) * (y1 - y0 + 1), {0, 0, 0, 0});
+  std::vector<std::array<std::uint32_t, 4>> sum(static_cast<std::size_t>(w) * (y1 - y0 + 1),
+                                                {0, 0, 0, 0});
   for (int j = 0; j < r.image.height; ++j)
     for (int k = 0; k < r.image.width; ++k) {
       const std::uint8_t* px = &r.image.rgba[4 * (static_cast<std::size_t>(j) * r.image.width + k)];
       if (!px[3]) continue;
-      const int x = cell(r.origin[0] + (k + 0.5) * r.pixel_mm), y = cell(r.origin[1] + (j + 0.5) * r.pixel_mm);
+      const int x = cell(r.origin[0] + (k + 0.5) * r.pixel_mm),
+                y = cell(r.origin[1] + (j + 0.5) * r.pixel_mm);
       if (x < x0 || y < y0 || x > x1 || y > y1) continue;
       auto& s = sum[static_cast<std::size_t>(y - y0) * w + (x - x0)];
       for (int c = 0; c < 3; ++c) s[c] += px[c];
@@ -128,8 +138,9 @@ void put_piece_raster(KitTexture& t, int page, const PieceRaster& r) {
     for (int x = x0; x <= x1; ++x) {
       const auto& s = sum[static_cast<std::size_t>(y - y0) * w + (x - x0)];
       if (!s[3]) continue;
-      std::uint8_t* out = &t.image.rgba[4 * (static_cast<std::size_t>(row * t.page_px[1] + y) * t.image.width +
-                                             (col * t.page_px[0] + x))];
+      std::uint8_t* out =
+          &t.image.rgba[4 * (static_cast<std::size_t>(row * t.page_px[1] + y) * t.image.width +
+                             (col * t.page_px[0] + x))];
       for (int c = 0; c < 3; ++c) out[c] = static_cast<std::uint8_t>((s[c] + s[3] / 2) / s[3]);
       out[3] = 255;
     }
@@ -143,12 +154,24 @@ std::array<double, 3> assembled_colour(std::size_t i) {
   const double x = c * (1 - std::abs(std::fmod(hue, 2.0) - 1));
   double r = 0, g = 0, b = 0;
   switch (static_cast<int>(hue)) {
-    case 0: r = c, g = x; break;
-    case 1: r = x, g = c; break;
-    case 2: g = c, b = x; break;
-    case 3: g = x, b = c; break;
-    case 4: r = x, b = c; break;
-    default: r = c, b = x; break;
+    case 0:
+      r = c, g = x;
+      break;
+    case 1:
+      r = x, g = c;
+      break;
+    case 2:
+      g = c, b = x;
+      break;
+    case 3:
+      g = x, b = c;
+      break;
+    case 4:
+      r = x, b = c;
+      break;
+    default:
+      r = c, b = x;
+      break;
   }
   const double mn = v - c;
   return {r + mn, g + mn, b + mn};
@@ -160,7 +183,8 @@ Vec2 KitTexture::coordinate(int page, const Vec2& p) const {
   return {x / image.width, 1 - y / image.height};
 }
 
-KitTexture kit_texture(const Layout& layout, const std::vector<PieceRaster>& colour, const KitTextureOptions& o) {
+KitTexture kit_texture(const Layout& layout, const std::vector<PieceRaster>& colour,
+                       const KitTextureOptions& o) {
   KitTexture t;
   bool any = false;
   for (std::size_t i = 0; i < layout.pieces.size(); ++i) any = any || has_raster(colour, i);
@@ -168,7 +192,8 @@ KitTexture kit_texture(const Layout& layout, const std::vector<PieceRaster>& col
   t.page_mm = {layout.paper.width_mm, layout.paper.height_mm};
   t.columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(layout.pages))));
   const int rows = (layout.pages + t.columns - 1) / t.columns;
-  t.px_per_mm = std::min(o.dpi / 25.4, o.max_side_px / std::max(t.columns * t.page_mm[0], rows * t.page_mm[1]));
+  t.px_per_mm = std::min(o.dpi / 25.4,
+                         o.max_side_px / std::max(t.columns * t.page_mm[0], rows * t.page_mm[1]));
   t.page_px = {std::max(1, static_cast<int>(std::floor(t.page_mm[0] * t.px_per_mm))),
                std::max(1, static_cast<int>(std::floor(t.page_mm[1] * t.px_per_mm)))};
   t.image.width = t.columns * t.page_px[0];
@@ -177,7 +202,8 @@ KitTexture kit_texture(const Layout& layout, const std::vector<PieceRaster>& col
   t.image.rgba.assign(4 * pixels, 0);
   for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
     const int page = layout.pieces[i].page;
-    if (has_raster(colour, i) && page >= 0 && page < layout.pages) put_piece_raster(t, page, colour[i]);
+    if (has_raster(colour, i) && page >= 0 && page < layout.pages)
+      put_piece_raster(t, page, colour[i]);
   }
   // A bilinear lookup reaches one pixel past a piece's edge: grow the colour two pixels, then
   // the rest is white paper.
@@ -187,11 +213,12 @@ KitTexture kit_texture(const Layout& layout, const std::vector<PieceRaster>& col
   return t;
 }
 
-std::string assembled_obj(const LoadedMesh& m, const PieceSet& ps, const std::string& mtl_name, const Layout* layout,
-                          const KitTexture* texture) {
+std::string assembled_obj(const LoadedMesh& m, const PieceSet& ps, const std::string& mtl_name,
+                          const Layout* layout, const KitTexture* texture) {
   const bool textured = layout && texture && !texture->image.empty();
   std::string out = std::string("# quadcraft: the pieces assembled, input units, ") +
-                    (textured ? "with the colour printed on them" : "one colour each") + "\nmtllib " + mtl_name + "\n";
+                    (textured ? "with the colour printed on them" : "one colour each") +
+                    "\nmtllib " + mtl_name + "\n";
   char buf[160];
   std::size_t base = 1, vt_base = 1;
   for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
@@ -202,7 +229,8 @@ std::string assembled_obj(const LoadedMesh& m, const PieceSet& ps, const std::st
       std::snprintf(buf, sizeof buf, "v %.9g %.9g %.9g\n", q[0], q[1], q[2]);
       out += buf;
     }
-    const bool with_vt = textured && i < layout->pieces.size() && layout->pieces[i].uv.size() == p.mesh.V.size() &&
+    const bool with_vt = textured && i < layout->pieces.size() &&
+                         layout->pieces[i].uv.size() == p.mesh.V.size() &&
                          layout->pieces[i].page >= 0;
     if (with_vt)
       for (const Vec2& uv : layout->pieces[i].uv) {
@@ -212,8 +240,8 @@ std::string assembled_obj(const LoadedMesh& m, const PieceSet& ps, const std::st
       }
     for (const Tri& t : p.mesh.F) {
       if (with_vt)
-        std::snprintf(buf, sizeof buf, "f %zu/%zu %zu/%zu %zu/%zu\n", base + t[0], vt_base + t[0], base + t[1],
-                      vt_base + t[1], base + t[2], vt_base + t[2]);
+        std::snprintf(buf, sizeof buf, "f %zu/%zu %zu/%zu %zu/%zu\n", base + t[0], vt_base + t[0],
+                      base + t[1], vt_base + t[1], base + t[2], vt_base + t[2]);
       else
         std::snprintf(buf, sizeof buf, "f %zu %zu %zu\n", base + t[0], base + t[1], base + t[2]);
       out += buf;
@@ -224,25 +252,29 @@ std::string assembled_obj(const LoadedMesh& m, const PieceSet& ps, const std::st
   return out;
 }
 
-std::string assembled_mtl(std::size_t pieces, const std::string& texture_file, const std::vector<char>& textured) {
-  std::string out = texture_file.empty() ? "# quadcraft: one colour per piece\n"
-                                         : "# quadcraft: the colour printed on the pieces, one colour for the others\n";
+std::string assembled_mtl(std::size_t pieces, const std::string& texture_file,
+                          const std::vector<char>& textured) {
+  std::string out =
+      texture_file.empty()
+          ? "# quadcraft: one colour per piece\n"
+          : "# quadcraft: the colour printed on the pieces, one colour for the others\n";
   char buf[200];
   for (std::size_t i = 0; i < pieces; ++i) {
     if (!texture_file.empty() && i < textured.size() && textured[i]) {
-      std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd 1 1 1\nKa 0 0 0\nKs 0 0 0\nmap_Kd %s\n", i,
-                    texture_file.c_str());
+      std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd 1 1 1\nKa 0 0 0\nKs 0 0 0\nmap_Kd %s\n",
+                    i, texture_file.c_str());
     } else {
       const auto c = assembled_colour(i);
-      std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd %.4f %.4f %.4f\nKa 0 0 0\nKs 0 0 0\n", i, c[0], c[1], c[2]);
+      std::snprintf(buf, sizeof buf, "newmtl piece-%zu\nKd %.4f %.4f %.4f\nKa 0 0 0\nKs 0 0 0\n", i,
+                    c[0], c[1], c[2]);
     }
     out += buf;
   }
   return out;
 }
 
-std::string assembled_png(const PieceSet& ps, const AssembledPictureOptions& o, const Layout* layout,
-                          const std::vector<PieceRaster>& colour) {
+std::string assembled_png(const PieceSet& ps, const AssembledPictureOptions& o,
+                          const Layout* layout, const std::vector<PieceRaster>& colour) {
   // Hidden surfaces by a depth buffer at twice the resolution, averaged down (smooth edges, and
   // exact where pieces interpenetrate).
   const int size_px = o.size_px;
@@ -275,12 +307,14 @@ std::string assembled_png(const PieceSet& ps, const AssembledPictureOptions& o, 
       std::array<double, 3> sum{0, 0, 0};
       for (int dy = 0; dy < kSuper; ++dy)
         for (int dx = 0; dx < kSuper; ++dx) {
-          const auto& c = buf.colour[static_cast<std::size_t>(y * kSuper + dy) * buf.n + (x * kSuper + dx)];
+          const auto& c =
+              buf.colour[static_cast<std::size_t>(y * kSuper + dy) * buf.n + (x * kSuper + dx)];
           for (int k = 0; k < 3; ++k) sum[k] += c[k];
         }
       std::uint8_t* px = &picture.rgba[4 * (static_cast<std::size_t>(y) * size_px + x)];
       for (int k = 0; k < 3; ++k)
-        px[k] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(sum[k] / (kSuper * kSuper), 0.0, 1.0)));
+        px[k] = static_cast<std::uint8_t>(
+            std::lround(255 * std::clamp(sum[k] / (kSuper * kSuper), 0.0, 1.0)));
     }
   try {
     return encode_png(picture);

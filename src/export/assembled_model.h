@@ -21,8 +21,8 @@ std::array<double, 3> assembled_colour(std::size_t k);
 
 /// Parameters of kit_texture.
 struct KitTextureOptions {
-  double dpi = 150;         ///< pixels per inch of paper in the texture, at most
-  int max_side_px = 8192;   ///< the texture's longest side, pixels (lowers the dpi if needed)
+  double dpi = 150;        ///< pixels per inch of paper in the texture, at most
+  int max_side_px = 8192;  ///< the texture's longest side, pixels (lowers the dpi if needed)
 };
 
 /// The colour printed on the kit as one texture image: the pages side by side in a grid
@@ -30,7 +30,7 @@ struct KitTextureOptions {
 /// grown a few pixels past them so that a bilinear lookup at a piece's edge stays on its
 /// colour; white elsewhere.
 struct KitTexture {
-  Image image;              ///< empty when no piece has colour
+  Image image;  ///< empty when no piece has colour
   int columns = 0;
   double px_per_mm = 0;
   std::array<int, 2> page_px{0, 0};  ///< one page's width and height in the image, pixels
@@ -51,8 +51,9 @@ KitTexture kit_texture(const Layout& layout, const std::vector<PieceRaster>& col
 /// assembled model; `mtl_name` is the MTL file it refers to. With a non-empty `texture` (of
 /// this layout), each coloured piece's vertices get texture coordinates at their place on
 /// the pages (`vt`, `f v/vt`), so the model shows what is printed on its pieces.
-std::string assembled_obj(const LoadedMesh& mesh, const PieceSet& pieces, const std::string& mtl_name,
-                          const Layout* layout = nullptr, const KitTexture* texture = nullptr);
+std::string assembled_obj(const LoadedMesh& mesh, const PieceSet& pieces,
+                          const std::string& mtl_name, const Layout* layout = nullptr,
+                          const KitTexture* texture = nullptr);
 
 /// The materials of assembled_obj: one distinct colour per piece; with `texture_file`, the
 /// pieces listed in `textured` are white (Kd 1 1 1) under that image (`map_Kd`).
@@ -70,6 +71,7 @@ struct AssembledPictureOptions {
 /// `layout`), the colour printed on it; shaded by a light over the viewer's shoulder.
 /// \throws InternalError when size_px or up_axis is out of range
 std::string assembled_png(const PieceSet& pieces, const AssembledPictureOptions& options = {},
-                          const Layout* layout = nullptr, const std::vector<PieceRaster>& colour = {});
+                          const Layout* layout = nullptr,
+                          const std::vector<PieceRaster>& colour = {});
 
 }  // namespace qc

@@ -1,9 +1,8 @@
 #include "export/fit_report.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace qc {
@@ -34,7 +33,8 @@ Facts facts_of(const LoadedMesh& m, const Proxy& p, double region_error) {
   for (int k = 0; k < 3; ++k) f.dirs[k] = column(p.surface.rotation, k);
   f.fit_rms = n.length_to_input(std::sqrt(region_error));
   f.plane_rms = n.length_to_input(std::sqrt(p.plane_error));
-  f.quadric_rms = std::isfinite(p.quadric_error) ? n.length_to_input(std::sqrt(p.quadric_error)) : -1;
+  f.quadric_rms =
+      std::isfinite(p.quadric_error) ? n.length_to_input(std::sqrt(p.quadric_error)) : -1;
   f.coefficients = quadric_in_input_units(p.quadric, n);
   return f;
 }
@@ -57,8 +57,10 @@ std::string fit_report_json(const std::string& path, const LoadedMesh& m, const 
   nlohmann::ordered_json decision;
   decision["chosen"] = p.is_plane ? "plane" : "quadric";
   decision["plane_rms"] = f.plane_rms;
-  if (f.quadric_rms >= 0) decision["quadric_rms"] = f.quadric_rms;
-  else decision["quadric_rms"] = nullptr;
+  if (f.quadric_rms >= 0)
+    decision["quadric_rms"] = f.quadric_rms;
+  else
+    decision["quadric_rms"] = nullptr;
   decision["quadric_fit_valid"] = p.fit.valid;
   decision["delta_plane"] = options.delta_plane;
   decision["delta_plane_input_units"] = m.normalization.length_to_input(options.delta_plane);
@@ -81,7 +83,8 @@ std::string fit_report_text(const std::string& path, const LoadedMesh& m, const 
     o << buf;
   }
   o << "\n";
-  std::snprintf(buf, sizeof buf, "center          %.6g %.6g %.6g\n", f.center[0], f.center[1], f.center[2]);
+  std::snprintf(buf, sizeof buf, "center          %.6g %.6g %.6g\n", f.center[0], f.center[1],
+                f.center[2]);
   o << buf;
   const char* names[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
@@ -91,7 +94,8 @@ std::string fit_report_text(const std::string& path, const LoadedMesh& m, const 
   }
   std::snprintf(buf, sizeof buf, "fit rms         %.6g\n", f.fit_rms);
   o << buf;
-  std::snprintf(buf, sizeof buf, "decision        %s (plane rms %.6g, quadric rms %s, delta_plane %.6g)\n",
+  std::snprintf(buf, sizeof buf,
+                "decision        %s (plane rms %.6g, quadric rms %s, delta_plane %.6g)\n",
                 p.is_plane ? "plane" : "quadric", f.plane_rms,
                 f.quadric_rms >= 0 ? std::to_string(f.quadric_rms).c_str() : "none",
                 m.normalization.length_to_input(options.delta_plane));

@@ -34,7 +34,8 @@ std::string num(double x) {
 
 std::string path_d(const std::vector<Vec2>& p, bool closed) {
   std::string d;
-  for (std::size_t i = 0; i < p.size(); ++i) d += (i ? " L" : "M") + num(p[i][0]) + " " + num(p[i][1]);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    d += (i ? " L" : "M") + num(p[i][0]) + " " + num(p[i][1]);
   if (closed) d += " Z";
   return d;
 }
@@ -63,7 +64,8 @@ void paint_raster(cairo_t* cr, const PieceRaster& r) {
       const std::uint8_t* px = &r.image.rgba[4 * (static_cast<std::size_t>(j) * w + i)];
       // Cairo's ARGB32: premultiplied alpha, one native-endian 32-bit word per pixel.
       const std::uint32_t a = px[3];
-      const std::uint32_t word = (a << 24) | ((px[0] * a / 255) << 16) | ((px[1] * a / 255) << 8) | (px[2] * a / 255);
+      const std::uint32_t word =
+          (a << 24) | ((px[0] * a / 255) << 16) | ((px[1] * a / 255) << 8) | (px[2] * a / 255);
       std::memcpy(data + static_cast<std::size_t>(j) * stride + 4 * i, &word, 4);
     }
   cairo_surface_mark_dirty(img);
@@ -80,7 +82,8 @@ void paint_raster(cairo_t* cr, const PieceRaster& r) {
 /// Draws one page in mm units onto a Cairo context: each piece's colour (when `colour` has its
 /// raster) or, with `shade`, a flat tint; then the cutting and fold lines and the labels, which
 /// over colour get a white halo.
-void draw_page(cairo_t* cr, const Layout& layout, int page, bool shade, const std::vector<PieceRaster>& colour) {
+void draw_page(cairo_t* cr, const Layout& layout, int page, bool shade,
+               const std::vector<PieceRaster>& colour) {
   if (shade) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
@@ -100,7 +103,8 @@ void draw_page(cairo_t* cr, const Layout& layout, int page, bool shade, const st
       cairo_set_source_rgb(cr, 0.93, 0.93, 0.88);
       cairo_fill(cr);
       for (const auto& line : p.cut_lines) {
-        for (std::size_t i = 0; i < line.size(); ++i) (i ? cairo_line_to : cairo_move_to)(cr, line[i][0], line[i][1]);
+        for (std::size_t i = 0; i < line.size(); ++i)
+          (i ? cairo_line_to : cairo_move_to)(cr, line[i][0], line[i][1]);
         cairo_close_path(cr);
       }
       cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
@@ -111,7 +115,8 @@ void draw_page(cairo_t* cr, const Layout& layout, int page, bool shade, const st
     cairo_set_dash(cr, nullptr, 0, 0);
     cairo_set_source_rgb(cr, 1, 0, 0);
     for (const auto& line : p.cut_lines) {
-      for (std::size_t i = 0; i < line.size(); ++i) (i ? cairo_line_to : cairo_move_to)(cr, line[i][0], line[i][1]);
+      for (std::size_t i = 0; i < line.size(); ++i)
+        (i ? cairo_line_to : cairo_move_to)(cr, line[i][0], line[i][1]);
       cairo_close_path(cr);
     }
     cairo_stroke(cr);
@@ -119,7 +124,8 @@ void draw_page(cairo_t* cr, const Layout& layout, int page, bool shade, const st
     cairo_set_dash(cr, dash, 2, 0);
     cairo_set_source_rgb(cr, 0, 0, 1);
     for (const Tab& t : p.tabs) {
-      for (int i = 0; i < t.base_points; ++i) (i ? cairo_line_to : cairo_move_to)(cr, t.outline[i][0], t.outline[i][1]);
+      for (int i = 0; i < t.base_points; ++i)
+        (i ? cairo_line_to : cairo_move_to)(cr, t.outline[i][0], t.outline[i][1]);
     }
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
@@ -145,19 +151,22 @@ std::string page_svg(const Layout& layout, int page, const std::vector<PieceRast
   std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w) + "mm\" height=\"" + num(h) +
        "mm\" viewBox=\"0 0 " + num(w) + " " + num(h) + "\">\n";
-  s += "<title>quadcraft page " + std::to_string(page + 1) + " of " + std::to_string(layout.pages) + "</title>\n";
+  s += "<title>quadcraft page " + std::to_string(page + 1) + " of " + std::to_string(layout.pages) +
+       "</title>\n";
   bool coloured = false;
   for (std::size_t i = 0; i < layout.pieces.size() && i < colour.size(); ++i) {
     const PieceRaster& r = colour[i];
     if (layout.pieces[i].page != page || r.image.empty()) continue;
     if (!coloured) s += "<g id=\"colour\">\n";
     coloured = true;
-    s += "<image x=\"" + num(r.origin[0]) + "\" y=\"" + num(r.origin[1]) + "\" width=\"" + num(r.pixel_mm * r.image.width) +
-         "\" height=\"" + num(r.pixel_mm * r.image.height) + "\" preserveAspectRatio=\"none\" href=\"data:image/png;base64," +
+    s += "<image x=\"" + num(r.origin[0]) + "\" y=\"" + num(r.origin[1]) + "\" width=\"" +
+         num(r.pixel_mm * r.image.width) + "\" height=\"" + num(r.pixel_mm * r.image.height) +
+         "\" preserveAspectRatio=\"none\" href=\"data:image/png;base64," +
          base64_encode(encode_png(r.image)) + "\"/>\n";
   }
   if (coloured) s += "</g>\n";
-  s += "<g id=\"cut\" fill=\"none\" stroke=\"#ff0000\" stroke-width=\"0.25\" stroke-linejoin=\"round\">\n";
+  s += "<g id=\"cut\" fill=\"none\" stroke=\"#ff0000\" stroke-width=\"0.25\" "
+       "stroke-linejoin=\"round\">\n";
   for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
     const PlacedPiece& p = layout.pieces[i];
     if (p.page != page) continue;
@@ -165,31 +174,40 @@ std::string page_svg(const Layout& layout, int page, const std::vector<PieceRast
       s += "<path id=\"" + p.name + (l ? "-" + std::to_string(l) : std::string()) + "\" d=\"" +
            path_d(p.cut_lines[l], true) + "\"/>\n";
   }
-  s += "</g>\n<g id=\"score\" fill=\"none\" stroke=\"#0000ff\" stroke-width=\"0.25\" stroke-dasharray=\"1 1\">\n";
+  s += "</g>\n<g id=\"score\" fill=\"none\" stroke=\"#0000ff\" stroke-width=\"0.25\" "
+       "stroke-dasharray=\"1 1\">\n";
   for (const PlacedPiece& p : layout.pieces) {
     if (p.page != page) continue;
     for (const Tab& t : p.tabs)
-      s += "<path d=\"" + path_d(std::vector<Vec2>(t.outline.begin(), t.outline.begin() + t.base_points), false) + "\"/>\n";
+      s += "<path d=\"" +
+           path_d(std::vector<Vec2>(t.outline.begin(), t.outline.begin() + t.base_points), false) +
+           "\"/>\n";
   }
-  s += std::string("</g>\n<g id=\"labels\" font-family=\"") + kLabelFont + "\" fill=\"#000000\" text-anchor=\"middle\"" +
-       (coloured ? " stroke=\"#ffffff\" stroke-width=\"0.5\" stroke-linejoin=\"round\" paint-order=\"stroke\"" : "") + ">\n";
+  s += std::string("</g>\n<g id=\"labels\" font-family=\"") + kLabelFont +
+       "\" fill=\"#000000\" text-anchor=\"middle\"" +
+       (coloured ? " stroke=\"#ffffff\" stroke-width=\"0.5\" stroke-linejoin=\"round\" "
+                   "paint-order=\"stroke\""
+                 : "") +
+       ">\n";
   for (const PlacedPiece& p : layout.pieces) {
     if (p.page != page) continue;
     for (const Label& l : p.labels) {
       const double deg = l.angle * 180 / std::numbers::pi;
-      s += "<text x=\"" + num(l.at[0]) + "\" y=\"" + num(l.at[1]) + "\" font-size=\"" + num(l.size_mm * kEmPerCap) +
-           "\" dominant-baseline=\"central\" transform=\"rotate(" + num(deg) + " " + num(l.at[0]) + " " +
-           num(l.at[1]) + ")\">" + l.text + "</text>\n";
+      s += "<text x=\"" + num(l.at[0]) + "\" y=\"" + num(l.at[1]) + "\" font-size=\"" +
+           num(l.size_mm * kEmPerCap) + "\" dominant-baseline=\"central\" transform=\"rotate(" +
+           num(deg) + " " + num(l.at[0]) + " " + num(l.at[1]) + ")\">" + l.text + "</text>\n";
     }
   }
   s += "</g>\n</svg>\n";
   return s;
 }
 
-std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& legend, const std::vector<PieceRaster>& colour) {
+std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& legend,
+                         const std::vector<PieceRaster>& colour) {
   std::string out;
   const double w = layout.paper.width_mm, h = layout.paper.height_mm;
-  cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append_to_string, &out, w * kPtPerMm, h * kPtPerMm);
+  cairo_surface_t* surface =
+      cairo_pdf_surface_create_for_stream(append_to_string, &out, w * kPtPerMm, h * kPtPerMm);
   check(surface, "patterns.pdf");
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, "quadcraft patterns");
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "quadcraft");
@@ -216,7 +234,8 @@ std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& l
   return out;
 }
 
-std::string page_png(const Layout& layout, int page, double px_per_mm, const std::vector<PieceRaster>& colour) {
+std::string page_png(const Layout& layout, int page, double px_per_mm,
+                     const std::vector<PieceRaster>& colour) {
   const int w = static_cast<int>(std::ceil(layout.paper.width_mm * px_per_mm));
   const int h = static_cast<int>(std::ceil(layout.paper.height_mm * px_per_mm));
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
@@ -246,7 +265,8 @@ std::vector<int> build_order(const Layout& layout) {
   while (static_cast<int>(order.size()) < n) {
     int start = -1;
     for (int i = 0; i < n; ++i)
-      if (!seen[i] && (start < 0 || layout.pieces[i].area_mm2 > layout.pieces[start].area_mm2)) start = i;
+      if (!seen[i] && (start < 0 || layout.pieces[i].area_mm2 > layout.pieces[start].area_mm2))
+        start = i;
     std::queue<int> q;
     q.push(start);
     seen[start] = 1;
@@ -266,18 +286,20 @@ std::vector<int> build_order(const Layout& layout) {
 
 std::vector<std::string> legend_lines(const Layout& layout, const FlatSet& flat) {
   const PieceSet& ps = flat.pieces;
-  std::vector<std::string> lines{"quadcraft kit: " + std::to_string(layout.pieces.size()) + " pieces on " +
-                                     std::to_string(layout.pages) + " pages",
+  std::vector<std::string> lines{"quadcraft kit: " + std::to_string(layout.pieces.size()) +
+                                     " pieces on " + std::to_string(layout.pages) + " pages",
                                  "stretch on paper: 95th percentile / largest of each piece", ""};
   char buf[200];
   for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
     const UnfoldQuality& q = flat.flat[i].quality;
-    const int n = std::snprintf(buf, sizeof buf, "%-6s page %-3d %-14s %8.0f mm2  stretch %.1f / %.1f %%",
-                                layout.pieces[i].name.c_str(), layout.pieces[i].page + 1,
-                                to_string(ps.pieces[i].surface.type), layout.pieces[i].area_mm2, 100 * q.strain_p95,
-                                100 * q.strain_max);
+    const int n =
+        std::snprintf(buf, sizeof buf, "%-6s page %-3d %-14s %8.0f mm2  stretch %.1f / %.1f %%",
+                      layout.pieces[i].name.c_str(), layout.pieces[i].page + 1,
+                      to_string(ps.pieces[i].surface.type), layout.pieces[i].area_mm2,
+                      100 * q.strain_p95, 100 * q.strain_max);
     if (ps.pieces[i].shape_error > 0 && n > 0 && n < static_cast<int>(sizeof buf))
-      std::snprintf(buf + n, sizeof buf - n, "  developable, within %.1f mm", layout.mm_per_unit * ps.pieces[i].shape_error);
+      std::snprintf(buf + n, sizeof buf - n, "  developable, within %.1f mm",
+                    layout.mm_per_unit * ps.pieces[i].shape_error);
     lines.push_back(buf);
   }
   lines.push_back("");

@@ -3,16 +3,15 @@
 /// The printable kit as files: pattern pages (SVG per page, one PDF, a PNG preview), the
 /// assembled model (OBJ + MTL), and the layout's part of report.json.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "cut/cut_pieces.h"
 #include "export/piece_raster.h"
-#include "unfold/flatten_pieces.h"
 #include "io/read_mesh.h"
 #include "layout/layout.h"
+#include "unfold/flatten_pieces.h"
 
 namespace qc {
 
@@ -33,7 +32,8 @@ std::string patterns_pdf(const Layout& layout, const std::vector<std::string>& l
 
 /// One page as a PNG image at `px_per_mm`, pieces shaded, or in their colour where `colour`
 /// has their raster.
-std::string page_png(const Layout& layout, int page, double px_per_mm, const std::vector<PieceRaster>& colour = {});
+std::string page_png(const Layout& layout, int page, double px_per_mm,
+                     const std::vector<PieceRaster>& colour = {});
 
 /// The order to build the model in: from the largest piece, neighbour by neighbour (breadth
 /// first over glued pairs, longer shared edges first).
@@ -46,8 +46,9 @@ std::vector<std::string> legend_lines(const Layout& layout, const FlatSet& flat)
 /// Adds to `report`: "pages", "paper" {"width_mm", "height_mm", "margin_mm"}, "utilisation",
 /// each piece's "page" (1-based, as in page-NN.svg) and "name", "seams" [{"id", "kind",
 /// "label", "pieces", "tabs", "length_mm"}] (every glued pair, seams and cuts; "label" as
-/// printed), "pairs_without_tab" (glued pairs with a tab on neither side), "labels_omitted" (edge labels with no room clear of the outline and the other
-/// labels), "names_omitted" (pieces too small for their name) and "layout_notes".
+/// printed), "pairs_without_tab" (glued pairs with a tab on neither side), "labels_omitted" (edge
+/// labels with no room clear of the outline and the other labels), "names_omitted" (pieces too
+/// small for their name) and "layout_notes".
 void add_layout_report(nlohmann::ordered_json& report, const Layout& layout);
 
 }  // namespace qc

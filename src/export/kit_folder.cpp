@@ -41,7 +41,8 @@ void remove_temp_dir_now() {
         unsigned short reclen = 0;
         std::memcpy(&reclen, buf + off + 16, sizeof reclen);
         const char* name = buf + off + 19;
-        if (!(name[0] == '.' && (name[1] == 0 || (name[1] == '.' && name[2] == 0)))) ::unlinkat(fd, name, 0);
+        if (!(name[0] == '.' && (name[1] == 0 || (name[1] == '.' && name[2] == 0))))
+          ::unlinkat(fd, name, 0);
         off += reclen;
       }
     }
@@ -77,14 +78,17 @@ class CriticalSection {
 /// The name prefix of the temporary folders for `dir`: beside it (`.NAME.qc-tmp-`), or inside
 /// it (`.qc-tmp-`) when `inside`.
 fs::path temp_prefix(const fs::path& dir, bool inside) {
-  return inside ? dir / ".qc-tmp-" : dir.parent_path() / ("." + dir.filename().string() + ".qc-tmp-");
+  return inside ? dir / ".qc-tmp-"
+                : dir.parent_path() / ("." + dir.filename().string() + ".qc-tmp-");
 }
 
 /// Whether `dir` (existing) is the root of another file system than its parent's (a mounted
 /// stick): nothing can be renamed from beside it into it.
 bool is_mount_point(const fs::path& dir) {
-  struct stat a {}, b {};
-  return ::stat(dir.c_str(), &a) == 0 && ::stat(dir.parent_path().c_str(), &b) == 0 && a.st_dev != b.st_dev;
+  struct stat a {
+  }, b{};
+  return ::stat(dir.c_str(), &a) == 0 && ::stat(dir.parent_path().c_str(), &b) == 0 &&
+         a.st_dev != b.st_dev;
 }
 
 /// A new, empty temporary folder (PREFIX PID-N, see temp_prefix), removed (with what it
@@ -93,7 +97,8 @@ class TempFolder {
  public:
   TempFolder(const fs::path& dir, bool inside) {
     static std::atomic<int> counter{0};
-    path_ = temp_prefix(dir, inside).string() + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    path_ = temp_prefix(dir, inside).string() + std::to_string(::getpid()) + "-" +
+            std::to_string(counter++);
     const std::string s = path_.string();
     if (s.size() >= sizeof g_temp_dir) throw OutputError(dir.string() + ": path too long");
     std::memcpy(g_temp_dir, s.c_str(), s.size() + 1);
@@ -118,7 +123,8 @@ class TempFolder {
 };
 
 bool is_page_name(const std::string& n) {
-  if (n.size() < 10 || n.compare(0, 5, "page-") != 0 || n.compare(n.size() - 4, 4, ".svg") != 0) return false;
+  if (n.size() < 10 || n.compare(0, 5, "page-") != 0 || n.compare(n.size() - 4, 4, ".svg") != 0)
+    return false;
   for (std::size_t i = 5; i + 4 < n.size(); ++i)
     if (n[i] < '0' || n[i] > '9') return false;
   return true;
@@ -139,7 +145,8 @@ void write_one(const fs::path& path, const std::string& content) {
     }
     done += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw OutputError(p + ": write failed (" + std::strerror(errno) + ")");
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw OutputError(p + ": write failed (" + std::strerror(errno) + ")");
 }
 
 /// Removes the temporary folders that earlier runs into `dir` left beside it when they were
@@ -175,7 +182,9 @@ std::vector<fs::path> missing_parents(const fs::path& dir) {
 bool holds_only_kit_files(const fs::path& dir) {
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
-    if (!e.is_regular_file(ec) || e.is_symlink(ec) || !is_kit_file_name(e.path().filename().string())) return false;
+    if (!e.is_regular_file(ec) || e.is_symlink(ec) ||
+        !is_kit_file_name(e.path().filename().string()))
+      return false;
   }
   return !ec;
 }
@@ -184,16 +193,20 @@ bool holds_only_kit_files(const fs::path& dir) {
 void swap_into_place(const TempFolder& temp, const fs::path& dir) {
   const std::string t = temp.path().string(), d = dir.string();
   struct stat st {};
-  if (::stat(d.c_str(), &st) == 0) ::chmod(t.c_str(), st.st_mode & 07777);  // keep the folder's permissions
+  if (::stat(d.c_str(), &st) == 0)
+    ::chmod(t.c_str(), st.st_mode & 07777);  // keep the folder's permissions
   CriticalSection hold;
   if (::rename(t.c_str(), d.c_str()) == 0) return;  // `dir` was missing or empty
-  if (errno != EEXIST && errno != ENOTEMPTY) throw OutputError(d + ": cannot move the kit into place (" + std::strerror(errno) + ")");
-  if (::renameat2(AT_FDCWD, t.c_str(), AT_FDCWD, d.c_str(), RENAME_EXCHANGE) == 0) return;  // old kit now at t
+  if (errno != EEXIST && errno != ENOTEMPTY)
+    throw OutputError(d + ": cannot move the kit into place (" + std::strerror(errno) + ")");
+  if (::renameat2(AT_FDCWD, t.c_str(), AT_FDCWD, d.c_str(), RENAME_EXCHANGE) == 0)
+    return;  // old kit now at t
   if (errno != EINVAL && errno != ENOSYS)
     throw OutputError(d + ": cannot move the kit into place (" + std::strerror(errno) + ")");
   // A file system without exchange: move the old kit aside, the new one in, and back on failure.
   const std::string aside = t + "-old";
-  if (::rename(d.c_str(), aside.c_str()) != 0) throw OutputError(d + ": cannot move the old kit aside (" + std::strerror(errno) + ")");
+  if (::rename(d.c_str(), aside.c_str()) != 0)
+    throw OutputError(d + ": cannot move the old kit aside (" + std::strerror(errno) + ")");
   if (::rename(t.c_str(), d.c_str()) != 0) {
     const int e = errno;
     ::rename(aside.c_str(), d.c_str());
@@ -204,7 +217,8 @@ void swap_into_place(const TempFolder& temp, const fs::path& dir) {
 
 /// The kit's files move into `dir` one by one, under a lock and with signals held back; the
 /// user's own files stay.
-void merge_into_place(const TempFolder& temp, const fs::path& dir, const std::vector<OutputFile>& files) {
+void merge_into_place(const TempFolder& temp, const fs::path& dir,
+                      const std::vector<OutputFile>& files) {
   const std::string d = dir.string();
   const int dfd = ::open(d.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd < 0) throw OutputError(d + ": cannot open the folder (" + std::strerror(errno) + ")");
@@ -242,9 +256,10 @@ void merge_into_place(const TempFolder& temp, const fs::path& dir, const std::ve
 }  // namespace
 
 bool is_kit_file_name(const std::string& name) {
-  static const std::set<std::string> names = {"segments.json", "segmentation.ply", "seams.json",    "seams.obj",
-                                              "pieces3d.obj",  "report.json",      "pieces.obj",    "patterns.pdf",
-                                              "preview.png",   "assembled.obj",    "assembled.mtl", "assembled.png"};
+  static const std::set<std::string> names = {"segments.json", "segmentation.ply", "seams.json",
+                                              "seams.obj",     "pieces3d.obj",     "report.json",
+                                              "pieces.obj",    "patterns.pdf",     "preview.png",
+                                              "assembled.obj", "assembled.mtl",    "assembled.png"};
   if (names.count(name) || is_page_name(name)) return true;
   // "NAME.tmp.PID": a temporary file of an earlier version's per-file writes.
   const std::size_t tmp = name.find(".tmp.");
@@ -258,7 +273,8 @@ void write_kit_folder(const std::string& dir_name, const std::vector<OutputFile>
   fs::path dir = fs::absolute(fs::path(dir_name), ec).lexically_normal();
   if (dir.has_filename() == false) dir = dir.parent_path();
   if (fs::is_symlink(dir, ec)) dir = fs::canonical(dir, ec);
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw OutputError(dir_name + ": exists and is not a folder");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw OutputError(dir_name + ": exists and is not a folder");
 
   const std::vector<fs::path> made = missing_parents(dir);
   if (!made.empty()) {
@@ -278,8 +294,10 @@ void write_kit_folder(const std::string& dir_name, const std::vector<OutputFile>
     if (verify) verify(temp.path().string());
     // The working folder is never swapped: this process and the user's shell stay in it.
     const bool is_cwd = fs::exists(dir, ec) && fs::equivalent(dir, fs::current_path(ec), ec);
-    if (!inside && (!fs::exists(dir, ec) || (!is_cwd && holds_only_kit_files(dir)))) swap_into_place(temp, dir);
-    else merge_into_place(temp, dir, files);
+    if (!inside && (!fs::exists(dir, ec) || (!is_cwd && holds_only_kit_files(dir))))
+      swap_into_place(temp, dir);
+    else
+      merge_into_place(temp, dir, files);
   } catch (...) {
     for (auto it = made.rbegin(); it != made.rend(); ++it) fs::remove(*it, ec);  // only if empty
     throw;

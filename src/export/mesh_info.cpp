@@ -1,9 +1,8 @@
 #include "export/mesh_info.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace qc {
@@ -12,7 +11,8 @@ namespace {
 /// How many faces have texture coordinates on all three corners.
 std::size_t faces_with_uv(const SurfaceColour& c) {
   std::size_t n = 0;
-  for (const auto& t : c.face_uv) n += std::isfinite(t[0][0]) && std::isfinite(t[1][0]) && std::isfinite(t[2][0]);
+  for (const auto& t : c.face_uv)
+    n += std::isfinite(t[0][0]) && std::isfinite(t[1][0]) && std::isfinite(t[2][0]);
   return n;
 }
 
@@ -25,8 +25,11 @@ nlohmann::ordered_json colour_json(const SurfaceColour& c) {
   j["faces_with_material"] = with_material;
   nlohmann::ordered_json mats = nlohmann::ordered_json::array();
   for (const SurfaceMaterial& m : c.materials) {
-    nlohmann::ordered_json jm{{"name", m.name}, {"diffuse", m.diffuse}, {"texture", m.texture_name}};
-    jm["texture_size"] = m.texture.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json{m.texture.width, m.texture.height};
+    nlohmann::ordered_json jm{
+        {"name", m.name}, {"diffuse", m.diffuse}, {"texture", m.texture_name}};
+    jm["texture_size"] = m.texture.empty()
+                             ? nlohmann::ordered_json()
+                             : nlohmann::ordered_json{m.texture.width, m.texture.height};
     mats.push_back(jm);
   }
   j["materials"] = mats;
@@ -47,10 +50,14 @@ std::string colour_text(const SurfaceColour& c) {
   o << "\n";
   for (const SurfaceMaterial& m : c.materials) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "  %-22s diffuse %.3g %.3g %.3g", m.name.c_str(), m.diffuse[0], m.diffuse[1], m.diffuse[2]);
+    std::snprintf(buf, sizeof buf, "  %-22s diffuse %.3g %.3g %.3g", m.name.c_str(), m.diffuse[0],
+                  m.diffuse[1], m.diffuse[2]);
     o << buf;
-    if (!m.texture.empty()) o << ", texture " << m.texture_name << " (" << m.texture.width << " × " << m.texture.height << ")";
-    else if (!m.texture_name.empty()) o << ", texture " << m.texture_name << " not read";
+    if (!m.texture.empty())
+      o << ", texture " << m.texture_name << " (" << m.texture.width << " × " << m.texture.height
+        << ")";
+    else if (!m.texture_name.empty())
+      o << ", texture " << m.texture_name << " not read";
     o << "\n";
   }
   return o.str();
@@ -75,8 +82,8 @@ std::string mesh_info_json(const std::string& path, const LoadedMesh& m, const M
   nlohmann::ordered_json rep;
   for (const auto& [name, count] : m.repairs.items()) rep[name] = count;
   j["repairs"] = rep;
-  j["input"] = {{"format", m.input.format}, {"points", m.input.points},
-                {"polygons", m.input.polygons}};
+  j["input"] = {
+      {"format", m.input.format}, {"points", m.input.points}, {"polygons", m.input.polygons}};
   nlohmann::ordered_json comps = nlohmann::ordered_json::array();
   for (const ComponentFacts& c : facts.components)
     comps.push_back({{"faces", c.faces},
@@ -95,8 +102,8 @@ std::string mesh_info_text(const std::string& path, const LoadedMesh& m, const M
   std::ostringstream o;
   char buf[256];
   const Vec3 lo = n.to_input(facts.bbox_min), hi = n.to_input(facts.bbox_max);
-  o << "file            " << path << " (" << m.input.format << ", " << m.input.points
-    << " points, " << m.input.polygons << " polygons)\n";
+  o << "file            " << path << " (" << m.input.format << ", " << m.input.points << " points, "
+    << m.input.polygons << " polygons)\n";
   o << "vertices        " << m.mesh.V.size() << "\n";
   o << "faces           " << m.mesh.F.size() << "\n";
   o << "components      " << facts.components.size() << "\n";
@@ -105,7 +112,8 @@ std::string mesh_info_text(const std::string& path, const LoadedMesh& m, const M
   std::snprintf(buf, sizeof buf, "bbox            [%.6g, %.6g, %.6g] .. [%.6g, %.6g, %.6g]\n",
                 lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
   o << buf;
-  std::snprintf(buf, sizeof buf, "diagonal        %.6g\n", n.length_to_input(distance(facts.bbox_min, facts.bbox_max)));
+  std::snprintf(buf, sizeof buf, "diagonal        %.6g\n",
+                n.length_to_input(distance(facts.bbox_min, facts.bbox_max)));
   o << buf;
   std::snprintf(buf, sizeof buf, "area            %.6g\n", n.area_to_input(facts.area));
   o << buf;

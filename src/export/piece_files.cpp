@@ -9,7 +9,8 @@ namespace {
 /// One `o piece-<id>` per piece: `v` in input units, `vt` from `uv_of(piece index)` scaled by
 /// `uv_scale`, `f v/vt`.
 std::string pieces_as_obj(const LoadedMesh& m, const PieceSet& ps, const std::string& header,
-                          const std::function<const std::vector<Vec2>&(std::size_t)>& uv_of, double uv_scale) {
+                          const std::function<const std::vector<Vec2>&(std::size_t)>& uv_of,
+                          double uv_scale) {
   std::string out = header;
   char buf[160];
   std::size_t base = 1;
@@ -38,8 +39,9 @@ std::string pieces_as_obj(const LoadedMesh& m, const PieceSet& ps, const std::st
 }  // namespace
 
 std::string pieces3d_obj(const LoadedMesh& m, const PieceSet& ps) {
-  return pieces_as_obj(m, ps, "# quadcraft pieces: 3D on their quadrics (input units); vt = the quadric's (u, v)\n",
-                       [&](std::size_t i) -> const std::vector<Vec2>& { return ps.pieces[i].uv; }, 1.0);
+  return pieces_as_obj(
+      m, ps, "# quadcraft pieces: 3D on their quadrics (input units); vt = the quadric's (u, v)\n",
+      [&](std::size_t i) -> const std::vector<Vec2>& { return ps.pieces[i].uv; }, 1.0);
 }
 
 nlohmann::ordered_json pieces_report(const LoadedMesh& m, const PieceSet& ps) {
@@ -52,13 +54,16 @@ nlohmann::ordered_json pieces_report(const LoadedMesh& m, const PieceSet& ps) {
       const Vec3 p = n.to_input(v);
       for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
     }
-    j["input"] = {{"vertices", m.mesh.V.size()}, {"faces", m.mesh.F.size()}, {"bbox", {{"min", lo}, {"max", hi}}}};
+    j["input"] = {{"vertices", m.mesh.V.size()},
+                  {"faces", m.mesh.F.size()},
+                  {"bbox", {{"min", lo}, {"max", hi}}}};
   }
   nlohmann::ordered_json pieces = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
     const Piece& p = ps.pieces[i];
     double area = 0;
-    for (const Tri& t : p.mesh.F) area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
+    for (const Tri& t : p.mesh.F)
+      area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
     pieces.push_back({{"id", i},
                       {"region", p.region},
                       {"type", to_string(p.surface.type)},
@@ -87,15 +92,20 @@ nlohmann::ordered_json pieces_report(const LoadedMesh& m, const PieceSet& ps) {
 }
 
 std::string pieces_obj(const LoadedMesh& m, const FlatSet& fs, double mm) {
-  return pieces_as_obj(m, fs.pieces, "# quadcraft pieces: v = 3D (input units), vt = flat on paper (mm, true size)\n",
-                       [&](std::size_t i) -> const std::vector<Vec2>& { return fs.flat[i].uv; }, mm);
+  return pieces_as_obj(
+      m, fs.pieces,
+      "# quadcraft pieces: v = 3D (input units), vt = flat on paper (mm, true size)\n",
+      [&](std::size_t i) -> const std::vector<Vec2>& { return fs.flat[i].uv; }, mm);
 }
 
-std::string pieces_on_pages_obj(const LoadedMesh& m, const PieceSet& ps, const std::vector<std::vector<Vec2>>& page_uv) {
-  return pieces_as_obj(m, ps,
-                       "# quadcraft pieces: v = 3D (input units), vt = on the piece's page (mm, true size, origin at "
-                       "the page's top-left, y down)\n",
-                       [&](std::size_t i) -> const std::vector<Vec2>& { return page_uv[i]; }, 1.0);
+std::string pieces_on_pages_obj(const LoadedMesh& m, const PieceSet& ps,
+                                const std::vector<std::vector<Vec2>>& page_uv) {
+  return pieces_as_obj(
+      m, ps,
+      "# quadcraft pieces: v = 3D (input units), vt = on the piece's page (mm, true size, origin "
+      "at "
+      "the page's top-left, y down)\n",
+      [&](std::size_t i) -> const std::vector<Vec2>& { return page_uv[i]; }, 1.0);
 }
 
 nlohmann::ordered_json flat_pieces_report(const LoadedMesh& m, const FlatSet& fs, double mm) {

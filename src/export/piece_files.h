@@ -2,9 +2,8 @@
 /// \file piece_files.h
 /// The files `quadcraft cut` adds: pieces3d.obj and the pieces in report.json.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "cut/cut_pieces.h"
 #include "io/read_mesh.h"
@@ -18,8 +17,8 @@ std::string pieces3d_obj(const LoadedMesh& mesh, const PieceSet& pieces);
 
 /// The pieces and cuts as report.json entries: {"pieces": [{"id", "region", "type",
 /// "triangles", "vertices", "cuts": [cut ids], "boundary_loops", "area", "notes"}],
-/// "cuts": [{"id", "region", "rule", "parameter", "pieces", "length", "closed"}], "cut_notes": [...]}.
-/// Lengths and areas in input units.
+/// "cuts": [{"id", "region", "rule", "parameter", "pieces", "length", "closed"}], "cut_notes":
+/// [...]}. Lengths and areas in input units.
 nlohmann::ordered_json pieces_report(const LoadedMesh& mesh, const PieceSet& pieces);
 
 /// pieces.obj: one `o piece-<id>` per piece, `v` its 3D vertices in input units, `vt` the same
@@ -34,6 +33,7 @@ std::string pieces_on_pages_obj(const LoadedMesh& mesh, const PieceSet& pieces,
 
 /// The unfolding's entries of report.json: per piece {"id", "region", "type", "method",
 /// "stretch_max", "stretch_mean", "boundary_error", "D", "splits", ...} (D in millimetres).
-nlohmann::ordered_json flat_pieces_report(const LoadedMesh& mesh, const FlatSet& flat, double mm_per_unit);
+nlohmann::ordered_json flat_pieces_report(const LoadedMesh& mesh, const FlatSet& flat,
+                                          double mm_per_unit);
 
 }  // namespace qc

@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "io/image.h"
 #include "cut/cut_pieces.h"
+#include "io/image.h"
 #include "io/read_mesh.h"
 #include "layout/layout.h"
 #include "mesh/mesh.h"
@@ -43,8 +43,8 @@ class SurfaceColourSampler {
 
 /// Parameters of rasterise_piece.
 struct PieceRasterOptions {
-  double dpi = 300;       ///< pixels per inch on paper
-  double bleed_mm = 1;    ///< how far the colour runs on past the piece's outline, mm
+  double dpi = 300;     ///< pixels per inch on paper
+  double bleed_mm = 1;  ///< how far the colour runs on past the piece's outline, mm
 };
 
 /// An image of one piece on paper: pixel (i, j) (column i from the left, row j from the top of
@@ -52,9 +52,9 @@ struct PieceRasterOptions {
 /// s = 25.4 / dpi mm. Pixels outside the piece and its bleed are transparent.
 struct PieceRaster {
   Image image;
-  Vec2 origin{0, 0};      ///< corner of pixel (0, 0), in uv's coordinates (mm)
-  double pixel_mm = 0;    ///< s
-  int coloured = 0;       ///< pixels inside the piece that took a colour
+  Vec2 origin{0, 0};    ///< corner of pixel (0, 0), in uv's coordinates (mm)
+  double pixel_mm = 0;  ///< s
+  int coloured = 0;     ///< pixels inside the piece that took a colour
 };
 
 /// The piece `mesh` (3D, the loaded mesh's normalised frame) laid out at `uv` (#V, mm, any
@@ -63,12 +63,14 @@ struct PieceRaster {
 /// within bleed_mm outside the outline take the colour of the nearest coloured pixel. Empty
 /// image when the sampler has no colour.
 /// \throws InputError when the image would exceed 16384 pixels on a side (dpi too high)
-PieceRaster rasterise_piece(const Mesh& mesh, const std::vector<Vec2>& uv, const SurfaceColourSampler& colour,
+PieceRaster rasterise_piece(const Mesh& mesh, const std::vector<Vec2>& uv,
+                            const SurfaceColourSampler& colour,
                             const PieceRasterOptions& options = {});
 
 /// Every placed piece's raster (rasterise_piece on its page positions, PlacedPiece::uv), in
 /// parallel; empty when the mesh has no colour.
-std::vector<PieceRaster> colour_pieces(const LoadedMesh& mesh, const PieceSet& pieces, const Layout& layout,
+std::vector<PieceRaster> colour_pieces(const LoadedMesh& mesh, const PieceSet& pieces,
+                                       const Layout& layout,
                                        const PieceRasterOptions& options = {});
 
 }  // namespace qc

@@ -1,8 +1,7 @@
 #include "export/seam_files.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 namespace qc {
 

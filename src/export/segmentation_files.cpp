@@ -1,9 +1,8 @@
 #include "export/segmentation_files.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstring>
+#include <nlohmann/json.hpp>
 
 #include "export/fit_report.h"
 
@@ -16,12 +15,24 @@ std::array<unsigned char, 3> region_colour(int i) {
   const double f = h - k, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   double r, g, b;
   switch (k % 6) {
-    case 0: r = v, g = t, b = p; break;
-    case 1: r = q, g = v, b = p; break;
-    case 2: r = p, g = v, b = t; break;
-    case 3: r = p, g = q, b = v; break;
-    case 4: r = t, g = p, b = v; break;
-    default: r = v, g = p, b = q; break;
+    case 0:
+      r = v, g = t, b = p;
+      break;
+    case 1:
+      r = q, g = v, b = p;
+      break;
+    case 2:
+      r = p, g = v, b = t;
+      break;
+    case 3:
+      r = p, g = q, b = v;
+      break;
+    case 4:
+      r = t, g = p, b = v;
+      break;
+    default:
+      r = v, g = p, b = q;
+      break;
   }
   auto byte = [](double x) { return static_cast<unsigned char>(std::lround(255 * x)); };
   return {byte(r), byte(g), byte(b)};
@@ -73,8 +84,9 @@ std::string segments_json(const std::string& mesh_path, const LoadedMesh& m,
     jr["coefficients"] = quadric_in_input_units(r.proxy.quadric, n).c;
     jr["is_plane"] = r.proxy.is_plane;
     jr["part"] = r.part;
-    // What the type was chosen from: the plane and the curved surfaces tried (select_quadric_model),
-    // each with its RMS distance over the moments the proxy was fitted to (fuzzy band included).
+    // What the type was chosen from: the plane and the curved surfaces tried
+    // (select_quadric_model), each with its RMS distance over the moments the proxy was fitted to
+    // (fuzzy band included).
     nlohmann::ordered_json candidates = nlohmann::ordered_json::array();
     candidates.push_back({{"type", "plane"},
                           {"family", "plane"},
@@ -82,10 +94,11 @@ std::string segments_json(const std::string& mesh_path, const LoadedMesh& m,
                           {"chosen", r.proxy.is_plane}});
     for (std::size_t k = 0; k < r.proxy.candidates.size(); ++k) {
       const ModelCandidate& mc = r.proxy.candidates[k];
-      candidates.push_back({{"type", to_string(mc.type)},
-                            {"family", mc.family},
-                            {"rms", n.length_to_input(mc.rms)},
-                            {"chosen", !r.proxy.is_plane && static_cast<int>(k) == r.proxy.chosen_candidate}});
+      candidates.push_back(
+          {{"type", to_string(mc.type)},
+           {"family", mc.family},
+           {"rms", n.length_to_input(mc.rms)},
+           {"chosen", !r.proxy.is_plane && static_cast<int>(k) == r.proxy.chosen_candidate}});
     }
     jr["candidates"] = candidates;
     regions.push_back(jr);

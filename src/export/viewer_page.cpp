@@ -16,13 +16,17 @@
 #ifndef QC_VIEWER_SCRIPT
 #error "QC_VIEWER_SCRIPT (the path of the bundled viewer script) must be defined"
 #endif
-#define QC_EMBED(name, path)                                              \
-  __asm__(".section .rodata\n"                                            \
-          ".global " #name "_begin\n" #name "_begin:\n"                   \
-          ".incbin \"" path "\"\n"                                        \
-          ".global " #name "_end\n" #name "_end:\n"                       \
-          ".previous\n");                                                 \
-  extern "C" const char name##_begin[];                                   \
+#define QC_EMBED(name, path)            \
+  __asm__(                              \
+      ".section .rodata\n"              \
+      ".global " #name "_begin\n" #name \
+      "_begin:\n"                       \
+      ".incbin \"" path                 \
+      "\"\n"                            \
+      ".global " #name "_end\n" #name   \
+      "_end:\n"                         \
+      ".previous\n");                   \
+  extern "C" const char name##_begin[]; \
   extern "C" const char name##_end[];
 QC_EMBED(qc_viewer_template, QC_VIEWER_TEMPLATE)
 QC_EMBED(qc_viewer_script, QC_VIEWER_SCRIPT)
@@ -43,11 +47,16 @@ nlohmann::json flat_points(const std::vector<Vec2>& pts) {
 std::string html_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -70,7 +79,8 @@ std::string script_safe(std::string_view s) {
 
 /// One piece as the page's script reads it.
 nlohmann::json piece_data(const LoadedMesh& mesh, const Piece& piece, const PlacedPiece& placed,
-                          const nlohmann::json& entry, const KitTexture& texture, bool textured, std::size_t k) {
+                          const nlohmann::json& entry, const KitTexture& texture, bool textured,
+                          std::size_t k) {
   nlohmann::json p;
   p["name"] = placed.name;
   p["page"] = placed.page;
@@ -99,16 +109,25 @@ nlohmann::json piece_data(const LoadedMesh& mesh, const Piece& piece, const Plac
     }
     p["tex"] = std::move(tex);
   }
-  nlohmann::json cut = nlohmann::json::array(), folds = nlohmann::json::array(), labels = nlohmann::json::array(),
-                 edges = nlohmann::json::array();
+  nlohmann::json cut = nlohmann::json::array(), folds = nlohmann::json::array(),
+                 labels = nlohmann::json::array(), edges = nlohmann::json::array();
   for (const auto& loop : placed.cut_lines) cut.push_back(flat_points(loop));
   for (const Tab& t : placed.tabs)
-    folds.push_back(flat_points(std::vector<Vec2>(t.outline.begin(), t.outline.begin() + std::min<std::size_t>(t.base_points, t.outline.size()))));
+    folds.push_back(flat_points(std::vector<Vec2>(
+        t.outline.begin(),
+        t.outline.begin() + std::min<std::size_t>(t.base_points, t.outline.size()))));
   for (const Label& l : placed.labels)
-    labels.push_back({{"text", l.text}, {"x", r4(l.at[0])}, {"y", r4(l.at[1])}, {"angle", r4(l.angle)},
-                      {"em", r4(l.size_mm * kEmPerCap)}, {"glue", l.glue}});
+    labels.push_back({{"text", l.text},
+                      {"x", r4(l.at[0])},
+                      {"y", r4(l.at[1])},
+                      {"angle", r4(l.angle)},
+                      {"em", r4(l.size_mm * kEmPerCap)},
+                      {"glue", l.glue}});
   for (const GluePart& g : placed.edges)
-    edges.push_back({{"glue", g.glue}, {"side", g.side}, {"vertices", g.vertices}, {"poly", flat_points(g.poly)}});
+    edges.push_back({{"glue", g.glue},
+                     {"side", g.side},
+                     {"vertices", g.vertices},
+                     {"poly", flat_points(g.poly)}});
   p["cut"] = std::move(cut);
   p["folds"] = std::move(folds);
   p["labels"] = std::move(labels);
@@ -128,23 +147,29 @@ std::string viewer_html(const LoadedMesh& mesh, const PieceSet& pieces, const La
   kit["pages"] = layout.pages;
   const bool textured = !texture.image.empty();
   if (textured)
-    kit["texture"] = {{"png", base64_encode(encode_png(texture.image))}, {"columns", texture.columns},
-                      {"px_per_mm", texture.px_per_mm}, {"page_px", {texture.page_px[0], texture.page_px[1]}},
-                      {"width", texture.image.width}, {"height", texture.image.height}};
+    kit["texture"] = {{"png", base64_encode(encode_png(texture.image))},
+                      {"columns", texture.columns},
+                      {"px_per_mm", texture.px_per_mm},
+                      {"page_px", {texture.page_px[0], texture.page_px[1]}},
+                      {"width", texture.image.width},
+                      {"height", texture.image.height}};
   else
     kit["texture"] = nullptr;
-  const nlohmann::json entries = report.contains("pieces") ? nlohmann::json(report["pieces"]) : nlohmann::json::array();
+  const nlohmann::json entries =
+      report.contains("pieces") ? nlohmann::json(report["pieces"]) : nlohmann::json::array();
   nlohmann::json ps = nlohmann::json::array();
   for (std::size_t k = 0; k < pieces.pieces.size() && k < layout.pieces.size(); ++k) {
     const nlohmann::json entry = k < entries.size() ? entries[k] : nlohmann::json::object();
     // A piece without colour of its own keeps its flat colour in a textured kit.
-    const bool coloured = textured && k < textured_pieces.size() && textured_pieces[k] && layout.pieces[k].page >= 0;
+    const bool coloured =
+        textured && k < textured_pieces.size() && textured_pieces[k] && layout.pieces[k].page >= 0;
     ps.push_back(piece_data(mesh, pieces.pieces[k], layout.pieces[k], entry, texture, coloured, k));
   }
   kit["pieces"] = std::move(ps);
   nlohmann::json glue = nlohmann::json::array();
   for (const GlueEdge& g : layout.glue)
-    glue.push_back({{"label", g.label}, {"pieces", {g.pieces[0], g.pieces[1]}}, {"closed", g.closed}});
+    glue.push_back(
+        {{"label", g.label}, {"pieces", {g.pieces[0], g.pieces[1]}}, {"closed", g.closed}});
   kit["glue"] = std::move(glue);
   kit["build_order"] = build_order(layout);
 
@@ -160,7 +185,8 @@ std::string viewer_html(const LoadedMesh& mesh, const PieceSet& pieces, const La
   };
   put("@TITLE@", html_escape(title));
   put("@DATA@", script_safe(kit.dump()));
-  put("@SCRIPT@", script_safe(std::string_view(qc_viewer_script_begin, qc_viewer_script_end - qc_viewer_script_begin)));
+  put("@SCRIPT@", script_safe(std::string_view(qc_viewer_script_begin,
+                                               qc_viewer_script_end - qc_viewer_script_begin)));
   return page;
 }
 

@@ -6,9 +6,8 @@
 /// in both; a side panel gives the piece's surface, method, stretch and page, and the build
 /// order. viewer/src/viewer.js is the page's code; docs/viewer.md its data and test contract.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "cut/cut_pieces.h"
 #include "export/assembled_model.h"

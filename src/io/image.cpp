@@ -1,13 +1,13 @@
 #include "io/image.h"
 
+#include <jpeglib.h>
+#include <png.h>
+
 #include <algorithm>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
-
-#include <jpeglib.h>
-#include <png.h>
 
 #include "core/errors.h"
 #include "io/read_file.h"
@@ -30,8 +30,9 @@ Image decode_png(const std::string& name, std::string_view bytes) {
     image_fail(name, std::string("bad PNG image (") + png.message + ")");
   if (png.width == 0 || png.height == 0 || png.width > kMaxSide || png.height > kMaxSide) {
     png_image_free(&png);
-    image_fail(name, "PNG image of " + std::to_string(png.width) + " × " + std::to_string(png.height) +
-                         " pixels (at most " + std::to_string(kMaxSide) + " on a side)");
+    image_fail(name, "PNG image of " + std::to_string(png.width) + " × " +
+                         std::to_string(png.height) + " pixels (at most " +
+                         std::to_string(kMaxSide) + " on a side)");
   }
   png.format = PNG_FORMAT_RGBA;
   Image img;
@@ -72,12 +73,14 @@ Image decode_jpeg(const std::string& name, std::string_view bytes) {
     image_fail(name, std::string("bad JPEG image (") + err.message + ")");
   }
   jpeg_create_decompress(&cinfo);
-  jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()), static_cast<unsigned long>(bytes.size()));
+  jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()),
+               static_cast<unsigned long>(bytes.size()));
   jpeg_read_header(&cinfo, TRUE);
   cinfo.out_color_space = JCS_RGB;
   jpeg_start_decompress(&cinfo);
-  const bool too_large = cinfo.output_width == 0 || cinfo.output_height == 0 || cinfo.output_width > kMaxSide ||
-                         cinfo.output_height > kMaxSide || cinfo.output_components != 3;
+  const bool too_large = cinfo.output_width == 0 || cinfo.output_height == 0 ||
+                         cinfo.output_width > kMaxSide || cinfo.output_height > kMaxSide ||
+                         cinfo.output_components != 3;
   if (!too_large) {
     img->width = static_cast<int>(cinfo.output_width);
     img->height = static_cast<int>(cinfo.output_height);
@@ -99,8 +102,8 @@ Image decode_jpeg(const std::string& name, std::string_view bytes) {
   Image out = std::move(*img);
   delete img;
   if (too_large)
-    image_fail(name, "JPEG image of " + std::to_string(w) + " × " + std::to_string(h) + " pixels (at most " +
-                         std::to_string(kMaxSide) + " on a side, RGB)");
+    image_fail(name, "JPEG image of " + std::to_string(w) + " × " + std::to_string(h) +
+                         " pixels (at most " + std::to_string(kMaxSide) + " on a side, RGB)");
   return out;
 }
 
@@ -108,9 +111,10 @@ Image decode_jpeg(const std::string& name, std::string_view bytes) {
 
 Image decode_image(const std::string& name, std::string_view bytes) {
   static const unsigned char png_magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (bytes.size() >= 8 && std::memcmp(bytes.data(), png_magic, 8) == 0) return decode_png(name, bytes);
-  if (bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xFF && static_cast<unsigned char>(bytes[1]) == 0xD8 &&
-      static_cast<unsigned char>(bytes[2]) == 0xFF)
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), png_magic, 8) == 0)
+    return decode_png(name, bytes);
+  if (bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xFF &&
+      static_cast<unsigned char>(bytes[1]) == 0xD8 && static_cast<unsigned char>(bytes[2]) == 0xFF)
     return decode_jpeg(name, bytes);
   image_fail(name, "not a PNG or JPEG image");
 }
@@ -149,8 +153,11 @@ std::array<double, 3> sample_bilinear(const Image& image, double u, double v) {
   const int y0 = wrap(static_cast<long long>(fy), h), y1 = wrap(static_cast<long long>(fy) + 1, h);
   std::array<double, 3> c{};
   for (int k = 0; k < 3; ++k) {
-    auto at = [&](int px, int py) { return image.rgba[4 * (static_cast<std::size_t>(py) * w + px) + k] / 255.0; };
-    c[k] = (1 - ty) * ((1 - tx) * at(x0, y0) + tx * at(x1, y0)) + ty * ((1 - tx) * at(x0, y1) + tx * at(x1, y1));
+    auto at = [&](int px, int py) {
+      return image.rgba[4 * (static_cast<std::size_t>(py) * w + px) + k] / 255.0;
+    };
+    c[k] = (1 - ty) * ((1 - tx) * at(x0, y0) + tx * at(x1, y0)) +
+           ty * ((1 - tx) * at(x0, y1) + tx * at(x1, y1));
   }
   return c;
 }
@@ -174,7 +181,8 @@ void grow_opaque(Image& image, int steps) {
       for (int dj = -1; dj <= 1; ++dj)
         for (int di = -1; di <= 1; ++di) {
           const int x = i + di, y = j + dj;
-          if (x < 0 || y < 0 || x >= w || y >= h || reached[static_cast<std::size_t>(y) * w + x]) continue;
+          if (x < 0 || y < 0 || x >= w || y >= h || reached[static_cast<std::size_t>(y) * w + x])
+            continue;
           reached[static_cast<std::size_t>(y) * w + x] = 1;
           std::copy_n(&image.rgba[at(i, j)], 4, &image.rgba[at(x, y)]);
           next.push_back({x, y});

@@ -3,11 +3,11 @@
 // so that its record of repairs covers these formats too.
 #include "io/read_assimp.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <filesystem>
 #include <string>
 
@@ -20,14 +20,16 @@ namespace {
 
 /// A texture the scene holds itself: compressed file bytes (PNG, JPEG) or raw BGRA texels.
 Image embedded_image(const std::string& name, const aiTexture& t) {
-  if (t.mHeight == 0) return decode_image(name, std::string_view(reinterpret_cast<const char*>(t.pcData), t.mWidth));
+  if (t.mHeight == 0)
+    return decode_image(name, std::string_view(reinterpret_cast<const char*>(t.pcData), t.mWidth));
   Image img;
   img.width = static_cast<int>(t.mWidth);
   img.height = static_cast<int>(t.mHeight);
   img.rgba.resize(4ull * img.width * img.height);
   for (std::size_t i = 0; i < static_cast<std::size_t>(img.width) * img.height; ++i) {
     const aiTexel& x = t.pcData[i];
-    img.rgba[4 * i] = x.r, img.rgba[4 * i + 1] = x.g, img.rgba[4 * i + 2] = x.b, img.rgba[4 * i + 3] = x.a;
+    img.rgba[4 * i] = x.r, img.rgba[4 * i + 1] = x.g, img.rgba[4 * i + 2] = x.b,
+                 img.rgba[4 * i + 3] = x.a;
   }
   return img;
 }
@@ -41,22 +43,29 @@ void read_materials(const std::string& path, const aiScene& scene, PolygonSoup& 
     const aiMaterial& am = *scene.mMaterials[i];
     SurfaceMaterial m;
     aiString name;
-    m.name = am.Get(AI_MATKEY_NAME, name) == AI_SUCCESS ? std::string(name.C_Str()) : "material" + std::to_string(i);
+    m.name = am.Get(AI_MATKEY_NAME, name) == AI_SUCCESS ? std::string(name.C_Str())
+                                                        : "material" + std::to_string(i);
     aiColor4D c;
-    if (am.Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS || am.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
-      m.diffuse = {std::clamp<double>(c.r, 0, 1), std::clamp<double>(c.g, 0, 1), std::clamp<double>(c.b, 0, 1)};
+    if (am.Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS ||
+        am.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
+      m.diffuse = {std::clamp<double>(c.r, 0, 1), std::clamp<double>(c.g, 0, 1),
+                   std::clamp<double>(c.b, 0, 1)};
     aiString tex;
-    if (am.GetTexture(aiTextureType_BASE_COLOR, 0, &tex) == AI_SUCCESS || am.GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) {
+    if (am.GetTexture(aiTextureType_BASE_COLOR, 0, &tex) == AI_SUCCESS ||
+        am.GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) {
       m.texture_name = tex.C_Str();
       try {
         if (const aiTexture* t = scene.GetEmbeddedTexture(tex.C_Str())) {
           m.texture_name = "embedded texture " + m.texture_name;
           m.texture = embedded_image(path + ": " + m.texture_name, *t);
         } else {
-          m.texture = read_image((std::filesystem::path(path).parent_path() / std::filesystem::path(m.texture_name)).string());
+          m.texture = read_image(
+              (std::filesystem::path(path).parent_path() / std::filesystem::path(m.texture_name))
+                  .string());
         }
       } catch (const InputError& e) {
-        soup.warnings.push_back("texture of material '" + m.name + "' cannot be read: " + e.what() + "; the kit is made without it");
+        soup.warnings.push_back("texture of material '" + m.name + "' cannot be read: " + e.what() +
+                                "; the kit is made without it");
       }
     }
     any_own |= m.name != AI_DEFAULT_MATERIAL_NAME || !m.texture_name.empty();
@@ -75,9 +84,11 @@ bool assimp_supports_extension(const std::string& ext) {
 PolygonSoup read_with_assimp(const std::string& path) {
   Assimp::Importer importer;
   // Points and lines are of no use to a surface; drop them at import.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_PreTransformVertices | aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_PreTransformVertices | aiProcess_SortByPType |
+                                  aiProcess_ValidateDataStructure);
   if (!scene) {
     std::string msg = importer.GetErrorString();
     if (msg.empty()) msg = "assimp could not read the file";
@@ -97,20 +108,22 @@ PolygonSoup read_with_assimp(const std::string& path) {
     for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
       if (uv) soup.uvs.push_back({mesh->mTextureCoords[0][i].x, mesh->mTextureCoords[0][i].y});
       const aiColor4D c = colour ? mesh->mColors[0][i] : aiColor4D(1, 1, 1, 1);
-      soup.point_colour.push_back({std::clamp(c.r, 0.0f, 1.0f), std::clamp(c.g, 0.0f, 1.0f), std::clamp(c.b, 0.0f, 1.0f)});
+      soup.point_colour.push_back(
+          {std::clamp(c.r, 0.0f, 1.0f), std::clamp(c.g, 0.0f, 1.0f), std::clamp(c.b, 0.0f, 1.0f)});
     }
     any_uv |= uv, any_colour |= colour;
-    const int material = mesh->mMaterialIndex < soup.materials.size() ? static_cast<int>(mesh->mMaterialIndex) : -1;
+    const int material =
+        mesh->mMaterialIndex < soup.materials.size() ? static_cast<int>(mesh->mMaterialIndex) : -1;
     for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
       const aiVector3D& v = mesh->mVertices[i];
       Vec3 p{v.x, v.y, v.z};
       if (!is_finite(p))
-        fail(path, "mesh " + std::to_string(m) + " vertex " + std::to_string(i) +
-                       " is NaN or infinite");
+        fail(path,
+             "mesh " + std::to_string(m) + " vertex " + std::to_string(i) + " is NaN or infinite");
       soup.points.push_back(p);
     }
-    std::string gname = mesh->mName.length > 0 ? std::string(mesh->mName.C_Str())
-                                               : "mesh" + std::to_string(m);
+    std::string gname =
+        mesh->mName.length > 0 ? std::string(mesh->mName.C_Str()) : "mesh" + std::to_string(m);
     const int group = static_cast<int>(soup.group_names.size());
     soup.group_names.push_back(gname);
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {

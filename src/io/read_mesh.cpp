@@ -57,7 +57,9 @@ void snap_normalised(Mesh& mesh) {
   for (Vec3& p : snapped)
     for (double& x : p) x = std::ldexp(std::nearbyint(std::ldexp(x, 36)), -36);
   for (const Tri& t : mesh.F)
-    if (snapped[t[0]] == snapped[t[1]] || snapped[t[1]] == snapped[t[2]] || snapped[t[0]] == snapped[t[2]]) return;
+    if (snapped[t[0]] == snapped[t[1]] || snapped[t[1]] == snapped[t[2]] ||
+        snapped[t[0]] == snapped[t[2]])
+      return;
   mesh.V = std::move(snapped);
 }
 
@@ -82,7 +84,8 @@ SoupColour take_colour(PolygonSoup& soup) {
   c.polygon_material = std::move(soup.polygon_material);
   c.materials = std::move(soup.materials);
   c.warnings = std::move(soup.warnings);
-  if (c.any()) c.points = soup.points, c.corners = soup.corners, c.polygon_start = soup.polygon_start;
+  if (c.any())
+    c.points = soup.points, c.corners = soup.corners, c.polygon_start = soup.polygon_start;
   return c;
 }
 
@@ -93,7 +96,8 @@ SurfaceColour colour_on_mesh(SoupColour c, const RepairedMesh& rep) {
   out.warnings = std::move(c.warnings);
   if (!c.any()) return out;
   const Mesh& m = rep.mesh;
-  const bool uv = !c.corner_uv.empty(), material = !c.polygon_material.empty(), colour = !c.point_colour.empty();
+  const bool uv = !c.corner_uv.empty(), material = !c.polygon_material.empty(),
+             colour = !c.point_colour.empty();
   if (colour) out.vertex.assign(m.V.size(), {1, 1, 1});
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (uv) out.face_uv.assign(m.F.size(), {Vec2{nan, nan}, Vec2{nan, nan}, Vec2{nan, nan}});
@@ -141,7 +145,8 @@ Normalization normalize_mesh(Mesh& mesh) {
 
 int up_axis_of_format(const std::string& format) {
   if (format == "obj") return 1;
-  if (format.rfind("assimp:", 0) == 0) return format == "assimp:3ds" || format == "assimp:blend" ? 2 : 1;
+  if (format.rfind("assimp:", 0) == 0)
+    return format == "assimp:3ds" || format == "assimp:blend" ? 2 : 1;
   return 2;
 }
 
@@ -163,11 +168,16 @@ LoadedMesh read_mesh(const std::string& path) {
                        ".dae .3ds .fbx ...)");
   }
   PolygonSoup soup;
-  if (format == "obj") soup = io_detail::read_obj(path, bytes);
-  else if (format == "off") soup = io_detail::read_off(path, bytes);
-  else if (format == "stl") soup = io_detail::read_stl(path, bytes);
-  else if (format == "ply") soup = io_detail::read_ply(path, bytes);
-  else soup = io_detail::read_with_assimp(path);
+  if (format == "obj")
+    soup = io_detail::read_obj(path, bytes);
+  else if (format == "off")
+    soup = io_detail::read_off(path, bytes);
+  else if (format == "stl")
+    soup = io_detail::read_stl(path, bytes);
+  else if (format == "ply")
+    soup = io_detail::read_ply(path, bytes);
+  else
+    soup = io_detail::read_with_assimp(path);
 
   LoadedMesh out;
   out.input.format = format;
@@ -175,7 +185,8 @@ LoadedMesh read_mesh(const std::string& path) {
   out.input.points = static_cast<long long>(soup.points.size());
   out.input.polygons = static_cast<long long>(soup.polygon_count());
   if (soup.polygon_count() == 0)
-    throw InputError(path + ": no faces (" + std::to_string(soup.points.size()) + " vertices, 0 faces)");
+    throw InputError(path + ": no faces (" + std::to_string(soup.points.size()) +
+                     " vertices, 0 faces)");
 
   std::vector<int> polygon_group = std::move(soup.polygon_group);
   std::vector<std::string> group_names = std::move(soup.group_names);
@@ -183,8 +194,8 @@ LoadedMesh read_mesh(const std::string& path) {
   SoupColour colour = take_colour(soup);
   RepairedMesh rep = repair_soup(std::move(soup));
   if (rep.mesh.F.empty())
-    throw InputError(path + ": no faces left after repair (all " +
-                     std::to_string(polygon_count) + " were degenerate or duplicates)");
+    throw InputError(path + ": no faces left after repair (all " + std::to_string(polygon_count) +
+                     " were degenerate or duplicates)");
   out.colour = colour_on_mesh(std::move(colour), rep);
 
   try {

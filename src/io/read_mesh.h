@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "io/surface_colour.h"
 #include "io/repair.h"
+#include "io/surface_colour.h"
 #include "mesh/mesh.h"
 
 namespace qc {
@@ -37,7 +37,7 @@ struct InputCounts {
 
 /// A mesh ready for the pipeline.
 struct LoadedMesh {
-  Mesh mesh;                  ///< clean triangle mesh, in the normalised frame (bbox diagonal 1)
+  Mesh mesh;  ///< clean triangle mesh, in the normalised frame (bbox diagonal 1)
   Normalization normalization;
   InputCounts input;
   RepairReport repairs;

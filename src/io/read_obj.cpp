@@ -4,17 +4,17 @@
 // l, ...) is skipped.
 #include "io/read_obj.h"
 
-#include <filesystem>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <string>
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "io/read_error.h"
 #include "io/read_file.h"
 #include "io/read_mesh.h"
-#include "io/read_error.h"
 #include "io/text_scan.h"
 
 namespace qc::io_detail {
@@ -39,7 +39,8 @@ void read_mtl(const std::string& obj_name, const std::string& path, PolygonSoup&
   try {
     text = read_file_bytes(path);
   } catch (const InputError& e) {
-    soup.warnings.push_back(obj_name + ": material library cannot be read (" + e.what() + "); its materials are left out");
+    soup.warnings.push_back(obj_name + ": material library cannot be read (" + e.what() +
+                            "); its materials are left out");
     return;
   }
   LineReader lines(without_bom(text));
@@ -61,7 +62,8 @@ void read_mtl(const std::string& obj_name, const std::string& path, PolygonSoup&
       if (ok)
         for (int k = 0; k < 3; ++k) m->diffuse[k] = std::clamp(kd[k], 0.0, 1.0);
       else
-        soup.warnings.push_back(path + ":" + std::to_string(lines.line_number()) + ": bad Kd colour of material '" + m->name + "'");
+        soup.warnings.push_back(path + ":" + std::to_string(lines.line_number()) +
+                                ": bad Kd colour of material '" + m->name + "'");
     } else if (m && key == "map_Kd") {
       // Options (-s 1 1 1, -clamp on, ...) come first; the file name is the last token.
       std::string_view file;
@@ -72,8 +74,8 @@ void read_mtl(const std::string& obj_name, const std::string& path, PolygonSoup&
       try {
         m->texture = read_image(tex);
       } catch (const InputError& e) {
-        soup.warnings.push_back(std::string("texture of material '") + m->name + "' cannot be read: " + e.what() +
-                                "; the kit is made without it");
+        soup.warnings.push_back(std::string("texture of material '") + m->name +
+                                "' cannot be read: " + e.what() + "; the kit is made without it");
       }
     }
   }
@@ -86,7 +88,8 @@ bool corner_uv_index(std::string_view tok, std::size_t uv_count, int& out) {
   const std::size_t s1 = tok.find('/');
   if (s1 == std::string_view::npos) return true;
   const std::size_t s2 = tok.find('/', s1 + 1);
-  const std::string_view t = tok.substr(s1 + 1, s2 == std::string_view::npos ? std::string_view::npos : s2 - s1 - 1);
+  const std::string_view t =
+      tok.substr(s1 + 1, s2 == std::string_view::npos ? std::string_view::npos : s2 - s1 - 1);
   if (t.empty()) return true;
   long long i = 0;
   if (!parse_int(t, i)) return false;
@@ -102,14 +105,17 @@ struct ObjState {
   std::vector<int> poly, poly_uv;
   int current_group = -1, current_material = -1;
   std::unordered_map<std::string, int> group_index, material_index;
-  bool any_group = false, any_material = false, any_uv_corner = false, any_colour = false, warned_uv = false;
+  bool any_group = false, any_material = false, any_uv_corner = false, any_colour = false,
+       warned_uv = false;
   std::set<std::string> used_materials, defined_materials;
 };
 
-void read_vertex(const std::string& name, int ln, std::string_view rest, PolygonSoup& soup, ObjState& st) {
+void read_vertex(const std::string& name, int ln, std::string_view rest, PolygonSoup& soup,
+                 ObjState& st) {
   std::array<double, 7> x{};
   int n = 0;
-  for (std::string_view tok = next_token(rest); !tok.empty() && tok.front() != '#' && n < 7; tok = next_token(rest)) {
+  for (std::string_view tok = next_token(rest); !tok.empty() && tok.front() != '#' && n < 7;
+       tok = next_token(rest)) {
     if (!parse_double(tok, x[n])) {
       if (n >= 3) break;  // what follows the coordinates is not a colour: left as it was
       fail_at(name, ln, "bad vertex coordinate '" + std::string(tok) + "'");
@@ -125,19 +131,22 @@ void read_vertex(const std::string& name, int ln, std::string_view rest, Polygon
     // r g b in [0, 1], or in [0, 255] as some writers give them.
     const double top = std::max({x[3], x[4], x[5]});
     for (int k = 0; k < 3; ++k)
-      c[k] = static_cast<float>(std::clamp(std::isfinite(x[3 + k]) ? (top > 1.0 ? x[3 + k] / 255.0 : x[3 + k]) : 1.0, 0.0, 1.0));
+      c[k] = static_cast<float>(std::clamp(
+          std::isfinite(x[3 + k]) ? (top > 1.0 ? x[3 + k] / 255.0 : x[3 + k]) : 1.0, 0.0, 1.0));
     st.any_colour = true;
   }
   soup.point_colour.push_back(c);
 }
 
-void read_face(const std::string& name, int ln, std::string_view rest, PolygonSoup& soup, ObjState& st) {
+void read_face(const std::string& name, int ln, std::string_view rest, PolygonSoup& soup,
+               ObjState& st) {
   st.poly.clear();
   st.poly_uv.clear();
   for (std::string_view tok = next_token(rest); !tok.empty(); tok = next_token(rest)) {
     if (tok.front() == '#') break;  // a trailing comment ends the face
     long long idx = 0;
-    if (!parse_leading_int(tok, idx)) fail_at(name, ln, "bad face index '" + std::string(tok) + "'");
+    if (!parse_leading_int(tok, idx))
+      fail_at(name, ln, "bad face index '" + std::string(tok) + "'");
     // A corner is v, v/vt, v//vn or v/vt/vn: at most two slashes, integers between them.
     {
       int slashes = 0;
@@ -151,18 +160,23 @@ void read_face(const std::string& name, int ln, std::string_view rest, PolygonSo
         if (k < tok.size()) ++slashes;
         start = k + 1;
       }
-      if (!ok || slashes > 2) fail_at(name, ln, "bad face corner '" + std::string(tok) + "' (expected v, v/vt, v//vn or v/vt/vn)");
+      if (!ok || slashes > 2)
+        fail_at(name, ln,
+                "bad face corner '" + std::string(tok) + "' (expected v, v/vt, v//vn or v/vt/vn)");
     }
     const long long n = static_cast<long long>(soup.points.size());
     long long zero_based = idx > 0 ? idx - 1 : n + idx;
     if (idx == 0 || zero_based < 0 || zero_based >= n)
-      fail_at(name, ln, "face index " + std::to_string(idx) + " out of range (" + std::to_string(n) + " vertices defined so far)");
+      fail_at(name, ln,
+              "face index " + std::to_string(idx) + " out of range (" + std::to_string(n) +
+                  " vertices defined so far)");
     st.poly.push_back(static_cast<int>(zero_based));
     int t = -1;
     if (!corner_uv_index(tok, soup.uvs.size(), t) && !st.warned_uv) {
       // The shape is still good: only its texture coordinates are left out there.
-      soup.warnings.push_back(name + ":" + std::to_string(ln) + ": texture coordinate index of '" + std::string(tok) +
-                              "' out of range (" + std::to_string(soup.uvs.size()) +
+      soup.warnings.push_back(name + ":" + std::to_string(ln) + ": texture coordinate index of '" +
+                              std::string(tok) + "' out of range (" +
+                              std::to_string(soup.uvs.size()) +
                               " defined so far); such corners have no texture coordinates");
       st.warned_uv = true;
     }
@@ -213,7 +227,10 @@ void finish(const std::string& name, PolygonSoup& soup, ObjState& st) {
   if (!st.any_uv_corner) soup.corner_uv.clear(), soup.uvs.clear();
   if (!st.any_material) soup.polygon_material.clear();
   for (const std::string& m : st.used_materials)
-    if (!st.defined_materials.count(m)) soup.warnings.push_back(name + ": material '" + m + "' is used but defined in no material library; its faces have no colour");
+    if (!st.defined_materials.count(m))
+      soup.warnings.push_back(
+          name + ": material '" + m +
+          "' is used but defined in no material library; its faces have no colour");
 }
 
 }  // namespace
@@ -230,7 +247,10 @@ PolygonSoup read_obj(const std::string& name, std::string_view text) {
     while (!line.empty() && line.back() == '\\') {
       joined.append(line.substr(0, line.size() - 1));
       joined.push_back(' ');
-      if (!lines.next(line)) { line = {}; break; }
+      if (!lines.next(line)) {
+        line = {};
+        break;
+      }
     }
     if (!joined.empty()) {
       joined.append(line);
@@ -247,7 +267,8 @@ PolygonSoup read_obj(const std::string& name, std::string_view text) {
       for (int k = 0; k < 2; ++k) {
         std::string_view tok = next_token(rest);
         if (tok.empty() && k == 1) break;  // `vt u` alone: v = 0
-        if (!parse_double(tok, t[k])) fail_at(name, ln, "bad texture coordinate '" + std::string(tok) + "'");
+        if (!parse_double(tok, t[k]))
+          fail_at(name, ln, "bad texture coordinate '" + std::string(tok) + "'");
       }
       soup.uvs.push_back(t);
     } else if (key == "f" || key == "fo") {
@@ -258,8 +279,8 @@ PolygonSoup read_obj(const std::string& name, std::string_view text) {
       use_material(rest, soup, st);
     } else if (key == "mtllib") {
       for (std::string_view f = next_token(rest); !f.empty(); f = next_token(rest))
-        read_mtl(name, (fs::path(name).parent_path() / fs::path(std::string(f))).string(), soup, st.material_index,
-                 st.defined_materials);
+        read_mtl(name, (fs::path(name).parent_path() / fs::path(std::string(f))).string(), soup,
+                 st.material_index, st.defined_materials);
     }
   }
   finish(name, soup, st);

@@ -26,9 +26,11 @@ PolygonSoup read_off(const std::string& name, std::string_view text) {
     std::string_view tok = next_token(rest);
     if (tok.empty() || tok.front() == '#') continue;
     if (tok.size() < 3 || tok.substr(tok.size() - 3) != "OFF")
-      fail_at(name, lines.line_number(), "expected an OFF header, found '" + std::string(tok) + "'");
+      fail_at(name, lines.line_number(),
+              "expected an OFF header, found '" + std::string(tok) + "'");
     if (tok.find('4') != std::string_view::npos || tok.find("n") == 0)
-      fail_at(name, lines.line_number(), "only 3D OFF files are supported ('" + std::string(tok) + "')");
+      fail_at(name, lines.line_number(),
+              "only 3D OFF files are supported ('" + std::string(tok) + "')");
     break;
   }
   // Counts: the rest of the header line or the next non-comment line.
@@ -44,14 +46,19 @@ PolygonSoup read_off(const std::string& name, std::string_view text) {
     long long v = 0;
     if (!parse_int(t, v) || v < 0)
       fail_at(name, lines.line_number(), "bad count '" + std::string(t) + "'");
-    if (nv < 0) nv = v;
-    else if (nf < 0) nf = v;
-    else { ne = v; break; }
+    if (nv < 0)
+      nv = v;
+    else if (nf < 0)
+      nf = v;
+    else {
+      ne = v;
+      break;
+    }
   }
   (void)ne;
   if (nv > 200'000'000 || nf > 400'000'000)
-    fail_at(name, lines.line_number(), "implausible counts " + std::to_string(nv) + " " +
-                                           std::to_string(nf));
+    fail_at(name, lines.line_number(),
+            "implausible counts " + std::to_string(nv) + " " + std::to_string(nf));
 
   auto next_data_line = [&](const char* what, long long index) -> std::string_view {
     for (;;) {
@@ -74,10 +81,10 @@ PolygonSoup read_off(const std::string& name, std::string_view text) {
     if (least > 4 * left + 4096) {
       char need[32];
       std::snprintf(need, sizeof need, "%.0f", least);
-      fail_at(name, lines.line_number(), "counts " + std::to_string(nv) + " " + std::to_string(nf) +
-                                             " need at least " + need + " bytes, the file has " +
-                                             std::to_string(static_cast<long long>(left)) +
-                                             " left (truncated file or bad header)");
+      fail_at(name, lines.line_number(),
+              "counts " + std::to_string(nv) + " " + std::to_string(nf) + " need at least " + need +
+                  " bytes, the file has " + std::to_string(static_cast<long long>(left)) +
+                  " left (truncated file or bad header)");
     }
   }
   soup.points.reserve(static_cast<std::size_t>(nv));
@@ -112,9 +119,9 @@ PolygonSoup read_off(const std::string& name, std::string_view text) {
                 tok.empty() ? "face has fewer indices than its count " + std::to_string(n)
                             : "bad face index '" + std::string(tok) + "'");
       if (idx < 0 || idx >= nv)
-        fail_at(name, lines.line_number(), "face index " + std::to_string(idx) +
-                                               " out of range (" + std::to_string(nv) +
-                                               " vertices)");
+        fail_at(name, lines.line_number(),
+                "face index " + std::to_string(idx) + " out of range (" + std::to_string(nv) +
+                    " vertices)");
       poly.push_back(static_cast<int>(idx));
     }
     soup.add_polygon(poly.data(), poly.size());

@@ -18,7 +18,8 @@ namespace qc {
 std::vector<int> read_part_labels(const std::string& path, const LoadedMesh& mesh);
 
 /// The same from the file's bytes; `path` names it in messages.
-std::vector<int> parse_part_labels(const std::string& path, std::string_view text, const LoadedMesh& mesh);
+std::vector<int> parse_part_labels(const std::string& path, std::string_view text,
+                                   const LoadedMesh& mesh);
 
 /// Part labels from the input's groups (OBJ g/o, one per assimp mesh).
 /// \throw qc::InputError when the input has no groups

@@ -4,12 +4,12 @@
 // other element and property is read past, but for the vertex colours (red green blue).
 #include "io/read_ply.h"
 
-#include <cmath>
-#include <cstdio>
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -23,24 +23,41 @@ namespace {
 enum class Scalar { i8, u8, i16, u16, i32, u32, f32, f64 };
 
 bool scalar_from_name(std::string_view s, Scalar& out) {
-  if (s == "char" || s == "int8") out = Scalar::i8;
-  else if (s == "uchar" || s == "uint8") out = Scalar::u8;
-  else if (s == "short" || s == "int16") out = Scalar::i16;
-  else if (s == "ushort" || s == "uint16") out = Scalar::u16;
-  else if (s == "int" || s == "int32") out = Scalar::i32;
-  else if (s == "uint" || s == "uint32") out = Scalar::u32;
-  else if (s == "float" || s == "float32") out = Scalar::f32;
-  else if (s == "double" || s == "float64") out = Scalar::f64;
-  else return false;
+  if (s == "char" || s == "int8")
+    out = Scalar::i8;
+  else if (s == "uchar" || s == "uint8")
+    out = Scalar::u8;
+  else if (s == "short" || s == "int16")
+    out = Scalar::i16;
+  else if (s == "ushort" || s == "uint16")
+    out = Scalar::u16;
+  else if (s == "int" || s == "int32")
+    out = Scalar::i32;
+  else if (s == "uint" || s == "uint32")
+    out = Scalar::u32;
+  else if (s == "float" || s == "float32")
+    out = Scalar::f32;
+  else if (s == "double" || s == "float64")
+    out = Scalar::f64;
+  else
+    return false;
   return true;
 }
 
 std::size_t scalar_size(Scalar s) {
   switch (s) {
-    case Scalar::i8: case Scalar::u8: return 1;
-    case Scalar::i16: case Scalar::u16: return 2;
-    case Scalar::i32: case Scalar::u32: case Scalar::f32: return 4;
-    case Scalar::f64: return 8;
+    case Scalar::i8:
+    case Scalar::u8:
+      return 1;
+    case Scalar::i16:
+    case Scalar::u16:
+      return 2;
+    case Scalar::i32:
+    case Scalar::u32:
+    case Scalar::f32:
+      return 4;
+    case Scalar::f64:
+      return 8;
   }
   return 0;
 }
@@ -74,14 +91,43 @@ class BinaryCursor {
     if (swap_)
       for (std::size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     switch (s) {
-      case Scalar::i8: { std::int8_t v; std::memcpy(&v, b, 1); return v; }
-      case Scalar::u8: return b[0];
-      case Scalar::i16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-      case Scalar::u16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case Scalar::i32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::u32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::f32: { float v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::f64: { double v; std::memcpy(&v, b, 8); return v; }
+      case Scalar::i8: {
+        std::int8_t v;
+        std::memcpy(&v, b, 1);
+        return v;
+      }
+      case Scalar::u8:
+        return b[0];
+      case Scalar::i16: {
+        std::int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Scalar::u16: {
+        std::uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Scalar::i32: {
+        std::int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::u32: {
+        std::uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::f32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::f64: {
+        double v;
+        std::memcpy(&v, b, 8);
+        return v;
+      }
     }
     return 0;
   }
@@ -123,9 +169,12 @@ class AsciiCursor {
 /// floats as they are; clamped, and 1 when not finite.
 float colour_channel(double v, Scalar type) {
   double x = v;
-  if (type == Scalar::u8 || type == Scalar::i8) x = v / 255.0;
-  else if (type == Scalar::u16 || type == Scalar::i16) x = v / 65535.0;
-  else if (type != Scalar::f32 && type != Scalar::f64) x = v / 255.0;
+  if (type == Scalar::u8 || type == Scalar::i8)
+    x = v / 255.0;
+  else if (type == Scalar::u16 || type == Scalar::i16)
+    x = v / 65535.0;
+  else if (type != Scalar::f32 && type != Scalar::f64)
+    x = v / 255.0;
   if (!std::isfinite(x)) return 1.0f;
   return static_cast<float>(std::min(1.0, std::max(0.0, x)));
 }
@@ -148,7 +197,9 @@ void read_body(const std::string& name, Cursor& cur, const std::vector<Element>&
         if (p.name == "y") iy = static_cast<int>(k);
         if (p.name == "z") iz = static_cast<int>(k);
         for (int c = 0; c < 3; ++c) {
-          static const char* const names[3][3] = {{"red", "r", "diffuse_red"}, {"green", "g", "diffuse_green"}, {"blue", "b", "diffuse_blue"}};
+          static const char* const names[3][3] = {{"red", "r", "diffuse_red"},
+                                                  {"green", "g", "diffuse_green"},
+                                                  {"blue", "b", "diffuse_blue"}};
           for (const char* n : names[c])
             if (p.name == n) icolour[c] = static_cast<int>(k);
         }
@@ -168,22 +219,28 @@ void read_body(const std::string& name, Cursor& cur, const std::vector<Element>&
         const Property& pr = el.props[k];
         if (!pr.is_list) {
           const double v = cur.read(pr.type);
-          if (static_cast<int>(k) == ix) p[0] = v;
-          else if (static_cast<int>(k) == iy) p[1] = v;
-          else if (static_cast<int>(k) == iz) p[2] = v;
+          if (static_cast<int>(k) == ix)
+            p[0] = v;
+          else if (static_cast<int>(k) == iy)
+            p[1] = v;
+          else if (static_cast<int>(k) == iz)
+            p[2] = v;
           for (int c = 0; c < 3; ++c)
-            if (coloured && static_cast<int>(k) == icolour[c]) colour[c] = colour_channel(v, pr.type);
+            if (coloured && static_cast<int>(k) == icolour[c])
+              colour[c] = colour_channel(v, pr.type);
           continue;
         }
         const double cnt = cur.read(pr.count_type);
-        if (!(cnt >= 0 && cnt <= 1e6)) fail_at(name, line_of(), "bad list length " + std::to_string(cnt));
+        if (!(cnt >= 0 && cnt <= 1e6))
+          fail_at(name, line_of(), "bad list length " + std::to_string(cnt));
         const long long n = static_cast<long long>(cnt);
         if (static_cast<int>(k) == ilist) {
           poly.clear();
           for (long long j = 0; j < n; ++j) {
             const double v = cur.read(pr.type);
             // Range first: casting a double beyond long long is undefined.
-            const bool in_range = v >= 0 && v < static_cast<double>(soup.points.size()) && v == std::floor(v);
+            const bool in_range =
+                v >= 0 && v < static_cast<double>(soup.points.size()) && v == std::floor(v);
             const long long idx = in_range ? static_cast<long long>(v) : -1;
             if (!in_range)
               fail_at(name, line_of(),
@@ -221,13 +278,20 @@ PolygonSoup read_ply(const std::string& name, std::string_view bytes) {
     std::string_view key = next_token(rest);
     const int ln = lines.line_number();
     if (key.empty() || key == "comment" || key == "obj_info") continue;
-    if (key == "end_header") { ended = true; break; }
+    if (key == "end_header") {
+      ended = true;
+      break;
+    }
     if (key == "format") {
       std::string_view f = next_token(rest);
-      if (f == "ascii") enc = Encoding::ascii;
-      else if (f == "binary_little_endian") enc = Encoding::little;
-      else if (f == "binary_big_endian") enc = Encoding::big;
-      else fail_at(name, ln, "unknown PLY format '" + std::string(f) + "'");
+      if (f == "ascii")
+        enc = Encoding::ascii;
+      else if (f == "binary_little_endian")
+        enc = Encoding::little;
+      else if (f == "binary_big_endian")
+        enc = Encoding::big;
+      else
+        fail_at(name, ln, "unknown PLY format '" + std::string(f) + "'");
       have_format = true;
     } else if (key == "element") {
       Element el;
@@ -265,12 +329,14 @@ PolygonSoup read_ply(const std::string& name, std::string_view bytes) {
   {
     const double per_value = enc == Encoding::ascii ? 2.0 : 1.0;
     double least = 0;
-    for (const Element& el : elements) least += static_cast<double>(el.count) * static_cast<double>(el.props.size()) * per_value;
+    for (const Element& el : elements)
+      least += static_cast<double>(el.count) * static_cast<double>(el.props.size()) * per_value;
     if (least > static_cast<double>(body.size()) + 1) {
       char need[32];
       std::snprintf(need, sizeof need, "%.0f", least);
-      fail(name, std::string("the header's element counts need at least ") + need + " bytes of data but the file holds " +
-                     std::to_string(body.size()) + " (truncated file or bad header)");
+      fail(name, std::string("the header's element counts need at least ") + need +
+                     " bytes of data but the file holds " + std::to_string(body.size()) +
+                     " (truncated file or bad header)");
     }
   }
   PolygonSoup soup;

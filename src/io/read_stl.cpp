@@ -82,8 +82,9 @@ PolygonSoup read_ascii_stl(const std::string& name, std::string_view text) {
       for (int k = 0; k < 3; ++k) {
         std::string_view tok = next_token(rest);
         if (!parse_double(tok, p[k]))
-          fail_at(name, ln, tok.empty() ? "vertex has fewer than 3 coordinates"
-                                        : "bad vertex coordinate '" + std::string(tok) + "'");
+          fail_at(name, ln,
+                  tok.empty() ? "vertex has fewer than 3 coordinates"
+                              : "bad vertex coordinate '" + std::string(tok) + "'");
       }
       if (!is_finite(p)) fail_at(name, ln, "vertex coordinate is NaN or infinite");
       poly.push_back(static_cast<int>(soup.points.size()));
@@ -110,7 +111,8 @@ PolygonSoup read_stl(const std::string& name, std::string_view bytes) {
   skip_blanks(h);
   const bool looks_ascii = h.substr(0, 5) == "solid" && head.find('\0') == std::string_view::npos;
   if (looks_ascii) return read_ascii_stl(name, text);
-  if (bytes.size() < 84) fail(name, "too short for a binary STL (" + std::to_string(bytes.size()) + " bytes)");
+  if (bytes.size() < 84)
+    fail(name, "too short for a binary STL (" + std::to_string(bytes.size()) + " bytes)");
   const std::uint64_t n = load_le_u32(bytes.data() + 80);
   fail(name, "binary STL header announces " + std::to_string(n) + " triangles (" +
                  std::to_string(84 + 50 * n) + " bytes) but the file has " +

@@ -1,9 +1,9 @@
 #pragma once
 /// \file read_stl.h
-/// The STL reader. Returns the polygons as stored, with indices checked against the points and coordinates
-/// checked to be finite; throws qc::InputError "NAME:LINE: problem" (or "NAME: problem" for
-/// binary data) on anything malformed.
-/// Internal to src/io: callers use `read_mesh` (read_mesh.h).
+/// The STL reader. Returns the polygons as stored, with indices checked against the points and
+/// coordinates checked to be finite; throws qc::InputError "NAME:LINE: problem" (or "NAME: problem"
+/// for binary data) on anything malformed. Internal to src/io: callers use `read_mesh`
+/// (read_mesh.h).
 
 #include <string>
 #include <string_view>

@@ -3,12 +3,12 @@
 // orientation, collapsing zero-area faces) are CGAL's, and run only when the fast checks find a
 // problem, so that a clean 1M-face file does not pay for them.
 #include "io/repair.h"
-#include "io/triangulate_polygon.h"
 
 #include <algorithm>
 #include <cstring>
 
 #include "cgal/pmp_repair.h"
+#include "io/triangulate_polygon.h"
 #include "mesh/adjacency.h"
 
 namespace qc {

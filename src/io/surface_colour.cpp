@@ -5,7 +5,8 @@
 
 namespace qc {
 
-std::optional<std::array<double, 3>> SurfaceColour::colour_at(const Mesh& mesh, int f, const Vec3& b) const {
+std::optional<std::array<double, 3>> SurfaceColour::colour_at(const Mesh& mesh, int f,
+                                                              const Vec3& b) const {
   if (f < 0 || static_cast<std::size_t>(f) >= mesh.F.size()) return std::nullopt;
   const std::size_t fi = static_cast<std::size_t>(f);
   if (fi < face_material.size() && face_material[fi] >= 0 &&
@@ -26,7 +27,8 @@ std::optional<std::array<double, 3>> SurfaceColour::colour_at(const Mesh& mesh, 
   if (vertex.size() == mesh.V.size()) {
     const Tri& t = mesh.F[fi];
     std::array<double, 3> c{};
-    for (int k = 0; k < 3; ++k) c[k] = b[0] * vertex[t[0]][k] + b[1] * vertex[t[1]][k] + b[2] * vertex[t[2]][k];
+    for (int k = 0; k < 3; ++k)
+      c[k] = b[0] * vertex[t[0]][k] + b[1] * vertex[t[1]][k] + b[2] * vertex[t[2]][k];
     return c;
   }
   return std::nullopt;

@@ -17,7 +17,9 @@ inline std::string_view without_bom(std::string_view text) {
   return text;
 }
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+inline bool is_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 inline void skip_blanks(std::string_view& s) {
   std::size_t i = 0;

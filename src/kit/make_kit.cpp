@@ -25,7 +25,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 /// How many stages report progress when the kit goes up to `last`: the whole kit's six
 /// (segment, seams, cut, unfold, layout, write), or the stages up to `last`.
@@ -36,7 +38,8 @@ class Stages {
  public:
   Stages(const KitOptions& o, nlohmann::ordered_json& timings) : o_(o), timings_(timings) {}
   void start(const char* name) {
-    if (o_.cancelled && o_.cancelled()) throw CancelledError(std::string("cancelled before ") + name);
+    if (o_.cancelled && o_.cancelled())
+      throw CancelledError(std::string("cancelled before ") + name);
     ++index_;
     if (o_.progress) o_.progress({name, index_, stage_count(o_.last_stage)});
   }
@@ -57,7 +60,8 @@ FlattenOptions flatten_options(const KitOptions& o, double mm_per_normalised) {
   fo.max_strain_max = o.max_strain_max;
   fo.surface = o.surface;
   const auto area = printable_area(o.layout);
-  const double room = 2 * (o.layout.tabs == TabMode::none ? 0.0 : o.layout.tab_width_mm) + o.layout.gap_mm;
+  const double room =
+      2 * (o.layout.tabs == TabMode::none ? 0.0 : o.layout.tab_width_mm) + o.layout.gap_mm;
   fo.max_width = std::max(1.0, area[0] - room) / mm_per_normalised;
   fo.max_height = std::max(1.0, area[1] - room) / mm_per_normalised;
   // No cut of the flattening leaves a piece smaller than the smallest region.
@@ -71,16 +75,20 @@ FlattenOptions flatten_options(const KitOptions& o, double mm_per_normalised) {
 void refuse_oversized_pieces(const Layout& layout) {
   const std::vector<OversizedPiece> big = pieces_outside_printable_area(layout);
   if (big.empty()) return;
-  const OversizedPiece& p = *std::max_element(big.begin(), big.end(), [](const auto& x, const auto& y) {
-    return x.width_mm * x.height_mm < y.width_mm * y.height_mm;
-  });
+  const OversizedPiece& p =
+      *std::max_element(big.begin(), big.end(), [](const auto& x, const auto& y) {
+        return x.width_mm * x.height_mm < y.width_mm * y.height_mm;
+      });
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%zu of %zu pieces do not fit the printable area of %.0f x %.0f mm (the paper less its margins, "
-                "and no split made them small enough): piece %d is %.0f x %.0f mm with its tabs; use larger paper, "
-                "a smaller model size or narrower margins",
-                big.size(), layout.pieces.size(), layout.paper.width_mm - 2 * layout.paper.margin_mm,
-                layout.paper.height_mm - 2 * layout.paper.margin_mm, p.piece, p.width_mm, p.height_mm);
+  std::snprintf(
+      buf, sizeof buf,
+      "%zu of %zu pieces do not fit the printable area of %.0f x %.0f mm (the paper less its "
+      "margins, "
+      "and no split made them small enough): piece %d is %.0f x %.0f mm with its tabs; use larger "
+      "paper, "
+      "a smaller model size or narrower margins",
+      big.size(), layout.pieces.size(), layout.paper.width_mm - 2 * layout.paper.margin_mm,
+      layout.paper.height_mm - 2 * layout.paper.margin_mm, p.piece, p.width_mm, p.height_mm);
   throw UsageError(buf);
 }
 
@@ -103,7 +111,8 @@ nlohmann::ordered_json kit_report(const LoadedMesh& mesh, const Kit& kit, const 
 
 /// The kit as written, checked as `evaluate --strict` checks it (the distances from the
 /// report's coverage, measured the same way): why it fails, or empty.
-std::string check_written_kit(const std::string& dir, const LoadedMesh& mesh, const nlohmann::ordered_json& report) {
+std::string check_written_kit(const std::string& dir, const LoadedMesh& mesh,
+                              const nlohmann::ordered_json& report) {
   check_deadline("write");
   EvaluateOptions options;
   options.distances = false;
@@ -125,10 +134,12 @@ struct FileMaker {
 };
 
 /// The segmentation's files, and the seams' when the kit went as far.
-std::vector<FileMaker> stage_file_makers(const LoadedMesh& mesh, const std::string& mesh_path, const Kit& kit,
-                                         KitStage last) {
+std::vector<FileMaker> stage_file_makers(const LoadedMesh& mesh, const std::string& mesh_path,
+                                         const Kit& kit, KitStage last) {
   std::vector<FileMaker> f;
-  f.push_back({"segments.json", [&] { return segments_json(mesh_path, mesh, kit.segmentation, kit.segment_options); }});
+  f.push_back({"segments.json", [&] {
+                 return segments_json(mesh_path, mesh, kit.segmentation, kit.segment_options);
+               }});
   f.push_back({"segmentation.ply", [&] { return segmentation_ply(mesh, kit.segmentation); }});
   if (last == KitStage::segment) return f;
   f.push_back({"seams.json", [&] { return seams_json(mesh, kit.seams.graph); }});
@@ -137,8 +148,8 @@ std::vector<FileMaker> stage_file_makers(const LoadedMesh& mesh, const std::stri
 }
 
 /// Every file but report.json, in the order they are listed in the folder.
-std::vector<FileMaker> kit_file_makers(const LoadedMesh& mesh, const std::string& mesh_path, const Kit& kit,
-                                       const KitOptions& o) {
+std::vector<FileMaker> kit_file_makers(const LoadedMesh& mesh, const std::string& mesh_path,
+                                       const Kit& kit, const KitOptions& o) {
   std::vector<FileMaker> f = stage_file_makers(mesh, mesh_path, kit, KitStage::kit);
   const FlatSet& flat = kit.flat;
   const Layout& layout = kit.layout;
@@ -154,34 +165,43 @@ std::vector<FileMaker> kit_file_makers(const LoadedMesh& mesh, const std::string
     f.push_back({name, [&, page] { return page_svg(layout, page, kit.colour); }});
   }
   f.push_back({"patterns.pdf", [&] {
-                 const std::vector<std::string> legend = o.legend ? legend_lines(layout, flat) : std::vector<std::string>{};
+                 const std::vector<std::string> legend =
+                     o.legend ? legend_lines(layout, flat) : std::vector<std::string>{};
                  return patterns_pdf(layout, legend, kit.colour);
                }});
-  if (layout.pages > 0) f.push_back({"preview.png", [&] { return page_png(layout, 0, 4.0, kit.colour); }});
+  if (layout.pages > 0)
+    f.push_back({"preview.png", [&] { return page_png(layout, 0, 4.0, kit.colour); }});
   // The assembled model shows what is printed on its pieces: the pages' colour as one texture.
   std::vector<char> textured(flat.pieces.pieces.size(), 0);
-  for (std::size_t i = 0; i < textured.size() && i < kit.colour.size(); ++i) textured[i] = !kit.colour[i].image.empty();
+  for (std::size_t i = 0; i < textured.size() && i < kit.colour.size(); ++i)
+    textured[i] = !kit.colour[i].image.empty();
   const std::string texture_file = kit.texture.image.empty() ? "" : "assembled-texture.png";
-  f.push_back({"assembled.obj", [&] { return assembled_obj(mesh, flat.pieces, "assembled.mtl", &layout, &kit.texture); }});
+  f.push_back({"assembled.obj", [&] {
+                 return assembled_obj(mesh, flat.pieces, "assembled.mtl", &layout, &kit.texture);
+               }});
   f.push_back({"assembled.mtl", [n = flat.pieces.pieces.size(), texture_file, textured] {
                  return assembled_mtl(n, texture_file, textured);
                }});
-  if (!texture_file.empty()) f.push_back({texture_file, [&] { return encode_png(kit.texture.image); }});
+  if (!texture_file.empty())
+    f.push_back({texture_file, [&] { return encode_png(kit.texture.image); }});
   AssembledPictureOptions picture;
   picture.up_axis = mesh.up_axis;
-  f.push_back({"assembled.png", [&, picture] { return assembled_png(flat.pieces, picture, &layout, kit.colour); }});
+  f.push_back({"assembled.png",
+               [&, picture] { return assembled_png(flat.pieces, picture, &layout, kit.colour); }});
   // The viewer reads the pieces' part of the report as it is now (the coverage check adds to
   // the report while the files are made).
   f.push_back({"viewer.html", [&, textured, pieces_report = kit.report,
                                title = std::filesystem::path(mesh_path).filename().string()] {
-                 return viewer_html(mesh, flat.pieces, layout, pieces_report, kit.texture, textured, title);
+                 return viewer_html(mesh, flat.pieces, layout, pieces_report, kit.texture, textured,
+                                    title);
                }});
   return f;
 }
 
 }  // namespace
 
-double add_coverage(nlohmann::ordered_json& report, const LoadedMesh& mesh, const PieceSet& pieces) {
+double add_coverage(nlohmann::ordered_json& report, const LoadedMesh& mesh,
+                    const PieceSet& pieces) {
   const Mesh all = merged_pieces(pieces.pieces);
   const double to_input = sampled_hausdorff(all, mesh.mesh, 0.004, 0.2);
   const double to_pieces = sampled_hausdorff(mesh.mesh, all, 0.004, 0.2);
@@ -211,8 +231,10 @@ Kit make_kit(const LoadedMesh& mesh, const KitOptions& o) {
   kit.mm_per_normalised = o.size_mm / std::max({ext[0], ext[1], ext[2], 1e-300});
   kit.mm_per_input_unit = kit.mm_per_normalised * mesh.normalization.scale;
   kit.segment_options = o.segment;
-  kit.segment_options.min_region_area = o.min_region_mm2 / (kit.mm_per_normalised * kit.mm_per_normalised);
-  if (o.auto_parts && kit.segment_options.face_part.empty()) kit.segment_options.face_part = cgal::sdf_parts(mesh.mesh);
+  kit.segment_options.min_region_area =
+      o.min_region_mm2 / (kit.mm_per_normalised * kit.mm_per_normalised);
+  if (o.auto_parts && kit.segment_options.face_part.empty())
+    kit.segment_options.face_part = cgal::sdf_parts(mesh.mesh);
   kit.segmentation = segment_quadrics(mesh.mesh, kit.facts, moments, kit.segment_options);
   stages.time("load_and_segment", t);
   if (o.last_stage == KitStage::segment) return kit;
@@ -259,14 +281,16 @@ namespace {
 /// Makes every file of `makers` side by side.
 std::vector<OutputFile> make_files(const std::vector<FileMaker>& makers) {
   std::vector<OutputFile> files(makers.size());
-  tbb::parallel_for(std::size_t(0), makers.size(), [&](std::size_t i) { files[i] = {makers[i].name, makers[i].make()}; });
+  tbb::parallel_for(std::size_t(0), makers.size(), [&](std::size_t i) {
+    files[i] = {makers[i].name, makers[i].make()};
+  });
   return files;
 }
 
 /// write_kit for a kit that stopped before the flattening: the stages' files, and after the
 /// cut pieces3d.obj and report.json (the pieces and their coverage).
-KitWritten write_stage_files(const std::string& dir, const LoadedMesh& mesh, const std::string& mesh_path,
-                             const Kit& kit, KitStage last) {
+KitWritten write_stage_files(const std::string& dir, const LoadedMesh& mesh,
+                             const std::string& mesh_path, const Kit& kit, KitStage last) {
   const auto t = Clock::now();
   std::vector<FileMaker> makers = stage_file_makers(mesh, mesh_path, kit, last);
   nlohmann::ordered_json report;
@@ -289,8 +313,8 @@ KitWritten write_stage_files(const std::string& dir, const LoadedMesh& mesh, con
 
 }  // namespace
 
-KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::string& mesh_path, Kit& kit,
-                     const KitOptions& o, double seconds_so_far) {
+KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::string& mesh_path,
+                     Kit& kit, const KitOptions& o, double seconds_so_far) {
   const auto t = Clock::now();
   if (o.cancelled && o.cancelled()) throw CancelledError("cancelled before write");
   if (o.last_stage != KitStage::kit) {
@@ -303,15 +327,14 @@ KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::
   // The coverage check (report.json only) runs beside the making of the files.
   std::vector<OutputFile> files;
   double coverage_s = 0, coverage = 0;
-  tbb::parallel_invoke(
-      [&] { files = make_files(makers); },
-      [&] {
-        const auto tc = Clock::now();
-        check_deadline("coverage");
-        coverage = add_coverage(kit.report, mesh, kit.flat.pieces);
-        coverage_s = seconds_since(tc);
-        check_deadline("coverage");
-      });
+  tbb::parallel_invoke([&] { files = make_files(makers); },
+                       [&] {
+                         const auto tc = Clock::now();
+                         check_deadline("coverage");
+                         coverage = add_coverage(kit.report, mesh, kit.flat.pieces);
+                         coverage_s = seconds_since(tc);
+                         check_deadline("coverage");
+                       });
   check_deadline("write");
   if (o.cancelled && o.cancelled()) throw CancelledError("cancelled while writing");
   kit.timings["coverage"] = coverage_s;
@@ -324,7 +347,9 @@ KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::
   files.push_back({"report.json", kit.report.dump(1) + "\n"});
   for (const OutputFile& f : files) out.files.push_back(f.name);
   // The kit is checked as written, before it moves into place.
-  write_kit_folder(dir, files, [&](const std::string& written) { out.failed_check = check_written_kit(written, mesh, kit.report); });
+  write_kit_folder(dir, files, [&](const std::string& written) {
+    out.failed_check = check_written_kit(written, mesh, kit.report);
+  });
   return out;
 }
 

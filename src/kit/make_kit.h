@@ -6,10 +6,9 @@
 
 #include <array>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "cut/cut_pieces.h"
@@ -47,20 +46,21 @@ struct KitOptions {
   double min_region_mm2 = 100;  ///< regions (and pieces left by cuts) smaller on paper are merged
   /// segment_quadrics' options; min_region_area is set from min_region_mm2 and size_mm.
   SegmentOptions segment;
-  bool auto_parts = false;      ///< parts by CGAL's shape diameter function (segment.face_part unset)
+  bool auto_parts = false;  ///< parts by CGAL's shape diameter function (segment.face_part unset)
   SeamOptions seams;
   /// cut_pieces' options; max_strain is set from max_strain_p95.
   CutOptions cut;
-  double max_strain_p95 = 0.02;  ///< stretch budget: strain |σ − 1| at the 95th percentile of a piece's area
+  double max_strain_p95 =
+      0.02;  ///< stretch budget: strain |σ − 1| at the 95th percentile of a piece's area
   double max_strain_max = 0.05;  ///< and at most
   UnfoldMethod method = UnfoldMethod::best;
   std::string method_name = "best";  ///< as report.json's "unfold_method" gives it
   PieceSurface surface = PieceSurface::over_budget;
   double max_shape_error = 0.01;  ///< of the diagonal, for pieces bent onto developable surfaces
   LayoutOptions layout;
-  bool texture = true;            ///< print the model's colour on the pieces
-  PieceRasterOptions colour;      ///< dpi and bleed of the colour images
-  bool legend = false;            ///< patterns.pdf ends with a legend page
+  bool texture = true;                  ///< print the model's colour on the pieces
+  PieceRasterOptions colour;            ///< dpi and bleed of the colour images
+  bool legend = false;                  ///< patterns.pdf ends with a legend page
   KitStage last_stage = KitStage::kit;  ///< the last stage run (and written)
   /// Called as each stage begins (from the calling thread).
   std::function<void(const KitProgress&)> progress;
@@ -89,12 +89,13 @@ struct Kit {
   PieceSet pieces;
   FlatSet flat;
   Layout layout;
-  std::vector<PieceRaster> colour;  ///< one per piece, empty when the mesh has no colour or texture is off
-  KitTexture texture;               ///< the pages' colour as one texture (kit_texture)
-  double mm_per_normalised = 0;     ///< the print scale
+  std::vector<PieceRaster>
+      colour;          ///< one per piece, empty when the mesh has no colour or texture is off
+  KitTexture texture;  ///< the pages' colour as one texture (kit_texture)
+  double mm_per_normalised = 0;  ///< the print scale
   double mm_per_input_unit = 0;
   nlohmann::ordered_json report;
-  nlohmann::ordered_json timings;   ///< seconds per stage so far
+  nlohmann::ordered_json timings;  ///< seconds per stage so far
 };
 
 /// Makes the kit of `mesh` (read_mesh), up to options.last_stage.
@@ -119,11 +120,12 @@ struct KitWritten {
 /// seams, pieces.obj and pieces3d.obj, page-NN.svg, patterns.pdf, preview.png, the assembled
 /// model, viewer.html and report.json (with the coverage, measured beside the making of the
 /// other files). A kit that stopped early (KitOptions::last_stage) writes its stages' files
-/// (KitStage) and is not checked. `mesh_path` names the input in segments.json and the viewer's title;
-/// `seconds_so_far` is the time the job took before (reading, make_kit), for timings_s.total.
-/// \throws OutputError when the folder cannot be written, TimeLimitError, CancelledError
-KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::string& mesh_path, Kit& kit,
-                     const KitOptions& options, double seconds_so_far = 0);
+/// (KitStage) and is not checked. `mesh_path` names the input in segments.json and the viewer's
+/// title; `seconds_so_far` is the time the job took before (reading, make_kit), for
+/// timings_s.total. \throws OutputError when the folder cannot be written, TimeLimitError,
+/// CancelledError
+KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::string& mesh_path,
+                     Kit& kit, const KitOptions& options, double seconds_so_far = 0);
 
 /// report["coverage"]: how closely the pieces cover the input, as the two-sided Hausdorff
 /// distance sampled every 0.004 of the diagonal (searched up to 0.2 of it). Returns it

@@ -13,7 +13,8 @@ namespace qc {
 
 std::array<Vec2, 4> label_box(const Label& label, TextMetrics& metrics, double pad) {
   const TextExtent& e = metrics.measure(label.text, label.size_mm * kEmPerCap);
-  const double hw = 0.5 * e.width + std::abs(e.ink_x) + pad, hh = 0.5 * e.height + std::abs(e.ink_y) + pad;
+  const double hw = 0.5 * e.width + std::abs(e.ink_x) + pad,
+               hh = 0.5 * e.height + std::abs(e.ink_y) + pad;
   const Vec2 u{std::cos(label.angle), std::sin(label.angle)}, v{-u[1], u[0]};
   return {label.at - hw * u - hh * v, label.at + hw * u - hh * v, label.at + hw * u + hh * v,
           label.at - hw * u + hh * v};
@@ -23,7 +24,8 @@ bool boxes_overlap(const std::array<Vec2, 4>& a, const std::array<Vec2, 4>& b) {
   for (const auto* poly : {&a, &b})
     for (int i = 0; i < 4; ++i) {
       const Vec2 e = (*poly)[(i + 1) % 4] - (*poly)[i], n{-e[1], e[0]};
-      double amin = std::numeric_limits<double>::infinity(), amax = -amin, bmin = amin, bmax = -amin;
+      double amin = std::numeric_limits<double>::infinity(), amax = -amin, bmin = amin,
+             bmax = -amin;
       for (const Vec2& p : a) amin = std::min(amin, dot(n, p)), amax = std::max(amax, dot(n, p));
       for (const Vec2& p : b) bmin = std::min(bmin, dot(n, p)), bmax = std::max(bmax, dot(n, p));
       if (amax <= bmin || bmax <= amin) return false;
@@ -36,19 +38,23 @@ namespace {
 /// The piece's outline edges in a uniform grid, for the edges near a box.
 class OutlineGrid {
  public:
-  OutlineGrid(const std::vector<std::vector<Vec2>>& loops, double cell) : loops_(loops), cell_(cell) {
+  OutlineGrid(const std::vector<std::vector<Vec2>>& loops, double cell)
+      : loops_(loops), cell_(cell) {
     for (int l = 0; l < static_cast<int>(loops.size()); ++l)
       for (int i = 0, n = static_cast<int>(loops[l].size()); i < n; ++i) {
         const Vec2 &a = loops[l][i], &b = loops[l][(i + 1) % n];
         for (int x = key(std::min(a[0], b[0])); x <= key(std::max(a[0], b[0])); ++x)
-          for (int y = key(std::min(a[1], b[1])); y <= key(std::max(a[1], b[1])); ++y) cells_[{x, y}].push_back({l, i});
+          for (int y = key(std::min(a[1], b[1])); y <= key(std::max(a[1], b[1])); ++y)
+            cells_[{x, y}].push_back({l, i});
       }
   }
 
   /// Whether an outline edge meets the convex quadrilateral `box`.
   bool crosses(const std::array<Vec2, 4>& box) const {
     double x0 = box[0][0], x1 = x0, y0 = box[0][1], y1 = y0;
-    for (const Vec2& p : box) x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+    for (const Vec2& p : box)
+      x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]),
+      y1 = std::max(y1, p[1]);
     for (int x = key(x0); x <= key(x1); ++x)
       for (int y = key(y0); y <= key(y1); ++y) {
         const auto it = cells_.find({x, y});
@@ -67,7 +73,8 @@ class OutlineGrid {
  private:
   static bool point_in_box(const Vec2& p, const std::array<Vec2, 4>& box) {
     for (int k = 0; k < 4; ++k)
-      if (orient2d(box[k], box[(k + 1) % 4], p) * orient2d(box[0], box[1], box[2]) < 0) return false;
+      if (orient2d(box[k], box[(k + 1) % 4], p) * orient2d(box[0], box[1], box[2]) < 0)
+        return false;
     return true;
   }
   int key(double c) const { return static_cast<int>(std::floor(c / cell_)); }
@@ -85,10 +92,13 @@ struct Candidate {
 
 /// Whether two boxes' axis-aligned bounds meet (the quick test before boxes_overlap).
 bool bounds_meet(const std::array<Vec2, 4>& a, const std::array<Vec2, 4>& b) {
-  double ax0 = a[0][0], ax1 = ax0, ay0 = a[0][1], ay1 = ay0, bx0 = b[0][0], bx1 = bx0, by0 = b[0][1], by1 = by0;
+  double ax0 = a[0][0], ax1 = ax0, ay0 = a[0][1], ay1 = ay0, bx0 = b[0][0], bx1 = bx0,
+         by0 = b[0][1], by1 = by0;
   for (int k = 1; k < 4; ++k) {
-    ax0 = std::min(ax0, a[k][0]), ax1 = std::max(ax1, a[k][0]), ay0 = std::min(ay0, a[k][1]), ay1 = std::max(ay1, a[k][1]);
-    bx0 = std::min(bx0, b[k][0]), bx1 = std::max(bx1, b[k][0]), by0 = std::min(by0, b[k][1]), by1 = std::max(by1, b[k][1]);
+    ax0 = std::min(ax0, a[k][0]), ax1 = std::max(ax1, a[k][0]), ay0 = std::min(ay0, a[k][1]),
+    ay1 = std::max(ay1, a[k][1]);
+    bx0 = std::min(bx0, b[k][0]), bx1 = std::max(bx1, b[k][0]), by0 = std::min(by0, b[k][1]),
+    by1 = std::max(by1, b[k][1]);
   }
   return ax0 < bx1 && bx0 < ax1 && ay0 < by1 && by0 < ay1;
 }
@@ -133,7 +143,8 @@ struct Placer {
           auto [p, dir] = point_at_length(base, f * L);
           const Vec2 normal{-dir[1], dir[0]};
           const double probe = 0.25 * hh;
-          const Vec2 out_dir = point_in_polygon(p + probe * normal, t.outline) ? normal : -1.0 * normal;
+          const Vec2 out_dir =
+              point_in_polygon(p + probe * normal, t.outline) ? normal : -1.0 * normal;
           for (double k : {1.0, 1.3}) {
             Label l;
             l.text = r.text;
@@ -164,13 +175,16 @@ struct Placer {
     const double hw = 0.5 * e.width, hh = 0.5 * e.height + std::abs(e.ink_y) + options.clearance_mm;
     for (double f : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8, 0.1, 0.9}) {
       const double s = f * L;
-      const Vec2 a = point_at_length(r.edge, s - hw).first, b = point_at_length(r.edge, s + hw).first;
+      const Vec2 a = point_at_length(r.edge, s - hw).first,
+                 b = point_at_length(r.edge, s + hw).first;
       auto [p, dir] = point_at_length(r.edge, s);
       if (length(b - a) > 0.25 * hw) dir = (1 / length(b - a)) * (b - a);
       const Vec2 normal{-dir[1], dir[0]};
       // The side of the edge the piece is on.
       const double probe = std::max(0.2, 0.25 * hh);
-      const Vec2 in = inside(p + probe * normal) ? normal : inside(p - probe * normal) ? -1.0 * normal : Vec2{0, 0};
+      const Vec2 in = inside(p + probe * normal)   ? normal
+                      : inside(p - probe * normal) ? -1.0 * normal
+                                                   : Vec2{0, 0};
       if (in[0] == 0 && in[1] == 0) continue;
       for (double k : {1.0, 3.0}) {
         Candidate c;
@@ -220,7 +234,8 @@ std::vector<Vec2> widest_spots(const std::vector<std::vector<Vec2>>& loops, cons
   std::vector<Vec2> outline;
   for (const auto& l : loops)
     for (const Vec2& p : l) {
-      x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+      x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]),
+      y1 = std::max(y1, p[1]);
       outline.push_back(p);
     }
   if (outline.empty()) return {};
@@ -232,10 +247,12 @@ std::vector<Vec2> widest_spots(const std::vector<std::vector<Vec2>>& loops, cons
       const Vec2 p{x, y};
       if (!placer.inside(p)) continue;
       double d = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < outline.size(); k += stride) d = std::min(d, length(p - outline[k]));
+      for (std::size_t k = 0; k < outline.size(); k += stride)
+        d = std::min(d, length(p - outline[k]));
       spots.push_back({-d, p});
     }
-  std::stable_sort(spots.begin(), spots.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(spots.begin(), spots.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Vec2> out;
   for (std::size_t i = 0; i < spots.size() && i < 60; ++i) out.push_back(spots[i].second);
   return out;
@@ -243,8 +260,9 @@ std::vector<Vec2> widest_spots(const std::vector<std::vector<Vec2>>& loops, cons
 
 }  // namespace
 
-std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops, const std::vector<LabelRequest>& requests,
-                                TextMetrics& metrics, const LabelPlacementOptions& options, std::vector<char>& placed) {
+std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops,
+                                const std::vector<LabelRequest>& requests, TextMetrics& metrics,
+                                const LabelPlacementOptions& options, std::vector<char>& placed) {
   double largest = 3;
   for (const LabelRequest& r : requests) largest = std::max(largest, r.size_mm);
   Placer placer{loops, metrics, options, OutlineGrid(loops, 2 * largest), {}};
@@ -261,7 +279,9 @@ std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops, con
     std::vector<Vec2> pts;
     for (const auto& l : loops) pts.insert(pts.end(), l.begin(), l.end());
     const std::vector<RotatedBox> boxes = hull_edge_boxes(pts);
-    if (!boxes.empty()) angle = boxes[0].width >= boxes[0].height ? -boxes[0].angle : -boxes[0].angle + 0.5 * std::numbers::pi;
+    if (!boxes.empty())
+      angle = boxes[0].width >= boxes[0].height ? -boxes[0].angle
+                                                : -boxes[0].angle + 0.5 * std::numbers::pi;
   }
   std::vector<Vec2> spots;
   std::vector<std::vector<Candidate>> cand(n);
@@ -301,7 +321,8 @@ std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops, con
       for (int j = 0; j < n; ++j) {
         if (done[j] || j == i || cand[j].empty()) continue;
         int blocked = 0;
-        for (const Candidate& there : cand[j]) blocked += bounds_meet(here.box, there.box) && boxes_overlap(here.box, there.box);
+        for (const Candidate& there : cand[j])
+          blocked += bounds_meet(here.box, there.box) && boxes_overlap(here.box, there.box);
         cost += static_cast<double>(blocked) / static_cast<double>(cand[j].size());
       }
       if (cost < best_cost - 1e-12) best = c, best_cost = cost;

@@ -27,8 +27,9 @@ struct LabelRequest {
   /// The edge it names, as a polyline on the piece; empty for the piece's own name, which goes
   /// where the piece is widest.
   std::vector<Vec2> edge;
-  double size_mm = 3;      ///< text height wanted
-  double min_size_mm = 3;  ///< and the least it may shrink to (the name only; edge labels keep theirs)
+  double size_mm = 3;  ///< text height wanted
+  double min_size_mm =
+      3;  ///< and the least it may shrink to (the name only; edge labels keep theirs)
   /// Where it may go when the piece has no room (a band narrower than the text): these tabs
   /// (the edge's own, or for the name any of the piece's), inside one, along its fold.
   std::vector<Tab> tabs;
@@ -48,7 +49,8 @@ struct LabelPlacementOptions {
 /// inside one of its tabs along the fold, clear of the tab's outline and the other labels; one
 /// with none gets none (`placed` false at its index).
 /// \param loops the piece's outline, one closed polygon per boundary loop
-std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops, const std::vector<LabelRequest>& requests,
-                                TextMetrics& metrics, const LabelPlacementOptions& options, std::vector<char>& placed);
+std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops,
+                                const std::vector<LabelRequest>& requests, TextMetrics& metrics,
+                                const LabelPlacementOptions& options, std::vector<char>& placed);
 
 }  // namespace qc

@@ -1,18 +1,18 @@
 #include "layout/layout.h"
-#include "core/deadline.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
-#include <set>
 #include <numbers>
+#include <set>
 
+#include "core/deadline.h"
+#include "core/polygon2d.h"
 #include "layout/label_placement.h"
 #include "layout/nest.h"
 #include "layout/text_metrics.h"
-#include "core/polygon2d.h"
 #include "unfold/measure.h"
 
 namespace qc {
@@ -65,7 +65,8 @@ std::vector<Segment> glue_runs(const PieceSet& ps) {
         const PieceEdge& e = loop[(s0 + k) % n];
         int c = 1;
         while (k + c < n && same_run(loop[(s0 + k + c) % n], e)) ++c;
-        if (e.kind != EdgeKind::border) runs.push_back({i, l, (s0 + k) % n, c, e.kind, e.id, e.side, false});
+        if (e.kind != EdgeKind::border)
+          runs.push_back({i, l, (s0 + k) % n, c, e.kind, e.id, e.side, false});
         k += c;
       }
     }
@@ -126,7 +127,8 @@ std::vector<Segment> split_at_breakpoints(const PieceSet& ps, const std::vector<
       return it != breaks.end() && std::binary_search(it->second.begin(), it->second.end(), p);
     };
     std::vector<char> cut_after(s.count, 0);
-    for (int k = 0; k < s.count; ++k) cut_after[k] = is_break(point3(ps, s.piece, edge_at(ps, s, k).to));
+    for (int k = 0; k < s.count; ++k)
+      cut_after[k] = is_break(point3(ps, s.piece, edge_at(ps, s, k).to));
     for (const Segment& part : split_segment(ps, s, std::move(cut_after))) out.push_back(part);
   }
   return out;
@@ -142,11 +144,12 @@ std::vector<int> segment_vertices(const PieceSet& ps, const Segment& s) {
 
 /// Everything about one piece before it is placed, in its own flat frame (mm).
 struct Draft {
-  std::vector<Vec2> uv;                         // #V
-  std::vector<std::vector<Vec2>> loops;         // outline per boundary loop
+  std::vector<Vec2> uv;                  // #V
+  std::vector<std::vector<Vec2>> loops;  // outline per boundary loop
   std::vector<Tab> tabs;
-  std::vector<std::pair<int, int>> tab_span;    // per tab: (loop, first edge index); base runs from there
-  std::vector<std::array<int, 2>> tab_owner;    // per tab: (glue pair, side)
+  std::vector<std::pair<int, int>>
+      tab_span;  // per tab: (loop, first edge index); base runs from there
+  std::vector<std::array<int, 2>> tab_owner;                // per tab: (glue pair, side)
   std::map<int, std::vector<std::array<int, 2>>> tab_also;  // a tab along several pairs: the others
   std::vector<Label> labels;
   /// Per glued edge part on this piece: its glue pair, its side, its polyline (for the label).
@@ -179,13 +182,15 @@ bool tab_fits(const Tab& t, const Draft& d) {
   for (std::size_t k = t.base_points; k < t.outline.size(); ++k) {
     Vec2 nearest = t.outline[0];
     for (int b = 0; b < t.base_points; ++b)
-      if (length(t.outline[b] - t.outline[k]) < length(nearest - t.outline[k])) nearest = t.outline[b];
+      if (length(t.outline[b] - t.outline[k]) < length(nearest - t.outline[k]))
+        nearest = t.outline[b];
     if (inside_loops(0.5 * (t.outline[k] + nearest), d.loops)) return false;
   }
   const std::vector<std::array<Vec2, 2>> mine = free_edges(t);
   double x0 = t.outline[0][0], x1 = x0, y0 = t.outline[0][1], y1 = y0;
   for (const Vec2& p : t.outline)
-    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]),
+    y1 = std::max(y1, p[1]);
   auto near_box = [&](const Vec2& a, const Vec2& b) {
     return !(std::max(a[0], b[0]) < x0 || std::min(a[0], b[0]) > x1 || std::max(a[1], b[1]) < y0 ||
              std::min(a[1], b[1]) > y1);
@@ -246,7 +251,9 @@ Tab make_tab(const std::vector<Vec2>& q, const std::vector<double>& w) {
 }
 
 /// A tab of one width w along base points q.
-Tab make_tab(const std::vector<Vec2>& q, double w) { return make_tab(q, std::vector<double>(q.size(), w)); }
+Tab make_tab(const std::vector<Vec2>& q, double w) {
+  return make_tab(q, std::vector<double>(q.size(), w));
+}
 
 /// How far the ray from p along unit direction u runs before it meets an edge of the piece or
 /// of its tabs (infinity if it meets none); hits closer than 1e-6 (where it starts) are skipped.
@@ -264,7 +271,8 @@ double ray_room(const Vec2& p, const Vec2& u, const Draft& d) {
   for (const auto& loop : d.loops)
     for (std::size_t i = 0; i < loop.size(); ++i) hit(loop[i], loop[(i + 1) % loop.size()]);
   for (const Tab& t : d.tabs)
-    for (std::size_t i = 0; i < t.outline.size(); ++i) hit(t.outline[i], t.outline[(i + 1) % t.outline.size()]);
+    for (std::size_t i = 0; i < t.outline.size(); ++i)
+      hit(t.outline[i], t.outline[(i + 1) % t.outline.size()]);
   return best;
 }
 
@@ -285,16 +293,18 @@ Tab make_narrowing_tab(const std::vector<Vec2>& q, double w, const Draft& d) {
   while (first < n && width[first] < 1.0) ++first;
   while (last > first && width[last] < 1.0) --last;
   if (first >= last) return {};
-  const std::vector<Vec2> base(q.begin() + static_cast<long>(first), q.begin() + static_cast<long>(last) + 1);
-  const std::vector<double> wb(width.begin() + static_cast<long>(first), width.begin() + static_cast<long>(last) + 1);
+  const std::vector<Vec2> base(q.begin() + static_cast<long>(first),
+                               q.begin() + static_cast<long>(last) + 1);
+  const std::vector<double> wb(width.begin() + static_cast<long>(first),
+                               width.begin() + static_cast<long>(last) + 1);
   if (polyline_length(base) < 1.5) return {};
   return make_tab(base, wb);
 }
 
 /// Tabs along one segment's polyline, notched at sharp bends and every max_run; each tries
 /// the full width, then half; returns the length covered.
-double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edge, const LayoutOptions& o,
-                int& placed, std::array<int, 2> owner) {
+double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edge,
+                const LayoutOptions& o, int& placed, std::array<int, 2> owner) {
   check_deadline("layout");
   const double cos_notch = std::cos(o.notch_angle_deg * kPi / 180);
   double covered = 0;
@@ -310,7 +320,8 @@ double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edg
     if (!cut_here) continue;
     // Full width, narrower, then the run in two halves, each narrower again.
     const auto try_run = [&](std::size_t a, std::size_t b) {
-      const std::vector<Vec2> q(poly.begin() + static_cast<long>(a), poly.begin() + static_cast<long>(b) + 1);
+      const std::vector<Vec2> q(poly.begin() + static_cast<long>(a),
+                                poly.begin() + static_cast<long>(b) + 1);
       const double L = polyline_length(q);
       if (L < 1.5) return false;
       const double w0 = std::min(o.tab_width_mm, 0.4 * L);
@@ -332,7 +343,8 @@ double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edg
       if (t.base_points >= 2 && tab_fits(t, d)) {
         std::size_t from = 0;
         while (from < q.size() && q[from] != t.outline[0]) ++from;
-        const double got = polyline_length(std::vector<Vec2>(t.outline.begin(), t.outline.begin() + t.base_points));
+        const double got = polyline_length(
+            std::vector<Vec2>(t.outline.begin(), t.outline.begin() + t.base_points));
         return keep(std::move(t), a + from, got);
       }
       return false;
@@ -353,7 +365,9 @@ double add_tabs(Draft& d, const std::vector<Vec2>& poly, int loop, int first_edg
 /// way there and back) are dropped.
 std::vector<std::vector<Vec2>> split_where_touching(std::vector<Vec2> line) {
   const double tol = 1e-6;
-  auto key = [](const Vec2& p) { return std::make_pair(std::llround(p[0] * 1e4), std::llround(p[1] * 1e4)); };
+  auto key = [](const Vec2& p) {
+    return std::make_pair(std::llround(p[0] * 1e4), std::llround(p[1] * 1e4));
+  };
   std::vector<std::vector<Vec2>> out, todo{std::move(line)};
   while (!todo.empty()) {
     std::vector<Vec2> poly = std::move(todo.back());
@@ -417,7 +431,8 @@ std::optional<Paper> parse_paper(const std::string& name) {
     if (used != x) return std::nullopt;
     const std::string rest = n.substr(x + 1);
     const double h = std::stod(rest, &used);
-    if (used != rest.size() || !(w >= 20 && h >= 20 && w <= 10000 && h <= 10000)) return std::nullopt;
+    if (used != rest.size() || !(w >= 20 && h >= 20 && w <= 10000 && h <= 10000))
+      return std::nullopt;
     return Paper{w, h, 10};
   } catch (const std::exception&) {
     return std::nullopt;
@@ -431,16 +446,20 @@ std::optional<TabMode> parse_tab_mode(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<OversizedPiece> pieces_outside_printable_area(const Layout& layout, double tolerance_mm) {
+std::vector<OversizedPiece> pieces_outside_printable_area(const Layout& layout,
+                                                          double tolerance_mm) {
   std::vector<OversizedPiece> out;
   const double m = layout.paper.margin_mm - tolerance_mm;
   const double W = layout.paper.width_mm, H = layout.paper.height_mm;
   for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
     double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
     for (const auto& line : layout.pieces[i].cut_lines)
-      for (const Vec2& p : line) x0 = std::min(x0, p[0]), y0 = std::min(y0, p[1]), x1 = std::max(x1, p[0]), y1 = std::max(y1, p[1]);
+      for (const Vec2& p : line)
+        x0 = std::min(x0, p[0]), y0 = std::min(y0, p[1]), x1 = std::max(x1, p[0]),
+        y1 = std::max(y1, p[1]);
     if (!(x0 <= x1)) continue;
-    if (x0 < m || y0 < m || x1 > W - m || y1 > H - m) out.push_back({static_cast<int>(i), x1 - x0, y1 - y0});
+    if (x0 < m || y0 < m || x1 > W - m || y1 > H - m)
+      out.push_back({static_cast<int>(i), x1 - x0, y1 - y0});
   }
   return out;
 }
@@ -497,7 +516,8 @@ Vec3 middle_point(const PieceSet& ps, const Segment& g) {
 /// Parts with the same two ends on both sides of a glue line (a closed seam split at two
 /// points has two, P → Q and Q → P) ordered so that side[1][k], the one whose middle is nearest
 /// side[0][k]'s, glues to side[0][k].
-void match_by_middles(const PieceSet& ps, const std::vector<Segment>& segments, std::vector<int> (&side)[2]) {
+void match_by_middles(const PieceSet& ps, const std::vector<Segment>& segments,
+                      std::vector<int> (&side)[2]) {
   if (side[0].size() < 2 || side[1].size() < 2) return;
   std::vector<Vec3> mid1;
   for (int s : side[1]) mid1.push_back(middle_point(ps, segments[s]));
@@ -507,7 +527,8 @@ void match_by_middles(const PieceSet& ps, const std::vector<Segment>& segments, 
     const Vec3 m = middle_point(ps, segments[s]);
     std::size_t best = side[1].size();
     for (std::size_t k = 0; k < side[1].size(); ++k)
-      if (!used[k] && (best == side[1].size() || distance(mid1[k], m) < distance(mid1[best], m))) best = k;
+      if (!used[k] && (best == side[1].size() || distance(mid1[k], m) < distance(mid1[best], m)))
+        best = k;
     if (best == side[1].size()) break;
     used[best] = 1;
     ordered.push_back(side[1][best]);
@@ -526,7 +547,8 @@ std::vector<GluePair> pair_exactly(const PieceSet& ps, const std::vector<Segment
   std::vector<std::tuple<int, int, Vec3, Vec3, bool>> group_order;
   for (int s = 0; s < static_cast<int>(segments.size()); ++s) {
     const Segment& g = segments[s];
-    Vec3 a = point3(ps, g.piece, edge_at(ps, g, 0).from), b = point3(ps, g.piece, edge_at(ps, g, g.count - 1).to);
+    Vec3 a = point3(ps, g.piece, edge_at(ps, g, 0).from),
+         b = point3(ps, g.piece, edge_at(ps, g, g.count - 1).to);
     if (g.closed) a = b = Vec3{0, 0, 0};
     if (b < a) std::swap(a, b);
     const auto key = std::make_tuple(static_cast<int>(g.kind), g.id, a, b, g.closed);
@@ -535,7 +557,8 @@ std::vector<GluePair> pair_exactly(const PieceSet& ps, const std::vector<Segment
     it->second.side[std::clamp(g.side, 0, 1)].push_back(s);
   }
   std::stable_sort(group_order.begin(), group_order.end(), [](const auto& x, const auto& y) {
-    return std::make_pair(std::get<0>(x), std::get<1>(x)) < std::make_pair(std::get<0>(y), std::get<1>(y));
+    return std::make_pair(std::get<0>(x), std::get<1>(x)) <
+           std::make_pair(std::get<0>(y), std::get<1>(y));
   });
   std::vector<GluePair> pairs;
   for (const auto& key : group_order) {
@@ -611,7 +634,8 @@ void pair_leftovers(const PieceSet& ps, std::vector<Segment>& segments,
                                                  distance(ea[0], eb[0]) + distance(ea[1], eb[1]));
         if (cost <= 2 * tol) cand.push_back({cost, a, b});
       }
-    std::stable_sort(cand.begin(), cand.end(), [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
+    std::stable_sort(cand.begin(), cand.end(),
+                     [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
     std::map<int, char> used;
     for (const Candidate& c : cand) {
       if (used[c.a] || used[c.b]) continue;
@@ -631,7 +655,8 @@ void pair_leftovers(const PieceSet& ps, std::vector<Segment>& segments,
 /// Tabs on one side of a glued pair (both with TabMode::both): on the first side, or on the
 /// partner's when the first is mostly blocked and the partner holds more.
 void place_tabs(std::vector<Draft>& drafts, const std::vector<Segment>& segments, const GluePair& p,
-                const std::vector<Vec2> (&poly)[2], GlueEdge& ge, const LayoutOptions& o, int glue_index) {
+                const std::vector<Vec2> (&poly)[2], GlueEdge& ge, const LayoutOptions& o,
+                int glue_index) {
   auto try_side = [&](int side) {
     const Segment& g = segments[p.seg[side]];
     return add_tabs(drafts[g.piece], poly[side], g.loop, g.start, o, ge.tabs[side],
@@ -649,9 +674,10 @@ void place_tabs(std::vector<Draft>& drafts, const std::vector<Segment>& segments
       // Mostly blocked on this side: the partner's side, if it holds more.
       Draft& d0 = drafts[ge.pieces[first]];
       std::vector<Tab> saved(d0.tabs.begin() + static_cast<long>(before), d0.tabs.end());
-      auto saved_span = std::vector<std::pair<int, int>>(d0.tab_span.begin() + static_cast<long>(before), d0.tab_span.end());
-      auto saved_owner =
-          std::vector<std::array<int, 2>>(d0.tab_owner.begin() + static_cast<long>(before), d0.tab_owner.end());
+      auto saved_span = std::vector<std::pair<int, int>>(
+          d0.tab_span.begin() + static_cast<long>(before), d0.tab_span.end());
+      auto saved_owner = std::vector<std::array<int, 2>>(
+          d0.tab_owner.begin() + static_cast<long>(before), d0.tab_owner.end());
       const int saved_count = ge.tabs[first];
       d0.tabs.resize(before);
       d0.tab_span.resize(before);
@@ -676,13 +702,15 @@ void place_tabs(std::vector<Draft>& drafts, const std::vector<Segment>& segments
 
 /// A glue edge per pair, labels on both sides of each glued one, and their tabs, into
 /// `out.glue`; a note counts the one-sided pairs (open seams).
-void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments, std::vector<GluePair>& pairs,
-                std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out) {
+void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments,
+                std::vector<GluePair>& pairs, std::vector<Draft>& drafts, const LayoutOptions& o,
+                Layout& out) {
   // Labels in a stable order: by glue line, then as found.
   std::stable_sort(pairs.begin(), pairs.end(), [&](const GluePair& x, const GluePair& y) {
     const Segment& a = segments[x.seg[0] >= 0 ? x.seg[0] : x.seg[1]];
     const Segment& b = segments[y.seg[0] >= 0 ? y.seg[0] : y.seg[1]];
-    return std::make_pair(static_cast<int>(a.kind), a.id) < std::make_pair(static_cast<int>(b.kind), b.id);
+    return std::make_pair(static_cast<int>(a.kind), a.id) <
+           std::make_pair(static_cast<int>(b.kind), b.id);
   });
   std::map<GlueKey, int> parts_of;
   for (const GluePair& p : pairs) {
@@ -712,22 +740,28 @@ void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments, std::v
     }
     // A cut whose two sides lie on each other on paper (a flat ring cut open to flatten it)
     // needs no glue: the paper is whole there, and the cutting line skips it.
-    if (p.seg[0] >= 0 && p.seg[1] >= 0 && ge.pieces[0] == ge.pieces[1] && poly[0].size() == poly[1].size()) {
+    if (p.seg[0] >= 0 && p.seg[1] >= 0 && ge.pieces[0] == ge.pieces[1] &&
+        poly[0].size() == poly[1].size()) {
       double gap = 0;
       const std::size_t n = poly[0].size();
-      for (std::size_t m = 0; m < n; ++m) gap = std::max(gap, length(poly[0][m] - poly[1][n - 1 - m]));
+      for (std::size_t m = 0; m < n; ++m)
+        gap = std::max(gap, length(poly[0][m] - poly[1][n - 1 - m]));
       ge.closed = gap <= 1e-6 * (1 + ge.length_mm[0]);
     }
     // An edge with no partner glues to nothing: it gets neither a label nor a tab.
     const bool glued = p.seg[0] >= 0 && p.seg[1] >= 0 && !ge.closed;
     if (glued)
       for (int side = 0; side < 2; ++side)
-        drafts[ge.pieces[side]].edges_to_label.push_back({static_cast<int>(out.glue.size()), side, poly[side], verts[side]});
-    if (glued && o.tabs != TabMode::none) place_tabs(drafts, segments, p, poly, ge, o, static_cast<int>(out.glue.size()));
+        drafts[ge.pieces[side]].edges_to_label.push_back(
+            {static_cast<int>(out.glue.size()), side, poly[side], verts[side]});
+    if (glued && o.tabs != TabMode::none)
+      place_tabs(drafts, segments, p, poly, ge, o, static_cast<int>(out.glue.size()));
     out.glue.push_back(ge);
   }
   if (open > 0)
-    out.notes.push_back(std::to_string(open) + " edge parts of seams or cuts have no partner edge (open seams): no label, no tab");
+    out.notes.push_back(
+        std::to_string(open) +
+        " edge parts of seams or cuts have no partner edge (open seams): no label, no tab");
 }
 
 /// Glued pairs left without a tab on either side (too short for one, or blocked where it would
@@ -735,8 +769,9 @@ void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments, std::v
 /// whole run where it fits (add_tabs: notched, narrower where it must be) — folded under, a tab
 /// glues to every partner along it — instead of a saw-tooth of tiny ones or none. Each pair of
 /// the run counts the tab on that side.
-void tab_bare_runs(const PieceSet& ps, const std::vector<Segment>& segments, const std::vector<GluePair>& pairs,
-                   std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out) {
+void tab_bare_runs(const PieceSet& ps, const std::vector<Segment>& segments,
+                   const std::vector<GluePair>& pairs, std::vector<Draft>& drafts,
+                   const LayoutOptions& o, Layout& out) {
   if (o.tabs == TabMode::none) return;
   std::vector<std::array<int, 2>> glue_of(segments.size(), {-1, 0});
   for (std::size_t k = 0; k < pairs.size(); ++k)
@@ -748,14 +783,17 @@ void tab_bare_runs(const PieceSet& ps, const std::vector<Segment>& segments, con
     const GlueEdge& ge = out.glue[g];
     return !ge.closed && ge.pieces[0] >= 0 && ge.pieces[1] >= 0 && ge.tabs[0] + ge.tabs[1] == 0;
   };
-  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> on_loop;  // (piece, loop) → (start, segment)
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>>
+      on_loop;  // (piece, loop) → (start, segment)
   for (std::size_t s = 0; s < segments.size(); ++s)
     if (segments[s].piece >= 0 && !segments[s].closed)
-      on_loop[{segments[s].piece, segments[s].loop}].push_back({segments[s].start, static_cast<int>(s)});
+      on_loop[{segments[s].piece, segments[s].loop}].push_back(
+          {segments[s].start, static_cast<int>(s)});
   for (auto& [where, list] : on_loop) {
     std::sort(list.begin(), list.end());
     const auto [piece, loop] = where;
-    const int n = static_cast<int>(ps.pieces[piece].boundary[loop].size()), m = static_cast<int>(list.size());
+    const int n = static_cast<int>(ps.pieces[piece].boundary[loop].size()),
+              m = static_cast<int>(list.size());
     // Start after a part that is not bare, so that no run is split at the loop's start.
     int k0 = 0;
     while (k0 < m && bare(list[k0].second)) ++k0;
@@ -777,7 +815,8 @@ void tab_bare_runs(const PieceSet& ps, const std::vector<Segment>& segments, con
       for (int s : run) {
         const std::vector<int> vs = segment_vertices(ps, segments[s]);
         // Each part after the first starts where the one before ends.
-        for (std::size_t j = poly.empty() ? 0 : 1; j < vs.size(); ++j) poly.push_back(drafts[piece].uv[vs[j]]);
+        for (std::size_t j = poly.empty() ? 0 : 1; j < vs.size(); ++j)
+          poly.push_back(drafts[piece].uv[vs[j]]);
       }
       Draft& d = drafts[piece];
       const std::size_t before = d.tabs.size();
@@ -789,7 +828,8 @@ void tab_bare_runs(const PieceSet& ps, const std::vector<Segment>& segments, con
         for (std::size_t r = 1; r < run.size(); ++r) {
           const auto [g, side] = glue_of[run[r]];
           out.glue[g].tabs[side] += 1;
-          for (std::size_t t = before; t < d.tabs.size(); ++t) d.tab_also[static_cast<int>(t)].push_back({g, side});
+          for (std::size_t t = before; t < d.tabs.size(); ++t)
+            d.tab_also[static_cast<int>(t)].push_back({g, side});
         }
       }
       step += static_cast<int>(run.size());
@@ -801,11 +841,14 @@ void tab_bare_runs(const PieceSet& ps, const std::vector<Segment>& segments, con
 /// part's polyline (`after`: the part follows the tab's base; else it precedes it) and the tab
 /// is made again (full width for its new length, then half, then a quarter) where it still
 /// fits. True if the tab now runs along the part.
-bool extend_tab(Draft& d, int t, const std::vector<Vec2>& part, bool after, const LayoutOptions& o) {
+bool extend_tab(Draft& d, int t, const std::vector<Vec2>& part, bool after,
+                const LayoutOptions& o) {
   const Tab& old = d.tabs[t];
   std::vector<Vec2> base(old.outline.begin(), old.outline.begin() + old.base_points);
-  if (after) base.insert(base.end(), part.begin() + 1, part.end());
-  else base.insert(base.begin(), part.begin(), part.end() - 1);
+  if (after)
+    base.insert(base.end(), part.begin() + 1, part.end());
+  else
+    base.insert(base.begin(), part.begin(), part.end() - 1);
   const double L = polyline_length(base);
   const double w0 = std::min(o.tab_width_mm, 0.4 * L);
   Tab kept = std::move(d.tabs[t]);
@@ -844,8 +887,9 @@ void extend_tabs_over_bare_parts(const PieceSet& ps, const std::vector<Segment>&
         const auto [loop, first] = d.tab_span[t];
         if (loop != sg.loop) continue;
         const int last = (first + d.tabs[t].base_points - 1) % n;
-        const bool before_part = last == sg.start;                  // the tab ends where the part starts
-        const bool after_part = first % n == (sg.start + sg.count) % n;  // it starts where the part ends
+        const bool before_part = last == sg.start;  // the tab ends where the part starts
+        const bool after_part =
+            first % n == (sg.start + sg.count) % n;  // it starts where the part ends
         if (!before_part && !after_part) continue;
         if (!extend_tab(d, t, part, before_part, o)) continue;
         if (after_part) d.tab_span[t].second = sg.start;
@@ -879,21 +923,26 @@ Tab make_slit_flap(const std::vector<Vec2>& q, const std::vector<Vec2>& other, d
 /// the slit (make_slit_flap), where the slit is 0.5 mm wide or more somewhere and 1.5 mm long.
 /// The slit is then cut along its other side and closed by laying that side over the flap
 /// (a dart overlapped rather than butted), instead of held by nothing.
-void tab_narrow_slits(const PieceSet& ps, const std::vector<Segment>& segments, const std::vector<GluePair>& pairs,
-                      std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out) {
+void tab_narrow_slits(const PieceSet& ps, const std::vector<Segment>& segments,
+                      const std::vector<GluePair>& pairs, std::vector<Draft>& drafts,
+                      const LayoutOptions& o, Layout& out) {
   if (o.tabs == TabMode::none) return;
   constexpr double kSlitShare = 0.8, kLeastSlit = 0.5, kLeastLength = 1.5;  // share; mm; mm
   for (std::size_t g = 0; g < pairs.size(); ++g) {
     GlueEdge& ge = out.glue[g];
-    if (ge.closed || ge.pieces[0] < 0 || ge.pieces[0] != ge.pieces[1] || ge.tabs[0] + ge.tabs[1] > 0) continue;
+    if (ge.closed || ge.pieces[0] < 0 || ge.pieces[0] != ge.pieces[1] ||
+        ge.tabs[0] + ge.tabs[1] > 0)
+      continue;
     Draft& d = drafts[ge.pieces[0]];
     std::array<std::vector<Vec2>, 2> poly;
     for (int side = 0; side < 2; ++side)
-      for (int v : segment_vertices(ps, segments[pairs[g].seg[side]])) poly[side].push_back(d.uv[v]);
+      for (int v : segment_vertices(ps, segments[pairs[g].seg[side]]))
+        poly[side].push_back(d.uv[v]);
     const std::size_t n = poly[0].size();
     if (n < 2 || poly[1].size() != n || polyline_length(poly[0]) < kLeastLength) continue;
     double widest = 0;
-    for (std::size_t m = 0; m < n; ++m) widest = std::max(widest, length(poly[1][n - 1 - m] - poly[0][m]));
+    for (std::size_t m = 0; m < n; ++m)
+      widest = std::max(widest, length(poly[1][n - 1 - m] - poly[0][m]));
     if (widest < kLeastSlit) continue;
     for (int side = 0; side < 2 && ge.tabs[0] + ge.tabs[1] == 0; ++side) {
       const Segment& sg = segments[pairs[g].seg[side]];
@@ -911,8 +960,9 @@ void tab_narrow_slits(const PieceSet& ps, const std::vector<Segment>& segments, 
 /// of their bases. A line that crosses itself where tabs meet (tabs are checked one by one,
 /// near their base ends only loosely) loses the tabs at the crossing (`active` set to 0) until
 /// it is simple.
-std::vector<std::vector<Vec2>> cutting_lines(const std::vector<std::vector<PieceEdge>>& loops, const Draft& d,
-                                             const std::vector<Vec2>& page_uv, std::vector<char>& active) {
+std::vector<std::vector<Vec2>> cutting_lines(const std::vector<std::vector<PieceEdge>>& loops,
+                                             const Draft& d, const std::vector<Vec2>& page_uv,
+                                             std::vector<char>& active) {
   for (int round = 0;; ++round) {
     std::map<std::pair<int, int>, int> tab_at;  // (loop, first edge) → tab
     for (int t = 0; t < static_cast<int>(d.tabs.size()); ++t) {
@@ -939,7 +989,8 @@ std::vector<std::vector<Vec2>> cutting_lines(const std::vector<std::vector<Piece
         if (it != tab_at.end()) {
           const Tab& t = d.tabs[it->second];
           line.push_back(t.outline[0]);
-          for (std::size_t m = t.outline.size(); m-- > static_cast<std::size_t>(t.base_points);) line.push_back(t.outline[m]);
+          for (std::size_t m = t.outline.size(); m-- > static_cast<std::size_t>(t.base_points);)
+            line.push_back(t.outline[m]);
           owner.resize(line.size(), it->second);
           k += t.base_points - 1;
           continue;
@@ -984,9 +1035,12 @@ void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& ou
     d.labels.clear();
     for (std::size_t k = 0; k < labels.size(); ++k) {
       labels[k].glue = k == 0 ? -1 : d.edges_to_label[k - 1].glue;
-      if (ok[k]) d.labels.push_back(labels[k]);
-      else if (k > 0) failed.push_back(d.edges_to_label[k - 1].glue);
-      else ++out.names_omitted;
+      if (ok[k])
+        d.labels.push_back(labels[k]);
+      else if (k > 0)
+        failed.push_back(d.edges_to_label[k - 1].glue);
+      else
+        ++out.names_omitted;
     }
   };
   std::vector<int> failed;
@@ -1002,17 +1056,21 @@ void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& ou
     out.names_omitted = 0;
     std::vector<int> still;
     for (int i = 0; i < np; ++i)
-      if (again.count(i)) place(i, still);
-      else if (drafts[i].labels.empty() || drafts[i].labels[0].text != "P" + std::to_string(i)) ++out.names_omitted;
+      if (again.count(i))
+        place(i, still);
+      else if (drafts[i].labels.empty() || drafts[i].labels[0].text != "P" + std::to_string(i))
+        ++out.names_omitted;
     out.labels_omitted = static_cast<int>(still.size());
   }
   if (!failed.empty())
-    out.notes.push_back(std::to_string(failed.size()) + " glued pairs are labelled by their number, for want of room");
+    out.notes.push_back(std::to_string(failed.size()) +
+                        " glued pairs are labelled by their number, for want of room");
 }
 
 /// The cutting lines of piece i in its own coordinates (cutting_lines); the tabs they gave up
 /// are dropped, and the glue pairs' tab counts with them.
-std::vector<std::vector<Vec2>> cut_lines_dropping_tabs(const PieceSet& ps, int i, Draft& d, Layout& out) {
+std::vector<std::vector<Vec2>> cut_lines_dropping_tabs(const PieceSet& ps, int i, Draft& d,
+                                                       Layout& out) {
   std::vector<char> active(d.tabs.size(), 1);
   std::vector<std::vector<Vec2>> lines = cutting_lines(ps.pieces[i].boundary, d, d.uv, active);
   std::vector<Tab> kept;
@@ -1069,9 +1127,12 @@ void place_piece(int i, Draft& d, std::vector<std::vector<Vec2>> lines, const Ne
     const Vec2 a = to_page(l.at), c = to_page(l.at + dir);
     l.at = a;
     l.angle = normalised_angle(std::atan2(c[1] - a[1], c[0] - a[0]));
-    if (inside_loops(l.at, pp.cut_lines)) pp.labels.push_back(l);
-    else if (l.text == pp.name) ++out.names_omitted;
-    else ++out.labels_omitted;
+    if (inside_loops(l.at, pp.cut_lines))
+      pp.labels.push_back(l);
+    else if (l.text == pp.name)
+      ++out.names_omitted;
+    else
+      ++out.labels_omitted;
   }
   double a2 = 0;
   for (const auto& loop : d.loops) a2 += signed_area(loop);
@@ -1125,10 +1186,12 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   out.utilisation = out.pages > 0 ? total_area / (out.pages * area[0] * area[1]) : 0;
   out.utilisation_with_tabs = out.pages > 0 ? cut_area / (out.pages * area[0] * area[1]) : 0;
   if (out.labels_omitted > 0)
-    out.notes.push_back(std::to_string(out.labels_omitted) +
-                        " edge labels found no place clear of the outline and the other labels: left out");
+    out.notes.push_back(
+        std::to_string(out.labels_omitted) +
+        " edge labels found no place clear of the outline and the other labels: left out");
   if (out.names_omitted > 0)
-    out.notes.push_back(std::to_string(out.names_omitted) + " pieces have no room for their name: left out");
+    out.notes.push_back(std::to_string(out.names_omitted) +
+                        " pieces have no room for their name: left out");
   return out;
 }
 

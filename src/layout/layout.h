@@ -37,9 +37,9 @@ struct LayoutOptions {
   bool landscape = false;
   double tab_width_mm = 6;
   TabMode tabs = TabMode::one;
-  double text_mm = 3;         ///< height of the edge labels (piece names are 1.5× this)
-  double gap_mm = 2;          ///< least distance between two pieces' outlines with their tabs
-  int nest_turns = 24;        ///< turns tried per piece when nesting (nest_shapes)
+  double text_mm = 3;   ///< height of the edge labels (piece names are 1.5× this)
+  double gap_mm = 2;    ///< least distance between two pieces' outlines with their tabs
+  int nest_turns = 24;  ///< turns tried per piece when nesting (nest_shapes)
   /// A tab is notched (split in two, each with its own angled ends) where its edge turns by
   /// more than this, and at least every max_tab_run_mm, so it folds along a curved edge.
   double notch_angle_deg = 25;
@@ -64,24 +64,24 @@ struct Label {
   Vec2 at{0, 0};       ///< centre of the text on the page
   double angle = 0;    ///< radians, of the text's baseline on the page (y down), in (−π/2, π/2]
   double size_mm = 3;  ///< text height
-  int glue = -1;       ///< the glue pair (Layout::glue) an edge label names; −1 for the piece's name
+  int glue = -1;  ///< the glue pair (Layout::glue) an edge label names; −1 for the piece's name
 };
 
 /// One side of a glued pair on its piece: the piece's boundary vertices along it and where they
 /// are on the page.
 struct GluePart {
-  int glue = -1;               ///< index in Layout::glue
-  int side = 0;                ///< which of the pair's sides (GlueEdge::pieces) this is
-  std::vector<int> vertices;   ///< the piece mesh's vertices along the edge, in order
-  std::vector<Vec2> poly;      ///< the same on the page, mm
+  int glue = -1;              ///< index in Layout::glue
+  int side = 0;               ///< which of the pair's sides (GlueEdge::pieces) this is
+  std::vector<int> vertices;  ///< the piece mesh's vertices along the edge, in order
+  std::vector<Vec2> poly;     ///< the same on the page, mm
 };
 
 /// One pair of edges that glue together (a seam's or a cut's two sides, or the part of them
 /// between two of their pieces), with the label printed on both.
 struct GlueEdge {
   EdgeKind kind = EdgeKind::seam;
-  int id = -1;                    ///< seam or cut id
-  std::string label;              ///< printed on both edges
+  int id = -1;                        ///< seam or cut id
+  std::string label;                  ///< printed on both edges
   std::array<int, 2> pieces{-1, -1};  ///< the piece holding each side (−1: open, no partner)
   std::array<int, 2> tabs{0, 0};      ///< tabs placed on each side
   double length_mm[2] = {0, 0};       ///< each side's length on paper
@@ -92,30 +92,30 @@ struct GlueEdge {
 
 /// One piece on its page.
 struct PlacedPiece {
-  int page = -1;            ///< 0-based
-  std::string name;         ///< printed inside it ("P<id>")
-  std::vector<Vec2> uv;     ///< #V flat positions on the page, mm
+  int page = -1;         ///< 0-based
+  std::string name;      ///< printed inside it ("P<id>")
+  std::vector<Vec2> uv;  ///< #V flat positions on the page, mm
   /// The cutting line: the piece's outline with the tabs' outer edges spliced in, as simple
   /// closed polygons (largest first), one per boundary loop; where a cut's two sides lie on
   /// each other on paper the outline is split there and the cut is not drawn.
   std::vector<std::vector<Vec2>> cut_lines;
   std::vector<Tab> tabs;
-  std::vector<Label> labels;  ///< its name first, then one per glued edge part
+  std::vector<Label> labels;    ///< its name first, then one per glued edge part
   std::vector<GluePart> edges;  ///< its sides of glued pairs (closed ones aside)
-  double area_mm2 = 0;        ///< of the piece itself, without tabs
+  double area_mm2 = 0;          ///< of the piece itself, without tabs
 };
 
 /// The whole kit.
 struct Layout {
-  Paper paper;   ///< as printed (landscape already applied)
+  Paper paper;  ///< as printed (landscape already applied)
   int pages = 0;
   std::vector<PlacedPiece> pieces;  ///< same order as the FlatSet's pieces
   std::vector<GlueEdge> glue;
-  double utilisation = 0;           ///< Σ piece area / (pages × printable area)
+  double utilisation = 0;  ///< Σ piece area / (pages × printable area)
   /// Σ area inside the cutting lines (pieces with their tabs) / (pages × printable area): how
   /// much of the paper the nesting fills.
   double utilisation_with_tabs = 0;
-  double mm_per_unit = 0;           ///< the print scale: paper mm per normalised unit
+  double mm_per_unit = 0;  ///< the print scale: paper mm per normalised unit
   int labels_omitted = 0;  ///< edge labels with no place clear of the outline and the others
   int names_omitted = 0;   ///< pieces too small for their name
   std::vector<std::string> notes;
@@ -144,6 +144,7 @@ struct OversizedPiece {
 /// The pieces whose cutting outlines leave the printable area of their page (the paper less
 /// its margins) by more than `tolerance_mm`: those too large for the page that could not be
 /// split small enough.
-std::vector<OversizedPiece> pieces_outside_printable_area(const Layout& layout, double tolerance_mm = 0.01);
+std::vector<OversizedPiece> pieces_outside_printable_area(const Layout& layout,
+                                                          double tolerance_mm = 0.01);
 
 }  // namespace qc

@@ -18,11 +18,15 @@ constexpr double kPi = std::numbers::pi;
 
 /// Sorts the spans and merges those that overlap or touch.
 void merge_spans(std::vector<Span>& s) {
-  std::sort(s.begin(), s.end(), [](const Span& a, const Span& b) { return a.lo < b.lo || (a.lo == b.lo && a.hi < b.hi); });
+  std::sort(s.begin(), s.end(), [](const Span& a, const Span& b) {
+    return a.lo < b.lo || (a.lo == b.lo && a.hi < b.hi);
+  });
   std::size_t n = 0;
   for (const Span& x : s) {
-    if (n > 0 && x.lo <= s[n - 1].hi) s[n - 1].hi = std::max(s[n - 1].hi, x.hi);
-    else s[n++] = x;
+    if (n > 0 && x.lo <= s[n - 1].hi)
+      s[n - 1].hi = std::max(s[n - 1].hi, x.hi);
+    else
+      s[n++] = x;
   }
   s.resize(n);
 }
@@ -34,8 +38,10 @@ std::vector<Span> intersect(const std::vector<Span>& a, const std::vector<Span>&
   while (i < a.size() && j < b.size()) {
     const double lo = std::max(a[i].lo, b[j].lo), hi = std::min(a[i].hi, b[j].hi);
     if (lo <= hi) out.push_back({lo, hi});
-    if (a[i].hi < b[j].hi) ++i;
-    else ++j;
+    if (a[i].hi < b[j].hi)
+      ++i;
+    else
+      ++j;
   }
   return out;
 }
@@ -103,14 +109,15 @@ PolygonWithHoles turned(const PolygonWithHoles& p, double angle) {
 std::vector<Vec2> octagon(double r) {
   const double R = r / std::cos(kPi / 8);
   std::vector<Vec2> out;
-  for (int k = 0; k < 8; ++k) out.push_back({R * std::cos(kPi / 8 + k * kPi / 4), R * std::sin(kPi / 8 + k * kPi / 4)});
+  for (int k = 0; k < 8; ++k)
+    out.push_back({R * std::cos(kPi / 8 + k * kPi / 4), R * std::sin(kPi / 8 + k * kPi / 4)});
   return out;
 }
 
 }  // namespace
 
-std::vector<std::vector<Span>> row_covers(const std::vector<std::vector<Vec2>>& loops, double y0, double h,
-                                          int rows) {
+std::vector<std::vector<Span>> row_covers(const std::vector<std::vector<Vec2>>& loops, double y0,
+                                          double h, int rows) {
   std::vector<std::vector<Span>> out(std::max(rows, 0));
   if (rows <= 0 || h <= 0) return out;
   struct Edge {
@@ -125,7 +132,8 @@ std::vector<std::vector<Span>> row_covers(const std::vector<std::vector<Vec2>>& 
     if (n < 3) continue;
     for (int k = 0; k < n; ++k) {
       const Vec2 &a = loop[k], &b = loop[(k + 1) % n];
-      const int r0 = std::max(0, row_of(std::min(a[1], b[1]))), r1 = std::min(rows - 1, row_of(std::max(a[1], b[1])));
+      const int r0 = std::max(0, row_of(std::min(a[1], b[1]))),
+                r1 = std::min(rows - 1, row_of(std::max(a[1], b[1])));
       for (int r = r0; r <= r1; ++r) in_row[r].push_back(static_cast<int>(edges.size()));
       edges.push_back({a, b});
       const int rv = row_of(a[1]);
@@ -157,7 +165,8 @@ std::vector<std::vector<Span>> row_covers(const std::vector<std::vector<Vec2>>& 
       xs.clear();
       for (int e : in_row[r]) {
         const Vec2 &a = edges[e].a, &b = edges[e].b;
-        if ((a[1] <= y) != (b[1] <= y)) xs.push_back(a[0] + (y - a[1]) / (b[1] - a[1]) * (b[0] - a[0]));
+        if ((a[1] <= y) != (b[1] <= y))
+          xs.push_back(a[0] + (y - a[1]) / (b[1] - a[1]) * (b[0] - a[0]));
       }
       std::sort(xs.begin(), xs.end());
       for (std::size_t k = 0; k + 1 < xs.size(); k += 2) spans.push_back({xs[k], xs[k + 1]});
@@ -218,7 +227,10 @@ struct Outcome {
 class Nester {
  public:
   Nester(const std::vector<NestShape>& shapes, double width, double height, const NestOptions& o)
-      : width_(width), height_(height), h_(o.row_height > 0 ? o.row_height : 0.5), o_(o),
+      : width_(width),
+        height_(height),
+        h_(o.row_height > 0 ? o.row_height : 0.5),
+        o_(o),
         rows_(static_cast<int>(std::floor(height / h_ + 1e-9))) {
     for (const NestShape& s : shapes) prepared_.push_back(prepare(s));
   }
@@ -251,7 +263,8 @@ class Nester {
         if (!page.pieces.empty() && page.area + p.area > width_ * height_) continue;
         Placed at;
         // An empty page holds the piece in some turn (it fits), if not in the coarse ones.
-        if (!best_spot(page, i, stride, at) && !(page.pieces.empty() && best_spot(page, i, 1, at))) {
+        if (!best_spot(page, i, stride, at) &&
+            !(page.pieces.empty() && best_spot(page, i, 1, at))) {
           if (page.pieces.empty()) {  // no row offset fits after all: alone, as too large
             out.placements[i] = alone(i, static_cast<int>(g));
             page.pieces.push_back({i, 0, 0, 0});
@@ -261,7 +274,8 @@ class Nester {
         }
         add(page, at);
         const Turn& t = p.turns[at.turn];
-        out.placements[i] = {static_cast<int>(g), t.angle, {at.x - t.x0, at.row * h_ - t.y0}, false};
+        out.placements[i] = {
+            static_cast<int>(g), t.angle, {at.x - t.x0, at.row * h_ - t.y0}, false};
         break;
       }
     }
@@ -298,7 +312,8 @@ class Nester {
     const double base = boxes.empty() ? 0.0 : boxes[0].angle;
     if (!boxes.empty()) p.long_side = std::max(boxes[0].width, boxes[0].height);
     std::vector<double> angles;
-    for (int k = 0; k < std::max(1, o_.rotations); ++k) angles.push_back(base + 2 * kPi * k / std::max(1, o_.rotations));
+    for (int k = 0; k < std::max(1, o_.rotations); ++k)
+      angles.push_back(base + 2 * kPi * k / std::max(1, o_.rotations));
     RotatedBox fit;
     if (fitting_box(pts, width_, height_, fit)) angles.push_back(fit.angle);
     for (double a : angles) {
@@ -312,7 +327,9 @@ class Nester {
       double x1 = -std::numeric_limits<double>::infinity(), y1 = x1;
       t.x0 = t.y0 = std::numeric_limits<double>::infinity();
       for (const auto& l : loops)
-        for (const Vec2& v : l) t.x0 = std::min(t.x0, v[0]), t.y0 = std::min(t.y0, v[1]), x1 = std::max(x1, v[0]), y1 = std::max(y1, v[1]);
+        for (const Vec2& v : l)
+          t.x0 = std::min(t.x0, v[0]), t.y0 = std::min(t.y0, v[1]), x1 = std::max(x1, v[0]),
+          y1 = std::max(y1, v[1]);
       t.width = x1 - t.x0, t.height = y1 - t.y0;
       t.fits = t.width <= width_ && t.height <= height_;
       p.fits = p.fits || t.fits;
@@ -326,7 +343,8 @@ class Nester {
           for (const Span& sp : t.cover[j]) t.widest[j] = std::max(t.widest[j], sp.hi - sp.lo);
         t.check_order.resize(rows);
         std::iota(t.check_order.begin(), t.check_order.end(), 0);
-        std::stable_sort(t.check_order.begin(), t.check_order.end(), [&](int a2, int b2) { return t.widest[a2] > t.widest[b2]; });
+        std::stable_sort(t.check_order.begin(), t.check_order.end(),
+                         [&](int a2, int b2) { return t.widest[a2] > t.widest[b2]; });
       }
       p.turns.push_back(std::move(t));
     }
@@ -407,7 +425,8 @@ class Nester {
       merge_spans(page.covered[r]);
       page.free[r] = complement(page.covered[r], 0, width_);
       page.widest_free[r] = 0;
-      for (const Span& f : page.free[r]) page.widest_free[r] = std::max(page.widest_free[r], f.hi - f.lo);
+      for (const Span& f : page.free[r])
+        page.widest_free[r] = std::max(page.widest_free[r], f.hi - f.lo);
     }
     page.pieces.push_back(at);
     page.area += prepared_[at.shape].area;
@@ -428,7 +447,8 @@ std::vector<std::vector<int>> first_orders(const Nester& n, int count, int piece
     std::vector<int> order(pieces);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) > key(b); });
-    if (std::find(orders.begin(), orders.end(), order) == orders.end()) orders.push_back(std::move(order));
+    if (std::find(orders.begin(), orders.end(), order) == orders.end())
+      orders.push_back(std::move(order));
   };
   by([&](int i) { return n.piece(i).area; });
   if (count > 1) by([&](int i) { return n.piece(i).long_side; });
@@ -438,7 +458,8 @@ std::vector<std::vector<int>> first_orders(const Nester& n, int count, int piece
 
 }  // namespace
 
-NestResult nest_shapes(const std::vector<NestShape>& shapes, double width, double height, const NestOptions& o) {
+NestResult nest_shapes(const std::vector<NestShape>& shapes, double width, double height,
+                       const NestOptions& o) {
   NestResult result;
   const int n = static_cast<int>(shapes.size());
   if (n == 0) return result;
@@ -455,7 +476,8 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, double width, doubl
   auto attempt = [&](const std::vector<int>& order, int stride) {
     Outcome out = nester.nest(order, stride);
     ++result.orders_tried;
-    if (result.orders_tried == 1 || out.better_than(best)) best = std::move(out), best_order = order, best_stride = stride;
+    if (result.orders_tried == 1 || out.better_than(best))
+      best = std::move(out), best_order = order, best_stride = stride;
   };
   const std::vector<std::vector<int>> orders = first_orders(nester, std::max(1, o.orders - 1), n);
   for (int stride : strides)
@@ -473,7 +495,8 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, double width, doubl
   result.last_page_height = best.last_page_height;
   for (int i = 0; i < n; ++i)
     if (result.placements[i].alone)
-      result.notes.push_back("piece " + std::to_string(i) + " is larger than the printable area; it is alone on its page");
+      result.notes.push_back("piece " + std::to_string(i) +
+                             " is larger than the printable area; it is alone on its page");
   return result;
 }
 

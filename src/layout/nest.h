@@ -26,8 +26,8 @@ struct NestShape {
 
 /// Parameters of nest_shapes.
 struct NestOptions {
-  double gap = 2;           ///< least distance between two pieces (mm: room for scissors)
-  int rotations = 24;       ///< turns tried per piece, evenly spaced from its smallest-box turn
+  double gap = 2;      ///< least distance between two pieces (mm: room for scissors)
+  int rotations = 24;  ///< turns tried per piece, evenly spaced from its smallest-box turn
   /// Each order is also tried with only this many of the turns (every rotations/coarse-th;
   /// 0: not): the finer turns fit pieces closer but their greedy choice is not always better.
   int coarse_rotations = 8;
@@ -42,7 +42,7 @@ struct NestOptions {
 /// area's coordinates (origin at its lower-left corner, y up).
 struct NestPlacement {
   int page = -1;
-  double angle = 0;    ///< radians
+  double angle = 0;  ///< radians
   Vec2 offset{0, 0};
   bool alone = false;  ///< too large for the printable area in any turn: alone on its page
 };
@@ -51,7 +51,7 @@ struct NestPlacement {
 struct NestResult {
   std::vector<NestPlacement> placements;  ///< one per shape, in input order
   int pages = 0;
-  double last_page_height = 0;            ///< extent used on the last page, from its top
+  double last_page_height = 0;  ///< extent used on the last page, from its top
   int orders_tried = 0;
   std::vector<std::string> notes;
 };
@@ -75,7 +75,7 @@ struct Span {
 /// bands [y0 + k h, y0 + (k + 1) h]: the projection of the region's part in the band onto x
 /// (its cross-sections at the band's edges and at every vertex inside it, and every edge's
 /// part in the band), sorted and disjoint. Exact up to rounding.
-std::vector<std::vector<Span>> row_covers(const std::vector<std::vector<Vec2>>& loops, double y0, double h,
-                                          int rows);
+std::vector<std::vector<Span>> row_covers(const std::vector<std::vector<Vec2>>& loops, double y0,
+                                          double h, int rows);
 
 }  // namespace qc

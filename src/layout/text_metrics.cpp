@@ -85,8 +85,8 @@ namespace {
 /// Draws the layout of `text` with its logical box's top-left corner at (x, y) of a frame
 /// scaled to the reference size, after `place` has moved cairo's origin.
 /// With halo_mm > 0, strokes the glyphs' outlines that wide (round joins) instead of filling them.
-void draw_reference(cairo_t* cr, const std::string& text, double em_mm, bool centred, double x, double y,
-                    double halo_mm = 0) {
+void draw_reference(cairo_t* cr, const std::string& text, double em_mm, bool centred, double x,
+                    double y, double halo_mm = 0) {
   cairo_save(cr);
   cairo_translate(cr, x, y);
   const double s = em_mm / kReferenceEm;
@@ -96,10 +96,12 @@ void draw_reference(cairo_t* cr, const std::string& text, double em_mm, bool cen
   PangoLayout* layout = reference_layout(ctx, text);
   PangoRectangle logical;
   pango_layout_get_extents(layout, nullptr, &logical);
-  const double w = static_cast<double>(logical.width) / PANGO_SCALE, h = static_cast<double>(logical.height) / PANGO_SCALE;
+  const double w = static_cast<double>(logical.width) / PANGO_SCALE,
+               h = static_cast<double>(logical.height) / PANGO_SCALE;
   const double baseline = static_cast<double>(pango_layout_get_baseline(layout)) / PANGO_SCALE;
   if (centred)
-    cairo_move_to(cr, -0.5 * w - static_cast<double>(logical.x) / PANGO_SCALE, -0.5 * h - static_cast<double>(logical.y) / PANGO_SCALE);
+    cairo_move_to(cr, -0.5 * w - static_cast<double>(logical.x) / PANGO_SCALE,
+                  -0.5 * h - static_cast<double>(logical.y) / PANGO_SCALE);
   else
     cairo_move_to(cr, 0, -baseline);
   if (halo_mm > 0) {
@@ -117,7 +119,9 @@ void draw_reference(cairo_t* cr, const std::string& text, double em_mm, bool cen
 
 }  // namespace
 
-void draw_text_centred(cairo_t* cr, const std::string& text, double em_mm) { draw_reference(cr, text, em_mm, true, 0, 0); }
+void draw_text_centred(cairo_t* cr, const std::string& text, double em_mm) {
+  draw_reference(cr, text, em_mm, true, 0, 0);
+}
 
 void draw_text_halo(cairo_t* cr, const std::string& text, double em_mm, double halo_mm) {
   draw_reference(cr, text, em_mm, true, 0, 0, halo_mm);

@@ -76,7 +76,7 @@ FaceAdjacency build_face_adjacency(int vertex_count, const std::vector<Tri>& F) 
         // dir 0: edge (v -> next) is edge `corner`; dir 1: edge (prev -> v) is edge corner-1.
         f = dir == 0 ? adj.across[f][corner] : adj.across[f][(corner + 2) % 3];
       }
-      if (dir == 0 && f == f0) break;  // closed fan: all faces reached going one way
+      if (dir == 0 && f == f0) break;               // closed fan: all faces reached going one way
       if (dir == 0) seen_mark[f0] = -1, --visited;  // f0 is revisited by the second walk
     }
     if (visited != n) ++adj.singular_vertices;

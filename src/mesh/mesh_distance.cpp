@@ -1,12 +1,12 @@
 #include "mesh/mesh_distance.h"
 
-#include <algorithm>
-#include <cmath>
-#include <vector>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "mesh/triangle_grid.h"
 
@@ -38,7 +38,8 @@ Far farther(const Far& x, const Far& y) {
 
 }  // namespace
 
-FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing, double max_distance) {
+FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing,
+                                double max_distance) {
   FarthestSample out;
   if (from.F.empty()) return out;
   if (to.F.empty()) {
@@ -56,7 +57,8 @@ FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing
   const Far worst_vertices = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, from.V.size()), Far{},
       [&](const tbb::blocked_range<std::size_t>& r, Far acc) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) acc = farther(acc, Far{dist(from.V[i]), i, from.V[i]});
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+          acc = farther(acc, Far{dist(from.V[i]), i, from.V[i]});
         return acc;
       },
       farther);
@@ -93,7 +95,8 @@ double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, doubl
   return sampled_farthest(from, to, spacing, max_distance).distance;
 }
 
-double sampled_mean_distance(const Mesh& from, const Mesh& to, double spacing, double max_distance) {
+double sampled_mean_distance(const Mesh& from, const Mesh& to, double spacing,
+                             double max_distance) {
   if (from.F.empty()) return 0;
   if (to.F.empty()) return max_distance;
   const TriangleGrid grid = target_grid(to, spacing);

@@ -9,8 +9,9 @@ namespace qc {
 /// One-sided Hausdorff distance from `from` to `to`: the largest distance from a sample of
 /// `from` to the nearest point of `to` (exact point–triangle distances). Samples: every vertex
 /// and a triangular lattice on every face with spacing at most `spacing`, so the result is
-/// at most spacing/√3 below the true distance (distance to a mesh is 1-Lipschitz). Units of the meshes. A sample farther
-/// than `max_distance` from `to` counts as max_distance (the search stops there).
+/// at most spacing/√3 below the true distance (distance to a mesh is 1-Lipschitz). Units of the
+/// meshes. A sample farther than `max_distance` from `to` counts as max_distance (the search stops
+/// there).
 double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, double max_distance);
 
 /// Where sampled_hausdorff is attained: the sample of `from` farthest from `to`.
@@ -20,7 +21,8 @@ struct FarthestSample {
 };
 
 /// sampled_hausdorff with the sample where it is attained; deterministic.
-FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing, double max_distance);
+FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing,
+                                double max_distance);
 
 /// Area-weighted mean distance from `from` to `to`: on every face of `from`, the mean distance
 /// of the same lattice points (spacing at most `spacing`; the centroid for small faces),

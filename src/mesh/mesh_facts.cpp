@@ -104,7 +104,8 @@ MeshFacts compute_mesh_facts(const Mesh& mesh) {
 
 double surface_area(const Mesh& mesh) {
   double area = 0;
-  for (const Tri& t : mesh.F) area += 0.5 * norm(cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]));
+  for (const Tri& t : mesh.F)
+    area += 0.5 * norm(cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]));
   return area;
 }
 

@@ -30,7 +30,7 @@ struct MeshFacts {
   std::vector<ComponentFacts> components;
   /// Boundary loops as vertex index cycles, in the order of the border edges' direction.
   std::vector<std::vector<int>> boundary_loops;
-  double area = 0;           ///< total area
+  double area = 0;  ///< total area
   Vec3 bbox_min{}, bbox_max{};
   /// σ (thesis Fig. 3.2): mean over all interior edges of D_ij = |a b| + |b c|, with a, c the
   /// centroids of the two faces and b the midpoint of their shared edge. 0 if there is none.

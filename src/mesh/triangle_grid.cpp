@@ -29,7 +29,8 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
   const double denom = 1 / (va + vb + vc);
   return a + (vb * denom) * ab + (vc * denom) * ac;
 }
@@ -46,11 +47,13 @@ TriangleGrid::TriangleGrid(const Mesh& m, double cell) : mesh_(m), cell_(cell) {
     const Tri& t = m.F[f];
     Vec3 lo = m.V[t[0]], hi = m.V[t[0]];
     for (int k = 1; k < 3; ++k)
-      for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], m.V[t[k]][d]), hi[d] = std::max(hi[d], m.V[t[k]][d]);
+      for (int d = 0; d < 3; ++d)
+        lo[d] = std::min(lo[d], m.V[t[k]][d]), hi[d] = std::max(hi[d], m.V[t[k]][d]);
     for (int d = 0; d < 3; ++d) lo_[d] = std::min(lo_[d], lo[d]), hi_[d] = std::max(hi_[d], hi[d]);
     box[f] = {lo, hi};
     centre_[f] = (1.0 / 3) * (m.V[t[0]] + m.V[t[1]] + m.V[t[2]]);
-    radius_[f] = std::max({distance(centre_[f], m.V[t[0]]), distance(centre_[f], m.V[t[1]]), distance(centre_[f], m.V[t[2]])});
+    radius_[f] = std::max({distance(centre_[f], m.V[t[0]]), distance(centre_[f], m.V[t[1]]),
+                           distance(centre_[f], m.V[t[2]])});
   }
   // Enough cells for a few triangles each, never so many that the array outgrows the mesh.
   const double max_cells = std::max(16.0 * static_cast<double>(nf), 1048576.0);
@@ -60,9 +63,11 @@ TriangleGrid::TriangleGrid(const Mesh& m, double cell) : mesh_(m), cell_(cell) {
     return n;
   };
   while (count_cells() > max_cells) cell_ *= 1.25;
-  for (int d = 0; d < 3; ++d) dims_[d] = static_cast<long long>(std::floor((hi_[d] - lo_[d]) / cell_)) + 1;
+  for (int d = 0; d < 3; ++d)
+    dims_[d] = static_cast<long long>(std::floor((hi_[d] - lo_[d]) / cell_)) + 1;
   auto cell_of = [&](const Vec3& p, int d) {
-    return std::clamp(static_cast<long long>(std::floor((p[d] - lo_[d]) / cell_)), 0LL, dims_[d] - 1);
+    return std::clamp(static_cast<long long>(std::floor((p[d] - lo_[d]) / cell_)), 0LL,
+                      dims_[d] - 1);
   };
   start_.assign(static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]) + 1, 0);
   // Two passes: count per cell, then fill (compressed rows).
@@ -81,8 +86,10 @@ TriangleGrid::TriangleGrid(const Mesh& m, double cell) : mesh_(m), cell_(cell) {
         for (long long j = j0; j <= j1; ++j)
           for (long long i = i0; i <= i1; ++i) {
             const std::size_t c = static_cast<std::size_t>((l * dims_[1] + j) * dims_[0] + i);
-            if (pass == 0) ++start_[c + 1];
-            else tris_[static_cast<std::size_t>(fill[c]++)] = static_cast<int>(f);
+            if (pass == 0)
+              ++start_[c + 1];
+            else
+              tris_[static_cast<std::size_t>(fill[c]++)] = static_cast<int>(f);
           }
     }
   }
@@ -112,13 +119,15 @@ int TriangleGrid::nearest(const Vec3& p, double radius, double& dist) const {
       const int f = tris_[static_cast<std::size_t>(s)];
       if (distance(p, centre_[f]) - radius_[f] >= dist) continue;
       const Tri& t = mesh_.F[f];
-      const double d = distance(p, closest_point_on_triangle(p, mesh_.V[t[0]], mesh_.V[t[1]], mesh_.V[t[2]]));
+      const double d =
+          distance(p, closest_point_on_triangle(p, mesh_.V[t[0]], mesh_.V[t[1]], mesh_.V[t[2]]));
       if (d < dist) dist = d, best = f;
     }
   };
   // Shells of cells at Chebyshev distance n from p's cell. After shell n every triangle not yet
   // tested lies outside the box of searched cells, at least `reach` from p.
-  const long long n_max = std::max({k[0], dims_[0] - 1 - k[0], k[1], dims_[1] - 1 - k[1], k[2], dims_[2] - 1 - k[2]});
+  const long long n_max =
+      std::max({k[0], dims_[0] - 1 - k[0], k[1], dims_[1] - 1 - k[1], k[2], dims_[2] - 1 - k[2]});
   for (long long n = 0; n <= n_max; ++n) {
     const long long i0 = std::max(k[0] - n, 0LL), i1 = std::min(k[0] + n, dims_[0] - 1);
     const long long j0 = std::max(k[1] - n, 0LL), j1 = std::min(k[1] + n, dims_[1] - 1);

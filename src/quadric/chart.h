@@ -12,7 +12,7 @@ namespace qc {
 
 /// Where a chart is defined and where it degenerates.
 struct ChartInfo {
-  bool periodic_u = false;  ///< u wraps: u and u + 2π are the same point; u ∈ [−π, π)
+  bool periodic_u = false;      ///< u wraps: u and u + 2π are the same point; u ∈ [−π, π)
   double u_min = 0, u_max = 0;  ///< domain of u (±inf where unbounded)
   double v_min = 0, v_max = 0;  ///< domain of v (±inf where unbounded)
   /// Values of v where the whole u line maps to one point (pole, apex, vertex).

@@ -1,7 +1,6 @@
 #include "quadric/classify.h"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 
@@ -11,36 +10,59 @@ namespace qc {
 
 const char* to_string(QuadricType t) {
   switch (t) {
-    case QuadricType::plane: return "plane";
-    case QuadricType::ellipsoid: return "ellipsoid";
-    case QuadricType::hyperboloid1: return "hyperboloid1";
-    case QuadricType::hyperboloid2: return "hyperboloid2";
-    case QuadricType::elliptic_cone: return "elliptic_cone";
-    case QuadricType::elliptic_paraboloid: return "elliptic_paraboloid";
-    case QuadricType::hyperbolic_paraboloid: return "hyperbolic_paraboloid";
-    case QuadricType::elliptic_cylinder: return "elliptic_cylinder";
-    case QuadricType::hyperbolic_cylinder: return "hyperbolic_cylinder";
-    case QuadricType::parabolic_cylinder: return "parabolic_cylinder";
-    case QuadricType::intersecting_planes: return "intersecting_planes";
-    case QuadricType::parallel_planes: return "parallel_planes";
-    case QuadricType::coincident_planes: return "coincident_planes";
-    case QuadricType::line: return "line";
-    case QuadricType::point: return "point";
-    case QuadricType::empty: return "empty";
+    case QuadricType::plane:
+      return "plane";
+    case QuadricType::ellipsoid:
+      return "ellipsoid";
+    case QuadricType::hyperboloid1:
+      return "hyperboloid1";
+    case QuadricType::hyperboloid2:
+      return "hyperboloid2";
+    case QuadricType::elliptic_cone:
+      return "elliptic_cone";
+    case QuadricType::elliptic_paraboloid:
+      return "elliptic_paraboloid";
+    case QuadricType::hyperbolic_paraboloid:
+      return "hyperbolic_paraboloid";
+    case QuadricType::elliptic_cylinder:
+      return "elliptic_cylinder";
+    case QuadricType::hyperbolic_cylinder:
+      return "hyperbolic_cylinder";
+    case QuadricType::parabolic_cylinder:
+      return "parabolic_cylinder";
+    case QuadricType::intersecting_planes:
+      return "intersecting_planes";
+    case QuadricType::parallel_planes:
+      return "parallel_planes";
+    case QuadricType::coincident_planes:
+      return "coincident_planes";
+    case QuadricType::line:
+      return "line";
+    case QuadricType::point:
+      return "point";
+    case QuadricType::empty:
+      return "empty";
   }
   return "unknown";
 }
 
 const std::vector<QuadricType>& all_quadric_types() {
-  static const std::vector<QuadricType> all = {
-      QuadricType::plane,           QuadricType::ellipsoid,
-      QuadricType::hyperboloid1,    QuadricType::hyperboloid2,
-      QuadricType::elliptic_cone,   QuadricType::elliptic_paraboloid,
-      QuadricType::hyperbolic_paraboloid, QuadricType::elliptic_cylinder,
-      QuadricType::hyperbolic_cylinder,   QuadricType::parabolic_cylinder,
-      QuadricType::intersecting_planes,   QuadricType::parallel_planes,
-      QuadricType::coincident_planes,     QuadricType::line,
-      QuadricType::point,           QuadricType::empty};
+  static const std::vector<QuadricType> all = {QuadricType::plane,
+                                               QuadricType::ellipsoid,
+                                               QuadricType::hyperboloid1,
+                                               QuadricType::hyperboloid2,
+                                               QuadricType::elliptic_cone,
+                                               QuadricType::elliptic_paraboloid,
+                                               QuadricType::hyperbolic_paraboloid,
+                                               QuadricType::elliptic_cylinder,
+                                               QuadricType::hyperbolic_cylinder,
+                                               QuadricType::parabolic_cylinder,
+                                               QuadricType::intersecting_planes,
+                                               QuadricType::parallel_planes,
+                                               QuadricType::coincident_planes,
+                                               QuadricType::line,
+                                               QuadricType::point,
+                                               QuadricType::empty};
   return all;
 }
 
@@ -55,22 +77,38 @@ double CanonicalQuadric::canonical_value(const Vec3& q) const {
   auto ax = [&](int i) { return axes[static_cast<std::size_t>(i)]; };
   auto sq = [](double v) { return v * v; };
   switch (type) {
-    case QuadricType::plane: return z;
-    case QuadricType::ellipsoid: return sq(x / ax(0)) + sq(y / ax(1)) + sq(z / ax(2)) - 1;
-    case QuadricType::hyperboloid1: return sq(x / ax(0)) + sq(y / ax(1)) - sq(z / ax(2)) - 1;
-    case QuadricType::hyperboloid2: return sq(x / ax(0)) + sq(y / ax(1)) - sq(z / ax(2)) + 1;
-    case QuadricType::elliptic_cone: return sq(x / ax(0)) + sq(y / ax(1)) - sq(z);
-    case QuadricType::elliptic_paraboloid: return sq(x / ax(0)) + sq(y / ax(1)) - z;
-    case QuadricType::hyperbolic_paraboloid: return sq(x / ax(0)) - sq(y / ax(1)) - z;
-    case QuadricType::elliptic_cylinder: return sq(x / ax(0)) + sq(y / ax(1)) - 1;
-    case QuadricType::hyperbolic_cylinder: return sq(x / ax(0)) - sq(y / ax(1)) - 1;
-    case QuadricType::parabolic_cylinder: return sq(x / ax(0)) - z;
-    case QuadricType::intersecting_planes: return sq(x / ax(0)) - sq(y / ax(1));
-    case QuadricType::parallel_planes: return sq(x) - sq(ax(0));
-    case QuadricType::coincident_planes: return x;
-    case QuadricType::line: return sq(x / ax(0)) + sq(y / ax(1));
-    case QuadricType::point: return sq(x) + sq(y) + sq(z);
-    case QuadricType::empty: return 1;
+    case QuadricType::plane:
+      return z;
+    case QuadricType::ellipsoid:
+      return sq(x / ax(0)) + sq(y / ax(1)) + sq(z / ax(2)) - 1;
+    case QuadricType::hyperboloid1:
+      return sq(x / ax(0)) + sq(y / ax(1)) - sq(z / ax(2)) - 1;
+    case QuadricType::hyperboloid2:
+      return sq(x / ax(0)) + sq(y / ax(1)) - sq(z / ax(2)) + 1;
+    case QuadricType::elliptic_cone:
+      return sq(x / ax(0)) + sq(y / ax(1)) - sq(z);
+    case QuadricType::elliptic_paraboloid:
+      return sq(x / ax(0)) + sq(y / ax(1)) - z;
+    case QuadricType::hyperbolic_paraboloid:
+      return sq(x / ax(0)) - sq(y / ax(1)) - z;
+    case QuadricType::elliptic_cylinder:
+      return sq(x / ax(0)) + sq(y / ax(1)) - 1;
+    case QuadricType::hyperbolic_cylinder:
+      return sq(x / ax(0)) - sq(y / ax(1)) - 1;
+    case QuadricType::parabolic_cylinder:
+      return sq(x / ax(0)) - z;
+    case QuadricType::intersecting_planes:
+      return sq(x / ax(0)) - sq(y / ax(1));
+    case QuadricType::parallel_planes:
+      return sq(x) - sq(ax(0));
+    case QuadricType::coincident_planes:
+      return x;
+    case QuadricType::line:
+      return sq(x / ax(0)) + sq(y / ax(1));
+    case QuadricType::point:
+      return sq(x) + sq(y) + sq(z);
+    case QuadricType::empty:
+      return 1;
   }
   return 1;
 }
@@ -78,24 +116,58 @@ double CanonicalQuadric::canonical_value(const Vec3& q) const {
 Quadric CanonicalQuadric::to_quadric() const {
   // The canonical equation as a quadric in q, then q = Rᵀ (p − center).
   Quadric g;
-  auto inv2 = [&](int i) { return 1.0 / (axes[static_cast<std::size_t>(i)] * axes[static_cast<std::size_t>(i)]); };
+  auto inv2 = [&](int i) {
+    return 1.0 / (axes[static_cast<std::size_t>(i)] * axes[static_cast<std::size_t>(i)]);
+  };
   switch (type) {
-    case QuadricType::plane: g.c[3] = 1; break;
-    case QuadricType::ellipsoid: g.c = {-1, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, inv2(2)}; break;
-    case QuadricType::hyperboloid1: g.c = {-1, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, -inv2(2)}; break;
-    case QuadricType::hyperboloid2: g.c = {1, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, -inv2(2)}; break;
-    case QuadricType::elliptic_cone: g.c = {0, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, -1}; break;
-    case QuadricType::elliptic_paraboloid: g.c = {0, 0, 0, -1, inv2(0), 0, 0, inv2(1), 0, 0}; break;
-    case QuadricType::hyperbolic_paraboloid: g.c = {0, 0, 0, -1, inv2(0), 0, 0, -inv2(1), 0, 0}; break;
-    case QuadricType::elliptic_cylinder: g.c = {-1, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, 0}; break;
-    case QuadricType::hyperbolic_cylinder: g.c = {-1, 0, 0, 0, inv2(0), 0, 0, -inv2(1), 0, 0}; break;
-    case QuadricType::parabolic_cylinder: g.c = {0, 0, 0, -1, inv2(0), 0, 0, 0, 0, 0}; break;
-    case QuadricType::intersecting_planes: g.c = {0, 0, 0, 0, inv2(0), 0, 0, -inv2(1), 0, 0}; break;
-    case QuadricType::parallel_planes: g.c = {-axes[0] * axes[0], 0, 0, 0, 1, 0, 0, 0, 0, 0}; break;
-    case QuadricType::coincident_planes: g.c[1] = 1; break;
-    case QuadricType::line: g.c = {0, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, 0}; break;
-    case QuadricType::point: g.c = {0, 0, 0, 0, 1, 0, 0, 1, 0, 1}; break;
-    case QuadricType::empty: g.c = {1, 0, 0, 0, 1, 0, 0, 1, 0, 1}; break;
+    case QuadricType::plane:
+      g.c[3] = 1;
+      break;
+    case QuadricType::ellipsoid:
+      g.c = {-1, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, inv2(2)};
+      break;
+    case QuadricType::hyperboloid1:
+      g.c = {-1, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, -inv2(2)};
+      break;
+    case QuadricType::hyperboloid2:
+      g.c = {1, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, -inv2(2)};
+      break;
+    case QuadricType::elliptic_cone:
+      g.c = {0, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, -1};
+      break;
+    case QuadricType::elliptic_paraboloid:
+      g.c = {0, 0, 0, -1, inv2(0), 0, 0, inv2(1), 0, 0};
+      break;
+    case QuadricType::hyperbolic_paraboloid:
+      g.c = {0, 0, 0, -1, inv2(0), 0, 0, -inv2(1), 0, 0};
+      break;
+    case QuadricType::elliptic_cylinder:
+      g.c = {-1, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, 0};
+      break;
+    case QuadricType::hyperbolic_cylinder:
+      g.c = {-1, 0, 0, 0, inv2(0), 0, 0, -inv2(1), 0, 0};
+      break;
+    case QuadricType::parabolic_cylinder:
+      g.c = {0, 0, 0, -1, inv2(0), 0, 0, 0, 0, 0};
+      break;
+    case QuadricType::intersecting_planes:
+      g.c = {0, 0, 0, 0, inv2(0), 0, 0, -inv2(1), 0, 0};
+      break;
+    case QuadricType::parallel_planes:
+      g.c = {-axes[0] * axes[0], 0, 0, 0, 1, 0, 0, 0, 0, 0};
+      break;
+    case QuadricType::coincident_planes:
+      g.c[1] = 1;
+      break;
+    case QuadricType::line:
+      g.c = {0, 0, 0, 0, inv2(0), 0, 0, inv2(1), 0, 0};
+      break;
+    case QuadricType::point:
+      g.c = {0, 0, 0, 0, 1, 0, 0, 1, 0, 1};
+      break;
+    case QuadricType::empty:
+      g.c = {1, 0, 0, 0, 1, 0, 0, 1, 0, 1};
+      break;
   }
   Mat3 Rt{};
   for (int i = 0; i < 3; ++i)
@@ -157,15 +229,15 @@ namespace {
 /// first step of classify_quadric. In that frame f = Σ d_i Y_i² + Σ e_i Y_i + c0, with
 /// Y_i = r_i · p.
 struct PrincipalForm {
-  Vec3 centroid;                  ///< of the region
-  Eigen::Matrix3d C;              ///< the region's covariance
-  double tol = 0;                 ///< |Δf| below this moves the surface by < relative_tolerance · h
+  Vec3 centroid;      ///< of the region
+  Eigen::Matrix3d C;  ///< the region's covariance
+  double tol = 0;     ///< |Δf| below this moves the surface by < relative_tolerance · h
   double d[3], e[3], cy[3], var[3];  ///< eigenvalues, linear terms, centroid coordinates, spreads
-  Vec3 r[3];                      ///< eigenvectors
+  Vec3 r[3];                         ///< eigenvectors
   double c0 = 0;
-  bool sig[3];                    ///< quadratic term i is significant
-  int rank = 0;                   ///< how many are
-  std::vector<int> s, z;          ///< significant and null axes
+  bool sig[3];            ///< quadratic term i is significant
+  int rank = 0;           ///< how many are
+  std::vector<int> s, z;  ///< significant and null axes
   /// Centre coordinates along significant axes (the centroid's along null ones), and
   /// r_const = Σ d y0² − c0 so that Σ d Y² = r_const.
   double y0[3];
@@ -175,7 +247,8 @@ struct PrincipalForm {
 
 /// The region's centroid and covariance, and the tolerance on f: relative_tolerance of the
 /// region's RMS radius times the quadric's RMS gradient over it.
-void region_frame(const Quadric& q, const Moments& m, const ClassifyOptions& options, PrincipalForm& f) {
+void region_frame(const Quadric& q, const Moments& m, const ClassifyOptions& options,
+                  PrincipalForm& f) {
   const double area = m.area();
   QC_CHECK(area > 0, "classify_quadric: region has no area");
   f.centroid = {m(1, 0, 0) / area, m(0, 1, 0) / area, m(0, 0, 1) / area};
@@ -261,8 +334,10 @@ void classify_rank3(PrincipalForm& f, CanonicalQuadric& cq) {
   }
   cq.center = f.point(f.y0);
   if (npos == 3) {
-    if (std::abs(r_const) <= tol) cq.type = QuadricType::point;
-    else if (r_const < 0) cq.type = QuadricType::empty;
+    if (std::abs(r_const) <= tol)
+      cq.type = QuadricType::point;
+    else if (r_const < 0)
+      cq.type = QuadricType::empty;
     else {
       cq.type = QuadricType::ellipsoid;
       double sa[3];
@@ -394,8 +469,10 @@ void classify_rank1(const PrincipalForm& f, CanonicalQuadric& cq) {
   if (di < 0) di = -di, rc = -rc;
   cq.center = f.point(f.y0);
   cq.rotation = frame_from_columns(r[i], r[j], r[k]);
-  if (std::abs(rc) <= f.tol) cq.type = QuadricType::coincident_planes;
-  else if (rc < 0) cq.type = QuadricType::empty;
+  if (std::abs(rc) <= f.tol)
+    cq.type = QuadricType::coincident_planes;
+  else if (rc < 0)
+    cq.type = QuadricType::empty;
   else {
     cq.type = QuadricType::parallel_planes;
     cq.axes = {std::sqrt(rc / di)};
@@ -432,11 +509,16 @@ CanonicalQuadric classify_quadric(const Quadric& q_in, const Moments& m,
   PrincipalForm f = principal_form(q_in.normalized(), m, options);
   CanonicalQuadric cq;
   cq.rotation = frame_from_columns(f.r[0], f.r[1], f.r[2]);  // refined by each case below
-  if (f.rank == 3) classify_rank3(f, cq);
-  else if (f.rank == 2 && f.e[f.z[0]] != 0) classify_paraboloid(f, cq);
-  else if (f.rank == 2) classify_cylinder(f, cq);
-  else if (f.rank == 1) classify_rank1(f, cq);
-  else classify_rank0(f, cq);
+  if (f.rank == 3)
+    classify_rank3(f, cq);
+  else if (f.rank == 2 && f.e[f.z[0]] != 0)
+    classify_paraboloid(f, cq);
+  else if (f.rank == 2)
+    classify_cylinder(f, cq);
+  else if (f.rank == 1)
+    classify_rank1(f, cq);
+  else
+    classify_rank0(f, cq);
   // The sheet (or half) the region lies on, for the surfaces of two.
   const Vec3 qc_centroid = cq.to_canonical(f.centroid);
   if (cq.type == QuadricType::hyperboloid2 || cq.type == QuadricType::elliptic_cone)

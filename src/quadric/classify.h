@@ -16,8 +16,8 @@ namespace qc {
 enum class QuadricType {
   plane,
   ellipsoid,
-  hyperboloid1,           ///< one sheet
-  hyperboloid2,           ///< two sheets
+  hyperboloid1,  ///< one sheet
+  hyperboloid2,  ///< two sheets
   elliptic_cone,
   elliptic_paraboloid,
   hyperbolic_paraboloid,
@@ -26,10 +26,10 @@ enum class QuadricType {
   parabolic_cylinder,
   intersecting_planes,
   parallel_planes,
-  coincident_planes,      ///< a double plane (n·x + d)² = 0
-  line,                   ///< x²/a² + y²/b² = 0: a real line only
-  point,                  ///< x²/a² + y²/b² + z²/c² = 0: a real point only
-  empty,                  ///< no real points
+  coincident_planes,  ///< a double plane (n·x + d)² = 0
+  line,               ///< x²/a² + y²/b² = 0: a real line only
+  point,              ///< x²/a² + y²/b² + z²/c² = 0: a real point only
+  empty,              ///< no real points
 };
 
 const char* to_string(QuadricType t);
@@ -61,9 +61,9 @@ const std::vector<QuadricType>& all_quadric_types();
 /// symmetry: the semi-axis that differs most from the other two.
 struct CanonicalQuadric {
   QuadricType type = QuadricType::empty;
-  Mat3 rotation{};         ///< columns are the canonical x, y, z axes; a rotation (det +1)
-  Vec3 center{};           ///< canonical origin (centre, apex or vertex; near the region when
-                           ///< the type has a free direction)
+  Mat3 rotation{};  ///< columns are the canonical x, y, z axes; a rotation (det +1)
+  Vec3 center{};    ///< canonical origin (centre, apex or vertex; near the region when
+                    ///< the type has a free direction)
   std::vector<double> axes;
   /// Which part of a two-part surface the region lies on: the sign of canonical z for
   /// hyperboloid2 (sheet) and elliptic_cone (nappe), of x for hyperbolic_cylinder (branch).
@@ -98,10 +98,10 @@ struct ClassifyOptions {
 /// A = R D Rᵀ, e = Rᵀ b; each eigenvalue d_i is tested for significance by how far the surface
 /// moves over the region if d_i y_i² is replaced by its tangent at the region's centroid
 /// (≈ |d_i| σ_i² / g, with σ_i² the region's variance along axis i and g its RMS gradient norm);
-/// likewise linear terms along null axes and the constant of rank-3 forms (ClassifyOptions). The type then follows from the signs (Eberly's decision table,
-/// the thesis's tables corrected): see docs/quadrics.md.
-/// \param q the fitted quadric (in the frame of `region`)
-/// \param region the moments of the region it was fitted to (for the significance tests)
+/// likewise linear terms along null axes and the constant of rank-3 forms (ClassifyOptions). The
+/// type then follows from the signs (Eberly's decision table, the thesis's tables corrected): see
+/// docs/quadrics.md. \param q the fitted quadric (in the frame of `region`) \param region the
+/// moments of the region it was fitted to (for the significance tests)
 CanonicalQuadric classify_quadric(const Quadric& q, const Moments& region,
                                   const ClassifyOptions& options = {});
 

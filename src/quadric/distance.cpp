@@ -8,7 +8,8 @@ namespace {
 
 double second_order_norm(const Quadric& q) {
   const auto& c = q.c;
-  return std::sqrt(c[4] * c[4] + c[7] * c[7] + c[9] * c[9] + 0.5 * (c[5] * c[5] + c[6] * c[6] + c[8] * c[8]));
+  return std::sqrt(c[4] * c[4] + c[7] * c[7] + c[9] * c[9] +
+                   0.5 * (c[5] * c[5] + c[6] * c[6] + c[8] * c[8]));
 }
 
 /// Taubin distance with F2 given (it is constant for a quadric); value and gradient share

@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
-
 #include <cmath>
 
 #include "core/errors.h"
@@ -46,10 +45,14 @@ Mat10 monomial_change(const Vec3& t, double h) {
         const double v = p[a] * q[b];
         if (v == 0) continue;
         int col;
-        if (a == 0 && b == 0) col = 0;
-        else if (a == 0) col = b;
-        else if (b == 0) col = a;
-        else col = quad_index(a - 1, b - 1);
+        if (a == 0 && b == 0)
+          col = 0;
+        else if (a == 0)
+          col = b;
+        else if (b == 0)
+          col = a;
+        else
+          col = quad_index(a - 1, b - 1);
         U(r, col) += v;
       }
   }
@@ -87,7 +90,8 @@ LocalTaubin local_taubin(const Moments& m) {
 
 /// The fit whose local-frame coefficients are s_y, with Taubin's ratio λ in the local frame:
 /// f(x) = s_yᵀ v(y) = s_yᵀ U v(x), and λ (in units of h²) reported in the frame of the moments.
-QuadricFit local_solution(const LocalTaubin& L, const Eigen::Matrix<double, 10, 1>& sy, double lambda) {
+QuadricFit local_solution(const LocalTaubin& L, const Eigen::Matrix<double, 10, 1>& sy,
+                          double lambda) {
   QuadricFit out;
   const Eigen::Matrix<double, 10, 1> sx = L.U.transpose() * sy;
   for (int i = 0; i < 10; ++i) out.quadric.c[i] = sx(i);
@@ -112,7 +116,8 @@ QuadricFit solve_in_subspace(const LocalTaubin& L, const Eigen::MatrixXd& Z) {
   const double nmax = nes.eigenvalues().maxCoeff();
   if (!(nmax > 0)) return out;
   int null_dim = 0;
-  while (null_dim < nes.eigenvalues().size() && nes.eigenvalues()(null_dim) < 1e-10 * nmax) ++null_dim;
+  while (null_dim < nes.eigenvalues().size() && nes.eigenvalues()(null_dim) < 1e-10 * nmax)
+    ++null_dim;
   const Eigen::Index dim = Z.cols();
   const Eigen::MatrixXd K = nes.eigenvectors().leftCols(null_dim);
   const Eigen::MatrixXd W = nes.eigenvectors().rightCols(dim - null_dim);
@@ -121,7 +126,8 @@ QuadricFit solve_in_subspace(const LocalTaubin& L, const Eigen::MatrixXd& Z) {
   if (null_dim > 0) {
     const Eigen::MatrixXd Mkk = K.transpose() * Mz * K, Mkw = K.transpose() * Mz * W;
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> kes(0.5 * (Mkk + Mkk.transpose()));
-    if (!(kes.eigenvalues().minCoeff() > 1e-14 * std::max(1.0, kes.eigenvalues().maxCoeff()))) return out;
+    if (!(kes.eigenvalues().minCoeff() > 1e-14 * std::max(1.0, kes.eigenvalues().maxCoeff())))
+      return out;
     elim = -Mkk.ldlt().solve(Mkw);
     Mw += Mkw.transpose() * elim;
   }
@@ -164,7 +170,8 @@ QuadricFit fit_quadric(const Moments& m) {
   return local_solution(L, sy, ges.eigenvalues()(0));
 }
 
-QuadricFit fit_quadric_through(const Moments& m, const std::vector<Vec3>& points, double tolerance) {
+QuadricFit fit_quadric_through(const Moments& m, const std::vector<Vec3>& points,
+                               double tolerance) {
   QuadricFit out;
   const LocalTaubin L = local_taubin(m);
   if (!L.ok) return out;
@@ -175,7 +182,8 @@ QuadricFit fit_quadric_through(const Moments& m, const std::vector<Vec3>& points
   Eigen::MatrixXd A(static_cast<Eigen::Index>(points.size()), 10);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Vec3 y = (1.0 / h) * (points[k] - t);
-    const double v[10] = {1, y[0], y[1], y[2], y[0] * y[0], y[0] * y[1], y[0] * y[2], y[1] * y[1], y[1] * y[2], y[2] * y[2]};
+    const double v[10] = {1,           y[0],        y[1],        y[2],        y[0] * y[0],
+                          y[0] * y[1], y[0] * y[2], y[1] * y[1], y[1] * y[2], y[2] * y[2]};
     for (int i = 0; i < 10; ++i) A(static_cast<Eigen::Index>(k), i) = v[i];
   }
   Eigen::MatrixXd Z;  // basis of the admissible coefficient vectors (local frame)
@@ -197,7 +205,8 @@ namespace {
 /// The local-frame coefficients of the quadratic form S (symmetric 3 × 3, row-major).
 Eigen::Matrix<double, 10, 1> quadratic_coefficients(const Eigen::Matrix3d& S) {
   Eigen::Matrix<double, 10, 1> c = Eigen::Matrix<double, 10, 1>::Zero();
-  c(4) = S(0, 0), c(5) = 2 * S(0, 1), c(6) = 2 * S(0, 2), c(7) = S(1, 1), c(8) = 2 * S(1, 2), c(9) = S(2, 2);
+  c(4) = S(0, 0), c(5) = 2 * S(0, 1), c(6) = 2 * S(0, 2), c(7) = S(1, 1), c(8) = 2 * S(1, 2),
+  c(9) = S(2, 2);
   return c;
 }
 
@@ -249,10 +258,14 @@ Eigen::MatrixXd family_basis(QuadricFamily family, const Eigen::Vector3d& d) {
 
 const char* to_string(QuadricFamily f) {
   switch (f) {
-    case QuadricFamily::sphere: return "sphere";
-    case QuadricFamily::circular_cylinder: return "circular_cylinder";
-    case QuadricFamily::elliptic_cylinder: return "elliptic_cylinder";
-    case QuadricFamily::revolution: return "revolution";
+    case QuadricFamily::sphere:
+      return "sphere";
+    case QuadricFamily::circular_cylinder:
+      return "circular_cylinder";
+    case QuadricFamily::elliptic_cylinder:
+      return "elliptic_cylinder";
+    case QuadricFamily::revolution:
+      return "revolution";
   }
   return "unknown";
 }

@@ -11,10 +11,10 @@ namespace qc {
 
 /// Result of fit_quadric.
 struct QuadricFit {
-  Quadric quadric;      ///< in the frame of the moments; ‖(c1 … c9)‖ = 1
-  double lambda = 0;    ///< smallest generalised eigenvalue: ∫f² / ∫|∇f|², ≈ mean squared distance
-  bool valid = false;   ///< false when the region does not determine a quadric (N singular:
-                        ///< the region is planar or a line), in which case use the plane
+  Quadric quadric;  ///< in the frame of the moments; ‖(c1 … c9)‖ = 1
+  double lambda = 0;  ///< smallest generalised eigenvalue: ∫f² / ∫|∇f|², ≈ mean squared distance
+  bool valid = false;  ///< false when the region does not determine a quadric (N singular:
+                       ///< the region is planar or a line), in which case use the plane
 };
 
 /// Fits the quadric minimising sᵀMs / sᵀNs (Taubin 1991; thesis §3.2.1.2).
@@ -49,8 +49,8 @@ enum class QuadricFamily {
   sphere,             ///< a|x|² + b·x + c (no axis)
   circular_cylinder,  ///< a|x − (x·d)d|² + b·x + c, b ⊥ d: ruled along d
   elliptic_cylinder,  ///< any quadratic form and linear part in the plane ⊥ d, + c: ruled along d
-  revolution,         ///< a|x − (x·d)d|² + β(x·d)² + b·x + c: spheroids, cones, hyperboloids and
-                      ///< paraboloids of revolution about an axis along d
+  revolution,  ///< a|x − (x·d)d|² + β(x·d)² + b·x + c: spheroids, cones, hyperboloids and
+               ///< paraboloids of revolution about an axis along d
 };
 const char* to_string(QuadricFamily f);
 
@@ -63,12 +63,12 @@ QuadricFit fit_quadric_family(const Moments& m, QuadricFamily family, const Vec3
 
 /// The area-weighted least-squares plane of a region.
 struct PlaneFit {
-  Vec3 point{};              ///< area centroid
-  Vec3 normal{0, 0, 1};      ///< unit normal (eigenvector of the smallest covariance eigenvalue)
-  Vec3 axis_u{1, 0, 0};      ///< in-plane unit axis of largest spread
-  Vec3 axis_v{0, 1, 0};      ///< normal × axis_u
+  Vec3 point{};                 ///< area centroid
+  Vec3 normal{0, 0, 1};         ///< unit normal (eigenvector of the smallest covariance eigenvalue)
+  Vec3 axis_u{1, 0, 0};         ///< in-plane unit axis of largest spread
+  Vec3 axis_v{0, 1, 0};         ///< normal × axis_u
   double mean_sq_distance = 0;  ///< ∫ dist² dA / A: the smallest covariance eigenvalue
-  Vec3 spread{};             ///< covariance eigenvalues along axis_u, axis_v, normal
+  Vec3 spread{};                ///< covariance eigenvalues along axis_u, axis_v, normal
 };
 
 /// Plane by area-weighted principal component analysis of the region's second moments.

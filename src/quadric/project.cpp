@@ -1,7 +1,6 @@
 #include "quadric/project.h"
 
 #include <Eigen/Dense>
-
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -31,13 +30,19 @@ RootAt decreasing_root(const std::function<double(double)>& g,
       double step = 1;
       for (int i = 0; i < 2100 && !found; ++i, step *= 2) {
         hi = step;
-        if (g(hi) <= 0) found = true; else lo = hi;
+        if (g(hi) <= 0)
+          found = true;
+        else
+          lo = hi;
       }
     } else {
       for (int i = 1; i <= 1100 && !found; ++i) {
         hi = R - R * std::ldexp(1.0, -i);
         if (hi >= R) break;
-        if (g(hi) <= 0) found = true; else lo = hi;
+        if (g(hi) <= 0)
+          found = true;
+        else
+          lo = hi;
       }
     }
     if (!found) {
@@ -52,13 +57,19 @@ RootAt decreasing_root(const std::function<double(double)>& g,
       double step = 1;
       for (int i = 0; i < 2100 && !found; ++i, step *= 2) {
         lo = -step;
-        if (g(lo) >= 0) found = true; else hi = lo;
+        if (g(lo) >= 0)
+          found = true;
+        else
+          hi = lo;
       }
     } else {
       for (int i = 1; i <= 1100 && !found; ++i) {
         lo = L - L * std::ldexp(1.0, -i);
         if (lo <= L) break;
-        if (g(lo) >= 0) found = true; else hi = lo;
+        if (g(lo) >= 0)
+          found = true;
+        else
+          hi = lo;
       }
     }
     if (!found) {
@@ -71,12 +82,18 @@ RootAt decreasing_root(const std::function<double(double)>& g,
   for (int it = 0; it < 200; ++it) {
     const double gx = g(x);
     if (gx == 0) break;
-    if (gx > 0) lo = x; else hi = x;
+    if (gx > 0)
+      lo = x;
+    else
+      hi = x;
     const double d = dg(x);
     double next = (d < 0 && std::isfinite(d)) ? x - gx / d : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (next == x || hi - lo <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x)))
-      { x = next; break; }
+    if (next == x ||
+        hi - lo <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x))) {
+      x = next;
+      break;
+    }
     x = next;
   }
   root = x;
@@ -132,8 +149,10 @@ Vec3 project_central(const double k[3], double k0, const Vec3& p) {
   bool first = true;
   for (int i = 0; i < 3; ++i) {
     if (!free_axis[i]) continue;
-    if (pfree > 0) x[i] = len * p[i] / pfree;
-    else x[i] = first ? len : 0.0;
+    if (pfree > 0)
+      x[i] = len * p[i] / pfree;
+    else
+      x[i] = first ? len : 0.0;
     first = false;
   }
   return x;
@@ -248,8 +267,12 @@ Vec3 project_to_quadric(const CanonicalQuadric& q, const Vec3& p) {
   auto inv2 = [&](std::size_t i) { return 1.0 / (a[i] * a[i]); };
   Vec3 x{};
   switch (q.type) {
-    case QuadricType::plane: x = {c[0], c[1], 0}; break;
-    case QuadricType::coincident_planes: x = {0, c[1], c[2]}; break;
+    case QuadricType::plane:
+      x = {c[0], c[1], 0};
+      break;
+    case QuadricType::coincident_planes:
+      x = {0, c[1], c[2]};
+      break;
     case QuadricType::ellipsoid: {
       const double k[3] = {inv2(0), inv2(1), inv2(2)};
       x = project_central(k, 1, c);
@@ -281,13 +304,26 @@ Vec3 project_to_quadric(const CanonicalQuadric& q, const Vec3& p) {
       x = project_central(k, 0, c);
       break;
     }
-    case QuadricType::parallel_planes: x = {c[0] < 0 ? -a[0] : a[0], c[1], c[2]}; break;
-    case QuadricType::line: x = {0, 0, c[2]}; break;
-    case QuadricType::point: x = {0, 0, 0}; break;
-    case QuadricType::elliptic_paraboloid: x = project_paraboloid(inv2(0), inv2(1), c); break;
-    case QuadricType::hyperbolic_paraboloid: x = project_paraboloid(inv2(0), -inv2(1), c); break;
-    case QuadricType::parabolic_cylinder: x = project_paraboloid(inv2(0), 0, c); break;
-    case QuadricType::empty: return p;
+    case QuadricType::parallel_planes:
+      x = {c[0] < 0 ? -a[0] : a[0], c[1], c[2]};
+      break;
+    case QuadricType::line:
+      x = {0, 0, c[2]};
+      break;
+    case QuadricType::point:
+      x = {0, 0, 0};
+      break;
+    case QuadricType::elliptic_paraboloid:
+      x = project_paraboloid(inv2(0), inv2(1), c);
+      break;
+    case QuadricType::hyperbolic_paraboloid:
+      x = project_paraboloid(inv2(0), -inv2(1), c);
+      break;
+    case QuadricType::parabolic_cylinder:
+      x = project_paraboloid(inv2(0), 0, c);
+      break;
+    case QuadricType::empty:
+      return p;
   }
   Vec3 out = q.from_canonical(x);
   // Polish when the 1D solve did not reach rounding level (it nearly always does).

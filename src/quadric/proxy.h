@@ -31,14 +31,15 @@ struct Proxy {
   /// The fitting error of the chosen surface: the weighted mean squared first-order distance
   /// ∫ f² / ∫ |∇f|² over the region (units²), from the moments.
   double error = 0;
-  double quadric_error = 0;  ///< that error for the classified quadric (infinite when there is none)
-  double plane_error = 0;    ///< that error for the plane: its exact mean squared distance
-  QuadricFit fit;            ///< the raw Taubin fit
+  double quadric_error =
+      0;                   ///< that error for the classified quadric (infinite when there is none)
+  double plane_error = 0;  ///< that error for the plane: its exact mean squared distance
+  QuadricFit fit;          ///< the raw Taubin fit
   /// The curved surfaces considered (select_quadric_model), the chosen quadric among them at
   /// `chosen_candidate` (-1: none had a chart); the plane is in plane_error.
   std::vector<ModelCandidate> candidates;
   int chosen_candidate = -1;
-  PlaneFit plane;            ///< the least-squares plane
+  PlaneFit plane;  ///< the least-squares plane
 };
 
 /// Fits a quadric (Taubin, then the simplest type within tolerance of it: select_quadric_model)

@@ -50,11 +50,16 @@ Quadric Quadric::normalized() const {
 
 Quadric quadric_from_matrix_form(const Mat3& A, const Vec3& b, double c) {
   Quadric q;
-  q.c = {c,       b[0],
-         b[1],    b[2],
-         A[0][0], A[0][1] + A[1][0],
-         A[0][2] + A[2][0], A[1][1],
-         A[1][2] + A[2][1], A[2][2]};
+  q.c = {c,
+         b[0],
+         b[1],
+         b[2],
+         A[0][0],
+         A[0][1] + A[1][0],
+         A[0][2] + A[2][0],
+         A[1][1],
+         A[1][2] + A[2][1],
+         A[2][2]};
   return q;
 }
 

@@ -20,10 +20,14 @@ bool usable(QuadricType t) { return has_chart(t) && t != QuadricType::plane; }
 
 int family_rank(QuadricFamily f, QuadricType t) {
   switch (f) {
-    case QuadricFamily::sphere: return 1;
-    case QuadricFamily::circular_cylinder: return 2;
-    case QuadricFamily::revolution: return t == QuadricType::elliptic_cylinder ? 2 : 3;
-    case QuadricFamily::elliptic_cylinder: return 4;
+    case QuadricFamily::sphere:
+      return 1;
+    case QuadricFamily::circular_cylinder:
+      return 2;
+    case QuadricFamily::revolution:
+      return t == QuadricType::elliptic_cylinder ? 2 : 3;
+    case QuadricFamily::elliptic_cylinder:
+      return 4;
   }
   return 5;
 }
@@ -50,11 +54,12 @@ struct Scored {
 /// hyperbolic cylinder, a two-sheet hyperboloid: the rounding of some crease) explains nothing
 /// the general fit does not.
 bool primitive(QuadricType t) {
-  return t == QuadricType::ellipsoid || t == QuadricType::elliptic_cylinder || t == QuadricType::elliptic_cone ||
-         t == QuadricType::elliptic_paraboloid;
+  return t == QuadricType::ellipsoid || t == QuadricType::elliptic_cylinder ||
+         t == QuadricType::elliptic_cone || t == QuadricType::elliptic_paraboloid;
 }
 
-Scored score(const Moments& m, QuadricFamily family, const Vec3& axis, const ClassifyOptions& classify) {
+Scored score(const Moments& m, QuadricFamily family, const Vec3& axis,
+             const ClassifyOptions& classify) {
   Scored s;
   const QuadricFit fit = fit_quadric_family(m, family, axis);
   if (!fit.valid) return s;
@@ -99,8 +104,8 @@ Scored best_about_an_axis(const Moments& m, QuadricFamily family, const std::vec
 
 }  // namespace
 
-ModelChoice select_quadric_model(const Moments& m, const QuadricFit& general, const ModelOptions& options,
-                                 const ClassifyOptions& classify) {
+ModelChoice select_quadric_model(const Moments& m, const QuadricFit& general,
+                                 const ModelOptions& options, const ClassifyOptions& classify) {
   ModelChoice out;
   if (!general.valid || !(m.area() > 0)) return out;
   std::vector<Scored> all;
@@ -124,7 +129,8 @@ ModelChoice select_quadric_model(const Moments& m, const QuadricFit& general, co
     for (const Vec3& d : {pca.axis_u, pca.axis_v, pca.normal}) starts.push_back(d);
     Scored sphere = score(m, QuadricFamily::sphere, {0, 0, 1}, classify);
     if (std::isfinite(sphere.error)) all.push_back(std::move(sphere));
-    for (QuadricFamily f : {QuadricFamily::circular_cylinder, QuadricFamily::revolution, QuadricFamily::elliptic_cylinder}) {
+    for (QuadricFamily f : {QuadricFamily::circular_cylinder, QuadricFamily::revolution,
+                            QuadricFamily::elliptic_cylinder}) {
       Scored s = best_about_an_axis(m, f, starts, classify);
       if (std::isfinite(s.error)) all.push_back(std::move(s));
     }
@@ -138,12 +144,14 @@ ModelChoice select_quadric_model(const Moments& m, const QuadricFit& general, co
   const Vec3 centroid{m(1, 0, 0) / area, m(0, 1, 0) / area, m(0, 0, 1) / area};
   const double h2 = (m(2, 0, 0) + m(0, 2, 0) + m(0, 0, 2)) / area - dot(centroid, centroid);
   const double h = std::sqrt(std::max(h2, 0.0));
-  const double allowed = std::max((1 + options.slack) * best_rms, std::min(options.extent_tolerance * h, options.size_tolerance));
+  const double allowed = std::max((1 + options.slack) * best_rms,
+                                  std::min(options.extent_tolerance * h, options.size_tolerance));
   int chosen = -1;
   for (std::size_t i = 0; i < all.size(); ++i) {
     const ModelCandidate& c = all[i].c;
     if (c.rms > allowed && c.rms > best_rms) continue;
-    if (chosen < 0 || c.rank < all[chosen].c.rank || (c.rank == all[chosen].c.rank && c.rms < all[chosen].c.rms))
+    if (chosen < 0 || c.rank < all[chosen].c.rank ||
+        (c.rank == all[chosen].c.rank && c.rms < all[chosen].c.rms))
       chosen = static_cast<int>(i);
   }
   // A simpler family of the general fit's own type does not replace it: the type is what the

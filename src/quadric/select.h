@@ -30,10 +30,11 @@ struct ModelOptions {
 /// One surface considered for a region.
 struct ModelCandidate {
   QuadricType type = QuadricType::empty;
-  std::string family;  ///< "general", "sphere", "circular_cylinder", "elliptic_cylinder", "revolution"
-  int rank = 0;        ///< simplicity: 1 sphere, 2 circular cylinder, 3 of revolution, 4 elliptic
-                       ///< cylinder, 5 general (lower is simpler)
-  double rms = 0;      ///< √(first-order mean squared distance), in the frame of the moments
+  std::string
+      family;      ///< "general", "sphere", "circular_cylinder", "elliptic_cylinder", "revolution"
+  int rank = 0;    ///< simplicity: 1 sphere, 2 circular cylinder, 3 of revolution, 4 elliptic
+                   ///< cylinder, 5 general (lower is simpler)
+  double rms = 0;  ///< √(first-order mean squared distance), in the frame of the moments
   CanonicalQuadric surface;
 };
 
@@ -42,8 +43,9 @@ struct ModelChoice {
   bool valid = false;        ///< false: no candidate has a chart (use the plane)
   CanonicalQuadric surface;  ///< the chosen surface
   double error = 0;          ///< its first-order mean squared distance
-  std::vector<ModelCandidate> candidates;  ///< every candidate with a chart, the chosen one included
-  int chosen = -1;                          ///< index into candidates
+  std::vector<ModelCandidate>
+      candidates;   ///< every candidate with a chart, the chosen one included
+  int chosen = -1;  ///< index into candidates
 };
 
 /// Fits the simpler families to a region — a sphere; circular and elliptic cylinders and
@@ -55,7 +57,8 @@ struct ModelChoice {
 /// without a chart (a pair of planes, a line, a point, empty) gives no choice (valid false): the
 /// region spans a crease and no simpler curved surface should round it.
 /// \param m the region's moments (area > 0); \param general its Taubin fit (fit_quadric)
-ModelChoice select_quadric_model(const Moments& m, const QuadricFit& general, const ModelOptions& options = {},
+ModelChoice select_quadric_model(const Moments& m, const QuadricFit& general,
+                                 const ModelOptions& options = {},
                                  const ClassifyOptions& classify = {});
 
 }  // namespace qc

@@ -4,7 +4,6 @@
 #include "seams/marching.h"
 
 #include <Eigen/Dense>
-
 #include <cmath>
 
 #include "quadric/project.h"
@@ -80,9 +79,9 @@ bool find_start(const CanonicalQuadric& a, const CanonicalQuadric& b, Vec3& p, d
 
 }  // namespace
 
-MarchResult march_intersection(const CanonicalQuadric& a, const CanonicalQuadric& b, const Vec3& start,
-                               double step, int max_steps, const OrientedBox& box_a,
-                               const OrientedBox& box_b, double ratio) {
+MarchResult march_intersection(const CanonicalQuadric& a, const CanonicalQuadric& b,
+                               const Vec3& start, double step, int max_steps,
+                               const OrientedBox& box_a, const OrientedBox& box_b, double ratio) {
   MarchResult out;
   Vec3 p = start;
   if (!find_start(a, b, p, 1e-3 * step)) {

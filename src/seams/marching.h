@@ -12,7 +12,7 @@ namespace qc {
 /// An oriented bounding box (PCA axes) of a point set, for the thesis's branch test.
 struct OrientedBox {
   Vec3 center{};
-  Mat3 axes{};           ///< columns: unit axes
+  Mat3 axes{};  ///< columns: unit axes
   Vec3 half_extent{};
   bool contains(const Vec3& p) const;
 };
@@ -23,8 +23,8 @@ OrientedBox oriented_box(const std::vector<Vec3>& points, double scale);
 /// Result of march_intersection.
 struct MarchResult {
   bool ok = false;
-  std::string failure;     ///< why it failed: "no start point", "did not close", "wrong branch"
-  std::vector<Vec3> curve; ///< the traced closed curve
+  std::string failure;      ///< why it failed: "no start point", "did not close", "wrong branch"
+  std::vector<Vec3> curve;  ///< the traced closed curve
   int steps = 0;
 };
 
@@ -34,8 +34,8 @@ struct MarchResult {
 /// p ← (p + p_i + p_j)/3, until the curve returns to its start (or `max_steps`: failure). The
 /// curve is kept only if at least `ratio` of its length lies in each region's box (scaled 1.2
 /// by the caller).
-MarchResult march_intersection(const CanonicalQuadric& a, const CanonicalQuadric& b, const Vec3& start,
-                               double step, int max_steps, const OrientedBox& box_a,
-                               const OrientedBox& box_b, double ratio);
+MarchResult march_intersection(const CanonicalQuadric& a, const CanonicalQuadric& b,
+                               const Vec3& start, double step, int max_steps,
+                               const OrientedBox& box_a, const OrientedBox& box_b, double ratio);
 
 }  // namespace qc

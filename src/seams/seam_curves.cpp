@@ -1,23 +1,23 @@
 // Seam geometry: junction corners by Gauss–Newton on all their surfaces, seam points by
 // min-norm Gauss–Newton onto both surfaces from samples of the shared mesh chain, fallback to a
 // curve near the chain where the surfaces are tangent or miss each other.
+#include "seams/seam_curves.h"
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <optional>
 
-#include <Eigen/Dense>
-
 #include "core/deadline.h"
 #include "core/polyline.h"
 #include "mesh/triangle_grid.h"
 #include "quadric/fit.h"
 #include "quadric/intersect.h"
-#include "quadric/proxy.h"
 #include "quadric/project.h"
+#include "quadric/proxy.h"
 #include "seams/marching.h"
-#include "seams/seam_curves.h"
 #include "seams/seam_graph.h"
 
 namespace qc {
@@ -51,8 +51,8 @@ std::vector<Vec3> resample(const std::vector<Vec3>& line, bool closed, double sp
 /// is kept exactly: each span between two such corners is resampled on its own. The corners
 /// of an open border (a square sheet, a triangle) stay where they are instead of being cut
 /// off by a chord.
-std::vector<Vec3> resample_keeping_corners(const std::vector<Vec3>& line, bool closed, double spacing,
-                                           int min_segments, double corner_angle) {
+std::vector<Vec3> resample_keeping_corners(const std::vector<Vec3>& line, bool closed,
+                                           double spacing, int min_segments, double corner_angle) {
   const std::size_t n = line.size();
   if (n < 3) return resample(line, closed, spacing, min_segments);
   const double cos_corner = std::cos(corner_angle);
@@ -96,8 +96,10 @@ double deviation_from(const std::vector<Vec3>& points, const std::vector<Vec3>& 
   for (const Vec3& p : points) {
     double best = std::numeric_limits<double>::infinity();
     if (m == 1) best = distance(p, line[0]);
-    for (std::size_t i = 0; i + 1 < m; ++i) best = std::min(best, point_segment_distance(p, line[i], line[i + 1]));
-    if (closed && m > 1) best = std::min(best, point_segment_distance(p, line.back(), line.front()));
+    for (std::size_t i = 0; i + 1 < m; ++i)
+      best = std::min(best, point_segment_distance(p, line[i], line[i + 1]));
+    if (closed && m > 1)
+      best = std::min(best, point_segment_distance(p, line.back(), line.front()));
     worst = std::max(worst, best);
   }
   return worst;
@@ -165,9 +167,11 @@ Vec3 surface_normal(const Quadric& q, const Vec3& p) {
 
 }  // namespace
 
-int refit_tangent_surfaces(SeamGraph& graph, const Mesh& mesh, const std::vector<Moments>& region_moments,
-                           std::vector<CanonicalQuadric>& surfaces, const std::vector<double>& reach,
-                           const SeamOptions& opt, const ClassifyOptions& classify) {
+int refit_tangent_surfaces(SeamGraph& graph, const Mesh& mesh,
+                           const std::vector<Moments>& region_moments,
+                           std::vector<CanonicalQuadric>& surfaces,
+                           const std::vector<double>& reach, const SeamOptions& opt,
+                           const ClassifyOptions& classify) {
   const int n_regions = static_cast<int>(surfaces.size());
   std::vector<Quadric> quadrics;
   for (const CanonicalQuadric& s : surfaces) quadrics.push_back(s.to_quadric().normalized());
@@ -193,9 +197,11 @@ int refit_tangent_surfaces(SeamGraph& graph, const Mesh& mesh, const std::vector
     std::vector<double> sines;
     bool near = true;
     for (std::size_t i = first; i < last && near; ++i) {
-      const Vec3 fa = project_to_quadric(surfaces[a], pts[i]), fb = project_to_quadric(surfaces[b], pts[i]);
+      const Vec3 fa = project_to_quadric(surfaces[a], pts[i]),
+                 fb = project_to_quadric(surfaces[b], pts[i]);
       near = distance(fa, pts[i]) <= move && distance(fb, pts[i]) <= move;
-      sines.push_back(norm(cross(surface_normal(quadrics[a], fa), surface_normal(quadrics[b], fb))));
+      sines.push_back(
+          norm(cross(surface_normal(quadrics[a], fa), surface_normal(quadrics[b], fb))));
     }
     if (!near) continue;
     std::nth_element(sines.begin(), sines.begin() + sines.size() / 2, sines.end());
@@ -222,7 +228,8 @@ int refit_tangent_surfaces(SeamGraph& graph, const Mesh& mesh, const std::vector
     for (int ci : by_region[r]) {
       const Candidate& c = candidates[ci];
       const Seam& s = graph.seams[c.seam];
-      const std::size_t first = s.closed ? 0 : 1, last = s.closed ? c.points.size() : c.points.size() - 1;
+      const std::size_t first = s.closed ? 0 : 1,
+                        last = s.closed ? c.points.size() : c.points.size() - 1;
       constraints.insert(constraints.end(), c.points.begin() + first, c.points.begin() + last);
     }
     const QuadricFit fit = fit_quadric_through(region_moments[r], constraints);
@@ -253,7 +260,8 @@ namespace {
 /// mean of its neighbours, then back onto the mesh (its nearest mesh point) and to within `reach`
 /// of where it started (less within four points of a junction), so the curve stays on the surface
 /// both regions were fitted to and near the chain. The ends (junctions) stay.
-void relax_on_mesh(std::vector<Vec3>& pts, const Mesh& mesh, const TriangleGrid& grid, bool open, double reach) {
+void relax_on_mesh(std::vector<Vec3>& pts, const Mesh& mesh, const TriangleGrid& grid, bool open,
+                   double reach) {
   const std::size_t n = pts.size();
   if (n < 3) return;
   const std::vector<Vec3> start = pts;
@@ -264,9 +272,12 @@ void relax_on_mesh(std::vector<Vec3>& pts, const Mesh& mesh, const TriangleGrid&
       Vec3 p = 0.5 * pts[i] + 0.25 * (pts[(i + n - 1) % n] + pts[(i + 1) % n]);
       double d = 0;
       const int f = grid.nearest(p, 4 * reach, d);
-      if (f >= 0) p = closest_point_on_triangle(p, mesh.V[mesh.F[f][0]], mesh.V[mesh.F[f][1]], mesh.V[mesh.F[f][2]]);
+      if (f >= 0)
+        p = closest_point_on_triangle(p, mesh.V[mesh.F[f][0]], mesh.V[mesh.F[f][1]],
+                                      mesh.V[mesh.F[f][2]]);
       // Near a junction the allowed move tapers to nothing, so the curve does not hook round it.
-      const double taper = open ? std::min(1.0, static_cast<double>(std::min(i, n - 1 - i)) / 4.0) : 1.0;
+      const double taper =
+          open ? std::min(1.0, static_cast<double>(std::min(i, n - 1 - i)) / 4.0) : 1.0;
       const double from_start = distance(p, start[i]);
       if (!is_finite(p) || from_start > taper * reach) continue;
       next[i] = p;
@@ -279,9 +290,11 @@ void relax_on_mesh(std::vector<Vec3>& pts, const Mesh& mesh, const TriangleGrid&
 /// surfaces: their intersection; one: its foot), within the regions' allowed move; where the
 /// surfaces miss each other, the mesh vertex, where the seams that fall back (the smoothed mesh
 /// chains) meet.
-void solve_junctions(SeamGraph& graph, const Mesh& mesh, const std::vector<CanonicalQuadric>& surfaces,
+void solve_junctions(SeamGraph& graph, const Mesh& mesh,
+                     const std::vector<CanonicalQuadric>& surfaces,
                      const std::vector<Quadric>& quadrics,
-                     const std::function<double(const std::vector<int>&)>& allowed_move, const SeamOptions& opt) {
+                     const std::function<double(const std::vector<int>&)>& allowed_move,
+                     const SeamOptions& opt) {
   for (Junction& j : graph.junctions) {
     std::vector<int> regions;
     for (int r : j.regions)
@@ -370,9 +383,10 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
     const int a = s.regions[0], b = s.regions[1];
     const double move = allowed_move({a, b});
     // A border keeps its corners; a seam between two surfaces turns only at its junctions.
-    std::vector<Vec3> pts = b < 0 ? resample_keeping_corners(chain, s.closed, opt.spacing, s.closed ? 6 : 2,
-                                                             opt.border_corner_angle)
-                                  : resample(chain, s.closed, opt.spacing, s.closed ? 6 : 2);
+    std::vector<Vec3> pts =
+        b < 0 ? resample_keeping_corners(chain, s.closed, opt.spacing, s.closed ? 6 : 2,
+                                         opt.border_corner_angle)
+              : resample(chain, s.closed, opt.spacing, s.closed ? 6 : 2);
     const bool open = !s.closed;
     auto fix_ends = [&](std::vector<Vec3>& p) {
       if (!open) return;
@@ -400,8 +414,10 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
       auto project_all = [&](std::vector<Vec3>& p) {
         for (std::size_t i = 0; i < p.size(); ++i) {
           if (!interior(i, p.size())) continue;
-          const IntersectionPoint x = intersect_quadrics(quadrics[a], quadrics[b], p[i], opt.tolerance, move);
-          if (!x.converged || x.conditioning < opt.min_conditioning || distance(x.point, p[i]) > move)
+          const IntersectionPoint x =
+              intersect_quadrics(quadrics[a], quadrics[b], p[i], opt.tolerance, move);
+          if (!x.converged || x.conditioning < opt.min_conditioning ||
+              distance(x.point, p[i]) > move)
             return false;
           p[i] = x.point;
         }
@@ -412,8 +428,9 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
       if (opt.marching && !boxes.empty()) {
         const double chain_length = polyline_length(chain);
         const int max_steps = static_cast<int>(8 * (chain_length + 1) / opt.spacing) + 100;
-        const MarchResult mr = march_intersection(surfaces[a], surfaces[b], chain.front(), opt.spacing,
-                                                  max_steps, boxes[a], boxes[b], opt.marching_ratio);
+        const MarchResult mr =
+            march_intersection(surfaces[a], surfaces[b], chain.front(), opt.spacing, max_steps,
+                               boxes[a], boxes[b], opt.marching_ratio);
         if (mr.ok) {
           // The traced loop covers the whole intersection: keep its points nearest the chain.
           for (std::size_t i = 0; i < curve.size(); ++i) {

@@ -28,8 +28,9 @@ namespace qc {
 /// \return the number of tangent seams made exact
 int refit_tangent_surfaces(SeamGraph& graph, const Mesh& mesh,
                            const std::vector<Moments>& region_moments,
-                           std::vector<CanonicalQuadric>& surfaces, const std::vector<double>& reach,
-                           const SeamOptions& options, const ClassifyOptions& classify = {});
+                           std::vector<CanonicalQuadric>& surfaces,
+                           const std::vector<double>& reach, const SeamOptions& options,
+                           const ClassifyOptions& classify = {});
 
 /// Drops every inner point where the polyline turns back (its two segments at an obtuse angle,
 /// or either of zero length), round after round until none is left. A curve between two smooth

@@ -15,10 +15,14 @@ namespace qc {
 
 const char* to_string(SeamMethod m) {
   switch (m) {
-    case SeamMethod::projection: return "projection";
-    case SeamMethod::exact: return "exact";
-    case SeamMethod::marching: return "marching";
-    case SeamMethod::fallback: return "fallback";
+    case SeamMethod::projection:
+      return "projection";
+    case SeamMethod::exact:
+      return "exact";
+    case SeamMethod::marching:
+      return "marching";
+    case SeamMethod::fallback:
+      return "fallback";
   }
   return "unknown";
 }
@@ -109,8 +113,8 @@ std::vector<HalfEdge> boundary_half_edges(const Labelling& l, std::vector<int>& 
 /// Splits the boundary loops of every region into seams at the junctions: each seam is made
 /// once, from the first side met, and referenced from both sides' loops.
 void split_loops_into_seams(const std::vector<HalfEdge>& hes, const std::vector<int>& next,
-                            const std::vector<int>& junction_of, const std::vector<int>& face_region,
-                            SeamGraph& g) {
+                            const std::vector<int>& junction_of,
+                            const std::vector<int>& face_region, SeamGraph& g) {
   std::map<EdgeKey, int> edge_seam;  // which seam each undirected edge belongs to, once made
   std::vector<char> used(hes.size(), 0);
   for (std::size_t h0 = 0; h0 < hes.size(); ++h0) {
@@ -187,12 +191,12 @@ void sort_loops_by_length(const Mesh& mesh, SeamGraph& g) {
   for (RegionBoundary& rb : g.regions) {
     auto loop_length = [&](const std::vector<SeamRef>& loop) {
       double len = 0;
-      for (const SeamRef& r : loop) len += polyline_length(mesh.V, g.seams[r.seam].chain, g.seams[r.seam].closed);
+      for (const SeamRef& r : loop)
+        len += polyline_length(mesh.V, g.seams[r.seam].chain, g.seams[r.seam].closed);
       return len;
     };
-    std::stable_sort(rb.loops.begin(), rb.loops.end(), [&](const auto& a, const auto& b) {
-      return loop_length(a) > loop_length(b);
-    });
+    std::stable_sort(rb.loops.begin(), rb.loops.end(),
+                     [&](const auto& a, const auto& b) { return loop_length(a) > loop_length(b); });
   }
 }
 

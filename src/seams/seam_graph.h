@@ -49,9 +49,9 @@ struct Seam {
 struct Junction {
   std::vector<int> regions;  ///< sorted; -1 stands for the mesh border
   int mesh_vertex = -1;
-  Vec3 point{};              ///< the corner of the curve network (solved, see compute_seam_curves)
-  double residual = 0;       ///< largest distance from the surfaces of its regions
-  bool solved = false;       ///< false: the surfaces do not meet near the vertex (kept near it)
+  Vec3 point{};         ///< the corner of the curve network (solved, see compute_seam_curves)
+  double residual = 0;  ///< largest distance from the surfaces of its regions
+  bool solved = false;  ///< false: the surfaces do not meet near the vertex (kept near it)
 };
 
 /// One seam as it runs along a region's boundary.
@@ -82,7 +82,7 @@ SeamGraph build_seam_graph(const Mesh& mesh, const MeshFacts& facts,
 
 /// Parameters of compute_seam_curves. Lengths in normalised units (bbox diagonal 1).
 struct SeamOptions {
-  double spacing = 0.005;   ///< arc-length spacing of seam points
+  double spacing = 0.005;  ///< arc-length spacing of seam points
   /// Below this sine of the angle between the two surfaces (≈ 2°) their intersection is too
   /// ill-conditioned to follow: the seam falls back.
   double min_conditioning = 0.035;
@@ -94,8 +94,8 @@ struct SeamOptions {
   /// from the mesh (else: the fallback, on the mesh): the pieces' edges are the seams, so this
   /// bounds how far the kit strays from the model along them (evaluate's Hausdorff distance).
   double max_distance = 0.0075;
-  double tolerance = 1e-12;  ///< Gauss–Newton residual target
-  bool marching = false;     ///< use the thesis's marching instead of projection
+  double tolerance = 1e-12;     ///< Gauss–Newton residual target
+  bool marching = false;        ///< use the thesis's marching instead of projection
   double marching_ratio = 0.5;  ///< δ_r: share of the traced curve inside each region's box
   /// A border seam keeps every mesh vertex where the border turns by more than this (radians,
   /// ≈ 20°) as one of its points: the corners of an open sheet are not cut off.

@@ -1,10 +1,12 @@
-#include "seams/seam_curves.h"
 #include "seams/seams.h"
+
+#include "seams/seam_curves.h"
 
 namespace qc {
 
-SeamNetwork compute_seams(const Mesh& mesh, const MeshFacts& facts, const std::vector<Moments>& moments,
-                          const Segmentation& seg, const SeamOptions& options) {
+SeamNetwork compute_seams(const Mesh& mesh, const MeshFacts& facts,
+                          const std::vector<Moments>& moments, const Segmentation& seg,
+                          const SeamOptions& options) {
   SeamNetwork out;
   std::vector<double> reach;
   std::vector<Moments> region_moments;
@@ -14,7 +16,8 @@ SeamNetwork compute_seams(const Mesh& mesh, const MeshFacts& facts, const std::v
     region_moments.push_back(qc::region_moments(moments, r.faces));
   }
   out.graph = build_seam_graph(mesh, facts, seg.face_region, static_cast<int>(seg.regions.size()));
-  if (!options.marching) refit_tangent_surfaces(out.graph, mesh, region_moments, out.surfaces, reach, options);
+  if (!options.marching)
+    refit_tangent_surfaces(out.graph, mesh, region_moments, out.surfaces, reach, options);
   compute_seam_curves(out.graph, mesh, out.surfaces, reach, options, seg.face_region);
   return out;
 }

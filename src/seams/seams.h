@@ -22,7 +22,8 @@ struct SeamNetwork {
 /// build_seam_graph, then (projection method) refit_tangent_surfaces, then compute_seam_curves,
 /// with each region's reach twice its worst face's RMS error.
 /// \param moments per-face moments (face_moments)
-SeamNetwork compute_seams(const Mesh& mesh, const MeshFacts& facts, const std::vector<Moments>& moments,
-                          const Segmentation& segmentation, const SeamOptions& options = {});
+SeamNetwork compute_seams(const Mesh& mesh, const MeshFacts& facts,
+                          const std::vector<Moments>& moments, const Segmentation& segmentation,
+                          const SeamOptions& options = {});
 
 }  // namespace qc

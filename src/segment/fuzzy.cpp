@@ -10,12 +10,12 @@
 // meet at κ = 1 and 3, at every resolution tried, and it also cannot swamp a small region (the
 // thesis's worst case, where "the number of triangles in this part and in its fuzzy region are
 // nearly equal").
+#include "segment/fuzzy.h"
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
 #include <unordered_map>
-
-#include "segment/fuzzy.h"
 
 namespace qc {
 
@@ -24,13 +24,15 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
                 std::vector<double>& weights) {
   std::vector<char> member(mesh.F.size(), 0);
   for (int f : faces) member[f] = 1;
-  fuzzy_band(mesh, facts, faces, [&](int f) { return member[f] != 0; }, crease_edges(mesh, facts, options), options,
-             band, weights);
+  fuzzy_band(
+      mesh, facts, faces, [&](int f) { return member[f] != 0; }, crease_edges(mesh, facts, options),
+      options, band, weights);
 }
 
 void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
-                const std::function<bool(int)>& is_inside, const std::vector<std::array<char, 3>>& creases,
-                const SegmentOptions& options, std::vector<int>& band, std::vector<double>& weights) {
+                const std::function<bool(int)>& is_inside,
+                const std::vector<std::array<char, 3>>& creases, const SegmentOptions& options,
+                std::vector<int>& band, std::vector<double>& weights) {
   band.clear();
   weights.clear();
   const double sigma = facts.sigma;

@@ -24,7 +24,8 @@ void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>
 /// The same, with membership of the region given as a predicate (O(1) per test) and the
 /// creases given (crease_edges of the same mesh and options).
 void fuzzy_band(const Mesh& mesh, const MeshFacts& facts, const std::vector<int>& faces,
-                const std::function<bool(int)>& is_inside, const std::vector<std::array<char, 3>>& creases,
-                const SegmentOptions& options, std::vector<int>& band, std::vector<double>& weights);
+                const std::function<bool(int)>& is_inside,
+                const std::vector<std::array<char, 3>>& creases, const SegmentOptions& options,
+                std::vector<int>& band, std::vector<double>& weights);
 
 }  // namespace qc

@@ -1,5 +1,7 @@
 // The Lloyd loop, and the automatic choice of the number of proxies by adding, merging and
 // teleporting them. See docs/segmentation.md for the reasoning behind each step.
+#include "segment/segmentation.h"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -7,9 +9,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <set>
 #include <numeric>
 #include <queue>
+#include <set>
 #include <unordered_map>
 
 #include "core/deadline.h"
@@ -17,7 +19,6 @@
 #include "core/union_find.h"
 #include "quadric/distance.h"
 #include "segment/fuzzy.h"
-#include "segment/segmentation.h"
 
 namespace qc {
 namespace {
@@ -29,7 +30,7 @@ struct Context {
   const MeshFacts& facts;
   const std::vector<Moments>& moments;
   const SegmentOptions& opt;
-  std::vector<int> part;  // #F part label (all 0 without pre-segmentation)
+  std::vector<int> part;                   // #F part label (all 0 without pre-segmentation)
   std::vector<std::array<char, 3>> sharp;  // #F by 3: the edge is a crease
   /// The fits of the Lloyd loop: opt.proxy without model selection, which names the final
   /// regions' types (select_final_types) but would only slow the loop and move its regions.
@@ -94,7 +95,8 @@ void measure(const Context& c, Region& r) {
   for (int f : r.faces)
     for (int k = 0; k < 3; ++k) {
       const int g = c.facts.adjacency.across[f][k];
-      if (!c.sharp[f][k] || g < f || !std::binary_search(r.faces.begin(), r.faces.end(), g)) continue;
+      if (!c.sharp[f][k] || g < f || !std::binary_search(r.faces.begin(), r.faces.end(), g))
+        continue;
       const int a = c.mesh.F[f][k], b = c.mesh.F[f][(k + 1) % 3];
       const double len = distance(c.mesh.V[a], c.mesh.V[b]);
       const int ea = element(a), eb = element(b);
@@ -116,8 +118,9 @@ void measure(const Context& c, Region& r) {
 
 /// Fits a region's proxy (with its fuzzy band when `with_fuzzy`), then measures it on the
 /// region's own faces.
-void fit_region(const Context& c, Region& r, bool with_fuzzy, const std::vector<int>* label = nullptr,
-                int index = -1, const ProxyOptions* options = nullptr) {
+void fit_region(const Context& c, Region& r, bool with_fuzzy,
+                const std::vector<int>* label = nullptr, int index = -1,
+                const ProxyOptions* options = nullptr) {
   const ProxyOptions& po = options ? *options : c.loop_proxy;
   const Moments own = region_moments(c.moments, r.faces);
   r.proxy = fit_proxy(own, po);
@@ -125,11 +128,15 @@ void fit_region(const Context& c, Region& r, bool with_fuzzy, const std::vector<
     std::vector<int> band;
     std::vector<double> bw;
     if (label)
-      fuzzy_band(c.mesh, c.facts, r.faces, [&](int f) { return (*label)[f] == index; }, c.sharp, c.opt, band, bw);
+      fuzzy_band(
+          c.mesh, c.facts, r.faces, [&](int f) { return (*label)[f] == index; }, c.sharp, c.opt,
+          band, bw);
     else {
       std::vector<char> member(c.mesh.F.size(), 0);
       for (int f : r.faces) member[f] = 1;
-      fuzzy_band(c.mesh, c.facts, r.faces, [&](int f) { return member[f] != 0; }, c.sharp, c.opt, band, bw);
+      fuzzy_band(
+          c.mesh, c.facts, r.faces, [&](int f) { return member[f] != 0; }, c.sharp, c.opt, band,
+          bw);
     }
     if (!band.empty()) {
       Moments with_band = own;
@@ -197,7 +204,9 @@ class FloodQueue {
 
  private:
   static bool less(const Item& a, const Item& b) {
-    return a.error != b.error ? a.error < b.error : a.face != b.face ? a.face < b.face : a.region < b.region;
+    return a.error != b.error ? a.error < b.error
+           : a.face != b.face ? a.face < b.face
+                              : a.region < b.region;
   }
   std::vector<Item> heap_;
 };
@@ -222,32 +231,33 @@ std::vector<int> flood(const Context& c, const State& s) {
     for (std::size_t q = 0; q < r.faces.size(); ++q)
       if (s.label[r.faces[q]] == i) own_error[r.faces[q]] = r.face_error[q];
   }
-  tbb::parallel_for(tbb::blocked_range<int>(0, nf, 2048), [&](const tbb::blocked_range<int>& range) {
-    for (int f = range.begin(); f != range.end(); ++f) {
-      auto& regions = slot_region[f];
-      regions.fill(-1);
-      int n = 0;
-      if (own_error[f] >= 0 && s.label[f] >= 0 && s.label[f] < k) {
-        regions[0] = s.label[f];
-        slot_error[f][0] = own_error[f];
-        n = 1;
-      }
-      auto add = [&](int r) {
-        if (r < 0 || r >= k) return;
-        for (int q = 0; q < n; ++q)
-          if (regions[q] == r) return;
-        if (n < kSlots) {
-          regions[n] = r;
-          slot_error[f][n] = face_error(c, s.regions[r].proxy.quadric, f) /
-                             std::max(c.facts.face_area[f], 1e-300);
-          ++n;
-        }
-      };
-      add(s.label[f]);
-      for (int g : c.facts.adjacency.across[f])
-        if (g >= 0) add(s.label[g]);
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<int>(0, nf, 2048),
+                    [&](const tbb::blocked_range<int>& range) {
+                      for (int f = range.begin(); f != range.end(); ++f) {
+                        auto& regions = slot_region[f];
+                        regions.fill(-1);
+                        int n = 0;
+                        if (own_error[f] >= 0 && s.label[f] >= 0 && s.label[f] < k) {
+                          regions[0] = s.label[f];
+                          slot_error[f][0] = own_error[f];
+                          n = 1;
+                        }
+                        auto add = [&](int r) {
+                          if (r < 0 || r >= k) return;
+                          for (int q = 0; q < n; ++q)
+                            if (regions[q] == r) return;
+                          if (n < kSlots) {
+                            regions[n] = r;
+                            slot_error[f][n] = face_error(c, s.regions[r].proxy.quadric, f) /
+                                               std::max(c.facts.face_area[f], 1e-300);
+                            ++n;
+                          }
+                        };
+                        add(s.label[f]);
+                        for (int g : c.facts.adjacency.across[f])
+                          if (g >= 0) add(s.label[g]);
+                      }
+                    });
   auto error_of = [&](int f, int i) {
     for (int q = 0; q < kSlots; ++q)
       if (slot_region[f][q] == i) return slot_error[f][q];
@@ -420,7 +430,8 @@ bool split_off(const Context& c, State& s, int ri, std::vector<int> patch) {
   for (int f : nr.faces) {
     const double a = c.facts.face_area[f];
     if (!(a > 0)) continue;
-    const double margin = (face_error(c, nr.proxy.quadric, f) - face_error(c, r.proxy.quadric, f)) / a;
+    const double margin =
+        (face_error(c, nr.proxy.quadric, f) - face_error(c, r.proxy.quadric, f)) / a;
     if (margin < best) best = margin, nr.seed = f;
   }
   const int new_index = static_cast<int>(s.regions.size());
@@ -436,10 +447,11 @@ bool split_off(const Context& c, State& s, int ri, std::vector<int> patch) {
 
 /// Splits off a new proxy from region r, on the surface under its worst-fitted face. When a
 /// crease separates that face from the old seed, the new region is the smooth piece around it
-/// (faces reached without crossing a sharp edge). Otherwise a small patch around that face (through faces the old proxy fits badly) is fitted and grown over the
-/// neighbouring faces the patch's own fit explains within max_error, never across a sharp edge,
-/// refitting as it grows, so that the patch settles on one surface. The new seed is the face where the new proxy gains most
-/// over the old one.
+/// (faces reached without crossing a sharp edge). Otherwise a small patch around that face (through
+/// faces the old proxy fits badly) is fitted and grown over the neighbouring faces the patch's own
+/// fit explains within max_error, never across a sharp edge, refitting as it grows, so that the
+/// patch settles on one surface. The new seed is the face where the new proxy gains most over the
+/// old one.
 bool add_proxy(const Context& c, State& s, int ri) {
   const Region& r = s.regions[ri];
   if (r.faces.size() < 2) return false;
@@ -490,7 +502,8 @@ bool add_proxy(const Context& c, State& s, int ri) {
 
   // Grow over faces the patch's own fit explains, refitting whenever the patch has doubled.
   ProxyOptions loose = c.loop_proxy;
-  loose.delta_plane = 0;  // a small patch of a curved surface is flat within δ_plane: do not stop there
+  loose.delta_plane =
+      0;  // a small patch of a curved surface is flat within δ_plane: do not stop there
   Proxy fit = fit_proxy(c.moments, patch, {}, loose);
   std::size_t fitted_size = patch.size();
   for (int round = 0; round < 64; ++round) {
@@ -569,8 +582,10 @@ void apply_merge(State& s, int a, int b, Region m) {
   s.regions[a] = std::move(m);
   s.regions.erase(s.regions.begin() + b);
   for (int& l : s.label) {
-    if (l == b) l = a;
-    else if (l > b) --l;
+    if (l == b)
+      l = a;
+    else if (l > b)
+      --l;
   }
 }
 
@@ -658,7 +673,8 @@ void select_final_types(const Context& c, State& s) {
     Region r = s.regions[i];
     fit_region(c, r, true, &s.label, static_cast<int>(i), &c.opt.proxy);
     const Proxy& p = r.proxy;
-    if (!p.is_plane && p.chosen_candidate >= 0 && p.candidates[p.chosen_candidate].family != "general" &&
+    if (!p.is_plane && p.chosen_candidate >= 0 &&
+        p.candidates[p.chosen_candidate].family != "general" &&
         p.surface.type != s.regions[i].proxy.surface.type)
       s.regions[i] = std::move(r);
   });
@@ -712,8 +728,8 @@ void run_fixed(Context& c, State& s, int target) {
     std::sort(order.begin(), order.end(), [&](int a, int b) {
       return s.regions[a].error * s.regions[a].area > s.regions[b].error * s.regions[b].area;
     });
-    const int want = std::min(target - static_cast<int>(s.regions.size()),
-                              static_cast<int>(s.regions.size()));
+    const int want =
+        std::min(target - static_cast<int>(s.regions.size()), static_cast<int>(s.regions.size()));
     int added = 0;
     for (int ri : order) {
       if (added >= want) break;
@@ -762,7 +778,8 @@ void run_fixed(Context& c, State& s, int target) {
 // nor, from the angle alone, from a finely ringed surface turning fast (the equator of a
 // flattened sphere turns 17° from ring to ring) or a coarse organic mesh: a kink has long flat
 // strips on both sides, as CSG exports make them.
-std::vector<std::array<char, 3>> crease_edges(const Mesh& mesh, const MeshFacts& facts, const SegmentOptions& opt) {
+std::vector<std::array<char, 3>> crease_edges(const Mesh& mesh, const MeshFacts& facts,
+                                              const SegmentOptions& opt) {
   constexpr double kDegree = 3.14159265358979323846 / 180.0;
   const std::size_t nf = mesh.F.size();
   std::vector<std::array<double, 3>> angle(nf, {0, 0, 0});
@@ -770,7 +787,9 @@ std::vector<std::array<char, 3>> crease_edges(const Mesh& mesh, const MeshFacts&
     for (int k = 0; k < 3; ++k) {
       const int g = facts.adjacency.across[f][k];
       if (g >= 0 && facts.face_area[f] > 0 && facts.face_area[g] > 0)
-        angle[f][k] = std::acos(std::clamp(dot(facts.face_normal[f], facts.face_normal[g]), -1.0, 1.0)) / kDegree;
+        angle[f][k] =
+            std::acos(std::clamp(dot(facts.face_normal[f], facts.face_normal[g]), -1.0, 1.0)) /
+            kDegree;
     }
   std::vector<std::array<char, 3>> sharp(nf, {0, 0, 0});
   for (std::size_t f = 0; f < nf; ++f)
@@ -791,7 +810,8 @@ std::vector<std::array<char, 3>> crease_edges(const Mesh& mesh, const MeshFacts&
       double around = 0;
       for (int j = 1; j < 3; ++j) around = std::max(around, angle[f][(k + j) % 3]);
       for (int j = 0; j < 3; ++j)
-        if (facts.adjacency.across[g][j] != static_cast<int>(f)) around = std::max(around, angle[g][j]);
+        if (facts.adjacency.across[g][j] != static_cast<int>(f))
+          around = std::max(around, angle[g][j]);
       sharp[f][k] = a > opt.mild_crease_ratio * around;
     }
   return sharp;
@@ -810,10 +830,13 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
   c.loop_proxy.model.enabled = false;
   State s = initial_state(c);
   if (options.proxies > static_cast<int>(mesh.F.size()))
-    throw UsageError("--proxies " + std::to_string(options.proxies) + ": more regions than the mesh has faces (" +
-                     std::to_string(mesh.F.size()) + ")");
-  if (options.proxies > 0) run_fixed(c, s, options.proxies);
-  else run_automatic(c, s);
+    throw UsageError("--proxies " + std::to_string(options.proxies) +
+                     ": more regions than the mesh has faces (" + std::to_string(mesh.F.size()) +
+                     ")");
+  if (options.proxies > 0)
+    run_fixed(c, s, options.proxies);
+  else
+    run_automatic(c, s);
   merge_small_regions(c, s);
   select_final_types(c, s);
 

@@ -17,10 +17,10 @@ namespace qc {
 
 /// What segment_quadrics reports while it works.
 struct SegmentProgress {
-  std::string phase;     ///< "relax", "add", "merge", "teleport"
-  int iteration = 0;     ///< Lloyd iterations so far (all phases)
+  std::string phase;  ///< "relax", "add", "merge", "teleport"
+  int iteration = 0;  ///< Lloyd iterations so far (all phases)
   int regions = 0;
-  double rms = 0;        ///< area-weighted RMS distance of the mesh to its proxies (normalised)
+  double rms = 0;  ///< area-weighted RMS distance of the mesh to its proxies (normalised)
 };
 
 /// Parameters of segment_quadrics. Lengths are in normalised units (bounding-box diagonal 1).
@@ -81,10 +81,10 @@ struct SegmentOptions {
 /// One region and its proxy.
 struct Region {
   Proxy proxy;
-  std::vector<int> faces;   ///< sorted face indices
-  int seed = -1;            ///< the face the region grows from: its lowest-error face
-  double area = 0;          ///< normalised units²
-  double error = 0;         ///< E': mean squared distance of its faces to the proxy
+  std::vector<int> faces;     ///< sorted face indices
+  int seed = -1;              ///< the face the region grows from: its lowest-error face
+  double area = 0;            ///< normalised units²
+  double error = 0;           ///< E': mean squared distance of its faces to the proxy
   double max_face_error = 0;  ///< largest per-face RMS distance
   /// Length of the longest chain of sharp edges inside the region, over √(region area).
   double crease_length = 0;
@@ -97,12 +97,12 @@ struct Region {
 struct Segmentation {
   std::vector<int> face_region;  ///< #F region index of each face
   std::vector<Region> regions;
-  int iterations = 0;                 ///< Lloyd iterations run in all
+  int iterations = 0;  ///< Lloyd iterations run in all
   /// Area-weighted mean squared distance of the whole mesh to its proxies, after every Lloyd
   /// iteration (normalised units²).
   std::vector<double> error_history;
   std::vector<int> region_history;  ///< the number of regions at each of those iterations
-  double total_error = 0;  ///< the final value of that mean (normalised units²)
+  double total_error = 0;           ///< the final value of that mean (normalised units²)
 };
 
 /// Segments a mesh into regions approximated by quadrics or planes.
@@ -124,6 +124,7 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
 /// mild_crease_angle and mild_crease_ratio times the sharpest of the four other edges of its two
 /// faces, both faces reaching mild_crease_run and twice its length across it (a kink between two
 /// smooth surfaces of a faceted model). Border edges are not creases.
-std::vector<std::array<char, 3>> crease_edges(const Mesh& mesh, const MeshFacts& facts, const SegmentOptions& options);
+std::vector<std::array<char, 3>> crease_edges(const Mesh& mesh, const MeshFacts& facts,
+                                              const SegmentOptions& options);
 
 }  // namespace qc

@@ -24,7 +24,11 @@ constexpr double kMinWeightAngle = 1e-3;
 class AbfSolver {
  public:
   AbfSolver(const Mesh& mesh, const unfold_detail::DiskPiece& piece)
-      : mesh_(mesh), piece_(piece), nv_(piece.vertex_count), nf_(static_cast<int>(mesh.F.size())), nc_(3 * nf_) {
+      : mesh_(mesh),
+        piece_(piece),
+        nv_(piece.vertex_count),
+        nf_(static_cast<int>(mesh.F.size())),
+        nc_(3 * nf_) {
     number_interior_vertices();
     set_targets();
     analyze_pattern();
@@ -200,7 +204,8 @@ void AbfSolver::assemble_reduced_system(bool refactor) {
     std::array<double, 6> ad;
     for (int a = 0; a < 6; ++a) {
       ad[a] = A[a][0] * dinv[0] + A[a][1] * dinv[1] + A[a][2] * dinv[2];
-      if (r[a] >= 0) rhs_[r[a]] += A[a][0] * y_[3 * f] + A[a][1] * y_[3 * f + 1] + A[a][2] * y_[3 * f + 2];
+      if (r[a] >= 0)
+        rhs_[r[a]] += A[a][0] * y_[3 * f] + A[a][1] * y_[3 * f + 1] + A[a][2] * y_[3 * f + 2];
     }
     if (!refactor) continue;
     for (int a = 0; a < 6; ++a)

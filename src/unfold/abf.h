@@ -20,10 +20,10 @@ struct AbfOptions {
 
 /// What one `abf_plus_plus` run did.
 struct AbfReport {
-  int iterations = 0;     ///< Newton steps taken
-  int factorizations = 0; ///< of the reduced system (the other steps reused the last one)
-  double residual = 0;    ///< final residual in radians (see AbfOptions::tolerance)
-  bool converged = false; ///< residual ≤ tolerance within max_iterations
+  int iterations = 0;      ///< Newton steps taken
+  int factorizations = 0;  ///< of the reduced system (the other steps reused the last one)
+  double residual = 0;     ///< final residual in radians (see AbfOptions::tolerance)
+  bool converged = false;  ///< residual ≤ tolerance within max_iterations
 };
 
 /// Flattens a disk-shaped piece by optimising its 2D angles, then lays out the triangles.
@@ -41,9 +41,10 @@ struct AbfReport {
 ///
 /// Positions: each triangle's angles moved to sum to π exactly (least weighted change, a no-op
 /// at convergence), then the free-boundary conformal (LSCM) system with their cotangents, whose
-/// minimiser lays out triangles with exactly those angles when they are consistent; then scaled so that the total boundary length equals the 3D one, centred and
-/// turned to its principal axis (as `lscm`). The positions are computed from the last angles
-/// even when Newton stopped at max_iterations (report->converged tells).
+/// minimiser lays out triangles with exactly those angles when they are consistent; then scaled so
+/// that the total boundary length equals the 3D one, centred and turned to its principal axis (as
+/// `lscm`). The positions are computed from the last angles even when Newton stopped at
+/// max_iterations (report->converged tells).
 ///
 /// \param mesh a topological disk: #V positions, #F counter-clockwise triangles, any length unit
 /// \param report optional: Newton steps, factorisations and residual

@@ -1,8 +1,8 @@
 #include "unfold/arap.h"
-#include "core/deadline.h"
 
 #include <cmath>
 
+#include "core/deadline.h"
 #include "core/errors.h"
 #include "unfold/piece.h"
 #include "unfold/sparse_solver.h"

@@ -34,8 +34,9 @@ struct ArapReport {
 /// θ the 3D angle opposite the edge. Local step: each R_t is the rotation closest to the
 /// triangle's cotangent-weighted cross-covariance (closed form in 2D). Global step: the
 /// positions from L u = b with the cotangent Laplacian L, one vertex (or with hold_boundary the
-/// whole boundary) held at its initial position; L is factorised once and reused in every round. The result is at true size (no
-/// scaling), moved so its vertex centroid is at the origin and its principal axis on x.
+/// whole boundary) held at its initial position; L is factorised once and reused in every round.
+/// The result is at true size (no scaling), moved so its vertex centroid is at the origin and its
+/// principal axis on x.
 ///
 /// \param mesh a topological disk: #V positions, #F counter-clockwise triangles, any length unit
 /// \param initial #V 2D positions to start from, counter-clockwise (e.g. the best conformal map);

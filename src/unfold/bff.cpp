@@ -21,14 +21,15 @@ struct Coupling {
 /// The first step of BFF: the interior log scale factors of the conformal flattening with
 /// u = 0 on the boundary, and what the later steps reuse.
 struct ScaleFactors {
-  std::vector<int> index;         ///< #V: interior unknown of a vertex, −1 on the boundary
-  int ni = 0;                     ///< number of interior vertices
-  std::vector<double> angle_sum;  ///< #V: Σ of the 3D corner angles
-  std::vector<Coupling> coupling; ///< L_IB as a list
-  std::vector<double> u;          ///< ni interior scale factors
+  std::vector<int> index;          ///< #V: interior unknown of a vertex, −1 on the boundary
+  int ni = 0;                      ///< number of interior vertices
+  std::vector<double> angle_sum;   ///< #V: Σ of the 3D corner angles
+  std::vector<Coupling> coupling;  ///< L_IB as a list
+  std::vector<double> u;           ///< ni interior scale factors
 };
 
-ScaleFactors solve_scale_factors(const Mesh& mesh, const DiskPiece& piece, unfold_detail::SpdSolver& solver) {
+ScaleFactors solve_scale_factors(const Mesh& mesh, const DiskPiece& piece,
+                                 unfold_detail::SpdSolver& solver) {
   const int nv = piece.vertex_count;
   const double pi = std::numbers::pi;
   ScaleFactors sf;

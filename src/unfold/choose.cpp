@@ -1,11 +1,10 @@
 #include "unfold/choose.h"
 
-#include <algorithm>
-#include <limits>
-
-#include <chrono>
-
 #include <tbb/parallel_invoke.h>
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
 
 #include "core/errors.h"
 #include "unfold/lscm.h"
@@ -21,7 +20,8 @@ struct Run {
 
 /// One method's map, measured; a solver failure is recorded, not thrown.
 template <typename Method>
-void attempt(UnfoldCandidate& c, std::vector<Vec2>& uv, const Mesh& mesh, UnfoldMethod m, Method&& method) {
+void attempt(UnfoldCandidate& c, std::vector<Vec2>& uv, const Mesh& mesh, UnfoldMethod m,
+             Method&& method) {
   c.method = m;
   c.error.clear();
   const auto t0 = std::chrono::steady_clock::now();
@@ -50,17 +50,20 @@ void attempt(UnfoldCandidate& c, std::vector<Vec2>& uv, const Mesh& mesh, Unfold
 /// then ARAP on the other. The list and the maps do not depend on which finishes first.
 /// With `with_abf` false (ARAP alone is wanted), ABF++ is made only if LSCM and BFF both fail.
 Run all_candidates(const Mesh& mesh, const UnfoldOptions& o,
-                   const std::pair<std::vector<Vec2>, UnfoldQuality>* known_bff = nullptr, bool with_abf = true) {
+                   const std::pair<std::vector<Vec2>, UnfoldQuality>* known_bff = nullptr,
+                   bool with_abf = true) {
   Run run;
   run.candidates.resize(4);
   run.maps.resize(4);
   auto run_arap_from = [&](int start) {
     const std::vector<Vec2>& initial = run.maps[start];
-    attempt(run.candidates[3], run.maps[3], mesh, UnfoldMethod::arap, [&] { return arap(mesh, initial, o.arap); });
+    attempt(run.candidates[3], run.maps[3], mesh, UnfoldMethod::arap,
+            [&] { return arap(mesh, initial, o.arap); });
   };
   bool arap_done = false;
   auto make_abf = [&] {
-    attempt(run.candidates[1], run.maps[1], mesh, UnfoldMethod::abf, [&] { return abf_plus_plus(mesh, o.abf); });
+    attempt(run.candidates[1], run.maps[1], mesh, UnfoldMethod::abf,
+            [&] { return abf_plus_plus(mesh, o.abf); });
   };
   run.candidates[1].method = UnfoldMethod::abf;
   run.candidates[1].error = "not made (ARAP alone was asked for)";
@@ -70,7 +73,10 @@ Run all_candidates(const Mesh& mesh, const UnfoldOptions& o,
       },
       [&] {
         tbb::parallel_invoke(
-            [&] { attempt(run.candidates[0], run.maps[0], mesh, UnfoldMethod::lscm, [&] { return lscm(mesh); }); },
+            [&] {
+              attempt(run.candidates[0], run.maps[0], mesh, UnfoldMethod::lscm,
+                      [&] { return lscm(mesh); });
+            },
             [&] {
               if (known_bff) {
                 run.candidates[2].method = UnfoldMethod::bff;
@@ -78,7 +84,8 @@ Run all_candidates(const Mesh& mesh, const UnfoldOptions& o,
                 run.candidates[2].quality = known_bff->second;
                 run.maps[2] = known_bff->first;
               } else {
-                attempt(run.candidates[2], run.maps[2], mesh, UnfoldMethod::bff, [&] { return bff(mesh, o.bff); });
+                attempt(run.candidates[2], run.maps[2], mesh, UnfoldMethod::bff,
+                        [&] { return bff(mesh, o.bff); });
               }
             });
         const int start = pick_unfolding({run.candidates[0], run.candidates[2]}, o.boundary_tie);
@@ -101,7 +108,9 @@ Run all_candidates(const Mesh& mesh, const UnfoldOptions& o,
 int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double boundary_tie) {
   bool any_valid = false;
   for (const UnfoldCandidate& c : candidates) any_valid |= c.ok && c.quality.valid();
-  auto eligible = [&](const UnfoldCandidate& c) { return c.ok && (!any_valid || c.quality.valid()); };
+  auto eligible = [&](const UnfoldCandidate& c) {
+    return c.ok && (!any_valid || c.quality.valid());
+  };
   double least = 0;
   bool found = false;
   for (const UnfoldCandidate& c : candidates)
@@ -110,7 +119,9 @@ int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double bounda
       found = true;
     }
   if (!found) return -1;
-  auto tied = [&](const UnfoldCandidate& c) { return eligible(c) && c.quality.boundary_error <= least + boundary_tie; };
+  auto tied = [&](const UnfoldCandidate& c) {
+    return eligible(c) && c.quality.boundary_error <= least + boundary_tie;
+  };
   // Of those, edge by edge too: a glued edge is checked on its own.
   double least_edge = std::numeric_limits<double>::infinity();
   for (const UnfoldCandidate& c : candidates)
@@ -119,7 +130,8 @@ int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double bounda
     int best = -1;
     for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
       const UnfoldCandidate& c = candidates[i];
-      if (!tied(c) || (by_edge && !(c.quality.max_boundary_error <= least_edge + boundary_tie))) continue;
+      if (!tied(c) || (by_edge && !(c.quality.max_boundary_error <= least_edge + boundary_tie)))
+        continue;
       if (best < 0 || c.quality.mean_stretch < candidates[best].quality.mean_stretch) best = i;
     }
     return best;
@@ -143,15 +155,19 @@ UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options,
 
 std::vector<Vec2> unfold(const Mesh& mesh, UnfoldMethod method, const UnfoldOptions& options) {
   switch (method) {
-    case UnfoldMethod::lscm: return lscm(mesh);
-    case UnfoldMethod::abf: return abf_plus_plus(mesh, options.abf);
-    case UnfoldMethod::bff: return bff(mesh, options.bff);
+    case UnfoldMethod::lscm:
+      return lscm(mesh);
+    case UnfoldMethod::abf:
+      return abf_plus_plus(mesh, options.abf);
+    case UnfoldMethod::bff:
+      return bff(mesh, options.bff);
     case UnfoldMethod::arap: {
       Run run = all_candidates(mesh, options, nullptr, false);
       if (!run.candidates[3].ok) throw SolverError(run.candidates[3].error);
       return std::move(run.maps[3]);
     }
-    case UnfoldMethod::best: return choose_unfolding(mesh, options).uv;
+    case UnfoldMethod::best:
+      return choose_unfolding(mesh, options).uv;
   }
   throw InternalError("unfold: unknown method");
 }

@@ -61,8 +61,9 @@ int pick_unfolding(const std::vector<UnfoldCandidate>& candidates, double bounda
 /// \throws SolverError if the mesh is not a disk or every method failed
 /// \param known_bff a BFF map of this mesh made beforehand with options.bff, with its measures:
 ///        taken as the bff candidate instead of making it again (nullptr: made here)
-UnfoldChoice choose_unfolding(const Mesh& mesh, const UnfoldOptions& options = {},
-                              const std::pair<std::vector<Vec2>, UnfoldQuality>* known_bff = nullptr);
+UnfoldChoice choose_unfolding(
+    const Mesh& mesh, const UnfoldOptions& options = {},
+    const std::pair<std::vector<Vec2>, UnfoldQuality>* known_bff = nullptr);
 
 /// One method by name; `best` is choose_unfolding, `arap` starts as in choose_unfolding (ABF++
 /// is made only if LSCM and BFF both fail).

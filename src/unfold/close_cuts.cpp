@@ -32,7 +32,8 @@ std::vector<int> partners_across(const Piece& p, const std::vector<Vec2>& uv, in
   std::set<int> side[2];
   for (const auto& loop : p.boundary)
     for (const PieceEdge& e : loop)
-      if (e.kind == EdgeKind::cut && e.id == cut) side[e.side].insert(e.from), side[e.side].insert(e.to);
+      if (e.kind == EdgeKind::cut && e.id == cut)
+        side[e.side].insert(e.from), side[e.side].insert(e.to);
   if (side[0].empty() || side[1].empty()) return {};
   std::vector<int> to(p.mesh.V.size(), -1);
   std::set<int> taken;
@@ -44,7 +45,8 @@ std::vector<int> partners_across(const Piece& p, const std::vector<Vec2>& uv, in
       const double d = distance(p.mesh.V[a], p.mesh.V[b]);
       if (d < best_d) best_d = d, best = a;
     }
-    if (best < 0 || best_d > tol || length(uv[best] - uv[b]) > tol || !taken.insert(best).second) return {};
+    if (best < 0 || best_d > tol || length(uv[best] - uv[b]) > tol || !taken.insert(best).second)
+      return {};
     to[b] = best;
   }
   return to;
@@ -93,7 +95,8 @@ bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, in
   // The outline first: the loop that bounds the most area on paper (either way round).
   auto area = [&](const std::vector<PieceEdge>& loop) {
     double a = 0;
-    for (const PieceEdge& e : loop) a += wuv[e.from][0] * wuv[e.to][1] - wuv[e.to][0] * wuv[e.from][1];
+    for (const PieceEdge& e : loop)
+      a += wuv[e.from][0] * wuv[e.to][1] - wuv[e.to][0] * wuv[e.from][1];
     return 0.5 * std::abs(a);
   };
   std::stable_sort(w.boundary.begin(), w.boundary.end(),
@@ -110,8 +113,10 @@ bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
     const Vec2 &p = a[i], &q = a[(i + 1) % a.size()];
     for (std::size_t j = 0; j < b.size(); ++j) {
       const Vec2 &r = b[j], &t = b[(j + 1) % b.size()];
-      if (std::max(p[0], q[0]) < std::min(r[0], t[0]) || std::max(r[0], t[0]) < std::min(p[0], q[0]) ||
-          std::max(p[1], q[1]) < std::min(r[1], t[1]) || std::max(r[1], t[1]) < std::min(p[1], q[1]))
+      if (std::max(p[0], q[0]) < std::min(r[0], t[0]) ||
+          std::max(r[0], t[0]) < std::min(p[0], q[0]) ||
+          std::max(p[1], q[1]) < std::min(r[1], t[1]) ||
+          std::max(r[1], t[1]) < std::min(p[1], q[1]))
         continue;
       if (segments_intersect(p, q, r, t)) return true;
     }
@@ -154,12 +159,15 @@ int close_flat_cuts(FlatSet& set, double tolerance) {
   for (std::size_t c = 0; c < set.pieces.cuts.size(); ++c) {
     CutLine& cut = set.pieces.cuts[c];
     const int i = cut.pieces[0];
-    if (cut.closed || i < 0 || i != cut.pieces[1] || static_cast<std::size_t>(i) >= set.flat.size()) continue;
+    if (cut.closed || i < 0 || i != cut.pieces[1] || static_cast<std::size_t>(i) >= set.flat.size())
+      continue;
     Piece& p = set.pieces.pieces[i];
     if (!close_cut(p, set.flat[i].uv, static_cast<int>(c), tolerance)) continue;
     cut.closed = true;
-    p.notes.push_back("cut " + std::to_string(c) + " closed again: its two sides lie on each other on paper, so the piece keeps " +
-                      std::to_string(p.boundary.size() - 1) + (p.boundary.size() == 2 ? " hole" : " holes"));
+    p.notes.push_back(
+        "cut " + std::to_string(c) +
+        " closed again: its two sides lie on each other on paper, so the piece keeps " +
+        std::to_string(p.boundary.size() - 1) + (p.boundary.size() == 2 ? " hole" : " holes"));
     ++closed;
   }
   return closed;

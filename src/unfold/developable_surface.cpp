@@ -77,7 +77,8 @@ class DefectSolver {
   double largest_defect() const { return largest_abs(k_); }
 
   /// Rounds with `dof` unknowns per vertex (1: along its normal; 3: free) until the defects
-  /// are within tolerance, the rounds stall or a vertex moves too far (gave_up). Returns whether more rounds could still help (stalled, or out of rounds).
+  /// are within tolerance, the rounds stall or a vertex moves too far (gave_up). Returns whether
+  /// more rounds could still help (stalled, or out of rounds).
   bool run(int dof, int max_rounds, DevelopableReport& r) {
     unfold_detail::SpdSolver solver;
     bool analyzed = false;
@@ -93,7 +94,9 @@ class DefectSolver {
         r.gave_up = true;
         return false;
       }
-      if (merits.size() > kStallRounds && merits.back() > 0.9 * merits[merits.size() - 1 - kStallRounds]) return true;
+      if (merits.size() > kStallRounds &&
+          merits.back() > 0.9 * merits[merits.size() - 1 - kStallRounds])
+        return true;
     }
     return largest_defect() > options_.defect_tolerance;
   }
@@ -104,14 +107,16 @@ class DefectSolver {
     std::vector<double> k(n_, 2 * M_PI);
     for (const Tri& t : mesh_.F)
       for (int c = 0; c < 3; ++c)
-        if (index_[t[c]] >= 0) k[index_[t[c]]] -= corner_angle(x[t[c]], x[t[(c + 1) % 3]], x[t[(c + 2) % 3]]);
+        if (index_[t[c]] >= 0)
+          k[index_[t[c]]] -= corner_angle(x[t[c]], x[t[(c + 1) % 3]], x[t[(c + 2) % 3]]);
     return k;
   }
 
   double smallest_angle(const std::vector<Vec3>& x) const {
     double m = M_PI;
     for (const Tri& t : mesh_.F)
-      for (int c = 0; c < 3; ++c) m = std::min(m, corner_angle(x[t[c]], x[t[(c + 1) % 3]], x[t[(c + 2) % 3]]));
+      for (int c = 0; c < 3; ++c)
+        m = std::min(m, corner_angle(x[t[c]], x[t[(c + 1) % 3]], x[t[(c + 2) % 3]]));
     return m;
   }
 
@@ -154,8 +159,8 @@ class DefectSolver {
 
   /// rows[v]: (p, the derivatives of K_v along p's directions) for each interior p that K_v
   /// depends on.
-  std::vector<std::vector<std::pair<int, Vec3>>> defect_jacobian(const std::vector<std::array<Vec3, 3>>& basis,
-                                                                 int dof) const {
+  std::vector<std::vector<std::pair<int, Vec3>>> defect_jacobian(
+      const std::vector<std::array<Vec3, 3>>& basis, int dof) const {
     std::vector<std::vector<std::pair<int, Vec3>>> rows(n_);
     auto add = [&](int row, int p, const Vec3& g) {
       Vec3 gb{0, 0, 0};
@@ -196,7 +201,8 @@ class DefectSolver {
         for (const auto& [q, gq] : row) {
           if (q < p) continue;
           for (int a = 0; a < dof; ++a)
-            for (int b = (p == q ? a : 0); b < dof; ++b) jtj.add(dof * p + a, dof * q + b, gp[a] * gq[b]);
+            for (int b = (p == q ? a : 0); b < dof; ++b)
+              jtj.add(dof * p + a, dof * q + b, gp[a] * gq[b]);
           if (p == q) trace += dot(gp, gp);
         }
     std::vector<double> rhs(static_cast<std::size_t>(dof) * n_, 0.0);
@@ -219,7 +225,8 @@ class DefectSolver {
       std::vector<Vec3> trial = x_;
       for (std::size_t v = 0; v < x_.size(); ++v)
         if (index_[v] >= 0)
-          for (int d = 0; d < dof; ++d) trial[v] = trial[v] + dx[dof * index_[v] + d] * basis[index_[v]][d];
+          for (int d = 0; d < dof; ++d)
+            trial[v] = trial[v] + dx[dof * index_[v] + d] * basis[index_[v]][d];
       std::vector<double> tk = defects(trial);
       if (sum_of_squares(tk) < merit && smallest_angle(trial) >= min_angle_) {
         x_ = std::move(trial), k_ = std::move(tk);
@@ -260,7 +267,8 @@ std::vector<Vec3> developable_surface(const Mesh& mesh, const DevelopableOptions
   const std::vector<Vec3>& x = solver.positions();
   for (const Vec3& p : x)
     if (!is_finite(p)) throw SolverError("developable_surface: the solution is not finite");
-  for (std::size_t v = 0; v < x.size(); ++v) r.max_displacement = std::max(r.max_displacement, distance(x[v], mesh.V[v]));
+  for (std::size_t v = 0; v < x.size(); ++v)
+    r.max_displacement = std::max(r.max_displacement, distance(x[v], mesh.V[v]));
   if (report) *report = r;
   return x;
 }

@@ -1,5 +1,7 @@
 #include "unfold/flatten_pieces.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,8 +13,6 @@
 #include <queue>
 #include <set>
 #include <string>
-
-#include <tbb/parallel_for.h>
 
 #include "core/deadline.h"
 #include "core/errors.h"
@@ -34,12 +34,15 @@ namespace {
 /// edges that are not on the boundary and through interior vertices only (a source may be on
 /// the boundary), never through a `blocked` vertex; the path runs source … target, empty if no
 /// target is reachable.
-std::vector<int> shortest_path_to(const Piece& p, const std::vector<char>& on_boundary, const std::vector<int>& sources,
-                                  const std::function<bool(int)>& is_target, const std::vector<char>* blocked = nullptr) {
+std::vector<int> shortest_path_to(const Piece& p, const std::vector<char>& on_boundary,
+                                  const std::vector<int>& sources,
+                                  const std::function<bool(int)>& is_target,
+                                  const std::vector<char>* blocked = nullptr) {
   const int nv = static_cast<int>(p.mesh.V.size());
   std::set<std::pair<int, int>> boundary_edges;
   for (const auto& loop : p.boundary)
-    for (const PieceEdge& e : loop) boundary_edges.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
+    for (const PieceEdge& e : loop)
+      boundary_edges.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
   std::vector<std::vector<int>> nb(nv);
   for (const Tri& t : p.mesh.F)
     for (int k = 0; k < 3; ++k) {
@@ -103,13 +106,15 @@ std::vector<std::vector<int>> separating_paths(const Piece& p, const std::vector
     if (arc < best_arc) best_arc = arc, best = c;
   }
   int i = crossings[best][0], j = crossings[best][1];
-  if (n - (j - i) < j - i) std::swap(i, j), j += n;  // arc A = positions i+1 … j (mod n) is the shorter
+  if (n - (j - i) < j - i)
+    std::swap(i, j), j += n;  // arc A = positions i+1 … j (mod n) is the shorter
   const int a_len = j - i, b_len = n - a_len;
   const int a_margin = (a_len - 1) / 4;
   std::vector<int> position(p.mesh.V.size(), -1);
   for (int k = 0; k < n; ++k) position[loop[k].from] = k;
   std::vector<int> sources;
-  for (int k = a_margin; k <= a_len - 1 - a_margin; ++k) sources.push_back(loop[(i + 1 + k) % n].from);
+  for (int k = a_margin; k <= a_len - 1 - a_margin; ++k)
+    sources.push_back(loop[(i + 1 + k) % n].from);
   const std::vector<char> on_boundary = boundary_flags(p);
   // Far from the crossing first (then as far as a quarter of the other arc), so that neither
   // part is a sliver; nearer after.
@@ -122,7 +127,8 @@ std::vector<std::vector<int>> separating_paths(const Piece& p, const std::vector
       return k < b_len && k >= b_margin && k <= b_len - 1 - b_margin;
     };
     std::vector<int> path = shortest_path_to(p, on_boundary, sources, is_target);
-    if (!path.empty() && std::find(paths.begin(), paths.end(), path) == paths.end()) paths.push_back(std::move(path));
+    if (!path.empty() && std::find(paths.begin(), paths.end(), path) == paths.end())
+      paths.push_back(std::move(path));
   }
   return paths;
 }
@@ -169,7 +175,9 @@ std::vector<int> curvature_path(const Piece& p, const std::vector<Vec2>& uv, boo
   const int n = static_cast<int>(loop.size());
   std::vector<double> at(p.mesh.V.size(), -1.0);
   double perimeter = 0;
-  for (int i = 0; i < n; ++i) at[loop[i].from] = perimeter, perimeter += distance(p.mesh.V[loop[i].from], p.mesh.V[loop[i].to]);
+  for (int i = 0; i < n; ++i)
+    at[loop[i].from] = perimeter,
+    perimeter += distance(p.mesh.V[loop[i].from], p.mesh.V[loop[i].to]);
   const double end_at = at[first.back()];
   std::vector<char> blocked(p.mesh.V.size(), 0);
   for (std::size_t k = 1; k < first.size(); ++k) blocked[first[k]] = 1;
@@ -180,7 +188,7 @@ std::vector<int> curvature_path(const Piece& p, const std::vector<Vec2>& uv, boo
   };
   const std::vector<int> second = shortest_path_to(p, on_boundary, {worst}, far_end, &blocked);
   if (second.empty()) return {};
-  std::vector<int> path(second.rbegin(), second.rend());  // far end … worst
+  std::vector<int> path(second.rbegin(), second.rend());    // far end … worst
   path.insert(path.end(), first.begin() + 1, first.end());  // … first's boundary end
   return path;
 }
@@ -188,7 +196,8 @@ std::vector<int> curvature_path(const Piece& p, const std::vector<Vec2>& uv, boo
 /// The length of a path of piece vertices in 3D.
 double path_length(const Piece& p, const std::vector<int>& path) {
   double l = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) l += distance(p.mesh.V[path[i]], p.mesh.V[path[i + 1]]);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    l += distance(p.mesh.V[path[i]], p.mesh.V[path[i + 1]]);
   return l;
 }
 
@@ -212,10 +221,13 @@ std::vector<std::vector<int>> split_paths(const Piece& p, int family) {
   const double perimeter = at[n];
   // By points: the k·n/8-th point, and at least n/4 points away (whole numbers). The third
   // family aims across: 40–60 % of the boundary's length away, so the piece is halved.
-  const double quarter = points ? static_cast<double>(n / 4) : family == 1 ? perimeter / 4 : 0.4 * perimeter;
+  const double quarter = points        ? static_cast<double>(n / 4)
+                         : family == 1 ? perimeter / 4
+                                       : 0.4 * perimeter;
   std::vector<std::pair<double, std::vector<int>>> found;
   for (int k = 0, i = 0; k < 8 && n >= 4; ++k) {
-    if (points) i = k * n / 8;
+    if (points)
+      i = k * n / 8;
     else
       while (i + 1 < n && at[i] < k * perimeter / 8) ++i;
     auto far_enough = [&, i](int v) {
@@ -227,10 +239,12 @@ std::vector<std::vector<int>> split_paths(const Piece& p, int family) {
     if (path.size() >= 2) found.emplace_back(path_length(p, path), std::move(path));
   }
   // Ties keep the order of the starting points.
-  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(found.begin(), found.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::vector<int>> paths;
   for (auto& f : found)
-    if (std::find(paths.begin(), paths.end(), f.second) == paths.end()) paths.push_back(std::move(f.second));
+    if (std::find(paths.begin(), paths.end(), f.second) == paths.end())
+      paths.push_back(std::move(f.second));
   return paths;
 }
 
@@ -240,7 +254,8 @@ double piece_area(const Piece& p) { return surface_area(p.mesh); }
 /// The area of a piece's flat map (its paper, at true size).
 double flat_area(const Piece& p, const FlatPiece& fp) {
   double a = 0;
-  for (const Tri& t : p.mesh.F) a += 0.5 * std::abs(orient2d(fp.uv[t[0]], fp.uv[t[1]], fp.uv[t[2]]));
+  for (const Tri& t : p.mesh.F)
+    a += 0.5 * std::abs(orient2d(fp.uv[t[0]], fp.uv[t[1]], fp.uv[t[2]]));
   return a;
 }
 
@@ -288,8 +303,9 @@ void untangle_exact_map(Work& w, std::vector<Vec2>& uv, UnfoldQuality& q) {
   if (r.flipped_after > 0) return;
   const UnfoldQuality fq = measure_unfolding(w.piece.mesh, fixed);
   if (!fq.valid()) return;
-  w.map_note = "boundary-exact map: " + std::to_string(r.flipped_before) + " flipped triangles undone by laying out " +
-               std::to_string(r.moved) + " vertices around them again";
+  w.map_note = "boundary-exact map: " + std::to_string(r.flipped_before) +
+               " flipped triangles undone by laying out " + std::to_string(r.moved) +
+               " vertices around them again";
   uv = std::move(fixed), q = fq;
 }
 
@@ -307,8 +323,11 @@ double stretch_excess(const UnfoldQuality& q, const FlattenOptions& opt) {
 /// The note of a piece left over the stretch budget.
 std::string stretch_note(const UnfoldQuality& q, const FlattenOptions& opt) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "stretch above the budget: %.2f %% at the 95th percentile, %.2f %% at most (budget %.2f %%, %.2f %%)",
-                100 * q.strain_p95, 100 * q.strain_max, 100 * opt.max_strain_p95, 100 * opt.max_strain_max);
+  std::snprintf(buf, sizeof buf,
+                "stretch above the budget: %.2f %% at the 95th percentile, %.2f %% at most (budget "
+                "%.2f %%, %.2f %%)",
+                100 * q.strain_p95, 100 * q.strain_max, 100 * opt.max_strain_p95,
+                100 * opt.max_strain_max);
   return buf;
 }
 
@@ -323,11 +342,13 @@ void relax_exact_map(Work& w, std::vector<Vec2>& uv, UnfoldQuality& q, const Fla
   try {
     std::vector<Vec2> relaxed = arap(w.piece.mesh, uv, ao);
     const UnfoldQuality rq = measure_unfolding(w.piece.mesh, relaxed);
-    if (!rq.valid() || !(stretch_excess(rq, opt) < stretch_excess(q, opt)) || rq.strain_p95 > q.strain_p95 ||
-        rq.strain_max > q.strain_max)
+    if (!rq.valid() || !(stretch_excess(rq, opt) < stretch_excess(q, opt)) ||
+        rq.strain_p95 > q.strain_p95 || rq.strain_max > q.strain_max)
       return;
     char buf[160];
-    std::snprintf(buf, sizeof buf, "inside relaxed with the outline held: stretch %.2f %% → %.2f %% (p95), %.2f %% → %.2f %% (max)",
+    std::snprintf(buf, sizeof buf,
+                  "inside relaxed with the outline held: stretch %.2f %% → %.2f %% (p95), %.2f %% "
+                  "→ %.2f %% (max)",
                   100 * q.strain_p95, 100 * rq.strain_p95, 100 * q.strain_max, 100 * rq.strain_max);
     w.map_note += (w.map_note.empty() ? "" : "; ") + std::string(buf);
     uv = std::move(relaxed), q = rq;
@@ -344,7 +365,9 @@ void forgive_closed_slits(const Piece& piece, const std::vector<Vec2>& uv, Unfol
     q.boundary_crossings = 0;
   }
 }
-void forgive_closed_slits(const Piece& piece, FlatPiece& fp) { forgive_closed_slits(piece, fp.uv, fp.quality); }
+void forgive_closed_slits(const Piece& piece, FlatPiece& fp) {
+  forgive_closed_slits(piece, fp.uv, fp.quality);
+}
 
 /// The flat map of one piece into fp (uv, method, quality). Returns false when no method
 /// could map it (the reason is in the piece's notes).
@@ -368,7 +391,8 @@ bool map_piece(Work& w, const FlattenOptions& opt, const SplitBudget& budget, Fl
         const bool too_large = std::isfinite(opt.max_width + opt.max_height) &&
                                !fitting_box(uv, opt.max_width, opt.max_height, box);
         const bool too_stretched = over_stretch_budget(q, opt) && budget.room_for_stretch();
-        if (q.valid() && q.boundary_error <= opt.max_boundary_error && (too_large || too_stretched)) {
+        if (q.valid() && q.boundary_error <= opt.max_boundary_error &&
+            (too_large || too_stretched)) {
           fp.uv = std::move(uv), fp.method = UnfoldMethod::bff, fp.quality = q;
           forgive_closed_slits(w.piece, fp);
           return true;
@@ -449,13 +473,17 @@ struct BendShare {
 class BendPath {
  public:
   BendPath(const Piece& piece, std::vector<Vec3> bent, const FlattenOptions& opt)
-      : piece_(piece), bent_(std::move(bent)), opt_(opt), room_(opt.max_shape_error - piece.shape_error) {}
+      : piece_(piece),
+        bent_(std::move(bent)),
+        opt_(opt),
+        room_(opt.max_shape_error - piece.shape_error) {}
 
   BendShare at(double t) const {
     BendShare s;
     s.t = t;
     s.x.resize(bent_.size());
-    for (std::size_t v = 0; v < bent_.size(); ++v) s.x[v] = piece_.mesh.V[v] + t * (bent_[v] - piece_.mesh.V[v]);
+    for (std::size_t v = 0; v < bent_.size(); ++v)
+      s.x[v] = piece_.mesh.V[v] + t * (bent_[v] - piece_.mesh.V[v]);
     Mesh m = piece_.mesh;
     m.V = s.x;
     try {
@@ -477,7 +505,8 @@ class BendPath {
   /// A share a piece may take: within the room its shape error leaves, no triangle turned over,
   /// its map one-to-one with the boundary lengths kept.
   bool keepable(const BendShare& s) const {
-    return s.mapped && s.quality.valid() && s.quality.max_boundary_error <= opt_.max_boundary_error &&
+    return s.mapped && s.quality.valid() &&
+           s.quality.max_boundary_error <= opt_.max_boundary_error &&
            farthest_move(s.x, piece_.mesh.V) <= room_ && !turns_a_triangle(piece_.mesh, s.x);
   }
 
@@ -546,15 +575,18 @@ bool bend_piece(Piece& piece, FlatPiece& fp, const FlattenOptions& opt, bool to_
   const UnfoldQuality& bq = share.quality;
   if (!(bq.strain_p95 < q.strain_p95) || !(bq.strain_max < q.strain_max)) return false;
   RotatedBox box;
-  if (std::isfinite(opt.max_width + opt.max_height) && !fitting_box(share.uv, opt.max_width, opt.max_height, box))
+  if (std::isfinite(opt.max_width + opt.max_height) &&
+      !fitting_box(share.uv, opt.max_width, opt.max_height, box))
     return false;
   const double moved = farthest_move(share.x, piece.mesh.V);
   char buf[240];
   std::snprintf(buf, sizeof buf,
-                "bent %sinto a developable surface through its outline: stretch %.2f %% → %.2f %% (p95), %.2f %% → "
+                "bent %sinto a developable surface through its outline: stretch %.2f %% → %.2f %% "
+                "(p95), %.2f %% → "
                 "%.2f %% (max); moved at most %.2g of the diagonal",
-                share.t < 1 && !path.meets_budget(share) ? "part of the way " : "", 100 * q.strain_p95,
-                100 * bq.strain_p95, 100 * q.strain_max, 100 * bq.strain_max, moved);
+                share.t < 1 && !path.meets_budget(share) ? "part of the way " : "",
+                100 * q.strain_p95, 100 * bq.strain_p95, 100 * q.strain_max, 100 * bq.strain_max,
+                moved);
   piece.notes.push_back(buf);
   piece.mesh.V = std::move(share.x);
   fp.uv = std::move(share.uv);
@@ -567,8 +599,8 @@ bool bend_piece(Piece& piece, FlatPiece& fp, const FlattenOptions& opt, bool to_
 /// The parts of a piece cut along `path`, or none when the cut would leave the piece whole
 /// and closed; `smallest` is set to the area of the smallest part when there are two or more
 /// (infinite for a dart that opens the piece).
-std::vector<Piece> parts_along(const Piece& piece, const std::vector<int>& path, int cut_id, bool dart,
-                               double& smallest) {
+std::vector<Piece> parts_along(const Piece& piece, const std::vector<int>& path, int cut_id,
+                               bool dart, double& smallest) {
   std::vector<Piece> parts = split_piece(piece, path, cut_id);
   const bool opened = dart && parts.size() == 1 && parts[0].boundary.size() == 1;
   if (parts.size() < 2 && !opened) return {};
@@ -590,8 +622,9 @@ constexpr double kStrainedAreaDrop = 0.85;
 /// where only its largest strain is over max_strain_max, every part's is a tenth under it and
 /// none goes over max_strain_p95. A dart that does not relieve the stretch (a spike of
 /// curvature at one vertex, a dart that only moves it) is not made.
-bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece& fp, const FlattenOptions& opt,
-                       const SplitBudget& budget, std::vector<std::optional<FlatPiece>>& maps) {
+bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece& fp,
+                       const FlattenOptions& opt, const SplitBudget& budget,
+                       std::vector<std::optional<FlatPiece>>& maps) {
   const bool p95_over = fp.quality.strain_p95 > opt.max_strain_p95;
   std::vector<PartStrain> strains;
   for (std::size_t k = 0; k < parts.size(); ++k) {
@@ -599,11 +632,13 @@ bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece
     FlatPiece m;
     m.original = w.original;
     m.splits = w.splits + 1;
-    if (!map_piece(part, opt, budget, m) || !m.quality.valid() || m.quality.boundary_error > opt.max_boundary_error)
+    if (!map_piece(part, opt, budget, m) || !m.quality.valid() ||
+        m.quality.boundary_error > opt.max_boundary_error)
       return false;
     // A part that follows the mesh is measured as it will be made: bent where that brings it
     // within the budget (a dart to a cone point, then the rest bent, where neither alone would do).
-    if (opt.surface != PieceSurface::exact && over_stretch_budget(m.quality, opt) && !lies_on_its_quadric(parts[k])) {
+    if (opt.surface != PieceSurface::exact && over_stretch_budget(m.quality, opt) &&
+        !lies_on_its_quadric(parts[k])) {
       Piece bent = parts[k];
       FlatPiece bent_map = m;
       if (bend_piece(bent, bent_map, opt, opt.surface == PieceSurface::over_budget) &&
@@ -630,22 +665,26 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
   // The candidates in order, each marked whether it is a dart.
   std::vector<std::pair<std::vector<int>, bool>> candidates;
   if (fp.quality.overlap)
-    for (auto& path : separating_paths(w.piece, fp.uv)) candidates.emplace_back(std::move(path), false);
+    for (auto& path : separating_paths(w.piece, fp.uv))
+      candidates.emplace_back(std::move(path), false);
   // Stretch alone is darted only in a piece that fits the page: a dart does not make a piece
   // smaller, and the parts of the page's cut get their own darts.
-  const bool curvature = !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error ||
+  const bool curvature = !fp.quality.valid() ||
+                         fp.quality.boundary_error > opt.max_boundary_error ||
                          (fits && over_stretch_budget(fp.quality, opt));
   if ((candidates.empty() || fp.quality.overlap) && curvature) {
     bool is_dart = false;
-    if (std::vector<int> path = curvature_path(w.piece, fp.uv, is_dart); !path.empty() && !(is_dart && fp.quality.overlap))
+    if (std::vector<int> path = curvature_path(w.piece, fp.uv, is_dart);
+        !path.empty() && !(is_dart && fp.quality.overlap))
       candidates.emplace_back(std::move(path), is_dart);
   }
   for (auto& path : split_paths(w.piece, 0)) candidates.emplace_back(std::move(path), false);
   if (candidates.empty()) {
     int interior = 0;
     for (char c : boundary_flags(w.piece)) interior += !c;
-    w.piece.notes.push_back("no split path across it (" + std::to_string(interior) + " interior vertices, boundary " +
-                            std::to_string(w.piece.boundary.empty() ? 0 : w.piece.boundary[0].size()) + ")");
+    w.piece.notes.push_back(
+        "no split path across it (" + std::to_string(interior) + " interior vertices, boundary " +
+        std::to_string(w.piece.boundary.empty() ? 0 : w.piece.boundary[0].size()) + ")");
     return false;
   }
   // The first candidate whose parts are all large enough (the other split families made only
@@ -668,11 +707,14 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
       if (cut.empty()) continue;
       if (smallest >= opt.min_piece_area) {
         maps.assign(cut.size(), std::nullopt);
-        if (!must && (measured++ >= kStretchCutTries || !stretch_cut_helps(cut, w, fp, opt, budget, maps))) continue;
+        if (!must &&
+            (measured++ >= kStretchCutTries || !stretch_cut_helps(cut, w, fp, opt, budget, maps)))
+          continue;
         parts = std::move(cut), dart = is_dart;
         break;
       }
-      if (smallest > fallback_smallest) fallback = std::move(cut), fallback_dart = is_dart, fallback_smallest = smallest;
+      if (smallest > fallback_smallest)
+        fallback = std::move(cut), fallback_dart = is_dart, fallback_smallest = smallest;
     }
     if (!parts.empty() || family == 3) break;
     candidates.clear();
@@ -680,25 +722,29 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
   }
   // A map that flips nothing and lays nothing over itself, whose every boundary edge keeps its
   // length to within the glue's tolerance, that fits the page: kept rather than cut small.
-  const bool tolerable = fp.quality.valid() && fp.quality.max_boundary_error <= opt.tolerable_boundary_error && fits;
+  const bool tolerable =
+      fp.quality.valid() && fp.quality.max_boundary_error <= opt.tolerable_boundary_error && fits;
   if (parts.empty() && must && budget.small_parts && !fallback.empty() && !tolerable) {
     parts = std::move(fallback), dart = fallback_dart;
     for (Piece& h : parts)
-      h.notes.push_back("cut from a piece where every cut of the " + std::to_string(tried) +
-                        " tried left a part under the smallest piece area (the most even one was made)");
+      h.notes.push_back(
+          "cut from a piece where every cut of the " + std::to_string(tried) +
+          " tried left a part under the smallest piece area (the most even one was made)");
   }
   if (parts.empty()) {
-    w.piece.notes.push_back(measured > 0 ? "no cut of the " + std::to_string(measured) +
-                                               " measured leaves it straining less"
-                                         : "no cut of the " + std::to_string(tried) +
-                                               " tried leaves every part at least the smallest piece area");
+    w.piece.notes.push_back(measured > 0
+                                ? "no cut of the " + std::to_string(measured) +
+                                      " measured leaves it straining less"
+                                : "no cut of the " + std::to_string(tried) +
+                                      " tried leaves every part at least the smallest piece area");
     return false;
   }
   if (maps.size() != parts.size()) maps.assign(parts.size(), std::nullopt);
   ++budget.done;
   budget.stretch += !must;
   // "page": cut only because it was larger than the page.
-  const bool only_size = fits == false && fp.quality.valid() && fp.quality.boundary_error <= opt.max_boundary_error &&
+  const bool only_size = fits == false && fp.quality.valid() &&
+                         fp.quality.boundary_error <= opt.max_boundary_error &&
                          !over_stretch_budget(fp.quality, opt);
   res.split_rules.push_back(dart && parts.size() == 1 ? "dart" : only_size ? "page" : "split");
   for (std::size_t k = 0; k < parts.size(); ++k)
@@ -708,11 +754,14 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
 
 /// The note of a piece that keeps a problem; a piece without a map becomes one point on
 /// paper and counts every triangle as flat (so it is never taken for a good piece).
-void note_remaining_problem(Work& w, FlatPiece& fp, bool ok, bool good, bool fits, const FlattenOptions& opt) {
+void note_remaining_problem(Work& w, FlatPiece& fp, bool ok, bool good, bool fits,
+                            const FlattenOptions& opt) {
   if (ok && !fp.quality.valid())
-    w.piece.notes.push_back(fp.quality.flipped ? "flipped triangles remain" : "its outline overlaps itself");
+    w.piece.notes.push_back(fp.quality.flipped ? "flipped triangles remain"
+                                               : "its outline overlaps itself");
   else if (ok && fp.quality.boundary_error > opt.max_boundary_error)
-    w.piece.notes.push_back("boundary lengths are not kept to " + std::to_string(100 * opt.max_boundary_error) + " %");
+    w.piece.notes.push_back("boundary lengths are not kept to " +
+                            std::to_string(100 * opt.max_boundary_error) + " %");
   else if (ok && !fits)
     w.piece.notes.push_back("larger than the page");
   else if (ok && !good)
@@ -727,20 +776,23 @@ void note_remaining_problem(Work& w, FlatPiece& fp, bool ok, bool good, bool fit
 /// Whether a note is one of note_remaining_problem's (it describes the piece's map, so a union's
 /// new map replaces it).
 bool is_map_problem_note(const std::string& n) {
-  for (const char* prefix : {"flipped triangles remain", "its outline overlaps itself", "boundary lengths are not kept",
-                             "larger than the page", "mean stretch above", "stretch above the budget"})
+  for (const char* prefix :
+       {"flipped triangles remain", "its outline overlaps itself", "boundary lengths are not kept",
+        "larger than the page", "mean stretch above", "stretch above the budget"})
     if (n.rfind(prefix, 0) == 0) return true;
   return false;
 }
 
 /// One input piece flattened, cut where its map fails, within its budget of cuts (`small_parts`:
 /// see SplitBudget).
-Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt, bool small_parts = true) {
+Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt,
+                        bool small_parts = true) {
   Result res;
   std::vector<Work> todo{{piece, index, 0}};
   SplitBudget budget;
   budget.small_parts = small_parts;
-  budget.limit = opt.max_splits + static_cast<int>(piece.mesh.F.size()) / std::max(1, opt.splits_per_triangles);
+  budget.limit = opt.max_splits +
+                 static_cast<int>(piece.mesh.F.size()) / std::max(1, opt.splits_per_triangles);
   while (!todo.empty()) {
     check_deadline("unfold");
     Work w = std::move(todo.back());
@@ -749,16 +801,20 @@ Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt
     fp.original = w.original;
     fp.splits = w.splits;
     bool ok = true;
-    if (w.premapped) fp = std::move(*w.premapped);
-    else ok = map_piece(w, opt, budget, fp);
+    if (w.premapped)
+      fp = std::move(*w.premapped);
+    else
+      ok = map_piece(w, opt, budget, fp);
     bool fits = true;
     bool good = map_is_good(fp, ok, opt, fits);
-    const bool must = !ok || !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error || !fits;
+    const bool must =
+        !ok || !fp.quality.valid() || fp.quality.boundary_error > opt.max_boundary_error || !fits;
     // Stretch alone, on a piece that follows the mesh rather than its quadric: bent into a
     // developable surface before it is cut, where that meets the budget. A piece on its quadric
     // is cut by the rules and darted first (its shape is the model's own); it is bent only where
     // that leaves it over the budget (bend_pieces).
-    if (ok && !good && !must && opt.surface != PieceSurface::exact && !lies_on_its_quadric(w.piece)) {
+    if (ok && !good && !must && opt.surface != PieceSurface::exact &&
+        !lies_on_its_quadric(w.piece)) {
       Piece bent = w.piece;
       FlatPiece bent_fp = fp;
       if (bend_piece(bent, bent_fp, opt, opt.surface == PieceSurface::over_budget) &&
@@ -798,7 +854,8 @@ std::optional<Piece> welded(const Piece& q, const Piece& p, bool longest_run_onl
     const std::size_t n = loop.size();
     std::vector<const PieceEdge*> partner(n, nullptr);
     for (std::size_t i = 0; i < n; ++i)
-      if (auto it = q_edges.find(point_edge(p.mesh.V[loop[i].to], p.mesh.V[loop[i].from])); it != q_edges.end())
+      if (auto it = q_edges.find(point_edge(p.mesh.V[loop[i].to], p.mesh.V[loop[i].from]));
+          it != q_edges.end())
         partner[i] = it->second;
     std::vector<char> keep(n, 0);
     for (std::size_t i = 0; i < n; ++i) keep[i] = partner[i] != nullptr;
@@ -863,14 +920,16 @@ std::optional<Piece> welded(const Piece& q, const Piece& p, bool longest_run_onl
 /// the page, its boundary lengths kept (to max_boundary_error, or as well as the piece's own map
 /// kept them), its mean stretch within `stretch` (max_mean_stretch, or the worse of the two
 /// pieces' own: a fragment left stretched, or a piece whose budget ran out, may still be joined).
-bool union_is_good(const FlatPiece& u, const FlatPiece& before, double stretch, const FlattenOptions& opt) {
+bool union_is_good(const FlatPiece& u, const FlatPiece& before, double stretch,
+                   const FlattenOptions& opt) {
   bool fits = true;
   if (std::isfinite(opt.max_width + opt.max_height)) {
     RotatedBox box;
     fits = fitting_box(u.uv, opt.max_width, opt.max_height, box);
   }
   const UnfoldQuality &q = u.quality, &b = before.quality;
-  return fits && q.valid() && q.boundary_error <= std::max(opt.max_boundary_error, b.boundary_error) &&
+  return fits && q.valid() &&
+         q.boundary_error <= std::max(opt.max_boundary_error, b.boundary_error) &&
          q.max_boundary_error <= std::max(opt.tolerable_boundary_error, b.max_boundary_error) &&
          q.mean_stretch <= stretch;
 }
@@ -904,7 +963,8 @@ class FragmentMerger {
   static constexpr double kMostStretch = 0.15;
 
  public:
-  FragmentMerger(FlatSet& out, const FlattenOptions& opt) : out_(out), pieces_(out.pieces.pieces), opt_(opt) {
+  FragmentMerger(FlatSet& out, const FlattenOptions& opt)
+      : out_(out), pieces_(out.pieces.pieces), opt_(opt) {
     gone_.assign(pieces_.size(), 0);
     into_.assign(pieces_.size(), -1);
     for (std::size_t i = 0; i < pieces_.size(); ++i) own(static_cast<int>(i), true);
@@ -916,7 +976,8 @@ class FragmentMerger {
     for (int round = 0, merged = 1; round < 3 && merged > 0; ++round) {
       merged = 0;
       for (std::size_t pi = 0; pi < pieces_.size(); ++pi)
-        if (!gone_[pi] && std::min(piece_area(pieces_[pi]), flat_area(pieces_[pi], out_.flat[pi])) < opt_.min_piece_area)
+        if (!gone_[pi] && std::min(piece_area(pieces_[pi]), flat_area(pieces_[pi], out_.flat[pi])) <
+                              opt_.min_piece_area)
           merged += merge(static_cast<int>(pi));
     }
     renumber();
@@ -941,7 +1002,8 @@ class FragmentMerger {
     const Piece& p = pieces_[pi];
     for (const auto& loop : p.boundary)
       for (const PieceEdge& e : loop)
-        if (auto it = owner_.find(point_edge(p.mesh.V[e.to], p.mesh.V[e.from])); it != owner_.end() && it->second != pi)
+        if (auto it = owner_.find(point_edge(p.mesh.V[e.to], p.mesh.V[e.from]));
+            it != owner_.end() && it->second != pi)
           along[it->second] += distance(p.mesh.V[e.from], p.mesh.V[e.to]);
     std::vector<std::pair<double, int>> order;
     for (const auto& [qi, len] : along) order.emplace_back(-len, qi);
@@ -1003,7 +1065,8 @@ class FragmentMerger {
       bool glues = !res.pieces.empty();
       double stretch = 0;
       for (std::size_t k = 0; glues && k < res.pieces.size(); ++k) {
-        glues = piece_area(res.pieces[k]) >= opt_.min_piece_area && union_is_good(res.flat[k], out_.flat[qi], kAny, opt_);
+        glues = piece_area(res.pieces[k]) >= opt_.min_piece_area &&
+                union_is_good(res.flat[k], out_.flat[qi], kAny, opt_);
         stretch = std::max(stretch, res.flat[k].quality.mean_stretch);
       }
       if (!glues) continue;
@@ -1017,20 +1080,25 @@ class FragmentMerger {
   /// Fragment pi and piece qi become the pieces of `res` (its split cuts numbered).
   bool place(int pi, int qi, Result res) {
     number_split_cuts(res, pieces_[qi].region, out_.pieces.cuts);
-    std::vector<Piece> more(std::make_move_iterator(res.pieces.begin() + 1), std::make_move_iterator(res.pieces.end()));
+    std::vector<Piece> more(std::make_move_iterator(res.pieces.begin() + 1),
+                            std::make_move_iterator(res.pieces.end()));
     std::vector<FlatPiece> more_flat(res.flat.begin() + 1, res.flat.end());
-    replace(pi, qi, std::move(res.pieces[0]), std::move(res.flat[0]), std::move(more), std::move(more_flat));
+    replace(pi, qi, std::move(res.pieces[0]), std::move(res.flat[0]), std::move(more),
+            std::move(more_flat));
     return true;
   }
 
   /// The mean stretch a union of pieces pi and qi may have.
   double ceiling(int pi, int qi) const {
-    return std::max({opt_.max_mean_stretch, out_.flat[pi].quality.mean_stretch, out_.flat[qi].quality.mean_stretch});
+    return std::max({opt_.max_mean_stretch, out_.flat[pi].quality.mean_stretch,
+                     out_.flat[qi].quality.mean_stretch});
   }
 
   /// Piece qi becomes `q` (and `more` are added beside it); fragment pi is gone into it.
-  void replace(int pi, int qi, Piece q, FlatPiece fq, std::vector<Piece> more, std::vector<FlatPiece> more_flat) {
-    const std::string note = "took in a piece under the smallest piece area from region " + std::to_string(pieces_[pi].region);
+  void replace(int pi, int qi, Piece q, FlatPiece fq, std::vector<Piece> more,
+               std::vector<FlatPiece> more_flat) {
+    const std::string note = "took in a piece under the smallest piece area from region " +
+                             std::to_string(pieces_[pi].region);
     own(pi, false), own(qi, false);
     q.notes.push_back(note);
     pieces_[qi] = std::move(q);
@@ -1055,7 +1123,8 @@ class FragmentMerger {
     std::vector<Piece> left;
     std::vector<FlatPiece> left_flat;
     for (std::size_t i = 0; i < pieces_.size(); ++i)
-      if (!gone_[i]) left.push_back(std::move(pieces_[i])), left_flat.push_back(std::move(out_.flat[i]));
+      if (!gone_[i])
+        left.push_back(std::move(pieces_[i])), left_flat.push_back(std::move(out_.flat[i]));
     pieces_ = std::move(left);
     out_.flat = std::move(left_flat);
     auto holder = [&](int i) {
@@ -1075,7 +1144,7 @@ class FragmentMerger {
   std::vector<Piece>& pieces_;
   const FlattenOptions& opt_;
   std::vector<char> gone_;
-  std::vector<int> into_;  ///< the piece a fragment was welded onto
+  std::vector<int> into_;           ///< the piece a fragment was welded onto
   std::map<PointEdge, int> owner_;  ///< every boundary edge's piece, kept up to date
 };
 
@@ -1106,7 +1175,8 @@ bool cut_relieves_stretch(const std::vector<PartStrain>& parts, const PartStrain
   double worst = 0, strained = 0;
   for (const PartStrain& p : parts) worst = std::max(worst, p.p95), strained += p.area * p.p95;
   if (worst <= 1.05 * piece.p95) return true;
-  return parts.size() >= 2 && worst <= kPartStrainGrowth * piece.p95 && strained <= kStrainedAreaDrop * piece.area * piece.p95;
+  return parts.size() >= 2 && worst <= kPartStrainGrowth * piece.p95 &&
+         strained <= kStrainedAreaDrop * piece.area * piece.p95;
 }
 
 FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
@@ -1126,7 +1196,8 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
       Piece& p = res.pieces[k];
       for (const auto& loop : p.boundary)
         for (const PieceEdge& e : loop)
-          if (e.kind == EdgeKind::cut) out.pieces.cuts[e.id].pieces[e.side] = base_piece + static_cast<int>(k);
+          if (e.kind == EdgeKind::cut)
+            out.pieces.cuts[e.id].pieces[e.side] = base_piece + static_cast<int>(k);
       out.pieces.pieces.push_back(std::move(p));
       out.flat.push_back(std::move(res.flat[k]));
     }
@@ -1139,9 +1210,12 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
 
 const char* to_string(PieceSurface s) {
   switch (s) {
-    case PieceSurface::exact: return "exact";
-    case PieceSurface::over_budget: return "over-budget";
-    case PieceSurface::developable: return "developable";
+    case PieceSurface::exact:
+      return "exact";
+    case PieceSurface::over_budget:
+      return "over-budget";
+    case PieceSurface::developable:
+      return "developable";
   }
   return "?";
 }

@@ -82,8 +82,8 @@ struct FlatPiece {
   std::vector<Vec2> uv;
   UnfoldMethod method = UnfoldMethod::lscm;
   UnfoldQuality quality;
-  int splits = 0;        ///< how many split cuts made this piece from its original
-  int original = -1;     ///< index of the piece it came from in the input PieceSet
+  int splits = 0;     ///< how many split cuts made this piece from its original
+  int original = -1;  ///< index of the piece it came from in the input PieceSet
   /// A piece bent into a developable surface (PieceSurface) has its mesh hold the bent shape
   /// and Piece::shape_error > 0; `quality` is always measured against the mesh it has.
 };
@@ -116,12 +116,15 @@ struct FlatSet {
 /// (a small piece can be built, those cannot), stretch alone none. Last, a piece under
 /// min_piece_area is welded onto the neighbour it shares the longest boundary with (across a
 /// seam of another region or a cut; the same two points on both sides), where the union is one
-/// disk whose map is good (or no worse than that piece's own); up to three rounds, so a fragment refused by all may fit a
-/// neighbour that has grown. With FlattenOptions::surface other than exact, a piece over the stretch budget is bent into a
-/// developable surface (bend_piece: developable_surface, then bff): one that follows the mesh before it is cut for stretch,
-/// one on its quadric after the cuts, only where they leave it over the budget. Last, a cut whose two sides lie on each other on
-/// paper (a flat ring cut open to flatten it) is closed again (close_flat_cuts): such a piece has a hole. The cut ids keep their meaning; their pieces are renumbered. Both sides of every new cut are tagged. Pieces are
-/// independent, so they run in parallel; results do not depend on the thread count.
+/// disk whose map is good (or no worse than that piece's own); up to three rounds, so a fragment
+/// refused by all may fit a neighbour that has grown. With FlattenOptions::surface other than
+/// exact, a piece over the stretch budget is bent into a developable surface (bend_piece:
+/// developable_surface, then bff): one that follows the mesh before it is cut for stretch, one on
+/// its quadric after the cuts, only where they leave it over the budget. Last, a cut whose two
+/// sides lie on each other on paper (a flat ring cut open to flatten it) is closed again
+/// (close_flat_cuts): such a piece has a hole. The cut ids keep their meaning; their pieces are
+/// renumbered. Both sides of every new cut are tagged. Pieces are independent, so they run in
+/// parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
 
 /// A piece or a part of it, by its stretch: its area and its 95th percentile of |σ − 1|.
@@ -137,6 +140,5 @@ struct PartStrain {
 /// strained area Σ area × p95 is at most 85 % of the piece's (one part within the budget, the
 /// other a little worse: the curvature the cut could not take is left on less paper).
 bool cut_relieves_stretch(const std::vector<PartStrain>& parts, const PartStrain& piece);
-
 
 }  // namespace qc

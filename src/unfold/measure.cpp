@@ -40,7 +40,8 @@ std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop)
   std::vector<int> start(static_cast<std::size_t>(gx) * gy + 1, 0);
   for (int i = 0; i < n; ++i) {
     const Vec2 &a = at(i), &b = at(i + 1);
-    box[i] = {std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]), std::max(a[1], b[1])};
+    box[i] = {std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]),
+              std::max(a[1], b[1])};
     for (int iy = cy(box[i].y0); iy <= cy(box[i].y1); ++iy)
       for (int ix = cx(box[i].x0); ix <= cx(box[i].x1); ++ix) ++start[iy * gx + ix + 1];
   }
@@ -50,7 +51,8 @@ std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop)
     std::vector<int> fill(start.begin(), start.end() - 1);
     for (int i = 0; i < n; ++i)
       for (int iy = cy(box[i].y0); iy <= cy(box[i].y1); ++iy)
-        for (int ix = cx(box[i].x0); ix <= cx(box[i].x1); ++ix) cell_edges[fill[iy * gx + ix]++] = i;
+        for (int ix = cx(box[i].x0); ix <= cx(box[i].x1); ++ix)
+          cell_edges[fill[iy * gx + ix]++] = i;
   }
   for (int iy = 0; iy < gy; ++iy)
     for (int ix = 0; ix < gx; ++ix) {

@@ -4,11 +4,16 @@ namespace qc {
 
 const char* to_string(UnfoldMethod m) {
   switch (m) {
-    case UnfoldMethod::lscm: return "lscm";
-    case UnfoldMethod::abf: return "abf";
-    case UnfoldMethod::bff: return "bff";
-    case UnfoldMethod::arap: return "arap";
-    case UnfoldMethod::best: return "best";
+    case UnfoldMethod::lscm:
+      return "lscm";
+    case UnfoldMethod::abf:
+      return "abf";
+    case UnfoldMethod::bff:
+      return "bff";
+    case UnfoldMethod::arap:
+      return "arap";
+    case UnfoldMethod::best:
+      return "best";
   }
   return "unknown";
 }

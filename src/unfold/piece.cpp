@@ -86,7 +86,8 @@ DiskPiece make_disk_piece(const Mesh& mesh) {
       const Vec3 a = mesh.V[t[(k + 1) % 3]] - o;
       const Vec3 b = mesh.V[t[(k + 2) % 3]] - o;
       const double s = norm(cross(a, b)), c = dot(a, b);
-      if (!std::isfinite(s) || !std::isfinite(c)) throw SolverError("unfold: face " + std::to_string(f) + " is not finite");
+      if (!std::isfinite(s) || !std::isfinite(c))
+        throw SolverError("unfold: face " + std::to_string(f) + " is not finite");
       p.angle[f][k] = std::atan2(s, c);
       p.cot[f][k] = sliver ? kSliverCotangent : c / s;
     }

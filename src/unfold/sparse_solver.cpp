@@ -18,8 +18,8 @@ namespace qc::unfold_detail {
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
 struct SpdSolver::Impl {
-  SparseMatrix lower;         ///< the lower triangle, compressed
-  std::vector<int> slot;      ///< entry k of analyze -> index into lower.valuePtr()
+  SparseMatrix lower;     ///< the lower triangle, compressed
+  std::vector<int> slot;  ///< entry k of analyze -> index into lower.valuePtr()
 #ifdef QC_HAVE_CHOLMOD
   Eigen::CholmodDecomposition<SparseMatrix, Eigen::Lower> solver;
 #else
@@ -72,8 +72,7 @@ void SpdSolver::analyze(int n, const std::vector<int>& rows, const std::vector<i
   for (int c = 0; c < n; ++c) {
     std::sort(bucket.begin() + start[c], bucket.begin() + start[c + 1]);
     for (int s = start[c]; s < start[c + 1]; ++s) {
-      if (s == start[c] || bucket[s].first != bucket[s - 1].first)
-        inner.push_back(bucket[s].first);
+      if (s == start[c] || bucket[s].first != bucket[s - 1].first) inner.push_back(bucket[s].first);
       m.slot[bucket[s].second] = static_cast<int>(inner.size()) - 1;
     }
     outer[c + 1] = static_cast<int>(inner.size());
@@ -134,12 +133,14 @@ const char* SpdSolver::backend() {
 void solve_sparse_lu(int n, const Triplets& entries, std::vector<double>& rhs, int columns) {
   std::vector<Eigen::Triplet<double, int>> t;
   t.reserve(entries.values.size());
-  for (std::size_t k = 0; k < entries.values.size(); ++k) t.emplace_back(entries.rows[k], entries.cols[k], entries.values[k]);
+  for (std::size_t k = 0; k < entries.values.size(); ++k)
+    t.emplace_back(entries.rows[k], entries.cols[k], entries.values[k]);
   SparseMatrix a(n, n);
   a.setFromTriplets(t.begin(), t.end());
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu;
   lu.compute(a);
-  if (lu.info() != Eigen::Success) throw SolverError("sparse solver: the matrix is singular (size " + std::to_string(n) + ")");
+  if (lu.info() != Eigen::Success)
+    throw SolverError("sparse solver: the matrix is singular (size " + std::to_string(n) + ")");
   for (int c = 0; c < columns; ++c) {
     Eigen::Map<Eigen::VectorXd> b(rhs.data() + static_cast<std::ptrdiff_t>(c) * n, n);
     const Eigen::VectorXd x = lu.solve(b);

@@ -1,8 +1,8 @@
 #include "unfold/tutte.h"
 
 #include <cmath>
-#include <numbers>
 #include <map>
+#include <numbers>
 #include <set>
 #include <utility>
 
@@ -19,7 +19,8 @@ constexpr double kPi = std::numbers::pi;
 void mean_value_layout(const Mesh& mesh, std::vector<Vec2>& uv, const std::vector<char>& free) {
   using namespace unfold_detail;
   const std::size_t nv = mesh.V.size();
-  if (uv.size() != nv || free.size() != nv) throw SolverError("unfold: the layout has not one point per vertex");
+  if (uv.size() != nv || free.size() != nv)
+    throw SolverError("unfold: the layout has not one point per vertex");
   // Each free vertex at the weighted mean of its neighbours, with Floater's mean value weights
   // w_ij = (tan(α/2) + tan(β/2)) / |x_i − x_j| (α, β the angles at i beside edge ij): positive
   // whatever the triangles, and far nearer to the surface's own shape than uniform weights,
@@ -47,18 +48,22 @@ void mean_value_layout(const Mesh& mesh, std::vector<Vec2>& uv, const std::vecto
     // A corner without angle gives no weight; keep every weight positive and finite.
     const double w = std::isfinite(w0) ? std::max(w0, 1e-12) : 1e12;
     diagonal[index[i]] += w;
-    if (index[j] >= 0) t.add(index[i], index[j], -w);
-    else rhs[index[i]] += w * uv[j][0], rhs[n + index[i]] += w * uv[j][1];
+    if (index[j] >= 0)
+      t.add(index[i], index[j], -w);
+    else
+      rhs[index[i]] += w * uv[j][0], rhs[n + index[i]] += w * uv[j][1];
   }
   for (int i = 0; i < n; ++i) {
-    if (!(diagonal[i] > 0)) throw SolverError("unfold: a free vertex of the layout is in no triangle");
+    if (!(diagonal[i] > 0))
+      throw SolverError("unfold: a free vertex of the layout is in no triangle");
     t.add(i, i, diagonal[i]);
   }
   solve_sparse_lu(n, t, rhs, 2);
   for (std::size_t v = 0; v < nv; ++v)
     if (index[v] >= 0) {
       uv[v] = {rhs[index[v]], rhs[n + index[v]]};
-      if (!std::isfinite(uv[v][0]) || !std::isfinite(uv[v][1])) throw SolverError("unfold: Tutte's system is singular");
+      if (!std::isfinite(uv[v][0]) || !std::isfinite(uv[v][1]))
+        throw SolverError("unfold: Tutte's system is singular");
     }
 }
 

@@ -34,7 +34,8 @@ std::vector<Vec2> tutte_embedding(const Mesh& mesh);
 /// \param mesh any triangle mesh, any length unit
 /// \param uv #V 2D positions; the free ones are replaced
 /// \param free #V flags
-/// 	hrows SolverError if a free vertex is in no triangle, the sizes differ or the system is singular
+/// 	hrows SolverError if a free vertex is in no triangle, the sizes differ or the system is
+/// singular
 void mean_value_layout(const Mesh& mesh, std::vector<Vec2>& uv, const std::vector<char>& free);
 
 }  // namespace qc

@@ -11,7 +11,9 @@ namespace qc {
 
 namespace {
 
-bool is_flipped(const std::vector<Vec2>& uv, const Tri& t) { return orient2d(uv[t[0]], uv[t[1]], uv[t[2]]) <= 0; }
+bool is_flipped(const std::vector<Vec2>& uv, const Tri& t) {
+  return orient2d(uv[t[0]], uv[t[1]], uv[t[2]]) <= 0;
+}
 
 int count_flipped(const Mesh& mesh, const std::vector<Vec2>& uv) {
   int n = 0;
@@ -30,7 +32,8 @@ UntangleResult untangle_flips(const Mesh& mesh, std::vector<Vec2>& uv, int max_r
   const std::size_t nv = mesh.V.size();
   std::vector<std::vector<int>> nb(nv);
   for (const Tri& t : mesh.F)
-    for (int k = 0; k < 3; ++k) nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[k]].push_back(t[(k + 2) % 3]);
+    for (int k = 0; k < 3; ++k)
+      nb[t[k]].push_back(t[(k + 1) % 3]), nb[t[k]].push_back(t[(k + 2) % 3]);
   // Distance in rings from the flipped triangles' vertices.
   std::vector<int> ring(nv, -1);
   std::vector<int> front;
