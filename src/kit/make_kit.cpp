@@ -224,7 +224,7 @@ Kit make_kit(const LoadedMesh& mesh, const KitOptions& o) {
   auto t = Clock::now();
   stages.start("segment");
   kit.facts = compute_mesh_facts(mesh.mesh);
-  const std::vector<Moments> moments = face_moments(mesh.mesh);
+  std::vector<Moments> moments = face_moments(mesh.mesh);
   // True size: the model's largest extent prints as size_mm. From the normalised extent
   // alone, so that the pages do not depend on the input's units.
   const Vec3 ext = kit.facts.bbox_max - kit.facts.bbox_min;
@@ -242,6 +242,8 @@ Kit make_kit(const LoadedMesh& mesh, const KitOptions& o) {
   t = Clock::now();
   stages.start("seams");
   kit.seams = compute_seams(mesh.mesh, kit.facts, moments, kit.segmentation, o.seams);
+  // The per-face moments (35 doubles a face) are not needed past the seams.
+  std::vector<Moments>().swap(moments);
   stages.time("seams", t);
   if (o.last_stage == KitStage::seams) return kit;
 
