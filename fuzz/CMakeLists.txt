@@ -8,6 +8,7 @@ set(QC_FUZZ_SOURCES
   ${PROJECT_SOURCE_DIR}/src/core/errors.cpp
   ${PROJECT_SOURCE_DIR}/src/io/read_file.cpp
   ${PROJECT_SOURCE_DIR}/src/io/image.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/read_error.cpp
   ${PROJECT_SOURCE_DIR}/src/io/read_obj.cpp
   ${PROJECT_SOURCE_DIR}/src/io/read_off.cpp
   ${PROJECT_SOURCE_DIR}/src/io/read_stl.cpp
