@@ -6,6 +6,7 @@ add_library(quadcraft_core STATIC
   mesh/mesh_facts.cpp
   mesh/triangle_grid.cpp
   mesh/mesh_distance.cpp
+  mesh/cluster_vertices.cpp
   io/read_obj.cpp
   io/read_error.cpp
   io/read_off.cpp

@@ -1,4 +1,5 @@
-// Mesh facts: adjacency, components, boundary loops, Euler characteristic and genus, sigma.
+// Mesh facts: adjacency, components, boundary loops, Euler characteristic and genus, sigma; the
+// triangle grid; vertex clustering.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,6 +7,7 @@
 #include <random>
 
 #include "fixtures.h"
+#include "mesh/cluster_vertices.h"
 #include "mesh/mesh_facts.h"
 #include "mesh/triangle_grid.h"
 
@@ -129,6 +131,72 @@ TEST(TriangleGrid, NearestAgreesWithBruteForceNearAndFarWithAndWithoutARadius) {
       }
     }
   }
+}
+
+// ------------------------------------------------------------------ vertex clustering
+TEST(ClusterVertices, ASphereComesDownToAboutTheTargetCleanAndOnItsSurface) {
+  const Mesh fine = test::uv_sphere(1.0, 120, 240);  // 57 120 faces
+  const ClusteredMesh c = cluster_vertices(fine, 6000);
+  EXPECT_GT(c.mesh.F.size(), 0.85 * 6000);
+  EXPECT_LT(c.mesh.F.size(), 1.15 * 6000);
+  EXPECT_GT(c.cell, 0);
+  const MeshFacts f = compute_mesh_facts(c.mesh);
+  EXPECT_EQ(f.components.size(), 1u);
+  EXPECT_EQ(f.adjacency.bad_edges, 0);
+  // The cluster means lie just inside the sphere (a mean of points on it), within a cell.
+  for (const Vec3& v : c.mesh.V) {
+    EXPECT_LT(norm(v), 1.0 + 1e-12);
+    EXPECT_GT(norm(v), 1.0 - c.cell);
+  }
+  // Nearly all the area is kept (holes only where a turned face was left out).
+  EXPECT_NEAR(f.area, compute_mesh_facts(fine).area, 0.02 * f.area);
+  // Every coarse face stands for input faces near it, and its normal is theirs: outward.
+  ASSERT_EQ(c.face_of.size(), fine.F.size());
+  ASSERT_EQ(c.normal.size(), c.mesh.F.size());
+  const MeshFacts ff = compute_mesh_facts(fine);
+  std::vector<int> sources(c.mesh.F.size(), 0);
+  for (std::size_t t = 0; t < fine.F.size(); ++t) {
+    const int cf = c.face_of[t];
+    ASSERT_LT(cf, static_cast<int>(c.mesh.F.size()));
+    if (cf < 0) continue;
+    ++sources[cf];
+    EXPECT_LT(distance(ff.face_centroid[t], f.face_centroid[cf]), 2 * c.cell);
+  }
+  for (std::size_t k = 0; k < c.mesh.F.size(); ++k) {
+    EXPECT_GT(sources[k], 0) << "coarse face " << k;
+    EXPECT_GT(dot(c.normal[k], (1.0 / norm(f.face_centroid[k])) * f.face_centroid[k]), 0.99);
+  }
+}
+
+TEST(ClusterVertices, TwoSheetsInOneCellStayApartAndASmallMeshStaysAsItIs) {
+  // Two parallel square grids 10⁻⁴ apart, far closer than a cell: each is its own component.
+  Mesh m;
+  const int n = 80;
+  for (int sheet = 0; sheet < 2; ++sheet) {
+    const int base = static_cast<int>(m.V.size());
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) m.V.push_back({double(i) / n, double(j) / n, 1e-4 * sheet});
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int a = base + j * (n + 1) + i, b = a + 1, d = a + n + 1, e = d + 1;
+        if (sheet == 0) {
+          m.F.push_back({a, b, e});
+          m.F.push_back({a, e, d});
+        } else {  // the upper sheet faces down
+          m.F.push_back({a, e, b});
+          m.F.push_back({a, d, e});
+        }
+      }
+  }
+  const ClusteredMesh c = cluster_vertices(m, 2000);
+  const MeshFacts f = compute_mesh_facts(c.mesh);
+  EXPECT_EQ(f.components.size(), 2u);
+  EXPECT_EQ(f.adjacency.bad_edges, 0);
+  EXPECT_LT(c.mesh.F.size(), 2400u);
+  const ClusteredMesh same = cluster_vertices(m, 30000);
+  EXPECT_EQ(same.mesh.F.size(), m.F.size());
+  EXPECT_EQ(same.cell, 0);
+  for (std::size_t t = 0; t < m.F.size(); ++t) EXPECT_EQ(same.face_of[t], static_cast<int>(t));
 }
 
 }  // namespace
