@@ -477,6 +477,15 @@ void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
   cmd->add_option("--iterations", a.options.iterations, "Lloyd iterations per relaxation, at most")
       ->capture_default_str()
       ->check(qc::cli::whole_number_in(1, 10000));
+  cmd->add_option("--coarse-above", a.options.coarse_above,
+                  "segment a mesh with more faces than this on a copy clustered down to "
+                  "--coarse-faces faces, then refine on the mesh itself; 0: never")
+      ->capture_default_str()
+      ->check(qc::cli::whole_number_in(0, 2000000000));
+  cmd->add_option("--coarse-faces", a.options.coarse_faces,
+                  "faces of the clustered copy for --coarse-above")
+      ->capture_default_str()
+      ->check(qc::cli::whole_number_in(1000, 1 << 20));
   cmd->add_option("--kappa", a.options.kappa, "fuzzy band width κ in units of σ (0: off)")
       ->capture_default_str()
       ->check(qc::cli::number_in(0, 100));

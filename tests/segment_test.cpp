@@ -445,5 +445,30 @@ TEST(Segment, CsgRocketBodyAndNoseAreACylinderAndACone) {
     EXPECT_TRUE(t == "plane" || t == "elliptic_cylinder" || t == "elliptic_cone") << t;
 }
 
+// ------------------------------------------------------------------ coarse to fine
+TEST(Segment, CoarseToFineFindsTheSurfacesOfTheWholeMeshAndTheirFaces) {
+  // The pawn segmented whole, and on a copy clustered to about half its faces, carried back and
+  // refined: the same eight surfaces, each over nearly the same faces.
+  const Segmented whole = segment_file(std::string(QC_EXAMPLES_DIR) + "/pawn.stl");
+  SegmentOptions o;
+  o.coarse_above = 5000;
+  o.coarse_faces = 3500;
+  const Segmented c2f = segment_file(std::string(QC_EXAMPLES_DIR) + "/pawn.stl", o);
+  EXPECT_GT(c2f.seg.coarse_faces, 2900);
+  EXPECT_LT(c2f.seg.coarse_faces, 4100);
+  EXPECT_EQ(whole.seg.coarse_faces, 0);
+  EXPECT_EQ(big_types(c2f), big_types(whole));
+  expect_connected_partition(c2f);
+  for (const Region& r : whole.seg.regions) {
+    if (r.area < 0.01 * whole.facts.area) continue;
+    std::map<int, double> overlap;  // coarse-to-fine region → area shared with r
+    for (int f : r.faces) overlap[c2f.seg.face_region[f]] += whole.facts.face_area[f];
+    const auto best = std::max_element(overlap.begin(), overlap.end(),
+                                       [](auto& a, auto& b) { return a.second < b.second; });
+    EXPECT_GT(best->second, 0.95 * r.area) << to_string(r.proxy.surface.type);
+    EXPECT_EQ(c2f.seg.regions[best->first].proxy.surface.type, r.proxy.surface.type);
+  }
+}
+
 }  // namespace
 }  // namespace qc

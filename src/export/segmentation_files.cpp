@@ -46,6 +46,7 @@ std::string segments_json(const std::string& mesh_path, const LoadedMesh& m,
   j["file"] = mesh_path;
   j["faces"] = m.mesh.F.size();
   j["iterations"] = seg.iterations;
+  if (seg.coarse_faces > 0) j["coarse_faces"] = seg.coarse_faces;  // found coarse to fine
   j["total_error"] = seg.total_error * a2;
   j["total_rms"] = n.length_to_input(std::sqrt(seg.total_error));
   nlohmann::ordered_json hist = nlohmann::ordered_json::array();

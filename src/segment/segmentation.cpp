@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -17,6 +18,7 @@
 #include "core/deadline.h"
 #include "core/errors.h"
 #include "core/union_find.h"
+#include "mesh/cluster_vertices.h"
 #include "quadric/distance.h"
 #include "segment/fuzzy.h"
 
@@ -213,8 +215,9 @@ class FloodQueue {
 
 /// Floods from every region's seed through one global priority queue keyed by d(t, P) / A_t:
 /// the mean squared distance of the face to the proxy (see docs/segmentation.md for why per
-/// area).
-std::vector<int> flood(const Context& c, const State& s) {
+/// area). With `start` (one label per face, −1 for a free face, every seed labelled), the
+/// flood begins from all those faces at once: a head start that leaves them as they are.
+std::vector<int> flood(const Context& c, const State& s, const std::vector<int>* start = nullptr) {
   const int nf = static_cast<int>(c.mesh.F.size());
   const int k = static_cast<int>(s.regions.size());
   // The errors the flood will ask for, computed in parallel beforehand: each face against the
@@ -236,6 +239,7 @@ std::vector<int> flood(const Context& c, const State& s) {
                       for (int f = range.begin(); f != range.end(); ++f) {
                         auto& regions = slot_region[f];
                         regions.fill(-1);
+                        if (start && (*start)[f] >= 0) continue;  // not asked
                         int n = 0;
                         if (own_error[f] >= 0 && s.label[f] >= 0 && s.label[f] < k) {
                           regions[0] = s.label[f];
@@ -264,14 +268,15 @@ std::vector<int> flood(const Context& c, const State& s) {
     return face_error(c, s.regions[i].proxy.quadric, f) / std::max(c.facts.face_area[f], 1e-300);
   };
 
-  std::vector<int> label(static_cast<std::size_t>(nf), -1);
+  std::vector<int> label = start ? *start : std::vector<int>(static_cast<std::size_t>(nf), -1);
   // A face is labelled by the first entry popped for it, so an entry that is not better than
   // one already queued for the same face can never win: it is not pushed.
   std::vector<double> queued(static_cast<std::size_t>(nf), kInf);
   FloodQueue pq;
   for (int i = 0; i < k; ++i) {
     const int seed = s.regions[i].seed;
-    QC_CHECK(seed >= 0 && label[seed] < 0, "every region needs its own seed face");
+    QC_CHECK(seed >= 0 && (start ? label[seed] == i : label[seed] < 0),
+             "every region needs its own seed face");
     label[seed] = i;
   }
   auto push_neighbours = [&](int f, int i) {
@@ -283,7 +288,12 @@ std::vector<int> flood(const Context& c, const State& s) {
       pq.push({e, g, i});
     }
   };
-  for (int i = 0; i < k; ++i) push_neighbours(s.regions[i].seed, i);
+  if (start) {
+    for (int f = 0; f < nf; ++f)
+      if (label[f] >= 0) push_neighbours(f, label[f]);
+  } else {
+    for (int i = 0; i < k; ++i) push_neighbours(s.regions[i].seed, i);
+  }
   while (!pq.empty()) {
     const FloodQueue::Item top = pq.pop();
     if (label[top.face] >= 0) continue;
@@ -359,15 +369,62 @@ void report(Context& c, const State& s, const char* phase) {
   }
 }
 
+/// The head start of a flood restricted to the bands along the region boundaries: faces more
+/// than `band` rings (steps across edges) from a face of another region keep their label when
+/// they are connected to their region's seed through such faces; the rest (−1) is flooded.
+std::vector<int> band_start(const Context& c, const State& s, int band) {
+  const int nf = static_cast<int>(c.mesh.F.size());
+  std::vector<int> ring(static_cast<std::size_t>(nf), -1);
+  std::vector<int> queue;
+  for (int f = 0; f < nf; ++f)
+    for (int g : c.facts.adjacency.across[f])
+      if (g >= 0 && s.label[g] != s.label[f]) {
+        ring[f] = 0;
+        queue.push_back(f);
+        break;
+      }
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const int f = queue[q];
+    if (ring[f] >= band) continue;
+    for (int g : c.facts.adjacency.across[f])
+      if (g >= 0 && ring[g] < 0) {
+        ring[g] = ring[f] + 1;
+        queue.push_back(g);
+      }
+  }
+  std::vector<int> start(static_cast<std::size_t>(nf), -1);
+  queue.clear();
+  for (int i = 0; i < static_cast<int>(s.regions.size()); ++i) {
+    start[s.regions[i].seed] = i;
+    queue.push_back(s.regions[i].seed);
+  }
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const int f = queue[q];
+    for (int g : c.facts.adjacency.across[f])
+      if (g >= 0 && start[g] < 0 && ring[g] < 0 && s.label[g] == start[f]) {
+        start[g] = start[f];
+        queue.push_back(g);
+      }
+  }
+  return start;
+}
+
 /// Lloyd iterations until the partition repeats, the error stops dropping, or `max_iter`.
 /// Keeps the best state seen after a refit (the state passed in may be inconsistent: a proxy
-/// just added shares faces with the region it came from).
-void relax(Context& c, State& s, int max_iter, const char* phase = "relax") {
+/// just added shares faces with the region it came from). With `band` > 0 every flood is
+/// restricted to the bands along the region boundaries (band_start).
+void relax(Context& c, State& s, int max_iter, const char* phase = "relax", int band = 0) {
   State best;
   double previous = kInf;
   for (int it = 0; it < max_iter; ++it) {
     check_deadline("segment");
-    std::vector<int> label = flood(c, s);
+    std::vector<int> label;
+    if (band > 0) {
+      const std::vector<int> start = band_start(c, s, band);
+      label = flood(c, s, &start);
+    } else {
+      label = flood(c, s);
+    }
     const bool changed = label != s.label;
     s.label = std::move(label);
     refit_all(c, s);
@@ -590,35 +647,40 @@ void apply_merge(State& s, int a, int b, Region m) {
 }
 
 /// Greedily merges the adjacent pair whose merged region is acceptable and adds the least
-/// error, until no pair qualifies. Returns whether anything was merged.
+/// error (the first such pair in adjacent_pairs' order on a tie), until no pair qualifies.
+/// The pairs not seen before are fitted and measured in parallel. Returns whether anything was
+/// merged.
 bool merge_pass(Context& c, State& s) {
   bool any = false;
-  // Cache by the pair's face counts and seeds: a region is identified by (seed, size).
-  std::map<std::tuple<int, std::size_t, int, std::size_t>, std::pair<bool, double>> cache;
+  // What a merge would give, by the pair's seeds and face counts (a region is identified by its
+  // seed and size): acceptable, and the error it adds.
+  using Key = std::tuple<int, std::size_t, int, std::size_t>;
+  std::map<Key, std::pair<bool, double>> cache;
   for (;;) {
     const auto pairs = adjacent_pairs(c, s);
-    int best_a = -1, best_b = -1;
-    double best_cost = kInf;
-    Region best_region;
-    for (const auto& [a, b] : pairs) {
-      const Region &ra = s.regions[a], &rb = s.regions[b];
-      const auto key = std::make_tuple(ra.seed, ra.faces.size(), rb.seed, rb.faces.size());
-      auto it = cache.find(key);
-      if (it != cache.end() && !it->second.first) continue;
-      if (it != cache.end() && it->second.second >= best_cost) continue;
-      Region m = merged_region(c, ra, rb);
-      const bool ok = acceptable(c, m);
-      const double cost = m.error * m.area - ra.error * ra.area - rb.error * rb.area;
-      cache[key] = {ok, cost};
-      if (ok && cost < best_cost) {
-        best_cost = cost;
-        best_a = a;
-        best_b = b;
-        best_region = std::move(m);
-      }
+    std::vector<Key> keys;
+    std::vector<std::size_t> fresh;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const Region &ra = s.regions[pairs[i].first], &rb = s.regions[pairs[i].second];
+      keys.emplace_back(ra.seed, ra.faces.size(), rb.seed, rb.faces.size());
+      if (!cache.count(keys.back())) fresh.push_back(i);
     }
-    if (best_a < 0) break;
-    apply_merge(s, best_a, best_b, std::move(best_region));
+    std::vector<std::pair<bool, double>> found(fresh.size());
+    tbb::parallel_for(std::size_t(0), fresh.size(), [&](std::size_t q) {
+      const Region &ra = s.regions[pairs[fresh[q]].first], &rb = s.regions[pairs[fresh[q]].second];
+      const Region m = merged_region(c, ra, rb);
+      found[q] = {acceptable(c, m), m.error * m.area - ra.error * ra.area - rb.error * rb.area};
+    });
+    for (std::size_t q = 0; q < fresh.size(); ++q) cache[keys[fresh[q]]] = found[q];
+    int best = -1;
+    double best_cost = kInf;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const auto& [ok, cost] = cache.at(keys[i]);
+      if (ok && cost < best_cost) best_cost = cost, best = static_cast<int>(i);
+    }
+    if (best < 0) break;
+    const auto [a, b] = pairs[best];
+    apply_merge(s, a, b, merged_region(c, s.regions[a], s.regions[b]));
     s.total = total_error(c, s);
     any = true;
   }
@@ -770,6 +832,104 @@ void run_fixed(Context& c, State& s, int target) {
   }
 }
 
+/// The regions of the clustered copy's segmentation carried to the mesh's faces: a face takes
+/// the region of the coarse face it became (where that region is of its part); the rest take
+/// their neighbours', breadth first within their part; a component of a part that no region
+/// reached (it vanished in the clustering) becomes a region of its own. Regions left with no
+/// face are dropped. The regions come back with their part and faces set, not fitted.
+State carry_regions(const Context& c, const ClusteredMesh& coarse, const Segmentation& cs) {
+  const int nf = static_cast<int>(c.mesh.F.size());
+  State s;
+  s.label.assign(static_cast<std::size_t>(nf), -1);
+  std::vector<int> queue;
+  for (int f = 0; f < nf; ++f) {
+    const int cf = coarse.face_of[f];
+    if (cf < 0) continue;
+    const int r = cs.face_region[cf];
+    if (cs.regions[r].part != c.part[f]) continue;
+    s.label[f] = r;
+    queue.push_back(f);
+  }
+  std::vector<int> part_of(cs.regions.size());
+  for (std::size_t r = 0; r < cs.regions.size(); ++r) part_of[r] = cs.regions[r].part;
+  auto spread = [&](std::size_t from) {
+    for (std::size_t q = from; q < queue.size(); ++q)
+      for (int g : c.facts.adjacency.across[queue[q]])
+        if (g >= 0 && s.label[g] < 0 && c.part[g] == c.part[queue[q]]) {
+          s.label[g] = s.label[queue[q]];
+          queue.push_back(g);
+        }
+  };
+  spread(0);
+  for (int f = 0; f < nf; ++f)
+    if (s.label[f] < 0) {
+      s.label[f] = static_cast<int>(part_of.size());
+      part_of.push_back(c.part[f]);
+      const std::size_t from = queue.size();
+      queue.push_back(f);
+      spread(from);
+    }
+  // Number the regions that kept faces in order, and list their faces.
+  std::vector<int> index(part_of.size(), -1);
+  for (int f = 0; f < nf; ++f) {
+    int& i = index[s.label[f]];
+    if (i < 0) {
+      i = static_cast<int>(s.regions.size());
+      s.regions.emplace_back();
+      s.regions.back().part = part_of[s.label[f]];
+    }
+    s.label[f] = i;
+    s.regions[i].faces.push_back(f);
+  }
+  return s;
+}
+
+/// Coarse to fine: the whole segmentation (automatic or fixed, merges included) on a copy of
+/// the mesh clustered down to about opt.coarse_faces faces, its regions carried to the mesh's
+/// faces, then at most opt.refine_iterations Lloyd iterations on the mesh itself, each flood
+/// restricted to the bands along the region boundaries: two coarse cells wide (in rings of
+/// faces, from the mesh's σ), at least 3 rings; in the automatic mode, then the merges the
+/// mesh itself accepts. The coarse run's iterations and errors open the history.
+State coarse_to_fine(Context& c, int& coarse_face_count, int& coarse_iterations,
+                     double& coarse_seconds) {
+  const auto start = std::chrono::steady_clock::now();
+  const ClusteredMesh coarse = cluster_vertices(c.mesh, c.opt.coarse_faces);
+  coarse_face_count = static_cast<int>(coarse.mesh.F.size());
+  SegmentOptions o = c.opt;
+  o.coarse_above = 0;
+  if (!c.opt.face_part.empty()) {
+    o.face_part.assign(coarse.mesh.F.size(), -1);
+    for (std::size_t f = 0; f < c.mesh.F.size(); ++f) {
+      const int cf = coarse.face_of[f];
+      if (cf >= 0 && o.face_part[cf] < 0) o.face_part[cf] = c.part[f];
+    }
+  }
+  Segmentation cs;
+  {
+    MeshFacts facts = compute_mesh_facts(coarse.mesh);
+    facts.face_normal = coarse.normal;  // the creases of the surface, not of the coarse copy
+    const std::vector<Moments> moments = face_moments(coarse.mesh);
+    cs = segment_quadrics(coarse.mesh, facts, moments, o);
+  }
+  coarse_iterations = c.iterations = cs.iterations;
+  coarse_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  c.history = std::move(cs.error_history);
+  c.region_history = std::move(cs.region_history);
+  State s = carry_regions(c, coarse, cs);
+  tbb::parallel_for(std::size_t(0), s.regions.size(), [&](std::size_t i) {
+    fit_region(c, s.regions[i], true, &s.label, static_cast<int>(i));
+  });
+  s.total = total_error(c, s);
+  choose_seeds(c, s);
+  const double sigma = c.facts.sigma > 0 ? c.facts.sigma : 1.0;
+  const int band = std::max(3, static_cast<int>(std::ceil(2 * coarse.cell / sigma)));
+  relax(c, s, c.opt.refine_iterations, "refine", band);
+  // Neighbours the coarse copy kept apart (its rougher surface fits worse) that are one
+  // acceptable region on the mesh itself are merged here.
+  if (c.opt.proxies == 0 && merge_pass(c, s)) relax(c, s, c.opt.refine_iterations, "merge", band);
+  return s;
+}
+
 }  // namespace
 
 // The second kind of crease is a kink between two smooth surfaces of a faceted model (a 13° cone
@@ -828,15 +988,26 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
   c.sharp = crease_edges(mesh, facts, options);
   c.loop_proxy = options.proxy;
   c.loop_proxy.model.enabled = false;
-  State s = initial_state(c);
   if (options.proxies > static_cast<int>(mesh.F.size()))
     throw UsageError("--proxies " + std::to_string(options.proxies) +
                      ": more regions than the mesh has faces (" + std::to_string(mesh.F.size()) +
                      ")");
-  if (options.proxies > 0)
-    run_fixed(c, s, options.proxies);
-  else
-    run_automatic(c, s);
+  const bool coarse = options.coarse_above > 0 && options.coarse_faces > 0 &&
+                      static_cast<long long>(mesh.F.size()) > options.coarse_above &&
+                      options.proxies <= options.coarse_faces / 4;
+  int coarse_faces = 0, coarse_iterations = 0;
+  double coarse_seconds = 0;
+  const auto start = std::chrono::steady_clock::now();
+  State s;
+  if (coarse) {
+    s = coarse_to_fine(c, coarse_faces, coarse_iterations, coarse_seconds);
+  } else {
+    s = initial_state(c);
+    if (options.proxies > 0)
+      run_fixed(c, s, options.proxies);
+    else
+      run_automatic(c, s);
+  }
   merge_small_regions(c, s);
   select_final_types(c, s);
 
@@ -847,6 +1018,14 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
   out.error_history = std::move(c.history);
   out.region_history = std::move(c.region_history);
   out.total_error = s.total;
+  out.coarse_faces = coarse_faces;
+  if (coarse) {
+    out.coarse_seconds = coarse_seconds;
+    out.fine_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
+        coarse_seconds;
+    out.fine_iterations = out.iterations - coarse_iterations;
+  }
   return out;
 }
 

@@ -74,6 +74,14 @@ struct SegmentOptions {
   /// Optional pre-segmentation: one part label per face (empty: a single part). Regions never
   /// cross part boundaries.
   std::vector<int> face_part;
+  /// Coarse to fine (docs/segmentation.md): a mesh with more faces than coarse_above (0: never)
+  /// is segmented on a copy clustered down to about coarse_faces faces (cluster_vertices); its
+  /// regions are carried to the mesh's faces and refined by at most refine_iterations Lloyd
+  /// iterations on the mesh itself, restricted to bands along the region boundaries. A fixed
+  /// proxy count above a quarter of coarse_faces segments the whole mesh instead.
+  int coarse_above = 200000;
+  int coarse_faces = 60000;
+  int refine_iterations = 4;
   /// Called after every Lloyd iteration (may be empty).
   std::function<void(const SegmentProgress&)> progress;
 };
@@ -103,6 +111,13 @@ struct Segmentation {
   std::vector<double> error_history;
   std::vector<int> region_history;  ///< the number of regions at each of those iterations
   double total_error = 0;           ///< the final value of that mean (normalised units²)
+  /// Faces of the clustered copy the regions were found on (coarse to fine), 0 if on the mesh.
+  int coarse_faces = 0;
+  /// Coarse to fine: seconds on the copy (clustering included), seconds on the mesh itself
+  /// (carrying the regions, refits, banded iterations, merges, types), and the Lloyd iterations
+  /// run on the mesh itself. All 0 otherwise.
+  double coarse_seconds = 0, fine_seconds = 0;
+  int fine_iterations = 0;
 };
 
 /// Segments a mesh into regions approximated by quadrics or planes.
