@@ -4,6 +4,9 @@
 // problem, so that a clean 1M-face file does not pay for them.
 #include "io/repair.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cstring>
 
@@ -47,34 +50,64 @@ std::uint64_t hash_point(const Vec3& p) {
 }
 
 /// Merges points at exactly the same position (first occurrence kept, order preserved);
-/// returns the old->new index map. Open addressing: one flat table, no per-node allocation.
+/// returns the old->new index map. The points are dealt by hash into buckets, each bucket welded
+/// in parallel in index order with its own open-addressing table (a point's first occurrence
+/// found within its bucket, since equal points hash alike), then the first occurrences are
+/// numbered in order: the same result as one table over all points.
 std::vector<int> weld_points(std::vector<Vec3>& points, long long& merged) {
-  std::size_t cap = 16;
-  while (cap < 2 * points.size()) cap <<= 1;
-  std::vector<int> table(cap, -1);  // index into `kept`
-  std::vector<int> remap(points.size());
+  const std::size_t n = points.size();
+  constexpr int kBucketBits = 8;
+  constexpr std::size_t kBuckets = std::size_t(1) << kBucketBits;
+  std::vector<std::uint64_t> hash(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) hash[i] = hash_point(points[i]);
+  });
+  // The points of each bucket in index order (a counting sort by the hash's top bits).
+  std::vector<std::size_t> start(kBuckets + 1, 0);
+  for (std::uint64_t h : hash) ++start[(h >> (64 - kBucketBits)) + 1];
+  for (std::size_t b = 0; b < kBuckets; ++b) start[b + 1] += start[b];
+  std::vector<int> order(n);
+  {
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order[next[hash[i] >> (64 - kBucketBits)]++] = int(i);
+  }
+  std::vector<int> first(n);  // the index of each point's first occurrence
+  tbb::parallel_for(std::size_t(0), kBuckets, [&](std::size_t b) {
+    const std::size_t count = start[b + 1] - start[b];
+    std::size_t cap = 16;
+    while (cap < 2 * count) cap <<= 1;
+    std::vector<int> table(cap, -1);
+    for (std::size_t q = start[b]; q < start[b + 1]; ++q) {
+      const int i = order[q];
+      const Vec3& p = points[i];
+      std::size_t slot = hash[i] & (cap - 1);
+      for (;;) {
+        const int k = table[slot];
+        if (k < 0) {
+          table[slot] = first[i] = i;
+          break;
+        }
+        const Vec3& o = points[k];
+        if (o[0] == p[0] && o[1] == p[1] && o[2] == p[2]) {
+          first[i] = k;
+          break;
+        }
+        slot = (slot + 1) & (cap - 1);
+      }
+    }
+  });
+  std::vector<int> remap(n);
   std::vector<Vec3> kept;
-  kept.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3& p = points[i];
-    std::size_t slot = hash_point(p) & (cap - 1);
-    for (;;) {
-      const int k = table[slot];
-      if (k < 0) {
-        table[slot] = static_cast<int>(kept.size());
-        remap[i] = static_cast<int>(kept.size());
-        kept.push_back(p);
-        break;
-      }
-      const Vec3& q = kept[k];
-      if (q[0] == p[0] && q[1] == p[1] && q[2] == p[2]) {
-        remap[i] = k;
-        break;
-      }
-      slot = (slot + 1) & (cap - 1);
+  kept.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (first[i] == static_cast<int>(i)) {
+      remap[i] = static_cast<int>(kept.size());
+      kept.push_back(points[i]);
+    } else {
+      remap[i] = remap[first[i]];
     }
   }
-  merged += static_cast<long long>(points.size() - kept.size());
+  merged += static_cast<long long>(n - kept.size());
   points.swap(kept);
   return remap;
 }
