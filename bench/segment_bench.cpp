@@ -1,5 +1,6 @@
-// Segmentation at 20 proxies on ~100k and ~400k faces, against CGAL's planar VSA on the same
-// mesh with the same proxy and iteration counts.
+// Segmentation at 20 proxies on ~100k, ~400k and ~1.5M faces (the whole mesh, and coarse to
+// fine above 200k), against CGAL's planar VSA on the same mesh with the same proxy and
+// iteration counts.
 //   quadcraft_bench --benchmark_filter=Segment
 #include <benchmark/benchmark.h>
 
@@ -45,26 +46,43 @@ const qc::Mesh& spot(int levels) {
   return cache[levels] = std::move(m);
 }
 
-void BM_Segment_Quadcraft20(benchmark::State& state) {
+/// 20 proxies at most 20 iterations per relaxation; `coarse_above` 0 segments the whole mesh,
+/// the default goes coarse to fine above 200 000 faces.
+void segment_spot(benchmark::State& state, int coarse_above) {
   const qc::Mesh& m = spot(static_cast<int>(state.range(0)));
   const qc::MeshFacts facts = qc::compute_mesh_facts(m);
   const auto moments = qc::face_moments(m);
   qc::SegmentOptions o;
   o.proxies = 20;
   o.iterations = 20;
-  int iterations = 0;
+  o.coarse_above = coarse_above;
+  qc::Segmentation s;
   double seconds = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    qc::Segmentation s = qc::segment_quadrics(m, facts, moments, o);
+    s = qc::segment_quadrics(m, facts, moments, o);
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    iterations = s.iterations;
     benchmark::DoNotOptimize(s.total_error);
   }
   state.counters["faces"] = static_cast<double>(m.F.size());
-  state.counters["lloyd_iterations"] = iterations;
+  state.counters["lloyd_iterations"] = s.iterations;
   // Everything (seeding by splits, relaxations, teleports) divided by the Lloyd iterations run.
-  state.counters["ms_per_iteration"] = 1e3 * seconds / iterations;
+  state.counters["ms_per_iteration"] = 1e3 * seconds / s.iterations;
+  state.counters["regions"] = static_cast<double>(s.regions.size());
+  if (s.coarse_faces > 0) {
+    // On the mesh itself: everything after the copy's segmentation (carrying, refits, banded
+    // iterations) divided by the iterations run there.
+    state.counters["coarse_faces"] = s.coarse_faces;
+    state.counters["coarse_ms"] = 1e3 * s.coarse_seconds;
+    state.counters["fine_iterations"] = s.fine_iterations;
+    state.counters["fine_ms_per_iteration"] =
+        s.fine_iterations > 0 ? 1e3 * s.fine_seconds / s.fine_iterations : 0.0;
+  }
+}
+
+void BM_Segment_Quadcraft20(benchmark::State& state) { segment_spot(state, 0); }
+void BM_Segment_Quadcraft20CoarseToFine(benchmark::State& state) {
+  segment_spot(state, qc::SegmentOptions{}.coarse_above);
 }
 
 void BM_Segment_CgalVsaPlanar20(benchmark::State& state) {
@@ -78,6 +96,16 @@ void BM_Segment_CgalVsaPlanar20(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Segment_Quadcraft20)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Segment_CgalVsaPlanar20)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Segment_Quadcraft20CoarseToFine)
+    ->Arg(3)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_Segment_CgalVsaPlanar20)
+    ->Arg(2)
+    ->Arg(3)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
