@@ -74,10 +74,13 @@ struct StretchSum {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: qc_cgal_baseline MESH [PROXIES]\n");
+    std::fprintf(stderr, "usage: qc_cgal_baseline MESH [PROXIES [--no-arap]]\n");
     return 2;
   }
   const int proxies = argc > 2 ? std::atoi(argv[2]) : 20;
+  // ARAP is outside the peer's total (a comparison of map quality only); on large meshes it
+  // takes minutes (186 s at 832k faces), so it can be left out.
+  const bool arap = !(argc > 3 && std::string(argv[3]) == "--no-arap");
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const qc::LoadedMesh lm = qc::read_mesh(argv[1]);
@@ -127,6 +130,7 @@ int main(int argc, char** argv) {
     int arap_ok = 0;
     for (std::size_t i = 0; i < disk_patches.size(); ++i) {
       lscm_stretch.add(disk_patches[i], lscm_runs[i].uv, lscm_runs[i].ok);
+      if (!arap) continue;
       try {
         const qc::bench::ParamRun a = qc::bench::cgal_arap(disk_patches[i]);
         arap_s += a.seconds;

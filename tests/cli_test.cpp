@@ -283,6 +283,30 @@ TEST(CliSegment, WritesSegmentsJsonAndColouredPly) {
   EXPECT_EQ(ply.input.format, "ply");
 }
 
+TEST(CliSegment, CoarseAboveSegmentsACopyAndSaysSo) {
+  // The pawn (6796 faces) coarse to fine on a copy of about 3500: segments.json names the
+  // copy's size, the regions cover every face of the mesh itself, and the refinement's phase
+  // shows in the progress; without the option the key is absent.
+  test::TempDir dir;
+  const std::string mesh = std::string(QC_EXAMPLES_DIR) + "/pawn.stl";
+  const RunResult r = run_cli("segment " + mesh + " -o " + dir.path("c2f") +
+                              " --coarse-above 5000 --coarse-faces 3500");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("(refine)"), std::string::npos) << r.err;
+  std::ifstream in(dir.path("c2f") + "/segments.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_GT(j.at("coarse_faces").get<int>(), 2900);
+  EXPECT_LT(j.at("coarse_faces").get<int>(), 4100);
+  int faces = 0;
+  for (const auto& reg : j.at("regions")) faces += reg.at("faces").get<int>();
+  EXPECT_EQ(faces, 6796);
+  ASSERT_EQ(run_cli("segment --quiet " + mesh + " -o " + dir.path("whole")).exit_code, 0);
+  std::ifstream whole(dir.path("whole") + "/segments.json");
+  EXPECT_FALSE(nlohmann::json::parse(whole).contains("coarse_faces"));
+  EXPECT_EQ(run_cli("segment " + mesh + " -o " + dir.path("bad") + " --coarse-faces 10").exit_code,
+            run_cli("segment " + mesh + " -o " + dir.path("bad") + " --iterations 0").exit_code);
+}
+
 TEST(CliSegment, QuietPartsAndBadPartsFile) {
   test::TempDir dir;
   const std::string out = dir.path("out");

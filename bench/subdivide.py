@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""Splits every triangle of a mesh 1 -> 4 at its edge midpoints LEVELS times (the same surface,
+4^LEVELS as many faces) and writes a binary STL: a real mesh at scan size for scripts/bench.
+Reads OFF or OBJ (faces fanned into triangles). Usage: subdivide.py IN LEVELS OUT.stl"""
+import struct, sys
+
+
+def read_off(path):
+    lines = [l for l in open(path).read().split("\n") if l.strip() and not l.startswith("#")]
+    nv, nf = map(int, lines[1].split()[:2])
+    V = [tuple(map(float, l.split()[:3])) for l in lines[2:2 + nv]]
+    F = []
+    for l in lines[2 + nv:2 + nv + nf]:
+        idx = list(map(int, l.split()))[1:]
+        F += [(idx[0], idx[k], idx[k + 1]) for k in range(1, len(idx) - 1)]
+    return V, F
+
+
+def read_obj(path):
+    V, F = [], []
+    for line in open(path):
+        t = line.split()
+        if not t:
+            continue
+        if t[0] == "v":
+            V.append(tuple(map(float, t[1:4])))
+        elif t[0] == "f":
+            idx = [int(x.split("/")[0]) - 1 for x in t[1:]]
+            F += [(idx[0], idx[k], idx[k + 1]) for k in range(1, len(idx) - 1)]
+    return V, F
+
+
+src, levels, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+V, F = (read_obj if src.lower().endswith(".obj") else read_off)(src)
+for _ in range(levels):
+    mid = {}
+
+    def midpoint(a, b):
+        key = (a, b) if a < b else (b, a)
+        i = mid.get(key)
+        if i is None:
+            i = mid[key] = len(V)
+            V.append(tuple(0.5 * (V[a][j] + V[b][j]) for j in range(3)))
+        return i
+
+    G = []
+    for a, b, c in F:
+        x, y, z = midpoint(a, b), midpoint(b, c), midpoint(c, a)
+        G += [(a, x, z), (x, b, y), (z, y, c), (x, y, z)]
+    F = G
+record = struct.Struct("<12fH")
+data = bytearray(b"\0" * 80) + struct.pack("<I", len(F))
+for a, b, c in F:
+    p, q, r = V[a], V[b], V[c]
+    u = [q[i] - p[i] for i in range(3)]
+    w = [r[i] - p[i] for i in range(3)]
+    n = (u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0])
+    length = (n[0] ** 2 + n[1] ** 2 + n[2] ** 2) ** 0.5 or 1.0
+    data += record.pack(n[0] / length, n[1] / length, n[2] / length, *p, *q, *r, 0)
+open(out, "wb").write(data)
