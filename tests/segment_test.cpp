@@ -249,6 +249,19 @@ TEST(Segment, RegionsNeverCrossPartBoundaries) {
   const Segmentation seg = segment_quadrics(m.mesh, facts, face_moments(m.mesh), o);
   for (const Region& r : seg.regions)
     for (int f : r.faces) EXPECT_EQ(o.face_part[f], r.part);
+  // Coarse to fine (a copy of about 2000 of the cow's 5856 faces) as well, automatic count.
+  SegmentOptions c = o;
+  c.proxies = 0;
+  c.coarse_above = 4000;
+  c.coarse_faces = 2000;
+  const Segmentation c2f = segment_quadrics(m.mesh, facts, face_moments(m.mesh), c);
+  EXPECT_GT(c2f.coarse_faces, 0);
+  std::size_t covered = 0;
+  for (const Region& r : c2f.regions) {
+    covered += r.faces.size();
+    for (int f : r.faces) EXPECT_EQ(o.face_part[f], r.part);
+  }
+  EXPECT_EQ(covered, m.mesh.F.size());
   o.face_part.pop_back();
   EXPECT_THROW(segment_quadrics(m.mesh, facts, face_moments(m.mesh), o), InputError);
 }
