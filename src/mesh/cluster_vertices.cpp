@@ -7,8 +7,10 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/edge_key.h"
 #include "core/union_find.h"
 #include "mesh/adjacency.h"
+#include "mesh/mesh_facts.h"
 
 namespace qc {
 namespace {
@@ -56,11 +58,6 @@ Clusters clusters_on_grid(const Mesh& mesh, const Vec3& origin, double cell) {
   return c;
 }
 
-std::uint64_t directed_key(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
-
 /// The coarse faces of a clustering, each once, keeping every edge clean (at most two faces,
 /// running opposite ways); the map from input faces to them.
 void coarse_faces(const Mesh& mesh, const Clusters& c, ClusteredMesh& out) {
@@ -84,10 +81,10 @@ void coarse_faces(const Mesh& mesh, const Clusters& c, ClusteredMesh& out) {
     // edge already used (a third face, or a flipped neighbour) is left out.
     bool clean = true;
     for (int k = 0; k < 3; ++k)
-      clean = clean && !directed.count(directed_key(q[k], q[(k + 1) % 3]));
+      clean = clean && !directed.count(packed_directed_edge_key(q[k], q[(k + 1) % 3]));
     if (!clean) continue;
     const int id = static_cast<int>(out.mesh.F.size());
-    for (int k = 0; k < 3; ++k) directed.insert(directed_key(q[k], q[(k + 1) % 3]));
+    for (int k = 0; k < 3; ++k) directed.insert(packed_directed_edge_key(q[k], q[(k + 1) % 3]));
     triangle.emplace(tri_key, id);
     out.mesh.F.push_back(q);
     out.face_of[f] = id;
@@ -218,9 +215,7 @@ ClusteredMesh cluster_vertices(const Mesh& mesh, int target_faces) {
   Vec3 lo = mesh.V.empty() ? Vec3{0, 0, 0} : mesh.V[0];
   for (const Vec3& p : mesh.V)
     for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]);
-  double area = 0;
-  for (const Tri& t : mesh.F)
-    area += 0.5 * norm(cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]));
+  const double area = surface_area(mesh);
   // A surface of area A crosses about 1.5 A / h² cells of size h, and a triangulation has about
   // twice as many faces as vertices: h = √(3A / target). Then up to twice more, scaled by the
   // count it gave, while that is more than 15 % off.

@@ -897,6 +897,7 @@ State coarse_to_fine(Context& c, int& coarse_face_count, int& coarse_iterations,
   coarse_face_count = static_cast<int>(coarse.mesh.F.size());
   SegmentOptions o = c.opt;
   o.coarse_above = 0;
+  o.proxy.model.enabled = false;  // only the labels come back: the types are chosen on the mesh
   if (!c.opt.face_part.empty()) {
     o.face_part.assign(coarse.mesh.F.size(), -1);
     for (std::size_t f = 0; f < c.mesh.F.size(); ++f) {
@@ -916,11 +917,7 @@ State coarse_to_fine(Context& c, int& coarse_face_count, int& coarse_iterations,
   c.history = std::move(cs.error_history);
   c.region_history = std::move(cs.region_history);
   State s = carry_regions(c, coarse, cs);
-  tbb::parallel_for(std::size_t(0), s.regions.size(), [&](std::size_t i) {
-    fit_region(c, s.regions[i], true, &s.label, static_cast<int>(i));
-  });
-  s.total = total_error(c, s);
-  choose_seeds(c, s);
+  refit_all(c, s);
   const double sigma = c.facts.sigma > 0 ? c.facts.sigma : 1.0;
   const int band = std::max(3, static_cast<int>(std::ceil(2 * coarse.cell / sigma)));
   relax(c, s, c.opt.refine_iterations, "refine", band);
