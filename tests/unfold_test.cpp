@@ -732,6 +732,105 @@ TEST(UnfoldPieces, ConeCapOpensWithOneDartAndThenUnrollsExactly) {
   EXPECT_LE(f.quality.boundary_error, 1e-9);
 }
 
+/// The cone of half-angle asin(sa) around its apex, out to slant 2, cut open along one
+/// generator from the rim to the apex (cut 0, both sides on the piece: a dart) and laid flat as
+/// its exact development, a sector of 2π sa; 24 generators, 8 rings.
+FlatSet cone_cut_open(double sa) {
+  const int n = 24, rings = 8;
+  const double ca = std::sqrt(1 - sa * sa);
+  Piece p;
+  FlatPiece fp;
+  p.mesh.V.push_back({0, 0, 0});
+  fp.uv.push_back({0, 0});
+  for (int k = 1; k <= rings; ++k)
+    for (int i = 0; i <= n; ++i) {
+      const double r = 2.0 * k / rings, a = 2 * kPi * i / n, phi = sa * a;
+      p.mesh.V.push_back({r * sa * std::cos(a), r * sa * std::sin(a), r * ca});
+      fp.uv.push_back({r * std::cos(phi), r * std::sin(phi)});
+    }
+  auto id = [&](int k, int i) { return k == 0 ? 0 : 1 + (k - 1) * (n + 1) + i; };
+  for (int i = 0; i < n; ++i) p.mesh.F.push_back({0, id(1, i), id(1, i + 1)});
+  for (int k = 1; k < rings; ++k)
+    for (int i = 0; i < n; ++i) {
+      p.mesh.F.push_back({id(k, i), id(k + 1, i), id(k + 1, i + 1)});
+      p.mesh.F.push_back({id(k, i), id(k + 1, i + 1), id(k, i + 1)});
+    }
+  auto column = [&](int v) { return v == 0 ? -1 : (v - 1) % (n + 1); };
+  auto ring = [&](int v) { return v == 0 ? 0 : 1 + (v - 1) / (n + 1); };
+  p.uv.assign(p.mesh.V.size(), Vec2{0, 0});
+  p.boundary = labelled_boundary(p.mesh.F, [&](int a, int b) {
+    PieceEdge e;
+    const bool rim = ring(a) == rings && ring(b) == rings;
+    e.kind = rim ? EdgeKind::border : EdgeKind::cut;
+    e.id = rim ? 1 : 0;
+    e.side = std::max(column(a), column(b)) == n;
+    return e;
+  });
+  p.cuts = {0};
+  fp.quality = measure_unfolding(p.mesh, fp.uv);
+  FlatSet set;
+  set.pieces.pieces.push_back(p);
+  set.flat.push_back(fp);
+  CutLine c;
+  c.rule = "dart";
+  c.pieces = {0, 0};
+  c.length = 2;
+  set.pieces.cuts.push_back(c);
+  return set;
+}
+
+TEST(CloseNarrowSlits, ADartThatBarelyOpensIsWeldedAndThePieceFlattensWhole) {
+  // A cone that lacks 0.2 % of a full turn: its dart opens 4 sin(0.002 π) ≈ 0.025 at the rim.
+  FlatSet cone = cone_cut_open(0.998);
+  const std::size_t vertices = cone.pieces.pieces[0].mesh.V.size();
+  ASSERT_TRUE(cone.flat[0].quality.valid());
+  const SlitOpening open = slit_opening(cone.pieces.pieces[0], cone.flat[0].uv, 0);
+  ASSERT_TRUE(open.found);
+  EXPECT_NEAR(open.width, 4 * std::sin(0.002 * kPi), 1e-9);
+  EXPECT_NEAR(open.length, 2.0, 1e-9);
+
+  FlattenOptions opt;
+  opt.close_slit_width = 0.01;  // narrower than it opens: kept
+  EXPECT_EQ(close_narrow_slits(cone, opt), 0);
+  EXPECT_FALSE(cone.pieces.cuts[0].closed);
+  EXPECT_EQ(cone.pieces.pieces[0].mesh.V.size(), vertices);
+
+  opt.close_slit_width = 0.05;
+  ASSERT_EQ(close_narrow_slits(cone, opt), 1);
+  EXPECT_TRUE(cone.pieces.cuts[0].closed);
+  const Piece& p = cone.pieces.pieces[0];
+  const FlatPiece& f = cone.flat[0];
+  EXPECT_EQ(p.mesh.V.size(), vertices - 8);  // one copy of each ring's seam vertex
+  EXPECT_EQ(f.uv.size(), p.mesh.V.size());
+  EXPECT_EQ(euler_characteristic(p), 1);
+  ASSERT_EQ(p.boundary.size(), 1u);
+  for (const PieceEdge& e : p.boundary[0]) EXPECT_EQ(e.kind, EdgeKind::border);
+  EXPECT_TRUE(p.cuts.empty());
+  // Mapped again whole: one-to-one, its rim's lengths kept, within the stretch budget.
+  EXPECT_TRUE(f.quality.valid());
+  EXPECT_LE(f.quality.boundary_error, opt.max_boundary_error);
+  EXPECT_LE(f.quality.strain_p95, opt.max_strain_p95);
+  EXPECT_LE(f.quality.strain_max, opt.max_strain_max);
+  EXPECT_GT(f.quality.strain_max, 0);  // the 0.2 % of a turn is taken up by the paper
+  ASSERT_FALSE(p.notes.empty());
+  EXPECT_NE(p.notes.back().find("closed again"), std::string::npos);
+  EXPECT_EQ(close_narrow_slits(cone, opt), 0);  // nothing left to close
+}
+
+TEST(CloseNarrowSlits, ADartThePaperNeedsStaysOpenHoweverShort) {
+  // A cone of half-angle 30° lacks half a turn: closed, its map would strain far beyond the
+  // budget, so neither a width nor a length under which slits are closed closes it.
+  FlatSet cone = cone_cut_open(0.5);
+  const std::vector<Vec2> development = cone.flat[0].uv;
+  FlattenOptions opt;
+  opt.close_slit_width = 10;
+  opt.close_slit_length = 10;
+  EXPECT_EQ(close_narrow_slits(cone, opt), 0);
+  EXPECT_FALSE(cone.pieces.cuts[0].closed);
+  EXPECT_EQ(cone.pieces.pieces[0].boundary[0].size(), 24u + 2 * 8);
+  EXPECT_EQ(cone.flat[0].uv, development);  // its development, untouched
+}
+
 /// The saddle z = h (x² − y²) over the unit disk, as one piece with a border boundary.
 Piece saddle_piece(double h) {
   return border_piece(disk_surface(14, [h](double rho, double phi) {

@@ -103,8 +103,9 @@ struct CutLine {
   double parameter = 0;               ///< u of a band or gore cut, v of a level cut
   std::array<int, 2> pieces{-1, -1};  ///< the piece on side 0 and on side 1
   double length = 0;                  ///< on the surface, normalised units
-  /// Welded shut again after flattening (close_flat_cuts): its two sides lay on each other on
-  /// paper, so its piece keeps a hole there and no edge of any piece runs along it.
+  /// Welded shut again after flattening: its two sides lay on each other on paper
+  /// (close_flat_cuts; a ring keeps its hole), or it opened too little for scissors and its
+  /// piece flattens whole without it (close_narrow_slits). No edge of any piece runs along it.
   bool closed = false;
 };
 

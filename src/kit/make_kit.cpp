@@ -67,6 +67,8 @@ FlattenOptions flatten_options(const KitOptions& o, double mm_per_normalised) {
   // No cut of the flattening leaves a piece smaller than the smallest region.
   fo.min_piece_area = o.min_region_mm2 / (mm_per_normalised * mm_per_normalised);
   fo.max_shape_error = o.max_shape_error;
+  fo.close_slit_width = o.close_slit_width_mm / mm_per_normalised;
+  fo.close_slit_length = o.close_slit_length_mm / mm_per_normalised;
   return fo;
 }
 

@@ -57,6 +57,11 @@ struct KitOptions {
   std::string method_name = "best";  ///< as report.json's "unfold_method" gives it
   PieceSurface surface = PieceSurface::over_budget;
   double max_shape_error = 0.01;  ///< of the diagonal, for pieces bent onto developable surfaces
+  /// A dart or slit that opens less than this on paper at its widest, or runs shorter, is
+  /// closed where its piece flattens as well whole (FlattenOptions::close_slit_width): no
+  /// scissors cut it out and no flap fits it. 0: kept.
+  double close_slit_width_mm = 1.0;
+  double close_slit_length_mm = 2.0;
   LayoutOptions layout;
   bool texture = true;                  ///< print the model's colour on the pieces
   PieceRasterOptions colour;            ///< dpi and bleed of the colour images

@@ -52,9 +52,53 @@ std::vector<int> partners_across(const Piece& p, const std::vector<Vec2>& uv, in
   return to;
 }
 
-/// Piece `p` (with flat positions `uv`) with each vertex v where to[v] ≥ 0 welded onto to[v]
-/// and the edges of `cut` made interior; false (and nothing changed) when the result would not
-/// be a manifold genus-0 piece whose every boundary edge keeps its label.
+/// The two sides of a cut on one piece, paired edge by edge: `to` as partners_across (each
+/// side-1 vertex of a paired edge onto the side-0 vertex at its place in 3D, within `tol`;
+/// -1 elsewhere), and the side-1 edges (from, to) whose reverse partner is a side-0 edge here.
+/// A cut that goes on to other pieces pairs only where both its sides are on this one.
+struct SlitPairs {
+  std::vector<int> to;
+  std::vector<std::pair<int, int>> edges;
+};
+SlitPairs slit_pairs(const Piece& p, int cut, double tol) {
+  std::vector<std::pair<int, int>> side1;
+  std::set<std::pair<int, int>> side0;
+  std::set<int> side0_points;
+  for (const auto& loop : p.boundary)
+    for (const PieceEdge& e : loop)
+      if (e.kind == EdgeKind::cut && e.id == cut) {
+        if (e.side == 0)
+          side0.insert({e.from, e.to}), side0_points.insert(e.from), side0_points.insert(e.to);
+        else
+          side1.push_back({e.from, e.to});
+      }
+  SlitPairs s;
+  if (side0.empty() || side1.empty()) return s;
+  // The side-0 vertex at the place of b: b itself where both sides share it (a dart's tip).
+  auto partner = [&](int b) {
+    if (side0_points.count(b)) return b;
+    int best = -1;
+    double best_d = tol;
+    for (int a : side0_points)
+      if (const double d = distance(p.mesh.V[a], p.mesh.V[b]); d <= best_d) best_d = d, best = a;
+    return best;
+  };
+  s.to.assign(p.mesh.V.size(), -1);
+  for (const auto& [b, c] : side1) {
+    const int pb = partner(b), pc = partner(c);
+    if (pb < 0 || pc < 0 || !side0.count({pc, pb})) continue;
+    if (pb != b) s.to[b] = pb;
+    if (pc != c) s.to[c] = pc;
+    s.edges.push_back({b, c});
+  }
+  if (s.edges.empty()) s.to.clear();
+  return s;
+}
+
+/// Piece `p` (with flat positions `uv`) with each vertex v where to[v] ≥ 0 welded onto to[v],
+/// so that the edges of `cut` between welded vertices become interior (those left on the
+/// boundary keep their labels); false (and nothing changed) when the result would not be a
+/// manifold genus-0 piece whose every boundary edge keeps its label.
 bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, int cut) {
   const int nv = static_cast<int>(p.mesh.V.size());
   // New indices: the vertices kept, in their order.
@@ -84,13 +128,22 @@ bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, in
   std::map<std::pair<int, int>, PieceEdge> label;
   for (const auto& loop : p.boundary)
     for (PieceEdge e : loop) {
-      if (e.kind == EdgeKind::cut && e.id == cut) continue;
       e.from = index[e.from], e.to = index[e.to];
-      label[{e.from, e.to}] = e;
+      if (!(e.kind == EdgeKind::cut && e.id == cut) || !label.count({e.from, e.to}))
+        label[{e.from, e.to}] = e;
     }
   auto loops = boundary_from_labels(w.mesh.F, label);
   if (!loops) return false;
   w.boundary = std::move(*loops);
+  // No new vertex where the boundary touches itself (copies welded at a point, not along edges).
+  auto touching = [](const std::vector<std::vector<PieceEdge>>& loops) {
+    std::set<int> starts;
+    int n = 0;
+    for (const auto& loop : loops)
+      for (const PieceEdge& e : loop) n += !starts.insert(e.from).second;
+    return n;
+  };
+  if (touching(w.boundary) > touching(p.boundary)) return false;
   if (euler_characteristic(w) != 2 - static_cast<long long>(w.boundary.size())) return false;
   // The outline first: the loop that bounds the most area on paper (either way round).
   auto area = [&](const std::vector<PieceEdge>& loop) {
@@ -129,6 +182,22 @@ bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
 bool close_cut(Piece& piece, std::vector<Vec2>& uv, int cut, double tolerance) {
   const std::vector<int> to = partners_across(piece, uv, cut, tolerance * flat_size(uv));
   return !to.empty() && weld_across(piece, uv, to, cut);
+}
+
+SlitOpening slit_opening(const Piece& piece, const std::vector<Vec2>& uv, int cut,
+                         double tolerance) {
+  SlitOpening s;
+  const SlitPairs pairs = slit_pairs(piece, cut, tolerance * flat_size(uv));
+  for (std::size_t v = 0; v < pairs.to.size(); ++v)
+    if (pairs.to[v] >= 0) s.width = std::max(s.width, length(uv[v] - uv[pairs.to[v]]));
+  for (const auto& [b, c] : pairs.edges) s.length += length(uv[c] - uv[b]);
+  s.found = !pairs.edges.empty();
+  return s;
+}
+
+bool weld_slit(Piece& piece, std::vector<Vec2>& uv, int cut, double tolerance) {
+  const SlitPairs pairs = slit_pairs(piece, cut, tolerance * flat_size(uv));
+  return !pairs.edges.empty() && weld_across(piece, uv, pairs.to, cut);
 }
 
 bool simple_once_closed(const Piece& piece, const std::vector<Vec2>& uv, double tolerance) {

@@ -1168,6 +1168,79 @@ void merge_fragments(FlatSet& out, const FlattenOptions& opt) {
   FragmentMerger(out, opt).run();
 }
 
+/// A narrow slit of one piece welded shut (close_narrow_slits): its cut and how far it opened.
+struct ClosedSlit {
+  int cut = -1;
+  SlitOpening opening;
+};
+
+/// Whether a slit opening is one close_narrow_slits closes.
+bool is_narrow(const SlitOpening& s, const FlattenOptions& opt) {
+  return s.found && (s.width < opt.close_slit_width || s.length < opt.close_slit_length);
+}
+
+/// How much further over the stretch budget than the map with the slit a closed piece's map
+/// may be (a slit that narrow was barely opening the paper).
+constexpr double kClosedSlitExcess = 1.05;
+
+/// The cuts with both sides on a piece's boundary, in order.
+std::vector<int> cuts_on_both_sides(const Piece& piece) {
+  std::map<int, int> sides;  // cut → bit per side
+  for (const auto& loop : piece.boundary)
+    for (const PieceEdge& e : loop)
+      if (e.kind == EdgeKind::cut) sides[e.id] |= 1 << std::clamp(e.side, 0, 1);
+  std::vector<int> both;
+  for (const auto& [cut, bits] : sides)
+    if (bits == 3) both.push_back(cut);
+  return both;
+}
+
+/// A piece's map once a slit is welded: map_piece with every method (no room for a cut); a
+/// piece that was bent already (its slit open) bent again as the last pass bends
+/// (bend_pieces), where the surface option asks for it. A piece on the model or its quadric is
+/// not bent for a slit: it is closed only if it flattens well as it is.
+bool map_closed_piece(Work& w, const FlattenOptions& opt, FlatPiece& m) {
+  const SplitBudget no_cuts;
+  if (!map_piece(w, opt, no_cuts, m) || !m.quality.valid()) return false;
+  if (!(w.piece.shape_error > 0)) return true;
+  if (opt.surface == PieceSurface::developable ||
+      (opt.surface == PieceSurface::over_budget && over_stretch_budget(m.quality, opt)))
+    bend_piece(w.piece, m, opt, opt.surface == PieceSurface::over_budget);
+  return true;
+}
+
+/// The narrow slits of a piece welded one at a time, the piece mapped again whole after each
+/// (map_closed_piece): kept where that map is one-to-one, keeps the boundary lengths, fits the
+/// page and is over the stretch budget by no more than kClosedSlitExcess times the map with
+/// the slit (or within it). Returns the slits closed.
+std::vector<ClosedSlit> close_slits_of_piece(Piece& piece, FlatPiece& fp,
+                                             const FlattenOptions& opt) {
+  std::vector<ClosedSlit> closed;
+  for (int c : cuts_on_both_sides(piece)) {
+    const SlitOpening opening = slit_opening(piece, fp.uv, c);
+    if (!is_narrow(opening, opt)) continue;
+    Work w{piece, fp.original, fp.splits};
+    std::vector<Vec2> welded_uv = fp.uv;
+    FlatPiece m;
+    if (!weld_slit(w.piece, welded_uv, c) || !map_closed_piece(w, opt, m)) continue;
+    bool fits = true;
+    map_is_good(m, true, opt, fits);
+    if (!m.quality.valid() || m.quality.boundary_error > opt.max_boundary_error || !fits ||
+        stretch_excess(m.quality, opt) >
+            std::max(1.0, kClosedSlitExcess * stretch_excess(fp.quality, opt)))
+      continue;
+    m.original = fp.original, m.splits = fp.splits;
+    auto& notes = w.piece.notes;
+    notes.erase(std::remove_if(notes.begin(), notes.end(), is_map_problem_note), notes.end());
+    if (!w.map_note.empty()) notes.push_back(w.map_note);
+    if (over_stretch_budget(m.quality, opt)) notes.push_back(stretch_note(m.quality, opt));
+    piece = std::move(w.piece);
+    fp = std::move(m);
+    closed.push_back({c, opening});
+  }
+  return closed;
+}
+
 }  // namespace
 
 bool cut_relieves_stretch(const std::vector<PartStrain>& parts, const PartStrain& piece) {
@@ -1177,6 +1250,37 @@ bool cut_relieves_stretch(const std::vector<PartStrain>& parts, const PartStrain
   if (worst <= 1.05 * piece.p95) return true;
   return parts.size() >= 2 && worst <= kPartStrainGrowth * piece.p95 &&
          strained <= kStrainedAreaDrop * piece.area * piece.p95;
+}
+
+int close_narrow_slits(FlatSet& out, const FlattenOptions& opt) {
+  if (!(opt.close_slit_width > 0) && !(opt.close_slit_length > 0)) return 0;
+  const std::size_t n = std::min(out.flat.size(), out.pieces.pieces.size());
+  std::vector<std::vector<ClosedSlit>> closed(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    closed[i] = close_slits_of_piece(out.pieces.pieces[i], out.flat[i], opt);
+  });
+  // A cut is closed once no piece has an edge of it left (a gore may run over several).
+  std::set<int> left;
+  for (const Piece& p : out.pieces.pieces)
+    for (const auto& loop : p.boundary)
+      for (const PieceEdge& e : loop)
+        if (e.kind == EdgeKind::cut) left.insert(e.id);
+  int count = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (const ClosedSlit& s : closed[i]) {
+      ++count;
+      CutLine& cut = out.pieces.cuts[s.cut];
+      cut.closed = cut.closed || !left.count(s.cut);
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "cut %d (%s) closed again%s: on paper it opened %.3g wide and ran %.3g long "
+                    "(normalised units; slits under %.3g wide or %.3g long are closed), and the "
+                    "piece flattens whole",
+                    s.cut, cut.rule.c_str(), left.count(s.cut) ? " on this piece" : "",
+                    s.opening.width, s.opening.length, opt.close_slit_width, opt.close_slit_length);
+      out.pieces.pieces[i].notes.push_back(buf);
+    }
+  return count;
 }
 
 FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
@@ -1205,6 +1309,7 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
   merge_fragments(out, opt);
   bend_pieces(out, opt);
   close_flat_cuts(out);
+  close_narrow_slits(out, opt);
   return out;
 }
 

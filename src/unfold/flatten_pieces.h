@@ -72,6 +72,14 @@ struct FlattenOptions {
   PieceSurface surface = PieceSurface::over_budget;
   double max_shape_error = 0.01;
   double bend_threshold = 2e-3;
+  /// A cut whose two sides are on one piece (a dart, a gore slit) that opens on paper less
+  /// than close_slit_width at its widest, or runs shorter than close_slit_length (normalised
+  /// units, at the print scale: what scissors cannot cut out and no flap fits), is welded
+  /// shut and its piece flattened again whole, where that map is one-to-one, keeps its
+  /// boundary lengths, fits the page and strains within the budget or hardly more than with
+  /// the slit (close_narrow_slits). 0: no slit is closed so.
+  double close_slit_width = 0;
+  double close_slit_length = 0;
 };
 
 /// The flattening of one piece.
@@ -122,10 +130,25 @@ struct FlatSet {
 /// developable_surface, then bff): one that follows the mesh before it is cut for stretch, one on
 /// its quadric after the cuts, only where they leave it over the budget. Last, a cut whose two
 /// sides lie on each other on paper (a flat ring cut open to flatten it) is closed again
-/// (close_flat_cuts): such a piece has a hole. The cut ids keep their meaning; their pieces are
-/// renumbered. Both sides of every new cut are tagged. Pieces are independent, so they run in
+/// (close_flat_cuts): such a piece has a hole; and a dart or slit narrower or shorter than
+/// close_slit_width or close_slit_length on paper is welded shut where its piece then
+/// flattens as well whole (close_narrow_slits). The cut ids keep their meaning; their pieces
+/// are renumbered. Both sides of every new cut are tagged. Pieces are independent, so they run in
 /// parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
+
+/// flatten_pieces' last step, on its own: every cut with both sides on one piece's boundary (a
+/// dart, a gore slit, a split whose parts were welded back) that opens there on paper less
+/// than close_slit_width at its widest (slit_opening), or runs shorter than
+/// close_slit_length, is welded shut on that piece (weld_slit) and the piece mapped again whole
+/// with `options`' method — a piece already bent into a developable surface bent again as
+/// FlattenOptions::surface asks, one on the model or its quadric never bent for it. Kept where
+/// that map is one-to-one, keeps the boundary lengths to max_boundary_error, fits max_width ×
+/// max_height and is within the stretch budget or over it by no more than 5 % beyond the map
+/// with the slit. A cut left on no piece is marked CutLine::closed; the piece notes how far it
+/// opened; every other piece is unchanged. Pieces run in parallel (the same result on any
+/// thread count). Returns how many slits were closed.
+int close_narrow_slits(FlatSet& set, const FlattenOptions& options);
 
 /// A piece or a part of it, by its stretch: its area and its 95th percentile of |σ − 1|.
 struct PartStrain {
