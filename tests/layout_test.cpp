@@ -483,6 +483,57 @@ TEST(Layout, ANarrowDartGetsAFlapInsideItsSlit) {
   EXPECT_EQ(count_polygon_crossings(pp.cut_lines[0]), 0);
 }
 
+/// A flat piece: the polygon `outline` (counter-clockwise, x y at z = 0, mm) fanned from
+/// `centre`, laid flat as it is; the boundary edge from outline[k] is seam 0 (on `side`) where
+/// glued[k], else border 1.
+std::pair<Piece, FlatPiece> fan_piece(const std::vector<Vec2>& outline, const Vec2& centre,
+                                      const std::vector<bool>& glued, int side) {
+  Piece p;
+  FlatPiece fp;
+  fp.uv = outline;
+  fp.uv.push_back(centre);
+  for (const Vec2& q : fp.uv) p.mesh.V.push_back({q[0], q[1], 0});
+  const int n = static_cast<int>(outline.size());
+  for (int k = 0; k < n; ++k) p.mesh.F.push_back({k, (k + 1) % n, n});
+  p.uv.assign(p.mesh.V.size(), Vec2{0, 0});
+  p.region = side;
+  p.boundary = labelled_boundary(p.mesh.F, [&](int a, int) {
+    PieceEdge e;
+    e.kind = glued[a] ? EdgeKind::seam : EdgeKind::border;
+    e.id = glued[a] ? 0 : 1;
+    e.side = side;
+    return e;
+  });
+  return {p, fp};
+}
+
+TEST(Layout, TwoPiecesThatMeetAlongOneMillimetreGetOneSmallTab) {
+  // Two 20 mm squares side by side whose only glued edge is 1 mm of their common side (the
+  // rest is border): too short for a tab of the usual least length (1.5 mm), it still gets
+  // one, 0.4 mm wide, on one side.
+  FlatSet set;
+  auto [a, fa] = fan_piece({{0, 0}, {20, 0}, {20, 9.5}, {20, 10.5}, {20, 20}, {0, 20}}, {10, 10},
+                           {false, false, true, false, false, false}, 0);
+  auto [b, fb] = fan_piece({{20, 0}, {40, 0}, {40, 20}, {20, 20}, {20, 10.5}, {20, 9.5}}, {30, 10},
+                           {false, false, false, false, true, false}, 1);
+  set.pieces.pieces = {a, b};
+  set.flat = {fa, fb};
+  const Layout L = layout_pieces(set, 1.0, LayoutOptions{});
+  ASSERT_EQ(L.glue.size(), 1u);
+  const GlueEdge& g = L.glue[0];
+  EXPECT_NEAR(g.length_mm[0], 1.0, 1e-9);
+  EXPECT_EQ(g.tabs[0] + g.tabs[1], 1);
+  const int side = g.tabs[0] ? 0 : 1;
+  const PlacedPiece& pp = L.pieces[g.pieces[side]];
+  ASSERT_EQ(pp.tabs.size(), 1u);
+  const Tab& t = pp.tabs[0];
+  ASSERT_EQ(t.base_points, 2);
+  EXPECT_NEAR(length(t.outline[1] - t.outline[0]), 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(signed_area(t.outline)), 0.5 * (1.0 + 0.2) * 0.4, 1e-9);  // trapezoid
+  ASSERT_EQ(pp.cut_lines.size(), 1u);
+  EXPECT_EQ(count_polygon_crossings(pp.cut_lines[0]), 0);
+}
+
 TEST(Layout, TabsNoneGivesNoTabsAndTheSameLabels) {
   const PawnKit& k = pawn_kit();
   LayoutOptions o = k.options;

@@ -956,6 +956,39 @@ void tab_narrow_slits(const PieceSet& ps, const std::vector<Segment>& segments,
   }
 }
 
+/// Glued parts between two pieces still without a tab — too short for one of their own
+/// (under 1.5 mm) and with no tabbed neighbour to run on from (a corner where two pieces
+/// barely meet): a tab along the part where it is 0.8 mm or more, in the least tab's
+/// proportions (0.4 of its length wide, 45° ends), on the first side where it fits. A lone
+/// small tab, not a run of them: the parts beside it carry their own.
+void tab_short_pairs(const PieceSet& ps, const std::vector<Segment>& segments,
+                     const std::vector<GluePair>& pairs, std::vector<Draft>& drafts,
+                     const LayoutOptions& o, Layout& out) {
+  if (o.tabs == TabMode::none) return;
+  constexpr double kShortest = 0.8, kShare = 0.4;  // mm; of the part's length
+  for (std::size_t g = 0; g < pairs.size(); ++g) {
+    GlueEdge& ge = out.glue[g];
+    if (ge.closed || ge.pieces[0] < 0 || ge.pieces[1] < 0 || ge.pieces[0] == ge.pieces[1] ||
+        ge.tabs[0] + ge.tabs[1] > 0)
+      continue;
+    for (int side = 0; side < 2 && ge.tabs[0] + ge.tabs[1] == 0; ++side) {
+      const Segment& sg = segments[pairs[g].seg[side]];
+      if (sg.closed) continue;
+      Draft& d = drafts[sg.piece];
+      std::vector<Vec2> q;
+      for (int v : segment_vertices(ps, sg)) q.push_back(d.uv[v]);
+      const double L = polyline_length(q);
+      if (q.size() < 2 || L < kShortest) continue;
+      Tab t = make_tab(q, std::min(o.tab_width_mm, kShare * L));
+      if (!tab_fits(t, d)) continue;
+      d.tabs.push_back(std::move(t));
+      d.tab_span.push_back({sg.loop, sg.start});
+      d.tab_owner.push_back({static_cast<int>(g), side});
+      ge.tabs[side] = 1;
+    }
+  }
+}
+
 /// The cutting lines of a piece on its page: each loop with the tabs' outer edges in place
 /// of their bases. A line that crosses itself where tabs meet (tabs are checked one by one,
 /// near their base ends only loosely) loses the tabs at the crossing (`active` set to 0) until
@@ -1159,6 +1192,7 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   tab_bare_runs(ps, segments, pairs, drafts, o, out);
   extend_tabs_over_bare_parts(ps, segments, pairs, drafts, o, out);
   tab_narrow_slits(ps, segments, pairs, drafts, o, out);
+  tab_short_pairs(ps, segments, pairs, drafts, o, out);
 
   label_pieces(drafts, o, out);
 
