@@ -617,6 +617,19 @@ Piece border_piece(Mesh mesh) {
   return p;
 }
 
+/// A FlatSet of one piece and its map, whose cut 0 (`rule`, `length` long) has both sides on it.
+FlatSet one_piece_cut_open(Piece p, FlatPiece fp, const char* rule, double length) {
+  FlatSet set;
+  set.pieces.pieces.push_back(std::move(p));
+  set.flat.push_back(std::move(fp));
+  CutLine c;
+  c.rule = rule;
+  c.pieces = {0, 0};
+  c.length = length;
+  set.pieces.cuts.push_back(c);
+  return set;
+}
+
 /// A flat ring of radii 1 and 2 cut open along the positive x axis: a disk whose boundary is
 /// the outer circle, one side of the cut, the inner circle and the other side (cut 0, whose both
 /// sides are this piece), in a FlatSet, laid flat as `turn` of a full turn (1: as it is).
@@ -636,21 +649,13 @@ FlatSet ring_cut_open(double turn) {
     return e;
   });
   p.cuts = {0};
-  FlatSet set;
   FlatPiece fp;
   for (std::size_t k = 0; k < p.mesh.V.size(); ++k) {
     const double a = 2 * kPi * turn * static_cast<double>(k % (nu + 1)) / nu,
                  r = 1 + static_cast<double>(k / (nu + 1)) / nv;
     fp.uv.push_back({r * std::cos(a), r * std::sin(a)});
   }
-  set.flat.push_back(fp);
-  set.pieces.pieces.push_back(p);
-  CutLine c;
-  c.rule = "disk";
-  c.pieces = {0, 0};
-  c.length = 1;
-  set.pieces.cuts.push_back(c);
-  return set;
+  return one_piece_cut_open(std::move(p), std::move(fp), "disk", 1);
 }
 
 TEST(CloseFlatCuts, AFlatRingCutOpenIsWeldedBackWithItsHoleAndAnOpenedSlitStays) {
@@ -768,15 +773,7 @@ FlatSet cone_cut_open(double sa) {
   });
   p.cuts = {0};
   fp.quality = measure_unfolding(p.mesh, fp.uv);
-  FlatSet set;
-  set.pieces.pieces.push_back(p);
-  set.flat.push_back(fp);
-  CutLine c;
-  c.rule = "dart";
-  c.pieces = {0, 0};
-  c.length = 2;
-  set.pieces.cuts.push_back(c);
-  return set;
+  return one_piece_cut_open(std::move(p), std::move(fp), "dart", 2);
 }
 
 TEST(CloseNarrowSlits, ADartThatBarelyOpensIsWeldedAndThePieceFlattensWhole) {
