@@ -267,6 +267,16 @@ struct Work {
   /// The part's map when the cut that made it was measured before it was made (a cut for
   /// stretch alone is made only where its parts strain less).
   std::optional<FlatPiece> premapped = std::nullopt;
+  /// Whether that measure already bent this piece from that map and the bend did not meet
+  /// the budget: bending it again would give the same (bend_piece is deterministic).
+  bool bend_missed_budget = false;
+};
+
+/// A part of a cut for stretch alone as it was measured: its map, and whether a bend from it
+/// was tried and missed the budget (Work::bend_missed_budget).
+struct PartMap {
+  FlatPiece map;
+  bool bend_missed_budget = false;
 };
 
 /// What one input piece became: its pieces, their maps, and a rule per split cut.
@@ -624,7 +634,7 @@ constexpr double kStrainedAreaDrop = 0.85;
 /// curvature at one vertex, a dart that only moves it) is not made.
 bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece& fp,
                        const FlattenOptions& opt, const SplitBudget& budget,
-                       std::vector<std::optional<FlatPiece>>& maps) {
+                       std::vector<std::optional<PartMap>>& maps) {
   const bool p95_over = fp.quality.strain_p95 > opt.max_strain_p95;
   std::vector<PartStrain> strains;
   for (std::size_t k = 0; k < parts.size(); ++k) {
@@ -637,6 +647,7 @@ bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece
       return false;
     // A part that follows the mesh is measured as it will be made: bent where that brings it
     // within the budget (a dart to a cone point, then the rest bent, where neither alone would do).
+    bool missed = false;
     if (opt.surface != PieceSurface::exact && over_stretch_budget(m.quality, opt) &&
         !lies_on_its_quadric(parts[k])) {
       Piece bent = parts[k];
@@ -644,13 +655,15 @@ bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece
       if (bend_piece(bent, bent_map, opt, opt.surface == PieceSurface::over_budget) &&
           !over_stretch_budget(bent_map.quality, opt))
         parts[k] = std::move(bent), m = std::move(bent_map);
+      else
+        missed = true;
     }
     const bool helps = p95_over ? m.quality.strain_p95 <= kPartStrainGrowth * fp.quality.strain_p95
                                 : m.quality.strain_max <= 0.9 * fp.quality.strain_max &&
                                       m.quality.strain_p95 <= opt.max_strain_p95;
     if (!helps) return false;
     strains.push_back({piece_area(parts[k]), m.quality.strain_p95});
-    maps[k] = std::move(m);
+    maps[k] = PartMap{std::move(m), missed};
   }
   return !p95_over || cut_relieves_stretch(strains, {piece_area(w.piece), fp.quality.strain_p95});
 }
@@ -694,7 +707,7 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
   // For stretch alone, the first few such candidates are mapped, and the first whose parts
   // strain less is made (stretch_cut_helps).
   std::vector<Piece> parts, fallback;
-  std::vector<std::optional<FlatPiece>> maps;
+  std::vector<std::optional<PartMap>> maps;
   bool dart = false, fallback_dart = false;
   double fallback_smallest = -1;
   std::size_t tried = 0;
@@ -747,8 +760,13 @@ bool cut_for_problem(Work& w, const FlatPiece& fp, bool fits, bool must, const F
                          fp.quality.boundary_error <= opt.max_boundary_error &&
                          !over_stretch_budget(fp.quality, opt);
   res.split_rules.push_back(dart && parts.size() == 1 ? "dart" : only_size ? "page" : "split");
-  for (std::size_t k = 0; k < parts.size(); ++k)
-    todo.push_back({std::move(parts[k]), w.original, w.splits + 1, {}, std::move(maps[k])});
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    Work part{std::move(parts[k]), w.original, w.splits + 1};
+    if (maps[k])
+      part.premapped = std::move(maps[k]->map),
+      part.bend_missed_budget = maps[k]->bend_missed_budget;
+    todo.push_back(std::move(part));
+  }
   return true;
 }
 
@@ -813,7 +831,7 @@ Result flatten_original(const Piece& piece, int index, const FlattenOptions& opt
     // developable surface before it is cut, where that meets the budget. A piece on its quadric
     // is cut by the rules and darted first (its shape is the model's own); it is bent only where
     // that leaves it over the budget (bend_pieces).
-    if (ok && !good && !must && opt.surface != PieceSurface::exact &&
+    if (ok && !good && !must && opt.surface != PieceSurface::exact && !w.bend_missed_budget &&
         !lies_on_its_quadric(w.piece)) {
       Piece bent = w.piece;
       FlatPiece bent_fp = fp;
