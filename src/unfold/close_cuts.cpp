@@ -95,11 +95,20 @@ SlitPairs slit_pairs(const Piece& p, int cut, double tol) {
   return s;
 }
 
+/// How many boundary edges of a piece belong to `cut`.
+int cut_edges(const std::vector<std::vector<PieceEdge>>& loops, int cut) {
+  int n = 0;
+  for (const auto& loop : loops)
+    for (const PieceEdge& e : loop) n += e.kind == EdgeKind::cut && e.id == cut;
+  return n;
+}
+
 /// Piece `p` (with flat positions `uv`) with each vertex v where to[v] ≥ 0 welded onto to[v],
-/// so that the edges of `cut` between welded vertices become interior (those left on the
-/// boundary keep their labels); false (and nothing changed) when the result would not be a
-/// manifold genus-0 piece whose every boundary edge keeps its label.
-bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, int cut) {
+/// so that `interior` edges of `cut` (both sides counted) become interior; those left on the
+/// boundary keep their labels. False (and nothing changed) when fewer or more do, or the
+/// result would not be a manifold genus-0 piece whose every boundary edge keeps its label.
+bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, int cut,
+                 int interior) {
   const int nv = static_cast<int>(p.mesh.V.size());
   // New indices: the vertices kept, in their order.
   std::vector<int> index(nv, -1);
@@ -133,7 +142,7 @@ bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, in
         label[{e.from, e.to}] = e;
     }
   auto loops = boundary_from_labels(w.mesh.F, label);
-  if (!loops) return false;
+  if (!loops || cut_edges(p.boundary, cut) - cut_edges(*loops, cut) != interior) return false;
   w.boundary = std::move(*loops);
   // No new vertex where the boundary touches itself (copies welded at a point, not along edges).
   auto touching = [](const std::vector<std::vector<PieceEdge>>& loops) {
@@ -181,7 +190,7 @@ bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
 
 bool close_cut(Piece& piece, std::vector<Vec2>& uv, int cut, double tolerance) {
   const std::vector<int> to = partners_across(piece, uv, cut, tolerance * flat_size(uv));
-  return !to.empty() && weld_across(piece, uv, to, cut);
+  return !to.empty() && weld_across(piece, uv, to, cut, cut_edges(piece.boundary, cut));
 }
 
 SlitOpening slit_opening(const Piece& piece, const std::vector<Vec2>& uv, int cut,
@@ -197,7 +206,8 @@ SlitOpening slit_opening(const Piece& piece, const std::vector<Vec2>& uv, int cu
 
 bool weld_slit(Piece& piece, std::vector<Vec2>& uv, int cut, double tolerance) {
   const SlitPairs pairs = slit_pairs(piece, cut, tolerance * flat_size(uv));
-  return !pairs.edges.empty() && weld_across(piece, uv, pairs.to, cut);
+  return !pairs.edges.empty() &&
+         weld_across(piece, uv, pairs.to, cut, 2 * static_cast<int>(pairs.edges.size()));
 }
 
 bool simple_once_closed(const Piece& piece, const std::vector<Vec2>& uv, double tolerance) {
