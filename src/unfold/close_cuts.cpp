@@ -145,10 +145,10 @@ bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, in
   if (!loops || cut_edges(p.boundary, cut) - cut_edges(*loops, cut) != interior) return false;
   w.boundary = std::move(*loops);
   // No new vertex where the boundary touches itself (copies welded at a point, not along edges).
-  auto touching = [](const std::vector<std::vector<PieceEdge>>& loops) {
+  auto touching = [](const std::vector<std::vector<PieceEdge>>& boundary) {
     std::set<int> starts;
     int n = 0;
-    for (const auto& loop : loops)
+    for (const auto& loop : boundary)
       for (const PieceEdge& e : loop) n += !starts.insert(e.from).second;
     return n;
   };
