@@ -918,6 +918,15 @@ Tab make_slit_flap(const std::vector<Vec2>& q, const std::vector<Vec2>& other, d
   return t;
 }
 
+/// A tab along the whole of segment `sg` added to its piece's draft for side `side` of glued
+/// pair `g`, which then has one there.
+void attach_tab(Draft& d, Tab t, const Segment& sg, int g, int side, GlueEdge& ge) {
+  d.tabs.push_back(std::move(t));
+  d.tab_span.push_back({sg.loop, sg.start});
+  d.tab_owner.push_back({g, side});
+  ge.tabs[side] = 1;
+}
+
 /// Glued pairs still without a tab whose two sides are on one piece — a dart or a gore slit
 /// too narrow for a 1 mm tab, closing in to its tip: one side gets a flap that fills 0.8 of
 /// the slit (make_slit_flap), where the slit is 0.5 mm wide or more somewhere and 1.5 mm long.
@@ -948,10 +957,7 @@ void tab_narrow_slits(const PieceSet& ps, const std::vector<Segment>& segments,
       const Segment& sg = segments[pairs[g].seg[side]];
       Tab t = make_slit_flap(poly[side], poly[1 - side], kSlitShare);
       if (t.base_points < 2 || !tab_fits(t, d)) continue;
-      d.tabs.push_back(std::move(t));
-      d.tab_span.push_back({sg.loop, sg.start});
-      d.tab_owner.push_back({static_cast<int>(g), side});
-      ge.tabs[side] = 1;
+      attach_tab(d, std::move(t), sg, static_cast<int>(g), side, ge);
     }
   }
 }
@@ -981,10 +987,7 @@ void tab_short_pairs(const PieceSet& ps, const std::vector<Segment>& segments,
       if (q.size() < 2 || L < kShortest) continue;
       Tab t = make_tab(q, std::min(o.tab_width_mm, kShare * L));
       if (!tab_fits(t, d)) continue;
-      d.tabs.push_back(std::move(t));
-      d.tab_span.push_back({sg.loop, sg.start});
-      d.tab_owner.push_back({static_cast<int>(g), side});
-      ge.tabs[side] = 1;
+      attach_tab(d, std::move(t), sg, static_cast<int>(g), side, ge);
     }
   }
 }

@@ -25,36 +25,10 @@ double flat_size(const std::vector<Vec2>& uv) {
   return length(hi - lo);
 }
 
-/// For each vertex on side 1 of `cut` but not on side 0, the vertex of side 0 at the same place
-/// in 3D and on paper (within `tol`); -1 elsewhere. Empty when a side-1 vertex has no such
-/// partner, or two share one.
-std::vector<int> partners_across(const Piece& p, const std::vector<Vec2>& uv, int cut, double tol) {
-  std::set<int> side[2];
-  for (const auto& loop : p.boundary)
-    for (const PieceEdge& e : loop)
-      if (e.kind == EdgeKind::cut && e.id == cut)
-        side[e.side].insert(e.from), side[e.side].insert(e.to);
-  if (side[0].empty() || side[1].empty()) return {};
-  std::vector<int> to(p.mesh.V.size(), -1);
-  std::set<int> taken;
-  for (int b : side[1]) {
-    if (side[0].count(b)) continue;  // a vertex both sides share (the end of a dart)
-    int best = -1;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (int a : side[0]) {
-      const double d = distance(p.mesh.V[a], p.mesh.V[b]);
-      if (d < best_d) best_d = d, best = a;
-    }
-    if (best < 0 || best_d > tol || length(uv[best] - uv[b]) > tol || !taken.insert(best).second)
-      return {};
-    to[b] = best;
-  }
-  return to;
-}
-
-/// The two sides of a cut on one piece, paired edge by edge: `to` as partners_across (each
-/// side-1 vertex of a paired edge onto the side-0 vertex at its place in 3D, within `tol`;
-/// -1 elsewhere), and the side-1 edges (from, to) whose reverse partner is a side-0 edge here.
+/// The two sides of a cut on one piece, paired edge by edge: `to` (each side-1 vertex of a
+/// paired edge onto the side-0 vertex at its place in 3D, within `tol`; -1 elsewhere, and at
+/// a vertex both sides share, a dart's tip), and the side-1 edges (from, to) whose reverse
+/// partner is a side-0 edge here.
 /// A cut that goes on to other pieces pairs only where both its sides are on this one.
 struct SlitPairs {
   std::vector<int> to;
@@ -189,8 +163,14 @@ bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
 }  // namespace
 
 bool close_cut(Piece& piece, std::vector<Vec2>& uv, int cut, double tolerance) {
-  const std::vector<int> to = partners_across(piece, uv, cut, tolerance * flat_size(uv));
-  return !to.empty() && weld_across(piece, uv, to, cut, cut_edges(piece.boundary, cut));
+  // Every edge of both sides pairs here, and the two copies of each vertex lie together on paper.
+  const double tol = tolerance * flat_size(uv);
+  const SlitPairs pairs = slit_pairs(piece, cut, tol);
+  const int edges = cut_edges(piece.boundary, cut);
+  if (pairs.edges.empty() || 2 * static_cast<int>(pairs.edges.size()) != edges) return false;
+  for (std::size_t v = 0; v < pairs.to.size(); ++v)
+    if (pairs.to[v] >= 0 && length(uv[v] - uv[pairs.to[v]]) > tol) return false;
+  return weld_across(piece, uv, pairs.to, cut, edges);
 }
 
 SlitOpening slit_opening(const Piece& piece, const std::vector<Vec2>& uv, int cut,
