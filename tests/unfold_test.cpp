@@ -343,7 +343,11 @@ TEST(UnfoldDisk, RejectsPiecesThatAreNotDisks) {
     if (v % 13 != 12) remap[v] = static_cast<int>(welded.V.size()), welded.V.push_back(tube.V[v]);
   for (Tri f : tube.F) welded.F.push_back({remap[f[0]], remap[f[1]], remap[f[2]]});
   EXPECT_THROW(bff(welded), SolverError);
-  EXPECT_THROW(measure_unfolding(welded, std::vector<Vec2>(welded.V.size())), SolverError);
+  // The measure takes a piece with holes (a welded ring's), but not a closed one: a map of the
+  // tube onto one point turns every triangle over.
+  EXPECT_EQ(measure_unfolding(welded, std::vector<Vec2>(welded.V.size())).flipped,
+            static_cast<int>(welded.F.size()));
+  EXPECT_THROW(measure_unfolding(tetra, std::vector<Vec2>(tetra.V.size())), SolverError);
 }
 
 TEST(UnfoldDisk, ASliverWithoutAreaNeitherStopsTheFlatteningsNorCountsAsFlipped) {
@@ -814,6 +818,41 @@ TEST(CloseNarrowSlits, ADartThatBarelyOpensIsWeldedAndThePieceFlattensWhole) {
   EXPECT_EQ(close_narrow_slits(cone, opt), 0);  // nothing left to close
 }
 
+TEST(CloseNarrowSlits, ASlitToAHoleIsWeldedAndTheRingMappedAsRigidlyAsPossible) {
+  // A flat ring of radii 1 and 2 laid out as 99.8 % of a turn: its slit from the outer circle
+  // to the hole opens 4 sin(0.002 π) ≈ 0.025 at the rim. Welded, the piece is a ring, which
+  // BFF, ABF++ and LSCM do not map; relaxed from the welded map it is the flat ring again.
+  FlatSet ring = ring_cut_open(0.998);
+  for (Vec2& q : ring.flat[0].uv) q[1] = -q[1];  // its triangles counter-clockwise on paper
+  const std::size_t vertices = ring.pieces.pieces[0].mesh.V.size();
+  const SlitOpening open = slit_opening(ring.pieces.pieces[0], ring.flat[0].uv, 0);
+  ASSERT_TRUE(open.found);
+  EXPECT_NEAR(open.width, 4 * std::sin(0.002 * kPi), 1e-9);
+  ring.flat[0].quality = measure_unfolding(ring.pieces.pieces[0].mesh, ring.flat[0].uv);
+  ASSERT_TRUE(ring.flat[0].quality.valid());
+  ASSERT_GT(ring.flat[0].quality.strain_max, 1e-3);  // the 0.2 % of a turn it lacks
+
+  FlattenOptions opt;
+  opt.close_slit_width = 0.05;
+  ASSERT_EQ(close_narrow_slits(ring, opt), 1);
+  EXPECT_TRUE(ring.pieces.cuts[0].closed);
+  const Piece& p = ring.pieces.pieces[0];
+  const FlatPiece& f = ring.flat[0];
+  EXPECT_EQ(p.mesh.V.size(), vertices - 4);  // one copy of each of the slit's 4 vertices
+  EXPECT_EQ(euler_characteristic(p), 0);
+  ASSERT_EQ(p.boundary.size(), 2u);
+  EXPECT_TRUE(p.cuts.empty());
+  EXPECT_EQ(f.method, UnfoldMethod::arap);
+  // One-to-one (the hole inside the outline, neither crossing), every length kept.
+  EXPECT_TRUE(f.quality.valid());
+  EXPECT_EQ(f.quality.boundary_crossings, 0);
+  EXPECT_LT(f.quality.strain_max, 1e-6);
+  EXPECT_LT(f.quality.boundary_error, 1e-6);
+  EXPECT_NEAR(f.quality.boundary_length_3d, 3 * 24 * 2 * std::sin(kPi / 24), 1e-9);
+  EXPECT_NEAR(f.quality.area_ratio, 1, 1e-6);
+  EXPECT_EQ(close_narrow_slits(ring, opt), 0);  // nothing left to close
+}
+
 TEST(CloseNarrowSlits, ADartThePaperNeedsStaysOpenHoweverShort) {
   // A cone of half-angle 30° lacks half a turn: closed, its map would strain far beyond the
   // budget, so neither a width nor a length under which slits are closed closes it.
@@ -1026,6 +1065,40 @@ TEST(Measure, StrainIsTheLargestChangeOfLengthAtThe95thPercentileAndAtMost) {
   const UnfoldQuality q1 = measure_unfolding(m, one);
   EXPECT_NEAR(q1.strain_p95, 0, 1e-12);
   EXPECT_GT(q1.strain_max, 0.3);
+}
+
+TEST(Measure, ARingsLoopsAreAllBoundaryAndAHoleOutsideItsOutlineIsAnOverlap) {
+  // The flat ring of radii 1 and 2 as it lies: both circles count, neither crosses.
+  const Mesh ring = grid_surface(24, 3, [](double s, double t) {
+    return Vec3{(1 + t) * std::cos(2 * kPi * s), (1 + t) * std::sin(2 * kPi * s), 0};
+  });
+  // grid_surface's seam is open; weld it into the ring: column 24 is column 0.
+  Mesh closed;
+  std::vector<int> to(ring.V.size());
+  for (std::size_t v = 0; v < ring.V.size(); ++v) {
+    if (v % 25 == 24) continue;
+    to[v] = static_cast<int>(closed.V.size());
+    closed.V.push_back(ring.V[v]);
+  }
+  for (std::size_t v = 0; v < ring.V.size(); ++v)
+    if (v % 25 == 24) to[v] = to[v - 24];
+  for (const Tri& t : ring.F) closed.F.push_back({to[t[0]], to[t[1]], to[t[2]]});
+  std::vector<Vec2> uv;  // seen from below: the triangles counter-clockwise
+  for (const Vec3& v : closed.V) uv.push_back({v[0], -v[1]});
+  const UnfoldQuality q = measure_unfolding(closed, uv);
+  EXPECT_TRUE(q.valid());
+  EXPECT_NEAR(q.boundary_length_3d, 3 * 24 * 2 * std::sin(kPi / 24), 1e-12);
+  EXPECT_NEAR(q.boundary_error, 0, 1e-12);
+  EXPECT_NEAR(q.strain_max, 0, 1e-12);
+  // Pull one vertex of the hole out past the outer circle: its loops meet.
+  for (std::size_t v = 0; v < closed.V.size(); ++v)
+    if (std::abs(length(uv[v]) - 1) < 1e-9) {
+      uv[v] = {2.5 * uv[v][0], 2.5 * uv[v][1]};
+      break;
+    }
+  const UnfoldQuality bad = measure_unfolding(closed, uv);
+  EXPECT_GT(bad.boundary_crossings, 0);
+  EXPECT_FALSE(bad.valid());
 }
 
 TEST(ArapHoldBoundary, KeepsEveryBoundaryEdgeAndLowersTheInsidesStrain) {

@@ -1,5 +1,6 @@
 #include "unfold/arap.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/deadline.h"
@@ -11,7 +12,7 @@ namespace qc {
 
 std::vector<Vec2> arap(const Mesh& mesh, const std::vector<Vec2>& initial,
                        const ArapOptions& options, ArapReport* report) {
-  const unfold_detail::DiskPiece piece = unfold_detail::make_disk_piece(mesh);
+  const unfold_detail::DiskPiece piece = unfold_detail::make_holed_piece(mesh);
   const int nv = piece.vertex_count;
   const std::size_t nf = mesh.F.size();
   if (static_cast<int>(initial.size()) != nv)
@@ -34,11 +35,16 @@ std::vector<Vec2> arap(const Mesh& mesh, const std::vector<Vec2>& initial,
   }
 
   // Global matrix: the cotangent Laplacian with weights cot θ (the ½ of E cancels), the held
-  // vertices (the first boundary vertex, or the whole boundary) fixed.
+  // vertices (every boundary loop but the released vertices, or one boundary vertex) fixed.
   std::vector<char> held(nv, 0);
-  held[piece.boundary[0]] = 1;
-  if (options.hold_boundary)
+  if (options.hold_boundary) {
     for (int b : piece.boundary) held[b] = 1;
+    for (const auto& hole : piece.holes)
+      for (int b : hole) held[b] = 1;
+    for (int v : options.released)
+      if (v >= 0 && v < nv) held[v] = 0;
+  }
+  if (std::find(held.begin(), held.end(), 1) == held.end()) held[piece.boundary[0]] = 1;
   std::vector<int> index(nv, -1);
   int n = 0;
   for (int v = 0; v < nv; ++v)

@@ -143,23 +143,6 @@ bool weld_across(Piece& p, std::vector<Vec2>& uv, const std::vector<int>& to, in
   return true;
 }
 
-/// Whether two closed polygons' edges cross or touch (bounding boxes first).
-bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const Vec2 &p = a[i], &q = a[(i + 1) % a.size()];
-    for (std::size_t j = 0; j < b.size(); ++j) {
-      const Vec2 &r = b[j], &t = b[(j + 1) % b.size()];
-      if (std::max(p[0], q[0]) < std::min(r[0], t[0]) ||
-          std::max(r[0], t[0]) < std::min(p[0], q[0]) ||
-          std::max(p[1], q[1]) < std::min(r[1], t[1]) ||
-          std::max(r[1], t[1]) < std::min(p[1], q[1]))
-        continue;
-      if (segments_intersect(p, q, r, t)) return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace
 
 bool close_cut(Piece& piece, std::vector<Vec2>& uv, int cut, double tolerance) {

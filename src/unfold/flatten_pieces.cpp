@@ -13,6 +13,7 @@
 #include <queue>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "core/deadline.h"
 #include "core/errors.h"
@@ -1213,11 +1214,83 @@ std::vector<int> cuts_on_both_sides(const Piece& piece) {
   return both;
 }
 
+/// Local/global rounds that relax a welded ring's map (map_welded_ring).
+constexpr int kRingArapIterations = 100;
+/// A boundary edge whose length on paper a weld changed by more than this (relative) moves
+/// with the inside (outline_changed_by_weld).
+constexpr double kWeldChangedEdge = 1e-9;
+/// A boundary edge whose length on paper is off its 3D length by more than this (relative)
+/// moves with the inside too (outline_changed_by_weld): holding it would keep its error.
+constexpr double kWeldOffEdge = 1e-4;
+/// How many boundary vertices either way of a changed edge move with it (map_welded_ring).
+constexpr int kWeldReleasedReach = 2;
+
+/// The boundary vertices of the welded piece `after` (map `after_uv`) where the weld changed
+/// the outline of `before` (map `before_uv`): both ends of every boundary edge that is not a
+/// boundary edge of `before` between the same 3D points with the same length on paper
+/// (kWeldChangedEdge) or is not at its 3D length (kWeldOffEdge), and kWeldReleasedReach more
+/// along the loop either way.
+std::vector<int> outline_changed_by_weld(const Piece& before, const std::vector<Vec2>& before_uv,
+                                         const Piece& after, const std::vector<Vec2>& after_uv) {
+  std::map<std::pair<Vec3, Vec3>, double> was;  // boundary edge by its 3D ends → paper length
+  for (const auto& loop : before.boundary)
+    for (const PieceEdge& e : loop)
+      was[{before.mesh.V[e.from], before.mesh.V[e.to]}] =
+          length(before_uv[e.to] - before_uv[e.from]);
+  std::vector<int> out;
+  for (const auto& loop : after.boundary) {
+    const int n = static_cast<int>(loop.size());
+    for (int i = 0; i < n; ++i) {
+      const PieceEdge& e = loop[i];
+      const double now = length(after_uv[e.to] - after_uv[e.from]);
+      const double l3 = distance(after.mesh.V[e.from], after.mesh.V[e.to]);
+      const auto it = was.find({after.mesh.V[e.from], after.mesh.V[e.to]});
+      if (it != was.end() && std::abs(now - it->second) <= kWeldChangedEdge * it->second &&
+          std::abs(now - l3) <= kWeldOffEdge * l3)
+        continue;
+      for (int k = -kWeldReleasedReach; k <= kWeldReleasedReach + 1; ++k)
+        out.push_back(loop[((i + k) % n + n) % n].from);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+/// The map of a piece that a welded slit left a ring (a disk with holes, which BFF, ABF++ and
+/// LSCM do not map): the map with the slit, welded (weld_slit moved the copies of each paired
+/// vertex onto one), relaxed towards an isometry (arap, which needs no disk) with the outline
+/// held where the map with the slit (`before`, `before_uv`) had it, but where the weld changed
+/// it (outline_changed_by_weld). The slit was narrow, so the welded map is close to one
+/// already, and the glued edges away from the slit keep their lengths.
+bool map_welded_ring(Work& w, const Piece& before, const std::vector<Vec2>& before_uv,
+                     const std::vector<Vec2>& welded_uv, FlatPiece& m) {
+  try {
+    ArapOptions ao;
+    ao.max_iterations = kRingArapIterations;
+    ao.hold_boundary = true;
+    ao.released = outline_changed_by_weld(before, before_uv, w.piece, welded_uv);
+    m.uv = arap(w.piece.mesh, welded_uv, ao);
+    m.method = UnfoldMethod::arap;
+    m.quality = measure_unfolding(w.piece.mesh, m.uv);
+    w.map_note = "welded ring relaxed as rigidly as possible (arap), its outline held but for " +
+                 std::to_string(ao.released.size()) + " vertices by the slit";
+    return true;
+  } catch (const SolverError&) {
+    return false;
+  }
+}
+
 /// A piece's map once a slit is welded: map_piece with every method (no room for a cut); a
 /// piece that was bent already (its slit open) bent again as the last pass bends
 /// (bend_pieces), where the surface option asks for it. A piece on the model or its quadric is
-/// not bent for a slit: it is closed only if it flattens well as it is.
-bool map_closed_piece(Work& w, const FlattenOptions& opt, FlatPiece& m) {
+/// not bent for a slit: it is closed only if it flattens well as it is. A piece the weld left
+/// a ring is mapped by map_welded_ring from `welded_uv` (`before`, `before_uv`: the piece and
+/// map with the slit), as it is.
+bool map_closed_piece(Work& w, const Piece& before, const std::vector<Vec2>& before_uv,
+                      const std::vector<Vec2>& welded_uv, const FlattenOptions& opt, FlatPiece& m) {
+  if (w.piece.boundary.size() > 1)
+    return map_welded_ring(w, before, before_uv, welded_uv, m) && m.quality.valid();
   const SplitBudget no_cuts;
   if (!map_piece(w, opt, no_cuts, m) || !m.quality.valid()) return false;
   if (!(w.piece.shape_error > 0)) return true;
@@ -1227,10 +1300,45 @@ bool map_closed_piece(Work& w, const FlattenOptions& opt, FlatPiece& m) {
   return true;
 }
 
+/// How far one glued run of a closed piece's outline (its edges along one side of one seam or
+/// cut) may be on paper from its 3D length, relative, unless it was that far before: half the
+/// mismatch evaluate allows between two glued sides.
+constexpr double kClosedSlitRunError = 2.5e-3;
+
+/// Per glued run of a piece's outline (seam or cut, id, side): |Σ ℓ2D − Σ ℓ3D| / Σ ℓ3D under uv.
+std::map<std::tuple<EdgeKind, int, int>, double> glued_run_errors(const Piece& piece,
+                                                                  const std::vector<Vec2>& uv) {
+  std::map<std::tuple<EdgeKind, int, int>, std::array<double, 2>> sums;  // ℓ2D, ℓ3D
+  for (const auto& loop : piece.boundary)
+    for (const PieceEdge& e : loop) {
+      if (e.kind == EdgeKind::border) continue;
+      auto& s = sums[{e.kind, e.id, e.side}];
+      s[0] += length(uv[e.to] - uv[e.from]);
+      s[1] += distance(piece.mesh.V[e.from], piece.mesh.V[e.to]);
+    }
+  std::map<std::tuple<EdgeKind, int, int>, double> out;
+  for (const auto& [run, s] : sums) out[run] = s[1] > 0 ? std::abs(s[0] - s[1]) / s[1] : 0.0;
+  return out;
+}
+
+/// Whether every glued run the closed piece keeps is as long on paper as in 3D to within
+/// kClosedSlitRunError, or no further off than it was with the slit.
+bool glued_runs_kept(const Piece& before, const std::vector<Vec2>& before_uv, const Piece& after,
+                     const std::vector<Vec2>& after_uv) {
+  const auto old_errors = glued_run_errors(before, before_uv);
+  for (const auto& [run, error] : glued_run_errors(after, after_uv)) {
+    const auto it = old_errors.find(run);
+    if (error > std::max(kClosedSlitRunError, it == old_errors.end() ? 0.0 : it->second))
+      return false;
+  }
+  return true;
+}
+
 /// The narrow slits of a piece welded one at a time, the piece mapped again whole after each
-/// (map_closed_piece): kept where that map is one-to-one, keeps the boundary lengths, fits the
-/// page and is over the stretch budget by no more than kClosedSlitExcess times the map with
-/// the slit (or within it). Returns the slits closed.
+/// (map_closed_piece): kept where that map is one-to-one, keeps the boundary lengths (in all
+/// and along every glued run: glued_runs_kept), fits the page and is over the stretch budget
+/// by no more than kClosedSlitExcess times the map with the slit (or within it). Returns the
+/// slits closed.
 std::vector<ClosedSlit> close_slits_of_piece(Piece& piece, FlatPiece& fp,
                                              const FlattenOptions& opt) {
   std::vector<ClosedSlit> closed;
@@ -1240,12 +1348,14 @@ std::vector<ClosedSlit> close_slits_of_piece(Piece& piece, FlatPiece& fp,
     Work w{piece, fp.original, fp.splits};
     std::vector<Vec2> welded_uv = fp.uv;
     FlatPiece m;
-    if (!weld_slit(w.piece, welded_uv, c) || !map_closed_piece(w, opt, m)) continue;
+    if (!weld_slit(w.piece, welded_uv, c) || !map_closed_piece(w, piece, fp.uv, welded_uv, opt, m))
+      continue;
     bool fits = true;
     map_is_good(m, true, opt, fits);
     if (!m.quality.valid() || m.quality.boundary_error > opt.max_boundary_error || !fits ||
         stretch_excess(m.quality, opt) >
-            std::max(1.0, kClosedSlitExcess * stretch_excess(fp.quality, opt)))
+            std::max(1.0, kClosedSlitExcess * stretch_excess(fp.quality, opt)) ||
+        !glued_runs_kept(piece, fp.uv, w.piece, m.uv))
       continue;
     m.original = fp.original, m.splits = fp.splits;
     auto& notes = w.piece.notes;

@@ -82,8 +82,24 @@ std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop)
   return crossings;
 }
 
+bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec2 &p = a[i], &q = a[(i + 1) % a.size()];
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const Vec2 &r = b[j], &t = b[(j + 1) % b.size()];
+      if (std::max(p[0], q[0]) < std::min(r[0], t[0]) ||
+          std::max(r[0], t[0]) < std::min(p[0], q[0]) ||
+          std::max(p[1], q[1]) < std::min(r[1], t[1]) ||
+          std::max(r[1], t[1]) < std::min(p[1], q[1]))
+        continue;
+      if (segments_intersect(p, q, r, t)) return true;
+    }
+  }
+  return false;
+}
+
 UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
-  const unfold_detail::DiskPiece piece = unfold_detail::make_disk_piece(mesh);
+  const unfold_detail::DiskPiece piece = unfold_detail::make_holed_piece(mesh);
   if (uv.size() != mesh.V.size())
     throw SolverError("measure_unfolding: one 2D position per vertex is needed");
   const double inf = std::numeric_limits<double>::infinity();
@@ -129,28 +145,37 @@ UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
   const std::array<double, 2> p95_max = weighted_p95_and_max(strains);
   q.strain_p95 = p95_max[0], q.strain_max = p95_max[1];
 
-  const std::size_t nb = piece.boundary.size();
-  std::vector<double> l3(nb), l2(nb);
-  std::vector<Vec2> outline(nb);
-  for (std::size_t i = 0; i < nb; ++i) {
-    const int a = piece.boundary[i], b = piece.boundary[(i + 1) % nb];
-    l3[i] = distance(mesh.V[a], mesh.V[b]);
-    l2[i] = distance(uv[a], uv[b]);
-    q.boundary_length_3d += l3[i];
-    q.boundary_length_2d += l2[i];
-    outline[i] = uv[a];
+  std::vector<const std::vector<int>*> loops{&piece.boundary};
+  for (const auto& hole : piece.holes) loops.push_back(&hole);
+  std::vector<double> l3, l2;
+  std::vector<std::vector<Vec2>> outlines;
+  for (const std::vector<int>* loop : loops) {
+    const std::size_t nb = loop->size();
+    outlines.emplace_back(nb);
+    for (std::size_t i = 0; i < nb; ++i) {
+      const int a = (*loop)[i], b = (*loop)[(i + 1) % nb];
+      l3.push_back(distance(mesh.V[a], mesh.V[b]));
+      l2.push_back(distance(uv[a], uv[b]));
+      q.boundary_length_3d += l3.back();
+      q.boundary_length_2d += l2.back();
+      outlines.back()[i] = uv[a];
+    }
   }
   const double s = q.boundary_length_2d > 0 ? q.boundary_length_3d / q.boundary_length_2d : inf;
   double abs_error = 0;
-  for (std::size_t i = 0; i < nb; ++i) {
+  for (std::size_t i = 0; i < l3.size(); ++i) {
     abs_error += std::abs(l2[i] - l3[i]);
     q.max_boundary_error = std::max(q.max_boundary_error, std::abs(l2[i] / l3[i] - 1));
     q.D += std::abs(s * l2[i] - l3[i]);
     q.D_mean += std::abs(s * l2[i] / l3[i] - 1);
   }
   q.boundary_error = abs_error / q.boundary_length_3d;
-  q.D_mean /= static_cast<double>(nb);
-  q.boundary_crossings = count_polygon_crossings(outline);
+  q.D_mean /= static_cast<double>(l3.size());
+  for (std::size_t a = 0; a < outlines.size(); ++a) {
+    q.boundary_crossings += count_polygon_crossings(outlines[a]);
+    for (std::size_t b = a + 1; b < outlines.size(); ++b)
+      q.boundary_crossings += loops_meet(outlines[a], outlines[b]);
+  }
   q.overlap = q.boundary_crossings > 0;
   return q;
 }

@@ -10,9 +10,9 @@
 
 namespace qc {
 
-/// Quality of a 2D map of a disk-shaped piece. Per triangle, σ1 ≥ σ2 are the singular values of
-/// the affine map from the 3D triangle (in its own plane) to the 2D one. Means are weighted by
-/// 3D triangle area. Boundary edges are those of the piece's one boundary loop.
+/// Quality of a 2D map of a piece (a disk, or a disk with holes). Per triangle, σ1 ≥ σ2 are the
+/// singular values of the affine map from the 3D triangle (in its own plane) to the 2D one.
+/// Means are weighted by 3D triangle area. Boundary edges are those of all its boundary loops.
 struct UnfoldQuality {
   /// Stretch of a triangle: max(σ1, 1/σ2) − 1, the largest relative change of length of any
   /// direction in it (0 for an isometry, ∞ for a triangle collapsed to a segment).
@@ -44,8 +44,8 @@ struct UnfoldQuality {
   double D_mean = 0;
 
   int flipped = 0;  ///< triangles with signed 2D area ≤ 0
-  /// Pairs of boundary edges that intersect (two consecutive edges count when they fold back
-  /// onto each other).
+  /// Pairs of boundary edges of one loop that intersect (two consecutive edges count when they
+  /// fold back onto each other), plus one per pair of loops that meet.
   int boundary_crossings = 0;
   bool overlap = false;  ///< boundary_crossings > 0: the piece's outline is not simple
 
@@ -54,9 +54,10 @@ struct UnfoldQuality {
 };
 
 /// Measures a flattening.
-/// \param mesh a topological disk, #V positions (any length unit), #F triangles
+/// \param mesh a topological disk or a disk with holes, #V positions (any length unit), #F
+///        triangles
 /// \param uv #V 2D positions in the same unit
-/// \throws SolverError if the mesh is not a disk or uv has the wrong size
+/// \throws SolverError if the mesh is not of genus 0 with a boundary, or uv has the wrong size
 UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv);
 
 /// Number of pairs of edges of the closed polygon `loop` (edge i from loop[i] to loop[i+1],
@@ -68,5 +69,8 @@ int count_polygon_crossings(const std::vector<Vec2>& loop);
 /// The crossing pairs themselves: (i, j) with i < j for each pair of edges counted by
 /// count_polygon_crossings, sorted.
 std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop);
+
+/// Whether two closed polygons' edges cross or touch (bounding boxes first). O(#a · #b).
+bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 
 }  // namespace qc

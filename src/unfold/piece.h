@@ -10,14 +10,18 @@
 
 namespace qc::unfold_detail {
 
-/// A paper piece checked to be a topological disk, with its 3D corner angles.
+/// A paper piece checked to be a topological disk (or, by make_holed_piece, a disk with holes),
+/// with its 3D corner angles.
 struct DiskPiece {
   int vertex_count = 0;
   /// The boundary loop, in the direction that keeps the faces on its left (counter-clockwise
   /// once the piece is laid flat with its outside up). Each boundary vertex appears once.
   std::vector<int> boundary;
-  /// #V: position of the vertex in `boundary`, or -1 for an interior vertex.
+  /// #V: position of the vertex in `boundary`, or -1 for an interior vertex or one of `holes`.
   std::vector<int> boundary_index;
+  /// The other boundary loops of a piece with holes (make_holed_piece), in the same direction
+  /// as `boundary`; empty for a disk. Which loop is the outline on paper is not decided here.
+  std::vector<std::vector<int>> holes;
   /// #F by 3: the 3D angle at each corner, radians, in (0, π).
   std::vector<std::array<double, 3>> angle;
   /// #F by 3: cotangent of `angle`.
@@ -30,6 +34,11 @@ struct DiskPiece {
 /// (10⁻³) instead of unbounded ones.
 /// Throws SolverError naming the first failed condition. O(F).
 DiskPiece make_disk_piece(const Mesh& mesh);
+
+/// As make_disk_piece, but any number of boundary loops is taken: a piece of genus 0 (Euler
+/// characteristic 2 − #loops), such as a ring. For the methods that need no disk (arap, the
+/// measure of a map). Throws SolverError naming the first failed condition. O(F).
+DiskPiece make_holed_piece(const Mesh& mesh);
 
 /// Sum of the 3D lengths of the boundary edges.
 double boundary_length_3d(const Mesh& mesh, const DiskPiece& piece);
