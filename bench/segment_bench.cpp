@@ -69,6 +69,10 @@ void segment_spot(benchmark::State& state, int coarse_above) {
   // Everything (seeding by splits, relaxations, teleports) divided by the Lloyd iterations run.
   state.counters["ms_per_iteration"] = 1e3 * seconds / s.iterations;
   state.counters["regions"] = static_cast<double>(s.regions.size());
+  // The Lloyd iterations alone (flood, refits, seeds; on the mesh itself), as CGAL's run(n)/n.
+  state.counters["lloyd_iterations_on_mesh"] = s.lloyd_iterations;
+  state.counters["lloyd_ms_per_iteration"] =
+      s.lloyd_iterations > 0 ? 1e3 * s.lloyd_seconds / s.lloyd_iterations : 0.0;
   if (s.coarse_faces > 0) {
     // On the mesh itself: everything after the copy's segmentation (carrying, refits, banded
     // iterations) divided by the iterations run there.

@@ -40,6 +40,8 @@ struct Context {
   int iterations = 0;
   std::vector<double> history;
   std::vector<int> region_history;
+  double lloyd_seconds = 0;  ///< inside relax's iterations (Segmentation::lloyd_seconds)
+  int lloyd_iterations = 0;
 };
 
 double face_error(const Context& c, const Quadric& q, int f) {
@@ -65,9 +67,16 @@ void measure(const Context& c, Region& r) {
   double err = 0, area = 0, worst = 0, best = kInf;
   int seed = r.faces.empty() ? -1 : r.faces[0];
   r.face_error.resize(r.faces.size());
+  // The distances in parallel (a large region would otherwise hold up the others' refits),
+  // then summed in order: the same sums as one loop.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, r.faces.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i)
+                        r.face_error[i] = face_error(c, r.proxy.quadric, r.faces[i]);
+                    });
   for (std::size_t i = 0; i < r.faces.size(); ++i) {
     const int f = r.faces[i];
-    const double e = face_error(c, r.proxy.quadric, f);
+    const double e = r.face_error[i];
     const double a = c.facts.face_area[f];
     err += e;
     area += a;
@@ -174,6 +183,7 @@ class FloodQueue {
     int face, region;
   };
   bool empty() const { return heap_.empty(); }
+  void clear() { heap_.clear(); }  ///< keeps the storage
   void push(const Item& it) {
     std::size_t i = heap_.size();
     heap_.push_back(it);
@@ -213,27 +223,46 @@ class FloodQueue {
   std::vector<Item> heap_;
 };
 
+/// The buffers of a flood, kept from one Lloyd iteration to the next (relax): at a million
+/// faces they are some 100 MB, which the allocator would otherwise map afresh and the kernel
+/// fault in again page by page at every iteration.
+struct FloodScratch {
+  static constexpr int kSlots = 4;
+  std::vector<std::array<int, kSlots>> slot_region;
+  std::vector<std::array<double, kSlots>> slot_error;
+  std::vector<double> own_error;
+  std::vector<double> queued;
+  FloodQueue queue;
+  std::vector<int> ring, band_queue;  ///< band_start's
+};
+
 /// Floods from every region's seed through one global priority queue keyed by d(t, P) / A_t:
 /// the mean squared distance of the face to the proxy (see docs/segmentation.md for why per
 /// area). With `start` (one label per face, −1 for a free face, every seed labelled), the
 /// flood begins from all those faces at once: a head start that leaves them as they are.
-std::vector<int> flood(const Context& c, const State& s, const std::vector<int>* start = nullptr) {
+/// `scratch` holds the buffers between calls (any state; what it held does not matter).
+/// `start` is moved from: it becomes the result.
+std::vector<int> flood(const Context& c, const State& s, FloodScratch& scratch,
+                       std::vector<int>* start = nullptr) {
   const int nf = static_cast<int>(c.mesh.F.size());
   const int k = static_cast<int>(s.regions.size());
   // The errors the flood will ask for, computed in parallel beforehand: each face against the
   // proxy of its previous region and of its neighbours' (a region moves by a few faces per
   // iteration, so these are nearly all). Others are computed on demand.
-  constexpr int kSlots = 4;
-  std::vector<std::array<int, kSlots>> slot_region(static_cast<std::size_t>(nf));
-  std::vector<std::array<double, kSlots>> slot_error(static_cast<std::size_t>(nf));
+  constexpr int kSlots = FloodScratch::kSlots;
+  auto& slot_region = scratch.slot_region;
+  auto& slot_error = scratch.slot_error;
+  slot_region.resize(static_cast<std::size_t>(nf));
+  slot_error.resize(static_cast<std::size_t>(nf));
   // Each region already holds its faces' errors to its proxy (measure): reuse them.
-  std::vector<double> own_error(static_cast<std::size_t>(nf), -1.0);
-  for (int i = 0; i < k; ++i) {
+  std::vector<double>& own_error = scratch.own_error;
+  own_error.assign(static_cast<std::size_t>(nf), -1.0);
+  tbb::parallel_for(0, k, [&](int i) {
     const Region& r = s.regions[i];
-    if (r.face_error.size() != r.faces.size()) continue;
+    if (r.face_error.size() != r.faces.size()) return;
     for (std::size_t q = 0; q < r.faces.size(); ++q)
       if (s.label[r.faces[q]] == i) own_error[r.faces[q]] = r.face_error[q];
-  }
+  });
   tbb::parallel_for(tbb::blocked_range<int>(0, nf, 2048),
                     [&](const tbb::blocked_range<int>& range) {
                       for (int f = range.begin(); f != range.end(); ++f) {
@@ -268,11 +297,14 @@ std::vector<int> flood(const Context& c, const State& s, const std::vector<int>*
     return face_error(c, s.regions[i].proxy.quadric, f) / std::max(c.facts.face_area[f], 1e-300);
   };
 
-  std::vector<int> label = start ? *start : std::vector<int>(static_cast<std::size_t>(nf), -1);
+  std::vector<int> label =
+      start ? std::move(*start) : std::vector<int>(static_cast<std::size_t>(nf), -1);
   // A face is labelled by the first entry popped for it, so an entry that is not better than
   // one already queued for the same face can never win: it is not pushed.
-  std::vector<double> queued(static_cast<std::size_t>(nf), kInf);
-  FloodQueue pq;
+  std::vector<double>& queued = scratch.queued;
+  queued.assign(static_cast<std::size_t>(nf), kInf);
+  FloodQueue& pq = scratch.queue;
+  pq.clear();
   for (int i = 0; i < k; ++i) {
     const int seed = s.regions[i].seed;
     QC_CHECK(seed >= 0 && (start ? label[seed] == i : label[seed] < 0),
@@ -327,13 +359,22 @@ void choose_seeds(const Context& c, State& s) {
     for (std::size_t q = 0; q < r.faces.size(); ++q)
       if (c.facts.face_area[r.faces[q]] > 0) own.push_back({r.face_error[q], r.faces[q]});
     const std::size_t keep = std::min(own.size(), std::max<std::size_t>(16, own.size() / 8));
-    std::partial_sort(own.begin(), own.begin() + static_cast<std::ptrdiff_t>(keep), own.end());
+    const auto kept = own.begin() + static_cast<std::ptrdiff_t>(keep);
+    // The keep best (the pairs are distinct: one set), in order: as partial_sort, in O(n).
+    if (kept != own.end()) std::nth_element(own.begin(), kept, own.end());
+    std::sort(own.begin(), kept);
     double best = kInf;
     for (std::size_t q = 0; q < keep; ++q) {
       const auto [e, f] = own[q];
       const double a = c.facts.face_area[f];
+      // f wins only if every neighbour's error exceeds e − best: stop at the first that does
+      // not (the same seed as the full minimum, with fewer distances).
+      const double bar = e - best;
       double other = kInf;
-      for (int j : nb) other = std::min(other, face_error(c, s.regions[j].proxy.quadric, f) / a);
+      for (int j : nb) {
+        other = std::min(other, face_error(c, s.regions[j].proxy.quadric, f) / a);
+        if (!(other > bar)) break;
+      }
       if (e - other < best) {
         best = e - other;
         r.seed = f;
@@ -372,17 +413,22 @@ void report(Context& c, const State& s, const char* phase) {
 /// The head start of a flood restricted to the bands along the region boundaries: faces more
 /// than `band` rings (steps across edges) from a face of another region keep their label when
 /// they are connected to their region's seed through such faces; the rest (−1) is flooded.
-std::vector<int> band_start(const Context& c, const State& s, int band) {
+std::vector<int> band_start(const Context& c, const State& s, int band, FloodScratch& scratch) {
   const int nf = static_cast<int>(c.mesh.F.size());
-  std::vector<int> ring(static_cast<std::size_t>(nf), -1);
-  std::vector<int> queue;
+  std::vector<int>& ring = scratch.ring;
+  ring.assign(static_cast<std::size_t>(nf), -1);
+  tbb::parallel_for(tbb::blocked_range<int>(0, nf, 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int f = r.begin(); f != r.end(); ++f)
+      for (int g : c.facts.adjacency.across[f])
+        if (g >= 0 && s.label[g] != s.label[f]) {
+          ring[f] = 0;
+          break;
+        }
+  });
+  std::vector<int>& queue = scratch.band_queue;
+  queue.clear();
   for (int f = 0; f < nf; ++f)
-    for (int g : c.facts.adjacency.across[f])
-      if (g >= 0 && s.label[g] != s.label[f]) {
-        ring[f] = 0;
-        queue.push_back(f);
-        break;
-      }
+    if (ring[f] == 0) queue.push_back(f);
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const int f = queue[q];
     if (ring[f] >= band) continue;
@@ -416,19 +462,23 @@ std::vector<int> band_start(const Context& c, const State& s, int band) {
 void relax(Context& c, State& s, int max_iter, const char* phase = "relax", int band = 0) {
   State best;
   double previous = kInf;
+  FloodScratch scratch;
   for (int it = 0; it < max_iter; ++it) {
     check_deadline("segment");
+    const auto t0 = std::chrono::steady_clock::now();
     std::vector<int> label;
     if (band > 0) {
-      const std::vector<int> start = band_start(c, s, band);
-      label = flood(c, s, &start);
+      std::vector<int> start = band_start(c, s, band, scratch);
+      label = flood(c, s, scratch, &start);
     } else {
-      label = flood(c, s);
+      label = flood(c, s, scratch);
     }
     const bool changed = label != s.label;
     s.label = std::move(label);
     refit_all(c, s);
     ++c.iterations;
+    ++c.lloyd_iterations;
+    c.lloyd_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     report(c, s, phase);
     if (s.total < best.total) best = s;
     if (!changed) break;
@@ -980,7 +1030,7 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
     throw InputError("parts: " + std::to_string(options.face_part.size()) + " labels for " +
                      std::to_string(mesh.F.size()) + " faces");
   QC_CHECK(moments.size() == mesh.F.size(), "one moment set per face");
-  Context c{mesh, facts, moments, options, {}, {}, {}, 0, {}, {}};
+  Context c{mesh, facts, moments, options, {}, {}, {}, 0, {}, {}, 0, 0};
   c.part = options.face_part.empty() ? std::vector<int>(mesh.F.size(), 0) : options.face_part;
   c.sharp = crease_edges(mesh, facts, options);
   c.loop_proxy = options.proxy;
@@ -1016,6 +1066,8 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
   out.region_history = std::move(c.region_history);
   out.total_error = s.total;
   out.coarse_faces = coarse_faces;
+  out.lloyd_seconds = c.lloyd_seconds;
+  out.lloyd_iterations = c.lloyd_iterations;
   if (coarse) {
     out.coarse_seconds = coarse_seconds;
     out.fine_seconds =

@@ -118,6 +118,12 @@ struct Segmentation {
   /// run on the mesh itself. All 0 otherwise.
   double coarse_seconds = 0, fine_seconds = 0;
   int fine_iterations = 0;
+  /// Seconds inside the Lloyd iterations on the mesh itself (each iteration's flood, refits
+  /// and new seeds; not the proxies' seeding by splits, the merges or the final types), and
+  /// how many there were: per iteration, the figure to set beside another Lloyd loop's.
+  /// Coarse to fine, the copy's iterations are not among them (they are in coarse_seconds).
+  double lloyd_seconds = 0;
+  int lloyd_iterations = 0;
 };
 
 /// Segments a mesh into regions approximated by quadrics or planes.
