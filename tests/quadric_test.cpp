@@ -383,6 +383,32 @@ Proxy proxy_of(Mesh m) {
   return fit_proxy(face_moments(m), all_faces(m), {});
 }
 
+TEST(Fit, AnUprightBandNarrowerThanDeltaPlaneIsNotTakenForAPlane) {
+  // A washer's rim: a cylinder band of radius 5 and height 0.1, 72 facets around. Across it,
+  // the plane z = 0.05 is within δ_plane of every point (RMS 0.0045 of the diagonal), but it
+  // stands across the band: every face's normal is at right angles to it.
+  Mesh m = revolved_facets({{{5, 0}}, {{5, 0.1}}}, 72);
+  normalize_mesh(m);
+  const auto fm = face_moments(m);
+  const Moments mo = region_moments(fm, all_faces(m));
+  EXPECT_NEAR(normal_agreement(mo, {0, 0, 1}), 0, 1e-12);
+  EXPECT_NEAR(normal_agreement(mo, {1, 0, 0}), 0.5, 1e-12);  // half the faces face x
+  const Proxy rim = fit_proxy(fm, all_faces(m), {});
+  ASSERT_LT(rim.plane_error, 0.005 * 0.005);
+  EXPECT_FALSE(rim.is_plane);
+  EXPECT_EQ(rim.surface.type, QuadricType::elliptic_cylinder) << to_string(rim.surface.type);
+  // Without the test (90°) the plane stands for it, as distances alone would have it.
+  ProxyOptions distances_only;
+  distances_only.plane_normal_angle = 90;
+  EXPECT_TRUE(fit_proxy(fm, all_faces(m), {}, distances_only).is_plane);
+  // A flat ring of the same size faces the way its plane does: agreement 1, a plane.
+  Mesh ring = revolved_facets({{{5, 0}}, {{5.1, 0}}}, 72);
+  normalize_mesh(ring);
+  const auto rm = face_moments(ring);
+  EXPECT_NEAR(normal_agreement(region_moments(rm, all_faces(ring)), {0, 0, 1}), 1, 1e-12);
+  EXPECT_TRUE(fit_proxy(rm, all_faces(ring), {}).is_plane);
+}
+
 TEST(ModelSelection, AFacetedCylinderOf12To200FacetsIsOneCircularCylinder) {
   for (int n : {12, 36, 72, 200}) {
     const Proxy p = proxy_of(revolved_facets({{{5, 0}}, {{5, 20}}}, n, 0.4));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -159,6 +160,40 @@ TEST(Segment, SharedCsgModelsComeOutAsTheirPrimitives) {
     const Segmented s = segment_file((dir / file).string());
     EXPECT_EQ(big_types(s), sorted(types)) << file;
   }
+}
+
+/// A solid of revolution about z made like a CSG export: the closed profile polygon (r, z),
+/// every r > 0 (a ring), one facet row per profile edge, `segments` facets around.
+Mesh revolved_ring(const std::vector<std::array<double, 2>>& profile, int segments) {
+  Mesh m;
+  for (const auto& [r, z] : profile)
+    for (int j = 0; j < segments; ++j) {
+      const double a = 2 * std::numbers::pi * j / segments;
+      m.V.push_back({r * std::cos(a), r * std::sin(a), z});
+    }
+  const int n = static_cast<int>(profile.size());
+  auto id = [&](int i, int j) { return (i % n) * segments + (j % segments); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < segments; ++j) {
+      m.F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      m.F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+    }
+  return m;
+}
+
+TEST(Segment, AThinWashersRimsAreCylindersNotPlanesAcrossThem) {
+  // A 2 mm washer of radii 20 and 75, 96 facets around: its rims are bands narrower than
+  // δ_plane, which a plane across them fits within it; they face outwards and inwards.
+  const Mesh washer = revolved_ring({{{20, 0}}, {{75, 0}}, {{75, 2}}, {{20, 2}}}, 96);
+  test::TempDir out;
+  test::write_off(out.path("washer.off"), washer);
+  const test::RunResult r =
+      test::run_cli("segment --quiet " + out.path("washer.off") + " -o " + out.dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json segments = nlohmann::json::parse(test::slurp(out.path("segments.json")));
+  std::map<std::string, int> got;
+  for (const auto& region : segments.at("regions")) ++got[region.at("type").get<std::string>()];
+  EXPECT_EQ(got, (std::map<std::string, int>{{"plane", 2}, {"elliptic_cylinder", 2}}));
 }
 
 TEST(Segment, TheOpenScadSetComesOutWithTheTypeCountsEachModelStates) {

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace qc {
@@ -42,6 +43,16 @@ double Moments::operator()(int a, int b, int c) const { return mu[moment_index(a
 
 void Moments::add(const Moments& other, double w) {
   for (int i = 0; i < 35; ++i) mu[i] += w * other.mu[i];
+  for (int i = 0; i < 6; ++i) nn[i] += w * other.nn[i];
+}
+
+double normal_agreement(const Moments& m, const Vec3& n) {
+  const auto& a = m.nn;
+  const double trace = a[0] + a[3] + a[5];
+  if (!(trace > 0) || !(m.area() > 0)) return 1.0;
+  const double q = n[0] * n[0] * a[0] + n[1] * n[1] * a[3] + n[2] * n[2] * a[5] +
+                   2 * (n[0] * n[1] * a[1] + n[0] * n[2] * a[2] + n[1] * n[2] * a[4]);
+  return std::clamp(q / trace, 0.0, 1.0);
 }
 
 Moments triangle_moments(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
@@ -70,6 +81,12 @@ Moments triangle_moments(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
     v[34] = z * v[19];
     const double w = weight[q] * area;
     for (int k = 0; k < 35; ++k) m.mu[k] += w * v[k];
+  }
+  if (area > 0) {
+    const Vec3 c = cross(p1 - p0, p2 - p0);
+    const Vec3 n = (1.0 / norm(c)) * c;
+    m.nn = {area * n[0] * n[0], area * n[0] * n[1], area * n[0] * n[2],
+            area * n[1] * n[1], area * n[1] * n[2], area * n[2] * n[2]};
   }
   return m;
 }

@@ -14,12 +14,21 @@ namespace qc {
 /// of triangles, in the mesh's frame. Index with `moment_index(a, b, c)`.
 struct Moments {
   std::array<double, 35> mu{};
+  /// ∫ n nᵀ dA of the faces' unit normals (xx, xy, xz, yy, yz, zz): how the surface faces,
+  /// which positions alone cannot tell (a thin upright band and a narrow flat ring have nearly
+  /// the same position moments). All 0 when built without normals.
+  std::array<double, 6> nn{};
 
   double area() const { return mu[0]; }
   double operator()(int a, int b, int c) const;
   /// this += w · other
   void add(const Moments& other, double w = 1.0);
 };
+
+/// How well a plane of unit normal `n` faces the way the region does: the area-weighted mean
+/// of cos² between n and the faces' normals, nᵀ (∫ n nᵀ dA) n / A, in [0, 1] (1: every face
+/// parallel to the plane). 1 when the moments hold no normals.
+double normal_agreement(const Moments& m, const Vec3& n);
 
 /// Position of μ_abc in Moments::mu (degree-major, then lexicographic), a + b + c ≤ 4.
 int moment_index(int a, int b, int c);

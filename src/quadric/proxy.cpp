@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "core/errors.h"
 #include "quadric/chart.h"
@@ -48,7 +50,11 @@ Proxy fit_proxy(const Moments& m, const ProxyOptions& options) {
     }
   }
   const double dp2 = options.delta_plane * options.delta_plane;
-  out.is_plane = out.plane_error <= out.quadric_error || out.plane_error < dp2;
+  const double c = std::cos(options.plane_normal_angle * std::numbers::pi / 180);
+  const bool faces_like_plane =
+      options.plane_normal_angle >= 90 || normal_agreement(m, out.plane.normal) >= c * c;
+  out.is_plane =
+      out.plane_error <= out.quadric_error || (out.plane_error < dp2 && faces_like_plane);
   if (out.is_plane) {
     out.surface = canonical_plane(out.plane);
     out.quadric = plane_q;

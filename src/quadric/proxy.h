@@ -19,6 +19,12 @@ struct ProxyOptions {
   /// the quadric fits better. The thesis leaves the unit open; we read it as a distance (RMS),
   /// so 0.005 means half a percent of the model size.
   double delta_plane = 0.005;
+  /// ... but not when the region stands across the plane: the area-weighted mean cos² between
+  /// the plane's normal and the faces' (normal_agreement) must be at least cos² of this angle,
+  /// degrees. A band narrower than δ_plane (a washer's rim, a plate's edge) is that close to a
+  /// plane through its middle while every face stands at right angles to it. 80: only such
+  /// bands are refused (docs/segmentation.md, "Thin bands"); 90 turns the test off.
+  double plane_normal_angle = 80.0;
   ClassifyOptions classify;
   ModelOptions model;  ///< which of the simpler types stands for the quadric (select_quadric_model)
 };
