@@ -188,12 +188,8 @@ bool simple_once_closed(const Piece& piece, const std::vector<Vec2>& uv, double 
   for (const auto& loop : p.boundary) {
     loops.emplace_back();
     for (const PieceEdge& e : loop) loops.back().push_back(q[e.from]);
-    if (count_polygon_crossings(loops.back()) > 0) return false;
   }
-  for (std::size_t a = 0; a < loops.size(); ++a)
-    for (std::size_t b = a + 1; b < loops.size(); ++b)
-      if (loops_meet(loops[a], loops[b])) return false;
-  return true;
+  return count_loop_crossings(loops) == 0;
 }
 
 int close_flat_cuts(FlatSet& set, double tolerance) {

@@ -82,6 +82,9 @@ std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop)
   return crossings;
 }
 
+namespace {
+
+/// Whether two closed polygons' edges cross or touch (bounding boxes first). O(#a · #b).
 bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Vec2 &p = a[i], &q = a[(i + 1) % a.size()];
@@ -96,6 +99,17 @@ bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
     }
   }
   return false;
+}
+
+}  // namespace
+
+int count_loop_crossings(const std::vector<std::vector<Vec2>>& loops) {
+  int n = 0;
+  for (std::size_t a = 0; a < loops.size(); ++a) {
+    n += count_polygon_crossings(loops[a]);
+    for (std::size_t b = a + 1; b < loops.size(); ++b) n += loops_meet(loops[a], loops[b]);
+  }
+  return n;
 }
 
 UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
@@ -171,11 +185,7 @@ UnfoldQuality measure_unfolding(const Mesh& mesh, const std::vector<Vec2>& uv) {
   }
   q.boundary_error = abs_error / q.boundary_length_3d;
   q.D_mean /= static_cast<double>(l3.size());
-  for (std::size_t a = 0; a < outlines.size(); ++a) {
-    q.boundary_crossings += count_polygon_crossings(outlines[a]);
-    for (std::size_t b = a + 1; b < outlines.size(); ++b)
-      q.boundary_crossings += loops_meet(outlines[a], outlines[b]);
-  }
+  q.boundary_crossings = count_loop_crossings(outlines);
   q.overlap = q.boundary_crossings > 0;
   return q;
 }

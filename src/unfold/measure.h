@@ -70,7 +70,8 @@ int count_polygon_crossings(const std::vector<Vec2>& loop);
 /// count_polygon_crossings, sorted.
 std::vector<std::array<int, 2>> polygon_crossings(const std::vector<Vec2>& loop);
 
-/// Whether two closed polygons' edges cross or touch (bounding boxes first). O(#a · #b).
-bool loops_meet(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
+/// Crossings of a piece's outline loops: count_polygon_crossings of each, plus one for every
+/// pair of loops whose edges cross or touch (O(#a · #b) per pair, bounding boxes first).
+int count_loop_crossings(const std::vector<std::vector<Vec2>>& loops);
 
 }  // namespace qc
