@@ -2,7 +2,9 @@
 // lifting, splitting along the cuts.
 #include "cut/cut_pieces.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 #include <algorithm>
 #include <cmath>
@@ -1567,6 +1569,64 @@ void remove_all_folds(PieceSet& set) {
                     [&](std::size_t i) { remove_folds(set.pieces[i]); });
 }
 
+/// One region's pieces: the quadric's own chart, then a discrete chart of the region's faces,
+/// then the projection onto the region's best plane; the region's own faces only if none of
+/// them glues. Reads only what it is given, so regions can be cut at the same time.
+PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
+                        const Segmentation& segmentation, const SeamNetwork& network,
+                        const CutOptions& options,
+                        const std::vector<std::vector<int>>& vertex_faces, int r) {
+  const Region& region = segmentation.regions[r];
+  const SeamGraph& graph = network.graph;
+  RegionCutter cutter{grid, mesh, segmentation, network, options, {}};
+  cutter.cut_region(r, vertex_faces, false);
+  drop_slivers(cutter.out, region, r);
+  Nearness nearness;
+  const bool own_chart =
+      acceptable(mesh, grid, cutter.out, graph, r, region, options, true, &nearness);
+  if (own_chart && nearness.follows()) {
+    remove_all_folds(cutter.out);
+    return std::move(cutter.out);
+  }
+  PieceSet own;
+  if (own_chart) own = cutter.out;
+  std::vector<std::string> tried = std::move(cutter.out.notes);
+  PieceSet discrete = discrete_chart_pieces(mesh, segmentation, network, r, options);
+  if (acceptable(mesh, grid, discrete, graph, r, region, options, false)) {
+    remove_all_folds(discrete);
+    return discrete;
+  }
+  if (own_chart) {
+    // Its own chart glues but strays from the mesh; the discrete chart did not work: keep it.
+    remove_all_folds(own);
+    return own;
+  }
+  if (!discrete.pieces.empty())
+    tried.push_back("region " + std::to_string(r) +
+                    ": its discrete chart's piece is off its area, off the region "
+                    "or does not glue to its seams");
+  else
+    for (std::string& n : discrete.notes) tried.push_back(std::move(n));
+  cutter.out = {};
+  cutter.cut_region(r, vertex_faces, true);
+  drop_slivers(cutter.out, region, r);
+  if (acceptable(mesh, grid, cutter.out, graph, r, region, options, true)) {
+    cutter.note(r,
+                "cut in the projection onto its best plane, without the type's rule cuts "
+                "(neither its own chart nor a discrete chart glued to its seams)");
+    remove_all_folds(cutter.out);
+    return std::move(cutter.out);
+  }
+  cutter.out = {};
+  cutter.mesh_region(r);
+  for (std::string& n : tried) cutter.out.notes.push_back(std::move(n));
+  cutter.note(r,
+              "no chart fits it (pieces off its area, folded, not disks or not glued to its "
+              "seams): its own "
+              "mesh faces are its piece, flat-faceted, its seams along the mesh chains");
+  return std::move(cutter.out);
+}
+
 }  // namespace
 
 PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
@@ -1579,72 +1639,26 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
                      options.bridge + options.max_strain + options.budget_share))
     throw UsageError("cut options must be finite, the edge length and the stretch budget positive");
   check_triangle_budget(mesh, options);
-  PieceSet out;
   std::vector<std::vector<int>> vertex_faces(mesh.V.size());
   for (std::size_t f = 0; f < mesh.F.size(); ++f)
     for (int v : mesh.F[f]) vertex_faces[v].push_back(static_cast<int>(f));
   const double mean_edge = mesh.F.empty() ? 0.01 : mean_edge_length(mesh);
   const TriangleGrid grid(mesh, std::clamp(2 * mean_edge, 0.005, 0.05));
-  RegionCutter cutter{grid, mesh, segmentation, network, options, {}};
-  const SeamGraph& graph = network.graph;
-  for (std::size_t ri = 0; ri < segmentation.regions.size(); ++ri) {
-    check_deadline("cut");
-    const int r = static_cast<int>(ri);
-    const Region& region = segmentation.regions[r];
-    // The quadric's own chart, then a discrete chart of the region's faces, then the projection
-    // onto the region's best plane; the region's own faces only if none of them glues.
-    cutter.out = {};
-    cutter.cut_region(r, vertex_faces, false);
-    drop_slivers(cutter.out, region, r);
-    Nearness nearness;
-    const bool own_chart =
-        acceptable(mesh, grid, cutter.out, graph, r, region, options, true, &nearness);
-    if (own_chart && nearness.follows()) {
-      remove_all_folds(cutter.out);
-      append_region(out, std::move(cutter.out));
-      continue;
-    }
-    PieceSet own;
-    if (own_chart) own = cutter.out;
-    std::vector<std::string> tried = std::move(cutter.out.notes);
-    PieceSet discrete = discrete_chart_pieces(mesh, segmentation, network, r, options);
-    if (acceptable(mesh, grid, discrete, graph, r, region, options, false)) {
-      remove_all_folds(discrete);
-      append_region(out, std::move(discrete));
-      continue;
-    }
-    if (own_chart) {
-      // Its own chart glues but strays from the mesh; the discrete chart did not work: keep it.
-      remove_all_folds(own);
-      append_region(out, std::move(own));
-      continue;
-    }
-    if (!discrete.pieces.empty())
-      tried.push_back("region " + std::to_string(r) +
-                      ": its discrete chart's piece is off its area, off the region "
-                      "or does not glue to its seams");
-    else
-      for (std::string& n : discrete.notes) tried.push_back(std::move(n));
-    cutter.out = {};
-    cutter.cut_region(r, vertex_faces, true);
-    drop_slivers(cutter.out, region, r);
-    if (acceptable(mesh, grid, cutter.out, graph, r, region, options, true)) {
-      cutter.note(r,
-                  "cut in the projection onto its best plane, without the type's rule cuts "
-                  "(neither its own chart nor a discrete chart glued to its seams)");
-      remove_all_folds(cutter.out);
-      append_region(out, std::move(cutter.out));
-      continue;
-    }
-    cutter.out = {};
-    cutter.mesh_region(r);
-    for (std::string& n : tried) cutter.out.notes.push_back(std::move(n));
-    cutter.note(r,
-                "no chart fits it (pieces off its area, folded, not disks or not glued to its "
-                "seams): its own "
-                "mesh faces are its piece, flat-faceted, its seams along the mesh chains");
-    append_region(out, std::move(cutter.out));
-  }
+  // Regions are independent: cut at the same time, one task each (they differ widely in
+  // cost), and joined in region order, so the result does not depend on the threads.
+  std::vector<PieceSet> parts(segmentation.regions.size());
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, parts.size(), 1),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t r = range.begin(); r != range.end(); ++r) {
+          check_deadline("cut");
+          parts[r] = cut_one_region(mesh, grid, segmentation, network, options, vertex_faces,
+                                    static_cast<int>(r));
+        }
+      },
+      tbb::simple_partitioner());
+  PieceSet out;
+  for (PieceSet& part : parts) append_region(out, std::move(part));
   return out;
 }
 
