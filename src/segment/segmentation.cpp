@@ -634,16 +634,38 @@ bool add_proxy(const Context& c, State& s, int ri) {
   return split_off(c, s, ri, std::move(patch));
 }
 
-/// The region made of a and b, fitted without fuzzy band.
-Region merged_region(const Context& c, const Region& a, const Region& b) {
+/// The region made of a and b, fitted without fuzzy band; measured unless `measured` is false.
+Region merged_region(const Context& c, const Region& a, const Region& b, bool measured = true) {
   Region m;
   m.part = a.part;
   m.faces.reserve(a.faces.size() + b.faces.size());
   std::merge(a.faces.begin(), a.faces.end(), b.faces.begin(), b.faces.end(),
              std::back_inserter(m.faces));
   m.proxy = fit_proxy(c.moments, m.faces, {}, c.loop_proxy);
-  measure(c, m);
+  if (measured) measure(c, m);
   return m;
+}
+
+/// Whether region r, fitted but not yet measured, surely fails `acceptable`, judged from every
+/// `stride`-th of its faces: one of them is farther from the proxy than the face bound, or
+/// their squared distances alone, spread over the whole region's area, exceed the RMS bound.
+/// Distances are never negative, so whatever this refuses measure() and acceptable() refuse
+/// too (the RMS test with a margin of 1e-9 for the other order of summing); it costs a
+/// stride-th of a measure. A merge of two surfaces that do not belong together is refused so.
+bool surely_unacceptable(const Context& c, const Region& r, std::size_t stride = 16) {
+  double area = 0;
+  for (int f : r.faces) area += c.facts.face_area[f];
+  const double face_bound = c.opt.max_face_error_factor * c.opt.max_error;
+  const double sum_bound = c.opt.max_error * (1 + 1e-9);
+  double err = 0;
+  for (std::size_t i = 0; i < r.faces.size(); i += stride) {
+    const int f = r.faces[i];
+    const double e = face_error(c, r.proxy.quadric, f);
+    const double a = c.facts.face_area[f];
+    if (std::sqrt(a > 0 ? e / a : 0.0) > face_bound) return true;
+    err += e;
+  }
+  return area > 0 && rms_of(err / area) > sum_bound;
 }
 
 /// Pairs of adjacent regions (in the same part), as (smaller index, larger index).
@@ -718,7 +740,12 @@ bool merge_pass(Context& c, State& s) {
     std::vector<std::pair<bool, double>> found(fresh.size());
     tbb::parallel_for(std::size_t(0), fresh.size(), [&](std::size_t q) {
       const Region &ra = s.regions[pairs[fresh[q]].first], &rb = s.regions[pairs[fresh[q]].second];
-      const Region m = merged_region(c, ra, rb);
+      Region m = merged_region(c, ra, rb, false);
+      if (surely_unacceptable(c, m)) {
+        found[q] = {false, 0.0};  // its cost is never looked at
+        return;
+      }
+      measure(c, m);
       found[q] = {acceptable(c, m), m.error * m.area - ra.error * ra.area - rb.error * rb.area};
     });
     for (std::size_t q = 0; q < fresh.size(); ++q) cache[keys[fresh[q]]] = found[q];
