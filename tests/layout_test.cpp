@@ -232,6 +232,23 @@ TEST(Nest, TwoConcaveArcsNest) {
   expect_apart_on_pages(shapes, r, 110, 92, 2);
 }
 
+TEST(Nest, StripsLongerThanThePageIsWideLieAlongItSideBySide) {
+  // Three 140 × 20 strips on a 120 × 150 page. A strip's highest spot is at 45° (with the
+  // coarse turns) or 60° (its lowest point 113 or 131 mm down, not 140), where it blocks most
+  // of the page's width: three strips take two pages. Upright, side by side, they take 64 of
+  // the 120 mm.
+  std::vector<NestShape> shapes(3);
+  for (NestShape& s : shapes) s.loops = {{{0, 0}, {140, 0}, {140, 20}, {0, 20}}};
+  NestOptions highest_only;
+  highest_only.box_passes = false;
+  EXPECT_EQ(nest_shapes(shapes, 120, 150, highest_only).pages, 2);
+  const NestResult r = nest_shapes(shapes, 120, 150);
+  EXPECT_EQ(r.pages, 1);
+  expect_apart_on_pages(shapes, r, 120, 150, 2);
+  for (const NestPlacement& p : r.placements)
+    EXPECT_NEAR(std::abs(std::sin(p.angle)), 1.0, 1e-9);  // upright
+}
+
 TEST(Nest, AShapeWithoutAreaTakesNoRoomAndNoPage) {
   std::vector<NestShape> shapes(3);
   shapes[0].loops = {circle({0, 0}, 20)};

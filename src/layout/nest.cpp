@@ -209,7 +209,11 @@ struct Page {
   std::vector<double> widest_free;
   std::vector<Placed> pieces;
   double area = 0;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< the box around its pieces' boxes (empty: none)
 };
+
+/// How a piece's spot on a page is chosen among its turns (each at its highest spot).
+enum class SpotRule { highest, smallest_box };
 
 /// The nesting of one order, and how good it is.
 struct Outcome {
@@ -238,8 +242,8 @@ class Nester {
   const Prepared& piece(int i) const { return prepared_[i]; }
 
   /// The pieces placed in this order, each in every `stride`-th of its evenly spaced turns
-  /// (and its best-fitting one).
-  Outcome nest(const std::vector<int>& order, int stride) {
+  /// (and its best-fitting one), its spot chosen by `rule`.
+  Outcome nest(const std::vector<int>& order, int stride, SpotRule rule) {
     Outcome out;
     out.placements.assign(prepared_.size(), {});
     std::vector<Page> pages;
@@ -263,8 +267,8 @@ class Nester {
         if (!page.pieces.empty() && page.area + p.area > width_ * height_) continue;
         Placed at;
         // An empty page holds the piece in some turn (it fits), if not in the coarse ones.
-        if (!best_spot(page, i, stride, at) &&
-            !(page.pieces.empty() && best_spot(page, i, 1, at))) {
+        if (!best_spot(page, i, stride, rule, at) &&
+            !(page.pieces.empty() && best_spot(page, i, 1, rule, at))) {
           if (page.pieces.empty()) {  // no row offset fits after all: alone, as too large
             out.placements[i] = alone(i, static_cast<int>(g));
             page.pieces.push_back({i, 0, 0, 0});
@@ -375,18 +379,39 @@ class Nester {
     return allowed.front().lo;
   }
 
-  /// The highest (then leftmost) spot for shape i on the page over its turns; false if none.
-  bool best_spot(const Page& page, int i, int stride, Placed& best) const {
+  /// The area of the page's box around its pieces with piece i placed at `at`.
+  double box_area_with(const Page& page, const Placed& at) const {
+    const Turn& t = prepared_[at.shape].turns[at.turn];
+    const double x0 = at.x, y0 = at.row * h_, x1 = x0 + t.width, y1 = y0 + t.height;
+    if (page.pieces.empty()) return (x1 - x0) * (y1 - y0);
+    return (std::max(page.x1, x1) - std::min(page.x0, x0)) *
+           (std::max(page.y1, y1) - std::min(page.y0, y0));
+  }
+
+  /// Shape i's spot on the page over its turns, each turn at its highest (then leftmost) spot:
+  /// by `rule`, the highest of them (then the leftmost), or the one that leaves the box around
+  /// the page's pieces smallest (then the highest, the leftmost). False if none.
+  bool best_spot(const Page& page, int i, int stride, SpotRule rule, Placed& best) const {
     const Prepared& p = prepared_[i];
     bool found = false;
+    double best_box = 0;
     for (int ti = 0; ti < static_cast<int>(p.turns.size()); ++ti) {
       const Turn& t = p.turns[ti];
       if (!t.fits || (ti < o_.rotations && ti % stride != 0)) continue;
       const int top = static_cast<int>(std::floor((height_ - t.height) / h_ + 1e-9));
-      for (int row = top; row >= 0 && (!found || row >= best.row); --row) {
+      // Under the highest rule no lower row can win; under the box rule any row can.
+      for (int row = top; row >= 0 && (!found || rule == SpotRule::smallest_box || row >= best.row);
+           --row) {
         const double x = leftmost_x(page, t, row);
         if (x < 0) continue;
-        if (!found || row > best.row || x < best.x - 1e-9) best = {i, ti, row, x}, found = true;
+        const Placed at{i, ti, row, x};
+        const double box = rule == SpotRule::smallest_box ? box_area_with(page, at) : 0.0;
+        const bool higher = !found || row > best.row || (row == best.row && x < best.x - 1e-9);
+        const bool better = rule == SpotRule::highest
+                                ? higher
+                                : !found || box < best_box * (1 - 1e-9) ||
+                                      (box <= best_box * (1 + 1e-9) && higher);
+        if (better) best = at, best_box = box, found = true;
         break;
       }
     }
@@ -427,6 +452,14 @@ class Nester {
       page.widest_free[r] = 0;
       for (const Span& f : page.free[r])
         page.widest_free[r] = std::max(page.widest_free[r], f.hi - f.lo);
+    }
+    const Turn& t = prepared_[at.shape].turns[at.turn];
+    const double x0 = at.x, y0 = at.row * h_, x1 = x0 + t.width, y1 = y0 + t.height;
+    if (page.pieces.empty()) {
+      page.x0 = x0, page.y0 = y0, page.x1 = x1, page.y1 = y1;
+    } else {
+      page.x0 = std::min(page.x0, x0), page.y0 = std::min(page.y0, y0);
+      page.x1 = std::max(page.x1, x1), page.y1 = std::max(page.y1, y1);
     }
     page.pieces.push_back(at);
     page.area += prepared_[at.shape].area;
@@ -473,22 +506,32 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, double width, doubl
   Outcome best;
   std::vector<int> best_order;
   int best_stride = 1;
-  auto attempt = [&](const std::vector<int>& order, int stride) {
-    Outcome out = nester.nest(order, stride);
+  SpotRule best_rule = SpotRule::highest;
+  auto attempt = [&](const std::vector<int>& order, int stride, SpotRule rule) {
+    Outcome out = nester.nest(order, stride, rule);
     ++result.orders_tried;
     if (result.orders_tried == 1 || out.better_than(best))
-      best = std::move(out), best_order = order, best_stride = stride;
+      best = std::move(out), best_order = order, best_stride = stride, best_rule = rule;
   };
   const std::vector<std::vector<int>> orders = first_orders(nester, std::max(1, o.orders - 1), n);
   for (int stride : strides)
-    for (const auto& order : orders) attempt(order, stride);
+    for (const auto& order : orders) attempt(order, stride, SpotRule::highest);
+  // The same orders choosing the spot that keeps each page's pieces in the smallest box, while
+  // the pieces' area leaves a page to save: the highest spot lays a piece longer than the
+  // page is wide across the page's diagonal, where it blocks the most.
+  double area = 0;
+  for (int i = 0; i < n; ++i) area += nester.piece(i).area;
+  const int least_pages = std::max(1, static_cast<int>(std::ceil(area / (width * height) - 1e-9)));
+  if (o.box_passes && best.pages > least_pages)
+    for (int stride : strides)
+      for (const auto& order : orders) attempt(order, stride, SpotRule::smallest_box);
   if (best.pages > 1 && o.orders > 1) {
     std::vector<int> next;
     for (int i : best_order)
       if (best.placements[i].page == best.pages - 1) next.push_back(i);
     for (int i : best_order)
       if (best.placements[i].page != best.pages - 1) next.push_back(i);
-    if (next != best_order) attempt(next, best_stride);
+    if (next != best_order) attempt(next, best_stride, best_rule);
   }
   result.placements = std::move(best.placements);
   result.pages = best.pages;

@@ -36,6 +36,10 @@ struct NestOptions {
   /// coarse and the fine turns, then the best one with its last page's pieces first); the best
   /// kit is kept: fewest pages, then the last page's used height the least.
   int orders = 4;
+  /// While the pieces' area would fit on fewer pages than the best nesting takes, the orders
+  /// are tried again choosing each piece's turn by the smallest box around its page's pieces
+  /// (instead of its lowest point highest).
+  bool box_passes = true;
 };
 
 /// Where one piece went: page point = rotate(piece point, angle) + offset, in the printable
