@@ -354,6 +354,11 @@ struct DiscreteChart {
                          const std::vector<std::vector<int>>& nb) const;
   void smooth_within_tolerance(std::vector<Vec3>& X, const std::vector<char>& fixed,
                                const std::vector<std::vector<int>>& nb) const;
+  /// The most triangles a piece of the region may have (4 times what its area needs at the
+  /// edge length, and 2000 more): more means the chart squeezes part of the region.
+  std::size_t most_triangles() const;
+  /// Whether `triangles` is within most_triangles(); sets the failure if not.
+  bool not_too_many(std::size_t triangles);
   bool faces_like_the_mesh(const std::vector<Vec3>& X, const std::vector<Vec2>& chart_points,
                            const std::vector<Tri>& triangles, const ChartLift& lift);
 };
@@ -652,14 +657,22 @@ void DiscreteChart::smooth_within_tolerance(std::vector<Vec3>& X, const std::vec
 /// aside) facing against the mesh face under their centre, and no more than four times the
 /// triangles 10·A/h² estimates (a chart that squeezes part of the region refines without end
 /// there). Sets `failure` when not.
+std::size_t DiscreteChart::most_triangles() const {
+  const double expected = 10 * area / (opt.edge_length * opt.edge_length);
+  return static_cast<std::size_t>(std::floor(4 * expected + 2000));
+}
+
+bool DiscreteChart::not_too_many(std::size_t triangles) {
+  if (triangles <= most_triangles()) return true;
+  failure = "its chart squeezes part of it (over " + std::to_string(most_triangles()) +
+            " triangles)";
+  return false;
+}
+
 bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X,
                                         const std::vector<Vec2>& chart_points,
                                         const std::vector<Tri>& triangles, const ChartLift& lift) {
-  const double expected = 10 * area / (opt.edge_length * opt.edge_length);
-  if (static_cast<double>(triangles.size()) > 4 * expected + 2000) {
-    failure = "its chart squeezes part of it (" + std::to_string(triangles.size()) + " triangles)";
-    return false;
-  }
+  if (!not_too_many(triangles.size())) return false;
   int against = 0, counted = 0;
   for (const Tri& t : triangles) {
     if (is_sliver_triangle(X[t[0]], X[t[1]], X[t[2]])) continue;
@@ -730,14 +743,19 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   cgal::RefineCriteria crit;
   crit.max_edge = opt.edge_length;
   crit.shape_bound = opt.shape_bound;
-  crit.max_points =
-      static_cast<std::size_t>(20 * area / (0.433 * opt.edge_length * opt.edge_length)) + 20000 + n;
+  // Every Steiner point adds at least one triangle, so past n + most_triangles() points the
+  // piece has more triangles than faces_like_the_mesh allows: refinement stops there, and the
+  // count, which the lift and the fold repair below do not change, refuses it at once.
+  crit.max_points = std::min(
+      static_cast<std::size_t>(20 * area / (0.433 * opt.edge_length * opt.edge_length)) + 20000 + n,
+      n + most_triangles() + 1);
   const cgal::DomainTriangulation tri = cgal::triangulate_domain(
       dom, [&](const Vec2& p) { return lift(p, nullptr, false); }, crit);
   if (tri.triangles.empty()) {
     failure = "its boundary polygon has no area in the chart";
     return out;
   }
+  if (!not_too_many(tri.triangles.size())) return out;
   const int nv = static_cast<int>(tri.points.size());
   std::vector<Vec3> X(nv);
   std::vector<char> fixed(nv, 0);
