@@ -516,15 +516,14 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, double width, doubl
   const std::vector<std::vector<int>> orders = first_orders(nester, std::max(1, o.orders - 1), n);
   for (int stride : strides)
     for (const auto& order : orders) attempt(order, stride, SpotRule::highest);
-  // The same orders choosing the spot that keeps each page's pieces in the smallest box, while
-  // the pieces' area leaves a page to save: the highest spot lays a piece longer than the
-  // page is wide across the page's diagonal, where it blocks the most.
+  // The same orders with the coarse turns, choosing the spot that keeps each page's pieces in
+  // the smallest box, while the pieces' area leaves a page to save: the highest spot lays a
+  // piece longer than the page is wide across the page's diagonal, where it blocks the most.
   double area = 0;
   for (int i = 0; i < n; ++i) area += nester.piece(i).area;
   const int least_pages = std::max(1, static_cast<int>(std::ceil(area / (width * height) - 1e-9)));
   if (o.box_passes && best.pages > least_pages)
-    for (int stride : strides)
-      for (const auto& order : orders) attempt(order, stride, SpotRule::smallest_box);
+    for (const auto& order : orders) attempt(order, strides.front(), SpotRule::smallest_box);
   if (best.pages > 1 && o.orders > 1) {
     std::vector<int> next;
     for (int i : best_order)

@@ -37,8 +37,8 @@ struct NestOptions {
   /// kit is kept: fewest pages, then the last page's used height the least.
   int orders = 4;
   /// While the pieces' area would fit on fewer pages than the best nesting takes, the orders
-  /// are tried again choosing each piece's turn by the smallest box around its page's pieces
-  /// (instead of its lowest point highest).
+  /// are tried again with the coarse turns, choosing each piece's turn by the smallest box
+  /// around its page's pieces (instead of its lowest point highest).
   bool box_passes = true;
 };
 
