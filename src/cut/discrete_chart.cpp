@@ -664,8 +664,8 @@ std::size_t DiscreteChart::most_triangles() const {
 
 bool DiscreteChart::not_too_many(std::size_t triangles) {
   if (triangles <= most_triangles()) return true;
-  failure = "its chart squeezes part of it (over " + std::to_string(most_triangles()) +
-            " triangles)";
+  failure =
+      "its chart squeezes part of it (over " + std::to_string(most_triangles()) + " triangles)";
   return false;
 }
 

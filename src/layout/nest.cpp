@@ -407,10 +407,10 @@ class Nester {
         const Placed at{i, ti, row, x};
         const double box = rule == SpotRule::smallest_box ? box_area_with(page, at) : 0.0;
         const bool higher = !found || row > best.row || (row == best.row && x < best.x - 1e-9);
-        const bool better = rule == SpotRule::highest
-                                ? higher
-                                : !found || box < best_box * (1 - 1e-9) ||
-                                      (box <= best_box * (1 + 1e-9) && higher);
+        const bool better =
+            rule == SpotRule::highest
+                ? higher
+                : !found || box < best_box * (1 - 1e-9) || (box <= best_box * (1 + 1e-9) && higher);
         if (better) best = at, best_box = box, found = true;
         break;
       }
