@@ -1,9 +1,12 @@
 #include "layout/nest.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <numbers>
 #include <numeric>
 
@@ -423,6 +426,9 @@ class Nester {
   const std::vector<std::vector<Span>>& grown(int i, int ti, int& below) {
     below = static_cast<int>(std::ceil(o_.gap / h_)) + 1;
     const auto key = std::make_pair(i, ti);
+    // Orders are nested at the same time: one sum per piece and turn for all of them, made
+    // under the lock (CGAL's exact sums are not run side by side).
+    const std::lock_guard<std::mutex> lock(grown_mutex_);
     if (auto it = grown_.find(key); it != grown_.end()) return it->second;
     const Prepared& p = prepared_[i];
     const Turn& t = p.turns[ti];
@@ -470,6 +476,7 @@ class Nester {
   int rows_;
   std::vector<Prepared> prepared_;
   std::map<std::pair<int, int>, std::vector<std::vector<Span>>> grown_;
+  std::mutex grown_mutex_;
 };
 
 /// The orders to try first: by area, by longest side, by hull area (each largest first, ties
@@ -507,30 +514,49 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, double width, doubl
   std::vector<int> best_order;
   int best_stride = 1;
   SpotRule best_rule = SpotRule::highest;
-  auto attempt = [&](const std::vector<int>& order, int stride, SpotRule rule) {
-    Outcome out = nester.nest(order, stride, rule);
-    ++result.orders_tried;
-    if (result.orders_tried == 1 || out.better_than(best))
-      best = std::move(out), best_order = order, best_stride = stride, best_rule = rule;
+  // A batch of nestings run at the same time (each reads the pieces and shares only the
+  // grown covers), then judged in the batch's order: the same kit as one after the other.
+  struct Try {
+    std::vector<int> order;
+    int stride;
+    SpotRule rule;
+  };
+  auto attempt = [&](const std::vector<Try>& batch) {
+    std::vector<Outcome> outs(batch.size());
+    tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t k) {
+      outs[k] = nester.nest(batch[k].order, batch[k].stride, batch[k].rule);
+    });
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      ++result.orders_tried;
+      if (result.orders_tried == 1 || outs[k].better_than(best))
+        best = std::move(outs[k]), best_order = batch[k].order, best_stride = batch[k].stride,
+        best_rule = batch[k].rule;
+    }
   };
   const std::vector<std::vector<int>> orders = first_orders(nester, std::max(1, o.orders - 1), n);
+  std::vector<Try> first;
   for (int stride : strides)
-    for (const auto& order : orders) attempt(order, stride, SpotRule::highest);
+    for (const auto& order : orders) first.push_back({order, stride, SpotRule::highest});
+  attempt(first);
   // The same orders with the coarse turns, choosing the spot that keeps each page's pieces in
   // the smallest box, while the pieces' area leaves a page to save: the highest spot lays a
   // piece longer than the page is wide across the page's diagonal, where it blocks the most.
   double area = 0;
   for (int i = 0; i < n; ++i) area += nester.piece(i).area;
   const int least_pages = std::max(1, static_cast<int>(std::ceil(area / (width * height) - 1e-9)));
-  if (o.box_passes && best.pages > least_pages)
-    for (const auto& order : orders) attempt(order, strides.front(), SpotRule::smallest_box);
+  if (o.box_passes && best.pages > least_pages) {
+    std::vector<Try> boxes;
+    for (const auto& order : orders)
+      boxes.push_back({order, strides.front(), SpotRule::smallest_box});
+    attempt(boxes);
+  }
   if (best.pages > 1 && o.orders > 1) {
     std::vector<int> next;
     for (int i : best_order)
       if (best.placements[i].page == best.pages - 1) next.push_back(i);
     for (int i : best_order)
       if (best.placements[i].page != best.pages - 1) next.push_back(i);
-    if (next != best_order) attempt(next, best_stride, best_rule);
+    if (next != best_order) attempt({{next, best_stride, best_rule}});
   }
   result.placements = std::move(best.placements);
   result.pages = best.pages;
