@@ -653,10 +653,6 @@ void DiscreteChart::smooth_within_tolerance(std::vector<Vec3>& X, const std::vec
   }
 }
 
-/// The lifted triangles must lie like the region's mesh: no more than 5 % of them (slivers
-/// aside) facing against the mesh face under their centre, and no more than four times the
-/// triangles 10·A/h² estimates (a chart that squeezes part of the region refines without end
-/// there). Sets `failure` when not.
 std::size_t DiscreteChart::most_triangles() const {
   const double expected = 10 * area / (opt.edge_length * opt.edge_length);
   return static_cast<std::size_t>(std::floor(4 * expected + 2000));
@@ -669,6 +665,10 @@ bool DiscreteChart::not_too_many(std::size_t triangles) {
   return false;
 }
 
+/// The lifted triangles must lie like the region's mesh: no more than 5 % of them (slivers
+/// aside) facing against the mesh face under their centre, and no more than four times the
+/// triangles 10·A/h² estimates (a chart that squeezes part of the region refines without end
+/// there). Sets `failure` when not.
 bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X,
                                         const std::vector<Vec2>& chart_points,
                                         const std::vector<Tri>& triangles, const ChartLift& lift) {
