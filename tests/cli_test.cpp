@@ -637,7 +637,8 @@ TEST(Cli, TheQueensShortCutPartsGetOneTabAlongTheirRunAndEveryGluedPairHasATab) 
   }
   EXPECT_GT(glued, 40);
   EXPECT_EQ(bare, 0);
-  EXPECT_EQ(report.at("pairs_without_tab").get<int>(), bare);
+  EXPECT_EQ(report.at("seams_without_tab").get<int>(), bare);
+  EXPECT_EQ(report.at("pairs_without_tab").get<int>(), 0);
 }
 
 TEST(Cli, MaxStretchSetsTheBudgetAndRefusesALargestBelowItsPercentile) {

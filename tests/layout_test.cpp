@@ -447,11 +447,11 @@ TEST(Layout, EveryGluedPairHasOneLabelOnEachOfItsTwoEdgesOfEqualLength) {
   for (std::size_t i = 0; i < order.size(); ++i) EXPECT_EQ(order[i], static_cast<int>(i));
 }
 
-TEST(Layout, ANarrowDartGetsAFlapInsideItsSlit) {
-  // A 40 mm square with a dart 10 mm deep from the middle of its bottom edge, 0.8 mm wide at
-  // the mouth: no 1 mm tab fits beside either side. Both sides are cut 0 of the one piece (in
-  // 3D the mouth's two corners are one point); the rest of the outline is border.
-  const Vec2 m0{19.6, 0}, tip{20, 10}, m1{20.4, 0};
+/// A 40 mm square with a dart `depth` mm deep from the middle of its bottom edge, `mouth` mm
+/// wide there. Both sides are cut 0 of the one piece (in 3D the mouth's two corners are one
+/// point); the rest of the outline is border.
+FlatSet square_with_dart(double depth, double mouth) {
+  const Vec2 m0{20 - 0.5 * mouth, 0}, tip{20, depth}, m1{20 + 0.5 * mouth, 0};
   FlatSet set;
   Piece p;
   FlatPiece fp;
@@ -467,13 +467,19 @@ TEST(Layout, ANarrowDartGetsAFlapInsideItsSlit) {
     e.side = a == 2;
     return e;
   });
-  ASSERT_EQ(p.boundary.size(), 1u);
   set.pieces.pieces.push_back(p);
   CutLine c;
   c.rule = "dart";
   c.pieces = {0, 0};
   set.pieces.cuts.push_back(c);
   set.flat.push_back(fp);
+  return set;
+}
+
+TEST(Layout, ANarrowDartGetsAFlapInsideItsSlit) {
+  // A dart 10 mm deep, 0.8 mm wide at the mouth: no 1 mm tab fits beside either side.
+  const FlatSet set = square_with_dart(10, 0.8);
+  ASSERT_EQ(set.pieces.pieces[0].boundary.size(), 1u);
   const Layout L = layout_pieces(set, 1.0, LayoutOptions{});
   ASSERT_EQ(L.glue.size(), 1u);
   const GlueEdge& g = L.glue[0];
@@ -498,6 +504,22 @@ TEST(Layout, ANarrowDartGetsAFlapInsideItsSlit) {
   EXPECT_NEAR(flap, 0.8 * wedge, 0.05 * wedge);  // 0.8 of the slit's width all along
   ASSERT_EQ(pp.cut_lines.size(), 1u);
   EXPECT_EQ(count_polygon_crossings(pp.cut_lines[0]), 0);
+}
+
+TEST(Layout, AShortDartGetsAFlapWhereItOpensEnoughAndNoneWhereItIsTooNarrow) {
+  // 1 mm deep and 0.8 mm wide at the mouth: at least least_flap_length_mm long and
+  // least_flap_slit_mm wide, a flap. 0.4 mm wide: nothing fits in it (flattening parts such a
+  // slit onto two pieces instead, part_narrow_slits).
+  const LayoutOptions o;
+  ASSERT_LE(o.least_flap_length_mm, 1.0);
+  const Layout wide = layout_pieces(square_with_dart(1, 0.8), 1.0, o);
+  ASSERT_EQ(wide.glue.size(), 1u);
+  EXPECT_EQ(wide.glue[0].tabs[0] + wide.glue[0].tabs[1], 1);
+  ASSERT_EQ(wide.pieces[0].tabs.size(), 1u);
+  const Layout narrow = layout_pieces(square_with_dart(1, 0.4), 1.0, o);
+  ASSERT_EQ(narrow.glue.size(), 1u);
+  EXPECT_EQ(narrow.glue[0].tabs[0] + narrow.glue[0].tabs[1], 0);
+  EXPECT_TRUE(narrow.pieces[0].tabs.empty());
 }
 
 /// A flat piece: the polygon `outline` (counter-clockwise, x y at z = 0, mm) fanned from

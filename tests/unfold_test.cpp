@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <set>
 
 #include "core/errors.h"
 #include "core/polygon2d.h"
@@ -865,6 +866,58 @@ TEST(CloseNarrowSlits, ADartThePaperNeedsStaysOpenHoweverShort) {
   EXPECT_FALSE(cone.pieces.cuts[0].closed);
   EXPECT_EQ(cone.pieces.pieces[0].boundary[0].size(), 24u + 2 * 8);
   EXPECT_EQ(cone.flat[0].uv, development);  // its development, untouched
+}
+
+TEST(PartNarrowSlits, ADartThatWouldNotCloseIsPartedOntoTwoPiecesFromItsTip) {
+  // A cone of half-angle asin 0.9 lacks a tenth of a turn: its dart opens 4 sin(0.1 π) ≈ 1.24
+  // at the rim. Welded shut, its map would strain far beyond the budget; narrower than
+  // part_slit_width, it is parted instead: a cut from its tip, the apex, across to the rim
+  // leaves its two sides on two pieces, each part of the cone and so flat without stretch.
+  FlatSet cone = cone_cut_open(0.9);
+  const double area = surface_area(cone.pieces.pieces[0].mesh);
+  FlattenOptions opt;
+  opt.close_slit_width = 2;
+  EXPECT_EQ(part_narrow_slits(cone, opt), 0);  // no width set: nothing is parted
+  EXPECT_EQ(close_narrow_slits(cone, opt), 0);
+  opt.part_slit_width = 1.2;  // narrower than it opens: kept
+  EXPECT_EQ(part_narrow_slits(cone, opt), 0);
+  opt.part_slit_width = 2;
+  ASSERT_EQ(part_narrow_slits(cone, opt), 1);
+  ASSERT_EQ(cone.pieces.pieces.size(), 2u);
+  ASSERT_EQ(cone.flat.size(), 2u);
+  ASSERT_EQ(cone.pieces.cuts.size(), 2u);
+  const CutLine &dart = cone.pieces.cuts[0], &parting = cone.pieces.cuts[1];
+  EXPECT_FALSE(dart.closed);
+  EXPECT_EQ(parting.rule, "split");
+  EXPECT_NEAR(parting.length, 2.0, 1e-9);  // apex to rim along a ruling
+  for (const CutLine* c : {&dart, &parting}) {
+    EXPECT_GE(c->pieces[0], 0);
+    EXPECT_GE(c->pieces[1], 0);
+    EXPECT_NE(c->pieces[0], c->pieces[1]);
+  }
+  double sum = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Piece& p = cone.pieces.pieces[i];
+    const FlatPiece& f = cone.flat[i];
+    const double a = surface_area(p.mesh);
+    sum += a;
+    EXPECT_GE(a, 0.3 * area) << i;  // the most even of the partings
+    EXPECT_EQ(euler_characteristic(p), 1) << i;
+    ASSERT_EQ(p.boundary.size(), 1u);
+    std::set<int> sides_of_dart;
+    for (const PieceEdge& e : p.boundary[0])
+      if (e.kind == EdgeKind::cut && e.id == 0) sides_of_dart.insert(e.side);
+    EXPECT_EQ(sides_of_dart.size(), 1u) << i;
+    EXPECT_EQ(p.cuts, (std::vector<int>{0, 1})) << i;
+    EXPECT_TRUE(f.quality.valid()) << i;
+    EXPECT_LT(f.quality.strain_max, 1e-6) << i;
+    EXPECT_LT(f.quality.boundary_error, 1e-6) << i;
+    EXPECT_EQ(f.uv.size(), p.mesh.V.size()) << i;
+    ASSERT_FALSE(p.notes.empty());
+    EXPECT_NE(p.notes.back().find("parted from the other side of cut 0"), std::string::npos);
+  }
+  EXPECT_NEAR(sum, area, 1e-9 * area);         // nothing lost
+  EXPECT_EQ(part_narrow_slits(cone, opt), 0);  // nothing left to part
 }
 
 /// The saddle z = h (x² − y²) over the unit disk, as one piece with a border boundary.

@@ -14,7 +14,8 @@
 
 namespace qc {
 
-std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path, int cut_id) {
+std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path, int cut_id,
+                               std::vector<std::vector<int>>* origins) {
   std::map<std::pair<int, int>, bool> on_path;  // undirected → runs along the path's direction
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const int a = path[i], b = path[i + 1];
@@ -28,6 +29,7 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
   int count = 0;
   const std::vector<int> comp = triangle_components(split.F, count);
   std::vector<Piece> out;
+  if (origins) origins->clear();
   for (int c = 0; c < count; ++c) {
     Piece p;
     p.region = piece.region;
@@ -68,6 +70,7 @@ std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path,
     });
     p.cuts = boundary_cuts(p);
     out.push_back(std::move(p));
+    if (origins) origins->push_back(std::move(orig));
   }
   return out;
 }

@@ -15,8 +15,10 @@ namespace qc {
 /// Splits a piece along a path of its vertices from one boundary vertex to another
 /// (consecutive path vertices joined by mesh edges). The new edges become a cut with id
 /// `cut_id` (side 0 where the piece walks the path in its direction). Returns the pieces (two
-/// for a path that crosses the piece).
-std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path, int cut_id);
+/// for a path that crosses the piece); `origins`, when given, receives per piece the vertex
+/// of `piece` each of its vertices copies.
+std::vector<Piece> split_piece(const Piece& piece, const std::vector<int>& path, int cut_id,
+                               std::vector<std::vector<int>>* origins = nullptr);
 
 /// Where to cut a closed genus-0 triangle mesh (no boundary, V − E + F = 2) so that it opens to
 /// a disk: a tree of shortest edge paths joining its cone vertices — those whose angle defect

@@ -335,10 +335,20 @@ void add_layout_report(nlohmann::ordered_json& report, const Layout& layout) {
                      {"closed", g.closed},
                      {"length_mm", {g.length_mm[0], g.length_mm[1]}}});
   report["seams"] = seams;
-  int bare = 0;
-  for (const GlueEdge& g : layout.glue)
-    bare += !g.closed && g.pieces[0] >= 0 && g.pieces[1] >= 0 && g.tabs[0] + g.tabs[1] == 0;
-  report["pairs_without_tab"] = bare;
+  // Glued pairs as evaluate counts them: two pieces (or a piece and itself) glued along one
+  // or more seams or cuts, bare when none of these has a tab on either side.
+  int bare_seams = 0;
+  std::map<std::pair<int, int>, bool> tabbed;  // piece pair → some seam of it has a tab
+  for (const GlueEdge& g : layout.glue) {
+    if (g.closed || g.pieces[0] < 0 || g.pieces[1] < 0) continue;
+    const bool tab = g.tabs[0] + g.tabs[1] > 0;
+    bare_seams += !tab;
+    tabbed[std::minmax(g.pieces[0], g.pieces[1])] |= tab;
+  }
+  int bare_pairs = 0;
+  for (const auto& [pair, tab] : tabbed) bare_pairs += !tab;
+  report["pairs_without_tab"] = bare_pairs;
+  report["seams_without_tab"] = bare_seams;
   report["labels_omitted"] = layout.labels_omitted;
   report["names_omitted"] = layout.names_omitted;
   report["layout_notes"] = layout.notes;

@@ -46,7 +46,9 @@ std::vector<std::string> legend_lines(const Layout& layout, const FlatSet& flat)
 /// Adds to `report`: "pages", "paper" {"width_mm", "height_mm", "margin_mm"}, "utilisation",
 /// each piece's "page" (1-based, as in page-NN.svg) and "name", "seams" [{"id", "kind",
 /// "label", "pieces", "tabs", "length_mm"}] (every glued pair, seams and cuts; "label" as
-/// printed), "pairs_without_tab" (glued pairs with a tab on neither side), "labels_omitted" (edge
+/// printed), "pairs_without_tab" (glued pairs of pieces, or of a piece with itself, whose
+/// every shared seam and cut has a tab on neither side: evaluate's count), "seams_without_tab"
+/// (the entries of "seams" with a tab on neither side), "labels_omitted" (edge
 /// labels with no room clear of the outline and the other labels), "names_omitted" (pieces too
 /// small for their name) and "layout_notes".
 void add_layout_report(nlohmann::ordered_json& report, const Layout& layout);

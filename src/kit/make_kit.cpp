@@ -69,6 +69,9 @@ FlattenOptions flatten_options(const KitOptions& o, double mm_per_normalised) {
   fo.max_shape_error = o.max_shape_error;
   fo.close_slit_width = o.close_slit_width_mm / mm_per_normalised;
   fo.close_slit_length = o.close_slit_length_mm / mm_per_normalised;
+  // What no flap fits is parted onto two pieces, so that a tab glues it.
+  if (o.layout.tabs != TabMode::none)
+    fo.part_slit_width = o.layout.least_flap_slit_mm / mm_per_normalised;
   return fo;
 }
 

@@ -929,14 +929,15 @@ void attach_tab(Draft& d, Tab t, const Segment& sg, int g, int side, GlueEdge& g
 
 /// Glued pairs still without a tab whose two sides are on one piece — a dart or a gore slit
 /// too narrow for a 1 mm tab, closing in to its tip: one side gets a flap that fills 0.8 of
-/// the slit (make_slit_flap), where the slit is 0.5 mm wide or more somewhere and 1.5 mm long.
+/// the slit (make_slit_flap), where the slit is least_flap_slit_mm wide or more somewhere and
+/// least_flap_length_mm long.
 /// The slit is then cut along its other side and closed by laying that side over the flap
 /// (a dart overlapped rather than butted), instead of held by nothing.
 void tab_narrow_slits(const PieceSet& ps, const std::vector<Segment>& segments,
                       const std::vector<GluePair>& pairs, std::vector<Draft>& drafts,
                       const LayoutOptions& o, Layout& out) {
   if (o.tabs == TabMode::none) return;
-  constexpr double kSlitShare = 0.8, kLeastSlit = 0.5, kLeastLength = 1.5;  // share; mm; mm
+  constexpr double kSlitShare = 0.8;
   for (std::size_t g = 0; g < pairs.size(); ++g) {
     GlueEdge& ge = out.glue[g];
     if (ge.closed || ge.pieces[0] < 0 || ge.pieces[0] != ge.pieces[1] ||
@@ -948,11 +949,11 @@ void tab_narrow_slits(const PieceSet& ps, const std::vector<Segment>& segments,
       for (int v : segment_vertices(ps, segments[pairs[g].seg[side]]))
         poly[side].push_back(d.uv[v]);
     const std::size_t n = poly[0].size();
-    if (n < 2 || poly[1].size() != n || polyline_length(poly[0]) < kLeastLength) continue;
+    if (n < 2 || poly[1].size() != n || polyline_length(poly[0]) < o.least_flap_length_mm) continue;
     double widest = 0;
     for (std::size_t m = 0; m < n; ++m)
       widest = std::max(widest, length(poly[1][n - 1 - m] - poly[0][m]));
-    if (widest < kLeastSlit) continue;
+    if (widest < o.least_flap_slit_mm) continue;
     for (int side = 0; side < 2 && ge.tabs[0] + ge.tabs[1] == 0; ++side) {
       const Segment& sg = segments[pairs[g].seg[side]];
       Tab t = make_slit_flap(poly[side], poly[1 - side], kSlitShare);

@@ -44,6 +44,10 @@ struct LayoutOptions {
   /// more than this, and at least every max_tab_run_mm, so it folds along a curved edge.
   double notch_angle_deg = 25;
   double max_tab_run_mm = 30;
+  /// A dart or slit of one piece too narrow for a tab gets a flap filling 0.8 of it where it
+  /// opens this wide somewhere and runs this long (mm): narrower, nothing can be glued into it.
+  double least_flap_slit_mm = 0.5;
+  double least_flap_length_mm = 0.8;
   /// Two edge parts of a seam whose ends do not meet exactly (a region kept on its own mesh
   /// faces follows the mesh, not the seam curve) are still partners when their ends are this
   /// close in 3D (normalised units, bounding-box diagonal 1).

@@ -1193,6 +1193,30 @@ struct ClosedSlit {
   SlitOpening opening;
 };
 
+/// The note of a piece whose slit was welded shut; `elsewhere`: the cut still runs on other
+/// pieces.
+std::string closed_slit_note(const ClosedSlit& s, const CutLine& cut, bool elsewhere,
+                             const FlattenOptions& opt) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "cut %d (%s) closed again%s: on paper it opened %.3g wide and ran %.3g long "
+                "(normalised units; slits under %.3g wide or %.3g long are closed), and the "
+                "piece flattens whole",
+                s.cut, cut.rule.c_str(), elsewhere ? " on this piece" : "", s.opening.width,
+                s.opening.length, opt.close_slit_width, opt.close_slit_length);
+  return buf;
+}
+
+/// The cuts some piece has an edge of.
+std::set<int> cuts_left(const std::vector<Piece>& pieces) {
+  std::set<int> left;
+  for (const Piece& p : pieces)
+    for (const auto& loop : p.boundary)
+      for (const PieceEdge& e : loop)
+        if (e.kind == EdgeKind::cut) left.insert(e.id);
+  return left;
+}
+
 /// Whether a slit opening is one close_narrow_slits closes.
 bool is_narrow(const SlitOpening& s, const FlattenOptions& opt) {
   return s.found && (s.width < opt.close_slit_width || s.length < opt.close_slit_length);
@@ -1281,16 +1305,10 @@ bool map_welded_ring(Work& w, const Piece& before, const std::vector<Vec2>& befo
   }
 }
 
-/// A piece's map once a slit is welded: map_piece with every method (no room for a cut); a
-/// piece that was bent already (its slit open) bent again as the last pass bends
-/// (bend_pieces), where the surface option asks for it. A piece on the model or its quadric is
-/// not bent for a slit: it is closed only if it flattens well as it is. A piece the weld left
-/// a ring is mapped by map_welded_ring from `welded_uv` (`before`, `before_uv`: the piece and
-/// map with the slit), as it is.
-bool map_closed_piece(Work& w, const Piece& before, const std::vector<Vec2>& before_uv,
-                      const std::vector<Vec2>& welded_uv, const FlattenOptions& opt, FlatPiece& m) {
-  if (w.piece.boundary.size() > 1)
-    return map_welded_ring(w, before, before_uv, welded_uv, m) && m.quality.valid();
+/// A disk's map with no room left for a cut (map_piece with every method), one-to-one: a
+/// piece that was bent already bent again as the last pass bends (bend_pieces), where the
+/// surface option asks for it; a piece on the model or its quadric as it is.
+bool map_uncut(Work& w, const FlattenOptions& opt, FlatPiece& m) {
   const SplitBudget no_cuts;
   if (!map_piece(w, opt, no_cuts, m) || !m.quality.valid()) return false;
   if (!(w.piece.shape_error > 0)) return true;
@@ -1298,6 +1316,17 @@ bool map_closed_piece(Work& w, const Piece& before, const std::vector<Vec2>& bef
       (opt.surface == PieceSurface::over_budget && over_stretch_budget(m.quality, opt)))
     bend_piece(w.piece, m, opt, opt.surface == PieceSurface::over_budget);
   return true;
+}
+
+/// A piece's map once a slit is welded: map_uncut (a piece on the model or its quadric is not
+/// bent for a slit: it is closed only if it flattens well as it is). A piece the weld left a
+/// ring is mapped by map_welded_ring from `welded_uv` (`before`, `before_uv`: the piece and
+/// map with the slit), as it is.
+bool map_closed_piece(Work& w, const Piece& before, const std::vector<Vec2>& before_uv,
+                      const std::vector<Vec2>& welded_uv, const FlattenOptions& opt, FlatPiece& m) {
+  if (w.piece.boundary.size() > 1)
+    return map_welded_ring(w, before, before_uv, welded_uv, m) && m.quality.valid();
+  return map_uncut(w, opt, m);
 }
 
 /// How far one glued run of a closed piece's outline (its edges along one side of one seam or
@@ -1369,6 +1398,261 @@ std::vector<ClosedSlit> close_slits_of_piece(Piece& piece, FlatPiece& fp,
   return closed;
 }
 
+/// The vertices of a piece's boundary loop between the two sides of cut `cut` on it, both
+/// ways round: gaps[0] from where side 0's run ends to where side 1's begins, gaps[1] from
+/// where side 1's ends to where side 0's begins, in loop order (a dart's tip alone is one of
+/// them). Both empty unless the cut lies on one loop, each side one run of it.
+std::array<std::vector<int>, 2> slit_gaps(const Piece& p, int cut) {
+  std::array<std::vector<int>, 2> gaps;
+  int on = -1;
+  for (std::size_t l = 0; l < p.boundary.size(); ++l)
+    for (const PieceEdge& e : p.boundary[l])
+      if (e.kind == EdgeKind::cut && e.id == cut) {
+        if (on >= 0 && on != static_cast<int>(l)) return gaps;
+        on = static_cast<int>(l);
+      }
+  if (on < 0) return gaps;
+  const auto& loop = p.boundary[on];
+  const int n = static_cast<int>(loop.size());
+  auto side_of = [&](int i) {
+    const PieceEdge& e = loop[i % n];
+    return e.kind == EdgeKind::cut && e.id == cut ? std::clamp(e.side, 0, 1) : -1;
+  };
+  std::vector<int> on_cut;  // the cut's edges, in loop order
+  for (int i = 0; i < n; ++i)
+    if (side_of(i) >= 0) on_cut.push_back(i);
+  std::array<int, 2> last{-1, -1}, first{-1, -1};  // per side: its run's last and first edge
+  int changes = 0;
+  for (std::size_t k = 0; k < on_cut.size(); ++k) {
+    const int i = on_cut[k], j = on_cut[(k + 1) % on_cut.size()];
+    if (side_of(i) == side_of(j)) continue;
+    ++changes;
+    last[side_of(i)] = i, first[side_of(j)] = j;
+  }
+  if (changes != 2) return gaps;
+  for (int s = 0; s < 2; ++s)
+    for (int k = last[s] + 1;; ++k) {
+      gaps[s].push_back(loop[k % n].from);
+      if (k % n == first[1 - s]) break;
+    }
+  return gaps;
+}
+
+/// The part of a list from `lo` to `hi` of its length (fractions; at least its middle
+/// element), or all of it when shorter than 4.
+std::vector<int> middle_share(const std::vector<int>& v, double lo, double hi) {
+  if (v.size() < 4) return v;
+  const double n = static_cast<double>(v.size());
+  const auto a = static_cast<long>(std::floor(lo * n)),
+             b = std::max(a + 1, static_cast<long>(std::ceil(hi * n)));
+  return {v.begin() + a, v.begin() + std::min(b, static_cast<long>(v.size()))};
+}
+
+/// Paths across a piece that part the two sides of cut `cut` onto two pieces: the shortest
+/// path inside from the boundary between the sides one way round (slit_gaps) to the boundary
+/// between them the other way. First from any of `aims` there (the tip of another slit to
+/// part, so that one cut parts both) to each fifth of the other gap, then from the middle
+/// fifth of one gap to the other's, the middle half, and anywhere on them; each distinct path
+/// once.
+std::vector<std::vector<int>> parting_paths(const Piece& p, int cut, const std::vector<int>& aims) {
+  const auto gaps = slit_gaps(p, cut);
+  if (gaps[0].empty() || gaps[1].empty()) return {};
+  const std::vector<char> on_boundary = boundary_flags(p);
+  std::vector<std::vector<int>> paths;
+  auto add = [&](const std::vector<int>& from, const std::vector<int>& to) {
+    std::vector<char> target(p.mesh.V.size(), 0);
+    for (int v : to) target[v] = 1;
+    std::vector<int> path =
+        shortest_path_to(p, on_boundary, from, [&](int v) { return target[v] != 0; });
+    if (path.size() >= 2 && std::find(paths.begin(), paths.end(), path) == paths.end())
+      paths.push_back(std::move(path));
+  };
+  constexpr double kMargins[] = {0.4, 0.25, 0.0};
+  for (int s = 0; s < 2; ++s) {
+    std::vector<int> tips;
+    for (int v : gaps[1 - s])
+      if (std::find(aims.begin(), aims.end(), v) != aims.end()) tips.push_back(v);
+    if (!tips.empty())
+      for (int fifth = 0; fifth < 5; ++fifth)
+        add(tips, middle_share(gaps[s], 0.2 * fifth, 0.2 * (fifth + 1)));
+  }
+  for (const double margin : kMargins)
+    add(middle_share(gaps[0], margin, 1 - margin), middle_share(gaps[1], margin, 1 - margin));
+  return paths;
+}
+
+/// Partings per piece, and parting paths mapped per slit (part_narrow_slits).
+constexpr int kMostPartings = 4;
+constexpr int kMostPartingTries = 3;
+
+/// A piece cut in two along a parting path: the parts, and per part the vertex of the piece
+/// each of its vertices copies (split_piece).
+struct Parting {
+  std::vector<Piece> parts;
+  std::vector<std::vector<int>> origins;
+};
+
+/// The two parts of a piece along each parting path of cut `cut` (parting_paths, aiming at
+/// the tips of the other cuts in `narrow`, the slits to part) that are both at least
+/// min_piece_area: those that leave the fewest of `narrow` with both sides on one part first,
+/// then the most even (by the smaller part's area; ties in the paths' order).
+std::vector<Parting> partings(const Piece& piece, int cut, int cut_id,
+                              const std::vector<int>& narrow, const FlattenOptions& opt) {
+  std::vector<int> aims;  // the tips of the other slits to part
+  for (int c : narrow)
+    if (c != cut)
+      for (const std::vector<int>& gap : slit_gaps(piece, c))
+        if (gap.size() == 1) aims.push_back(gap[0]);
+  struct Found {
+    int left;
+    double smaller;
+    Parting parting;
+  };
+  std::vector<Found> found;
+  for (const std::vector<int>& path : parting_paths(piece, cut, aims)) {
+    Parting pt;
+    pt.parts = split_piece(piece, path, cut_id, &pt.origins);
+    if (pt.parts.size() != 2) continue;
+    double smaller = std::numeric_limits<double>::infinity();
+    int left = 0;
+    for (const Piece& h : pt.parts) {
+      smaller = std::min(smaller, piece_area(h));
+      for (int c : cuts_on_both_sides(h))
+        left += std::find(narrow.begin(), narrow.end(), c) != narrow.end();
+    }
+    if (smaller >= opt.min_piece_area) found.push_back({left, smaller, std::move(pt)});
+  }
+  std::stable_sort(found.begin(), found.end(), [](const Found& x, const Found& y) {
+    return x.left != y.left ? x.left < y.left : x.smaller > y.smaller;
+  });
+  std::vector<Parting> out;
+  for (Found& f : found) out.push_back(std::move(f.parting));
+  return out;
+}
+
+/// Whether a part's map is one to keep: one-to-one, keeping the boundary lengths (to
+/// max_boundary_error or no worse than the piece's map `fp`, in all and along every glued
+/// run: glued_runs_kept), fitting the page, straining no more than `fp` beyond the budget.
+bool part_map_is_good(const Piece& piece, const FlatPiece& fp, const Piece& part,
+                      const FlatPiece& m, const FlattenOptions& opt) {
+  bool fits = true;
+  map_is_good(m, true, opt, fits);
+  return m.quality.valid() &&
+         m.quality.boundary_error <= std::max(opt.max_boundary_error, fp.quality.boundary_error) &&
+         fits && stretch_excess(m.quality, opt) <= std::max(1.0, stretch_excess(fp.quality, opt)) &&
+         glued_runs_kept(piece, fp.uv, part, m.uv);
+}
+
+/// The maps of the two parts of `piece` (map `fp`): each disk mapped again whole (map_uncut:
+/// a smaller piece may flatten with less stretch), else — or where that map is not kept
+/// (part_map_is_good) — the piece's own map on the part's vertices, which the cut only
+/// divides; nothing when either is not kept. The parts may be bent again (`works`).
+std::optional<std::array<FlatPiece, 2>> part_maps(const Piece& piece, const FlatPiece& fp,
+                                                  std::array<Work, 2>& works,
+                                                  const std::vector<std::vector<int>>& origins,
+                                                  const FlattenOptions& opt) {
+  std::array<FlatPiece, 2> maps;
+  for (int k = 0; k < 2; ++k) {
+    FlatPiece& m = maps[k];
+    if (works[k].piece.boundary.size() == 1) {
+      Work again = works[k];
+      if (map_uncut(again, opt, m) && part_map_is_good(piece, fp, again.piece, m, opt)) {
+        works[k] = std::move(again);
+        m.original = fp.original, m.splits = fp.splits + 1;
+        continue;
+      }
+    }
+    m = FlatPiece{};
+    for (int v : origins[k]) m.uv.push_back(fp.uv[v]);
+    m.method = fp.method;
+    m.quality = measure_unfolding(works[k].piece.mesh, m.uv);
+    forgive_closed_slits(works[k].piece, m);
+    if (!part_map_is_good(piece, fp, works[k].piece, m, opt)) return std::nullopt;
+    m.original = fp.original, m.splits = fp.splits + 1;
+  }
+  return maps;
+}
+
+/// The parts of a parted piece with their maps, noted, onto `todo`; the first keeps the
+/// slits the piece had welded (`closed`).
+void keep_parts(std::array<Work, 2>& works, std::array<FlatPiece, 2>& maps, int cut,
+                const SlitOpening& opening, const FlattenOptions& opt,
+                std::vector<ClosedSlit>& closed,
+                std::vector<std::tuple<Piece, FlatPiece, std::vector<ClosedSlit>>>& todo) {
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                "parted from the other side of cut %d by a cut across the piece: that slit opened "
+                "%.3g wide on paper (normalised units), too narrow for a flap, and would not close "
+                "without straining the piece",
+                cut, opening.width);
+  for (int k = 1; k >= 0; --k) {
+    auto& notes = works[k].piece.notes;
+    notes.erase(std::remove_if(notes.begin(), notes.end(), is_map_problem_note), notes.end());
+    if (!works[k].map_note.empty()) notes.push_back(works[k].map_note);
+    if (over_stretch_budget(maps[k].quality, opt))
+      notes.push_back(stretch_note(maps[k].quality, opt));
+    notes.push_back(buf);
+    todo.emplace_back(std::move(works[k].piece), std::move(maps[k]),
+                      k == 0 ? std::move(closed) : std::vector<ClosedSlit>{});
+  }
+}
+
+/// What one piece became once its narrow slits were parted (part_narrow_slits): its pieces,
+/// their maps and a rule per parting cut (numbered from kLocal), and per piece the slits
+/// welded shut once parted from the rest.
+struct PartedPiece {
+  Result res;
+  std::vector<std::vector<ClosedSlit>> closed;
+};
+
+/// One piece with its narrow slits parted (part_narrow_slits). Each part first has its own
+/// narrow slits welded where it now flattens well whole (close_slits_of_piece: a slit the
+/// whole piece could not take up, a part may), then what is left parted again. A piece with
+/// no slit to part is returned as it is.
+PartedPiece part_slits_of_piece(const Piece& piece, const FlatPiece& fp,
+                                const FlattenOptions& opt) {
+  PartedPiece out;
+  Result& res = out.res;
+  std::vector<std::tuple<Piece, FlatPiece, std::vector<ClosedSlit>>> todo{{piece, fp, {}}};
+  bool first = true;
+  while (!todo.empty()) {
+    auto [p, f, closed] = std::move(todo.back());
+    todo.pop_back();
+    if (!first) {
+      std::vector<ClosedSlit> now = close_slits_of_piece(p, f, opt);
+      closed.insert(closed.end(), now.begin(), now.end());
+    }
+    first = false;
+    std::vector<int> narrow;  // the slits to part
+    std::map<int, SlitOpening> openings;
+    for (int c : cuts_on_both_sides(p))
+      if (const SlitOpening s = slit_opening(p, f.uv, c); s.found && s.width < opt.part_slit_width)
+        narrow.push_back(c), openings[c] = s;
+    bool done = false;
+    for (int c : narrow) {
+      if (done || static_cast<int>(res.split_rules.size()) >= kMostPartings) break;
+      const SlitOpening& opening = openings[c];
+      const int id = kLocal + static_cast<int>(res.split_rules.size());
+      int tries = 0;
+      for (Parting& pt : partings(p, c, id, narrow, opt)) {
+        if (tries++ >= kMostPartingTries) break;
+        std::array<Work, 2> works{Work{std::move(pt.parts[0]), f.original, f.splits + 1},
+                                  Work{std::move(pt.parts[1]), f.original, f.splits + 1}};
+        std::optional<std::array<FlatPiece, 2>> maps = part_maps(p, f, works, pt.origins, opt);
+        if (!maps) continue;
+        res.split_rules.push_back("split");
+        keep_parts(works, *maps, c, opening, opt, closed, todo);
+        done = true;
+        break;
+      }
+    }
+    if (!done)
+      res.pieces.push_back(std::move(p)), res.flat.push_back(std::move(f)),
+          out.closed.push_back(std::move(closed));
+  }
+  return out;
+}
+
 }  // namespace
 
 bool cut_relieves_stretch(const std::vector<PartStrain>& parts, const PartStrain& piece) {
@@ -1388,26 +1672,60 @@ int close_narrow_slits(FlatSet& out, const FlattenOptions& opt) {
     closed[i] = close_slits_of_piece(out.pieces.pieces[i], out.flat[i], opt);
   });
   // A cut is closed once no piece has an edge of it left (a gore may run over several).
-  std::set<int> left;
-  for (const Piece& p : out.pieces.pieces)
-    for (const auto& loop : p.boundary)
-      for (const PieceEdge& e : loop)
-        if (e.kind == EdgeKind::cut) left.insert(e.id);
+  const std::set<int> left = cuts_left(out.pieces.pieces);
   int count = 0;
   for (std::size_t i = 0; i < n; ++i)
     for (const ClosedSlit& s : closed[i]) {
       ++count;
       CutLine& cut = out.pieces.cuts[s.cut];
       cut.closed = cut.closed || !left.count(s.cut);
-      char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "cut %d (%s) closed again%s: on paper it opened %.3g wide and ran %.3g long "
-                    "(normalised units; slits under %.3g wide or %.3g long are closed), and the "
-                    "piece flattens whole",
-                    s.cut, cut.rule.c_str(), left.count(s.cut) ? " on this piece" : "",
-                    s.opening.width, s.opening.length, opt.close_slit_width, opt.close_slit_length);
-      out.pieces.pieces[i].notes.push_back(buf);
+      out.pieces.pieces[i].notes.push_back(closed_slit_note(s, cut, left.count(s.cut), opt));
     }
+  return count;
+}
+
+int part_narrow_slits(FlatSet& out, const FlattenOptions& opt) {
+  if (!(opt.part_slit_width > 0)) return 0;
+  const std::size_t n = std::min(out.flat.size(), out.pieces.pieces.size());
+  std::vector<PartedPiece> results(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    const Piece& p = out.pieces.pieces[i];
+    for (int c : cuts_on_both_sides(p))
+      if (const SlitOpening s = slit_opening(p, out.flat[i].uv, c);
+          s.found && s.width < opt.part_slit_width) {
+        results[i] = part_slits_of_piece(p, out.flat[i], opt);
+        return;
+      }
+  });
+  int count = 0;
+  std::vector<std::pair<int, ClosedSlit>> welded;  // piece, slit
+  for (std::size_t i = 0; i < n; ++i) {
+    Result& res = results[i].res;
+    if (res.split_rules.empty()) continue;
+    count += static_cast<int>(res.split_rules.size());
+    number_split_cuts(res, out.pieces.pieces[i].region, out.pieces.cuts);
+    for (std::size_t k = 0; k < res.pieces.size(); ++k) {
+      const int at = k == 0 ? static_cast<int>(i) : static_cast<int>(out.pieces.pieces.size());
+      for (const ClosedSlit& s : results[i].closed[k]) welded.push_back({at, s});
+      if (k == 0) {
+        out.pieces.pieces[i] = std::move(res.pieces[0]), out.flat[i] = std::move(res.flat[0]);
+      } else {
+        out.pieces.pieces.push_back(std::move(res.pieces[k]));
+        out.flat.push_back(std::move(res.flat[k]));
+      }
+    }
+  }
+  if (count == 0) return 0;
+  for (std::size_t i = 0; i < out.pieces.pieces.size(); ++i)
+    for (const auto& loop : out.pieces.pieces[i].boundary)
+      for (const PieceEdge& e : loop)
+        if (e.kind == EdgeKind::cut) out.pieces.cuts[e.id].pieces[e.side] = static_cast<int>(i);
+  const std::set<int> left = cuts_left(out.pieces.pieces);
+  for (const auto& [i, s] : welded) {
+    CutLine& cut = out.pieces.cuts[s.cut];
+    cut.closed = cut.closed || !left.count(s.cut);
+    out.pieces.pieces[i].notes.push_back(closed_slit_note(s, cut, left.count(s.cut), opt));
+  }
   return count;
 }
 
@@ -1438,6 +1756,7 @@ FlatSet flatten_pieces(const PieceSet& input, const FlattenOptions& opt) {
   bend_pieces(out, opt);
   close_flat_cuts(out);
   close_narrow_slits(out, opt);
+  part_narrow_slits(out, opt);
   return out;
 }
 

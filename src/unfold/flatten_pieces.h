@@ -80,6 +80,11 @@ struct FlattenOptions {
   /// the slit (close_narrow_slits). 0: no slit is closed so.
   double close_slit_width = 0;
   double close_slit_length = 0;
+  /// A cut whose two sides are on one piece and lie nearer than this on paper all along
+  /// (normalised units, at the print scale: too narrow for a flap, so nothing could glue it)
+  /// that close_narrow_slits left open is parted instead: a cut across the piece puts its two
+  /// sides on two pieces (part_narrow_slits). 0: no slit is parted.
+  double part_slit_width = 0;
 };
 
 /// The flattening of one piece.
@@ -132,7 +137,8 @@ struct FlatSet {
 /// sides lie on each other on paper (a flat ring cut open to flatten it) is closed again
 /// (close_flat_cuts): such a piece has a hole; and a dart or slit narrower or shorter than
 /// close_slit_width or close_slit_length on paper is welded shut where its piece then
-/// flattens as well whole (close_narrow_slits). The cut ids keep their meaning; their pieces
+/// flattens as well whole (close_narrow_slits), and one narrower than part_slit_width left
+/// open is parted onto two pieces (part_narrow_slits). The cut ids keep their meaning; their pieces
 /// are renumbered. Both sides of every new cut are tagged. Pieces are independent, so they run in
 /// parallel; results do not depend on the thread count.
 FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {});
@@ -149,6 +155,22 @@ FlatSet flatten_pieces(const PieceSet& pieces, const FlattenOptions& options = {
 /// opened; every other piece is unchanged. Pieces run in parallel (the same result on any
 /// thread count). Returns how many slits were closed.
 int close_narrow_slits(FlatSet& set, const FlattenOptions& options);
+
+/// flatten_pieces' step after close_narrow_slits: every cut with both sides on one piece that
+/// opens there on paper less than part_slit_width at its widest (a slit that could not be
+/// welded without straining the piece beyond the budget, too narrow for any flap) is parted
+/// onto two pieces by a cut across the piece from the boundary between its two sides one way
+/// round (a dart's tip, or the hole a slit runs to) to the boundary between them the other
+/// way (parting_paths: from the middle half of each first, so that neither part is a sliver),
+/// so that its two sides glue with a tab like any two pieces' edges. A parting is made where
+/// both parts are disks of at least min_piece_area whose maps (with every method; a bent
+/// piece bent again as FlattenOptions::surface asks) are one-to-one, keep the boundary
+/// lengths, fit max_width × max_height and strain no more than the piece did (or within the
+/// budget). The new cut has the rule "split"; the parts note why; part 0 takes the piece's
+/// place and the others follow the last piece; the cuts' sides are tagged again. At most four
+/// partings per piece. Pieces run in parallel (the same result on any thread count). Returns
+/// how many slits were parted.
+int part_narrow_slits(FlatSet& set, const FlattenOptions& options);
 
 /// A piece or a part of it, by its stretch: its area and its 95th percentile of |σ − 1|.
 struct PartStrain {
