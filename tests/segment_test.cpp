@@ -264,6 +264,48 @@ TEST(Segment, OrganicMeshWithTwentyProxiesHasConnectedRegionsAndFallingError) {
   EXPECT_LT(s.seg.total_error, 0.5 * s.seg.error_history.front());
 }
 
+/// The torus of scripts/bench (bench/make_torus.py: R = 1, r = 0.35; an n × m grid around the
+/// axis and the tube, two triangles per cell; coordinates to 9 decimals, as it writes them).
+Mesh torus(int n, int m) {
+  Mesh t;
+  const double R = 1, r = 0.35, two_pi = 2 * std::numbers::pi;
+  auto nine = [](double x) { return std::round(x * 1e9) / 1e9; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double u = two_pi * i / n, v = two_pi * j / m;
+      t.V.push_back({nine((R + r * std::cos(v)) * std::cos(u)),
+                     nine((R + r * std::cos(v)) * std::sin(u)), nine(r * std::sin(v))});
+    }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const int a = i * m + j, b = ((i + 1) % n) * m + j, c = ((i + 1) % n) * m + (j + 1) % m,
+                d = i * m + (j + 1) % m;
+      t.F.push_back({a, b, c});
+      t.F.push_back({a, c, d});
+    }
+  return t;
+}
+
+TEST(Segment, ATorusWhoseMergesUndoItsAdditionsStillEndsWithEveryRegionWithinTheBound) {
+  // The bench's 75 040-face torus: the automatic loop went round 3, 4, 3, 4 regions (each merge
+  // passed the test, the relaxation after it did not) and stopped at 3, two of them 1.08 and
+  // 1.13 times over the RMS bound, whose pieces then followed the mesh. Proxies added to those
+  // near misses, without merging, end with every region within the bound and only a few more.
+  test::TempDir dir;
+  test::write_off(dir.path("torus.off"), torus(335, 112));
+  SegmentOptions o;
+  o.min_region_area = 0.00215;  // 1 cm² of paper with the torus 150 mm across
+  const Segmented s = segment_file(dir.path("torus.off"), o);
+  ASSERT_EQ(s.mesh.mesh.F.size(), 75040u);
+  expect_connected_partition(s);
+  EXPECT_GE(s.seg.regions.size(), 4u);
+  EXPECT_LE(s.seg.regions.size(), 6u);
+  for (const Region& r : s.seg.regions) {
+    EXPECT_LE(std::sqrt(r.error), o.max_error);
+    EXPECT_LE(r.max_face_error, o.max_face_error_factor * o.max_error);
+  }
+}
+
 TEST(Segment, ResultDoesNotDependOnThreadScheduling) {
   SegmentOptions o;
   o.proxies = 8;

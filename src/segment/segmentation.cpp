@@ -820,6 +820,61 @@ void select_final_types(const Context& c, State& s) {
   s.total = total_error(c, s);
 }
 
+/// The unacceptable regions of a state, worst first (by the error they carry).
+std::vector<int> unacceptable_worst_first(const Context& c, const State& s) {
+  std::vector<int> bad;
+  for (int i = 0; i < static_cast<int>(s.regions.size()); ++i)
+    if (!acceptable(c, s.regions[i])) bad.push_back(i);
+  std::sort(bad.begin(), bad.end(), [&](int a, int b) {
+    return s.regions[a].error * s.regions[a].area > s.regions[b].error * s.regions[b].area;
+  });
+  return bad;
+}
+
+/// A proxy added in each of the regions `bad` (up to max_proxies), the seeds chosen again and
+/// relaxed; returns how many were added (nothing changes when none).
+int add_proxies_to(Context& c, State& s, const std::vector<int>& bad) {
+  int added = 0;
+  for (int ri : bad) {
+    if (static_cast<int>(s.regions.size()) >= c.opt.max_proxies) break;
+    added += add_proxy(c, s, ri);
+  }
+  if (added == 0) return 0;
+  choose_seeds(c, s);
+  relax(c, s, c.opt.iterations, "add");
+  return added;
+}
+
+/// finish_near_misses: how far over the RMS bound every unacceptable region may be, its
+/// rounds, and the most regions it may add (kNearMissShare of the count, at least
+/// kNearMissLeast): a few regions more, not many.
+constexpr double kNearMiss = 1.5;
+constexpr int kNearMissRounds = 3;
+constexpr double kNearMissShare = 0.1;
+constexpr int kNearMissLeast = 2;
+
+/// A state the loop left with a few unacceptable regions that all miss the RMS bound
+/// narrowly (within kNearMiss of it; a smooth surface whose merges and additions went round,
+/// 3, 4, 3, 4 regions …): proxies are added to them, without merging, for up to
+/// kNearMissRounds rounds, and that state kept where every region is then acceptable with at
+/// most max(kNearMissLeast, kNearMissShare × count) regions more — each region is then cut by
+/// its quadric's rules instead of in a discrete chart of its own faces. Else nothing changes.
+void finish_near_misses(Context& c, State& s) {
+  std::vector<int> bad = unacceptable_worst_first(c, s);
+  const auto most =
+      s.regions.size() + static_cast<std::size_t>(std::max(
+                             kNearMissLeast, static_cast<int>(kNearMissShare * s.regions.size())));
+  if (bad.empty() || s.regions.size() + bad.size() > most) return;
+  for (int ri : bad)
+    if (rms_of(s.regions[ri].error) > kNearMiss * c.opt.max_error) return;
+  State trial = s;
+  for (int round = 0; round < kNearMissRounds && !bad.empty(); ++round) {
+    if (trial.regions.size() + bad.size() > most || add_proxies_to(c, trial, bad) == 0) return;
+    bad = unacceptable_worst_first(c, trial);
+  }
+  if (bad.empty()) s = std::move(trial);
+}
+
 void run_automatic(Context& c, State& s) {
   relax(c, s, c.opt.iterations);
   // Progress is a lower total error or fewer unacceptable regions (splitting off a small crease
@@ -829,26 +884,13 @@ void run_automatic(Context& c, State& s) {
   std::size_t fewest_bad = s.regions.size() + 1;
   for (int round = 0; round < 200; ++round) {
     if (merge_pass(c, s)) relax(c, s, c.opt.iterations, "merge");
-    std::vector<int> bad;
-    for (int i = 0; i < static_cast<int>(s.regions.size()); ++i)
-      if (!acceptable(c, s.regions[i])) bad.push_back(i);
+    const std::vector<int> bad = unacceptable_worst_first(c, s);
     if (bad.empty()) break;
     if (bad.size() < fewest_bad) {
       fewest_bad = bad.size();
       stale = 0;
     }
-    // Worst first: by the error they carry.
-    std::sort(bad.begin(), bad.end(), [&](int a, int b) {
-      return s.regions[a].error * s.regions[a].area > s.regions[b].error * s.regions[b].area;
-    });
-    int added = 0;
-    for (int ri : bad) {
-      if (static_cast<int>(s.regions.size()) >= c.opt.max_proxies) break;
-      added += add_proxy(c, s, ri);
-    }
-    if (added == 0) break;
-    choose_seeds(c, s);
-    relax(c, s, c.opt.iterations, "add");
+    if (add_proxies_to(c, s, bad) == 0) break;
     if (s.total < best_total * (1 - 1e-3)) {
       best_total = s.total;
       stale = 0;
@@ -857,6 +899,7 @@ void run_automatic(Context& c, State& s) {
     }
   }
   if (merge_pass(c, s)) relax(c, s, c.opt.iterations, "merge");
+  finish_near_misses(c, s);
 }
 
 void run_fixed(Context& c, State& s, int target) {
