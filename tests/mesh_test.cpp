@@ -8,6 +8,7 @@
 
 #include "fixtures.h"
 #include "mesh/cluster_vertices.h"
+#include "mesh/mesh_distance.h"
 #include "mesh/mesh_facts.h"
 #include "mesh/triangle_grid.h"
 
@@ -129,8 +130,40 @@ TEST(TriangleGrid, NearestAgreesWithBruteForceNearAndFarWithAndWithoutARadius) {
           EXPECT_EQ(d, radius);
         }
       }
+      // Told what is enough, it stops below that but never below the least distance; a point
+      // farther than that gets its exact distance.
+      for (double enough : {0.05, 0.5}) {
+        double d = 0;
+        grid.nearest(p, 100.0, d, enough);
+        if (exact < enough) {
+          EXPECT_LT(d, enough);
+          EXPECT_GE(d, exact - 1e-12);
+        } else {
+          EXPECT_NEAR(d, exact, 1e-12);
+        }
+      }
     }
   }
+}
+
+TEST(MeshDistance, TheFarthestSampleIsTheBruteForceOneWhateverTheSearchSkips) {
+  // A torus's vertices against a coarser torus (spacing above every edge: the vertices are
+  // the samples): the farthest vertex and its distance as an exhaustive search finds them,
+  // though most searches stop at the first triangle nearer than the worst found so far.
+  const Mesh from = test::torus(2.0, 0.5, 90, 36), to = test::torus(2.0, 0.5, 24, 10);
+  double worst = -1;
+  Vec3 at{0, 0, 0};
+  for (const Vec3& p : from.V) {
+    double exact = 1e300;
+    for (const Tri& t : to.F)
+      exact = std::min(
+          exact, distance(p, closest_point_on_triangle(p, to.V[t[0]], to.V[t[1]], to.V[t[2]])));
+    if (exact > worst) worst = exact, at = p;
+  }
+  const FarthestSample s = sampled_farthest(from, to, 10.0, 100.0);
+  EXPECT_NEAR(s.distance, worst, 1e-12);
+  EXPECT_EQ(s.point, at);
+  EXPECT_GT(worst, 0.01);  // the coarse torus's facets lie inside the fine one
 }
 
 // ------------------------------------------------------------------ vertex clustering

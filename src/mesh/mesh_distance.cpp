@@ -48,9 +48,13 @@ FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing
     return out;
   }
   const TriangleGrid grid = target_grid(to, spacing);
-  auto dist = [&](const Vec3& p) {
+  // A sample's distance, or one below `worst` when it is nearer than that: it is not the
+  // farthest, and the search stops at the first triangle that shows it (most samples lie on
+  // the target, and that triangle is in their own cell). The farthest sample and its distance
+  // come out exactly as with every distance exact.
+  auto dist = [&](const Vec3& p, double worst) {
     double d = 0;
-    grid.nearest(p, max_distance, d);
+    grid.nearest(p, max_distance, d, worst);
     return d;
   };
   // Every vertex once, then lattice points of the faces larger than the spacing.
@@ -58,30 +62,29 @@ FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing
       tbb::blocked_range<std::size_t>(0, from.V.size()), Far{},
       [&](const tbb::blocked_range<std::size_t>& r, Far acc) {
         for (std::size_t i = r.begin(); i != r.end(); ++i)
-          acc = farther(acc, Far{dist(from.V[i]), i, from.V[i]});
+          acc = farther(acc, Far{dist(from.V[i], acc.d), i, from.V[i]});
         return acc;
       },
       farther);
-  auto worst_on_face = [&](std::size_t f) {
+  auto worst_on_face = [&](std::size_t f, Far worst) {
     const Tri& t = from.F[f];
     const Vec3 &a = from.V[t[0]], &b = from.V[t[1]], &c = from.V[t[2]];
     const double longest = std::max({distance(a, b), distance(b, c), distance(c, a)});
     const int n = static_cast<int>(std::ceil(longest / spacing));
-    Far worst;
     if (n <= 1) return worst;
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) {
         if ((i == 0 && j == 0) || (i == n) || (j == n)) continue;  // the corners are vertices
         const double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n;
         const Vec3 p = a + u * (b - a) + v * (c - a);
-        worst = farther(worst, Far{dist(p), from.V.size() + f, p});
+        worst = farther(worst, Far{dist(p, worst.d), from.V.size() + f, p});
       }
     return worst;
   };
   const Far worst_faces = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, from.F.size()), Far{},
       [&](const tbb::blocked_range<std::size_t>& r, Far acc) {
-        for (std::size_t f = r.begin(); f != r.end(); ++f) acc = farther(acc, worst_on_face(f));
+        for (std::size_t f = r.begin(); f != r.end(); ++f) acc = worst_on_face(f, acc);
         return acc;
       },
       farther);

@@ -95,7 +95,7 @@ TriangleGrid::TriangleGrid(const Mesh& m, double cell) : mesh_(m), cell_(cell) {
   }
 }
 
-int TriangleGrid::nearest(const Vec3& p, double radius, double& dist) const {
+int TriangleGrid::nearest(const Vec3& p, double radius, double& dist, double enough) const {
   dist = radius;
   if (!is_finite(p) || mesh_.F.empty()) return -1;
   // Farther than the radius from the triangles' box: nothing to find (and no cell index to
@@ -115,7 +115,7 @@ int TriangleGrid::nearest(const Vec3& p, double radius, double& dist) const {
   int best = -1;
   auto test_cell = [&](long long i, long long j, long long l) {
     const std::size_t c = static_cast<std::size_t>((l * dims_[1] + j) * dims_[0] + i);
-    for (long long s = start_[c]; s < start_[c + 1]; ++s) {
+    for (long long s = start_[c]; s < start_[c + 1] && !(dist < enough); ++s) {
       const int f = tris_[static_cast<std::size_t>(s)];
       if (distance(p, centre_[f]) - radius_[f] >= dist) continue;
       const Tri& t = mesh_.F[f];
@@ -148,7 +148,7 @@ int TriangleGrid::nearest(const Vec3& p, double radius, double& dist) const {
       const double box_hi = lo_[d] + static_cast<double>(k[d] + n + 1) * cell_;
       reach = std::min({reach, p[d] - box_lo, box_hi - p[d]});
     }
-    if (dist <= reach) break;
+    if (dist <= reach || dist < enough) break;
   }
   return best;
 }

@@ -27,7 +27,10 @@ class TriangleGrid {
 
   /// The triangle nearest to p within `radius` and its distance, or −1 (dist = radius) when
   /// none is that close. Exact point–triangle distances over the cells within the radius.
-  int nearest(const Vec3& p, double radius, double& dist) const;
+  /// With `enough` > 0 the search stops at the first triangle nearer than that: then `dist`
+  /// is that triangle's distance, below `enough` but maybe not the least (what a farthest
+  /// sample needs to know: this point is not it).
+  int nearest(const Vec3& p, double radius, double& dist, double enough = 0) const;
 
  private:
   const Mesh& mesh_;
