@@ -92,6 +92,26 @@ Mesh unit_cube() {
   return m;
 }
 
+Mesh gear_prism(int teeth, double h) {
+  std::vector<Vec2> ring;
+  for (int i = 0; i < teeth; ++i)
+    for (const auto& [r, t] : {std::pair{1.0, 0.0}, {1.1, 0.3}, {1.1, 0.5}, {1.0, 0.8}}) {
+      const double a = 2 * std::numbers::pi * (i + t) / teeth;
+      ring.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+  const int n = static_cast<int>(ring.size());
+  Mesh m;
+  for (const double z : {0.0, h})
+    for (const Vec2& q : ring) m.V.push_back({q[0], q[1], z});
+  m.V.push_back({0, 0, 0}), m.V.push_back({0, 0, h});
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    m.F.push_back({i, j, n + j}), m.F.push_back({i, n + j, n + i});
+    m.F.push_back({2 * n, j, i}), m.F.push_back({2 * n + 1, n + i, n + j});
+  }
+  return m;
+}
+
 TempDir::TempDir() {
   std::string tmpl = (std::filesystem::temp_directory_path() / "qc_test_XXXXXX").string();
   if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");

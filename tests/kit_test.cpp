@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -54,6 +57,41 @@ TEST(MakeKit, RunsEveryStageInOrderAndWritesTheWholeKit) {
   for (const char* t :
        {"load_and_segment", "seams", "cut", "unfold", "layout", "coverage", "write", "total"})
     EXPECT_TRUE(report["timings_s"].contains(t)) << t;
+}
+
+TEST(MakeKit, ARegionWhoseSeamsRunAcrossItsFacesIsStillCutAlongThemSoThatEveryEdgeGlues) {
+  // 40 teeth make 162 facets, more than the automatic mode's 100 proxies, and the narrow facets
+  // are under a square centimetre at 150 mm: some regions take in facets of two planes, and
+  // their tilted fits meet a root facet's plane inside its faces. That facet's seams enclose
+  // less than half its area. Its piece is cut along them all the same: printed on its own
+  // faces, its outline would follow mesh chains no neighbour follows (3 % of the kit's outline
+  // glued to nothing).
+  test::TempDir dir;
+  test::write_off(dir.path("gear.off"), test::gear_prism(40, 0.3));
+  const LoadedMesh mesh = read_mesh(dir.path("gear.off"));
+  KitOptions o;
+  o.last_stage = KitStage::cut;
+  const Kit kit = make_kit(mesh, o);
+  ASSERT_EQ(static_cast<int>(kit.segmentation.regions.size()), o.segment.max_proxies);
+  int kept = 0;
+  for (const std::string& n : kit.pieces.notes) {
+    kept += n.find("kept, so that every edge glues") != std::string::npos;
+    EXPECT_EQ(n.find("its own mesh faces are its piece"), std::string::npos) << n;
+  }
+  EXPECT_GE(kept, 1);
+  // Both sides of every seam between two regions have the very same points.
+  std::map<int, std::array<std::multiset<Vec3>, 2>> sides;
+  for (const Piece& p : kit.pieces.pieces)
+    for (const auto& loop : p.boundary)
+      for (const PieceEdge& e : loop)
+        if (e.kind == EdgeKind::seam) {
+          sides[e.id][e.side].insert(p.mesh.V[e.from]);
+          sides[e.id][e.side].insert(p.mesh.V[e.to]);
+        }
+  int seams = 0;
+  for (const Seam& s : kit.seams.graph.seams) seams += s.regions[1] >= 0;
+  EXPECT_EQ(static_cast<int>(sides.size()), seams);
+  for (const auto& [id, two] : sides) EXPECT_EQ(two[0], two[1]) << "seam " << id;
 }
 
 TEST(MakeKit, ACancelledJobStopsBeforeItsNextStageAndWritesNothing) {

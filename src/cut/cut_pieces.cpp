@@ -1542,6 +1542,25 @@ bool acceptable(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet&
   return n.covers();
 }
 
+/// The last chart before a region's own faces: pieces that glue exactly to the region's seams
+/// (disks, unfolded, no more than the level cuts make) whose area is within a factor of ten of
+/// the region's, however little of the region they cover. Such seams run across the region's
+/// faces (a neighbour's fit that took in part of them): the neighbours' pieces, cut along the
+/// same seams, cover what this one leaves, and every edge still glues, where the region's own
+/// faces would end at the mesh chains that no neighbour follows.
+bool glues_anyway(const PieceSet& ps, const SeamGraph& graph, int r, const Region& region) {
+  if (ps.pieces.empty()) return false;
+  double area = 0;
+  int levels = 0;
+  for (const CutLine& c : ps.cuts) levels += c.rule == "level";
+  for (const Piece& p : ps.pieces) {
+    if (!p.notes.empty() || folded(p)) return false;
+    area += piece_area(p);
+  }
+  return std::isfinite(area) && area >= 0.1 * region.area && area <= 10 * region.area &&
+         static_cast<int>(ps.pieces.size()) <= 1 + levels && glues_exactly(ps, graph, r);
+}
+
 /// Appends one region's pieces and cuts (ids local to them) to `out`, offsetting the ids.
 void append_region(PieceSet& out, PieceSet&& part) {
   const int cut_base = static_cast<int>(out.cuts.size()),
@@ -1570,8 +1589,10 @@ void remove_all_folds(PieceSet& set) {
 }
 
 /// One region's pieces: the quadric's own chart, then a discrete chart of the region's faces,
-/// then the projection onto the region's best plane; the region's own faces only if none of
-/// them glues. Reads only what it is given, so regions can be cut at the same time.
+/// then the projection onto the region's best plane; then the own chart or the projection
+/// that glues to the seams though it covers too little or too much of the region
+/// (glues_anyway); the region's own faces only if none of them glues. Reads only what it is given,
+/// so regions can be cut at the same time.
 PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
                         const Segmentation& segmentation, const SeamNetwork& network,
                         const CutOptions& options,
@@ -1589,7 +1610,7 @@ PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
     return std::move(cutter.out);
   }
   PieceSet own;
-  if (own_chart) own = cutter.out;
+  if (own_chart || glues_anyway(cutter.out, graph, r, region)) own = cutter.out;
   std::vector<std::string> tried = std::move(cutter.out.notes);
   PieceSet discrete = discrete_chart_pieces(mesh, segmentation, network, r, options);
   if (acceptable(mesh, grid, discrete, graph, r, region, options, false)) {
@@ -1616,6 +1637,18 @@ PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
                 "(neither its own chart nor a discrete chart glued to its seams)");
     remove_all_folds(cutter.out);
     return std::move(cutter.out);
+  }
+  PieceSet& anyway = !own.pieces.empty() ? own : cutter.out;
+  if (!own.pieces.empty() || glues_anyway(cutter.out, graph, r, region)) {
+    if (&anyway == &own) own.notes.clear();  // its cut's notes are the first of `tried`
+    for (std::string& n : tried) anyway.notes.push_back(std::move(n));
+    anyway.notes.push_back(
+        "region " + std::to_string(r) + ": " +
+        (&anyway == &own ? "its own chart" : "the projection onto its best plane") +
+        " glues to its seams but covers too little or too much of its faces "
+        "(a neighbour's fit runs across them): kept, so that every edge glues");
+    remove_all_folds(anyway);
+    return std::move(anyway);
   }
   cutter.out = {};
   cutter.mesh_region(r);
