@@ -59,27 +59,11 @@ TEST(MakeKit, RunsEveryStageInOrderAndWritesTheWholeKit) {
     EXPECT_TRUE(report["timings_s"].contains(t)) << t;
 }
 
-TEST(MakeKit, ARegionWhoseSeamsRunAcrossItsFacesIsStillCutAlongThemSoThatEveryEdgeGlues) {
-  // 40 teeth make 162 facets, more than the automatic mode's 100 proxies, and the narrow facets
-  // are under a square centimetre at 150 mm: some regions take in facets of two planes, and
-  // their tilted fits meet a root facet's plane inside its faces. That facet's seams enclose
-  // less than half its area. Its piece is cut along them all the same: printed on its own
-  // faces, its outline would follow mesh chains no neighbour follows (3 % of the kit's outline
-  // glued to nothing).
-  test::TempDir dir;
-  test::write_off(dir.path("gear.off"), test::gear_prism(40, 0.3));
-  const LoadedMesh mesh = read_mesh(dir.path("gear.off"));
-  KitOptions o;
-  o.last_stage = KitStage::cut;
-  const Kit kit = make_kit(mesh, o);
-  ASSERT_EQ(static_cast<int>(kit.segmentation.regions.size()), o.segment.max_proxies);
-  int kept = 0;
-  for (const std::string& n : kit.pieces.notes) {
-    kept += n.find("kept, so that every edge glues") != std::string::npos;
-    EXPECT_EQ(n.find("its own mesh faces are its piece"), std::string::npos) << n;
-  }
-  EXPECT_GE(kept, 1);
-  // Both sides of every seam between two regions have the very same points.
+/// Both sides of every seam between two regions have the very same points, and no region was
+/// left on its own mesh faces (whose outline no neighbour follows).
+void expect_every_seam_glues(const Kit& kit, const std::string& what) {
+  for (const std::string& n : kit.pieces.notes)
+    EXPECT_EQ(n.find("its own mesh faces are its piece"), std::string::npos) << what << ": " << n;
   std::map<int, std::array<std::multiset<Vec3>, 2>> sides;
   for (const Piece& p : kit.pieces.pieces)
     for (const auto& loop : p.boundary)
@@ -90,8 +74,43 @@ TEST(MakeKit, ARegionWhoseSeamsRunAcrossItsFacesIsStillCutAlongThemSoThatEveryEd
         }
   int seams = 0;
   for (const Seam& s : kit.seams.graph.seams) seams += s.regions[1] >= 0;
-  EXPECT_EQ(static_cast<int>(sides.size()), seams);
-  for (const auto& [id, two] : sides) EXPECT_EQ(two[0], two[1]) << "seam " << id;
+  EXPECT_EQ(static_cast<int>(sides.size()), seams) << what;
+  for (const auto& [id, two] : sides) EXPECT_EQ(two[0], two[1]) << what << " seam " << id;
+}
+
+Kit cut_kit(const LoadedMesh& mesh) {
+  KitOptions o;
+  o.last_stage = KitStage::cut;
+  return make_kit(mesh, o);
+}
+
+TEST(MakeKit, ARegionWhoseSeamsRunAcrossItsFacesIsStillCutAlongThemSoThatEveryEdgeGlues) {
+  // 40 teeth make 162 facets, more than the automatic mode's 100 proxies, and the narrow facets
+  // are under a square centimetre at 150 mm: some regions take in facets of two planes, and
+  // their tilted fits meet a root facet's plane inside its faces. That facet's seams enclose
+  // less than half its area. Its piece is cut along them all the same: printed on its own
+  // faces, its outline would follow mesh chains no neighbour follows.
+  test::TempDir dir;
+  test::write_off(dir.path("gear.off"), test::gear_prism(40, 0.5));
+  const Kit kit = cut_kit(read_mesh(dir.path("gear.off")));
+  ASSERT_EQ(static_cast<int>(kit.segmentation.regions.size()), KitOptions{}.segment.max_proxies);
+  int kept = 0;
+  for (const std::string& n : kit.pieces.notes)
+    kept += n.find("kept, so that every edge glues") != std::string::npos;
+  EXPECT_GE(kept, 1);
+  expect_every_seam_glues(kit, "gear");
+}
+
+TEST(MakeKit, ARingNarrowerThanTheScissorsGapJoinsANeighbourAcrossItsCreases) {
+  // tests/data/faceted/lowpoly_tower: the 12-facet sphere's lowest ring meets the 10-facet
+  // cylinder's top in a flat ring 1 mm wide on paper, bounded by creases all round. Left a
+  // region, its seams (the sphere's and the cylinder's fits cut with its plane) crossed each
+  // other, no chart fitted it, and its own faces glued to nothing (4.5 % of the outline).
+  const Kit kit = cut_kit(read_mesh(std::string(QC_CSG_SET_DIR) + "/../faceted/lowpoly_tower.off"));
+  expect_every_seam_glues(kit, "lowpoly tower");
+  const double mm2 = kit.mm_per_normalised * kit.mm_per_normalised;
+  for (const Region& r : kit.segmentation.regions)
+    if (r.proxy.is_plane) EXPECT_GE(r.area * mm2, 100) << "a plane region under 1 cm²";
 }
 
 TEST(MakeKit, ACancelledJobStopsBeforeItsNextStageAndWritesNothing) {

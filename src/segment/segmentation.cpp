@@ -767,10 +767,11 @@ bool merge_pass(Context& c, State& s) {
 /// Merges every region smaller than min_region_area into the neighbour (same part) whose merged
 /// region adds the least error, smallest region first, whether or not the merge is acceptable —
 /// across a boundary that is mostly not a crease, unless the region is a strip narrower than a
-/// tenth of √min_region_area (2·area/boundary length; 1 mm of paper at the CLI's 1 cm²), which
-/// no one can cut out. A region with no such neighbour stays: a small component of its own, or
-/// a small surface of its own bounded by creases (a rod's end disc: merged, it would bend its
-/// neighbour's surface; its piece joins a neighbour's on paper, docs/unfold.md).
+/// fifth of √min_region_area (2·area/boundary length; 2 mm of paper at the CLI's 1 cm², the
+/// layout's gap for scissors), which no one can cut out. A region with no such neighbour stays: a
+/// small component of its own, or a small surface of its own bounded by creases (a rod's end disc:
+/// merged, it would bend its neighbour's surface; its piece joins a neighbour's on paper,
+/// docs/unfold.md).
 void merge_small_regions(Context& c, State& s) {
   if (!(c.opt.min_region_area > 0)) return;
   std::set<int> alone;  // regions with no neighbour to merge into
@@ -786,7 +787,7 @@ void merge_small_regions(Context& c, State& s) {
     Region best_region;
     const RegionBoundary boundary = region_boundary(c, s, small);
     const double width = 2 * s.regions[small].area / std::max(boundary.length, 1e-300);
-    const bool strip = width < 0.1 * std::sqrt(c.opt.min_region_area);
+    const bool strip = width < 0.2 * std::sqrt(c.opt.min_region_area);
     for (const auto& [other, shared] : boundary.shared) {
       if (!strip && shared[1] < 0.5 * shared[0]) continue;  // mostly a crease
       Region m = merged_region(c, s.regions[small], s.regions[other]);
