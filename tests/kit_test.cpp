@@ -113,6 +113,17 @@ TEST(MakeKit, ARingNarrowerThanTheScissorsGapJoinsANeighbourAcrossItsCreases) {
     if (r.proxy.is_plane) EXPECT_GE(r.area * mm2, 100) << "a plane region under 1 cm²";
 }
 
+TEST(MakeKit, ATwelveFacetStemIsOneSurfaceWhoseFacetsAllMeetAlike) {
+  // tests/data/faceted/lamp: the stem's 12 facets meet at 30°, the crease bound, and the 6-digit
+  // coordinates put half of the edges 0.0001° over it. Those counted as creases left one
+  // triangle of a facet a region of its own, whose seams with the stem's cylinder ran where no
+  // chart could follow them (13 % of the kit's outline glued to nothing).
+  const Kit kit = cut_kit(read_mesh(std::string(QC_CSG_SET_DIR) + "/../faceted/lamp.off"));
+  expect_every_seam_glues(kit, "lamp");
+  for (const Region& r : kit.segmentation.regions)
+    EXPECT_GE(r.faces.size(), 2u) << "a one-triangle region: face " << r.faces.front();
+}
+
 TEST(MakeKit, ACancelledJobStopsBeforeItsNextStageAndWritesNothing) {
   const LoadedMesh mesh = cylinder();
   KitOptions o;

@@ -1069,15 +1069,20 @@ std::vector<std::array<char, 3>> crease_edges(const Mesh& mesh, const MeshFacts&
             std::acos(std::clamp(dot(facts.face_normal[f], facts.face_normal[g]), -1.0, 1.0)) /
             kDegree;
     }
+  // A regular n-gon's facets meet at 360/n degrees, 30 for a 12-gon and 10 for a 36-gon, the
+  // very bounds; files round coordinates (OpenSCAD: 6 digits), and the angles come out a little
+  // over or under them, edge by edge. Within kAngleNoise of a bound an angle counts as the bound
+  // itself (not over it), so that all the edges of one such surface are alike.
+  constexpr double kAngleNoise = 0.001;
   std::vector<std::array<char, 3>> sharp(nf, {0, 0, 0});
   for (std::size_t f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       const double a = angle[f][k];
-      if (a > opt.crease_angle) {
+      if (a > opt.crease_angle + kAngleNoise) {
         sharp[f][k] = 1;
         continue;
       }
-      if (!(a > opt.mild_crease_angle)) continue;
+      if (!(a > opt.mild_crease_angle + kAngleNoise)) continue;
       const int g = facts.adjacency.across[f][k];
       // Both faces must run far from the edge, a long flat strip on either side: at least
       // mild_crease_run of the model and twice the edge's length across it.
