@@ -426,10 +426,14 @@ class Nester {
   const std::vector<std::vector<Span>>& grown(int i, int ti, int& below) {
     below = static_cast<int>(std::ceil(o_.gap / h_)) + 1;
     const auto key = std::make_pair(i, ti);
-    // Orders are nested at the same time: one sum per piece and turn for all of them, made
-    // under the lock (CGAL's exact sums are not run side by side).
-    const std::lock_guard<std::mutex> lock(grown_mutex_);
-    if (auto it = grown_.find(key); it != grown_.end()) return it->second;
+    // Orders are nested at the same time: one cover per piece and turn for all of them. The
+    // sums are made outside the lock (Epeck is thread-safe since CGAL 5.4), so two orders
+    // placing different pieces grow them side by side; two growing the same piece and turn at
+    // once make the same cover, and the first one stored is kept. The map's nodes stay put.
+    {
+      const std::lock_guard<std::mutex> lock(grown_mutex_);
+      if (auto it = grown_.find(key); it != grown_.end()) return it->second;
+    }
     const Prepared& p = prepared_[i];
     const Turn& t = p.turns[ti];
     const std::vector<Vec2> disk = octagon(o_.gap);
@@ -443,6 +447,7 @@ class Nester {
     std::vector<std::vector<Span>> cover = row_covers(loops, t.y0 - below * h_, h_, rows);
     for (auto& row : cover)
       for (Span& sp : row) sp.lo -= t.x0, sp.hi -= t.x0;
+    const std::lock_guard<std::mutex> lock(grown_mutex_);
     return grown_.emplace(key, std::move(cover)).first->second;
   }
 
