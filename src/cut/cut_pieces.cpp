@@ -1543,12 +1543,14 @@ bool acceptable(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet&
 }
 
 /// The last chart before a region's own faces: pieces that glue exactly to the region's seams
-/// (disks, unfolded, no more than the level cuts make) whose area is within a factor of ten of
+/// (disks, unfolded, no more than the level cuts make) and lie on the mesh (no sampled vertex
+/// farther from it than the surface tolerance's band), whose area is within a factor of ten of
 /// the region's, however little of the region they cover. Such seams run across the region's
 /// faces (a neighbour's fit that took in part of them): the neighbours' pieces, cut along the
 /// same seams, cover what this one leaves, and every edge still glues, where the region's own
 /// faces would end at the mesh chains that no neighbour follows.
-bool glues_anyway(const PieceSet& ps, const SeamGraph& graph, int r, const Region& region) {
+bool glues_anyway(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet& ps,
+                  const SeamGraph& graph, int r, const Region& region, const CutOptions& options) {
   if (ps.pieces.empty()) return false;
   double area = 0;
   int levels = 0;
@@ -1557,8 +1559,11 @@ bool glues_anyway(const PieceSet& ps, const SeamGraph& graph, int r, const Regio
     if (!p.notes.empty() || folded(p)) return false;
     area += piece_area(p);
   }
-  return std::isfinite(area) && area >= 0.1 * region.area && area <= 10 * region.area &&
-         static_cast<int>(ps.pieces.size()) <= 1 + levels && glues_exactly(ps, graph, r);
+  if (!(std::isfinite(area) && area >= 0.1 * region.area && area <= 10 * region.area &&
+        static_cast<int>(ps.pieces.size()) <= 1 + levels && glues_exactly(ps, graph, r)))
+    return false;
+  const Nearness n = nearness_to_pieces(mesh, mesh_grid, ps, region, options);
+  return n.stray <= n.stray_limit;
 }
 
 /// Appends one region's pieces and cuts (ids local to them) to `out`, offsetting the ids.
@@ -1610,7 +1615,8 @@ PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
     return std::move(cutter.out);
   }
   PieceSet own;
-  if (own_chart || glues_anyway(cutter.out, graph, r, region)) own = cutter.out;
+  if (own_chart || glues_anyway(mesh, grid, cutter.out, graph, r, region, options))
+    own = cutter.out;
   std::vector<std::string> tried = std::move(cutter.out.notes);
   PieceSet discrete = discrete_chart_pieces(mesh, segmentation, network, r, options);
   if (acceptable(mesh, grid, discrete, graph, r, region, options, false)) {
@@ -1639,7 +1645,7 @@ PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
     return std::move(cutter.out);
   }
   PieceSet& anyway = !own.pieces.empty() ? own : cutter.out;
-  if (!own.pieces.empty() || glues_anyway(cutter.out, graph, r, region)) {
+  if (!own.pieces.empty() || glues_anyway(mesh, grid, cutter.out, graph, r, region, options)) {
     if (&anyway == &own) own.notes.clear();  // its cut's notes are the first of `tried`
     for (std::string& n : tried) anyway.notes.push_back(std::move(n));
     anyway.notes.push_back(
