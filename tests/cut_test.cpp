@@ -23,6 +23,7 @@
 #include "quadric/chart.h"
 #include "quadric/moments.h"
 #include "quadric/project.h"
+#include "seam_checks.h"
 #include "seams/seams.h"
 #include "segment/segmentation.h"
 
@@ -110,21 +111,7 @@ void expect_on_quadrics(const CutRun& r, double tol, const std::string& what) {
 
 /// Both sides of every seam between two regions have the very same vertex positions.
 void expect_matching_seams(const CutRun& r, const std::string& what) {
-  std::map<int, std::array<std::multiset<Vec3>, 2>> sides;
-  for (const Piece& p : r.pieces.pieces)
-    for (const auto& loop : p.boundary)
-      for (const PieceEdge& e : loop)
-        if (e.kind == EdgeKind::seam) {
-          sides[e.id][e.side].insert(p.mesh.V[e.from]);
-          sides[e.id][e.side].insert(p.mesh.V[e.to]);
-        }
-  int seams = 0;
-  for (const Seam& s : r.net.graph.seams) seams += s.regions[1] >= 0;
-  EXPECT_EQ(static_cast<int>(sides.size()), seams) << what;
-  for (const auto& [id, two] : sides) {
-    EXPECT_FALSE(two[0].empty()) << what << " seam " << id;
-    EXPECT_EQ(two[0], two[1]) << what << " seam " << id;
-  }
+  test::expect_matching_seams(r.pieces, r.net, what);
 }
 
 int count_rule(const PieceSet& ps, const std::string& rule) {

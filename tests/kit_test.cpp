@@ -1,16 +1,14 @@
 #include <gtest/gtest.h>
 
-#include <array>
 #include <filesystem>
-#include <map>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "fixtures.h"
 #include "io/read_mesh.h"
 #include "kit/make_kit.h"
+#include "seam_checks.h"
 
 namespace qc {
 namespace {
@@ -64,18 +62,7 @@ TEST(MakeKit, RunsEveryStageInOrderAndWritesTheWholeKit) {
 void expect_every_seam_glues(const Kit& kit, const std::string& what) {
   for (const std::string& n : kit.pieces.notes)
     EXPECT_EQ(n.find("its own mesh faces are its piece"), std::string::npos) << what << ": " << n;
-  std::map<int, std::array<std::multiset<Vec3>, 2>> sides;
-  for (const Piece& p : kit.pieces.pieces)
-    for (const auto& loop : p.boundary)
-      for (const PieceEdge& e : loop)
-        if (e.kind == EdgeKind::seam) {
-          sides[e.id][e.side].insert(p.mesh.V[e.from]);
-          sides[e.id][e.side].insert(p.mesh.V[e.to]);
-        }
-  int seams = 0;
-  for (const Seam& s : kit.seams.graph.seams) seams += s.regions[1] >= 0;
-  EXPECT_EQ(static_cast<int>(sides.size()), seams) << what;
-  for (const auto& [id, two] : sides) EXPECT_EQ(two[0], two[1]) << what << " seam " << id;
+  test::expect_matching_seams(kit.pieces, kit.seams, what);
 }
 
 Kit cut_kit(const LoadedMesh& mesh) {
@@ -110,7 +97,9 @@ TEST(MakeKit, ARingNarrowerThanTheScissorsGapJoinsANeighbourAcrossItsCreases) {
   expect_every_seam_glues(kit, "lowpoly tower");
   const double mm2 = kit.mm_per_normalised * kit.mm_per_normalised;
   for (const Region& r : kit.segmentation.regions)
-    if (r.proxy.is_plane) EXPECT_GE(r.area * mm2, 100) << "a plane region under 1 cm²";
+    if (r.proxy.is_plane) {
+      EXPECT_GE(r.area * mm2, 100) << "a plane region under 1 cm²";
+    }
 }
 
 TEST(MakeKit, ATwelveFacetStemIsOneSurfaceWhoseFacetsAllMeetAlike) {
