@@ -1517,13 +1517,11 @@ bool glues_exactly(const PieceSet& ps, const SeamGraph& graph, int r) {
 
 namespace {
 
-/// A region's pieces from one chart are accepted when they are disks whose boundary is exactly
-/// the region's seam edges and cuts, cover about the region's area and the region itself, are
-/// not folded, and are no more than the level cuts make.
-/// `nearness`, when given, gets the pieces' nearness to the region (if the test got that far).
-bool acceptable(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet& ps,
-                const SeamGraph& graph, int r, const Region& region, const CutOptions& options,
-                bool check_folds, Nearness* nearness = nullptr) {
+/// Pieces from one chart that are disks whose boundary is exactly the region's seam edges and
+/// cuts, carry no notes, are not folded (when `check_folds`), are no more than the level cuts
+/// make, and whose area is within [lo, hi] times the region's.
+bool glue_as_disks(const PieceSet& ps, const SeamGraph& graph, int r, const Region& region,
+                   double lo, double hi, bool check_folds) {
   if (ps.pieces.empty()) return false;
   double area = 0;
   int levels = 0;
@@ -1534,34 +1532,32 @@ bool acceptable(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet&
     if (!std::isfinite(a)) return false;
     area += a;
   }
-  if (!(area >= 0.5 * region.area && area <= 2.0 * region.area &&
-        static_cast<int>(ps.pieces.size()) <= 1 + levels && glues_exactly(ps, graph, r)))
-    return false;
+  return area >= lo * region.area && area <= hi * region.area &&
+         static_cast<int>(ps.pieces.size()) <= 1 + levels && glues_exactly(ps, graph, r);
+}
+
+/// A region's pieces from one chart are accepted when they glue as disks (glue_as_disks) with
+/// about the region's area (half to twice it) and cover the region itself.
+/// `nearness`, when given, gets the pieces' nearness to the region (if the test got that far).
+bool acceptable(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet& ps,
+                const SeamGraph& graph, int r, const Region& region, const CutOptions& options,
+                bool check_folds, Nearness* nearness = nullptr) {
+  if (!glue_as_disks(ps, graph, r, region, 0.5, 2.0, check_folds)) return false;
   const Nearness n = nearness_to_pieces(mesh, mesh_grid, ps, region, options);
   if (nearness) *nearness = n;
   return n.covers();
 }
 
-/// The last chart before a region's own faces: pieces that glue exactly to the region's seams
-/// (disks, unfolded, no more than the level cuts make) and lie on the mesh (no sampled vertex
-/// farther from it than the surface tolerance's band), whose area is within a factor of ten of
-/// the region's, however little of the region they cover. Such seams run across the region's
-/// faces (a neighbour's fit that took in part of them): the neighbours' pieces, cut along the
-/// same seams, cover what this one leaves, and every edge still glues, where the region's own
-/// faces would end at the mesh chains that no neighbour follows.
+/// The last chart before a region's own faces: pieces that glue as disks (unfolded) with an
+/// area within a factor of ten of the region's and lie on the mesh (no sampled vertex farther
+/// from it than the surface tolerance's band), however little of the region they cover. Such
+/// seams run across the region's faces (a neighbour's fit that took in part of them): the
+/// neighbours' pieces, cut along the same seams, cover what this one leaves, and every edge
+/// still glues, where the region's own faces would end at the mesh chains that no neighbour
+/// follows.
 bool glues_anyway(const Mesh& mesh, const TriangleGrid& mesh_grid, const PieceSet& ps,
                   const SeamGraph& graph, int r, const Region& region, const CutOptions& options) {
-  if (ps.pieces.empty()) return false;
-  double area = 0;
-  int levels = 0;
-  for (const CutLine& c : ps.cuts) levels += c.rule == "level";
-  for (const Piece& p : ps.pieces) {
-    if (!p.notes.empty() || folded(p)) return false;
-    area += piece_area(p);
-  }
-  if (!(std::isfinite(area) && area >= 0.1 * region.area && area <= 10 * region.area &&
-        static_cast<int>(ps.pieces.size()) <= 1 + levels && glues_exactly(ps, graph, r)))
-    return false;
+  if (!glue_as_disks(ps, graph, r, region, 0.1, 10.0, true)) return false;
   const Nearness n = nearness_to_pieces(mesh, mesh_grid, ps, region, options);
   return n.stray <= n.stray_limit;
 }
@@ -1615,9 +1611,9 @@ PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
     return std::move(cutter.out);
   }
   PieceSet own;
-  if (own_chart || glues_anyway(mesh, grid, cutter.out, graph, r, region, options))
-    own = cutter.out;
+  if (own_chart) own = cutter.out;
   std::vector<std::string> tried = std::move(cutter.out.notes);
+  PieceSet first = std::move(cutter.out);  // its own chart, for the last chance below
   PieceSet discrete = discrete_chart_pieces(mesh, segmentation, network, r, options);
   if (acceptable(mesh, grid, discrete, graph, r, region, options, false)) {
     remove_all_folds(discrete);
@@ -1644,17 +1640,16 @@ PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
     remove_all_folds(cutter.out);
     return std::move(cutter.out);
   }
-  PieceSet& anyway = !own.pieces.empty() ? own : cutter.out;
-  if (!own.pieces.empty() || glues_anyway(mesh, grid, cutter.out, graph, r, region, options)) {
-    if (&anyway == &own) own.notes.clear();  // its cut's notes are the first of `tried`
-    for (std::string& n : tried) anyway.notes.push_back(std::move(n));
-    anyway.notes.push_back(
+  for (PieceSet* chart : {&first, &cutter.out}) {
+    if (!glues_anyway(mesh, grid, *chart, graph, r, region, options)) continue;
+    for (std::string& n : tried) chart->notes.push_back(std::move(n));
+    chart->notes.push_back(
         "region " + std::to_string(r) + ": " +
-        (&anyway == &own ? "its own chart" : "the projection onto its best plane") +
+        (chart == &first ? "its own chart" : "the projection onto its best plane") +
         " glues to its seams but covers too little or too much of its faces "
         "(a neighbour's fit runs across them): kept, so that every edge glues");
-    remove_all_folds(anyway);
-    return std::move(anyway);
+    remove_all_folds(*chart);
+    return std::move(*chart);
   }
   cutter.out = {};
   cutter.mesh_region(r);
