@@ -20,10 +20,12 @@
 #include "io/read_mesh.h"
 #include "mesh/mesh_distance.h"
 #include "mesh/mesh_facts.h"
+#include "mesh/triangle_grid.h"
 #include "quadric/chart.h"
 #include "quadric/moments.h"
 #include "quadric/project.h"
 #include "seam_checks.h"
+#include "seams/seam_curves.h"
 #include "seams/seams.h"
 #include "segment/segmentation.h"
 
@@ -700,6 +702,104 @@ TEST(Cut, ASphereGetsTheGoresTheStretchBudgetAsksAndTheThesisRuleWhenGiven) {
   CutOptions thesis;
   thesis.gore_angle = 30;
   EXPECT_EQ(count_rule(run_pipeline(sphere, thesis).pieces, "gore"), 12);
+}
+
+/// A unit sheet of n × n squares, two triangles each, in the z = 0 plane; the left half's inner
+/// vertices jitter in x, y and z by up to `jitter` (a deterministic sequence), enough to turn
+/// some of its triangles over, as a noisy scan's are; the right half is flat.
+/// Labels: 0 left of x = 0.5, 1 right of it.
+Mesh half_jittered_sheet(int n, double jitter, std::vector<int>& label) {
+  Mesh m;
+  unsigned state = 12345;
+  auto next = [&] {
+    state = state * 1103515245u + 12345u;
+    return static_cast<double>((state >> 8) & 0xffff) / 65535.0 * 2 - 1;
+  };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const double x = static_cast<double>(i) / n, y = static_cast<double>(j) / n;
+      const bool inner = i > 0 && j > 0 && j < n && 2 * i < n;
+      if (!inner) {
+        m.V.push_back({x, y, 0.0});
+        continue;
+      }
+      const double dx = jitter * next(), dy = jitter * next(), dz = jitter * next();
+      m.V.push_back({x + dx, y + dy, dz});
+    }
+  auto at = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.F.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.F.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+      label.push_back(2 * i < n ? 0 : 1);
+      label.push_back(2 * i < n ? 0 : 1);
+    }
+  return m;
+}
+
+TEST(Cut, ARegionOnItsOwnFacesHasTheRegionsRoundItCutAlongItsMeshChains) {
+  // The left half of a sheet is a saw-toothed scan fitted, badly, by a plane tilted 40° off it:
+  // no chart fits it (its own and the projection stray from it, the discrete chart's lifted
+  // triangles fold on the teeth), so its own mesh faces are its piece, whose outline runs along
+  // the mesh chain. The seam between the halves then runs along that chain too, and the flat
+  // half is cut along it: both sides share every point.
+  std::vector<int> label;
+  Mesh m = half_jittered_sheet(48, 0.028, label);
+  normalize_mesh(m);
+  const MeshFacts facts = compute_mesh_facts(m);
+  const double t = 40 * kPi / 180;
+  PlaneFit tilted, flat;
+  tilted.point = flat.point = {0, 0, 0};
+  for (const Vec3& v : m.V) tilted.point = tilted.point + (1.0 / m.V.size()) * v;
+  flat.point = tilted.point;
+  tilted.normal = {std::sin(t), 0, std::cos(t)};
+  tilted.axis_u = {std::cos(t), 0, -std::sin(t)};
+  tilted.axis_v = {0, 1, 0};
+  flat.normal = {0, 0, 1};
+  flat.axis_u = {1, 0, 0};
+  flat.axis_v = {0, 1, 0};
+  SeamNetwork net;
+  net.surfaces = {canonical_plane(tilted), canonical_plane(flat)};
+  net.graph = build_seam_graph(m, facts, label, 2);
+  compute_seam_curves(net.graph, m, net.surfaces, {}, SeamOptions{});
+  Segmentation seg;
+  seg.face_region = label;
+  seg.regions.resize(2);
+  for (int f = 0; f < static_cast<int>(label.size()); ++f) {
+    Region& g = seg.regions[label[f]];
+    g.faces.push_back(f);
+    const Tri& t3 = m.F[f];
+    g.area += 0.5 * norm(cross(m.V[t3[1]] - m.V[t3[0]], m.V[t3[2]] - m.V[t3[0]]));
+  }
+  int inner = -1;  // the seam between the halves
+  for (std::size_t s = 0; s < net.graph.seams.size(); ++s)
+    if (net.graph.seams[s].regions[1] >= 0) inner = static_cast<int>(s);
+  ASSERT_GE(inner, 0);
+  ASSERT_NE(net.graph.seams[inner].method, SeamMethod::chain);
+
+  CutOptions options;
+  options.edge_length = 0.03;  // pieces' triangles a little larger than the teeth
+  const PieceSet ps = cut_pieces(m, seg, net, options);
+  bool own_faces = false;
+  std::string notes;
+  for (const std::string& n : ps.notes) {
+    own_faces |= n.rfind("region 0: no chart fits it", 0) == 0;
+    notes += n + "\n";
+  }
+  EXPECT_TRUE(own_faces) << "the jittered half is not on its own faces: " << notes;
+  test::expect_matching_seams(ps, net, "half-jittered sheet");
+  const Seam& s = net.graph.seams[inner];
+  EXPECT_EQ(s.method, SeamMethod::chain);
+  // One point per chain vertex, the ends at the chain's ends, none farther than the smoothing's
+  // reach (half a mean edge here) from its vertex.
+  ASSERT_EQ(s.points.size(), s.chain.size());
+  EXPECT_EQ(s.points.front(), m.V[s.chain.front()]);
+  EXPECT_EQ(s.points.back(), m.V[s.chain.back()]);
+  for (std::size_t i = 0; i < s.chain.size(); ++i)
+    EXPECT_LE(distance(s.points[i], m.V[s.chain[i]]), 0.5 * mean_edge_length(m) + 1e-12) << i;
+  bool flat_half = false;
+  for (const Piece& p : ps.pieces) flat_half |= p.region == 1;
+  EXPECT_TRUE(flat_half);
 }
 
 }  // namespace

@@ -6,9 +6,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/polyline.h"
 #include "fixtures.h"
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
+#include "quadric/chart.h"
+#include "quadric/moments.h"
 #include "quadric/project.h"
 #include "seams/seam_curves.h"
 #include "segment/segmentation.h"
@@ -357,6 +360,59 @@ TEST(SeamCurves, PointsThatTurnBackAreDroppedAndTheEndsStay) {
     circle.push_back({std::cos(k * std::numbers::pi / 12), std::sin(k * std::numbers::pi / 12), 0});
   EXPECT_EQ(drop_reversals(circle, false), 0);
   EXPECT_EQ(circle.size(), 24u);
+}
+
+TEST(SeamCurves, SeamsRoundARegionOnItsOwnFacesGoOntoItsChainMadeSmoothWithoutTurningAFace) {
+  // A flat 20 × 20 sheet split by the staircase of mesh edges nearest x + y = 1.
+  const int n = 20;
+  Mesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      m.V.push_back({static_cast<double>(i) / n, static_cast<double>(j) / n, 0});
+  std::vector<int> label;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i;
+      m.F.push_back({a, a + 1, a + n + 2});
+      m.F.push_back({a, a + n + 2, a + n + 1});
+      label.push_back(i + j + 1 < n ? 0 : 1);
+      label.push_back(i + j + 1 < n ? 0 : 1);
+    }
+  const std::vector<CanonicalQuadric> s{plane({0, 0, 0}, {0, 0, 1}), plane({0, 0, 0}, {0, 0, 1})};
+  SeamGraph g = seams_of(m, label, s);
+  int inner = -1;
+  for (std::size_t k = 0; k < g.seams.size(); ++k)
+    if (g.seams[k].regions[1] >= 0) inner = static_cast<int>(k);
+  ASSERT_GE(inner, 0);
+  std::vector<Vec3> chain;
+  for (int v : g.seams[inner].chain) chain.push_back(m.V[v]);
+  double chain_length = 0;
+  for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+    chain_length += distance(chain[i], chain[i + 1]);
+
+  const std::vector<int> changed = seams_along_mesh_chains(g, m, label, s, {0});
+  EXPECT_EQ(changed, (std::vector<int>{0, 1}));
+  const Seam& seam = g.seams[inner];
+  EXPECT_EQ(seam.method, SeamMethod::chain);
+  ASSERT_EQ(seam.points.size(), chain.size());
+  EXPECT_EQ(seam.points.front(), chain.front());
+  EXPECT_EQ(seam.points.back(), chain.back());
+  const double reach = 0.5 * (1.0 / n);  // half a mean edge at most (the edges: 1/n and √2/n)
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    EXPECT_NEAR(seam.points[i][2], 0, 1e-12) << i;  // on the sheet
+    EXPECT_LE(distance(seam.points[i], chain[i]), reach) << i;
+  }
+  // The staircase (length 2) is smoothed towards the diagonal (√2).
+  EXPECT_LT(seam.length, 0.85 * chain_length);
+  EXPECT_NEAR(seam.length, polyline_length(seam.points, false), 1e-12);
+  // Region 0's faces, their chain vertices at the seam's points, all still face up.
+  std::vector<Vec3> moved = m.V;
+  for (std::size_t i = 0; i < chain.size(); ++i) moved[seam.chain[i]] = seam.points[i];
+  for (std::size_t f = 0; f < m.F.size(); ++f) {
+    if (label[f] != 0) continue;
+    const Tri& t = m.F[f];
+    EXPECT_GT(cross(moved[t[1]] - moved[t[0]], moved[t[2]] - moved[t[0]])[2], 0) << f;
+  }
 }
 
 }  // namespace qc

@@ -1081,7 +1081,7 @@ TEST(UnfoldPieces, BundledCsgModelsFlattenWithoutFlipsOverlapsOrLengthErrors) {
     const MeshFacts facts = compute_mesh_facts(lm.mesh);
     const auto moments = face_moments(lm.mesh);
     const Segmentation seg = segment_quadrics(lm.mesh, facts, moments, SegmentOptions{});
-    const SeamNetwork net = compute_seams(lm.mesh, facts, moments, seg);
+    SeamNetwork net = compute_seams(lm.mesh, facts, moments, seg);
     const FlatSet flat = flatten_pieces(cut_pieces(lm.mesh, seg, net));
     ASSERT_EQ(flat.flat.size(), flat.pieces.pieces.size()) << name;
     for (const FlatPiece& f : flat.flat) {

@@ -31,6 +31,7 @@
 #include "quadric/fit.h"
 #include "quadric/moments.h"
 #include "quadric/project.h"
+#include "seams/seam_curves.h"
 
 namespace qc {
 
@@ -347,13 +348,21 @@ struct RegionCutter {
 /// The last resort for a region no chart fits (organic models whose fallback seams wander): the
 /// region's own mesh faces as its piece, its boundary edges tagged by the seam chains they
 /// follow, boundary loops joined by shortest interior paths so that the piece is a disk. Its
-/// seam edges are the mesh's chain edges, not the seam curves.
+/// seam edges are the mesh's chain edges; their vertices sit at the seams' points once the seams
+/// are on the chains (seams_along_mesh_chains), at the mesh vertices before.
 void RegionCutter::mesh_region(int r) {
   const Region& region = seg.regions[r];
   const CanonicalQuadric& q = net.surfaces[r];
   Piece p;
   p.region = r;
   p.surface = q;
+  // Seams put on the chains (seams_along_mesh_chains) hold one point per chain vertex: the
+  // outline's vertices go there, so that the neighbours' pieces share them.
+  std::map<int, Vec3> on_seam;
+  for (const Seam& sm : net.graph.seams)
+    if ((sm.regions[0] == r || sm.regions[1] == r) && sm.method == SeamMethod::chain &&
+        sm.points.size() == sm.chain.size())
+      for (std::size_t i = 0; i < sm.chain.size(); ++i) on_seam[sm.chain[i]] = sm.points[i];
   std::map<int, int> local;
   std::vector<int> orig;
   for (int f : region.faces) {
@@ -363,8 +372,10 @@ void RegionCutter::mesh_region(int r) {
       auto it = local.find(v);
       if (it == local.end()) {
         it = local.emplace(v, static_cast<int>(p.mesh.V.size())).first;
-        p.mesh.V.push_back(mesh.V[v]);
-        p.uv.push_back(to_uv(q, project_to_quadric(q, mesh.V[v])));
+        const auto seam_point = on_seam.find(v);
+        const Vec3 x = seam_point == on_seam.end() ? mesh.V[v] : seam_point->second;
+        p.mesh.V.push_back(x);
+        p.uv.push_back(to_uv(q, project_to_quadric(q, x)));
         orig.push_back(v);
       }
       t[k] = it->second;
@@ -1589,15 +1600,31 @@ void remove_all_folds(PieceSet& set) {
                     [&](std::size_t i) { remove_folds(set.pieces[i]); });
 }
 
+/// A region's own mesh faces as its piece (RegionCutter::mesh_region), with `notes`.
+PieceSet own_faces_pieces(const Mesh& mesh, const TriangleGrid& grid,
+                          const Segmentation& segmentation, const SeamNetwork& network,
+                          const CutOptions& options, int r, std::vector<std::string> notes) {
+  RegionCutter cutter{grid, mesh, segmentation, network, options, {}};
+  cutter.mesh_region(r);
+  cutter.out.notes = std::move(notes);
+  return std::move(cutter.out);
+}
+
+/// One region's pieces, and whether they are its own mesh faces (mesh_region).
+struct RegionPieces {
+  PieceSet set;
+  bool own_faces = false;
+};
+
 /// One region's pieces: the quadric's own chart, then a discrete chart of the region's faces,
 /// then the projection onto the region's best plane; then the own chart or the projection
 /// that glues to the seams though it covers too little or too much of the region
 /// (glues_anyway); the region's own faces only if none of them glues. Reads only what it is given,
 /// so regions can be cut at the same time.
-PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
-                        const Segmentation& segmentation, const SeamNetwork& network,
-                        const CutOptions& options,
-                        const std::vector<std::vector<int>>& vertex_faces, int r) {
+RegionPieces cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
+                            const Segmentation& segmentation, const SeamNetwork& network,
+                            const CutOptions& options,
+                            const std::vector<std::vector<int>>& vertex_faces, int r) {
   const Region& region = segmentation.regions[r];
   const SeamGraph& graph = network.graph;
   RegionCutter cutter{grid, mesh, segmentation, network, options, {}};
@@ -1608,7 +1635,7 @@ PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
       acceptable(mesh, grid, cutter.out, graph, r, region, options, true, &nearness);
   if (own_chart && nearness.follows()) {
     remove_all_folds(cutter.out);
-    return std::move(cutter.out);
+    return {std::move(cutter.out)};
   }
   PieceSet own;
   if (own_chart) own = cutter.out;
@@ -1617,12 +1644,12 @@ PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
   PieceSet discrete = discrete_chart_pieces(mesh, segmentation, network, r, options);
   if (acceptable(mesh, grid, discrete, graph, r, region, options, false)) {
     remove_all_folds(discrete);
-    return discrete;
+    return {std::move(discrete)};
   }
   if (own_chart) {
     // Its own chart glues but strays from the mesh; the discrete chart did not work: keep it.
     remove_all_folds(own);
-    return own;
+    return {std::move(own)};
   }
   if (!discrete.pieces.empty())
     tried.push_back("region " + std::to_string(r) +
@@ -1638,7 +1665,7 @@ PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
                 "cut in the projection onto its best plane, without the type's rule cuts "
                 "(neither its own chart nor a discrete chart glued to its seams)");
     remove_all_folds(cutter.out);
-    return std::move(cutter.out);
+    return {std::move(cutter.out)};
   }
   for (PieceSet* chart : {&first, &cutter.out}) {
     if (!glues_anyway(mesh, grid, *chart, graph, r, region, options)) continue;
@@ -1649,21 +1676,18 @@ PieceSet cut_one_region(const Mesh& mesh, const TriangleGrid& grid,
         " glues to its seams but covers too little or too much of its faces "
         "(a neighbour's fit runs across them): kept, so that every edge glues");
     remove_all_folds(*chart);
-    return std::move(*chart);
+    return {std::move(*chart)};
   }
-  cutter.out = {};
-  cutter.mesh_region(r);
-  for (std::string& n : tried) cutter.out.notes.push_back(std::move(n));
-  cutter.note(r,
-              "no chart fits it (pieces off its area, folded, not disks or not glued to its "
-              "seams): its own "
-              "mesh faces are its piece, flat-faceted, its seams along the mesh chains");
-  return std::move(cutter.out);
+  tried.push_back("region " + std::to_string(r) +
+                  ": no chart fits it (pieces off its area, folded, not disks or not glued to "
+                  "its seams): its own mesh faces are its piece, flat-faceted, its seams along "
+                  "the mesh chains");
+  return {own_faces_pieces(mesh, grid, segmentation, network, options, r, std::move(tried)), true};
 }
 
 }  // namespace
 
-PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
+PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, SeamNetwork& network,
                     const CutOptions& options) {
   QC_CHECK(network.surfaces.size() == segmentation.regions.size(), "one surface per region");
   if (!(options.edge_length > 0 && options.gore_angle >= 0 && options.min_vspacing >= 0 &&
@@ -1680,19 +1704,42 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const Se
   const TriangleGrid grid(mesh, std::clamp(2 * mean_edge, 0.005, 0.05));
   // Regions are independent: cut at the same time, one task each (they differ widely in
   // cost), and joined in region order, so the result does not depend on the threads.
-  std::vector<PieceSet> parts(segmentation.regions.size());
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, parts.size(), 1),
-      [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t r = range.begin(); r != range.end(); ++r) {
-          check_deadline("cut");
-          parts[r] = cut_one_region(mesh, grid, segmentation, network, options, vertex_faces,
-                                    static_cast<int>(r));
-        }
-      },
-      tbb::simple_partitioner());
+  std::vector<RegionPieces> parts(segmentation.regions.size());
+  auto cut_regions = [&](const std::vector<int>& regions) {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, regions.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            check_deadline("cut");
+            parts[regions[i]] = cut_one_region(mesh, grid, segmentation, network, options,
+                                               vertex_faces, regions[i]);
+          }
+        },
+        tbb::simple_partitioner());
+  };
+  std::vector<int> all(parts.size());
+  for (std::size_t r = 0; r < all.size(); ++r) all[r] = static_cast<int>(r);
+  cut_regions(all);
+  // A region on its own faces ends at its mesh chains: its seams move onto them and the
+  // regions round it are cut again along them, until no other region falls back so.
+  for (std::size_t fallen = 0;;) {
+    std::vector<int> own_faces;
+    for (int r : all)
+      if (parts[r].own_faces) own_faces.push_back(r);
+    if (own_faces.size() == fallen) break;  // no region fell so far in the last round
+    fallen = own_faces.size();
+    std::vector<int> again;
+    for (int r : seams_along_mesh_chains(network.graph, mesh, segmentation.face_region,
+                                         network.surfaces, own_faces))
+      if (!parts[r].own_faces)
+        again.push_back(r);
+      else  // its faces again, their outline at the seams' new points; its notes kept
+        parts[r].set = own_faces_pieces(mesh, grid, segmentation, network, options, r,
+                                        std::move(parts[r].set.notes));
+    cut_regions(again);
+  }
   PieceSet out;
-  for (PieceSet& part : parts) append_region(out, std::move(part));
+  for (RegionPieces& part : parts) append_region(out, std::move(part.set));
   return out;
 }
 

@@ -127,11 +127,17 @@ struct PieceSet {
 /// vertices, the size measured on the surface, and lifted by the inverse chart: interior and cut
 /// vertices lie on the quadric, seam vertices are the seam's own points, so both sides of a seam
 /// have identical vertices. Then the mesh is split along the cuts into pieces.
+///
+/// A region that no chart fits is printed on its own mesh faces, whose outline runs along its
+/// mesh chains: its seams are then moved onto those chains (seams_along_mesh_chains) and the
+/// regions round it cut again along them, so that both sides of every seam still share their
+/// points.
 /// \param mesh the normalised mesh; \param segmentation its regions
-/// \param network the seams and the surfaces they lie on (compute_seams)
+/// \param network the seams and the surfaces they lie on (compute_seams); the seams round a
+///        region on its own faces are changed as above
 /// \throw UsageError when the estimated triangle count exceeds options.max_triangles
 ///        (check_triangle_budget)
-PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, const SeamNetwork& network,
+PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, SeamNetwork& network,
                     const CutOptions& options = {});
 
 /// How many triangles the pieces of `mesh` (normalised, diagonal 1) get at the edge length

@@ -5,12 +5,15 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "core/deadline.h"
+#include "core/errors.h"
 #include "core/polyline.h"
 #include "mesh/triangle_grid.h"
 #include "quadric/fit.h"
@@ -323,6 +326,20 @@ void solve_junctions(SeamGraph& graph, const Mesh& mesh,
   }
 }
 
+/// A seam's figures from its points: largest distance from either surface and from the mesh
+/// chain, and its length.
+void measure_seam(Seam& s, const std::vector<Vec3>& chain,
+                  const std::vector<CanonicalQuadric>& surfaces) {
+  const int a = s.regions[0], b = s.regions[1];
+  s.max_residual = 0;
+  for (const Vec3& p : s.points) {
+    s.max_residual = std::max(s.max_residual, surface_distance(surfaces[a], p));
+    if (b >= 0) s.max_residual = std::max(s.max_residual, surface_distance(surfaces[b], p));
+  }
+  s.max_deviation = deviation_from(s.points, chain, s.closed);
+  s.length = polyline_length(s.points, s.closed);
+}
+
 }  // namespace
 
 int drop_reversals(std::vector<Vec3>& pts, bool open) {
@@ -469,14 +486,128 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
     }
     if (b >= 0) drop_reversals(pts, open);
     s.points = std::move(pts);
-    s.max_residual = 0;
-    for (const Vec3& p : s.points) {
-      s.max_residual = std::max(s.max_residual, surface_distance(surfaces[a], p));
-      if (b >= 0) s.max_residual = std::max(s.max_residual, surface_distance(surfaces[b], p));
-    }
-    s.max_deviation = deviation_from(s.points, chain, s.closed);
-    s.length = polyline_length(s.points, s.closed);
+    measure_seam(s, chain, surfaces);
   }
+}
+
+namespace {
+
+/// Whether triangle (a, b, c) still faces as it did and keeps a tenth of its area when its
+/// corners move from `was` to `now`.
+bool keeps_its_side(const std::array<Vec3, 3>& was, const std::array<Vec3, 3>& now) {
+  const Vec3 n0 = cross(was[1] - was[0], was[2] - was[0]);
+  const Vec3 n1 = cross(now[1] - now[0], now[2] - now[0]);
+  return dot(n0, n1) > 0 && norm(n1) >= 0.1 * norm(n0);
+}
+
+/// The chains of the seams round `listed` regions, made smooth on the mesh vertex by vertex
+/// (relax_on_mesh, no resampling): every chain vertex keeps one point. A vertex stays where it
+/// is if it is a junction, lies on more than one chain, or its move would turn over, or shrink
+/// to under a tenth, a face of a listed region (those faces are a piece as they are, and their
+/// outline must follow the points).
+std::map<int, Vec3> smoothed_chain_vertices(const SeamGraph& graph, const Mesh& mesh,
+                                            const std::vector<int>& face_region,
+                                            const std::vector<char>& listed, double reach) {
+  auto is_listed = [&](int r) { return r >= 0 && listed[r]; };
+  std::map<int, int> on_chains;
+  for (const Seam& s : graph.seams)
+    for (int v : s.chain) ++on_chains[v];
+  const TriangleGrid grid(mesh, std::clamp(4 * reach, 0.005, 0.05));
+  std::map<int, Vec3> moved;
+  for (const Seam& s : graph.seams) {
+    if (!is_listed(s.regions[0]) && !is_listed(s.regions[1])) continue;
+    std::vector<Vec3> pts;
+    for (int v : s.chain) pts.push_back(mesh.V[v]);
+    relax_on_mesh(pts, mesh, grid, !s.closed, reach);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const int v = s.chain[i];
+      const bool end = !s.closed && (i == 0 || i + 1 == pts.size());
+      if (!end && on_chains[v] == 1 && pts[i] != mesh.V[v]) moved[v] = pts[i];
+    }
+  }
+  // The listed regions' faces round the moved vertices; a face that would turn over takes its
+  // corners back, round after round, until none does.
+  std::vector<int> faces;
+  for (std::size_t f = 0; f < mesh.F.size(); ++f)
+    if (is_listed(face_region[f]))
+      for (int v : mesh.F[f])
+        if (moved.count(v)) {
+          faces.push_back(static_cast<int>(f));
+          break;
+        }
+  for (bool again = true; again;) {
+    again = false;
+    for (int f : faces) {
+      std::array<Vec3, 3> was, now;
+      for (int k = 0; k < 3; ++k) {
+        const int v = mesh.F[f][k];
+        was[k] = mesh.V[v];
+        const auto it = moved.find(v);
+        now[k] = it == moved.end() ? was[k] : it->second;
+      }
+      if (keeps_its_side(was, now)) continue;
+      for (int v : mesh.F[f]) again |= moved.erase(v) > 0;
+    }
+  }
+  return moved;
+}
+
+}  // namespace
+
+std::vector<int> seams_along_mesh_chains(SeamGraph& graph, const Mesh& mesh,
+                                         const std::vector<int>& face_region,
+                                         const std::vector<CanonicalQuadric>& surfaces,
+                                         const std::vector<int>& regions,
+                                         const SeamOptions& options) {
+  QC_CHECK(face_region.size() == mesh.F.size(), "one region per face");
+  std::vector<char> listed(surfaces.size(), 0);
+  for (int r : regions) listed.at(r) = 1;
+  auto is_listed = [&](int r) { return r >= 0 && listed[r]; };
+  std::vector<char> moved_junction(graph.junctions.size(), 0), changed(surfaces.size(), 0);
+  for (std::size_t ji = 0; ji < graph.junctions.size(); ++ji) {
+    Junction& j = graph.junctions[ji];
+    if (std::none_of(j.regions.begin(), j.regions.end(), is_listed) ||
+        j.point == mesh.V[j.mesh_vertex])
+      continue;
+    j.point = mesh.V[j.mesh_vertex];
+    j.residual = 0;
+    for (int r : j.regions)
+      if (r >= 0) j.residual = std::max(j.residual, surface_distance(surfaces[r], j.point));
+    moved_junction[ji] = 1;
+  }
+  const double mean_edge = mesh.F.empty() ? options.spacing : mean_edge_length(mesh);
+  const std::map<int, Vec3> smooth = smoothed_chain_vertices(
+      graph, mesh, face_region, listed, std::max(options.spacing, 0.5 * mean_edge));
+  for (Seam& s : graph.seams) {
+    const bool along = is_listed(s.regions[0]) || is_listed(s.regions[1]);
+    const bool ends = !s.closed && ((s.junctions[0] >= 0 && moved_junction[s.junctions[0]]) ||
+                                    (s.junctions[1] >= 0 && moved_junction[s.junctions[1]]));
+    std::vector<Vec3> chain;
+    for (int v : s.chain) chain.push_back(mesh.V[v]);
+    if (along) {
+      std::vector<Vec3> points;
+      for (int v : s.chain) {
+        const auto it = smooth.find(v);
+        points.push_back(it == smooth.end() ? mesh.V[v] : it->second);
+      }
+      if (s.method == SeamMethod::chain && points == s.points) continue;
+      s.points = std::move(points);
+      s.method = SeamMethod::chain;
+    } else if (ends) {
+      if (s.junctions[0] >= 0) s.points.front() = graph.junctions[s.junctions[0]].point;
+      if (s.junctions[1] >= 0) s.points.back() = graph.junctions[s.junctions[1]].point;
+      if (s.regions[1] >= 0) drop_reversals(s.points, true);
+    } else {
+      continue;
+    }
+    measure_seam(s, chain, surfaces);
+    for (int r : s.regions)
+      if (r >= 0) changed[r] = 1;
+  }
+  std::vector<int> out;
+  for (std::size_t r = 0; r < changed.size(); ++r)
+    if (changed[r]) out.push_back(static_cast<int>(r));
+  return out;
 }
 
 }  // namespace qc

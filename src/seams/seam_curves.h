@@ -54,4 +54,25 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
                          const std::vector<double>& reach, const SeamOptions& options,
                          const std::vector<int>& face_region = {});
 
+/// Puts the seams round `regions` on their mesh chains: for regions printed on their own mesh
+/// faces, whose outline runs along the chains, so that their neighbours are cut along the same
+/// points. Every junction of a listed region moves to its mesh vertex; every seam of a listed
+/// region gets one point per chain vertex (method `chain`): the vertex itself, or where the
+/// chain made smooth on the mesh puts it (as a fallback seam is smoothed, within half a mean
+/// edge or a seam spacing), unless it is a junction, lies on two chains, or the move would turn
+/// over a face of a listed region. Any other seam ending at a moved junction gets that end
+/// moved (and its reversals dropped). Residuals, deviations and lengths are measured again.
+/// Called again with more regions, it gives the seams it had already put on their chains the
+/// same points unless a face of a region added beside them would turn over.
+/// \param face_region #F region per face (the segmentation's)
+/// \param surfaces one per region (the seams' residuals are measured against them)
+/// \param regions every region on its own faces (ids < surfaces.size())
+/// \return the regions whose boundary points changed (sorted)
+/// \throw InternalError when face_region is not one per face
+std::vector<int> seams_along_mesh_chains(SeamGraph& graph, const Mesh& mesh,
+                                         const std::vector<int>& face_region,
+                                         const std::vector<CanonicalQuadric>& surfaces,
+                                         const std::vector<int>& regions,
+                                         const SeamOptions& options = {});
+
 }  // namespace qc

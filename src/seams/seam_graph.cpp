@@ -23,6 +23,8 @@ const char* to_string(SeamMethod m) {
       return "marching";
     case SeamMethod::fallback:
       return "fallback";
+    case SeamMethod::chain:
+      return "chain";
   }
   return "unknown";
 }

@@ -21,6 +21,7 @@ enum class SeamMethod {
   exact,       ///< closed form (two planes: their line)
   marching,    ///< the thesis's tracing (comparison method)
   fallback,    ///< the surfaces are tangent or miss each other here: a curve close to the chain
+  chain,       ///< the mesh chain's own vertices (a region printed on its mesh faces)
 };
 const char* to_string(SeamMethod m);
 
