@@ -415,4 +415,49 @@ TEST(SeamCurves, SeamsRoundARegionOnItsOwnFacesGoOntoItsChainMadeSmoothWithoutTu
   }
 }
 
+TEST(SeamCurves, ATangentRefitThatComesOutAPairOfPlanesIsNotKept) {
+  // A flat half (x < 0) beside a low roof (x > 0: up at slope 0.02, down again past x = 0.5)
+  // proxied by a wide cylinder that touches the flat half's plane along their seam. Refitted
+  // through the seam, the roof's quadric is the pair of its two planes, which has no (u, v)
+  // chart to cut it in: the region keeps its proxy.
+  const int n = 20;
+  Mesh m;
+  auto z = [](double x) { return x <= 0 ? 0.0 : 0.02 * std::min(x, 1.0 - x); };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= 2 * n; ++i) {
+      const double x = -1.0 + static_cast<double>(i) / n;  // −1 … 1
+      m.V.push_back({x, static_cast<double>(j) / n, z(x)});
+    }
+  std::vector<int> label;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < 2 * n; ++i) {
+      const int a = j * (2 * n + 1) + i;
+      m.F.push_back({a, a + 1, a + 2 * n + 2});
+      m.F.push_back({a, a + 2 * n + 2, a + 2 * n + 1});
+      label.push_back(i < n ? 0 : 1);
+      label.push_back(i < n ? 0 : 1);
+    }
+  const MeshFacts facts = compute_mesh_facts(m);
+  const std::vector<Moments> fm = face_moments(m);
+  std::vector<std::vector<int>> faces(2);
+  for (int f = 0; f < static_cast<int>(label.size()); ++f) faces[label[f]].push_back(f);
+  const std::vector<Moments> rm{region_moments(fm, faces[0]), region_moments(fm, faces[1])};
+  // The roof's proxy: a cylinder along y touching z = 0 along x = 0 (radius 25, z ≈ x² / 50).
+  CanonicalQuadric cylinder;
+  cylinder.type = QuadricType::elliptic_cylinder;
+  cylinder.axes = {25, 25};
+  cylinder.rotation = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}};  // canonical z along y
+  cylinder.center = {0, 0.5, 25};
+  std::vector<CanonicalQuadric> surfaces{plane({0, 0, 0}, {0, 0, 1}), cylinder};
+  SeamGraph g = build_seam_graph(m, facts, label, 2);
+  SeamOptions o;
+  o.max_move = 0.1;
+  o.max_distance = 0.1;
+  refit_tangent_surfaces(g, m, rm, surfaces, {}, o);
+  EXPECT_TRUE(has_chart(surfaces[1].type)) << to_string(surfaces[1].type);
+  EXPECT_EQ(surfaces[1].type, QuadricType::elliptic_cylinder);
+  EXPECT_FALSE(g.regions[1].surface_refit);
+  EXPECT_EQ(surfaces[0].type, QuadricType::plane);
+}
+
 }  // namespace qc

@@ -16,6 +16,7 @@
 #include "core/errors.h"
 #include "core/polyline.h"
 #include "mesh/triangle_grid.h"
+#include "quadric/chart.h"
 #include "quadric/fit.h"
 #include "quadric/intersect.h"
 #include "quadric/project.h"
@@ -238,6 +239,7 @@ int refit_tangent_surfaces(SeamGraph& graph, const Mesh& mesh,
     const QuadricFit fit = fit_quadric_through(region_moments[r], constraints);
     if (!fit.valid) continue;
     const CanonicalQuadric refit = classify_quadric(fit.quadric, region_moments[r], classify);
+    if (!has_chart(refit.type)) continue;  // the cut needs its (u, v) chart (intersecting planes)
     const double old_error = first_order_error(quadrics[r], region_moments[r]);
     const double new_error = first_order_error(refit.to_quadric().normalized(), region_moments[r]);
     if (!(new_error <= 2 * old_error + 1e-6)) continue;

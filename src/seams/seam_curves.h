@@ -20,7 +20,8 @@ namespace qc {
 /// the surfaces within the allowed move of each other) the chain samples are projected onto the
 /// kept surface (a plane, else the larger region's), and the other region's quadric is refitted
 /// through all of them (fit_quadric_through), then classified again. The refit is kept only if
-/// the points lie on the new surface (1e-9) and the region's first-order error stays within
+/// it is of a type with a (u, v) chart (has_chart: not a pair of planes), the points lie on the
+/// new surface (1e-9) and the region's first-order error stays within
 /// twice its old value (plus 1e-6); the seam then gets those points (`tangent`). A region
 /// that is kept for one tangent seam is never refitted for another.
 /// \param region_moments moments of each region's faces
