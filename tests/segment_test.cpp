@@ -306,6 +306,75 @@ TEST(Segment, ATorusWhoseMergesUndoItsAdditionsStillEndsWithEveryRegionWithinThe
   }
 }
 
+/// A cube [−1, 1]³ with every edge and corner cut off by a chamfer `w` wide: 6 squares, 12
+/// strips, 8 corner triangles (a CAD export that welded a hull of tiny cubes looks so).
+Mesh chamfered_cube(double w) {
+  Mesh m;
+  // Vertex (corner c, axis a): coordinate a at the corner's sign, the others inset by w.
+  auto vertex = [&](int c, int a) { return 3 * c + a; };
+  for (int c = 0; c < 8; ++c)
+    for (int a = 0; a < 3; ++a) {
+      Vec3 p;
+      for (int k = 0; k < 3; ++k) {
+        const double sign = (c >> k & 1) ? 1.0 : -1.0;
+        p[k] = k == a ? sign : sign * (1 - w);
+      }
+      m.V.push_back(p);
+    }
+  // Each polygon, ordered round its outward normal (the mean of its points: the cube is convex
+  // and centred), as a fan of triangles.
+  auto add_polygon = [&](std::vector<int> poly) {
+    Vec3 n{0, 0, 0};
+    for (int v : poly) n = n + m.V[v];
+    n = (1.0 / norm(n)) * n;
+    const Vec3 e1 = (1.0 / norm(cross(n, m.V[poly[0]] - n))) * cross(n, m.V[poly[0]] - n);
+    const Vec3 e2 = cross(n, e1);
+    std::sort(poly.begin(), poly.end(), [&](int a, int b) {
+      return std::atan2(dot(m.V[a], e2), dot(m.V[a], e1)) <
+             std::atan2(dot(m.V[b], e2), dot(m.V[b], e1));
+    });
+    for (std::size_t i = 1; i + 1 < poly.size(); ++i)
+      m.F.push_back({poly[0], poly[i], poly[i + 1]});
+  };
+  for (int a = 0; a < 3; ++a)
+    for (int sign = 0; sign < 2; ++sign) {
+      std::vector<int> face;  // the square at coordinate a = ±1
+      for (int c = 0; c < 8; ++c)
+        if ((c >> a & 1) == sign) face.push_back(vertex(c, a));
+      add_polygon(face);
+    }
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b)
+      for (int sa = 0; sa < 2; ++sa)
+        for (int sb = 0; sb < 2; ++sb) {
+          std::vector<int> strip;  // between the faces a = ±1 and b = ±1
+          for (int c = 0; c < 8; ++c)
+            if ((c >> a & 1) == sa && (c >> b & 1) == sb)
+              strip.push_back(vertex(c, a)), strip.push_back(vertex(c, b));
+          add_polygon(strip);
+        }
+  for (int c = 0; c < 8; ++c) add_polygon({vertex(c, 0), vertex(c, 1), vertex(c, 2)});
+  return m;
+}
+
+TEST(Segment, ACubeWithSliverChamfersComesOutAsItsSixFaces) {
+  // The strips, 0.001 wide, are cut off from the faces by creases (45° each side): as the worst
+  // fitted faces of the first proxy they were split off alone, one after another, each too
+  // small to lower the error, and the loop stopped with one curved region over most faces.
+  test::TempDir dir;
+  const Mesh cube = chamfered_cube(0.001);
+  ASSERT_EQ(cube.F.size(), 6 * 2 + 12 * 2 + 8u);
+  test::write_off(dir.path("chamfered.off"), cube);
+  const Segmented s = segment_file(dir.path("chamfered.off"));
+  expect_connected_partition(s);
+  int planes = 0;
+  for (const Region& r : s.seg.regions) {
+    EXPECT_LE(std::sqrt(r.error), SegmentOptions{}.max_error) << r.faces.size() << " faces";
+    planes += r.proxy.is_plane && r.area >= 0.1 * s.facts.area;
+  }
+  EXPECT_EQ(planes, 6);
+}
+
 TEST(Segment, ResultDoesNotDependOnThreadScheduling) {
   SegmentOptions o;
   o.proxies = 8;

@@ -573,24 +573,56 @@ bool add_proxy(const Context& c, State& s, int ri) {
   }
   if (worst < 0) return false;
 
-  // If a crease separates the worst face from the old seed, the surface under the worst face is
-  // the smooth piece around it (faces reached without crossing a sharp edge): take it whole.
-  {
-    std::vector<int> smooth{worst};
-    std::map<int, char> seen{{worst, 1}};
-    bool has_seed = false;
+  // The smooth piece round a face: the region's faces reached from it without crossing a sharp
+  // edge (the seed among them or not), and its area.
+  bool has_seed = false;
+  double piece_area = 0;
+  auto smooth_piece = [&](int from) {
+    std::vector<int> smooth{from};
+    std::set<int> seen{from};
+    has_seed = false;
+    piece_area = c.facts.face_area[from];
     for (std::size_t q = 0; q < smooth.size(); ++q)
       for (int k = 0; k < 3; ++k) {
         const int g = c.facts.adjacency.across[smooth[q]][k];
         if (g < 0 || seen.count(g) || c.sharp[smooth[q]][k]) continue;
         if (g == r.seed) has_seed = true;
         if (!old_rms.count(g)) continue;
-        seen[g] = 1;
+        seen.insert(g);
         smooth.push_back(g);
+        piece_area += c.facts.face_area[g];
       }
-    if (!has_seed && smooth.size() + 1 < r.faces.size())
-      return split_off(c, s, ri, std::move(smooth));
+    return smooth;
+  };
+  auto cut_off = [&](const std::vector<int>& smooth) {
+    return !has_seed && smooth.size() + 1 < r.faces.size();
+  };
+  // If a crease separates the worst face from the old seed, the surface under the worst face is
+  // its smooth piece: take it whole. Unless that piece is a sliver (under a hundredth of the
+  // region's mean face area: a CAD export's welded chamfer strip), which as a region of its own
+  // changes nothing, and the loop would stall splitting off one after another: then the worst
+  // face of those whose smooth piece is not one.
+  const double sliver_area = 0.01 * r.area / static_cast<double>(r.faces.size());
+  std::vector<int> smooth = smooth_piece(worst);
+  if (cut_off(smooth) && piece_area < sliver_area) {
+    std::vector<std::pair<double, int>> order;
+    for (const auto& [f, e] : old_rms) order.push_back({-e, f});
+    std::sort(order.begin(), order.end());
+    std::set<int> in_slivers(smooth.begin(), smooth.end());
+    worst = -1;
+    for (const auto& [minus_e, f] : order) {
+      if (in_slivers.count(f)) continue;
+      smooth = smooth_piece(f);
+      if (cut_off(smooth) && piece_area < sliver_area) {
+        in_slivers.insert(smooth.begin(), smooth.end());
+        continue;
+      }
+      worst = f, worst_rms = -minus_e;
+      break;
+    }
+    if (worst < 0) return false;
   }
+  if (cut_off(smooth)) return split_off(c, s, ri, std::move(smooth));
 
   // Initial patch: up to 12 faces around the worst one, preferring badly fitted faces.
   const std::size_t initial = 12;
