@@ -48,9 +48,10 @@ struct LayoutOptions {
   /// opens this wide somewhere and runs this long (mm): narrower, nothing can be glued into it.
   double least_flap_slit_mm = 0.5;
   double least_flap_length_mm = 0.8;
-  /// Two edge parts of a seam whose ends do not meet exactly (a region kept on its own mesh
-  /// faces follows the mesh, not the seam curve) are still partners when their ends are this
-  /// close in 3D (normalised units, bounding-box diagonal 1).
+  /// Two edge parts of a seam whose ends do not meet exactly (both sides share their points,
+  /// a region kept on its own mesh faces too, since its seams go onto its mesh chains: this is
+  /// a safeguard) are still partners when their ends are this close in 3D (normalised units,
+  /// bounding-box diagonal 1).
   double match_tolerance = 0.02;
 };
 
