@@ -10,6 +10,7 @@
 #include "fixtures.h"
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
+#include "mesh/triangle_grid.h"
 #include "quadric/chart.h"
 #include "quadric/moments.h"
 #include "quadric/project.h"
@@ -386,18 +387,17 @@ TEST(SeamCurves, SeamsRoundARegionOnItsOwnFacesGoOntoItsChainMadeSmoothWithoutTu
   ASSERT_GE(inner, 0);
   std::vector<Vec3> chain;
   for (int v : g.seams[inner].chain) chain.push_back(m.V[v]);
-  double chain_length = 0;
-  for (std::size_t i = 0; i + 1 < chain.size(); ++i)
-    chain_length += distance(chain[i], chain[i + 1]);
+  const double chain_length = polyline_length(chain, false);
 
-  const std::vector<int> changed = seams_along_mesh_chains(g, m, label, s, {0});
+  const TriangleGrid grid(m, 0.1);
+  const std::vector<int> changed = seams_along_mesh_chains(g, m, grid, label, s, {0});
   EXPECT_EQ(changed, (std::vector<int>{0, 1}));
   const Seam& seam = g.seams[inner];
   EXPECT_EQ(seam.method, SeamMethod::chain);
   ASSERT_EQ(seam.points.size(), chain.size());
   EXPECT_EQ(seam.points.front(), chain.front());
   EXPECT_EQ(seam.points.back(), chain.back());
-  const double reach = 0.5 * (1.0 / n);  // half a mean edge at most (the edges: 1/n and √2/n)
+  const double reach = 0.5 * (1.0 / n);  // half the shortest edge (1/n; the diagonals √2/n)
   for (std::size_t i = 0; i < chain.size(); ++i) {
     EXPECT_NEAR(seam.points[i][2], 0, 1e-12) << i;  // on the sheet
     EXPECT_LE(distance(seam.points[i], chain[i]), reach) << i;

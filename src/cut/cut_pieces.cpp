@@ -1729,7 +1729,7 @@ PieceSet cut_pieces(const Mesh& mesh, const Segmentation& segmentation, SeamNetw
     if (own_faces.size() == fallen) break;  // no region fell so far in the last round
     fallen = own_faces.size();
     std::vector<int> again;
-    for (int r : seams_along_mesh_chains(network.graph, mesh, segmentation.face_region,
+    for (int r : seams_along_mesh_chains(network.graph, mesh, grid, segmentation.face_region,
                                          network.surfaces, own_faces))
       if (!parts[r].own_faces)
         again.push_back(r);

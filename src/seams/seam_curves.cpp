@@ -291,6 +291,14 @@ void relax_on_mesh(std::vector<Vec3>& pts, const Mesh& mesh, const TriangleGrid&
   }
 }
 
+/// Largest distance of a junction's corner from the surfaces of its regions.
+double junction_residual(const Junction& j, const std::vector<CanonicalQuadric>& surfaces) {
+  double worst = 0;
+  for (int r : j.regions)
+    if (r >= 0) worst = std::max(worst, surface_distance(surfaces[r], j.point));
+  return worst;
+}
+
 /// Every junction's corner: Gauss–Newton from its mesh vertex onto all its surfaces at once (two
 /// surfaces: their intersection; one: its foot), within the regions' allowed move; where the
 /// surfaces miss each other, the mesh vertex, where the seams that fall back (the smoothed mesh
@@ -323,8 +331,7 @@ void solve_junctions(SeamGraph& graph, const Mesh& mesh,
     } else {
       j.point = v;
     }
-    j.residual = 0;
-    for (int r : regions) j.residual = std::max(j.residual, surface_distance(surfaces[r], j.point));
+    j.residual = junction_residual(j, surfaces);
   }
 }
 
@@ -508,13 +515,13 @@ bool keeps_its_side(const std::array<Vec3, 3>& was, const std::array<Vec3, 3>& n
 /// to under a tenth, a face of a listed region (those faces are a piece as they are, and their
 /// outline must follow the points).
 std::map<int, Vec3> smoothed_chain_vertices(const SeamGraph& graph, const Mesh& mesh,
+                                            const TriangleGrid& grid,
                                             const std::vector<int>& face_region,
                                             const std::vector<char>& listed, double reach) {
   auto is_listed = [&](int r) { return r >= 0 && listed[r]; };
-  std::map<int, int> on_chains;
+  std::vector<int> on_chains(mesh.V.size(), 0);
   for (const Seam& s : graph.seams)
     for (int v : s.chain) ++on_chains[v];
-  const TriangleGrid grid(mesh, std::clamp(4 * reach, 0.005, 0.05));
   std::map<int, Vec3> moved;
   for (const Seam& s : graph.seams) {
     if (!is_listed(s.regions[0]) && !is_listed(s.regions[1])) continue;
@@ -557,6 +564,7 @@ std::map<int, Vec3> smoothed_chain_vertices(const SeamGraph& graph, const Mesh& 
 }  // namespace
 
 std::vector<int> seams_along_mesh_chains(SeamGraph& graph, const Mesh& mesh,
+                                         const TriangleGrid& grid,
                                          const std::vector<int>& face_region,
                                          const std::vector<CanonicalQuadric>& surfaces,
                                          const std::vector<int>& regions,
@@ -572,18 +580,17 @@ std::vector<int> seams_along_mesh_chains(SeamGraph& graph, const Mesh& mesh,
         j.point == mesh.V[j.mesh_vertex])
       continue;
     j.point = mesh.V[j.mesh_vertex];
-    j.residual = 0;
-    for (int r : j.regions)
-      if (r >= 0) j.residual = std::max(j.residual, surface_distance(surfaces[r], j.point));
+    j.residual = junction_residual(j, surfaces);
     moved_junction[ji] = 1;
   }
   const double mean_edge = mesh.F.empty() ? options.spacing : mean_edge_length(mesh);
   const std::map<int, Vec3> smooth = smoothed_chain_vertices(
-      graph, mesh, face_region, listed, std::max(options.spacing, 0.5 * mean_edge));
+      graph, mesh, grid, face_region, listed, std::max(options.spacing, 0.5 * mean_edge));
   for (Seam& s : graph.seams) {
     const bool along = is_listed(s.regions[0]) || is_listed(s.regions[1]);
     const bool ends = !s.closed && ((s.junctions[0] >= 0 && moved_junction[s.junctions[0]]) ||
                                     (s.junctions[1] >= 0 && moved_junction[s.junctions[1]]));
+    if (!along && !ends) continue;
     std::vector<Vec3> chain;
     for (int v : s.chain) chain.push_back(mesh.V[v]);
     if (along) {
@@ -595,12 +602,10 @@ std::vector<int> seams_along_mesh_chains(SeamGraph& graph, const Mesh& mesh,
       if (s.method == SeamMethod::chain && points == s.points) continue;
       s.points = std::move(points);
       s.method = SeamMethod::chain;
-    } else if (ends) {
+    } else {
       if (s.junctions[0] >= 0) s.points.front() = graph.junctions[s.junctions[0]].point;
       if (s.junctions[1] >= 0) s.points.back() = graph.junctions[s.junctions[1]].point;
       if (s.regions[1] >= 0) drop_reversals(s.points, true);
-    } else {
-      continue;
     }
     measure_seam(s, chain, surfaces);
     for (int r : s.regions)

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "mesh/triangle_grid.h"
 #include "quadric/classify.h"
 #include "quadric/moments.h"
 #include "seams/seam_graph.h"
@@ -65,12 +66,14 @@ void compute_seam_curves(SeamGraph& graph, const Mesh& mesh,
 /// moved (and its reversals dropped). Residuals, deviations and lengths are measured again.
 /// Called again with more regions, it gives the seams it had already put on their chains the
 /// same points unless a face of a region added beside them would turn over.
+/// \param grid nearest-triangle queries on `mesh` (any cell size; the cut's)
 /// \param face_region #F region per face (the segmentation's)
 /// \param surfaces one per region (the seams' residuals are measured against them)
 /// \param regions every region on its own faces (ids < surfaces.size())
 /// \return the regions whose boundary points changed (sorted)
 /// \throw InternalError when face_region is not one per face
 std::vector<int> seams_along_mesh_chains(SeamGraph& graph, const Mesh& mesh,
+                                         const TriangleGrid& grid,
                                          const std::vector<int>& face_region,
                                          const std::vector<CanonicalQuadric>& surfaces,
                                          const std::vector<int>& regions,
