@@ -573,6 +573,30 @@ TEST(Layout, TwoPiecesThatMeetAlongOneMillimetreGetOneSmallTab) {
   EXPECT_EQ(count_polygon_crossings(pp.cut_lines[0]), 0);
 }
 
+TEST(Layout, APairsLabelIsPrintedOnBothSidesOrOnNeither) {
+  // A 30 × 20 mm square glued along its right side to a strip of the same height, without
+  // tabs: a strip 8 mm wide holds the pair's label, one 2 mm wide does not, and then the
+  // square's side has no label either (one with no partner to find would name nothing).
+  for (const double width : {8.0, 2.0}) {
+    FlatSet set;
+    auto [a, fa] =
+        fan_piece({{0, 0}, {30, 0}, {30, 20}, {0, 20}}, {15, 10}, {false, true, false, false}, 0);
+    auto [b, fb] = fan_piece({{30, 0}, {30 + width, 0}, {30 + width, 20}, {30, 20}},
+                             {30 + 0.5 * width, 10}, {false, false, false, true}, 1);
+    set.pieces.pieces = {a, b};
+    set.flat = {fa, fb};
+    LayoutOptions o;
+    o.tabs = TabMode::none;
+    const Layout L = layout_pieces(set, 1.0, o);
+    ASSERT_EQ(L.glue.size(), 1u);
+    int printed = 0;
+    for (const PlacedPiece& p : L.pieces)
+      for (const Label& l : p.labels) printed += l.glue == 0;
+    EXPECT_EQ(printed, width > 5 ? 2 : 0) << width;
+    EXPECT_EQ(L.labels_omitted, 2 - printed) << width;
+  }
+}
+
 TEST(Layout, TabsNoneGivesNoTabsAndTheSameLabels) {
   const PawnKit& k = pawn_kit();
   LayoutOptions o = k.options;
@@ -588,7 +612,7 @@ TEST(Layout, TabsNoneGivesNoTabsAndTheSameLabels) {
 
 TEST(LabelPlacement, LabelsStayInsideTheirPieceAndClearOfEachOtherOrAreLeftOut) {
   // A 40 × 20 mm rectangle: its name, a label on each side, and eight more on its left side,
-  // more than 20 mm can hold side by side.
+  // more than 20 mm can hold.
   const std::vector<std::vector<Vec2>> loops{{{0, 0}, {40, 0}, {40, 20}, {0, 20}}};
   std::vector<LabelRequest> req;
   req.push_back({"P7", {}, 4.5, 3, {}});
@@ -601,11 +625,12 @@ TEST(LabelPlacement, LabelsStayInsideTheirPieceAndClearOfEachOtherOrAreLeftOut) 
   const std::vector<Label> labels =
       place_labels(loops, req, metrics, LabelPlacementOptions{}, placed);
   ASSERT_EQ(labels.size(), req.size());
-  for (int s = 0; s < 5; ++s) EXPECT_TRUE(placed[s]) << req[s].text;  // the name and the four sides
-  int left = 0;
+  // The name and three sides; the nine labels of the left side cannot all have room.
+  for (int s = 0; s < 4; ++s) EXPECT_TRUE(placed[s]) << req[s].text;
+  int left = placed[4];
   for (std::size_t k = 5; k < req.size(); ++k) left += placed[k];
-  EXPECT_GE(left, 1);
-  EXPECT_LT(left, 8);
+  EXPECT_GE(left, 2);
+  EXPECT_LT(left, 9);
   std::vector<std::array<Vec2, 4>> boxes;
   for (std::size_t k = 0; k < req.size(); ++k) {
     if (!placed[k]) continue;
@@ -623,6 +648,23 @@ TEST(LabelPlacement, LabelsStayInsideTheirPieceAndClearOfEachOtherOrAreLeftOut) 
   EXPECT_NEAR(std::abs(std::sin(labels[1].angle)), 0, 1e-9);
   EXPECT_NEAR(std::abs(std::sin(labels[2].angle)), 1, 1e-9);
   EXPECT_LT(labels[1].at[1], 6);  // near the bottom side
+}
+
+TEST(LabelPlacement, ASecondLabelOfTheSamePairOfPiecesTakesOnlyTheRoomTheFirstLeaves) {
+  // A 12 × 6 mm rectangle holds one label along its bottom side. The label of a shorter edge
+  // there goes first (it has fewer places), unless it is a second label between the same two
+  // pieces: then the first keeps the room.
+  const std::vector<std::vector<Vec2>> loops{{{0, 0}, {12, 0}, {12, 6}, {0, 6}}};
+  for (const bool secondary : {false, true}) {
+    std::vector<LabelRequest> req;
+    req.push_back({"222", {{0, 0}, {12, 0}}, 3, 3, {}});
+    req.push_back({"111", {{0, 0}, {6, 0}}, 3, 3, {}, secondary});
+    TextMetrics metrics;
+    std::vector<char> placed;
+    place_labels(loops, req, metrics, LabelPlacementOptions{}, placed);
+    EXPECT_EQ(placed[0] + placed[1], 1) << secondary;
+    EXPECT_EQ(placed[0], secondary ? 1 : 0) << secondary;
+  }
 }
 
 TEST(TextMetrics, PangoSetsTheLabelFontAtItsSize) {

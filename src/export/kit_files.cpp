@@ -349,6 +349,23 @@ void add_layout_report(nlohmann::ordered_json& report, const Layout& layout) {
   for (const auto& [pair, tab] : tabbed) bare_pairs += !tab;
   report["pairs_without_tab"] = bare_pairs;
   report["seams_without_tab"] = bare_seams;
+  // The same pairs and seams without their label printed on both sides.
+  std::vector<int> label_sides(layout.glue.size(), 0);
+  for (const PlacedPiece& p : layout.pieces)
+    for (const Label& l : p.labels)
+      if (l.glue >= 0) ++label_sides[l.glue];
+  int unlabelled_seams = 0;
+  std::map<std::pair<int, int>, bool> labelled;  // piece pair → some seam of it is labelled
+  for (std::size_t g = 0; g < layout.glue.size(); ++g) {
+    const GlueEdge& e = layout.glue[g];
+    if (e.closed || e.pieces[0] < 0 || e.pieces[1] < 0) continue;
+    unlabelled_seams += label_sides[g] < 2;
+    labelled[std::minmax(e.pieces[0], e.pieces[1])] |= label_sides[g] >= 2;
+  }
+  int unlabelled_pairs = 0;
+  for (const auto& [pair, both] : labelled) unlabelled_pairs += !both;
+  report["pairs_without_label"] = unlabelled_pairs;
+  report["seams_without_label"] = unlabelled_seams;
   report["labels_omitted"] = layout.labels_omitted;
   report["names_omitted"] = layout.names_omitted;
   report["layout_notes"] = layout.notes;

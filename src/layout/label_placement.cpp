@@ -90,17 +90,20 @@ struct Candidate {
   std::array<Vec2, 4> box;
 };
 
-/// Whether two boxes' axis-aligned bounds meet (the quick test before boxes_overlap).
-bool bounds_meet(const std::array<Vec2, 4>& a, const std::array<Vec2, 4>& b) {
-  double ax0 = a[0][0], ax1 = ax0, ay0 = a[0][1], ay1 = ay0, bx0 = b[0][0], bx1 = bx0,
-         by0 = b[0][1], by1 = by0;
-  for (int k = 1; k < 4; ++k) {
-    ax0 = std::min(ax0, a[k][0]), ax1 = std::max(ax1, a[k][0]), ay0 = std::min(ay0, a[k][1]),
-    ay1 = std::max(ay1, a[k][1]);
-    bx0 = std::min(bx0, b[k][0]), bx1 = std::max(bx1, b[k][0]), by0 = std::min(by0, b[k][1]),
-    by1 = std::max(by1, b[k][1]);
-  }
-  return ax0 < bx1 && bx0 < ax1 && ay0 < by1 && by0 < ay1;
+/// An axis-aligned bounding box: x0, y0, x1, y1.
+using Bounds = std::array<double, 4>;
+
+Bounds bounds_of(const std::array<Vec2, 4>& a) {
+  Bounds b{a[0][0], a[0][1], a[0][0], a[0][1]};
+  for (int k = 1; k < 4; ++k)
+    b = {std::min(b[0], a[k][0]), std::min(b[1], a[k][1]), std::max(b[2], a[k][0]),
+         std::max(b[3], a[k][1])};
+  return b;
+}
+
+/// Whether two bounding boxes meet (the quick test before boxes_overlap).
+bool bounds_meet(const Bounds& a, const Bounds& b) {
+  return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
 }
 
 /// Everything one piece's placement needs.
@@ -166,14 +169,17 @@ struct Placer {
   }
 
   /// An edge label's candidates, in order of preference: along its edge (its middle first,
-  /// then outwards), one or three rows in from it, turned along the edge there; those whose
-  /// box lies inside the piece, clear of its outline.
+  /// then outwards every 2.5 % of its length), at five depths in from it (0.6 to 3 times its
+  /// box's half height), turned along the edge there; those whose box lies inside the piece,
+  /// clear of its outline. Fine steps find the room in the narrow bands of organic pieces.
   std::vector<Candidate> edge_candidates(const LabelRequest& r) {
     std::vector<Candidate> out;
     const double L = polyline_length(r.edge);
     const TextExtent& e = metrics.measure(r.text, r.size_mm * kEmPerCap);
     const double hw = 0.5 * e.width, hh = 0.5 * e.height + std::abs(e.ink_y) + options.clearance_mm;
-    for (double f : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8, 0.1, 0.9}) {
+    std::vector<double> fs{0.5};
+    for (int q = 1; q < 20; ++q) fs.push_back(0.5 - 0.025 * q), fs.push_back(0.5 + 0.025 * q);
+    for (double f : fs) {
       const double s = f * L;
       const Vec2 a = point_at_length(r.edge, s - hw).first,
                  b = point_at_length(r.edge, s + hw).first;
@@ -186,14 +192,14 @@ struct Placer {
                       : inside(p - probe * normal) ? -1.0 * normal
                                                    : Vec2{0, 0};
       if (in[0] == 0 && in[1] == 0) continue;
-      for (double k : {1.0, 3.0}) {
+      for (double k : {1.0, 3.0, 0.6, 1.5, 2.0}) {
         Candidate c;
         c.label.text = r.text;
         c.label.size_mm = r.size_mm;
         c.label.angle = std::atan2(dir[1], dir[0]);
         c.label.at = p + (k * hh + 0.2) * in;
         c.box = label_box(c.label, metrics, options.clearance_mm);
-        if (inside(c.label.at) && !grid.crosses(c.box)) out.push_back(std::move(c));
+        if (!grid.crosses(c.box) && inside(c.label.at)) out.push_back(std::move(c));
       }
     }
     return out;
@@ -306,9 +312,24 @@ std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops,
   for (int i = 0; i < n; ++i)
     if (!requests[i].edge.empty()) order.push_back(i);
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    if (requests[x].secondary != requests[y].secondary) return requests[y].secondary;
     if (cand[x].size() != cand[y].size()) return cand[x].size() < cand[y].size();
     return polyline_length(requests[x].edge) < polyline_length(requests[y].edge);
   });
+  // Each candidate's bounds, and the bounds of each label's candidates together: a place
+  // blocks none of a label's places where it misses their common bounds.
+  std::vector<std::vector<Bounds>> cand_bounds(n);
+  std::vector<Bounds> all_bounds(n);
+  for (int i = 0; i < n; ++i) {
+    const double inf = std::numeric_limits<double>::infinity();
+    all_bounds[i] = {inf, inf, -inf, -inf};
+    for (const Candidate& c : cand[i]) {
+      const Bounds b = bounds_of(c.box);
+      cand_bounds[i].push_back(b);
+      all_bounds[i] = {std::min(all_bounds[i][0], b[0]), std::min(all_bounds[i][1], b[1]),
+                       std::max(all_bounds[i][2], b[2]), std::max(all_bounds[i][3], b[3])};
+    }
+  }
   std::vector<char> done(n, 0);
   for (int i : order) {
     done[i] = 1;
@@ -318,12 +339,14 @@ std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops,
       const Candidate& here = cand[i][c];
       if (!placer.clear_of_taken(here.box)) continue;
       double cost = 0;
+      const Bounds& hb = cand_bounds[i][c];
       for (int j = 0; j < n; ++j) {
-        if (done[j] || j == i || cand[j].empty()) continue;
+        if (done[j] || j == i || cand[j].empty() || !bounds_meet(hb, all_bounds[j])) continue;
         int blocked = 0;
-        for (const Candidate& there : cand[j])
-          blocked += bounds_meet(here.box, there.box) && boxes_overlap(here.box, there.box);
-        cost += static_cast<double>(blocked) / static_cast<double>(cand[j].size());
+        for (std::size_t t = 0; t < cand[j].size(); ++t)
+          blocked += bounds_meet(hb, cand_bounds[j][t]) && boxes_overlap(here.box, cand[j][t].box);
+        cost += (requests[j].secondary && !requests[i].secondary ? 0.1 : 1.0) *
+                static_cast<double>(blocked) / static_cast<double>(cand[j].size());
       }
       if (cost < best_cost - 1e-12) best = c, best_cost = cost;
     }

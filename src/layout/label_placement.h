@@ -33,18 +33,22 @@ struct LabelRequest {
   /// Where it may go when the piece has no room (a band narrower than the text): these tabs
   /// (the edge's own, or for the name any of the piece's), inside one, along its fold.
   std::vector<Tab> tabs;
+  /// A second label between the same two pieces (their pair is named by another of their
+  /// edges): placed after the piece's other edge labels, in the room they leave.
+  bool secondary = false;
 };
 
 struct LabelPlacementOptions {
   double clearance_mm = 0.4;  ///< least gap between a label's ink and the outline or another label
 };
 
-/// Places the edge labels first, the one with the fewest places first: its places are a few
-/// points along its edge (its middle first, then outwards) at one or three rows in from it,
-/// turned along the edge there, where its box lies inside the piece (an odd number of `loops`
-/// around it, no outline edge through it); of those clear of the labels placed already it
-/// takes the one that blocks the least of the places of the labels still to come (each such
-/// label's blocked share of its places), the earliest on a tie. Then the name at the piece's
+/// Places the edge labels first (secondary ones after the others), the one with the fewest
+/// places first: its places are points along its edge (its middle first, then outwards every
+/// 2.5 % of its length) at five depths in from it, turned along the edge there, where its box
+/// lies inside the piece (an odd number of `loops` around it, no outline edge through it); of
+/// those clear of the labels placed already it takes the one that blocks the least of the
+/// places of the labels still to come (each such label's blocked share of its places, a
+/// tenth of it for a secondary label), the earliest on a tie. Then the name at the piece's
 /// widest free spots, at its size or down to min_size_mm. A label with no such place goes
 /// inside one of its tabs along the fold, clear of the tab's outline and the other labels; one
 /// with none gets none (`placed` false at its index).

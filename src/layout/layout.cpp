@@ -1049,35 +1049,83 @@ std::vector<std::vector<Vec2>> cutting_lines(const std::vector<std::vector<Piece
   }
 }
 
+/// How many of each glue pair's sides carry its label, over `labels` (one list per piece).
+std::vector<int> labelled_sides(const std::vector<const std::vector<Label>*>& labels,
+                                std::size_t glue_count) {
+  std::vector<int> sides(glue_count, 0);
+  for (const auto* list : labels)
+    for (const Label& l : *list)
+      if (l.glue >= 0) ++sides[l.glue];
+  return sides;
+}
+
+/// Removes every edge label whose pair is labelled on one side only (a label with no partner
+/// to find), marks those pairs in `left_out`, and returns the pieces it removed labels from.
+std::set<int> drop_one_sided_labels(const std::vector<std::vector<Label>*>& labels,
+                                    std::vector<char>& left_out) {
+  const std::vector<int> sides = labelled_sides({labels.begin(), labels.end()}, left_out.size());
+  std::set<int> touched;
+  for (int i = 0; i < static_cast<int>(labels.size()); ++i) {
+    auto& list = *labels[i];
+    const auto lone = [&](const Label& l) { return l.glue >= 0 && sides[l.glue] == 1; };
+    for (const Label& l : list)
+      if (lone(l)) left_out[l.glue] = 1, touched.insert(i);
+    list.erase(std::remove_if(list.begin(), list.end(), lone), list.end());
+  }
+  return touched;
+}
+
 /// Every piece's labels placed (place_labels): its name, and each glued edge's label. A pair
 /// whose label finds no place on one of its sides is given a shorter one on both, its number
-/// among the kit's pairs, and its pieces placed again; a label that still finds none is left
-/// out (counted in `out.labels_omitted`, with a note), never laid over another.
-void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out) {
+/// among the kit's pairs, and its pieces placed again. A pair whose label then stands on one
+/// side only is left out on both (a label with no partner to find names nothing), and the
+/// piece that had it is placed again without it: the room it took may hold another pair's
+/// label. A few such rounds; what stays one-sided after them is left out without placing
+/// again. `left_out` marks the pairs left out (one flag per Layout::glue).
+void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out,
+                  std::vector<char>& left_out) {
   TextMetrics metrics;
   LabelPlacementOptions lo;
   const int np = static_cast<int>(drafts.size());
+  left_out.assign(out.glue.size(), 0);
+  // The longest part of each pair of pieces names them; their other parts are secondary.
+  std::map<std::pair<int, int>, int> principal;
+  for (int g = 0; g < static_cast<int>(out.glue.size()); ++g) {
+    const GlueEdge& e = out.glue[g];
+    const auto key = std::minmax(e.pieces[0], e.pieces[1]);
+    const auto it = principal.find(key);
+    const auto len = [&](int h) {
+      return std::max(out.glue[h].length_mm[0], out.glue[h].length_mm[1]);
+    };
+    if (it == principal.end())
+      principal[key] = g;
+    else if (len(g) > len(it->second))
+      it->second = g;
+  }
   auto place = [&](int i, std::vector<int>& failed) {
     Draft& d = drafts[i];
     std::vector<LabelRequest> req;
+    std::vector<int> glue_of{-1};
     req.push_back({"P" + std::to_string(i), {}, 1.5 * o.text_mm, o.text_mm, d.tabs});
     for (const Draft::EdgeToLabel& e : d.edges_to_label) {
+      if (left_out[e.glue]) continue;
       std::vector<Tab> own;
       for (std::size_t t = 0; t < d.tabs.size(); ++t)
         if (d.tab_owner[t] == std::array<int, 2>{e.glue, e.side}) own.push_back(d.tabs[t]);
-      req.push_back({out.glue[e.glue].label, e.poly, o.text_mm, o.text_mm, std::move(own)});
+      const GlueEdge& g = out.glue[e.glue];
+      req.push_back({g.label, e.poly, o.text_mm, o.text_mm, std::move(own),
+                     principal.at(std::minmax(g.pieces[0], g.pieces[1])) != e.glue});
+      glue_of.push_back(e.glue);
     }
     std::vector<char> ok;
     std::vector<Label> labels = place_labels(d.loops, req, metrics, lo, ok);
     d.labels.clear();
     for (std::size_t k = 0; k < labels.size(); ++k) {
-      labels[k].glue = k == 0 ? -1 : d.edges_to_label[k - 1].glue;
+      labels[k].glue = glue_of[k];
       if (ok[k])
         d.labels.push_back(labels[k]);
       else if (k > 0)
-        failed.push_back(d.edges_to_label[k - 1].glue);
-      else
-        ++out.names_omitted;
+        failed.push_back(glue_of[k]);
     }
   };
   std::vector<int> failed;
@@ -1090,18 +1138,20 @@ void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& ou
       out.glue[g].label = std::to_string(g + 1);
       again.insert(out.glue[g].pieces[0]), again.insert(out.glue[g].pieces[1]);
     }
-    out.names_omitted = 0;
     std::vector<int> still;
-    for (int i = 0; i < np; ++i)
-      if (again.count(i))
-        place(i, still);
-      else if (drafts[i].labels.empty() || drafts[i].labels[0].text != "P" + std::to_string(i))
-        ++out.names_omitted;
-    out.labels_omitted = static_cast<int>(still.size());
-  }
-  if (!failed.empty())
+    for (int i : again) place(i, still);
     out.notes.push_back(std::to_string(failed.size()) +
                         " glued pairs are labelled by their number, for want of room");
+  }
+  std::vector<std::vector<Label>*> lists;
+  for (Draft& d : drafts) lists.push_back(&d.labels);
+  for (int round = 0; round < 4; ++round) {
+    const std::set<int> touched = drop_one_sided_labels(lists, left_out);
+    if (touched.empty()) break;
+    std::vector<int> ignored;
+    for (int i : touched) place(i, ignored);
+  }
+  drop_one_sided_labels(lists, left_out);
 }
 
 /// The cutting lines of piece i in its own coordinates (cutting_lines); the tabs they gave up
@@ -1164,12 +1214,7 @@ void place_piece(int i, Draft& d, std::vector<std::vector<Vec2>> lines, const Ne
     const Vec2 a = to_page(l.at), c = to_page(l.at + dir);
     l.at = a;
     l.angle = normalised_angle(std::atan2(c[1] - a[1], c[0] - a[0]));
-    if (inside_loops(l.at, pp.cut_lines))
-      pp.labels.push_back(l);
-    else if (l.text == pp.name)
-      ++out.names_omitted;
-    else
-      ++out.labels_omitted;
+    if (inside_loops(l.at, pp.cut_lines)) pp.labels.push_back(l);
   }
   double a2 = 0;
   for (const auto& loop : d.loops) a2 += signed_area(loop);
@@ -1177,6 +1222,25 @@ void place_piece(int i, Draft& d, std::vector<std::vector<Vec2>> lines, const Ne
 }
 
 }  // namespace
+
+/// The labels as printed: a pair whose label a tab given up took from one side is left out on
+/// the other too; then the edge labels and names left out are counted.
+void count_labels(const std::vector<Draft>& drafts, std::vector<char>& left_out, Layout& out) {
+  std::vector<std::vector<Label>*> lists;
+  for (PlacedPiece& pp : out.pieces) lists.push_back(&pp.labels);
+  drop_one_sided_labels(lists, left_out);
+  out.labels_omitted = out.names_omitted = 0;
+  for (std::size_t i = 0; i < out.pieces.size(); ++i) {
+    int edge_labels = 0;
+    bool named = false;
+    for (const Label& l : out.pieces[i].labels) {
+      edge_labels += l.glue >= 0;
+      named = named || l.glue < 0;
+    }
+    out.labels_omitted += static_cast<int>(drafts[i].edges_to_label.size()) - edge_labels;
+    out.names_omitted += !named;
+  }
+}
 
 Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   const PieceSet& ps = flat.pieces;
@@ -1198,7 +1262,8 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   tab_narrow_slits(ps, segments, pairs, drafts, o, out);
   tab_short_pairs(ps, segments, pairs, drafts, o, out);
 
-  label_pieces(drafts, o, out);
+  std::vector<char> left_out;
+  label_pieces(drafts, o, out, left_out);
 
   // Nest the pieces by their cutting lines (outline and tabs) and move them onto the pages.
   std::vector<std::vector<std::vector<Vec2>>> lines(np);
@@ -1221,12 +1286,13 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
     total_area += out.pieces[i].area_mm2;
     cut_area += region_area(out.pieces[i].cut_lines);
   }
+  count_labels(drafts, left_out, out);
   out.utilisation = out.pages > 0 ? total_area / (out.pages * area[0] * area[1]) : 0;
   out.utilisation_with_tabs = out.pages > 0 ? cut_area / (out.pages * area[0] * area[1]) : 0;
   if (out.labels_omitted > 0)
-    out.notes.push_back(
-        std::to_string(out.labels_omitted) +
-        " edge labels found no place clear of the outline and the other labels: left out");
+    out.notes.push_back(std::to_string(out.labels_omitted) +
+                        " edge labels left out: no place clear of the outline and the other "
+                        "labels on one side of their pair or both");
   if (out.names_omitted > 0)
     out.notes.push_back(std::to_string(out.names_omitted) +
                         " pieces have no room for their name: left out");
