@@ -597,6 +597,32 @@ TEST(Layout, APairsLabelIsPrintedOnBothSidesOrOnNeither) {
   }
 }
 
+TEST(Layout, TheTabGoesToTheSideWithNoRoomForTheLabelWhichThenLiesOnTheTab) {
+  // A 30 × 20 mm square glued along its right side to a strip 2 mm wide: the strip has no room
+  // for the pair's label inside, so the tab goes onto the strip and the label with it; both
+  // sides carry the label, whichever piece comes first.
+  for (const bool strip_first : {false, true}) {
+    FlatSet set;
+    auto [a, fa] =
+        fan_piece({{0, 0}, {30, 0}, {30, 20}, {0, 20}}, {15, 10}, {false, true, false, false}, 0);
+    auto [b, fb] =
+        fan_piece({{30, 0}, {32, 0}, {32, 20}, {30, 20}}, {31, 10}, {false, false, false, true}, 1);
+    set.pieces.pieces = strip_first ? std::vector<Piece>{b, a} : std::vector<Piece>{a, b};
+    set.flat = strip_first ? std::vector<FlatPiece>{fb, fa} : std::vector<FlatPiece>{fa, fb};
+    const int strip = strip_first ? 0 : 1;
+    const Layout L = layout_pieces(set, 1.0, LayoutOptions{});
+    ASSERT_EQ(L.glue.size(), 1u);
+    const GlueEdge& g = L.glue[0];
+    const int strip_side = g.pieces[0] == strip ? 0 : 1;
+    EXPECT_GT(g.tabs[strip_side], 0) << strip_first;
+    EXPECT_EQ(g.tabs[1 - strip_side], 0) << strip_first;
+    int printed = 0;
+    for (const PlacedPiece& p : L.pieces)
+      for (const Label& l : p.labels) printed += l.glue == 0;
+    EXPECT_EQ(printed, 2) << strip_first;
+  }
+}
+
 TEST(Layout, TabsNoneGivesNoTabsAndTheSameLabels) {
   const PawnKit& k = pawn_kit();
   LayoutOptions o = k.options;

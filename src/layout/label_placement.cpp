@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <numeric>
 
@@ -172,7 +173,7 @@ struct Placer {
   /// then outwards every 2.5 % of its length), at five depths in from it (0.6 to 3 times its
   /// box's half height), turned along the edge there; those whose box lies inside the piece,
   /// clear of its outline. Fine steps find the room in the narrow bands of organic pieces.
-  std::vector<Candidate> edge_candidates(const LabelRequest& r) {
+  std::vector<Candidate> edge_candidates(const LabelRequest& r, std::size_t enough = SIZE_MAX) {
     std::vector<Candidate> out;
     const double L = polyline_length(r.edge);
     const TextExtent& e = metrics.measure(r.text, r.size_mm * kEmPerCap);
@@ -200,6 +201,7 @@ struct Placer {
         c.label.at = p + (k * hh + 0.2) * in;
         c.box = label_box(c.label, metrics, options.clearance_mm);
         if (!grid.crosses(c.box) && inside(c.label.at)) out.push_back(std::move(c));
+        if (out.size() >= enough) return out;
       }
     }
     return out;
@@ -265,6 +267,30 @@ std::vector<Vec2> widest_spots(const std::vector<std::vector<Vec2>>& loops, cons
 }
 
 }  // namespace
+
+struct EdgeLabelRoom::Impl {
+  Impl(const std::vector<std::vector<Vec2>>& outline, TextMetrics& metrics,
+       const LabelPlacementOptions& opts)
+      : loops(outline), options(opts), placer{loops, metrics, options, OutlineGrid(loops, 6), {}} {}
+  std::vector<std::vector<Vec2>> loops;
+  LabelPlacementOptions options;
+  Placer placer;
+};
+
+EdgeLabelRoom::EdgeLabelRoom(const std::vector<std::vector<Vec2>>& loops, TextMetrics& metrics,
+                             const LabelPlacementOptions& options)
+    : impl_(std::make_unique<Impl>(loops, metrics, options)) {}
+
+EdgeLabelRoom::~EdgeLabelRoom() = default;
+
+bool EdgeLabelRoom::has_room(const std::vector<Vec2>& edge, const std::string& text,
+                             double size_mm) const {
+  LabelRequest r;
+  r.text = text;
+  r.edge = edge;
+  r.size_mm = r.min_size_mm = size_mm;
+  return !impl_->placer.edge_candidates(r, 1).empty();
+}
 
 std::vector<Label> place_labels(const std::vector<std::vector<Vec2>>& loops,
                                 const std::vector<LabelRequest>& requests, TextMetrics& metrics,

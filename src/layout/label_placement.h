@@ -5,6 +5,7 @@
 /// the piece's flat frame.
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,27 @@ struct LabelRequest {
 
 struct LabelPlacementOptions {
   double clearance_mm = 0.4;  ///< least gap between a label's ink and the outline or another label
+};
+
+/// The room for edge labels inside one piece, other labels aside: its outline's grid made once,
+/// then asked edge by edge.
+class EdgeLabelRoom {
+ public:
+  /// \param loops the piece's outline, one closed polygon per boundary loop (copied)
+  EdgeLabelRoom(const std::vector<std::vector<Vec2>>& loops, TextMetrics& metrics,
+                const LabelPlacementOptions& options = {});
+  ~EdgeLabelRoom();
+  EdgeLabelRoom(const EdgeLabelRoom&) = delete;
+  EdgeLabelRoom& operator=(const EdgeLabelRoom&) = delete;
+
+  /// Whether an edge label of `text`, `size_mm` high, has a place along `edge` inside the
+  /// piece clear of its outline (one of the places place_labels tries): the room a pair's
+  /// side has for its label.
+  bool has_room(const std::vector<Vec2>& edge, const std::string& text, double size_mm) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Places the edge labels first (secondary ones after the others), the one with the fewest

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <set>
 
@@ -652,17 +653,29 @@ void pair_leftovers(const PieceSet& ps, std::vector<Segment>& segments,
   }
 }
 
-/// Tabs on one side of a glued pair (both with TabMode::both): on the first side, or on the
-/// partner's when the first is mostly blocked and the partner holds more.
+/// Tabs on one side of a glued pair (both with TabMode::both): on the first side — or on the
+/// second where only the first has room inside its piece for the pair's label (a ring or a fin
+/// too narrow for the text beside a broad piece: the narrow side's label then goes onto its
+/// tab, and both sides carry it) — or on the partner's when that one is mostly blocked and the
+/// partner holds more.
 void place_tabs(std::vector<Draft>& drafts, const std::vector<Segment>& segments, const GluePair& p,
                 const std::vector<Vec2> (&poly)[2], GlueEdge& ge, const LayoutOptions& o,
-                int glue_index) {
+                int glue_index, std::map<int, std::unique_ptr<EdgeLabelRoom>>& rooms,
+                TextMetrics& metrics) {
   auto try_side = [&](int side) {
     const Segment& g = segments[p.seg[side]];
     return add_tabs(drafts[g.piece], poly[side], g.loop, g.start, o, ge.tabs[side],
                     {glue_index, side});
   };
-  const int first = p.seg[0] >= 0 ? 0 : 1;
+  int first = p.seg[0] >= 0 ? 0 : 1;
+  if (o.tabs == TabMode::one && p.seg[0] >= 0 && p.seg[1] >= 0) {
+    auto room = [&](int side) {
+      auto& r = rooms[ge.pieces[side]];
+      if (!r) r = std::make_unique<EdgeLabelRoom>(drafts[ge.pieces[side]].loops, metrics);
+      return r->has_room(poly[side], ge.label, o.text_mm);
+    };
+    if (room(first) && !room(1 - first)) first = 1 - first;
+  }
   const double L = ge.length_mm[first];
   const std::size_t before = drafts[ge.pieces[first]].tabs.size();
   const double got = try_side(first);
@@ -719,6 +732,8 @@ void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments,
   }
   std::map<GlueKey, int> part_no;
   int open = 0;
+  TextMetrics metrics;
+  std::map<int, std::unique_ptr<EdgeLabelRoom>> rooms;  // per piece, made when first asked
   for (const GluePair& p : pairs) {
     const Segment& s = segments[p.seg[0] >= 0 ? p.seg[0] : p.seg[1]];
     const GlueKey k{static_cast<int>(s.kind), s.id};
@@ -755,7 +770,8 @@ void glue_edges(const PieceSet& ps, const std::vector<Segment>& segments,
         drafts[ge.pieces[side]].edges_to_label.push_back(
             {static_cast<int>(out.glue.size()), side, poly[side], verts[side]});
     if (glued && o.tabs != TabMode::none)
-      place_tabs(drafts, segments, p, poly, ge, o, static_cast<int>(out.glue.size()));
+      place_tabs(drafts, segments, p, poly, ge, o, static_cast<int>(out.glue.size()), rooms,
+                 metrics);
     out.glue.push_back(ge);
   }
   if (open > 0)
