@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,13 @@ void write_cube_kit(const std::string& dir, double stretch, bool overlap,
   for (int i = 0; i < 6; ++i)
     report += std::string(i ? ", " : "") + "{\"id\": " + std::to_string(i) + ", \"page\": 1}";
   test::write_text(dir + "/report.json", report + "]}\n");
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 LoadedMesh cube_input(const test::TempDir& dir) {
@@ -161,6 +169,42 @@ TEST(Evaluate, GluedPairsWithoutATabAreCountedFromTheFoldLines) {
   test::TempDir bare;
   write_cube_kit(bare.dir(), 1.0, false);
   EXPECT_EQ(evaluate_kit(bare.dir(), cube_input(bare)).pairs_without_tab, 12);
+}
+
+TEST(Evaluate, SeamsWithoutTheirLabelInsideBothPiecesAreCounted) {
+  // The cube kit with its pieces named P0 … P5 and these seams in report.json: S1 printed in
+  // P0 and P1 (labelled), S2 only in P0, S3 in P1 and once off every piece, S4 twice in P3 (a
+  // seam of P3 with itself: labelled), C5 closed (not counted).
+  test::TempDir dir;
+  write_cube_kit(dir.dir(), 1.0, false);
+  std::string svg = file_text(dir.path("page-01.svg"));
+  std::size_t at = 0;
+  for (int i = 0; i < 6; ++i) {
+    at = svg.find("<path d=", at);
+    svg.insert(at + 5, " id=\"P" + std::to_string(i) + "\"");
+    at += 10;
+  }
+  auto text = [](const std::string& t, double x, double y) {
+    return "<text x=\"" + std::to_string(x) + "\" y=\"" + std::to_string(y) + "\">" + t +
+           "</text>\n";
+  };
+  const auto centre_x = [](int piece) { return 25.0 + 30 * piece; };
+  const std::string labels = "<g id=\"labels\">\n" + text("S1", centre_x(0), 23) +
+                             text("S1", centre_x(1), 23) + text("S2", centre_x(0), 27) +
+                             text("S3", centre_x(1), 27) + text("S3", 5, 5) +
+                             text("S4", centre_x(3), 23) + text("S4", centre_x(3), 27) + "</g>\n";
+  svg.insert(svg.rfind("</svg>"), labels);
+  test::write_text(dir.path("page-01.svg"), svg);
+  std::string report = file_text(dir.path("report.json"));
+  report.insert(report.rfind('}'),
+                ", \"seams\": [{\"label\": \"S1\", \"pieces\": [0, 1]}, "
+                "{\"label\": \"S2\", \"pieces\": [0, 2]}, {\"label\": \"S3\", \"pieces\": [1, 2]}, "
+                "{\"label\": \"S4\", \"pieces\": [3, 3]}, "
+                "{\"label\": \"C5\", \"pieces\": [4, 5], \"closed\": true}]");
+  test::write_text(dir.path("report.json"), report);
+  const KitEvaluation e = evaluate_kit(dir.dir(), cube_input(dir));
+  EXPECT_EQ(e.seams_without_label, 2);
+  EXPECT_EQ(e.pairs_without_label, 2);  // (0, 2) and (1, 2)
 }
 
 TEST(Evaluate, MissingKitFilesNameTheFile) {

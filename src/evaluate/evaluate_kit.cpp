@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -585,6 +586,68 @@ std::vector<PrintedPoint> centroids(const std::vector<ObjPiece>& pieces,
 
 }  // namespace
 
+/// The printed texts of a page SVG written by quadcraft (its `labels` group's <text> elements:
+/// x, y and the text), each with the pieces whose cutting outline holds its point.
+std::vector<std::pair<std::string, std::vector<int>>> texts_in_pieces(const std::string& path) {
+  const std::vector<CutPath> outlines = read_cut_paths(path);
+  const std::string s = read_text(path);
+  std::vector<std::pair<std::string, std::vector<int>>> out;
+  auto attribute = [&](std::size_t tag, std::size_t close, const char* name) {
+    const std::string key = std::string(" ") + name + "=\"";
+    const std::size_t at = s.find(key, tag);
+    return at < close ? std::strtod(s.c_str() + at + key.size(), nullptr) : 0.0;
+  };
+  for (std::size_t at = 0;;) {
+    const std::size_t tag = s.find("<text", at);
+    if (tag == std::string::npos) break;
+    const std::size_t close = s.find('>', tag), end = s.find("</text>", close);
+    if (close == std::string::npos || end == std::string::npos) break;
+    const Vec2 p{attribute(tag, close, "x"), attribute(tag, close, "y")};
+    // Inside a piece: inside an odd number of its loops (its outline, not a hole).
+    std::map<std::string, int> loops_round;
+    for (const CutPath& c : outlines) loops_round[c.piece] += point_in_polygon(p, c.points);
+    std::vector<int> pieces;
+    for (const auto& [name, count] : loops_round)
+      if (count % 2 == 1 && name.size() > 1 && name[0] == 'P')
+        pieces.push_back(std::atoi(name.c_str() + 1));
+    out.push_back({s.substr(close + 1, end - close - 1), std::move(pieces)});
+    at = end;
+  }
+  return out;
+}
+
+/// seams_without_label and pairs_without_label: each glued seam of report.json against the
+/// texts printed inside its two pieces (twice inside a piece glued to itself).
+void count_unlabelled(const std::string& dir, const nlohmann::json& report, KitEvaluation& e) {
+  std::map<std::pair<std::string, int>, int> printed;  // (text, piece) → times
+  for (int page = 1;; ++page) {
+    const std::string svg = page_svg(dir, page);
+    if (!std::filesystem::exists(svg)) break;
+    for (const auto& [text, pieces] : texts_in_pieces(svg))
+      for (int piece : pieces) ++printed[{text, piece}];
+  }
+  if (!report.contains("seams") || !report["seams"].is_array()) return;
+  std::map<std::pair<int, int>, bool> labelled;  // pair of pieces → some seam labelled
+  for (const nlohmann::json& seam : report["seams"]) {
+    if (!seam.is_object() || !seam.contains("pieces") || !seam["pieces"].is_array() ||
+        seam["pieces"].size() != 2 || !seam["pieces"][0].is_number_integer() ||
+        !seam["pieces"][1].is_number_integer() || !seam.contains("label") ||
+        !seam["label"].is_string() || (seam.contains("closed") && seam["closed"] == true))
+      continue;
+    const int a = seam["pieces"][0].get<int>(), b = seam["pieces"][1].get<int>();
+    if (a < 0 || b < 0) continue;
+    const std::string label = seam["label"].get<std::string>();
+    const auto times = [&](int piece) {
+      const auto it = printed.find({label, piece});
+      return it == printed.end() ? 0 : it->second;
+    };
+    const bool both = a == b ? times(a) >= 2 : times(a) >= 1 && times(b) >= 1;
+    e.seams_without_label += !both;
+    labelled[std::minmax(a, b)] |= both;
+  }
+  for (const auto& [pair, both] : labelled) e.pairs_without_label += !both;
+}
+
 KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input,
                            const EvaluateOptions& opt) {
   namespace fs = std::filesystem;
@@ -610,6 +673,7 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input,
   match_edges(pieces, page_of, FoldLines(dir, e.pages), input, mm, opt, e);
   e.open_share = e.boundary_length_mm > 0 ? e.open_length_mm / e.boundary_length_mm : 0.0;
   count_overlaps(dir, opt, e);
+  count_unlabelled(dir, report, e);
   if (opt.colour && input.colour.any())
     e.colour = measure_printed_colour(dir, e.pages, centroids(pieces, page_of), input);
   if (e.svg_pages != e.pages)
@@ -664,13 +728,14 @@ std::string evaluation_text(const KitEvaluation& e) {
       "overlaps          %d\n"
       "glued pairs       %zu, largest mismatch %.4g %%, largest error against 3D %.4g %%\n"
       "without a tab     %d glued pairs; %.3g %% of the glued length has a tab on neither side\n"
+      "without a label   %d glued pairs (%d seams) not labelled on both sides\n"
       "open edges        %d (%.1f mm, %.3g %% of the piece boundary), and %d along the input's own "
       "border\n",
       e.pieces, e.pages, e.distances_measured ? hausdorff : "not measured", e.mean_distance,
       e.stretch_mean, e.stretch_p95, e.stretch_max, e.flipped, e.overlaps, e.glued.size(),
       100 * e.max_mismatch, 100 * e.max_error_vs_3d, e.pairs_without_tab,
-      100 * e.glue_without_tab_share, e.open_edges, e.open_length_mm, 100 * e.open_share,
-      e.border_edges);
+      100 * e.glue_without_tab_share, e.pairs_without_label, e.seams_without_label, e.open_edges,
+      e.open_length_mm, 100 * e.open_share, e.border_edges);
   std::string out = buf;
   if (e.distances_measured && !e.hausdorff_capped) {
     std::snprintf(
@@ -750,6 +815,8 @@ std::string evaluation_json(const KitEvaluation& e) {
   j["glued"] = g;
   j["pairs_without_tab"] = e.pairs_without_tab;
   j["glue_without_tab_share"] = e.glue_without_tab_share;
+  j["pairs_without_label"] = e.pairs_without_label;
+  j["seams_without_label"] = e.seams_without_label;
   j["colour"] = {{"input_has_colour", e.colour.input_has_colour},
                  {"images", e.colour.images},
                  {"samples", e.colour.samples},

@@ -68,6 +68,11 @@ struct KitEvaluation {
   int pairs_without_tab = 0;  ///< glued pairs with a tab along none of their shared edges
   /// Share of the glued edges' 3D length with a tab on neither side.
   double glue_without_tab_share = 0;
+  /// The glued seams and cut parts report.json lists (`seams`, closed ones aside) whose label
+  /// text is not printed inside both of their pieces' cutting outlines on the SVG pages; and the
+  /// glued pairs of pieces none of whose seams is.
+  int seams_without_label = 0;
+  int pairs_without_label = 0;
   double max_mismatch = 0;  ///< over glued pairs
   double max_error_vs_3d = 0;
   double scale_mm_per_unit = 0;

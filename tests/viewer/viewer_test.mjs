@@ -53,7 +53,10 @@ async function inkShare(page, pngBase64) {
       const k = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
       count.set(k, (count.get(k) || 0) + 1);
     }
-    const background = Math.max(...count.values());
+    // A loop, not Math.max(...values): a textured page has more colours than a call takes
+    // arguments.
+    let background = 0;
+    for (const n of count.values()) if (n > background) background = n;
     return 1 - background / (d.length / 4);
   }, pngBase64);
 }
