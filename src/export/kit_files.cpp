@@ -336,34 +336,28 @@ void add_layout_report(nlohmann::ordered_json& report, const Layout& layout) {
                      {"length_mm", {g.length_mm[0], g.length_mm[1]}}});
   report["seams"] = seams;
   // Glued pairs as evaluate counts them: two pieces (or a piece and itself) glued along one
-  // or more seams or cuts, bare when none of these has a tab on either side.
-  int bare_seams = 0;
-  std::map<std::pair<int, int>, bool> tabbed;  // piece pair → some seam of it has a tab
-  for (const GlueEdge& g : layout.glue) {
-    if (g.closed || g.pieces[0] < 0 || g.pieces[1] < 0) continue;
-    const bool tab = g.tabs[0] + g.tabs[1] > 0;
-    bare_seams += !tab;
-    tabbed[std::minmax(g.pieces[0], g.pieces[1])] |= tab;
-  }
-  int bare_pairs = 0;
-  for (const auto& [pair, tab] : tabbed) bare_pairs += !tab;
-  report["pairs_without_tab"] = bare_pairs;
-  report["seams_without_tab"] = bare_seams;
-  // The same pairs and seams without their label printed on both sides.
+  // or more seams or cuts, bare when none of these has a tab on either side, unlabelled when
+  // none has its label printed on both sides; and the seams and cut parts so.
   std::vector<int> label_sides(layout.glue.size(), 0);
   for (const PlacedPiece& p : layout.pieces)
     for (const Label& l : p.labels)
       if (l.glue >= 0) ++label_sides[l.glue];
-  int unlabelled_seams = 0;
-  std::map<std::pair<int, int>, bool> labelled;  // piece pair → some seam of it is labelled
-  for (std::size_t g = 0; g < layout.glue.size(); ++g) {
-    const GlueEdge& e = layout.glue[g];
-    if (e.closed || e.pieces[0] < 0 || e.pieces[1] < 0) continue;
-    unlabelled_seams += label_sides[g] < 2;
-    labelled[std::minmax(e.pieces[0], e.pieces[1])] |= label_sides[g] >= 2;
+  int bare_seams = 0, unlabelled_seams = 0;
+  std::map<std::pair<int, int>, std::array<bool, 2>> pair_has;  // piece pair → tab, label
+  for (std::size_t k = 0; k < layout.glue.size(); ++k) {
+    const GlueEdge& g = layout.glue[k];
+    if (g.closed || g.pieces[0] < 0 || g.pieces[1] < 0) continue;
+    const bool tab = g.tabs[0] + g.tabs[1] > 0, labelled = label_sides[k] >= 2;
+    bare_seams += !tab;
+    unlabelled_seams += !labelled;
+    auto& has = pair_has[std::minmax(g.pieces[0], g.pieces[1])];
+    has[0] |= tab;
+    has[1] |= labelled;
   }
-  int unlabelled_pairs = 0;
-  for (const auto& [pair, both] : labelled) unlabelled_pairs += !both;
+  int bare_pairs = 0, unlabelled_pairs = 0;
+  for (const auto& [pair, has] : pair_has) bare_pairs += !has[0], unlabelled_pairs += !has[1];
+  report["pairs_without_tab"] = bare_pairs;
+  report["seams_without_tab"] = bare_seams;
   report["pairs_without_label"] = unlabelled_pairs;
   report["seams_without_label"] = unlabelled_seams;
   report["labels_omitted"] = layout.labels_omitted;

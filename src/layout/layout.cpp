@@ -1097,13 +1097,12 @@ std::set<int> drop_one_sided_labels(const std::vector<std::vector<Label>*>& labe
 /// side only is left out on both (a label with no partner to find names nothing), and the
 /// piece that had it is placed again without it: the room it took may hold another pair's
 /// label. A few such rounds; what stays one-sided after them is left out without placing
-/// again. `left_out` marks the pairs left out (one flag per Layout::glue).
-void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out,
-                  std::vector<char>& left_out) {
+/// again.
+void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out) {
   TextMetrics metrics;
   LabelPlacementOptions lo;
   const int np = static_cast<int>(drafts.size());
-  left_out.assign(out.glue.size(), 0);
+  std::vector<char> left_out(out.glue.size(), 0);  // pairs left out on both sides
   // The longest part of each pair of pieces names them; their other parts are secondary.
   std::map<std::pair<int, int>, int> principal;
   for (int g = 0; g < static_cast<int>(out.glue.size()); ++g) {
@@ -1241,9 +1240,10 @@ void place_piece(int i, Draft& d, std::vector<std::vector<Vec2>> lines, const Ne
 
 /// The labels as printed: a pair whose label a tab given up took from one side is left out on
 /// the other too; then the edge labels and names left out are counted.
-void count_labels(const std::vector<Draft>& drafts, std::vector<char>& left_out, Layout& out) {
+void count_labels(const std::vector<Draft>& drafts, Layout& out) {
   std::vector<std::vector<Label>*> lists;
   for (PlacedPiece& pp : out.pieces) lists.push_back(&pp.labels);
+  std::vector<char> left_out(out.glue.size(), 0);
   drop_one_sided_labels(lists, left_out);
   out.labels_omitted = out.names_omitted = 0;
   for (std::size_t i = 0; i < out.pieces.size(); ++i) {
@@ -1278,8 +1278,7 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
   tab_narrow_slits(ps, segments, pairs, drafts, o, out);
   tab_short_pairs(ps, segments, pairs, drafts, o, out);
 
-  std::vector<char> left_out;
-  label_pieces(drafts, o, out, left_out);
+  label_pieces(drafts, o, out);
 
   // Nest the pieces by their cutting lines (outline and tabs) and move them onto the pages.
   std::vector<std::vector<std::vector<Vec2>>> lines(np);
@@ -1302,7 +1301,7 @@ Layout layout_pieces(const FlatSet& flat, double mm, const LayoutOptions& o) {
     total_area += out.pieces[i].area_mm2;
     cut_area += region_area(out.pieces[i].cut_lines);
   }
-  count_labels(drafts, left_out, out);
+  count_labels(drafts, out);
   out.utilisation = out.pages > 0 ? total_area / (out.pages * area[0] * area[1]) : 0;
   out.utilisation_with_tabs = out.pages > 0 ? cut_area / (out.pages * area[0] * area[1]) : 0;
   if (out.labels_omitted > 0)
