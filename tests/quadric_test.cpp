@@ -7,11 +7,14 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <numeric>
+#include <random>
 #include <set>
 
 #include "core/errors.h"
 #include "fixtures.h"
 #include "io/read_mesh.h"
+#include "mesh/adjacency.h"
 #include "quadric/chart.h"
 #include "quadric/classify.h"
 #include "quadric/curvature.h"
@@ -141,6 +144,46 @@ TEST(Moments, TaubinMatricesMatchTheirDefinition) {
   EXPECT_DOUBLE_EQ(N[9 * 10 + 9], 4 * m(0, 0, 2));
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 10; ++j) EXPECT_DOUBLE_EQ(N[i * 10 + j], N[j * 10 + i]);
+}
+
+TEST(Moments, RunSumsEqualTheFaceByFaceSumsOfAnyFaceList) {
+  // A torus of 1600 faces: runs of 32 faces grown across edges, and lists that hold whole runs,
+  // parts of runs and scattered faces, in ascending and in shuffled order.
+  const Mesh m = test::torus(1.0, 0.4, 40, 20);
+  const auto fm = face_moments(m);
+  const FaceAdjacency adjacency = build_face_adjacency(static_cast<int>(m.V.size()), m.F);
+  const RunMoments runs(fm, adjacency.across);
+  auto expect_same = [&](const std::vector<int>& faces, const char* what) {
+    const Moments a = runs.sum(faces), b = region_moments(fm, faces);
+    for (int i = 0; i < 35; ++i)
+      EXPECT_NEAR(a.mu[i], b.mu[i], 1e-12 * (1 + std::abs(b.mu[i]))) << what << " mu " << i;
+    for (int i = 0; i < 6; ++i)
+      EXPECT_NEAR(a.nn[i], b.nn[i], 1e-12 * (1 + std::abs(b.nn[i]))) << what << " nn " << i;
+  };
+  std::vector<int> all(m.F.size());
+  std::iota(all.begin(), all.end(), 0);
+  expect_same(all, "every face");
+  std::vector<int> half;  // a band of the torus: faces with their centroid at x > 0.2
+  for (int f : all) {
+    const Tri& t = m.F[f];
+    if (m.V[t[0]][0] + m.V[t[1]][0] + m.V[t[2]][0] > 0.6) half.push_back(f);
+  }
+  ASSERT_GT(half.size(), 200u);
+  ASSERT_LT(half.size(), m.F.size() - 200);
+  expect_same(half, "a band");
+  std::vector<int> every_third;
+  for (int f : all)
+    if (f % 3 == 0) every_third.push_back(f);
+  expect_same(every_third, "every third face");
+  std::vector<int> shuffled = half;
+  std::mt19937 random(7);
+  std::shuffle(shuffled.begin(), shuffled.end(), random);
+  expect_same(shuffled, "a band, shuffled");
+  expect_same({5, 900, 17}, "a short list");
+  expect_same({}, "no face");
+  // The counts a sum keeps between calls are cleared: the same list twice gives the same sum.
+  const Moments first = runs.sum(half), again = runs.sum(half);
+  for (int i = 0; i < 35; ++i) EXPECT_EQ(first.mu[i], again.mu[i]);
 }
 
 TEST(Moments, RegionSumIsWeighted) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/errors.h"
+
 namespace qc {
 namespace {
 
@@ -110,6 +112,54 @@ Moments region_moments(const std::vector<Moments>& moments, const std::vector<in
   const bool weighted = !weights.empty();
   for (std::size_t i = 0; i < faces.size(); ++i)
     sum.add(moments[faces[i]], weighted ? weights[i] : 1.0);
+  return sum;
+}
+
+RunMoments::RunMoments(const std::vector<Moments>& moments,
+                       const std::vector<std::array<int, 3>>& across)
+    : moments_(moments), run_of_(moments.size(), -1) {
+  QC_CHECK(across.size() == moments.size(), "one adjacency entry per face");
+  // Runs grown breadth first from the lowest face not yet in one, over faces not yet in one.
+  std::vector<int> queue;
+  for (std::size_t f0 = 0; f0 < moments.size(); ++f0) {
+    if (run_of_[f0] >= 0) continue;
+    const int run = static_cast<int>(run_size_.size());
+    queue.assign(1, static_cast<int>(f0));
+    run_of_[f0] = run;
+    for (std::size_t q = 0; q < queue.size() && queue.size() < kRun; ++q)
+      for (int g : across[static_cast<std::size_t>(queue[q])])
+        if (g >= 0 && run_of_[static_cast<std::size_t>(g)] < 0 && queue.size() < kRun) {
+          run_of_[static_cast<std::size_t>(g)] = run;
+          queue.push_back(g);
+        }
+    run_size_.push_back(static_cast<int>(queue.size()));
+  }
+  runs_.resize(run_size_.size());
+  for (std::size_t f = 0; f < moments.size(); ++f)
+    runs_[static_cast<std::size_t>(run_of_[f])].add(moments_[f]);
+}
+
+Moments RunMoments::sum(const std::vector<int>& faces) const {
+  Moments sum;
+  if (faces.size() < 2 * static_cast<std::size_t>(kRun)) {
+    for (int f : faces) sum.add(moments_[static_cast<std::size_t>(f)]);
+    return sum;
+  }
+  // Per run, how many of the listed faces it holds (all 0 between calls); a whole run is added
+  // at its first face and marked −1, its other faces skipped; then the counts are cleared.
+  thread_local std::vector<int> count;
+  if (count.size() < runs_.size()) count.resize(runs_.size(), 0);
+  for (int f : faces) ++count[static_cast<std::size_t>(run_of_[static_cast<std::size_t>(f)])];
+  for (int f : faces) {
+    const auto run = static_cast<std::size_t>(run_of_[static_cast<std::size_t>(f)]);
+    if (count[run] == run_size_[run]) {
+      sum.add(runs_[run]);
+      count[run] = -1;
+    } else if (count[run] > 0) {
+      sum.add(moments_[static_cast<std::size_t>(f)]);
+    }
+  }
+  for (int f : faces) count[static_cast<std::size_t>(run_of_[static_cast<std::size_t>(f)])] = 0;
   return sum;
 }
 

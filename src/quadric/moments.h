@@ -45,6 +45,31 @@ std::vector<Moments> face_moments(const Mesh& mesh);
 Moments region_moments(const std::vector<Moments>& moments, const std::vector<int>& faces,
                        const std::vector<double>& weights = {});
 
+/// Sums of face moments over lists of faces, for a loop that sums many large lists of the same
+/// faces (the segmentation's refits and merges). The faces are grouped once into runs: patches
+/// of up to kRun faces grown breadth first across edges, so each is compact on the surface. The
+/// moments of every run are summed once, and a list that holds a whole run adds that run's sum
+/// in one step: a large region holds most of its runs whole, and its sum reads about a kRun-th
+/// of the moments (plus the faces of the runs its boundary cuts). The sums equal
+/// region_moments' up to rounding (the terms are grouped by runs); they depend on the list and
+/// its order only, not on thread scheduling. Keeps a reference to `moments`, which must
+/// outlive it; sum() may be called from several threads at once.
+class RunMoments {
+ public:
+  static constexpr int kRun = 32;
+  /// \param moments one entry per face; \param across each face's neighbours across its three
+  /// edges, −1 on a border (FaceAdjacency::across), one entry per face.
+  RunMoments(const std::vector<Moments>& moments, const std::vector<std::array<int, 3>>& across);
+  /// Σ moments[f] over `faces`. Precondition: no face listed twice.
+  Moments sum(const std::vector<int>& faces) const;
+
+ private:
+  const std::vector<Moments>& moments_;
+  std::vector<int> run_of_;    ///< per face: its run
+  std::vector<int> run_size_;  ///< per run: how many faces it holds
+  std::vector<Moments> runs_;  ///< per run: the sum of its faces' moments
+};
+
 /// The Taubin fitting matrices of a region (10×10, row-major, monomial order of qc::Quadric):
 /// M = ∫ v vᵀ dA and N = ∫ (v_x v_xᵀ + v_y v_yᵀ + v_z v_zᵀ) dA, from its moments.
 void taubin_matrices(const Moments& m, std::array<double, 100>& M, std::array<double, 100>& N);

@@ -31,6 +31,7 @@ struct Context {
   const Mesh& mesh;
   const MeshFacts& facts;
   const std::vector<Moments>& moments;
+  const RunMoments runs;  ///< sums of `moments` over the regions' face lists
   const SegmentOptions& opt;
   std::vector<int> part;                   // #F part label (all 0 without pre-segmentation)
   std::vector<std::array<char, 3>> sharp;  // #F by 3: the edge is a crease
@@ -133,7 +134,7 @@ void fit_region(const Context& c, Region& r, bool with_fuzzy,
                 const std::vector<int>* label = nullptr, int index = -1,
                 const ProxyOptions* options = nullptr) {
   const ProxyOptions& po = options ? *options : c.loop_proxy;
-  const Moments own = region_moments(c.moments, r.faces);
+  const Moments own = c.runs.sum(r.faces);
   r.proxy = fit_proxy(own, po);
   if (c.opt.kappa > 0 && with_fuzzy) {
     std::vector<int> band;
@@ -530,7 +531,7 @@ bool split_off(const Context& c, State& s, int ri, std::vector<int> patch) {
   Region nr;
   nr.part = s.regions[ri].part;
   nr.faces = std::move(patch);
-  nr.proxy = fit_proxy(c.moments, nr.faces, {}, c.loop_proxy);
+  nr.proxy = fit_proxy(c.runs.sum(nr.faces), c.loop_proxy);
   measure(c, nr);
   const Region& r = s.regions[ri];
   double best = kInf;
@@ -673,7 +674,7 @@ Region merged_region(const Context& c, const Region& a, const Region& b, bool me
   m.faces.reserve(a.faces.size() + b.faces.size());
   std::merge(a.faces.begin(), a.faces.end(), b.faces.begin(), b.faces.end(),
              std::back_inserter(m.faces));
-  m.proxy = fit_proxy(c.moments, m.faces, {}, c.loop_proxy);
+  m.proxy = fit_proxy(c.runs.sum(m.faces), c.loop_proxy);
   if (measured) measure(c, m);
   return m;
 }
@@ -1138,7 +1139,9 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
     throw InputError("parts: " + std::to_string(options.face_part.size()) + " labels for " +
                      std::to_string(mesh.F.size()) + " faces");
   QC_CHECK(moments.size() == mesh.F.size(), "one moment set per face");
-  Context c{mesh, facts, moments, options, {}, {}, {}, 0, {}, {}, 0, 0};
+  Context c{
+      mesh, facts, moments, RunMoments(moments, facts.adjacency.across), options, {}, {}, {}, 0, {},
+      {},   0,     0};
   c.part = options.face_part.empty() ? std::vector<int>(mesh.F.size(), 0) : options.face_part;
   c.sharp = crease_edges(mesh, facts, options);
   c.loop_proxy = options.proxy;
