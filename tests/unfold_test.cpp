@@ -1075,6 +1075,73 @@ TEST(UnfoldPieces, PieceLargerThanThePageIsSplitUntilEveryPartFits) {
   for (const CutLine& c : flat.pieces.cuts) EXPECT_EQ(c.rule, "page");
 }
 
+/// A flat star: a disk of radius 0.3 (three rings of 24 points round its centre) with twelve
+/// spikes out to radius 2, each one triangle wide, so that every spike vertex lies on the
+/// outline and only the disk's inner rings are interior: the shape of a gore flower whose gores
+/// are cut nearly to the pole, in a coarse triangulation. Of its outline's points only the
+/// spikes' roots see an interior vertex; the outline starts at its lowest-numbered vertex,
+/// numbered to lie 12 steps up a spike, so that no eighth of the outline begins at a root.
+Mesh flat_star() {
+  Mesh m;
+  constexpr int kSegments = 24, kSteps = 30;
+  auto at = [](double r, int j) {
+    const double a = 2 * kPi * j / kSegments;
+    return Vec3{r * std::cos(a), r * std::sin(a), 0};
+  };
+  m.V.push_back({0, 0, 0});
+  for (int k = 1; k <= 3; ++k)
+    for (int j = 0; j < kSegments; ++j) m.V.push_back(at(0.1 * k, j));
+  auto ring = [](int k, int j) { return 1 + (k - 1) * kSegments + j % kSegments; };
+  std::vector<Tri> spikes, disk;
+  for (int spike = 0; spike < kSegments / 2; ++spike) {
+    int left = ring(3, 2 * spike), right = ring(3, 2 * spike + 1);
+    for (int i = 1; i <= kSteps; ++i) {
+      const double r = 0.3 + 1.7 * i / kSteps;
+      const int l = static_cast<int>(m.V.size());
+      m.V.push_back(at(r, 2 * spike));
+      m.V.push_back(at(r, 2 * spike + 1));
+      spikes.push_back({left, l, l + 1});
+      spikes.push_back({left, l + 1, right});
+      left = l, right = l + 1;
+    }
+  }
+  for (int j = 0; j < kSegments; ++j) disk.push_back({0, ring(1, j), ring(1, j + 1)});
+  for (int k = 1; k < 3; ++k)
+    for (int j = 0; j < kSegments; ++j) {
+      disk.push_back({ring(k, j), ring(k + 1, j), ring(k + 1, j + 1)});
+      disk.push_back({ring(k, j), ring(k + 1, j + 1), ring(k, j + 1)});
+    }
+  m.F = disk;
+  m.F.insert(m.F.end(), spikes.begin(), spikes.end());
+  // Renumbered cyclically: spike 0's left point 12 steps up becomes vertex 0.
+  const int first = 1 + 3 * kSegments + 2 * 11, nv = static_cast<int>(m.V.size());
+  std::rotate(m.V.begin(), m.V.begin() + first, m.V.end());
+  for (Tri& t : m.F)
+    for (int& v : t) v = (v - first + nv) % nv;
+  return m;
+}
+
+TEST(UnfoldPieces, AStarWhoseSpikesHaveNoInteriorVertexIsSplitAcrossItsCore) {
+  // 4 across: larger than a page box of 4.4 × 2.6 in any turn; its halves across the disk fit.
+  PieceSet ps;
+  ps.pieces.push_back(border_piece(flat_star()));
+  FlattenOptions fo;
+  fo.max_width = 4.4;
+  fo.max_height = 2.6;
+  const FlatSet flat = flatten_pieces(ps, fo);
+  ASSERT_GE(flat.pieces.pieces.size(), 2u);
+  double area = 0;
+  for (std::size_t i = 0; i < flat.flat.size(); ++i) {
+    RotatedBox box;
+    EXPECT_TRUE(fitting_box(flat.flat[i].uv, 4.4, 2.6, box)) << "part " << i;
+    EXPECT_TRUE(flat.flat[i].quality.valid());
+    EXPECT_LE(flat.flat[i].quality.max_stretch, 1e-6);
+    area += surface_area(flat.pieces.pieces[i].mesh);
+  }
+  EXPECT_NEAR(area, surface_area(flat_star()), 1e-9);
+  for (const CutLine& c : flat.pieces.cuts) EXPECT_EQ(c.rule, "page");
+}
+
 TEST(UnfoldPieces, BundledCsgModelsFlattenWithoutFlipsOverlapsOrLengthErrors) {
   for (const char* name : {"pawn.stl", "tower.stl", "bottle.stl", "rocket.stl"}) {
     const LoadedMesh lm = read_mesh(std::string(QC_EXAMPLES_DIR) + "/" + name);

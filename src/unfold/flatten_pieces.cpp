@@ -202,6 +202,38 @@ double path_length(const Piece& p, const std::vector<int>& path) {
   return l;
 }
 
+/// split_paths' paths when none leaves its eight starting points: from each eighth of the
+/// boundary as a whole (every point of it a start) to a point at least `quarter` from both ends
+/// of that eighth (`at`: along the loop to each point, `position`: each vertex's point). A piece
+/// whose boundary points see no interior vertex, as the sides of narrow gores cut nearly to
+/// their pole where they join their flower's core, is split from the few points that do (the
+/// cut ends at the core), across the core.
+std::vector<std::pair<double, std::vector<int>>> split_paths_from_arcs(
+    const Piece& p, const std::vector<char>& on_boundary, const std::vector<int>& position,
+    const std::vector<double>& at, double quarter) {
+  const auto& loop = p.boundary[0];
+  const int n = static_cast<int>(loop.size());
+  const double perimeter = at[n];
+  std::vector<std::pair<double, std::vector<int>>> found;
+  for (int k = 0; k < 8 && n >= 8; ++k) {
+    const int first = k * n / 8, last = (k + 1) * n / 8 - 1;  // the arc's points
+    std::vector<int> sources;
+    for (int i = first; i <= last; ++i) sources.push_back(loop[i].from);
+    auto far_enough = [&](int v) {
+      if (position[v] < 0) return false;
+      const double x = at[position[v]];
+      for (const int end : {first, last}) {
+        const double d = std::abs(x - at[end]);
+        if (std::min(d, perimeter - d) < quarter) return false;
+      }
+      return true;
+    };
+    std::vector<int> path = shortest_path_to(p, on_boundary, sources, far_enough);
+    if (path.size() >= 2) found.emplace_back(path_length(p, path), std::move(path));
+  }
+  return found;
+}
+
 /// Split paths of a piece, shortest first: from each of eight starting points spread evenly along
 /// its boundary, the shortest interior path to a boundary point at least a quarter of the
 /// boundary away, the boundary measured by its points (family 0) or by its length in 3D
@@ -239,6 +271,7 @@ std::vector<std::vector<int>> split_paths(const Piece& p, int family) {
     std::vector<int> path = shortest_path_to(p, on_boundary, {loop[i].from}, far_enough);
     if (path.size() >= 2) found.emplace_back(path_length(p, path), std::move(path));
   }
+  if (found.empty()) found = split_paths_from_arcs(p, on_boundary, position, at, quarter);
   // Ties keep the order of the starting points.
   std::stable_sort(found.begin(), found.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
