@@ -1057,14 +1057,20 @@ TEST(UnfoldPieces, AFragmentIsJoinedEvenWhereTheUnionStretchesMoreThanEitherPiec
             p.notes.end());
 }
 
+/// flatten_pieces of one piece (`mesh`, its whole outline a border) with a page box of
+/// `width` × `height`.
+FlatSet flatten_on_a_page(Mesh mesh, double width, double height) {
+  PieceSet ps;
+  ps.pieces.push_back(border_piece(std::move(mesh)));
+  FlattenOptions fo;
+  fo.max_width = width;
+  fo.max_height = height;
+  return flatten_pieces(ps, fo);
+}
+
 TEST(UnfoldPieces, PieceLargerThanThePageIsSplitUntilEveryPartFits) {
   // The flat 2 × 1 rectangle, with a page box of 0.9 × 0.8: at least three parts.
-  PieceSet ps;
-  ps.pieces.push_back(border_piece(plane_piece()));
-  FlattenOptions fo;
-  fo.max_width = 0.9;
-  fo.max_height = 0.8;
-  const FlatSet flat = flatten_pieces(ps, fo);
+  const FlatSet flat = flatten_on_a_page(plane_piece(), 0.9, 0.8);
   EXPECT_GE(flat.pieces.pieces.size(), 3u);
   for (const FlatPiece& f : flat.flat) {
     RotatedBox box;
@@ -1123,12 +1129,7 @@ Mesh flat_star() {
 
 TEST(UnfoldPieces, AStarWhoseSpikesHaveNoInteriorVertexIsSplitAcrossItsCore) {
   // 4 across: larger than a page box of 4.4 × 2.6 in any turn; its halves across the disk fit.
-  PieceSet ps;
-  ps.pieces.push_back(border_piece(flat_star()));
-  FlattenOptions fo;
-  fo.max_width = 4.4;
-  fo.max_height = 2.6;
-  const FlatSet flat = flatten_pieces(ps, fo);
+  const FlatSet flat = flatten_on_a_page(flat_star(), 4.4, 2.6);
   ASSERT_GE(flat.pieces.pieces.size(), 2u);
   double area = 0;
   for (std::size_t i = 0; i < flat.flat.size(); ++i) {
