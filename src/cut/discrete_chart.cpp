@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <optional>
 #include <queue>
 #include <set>
+#include <unordered_map>
 
 #include "cgal/triangulate_domain.h"
 #include "core/edge_key.h"
@@ -102,18 +104,19 @@ struct RegionMesh {
 };
 
 RegionMesh region_mesh(const Mesh& mesh, const std::vector<int>& faces) {
-  std::map<int, int> local;
+  std::vector<int> local(mesh.V.size(), -1);  // per mesh vertex: its region vertex
   std::vector<int> of_local;
   std::vector<Tri> F;
+  F.reserve(faces.size());
   for (int f : faces) {
     Tri t;
     for (int k = 0; k < 3; ++k) {
-      auto it = local.find(mesh.F[f][k]);
-      if (it == local.end()) {
-        it = local.emplace(mesh.F[f][k], static_cast<int>(of_local.size())).first;
+      int& l = local[static_cast<std::size_t>(mesh.F[f][k])];
+      if (l < 0) {
+        l = static_cast<int>(of_local.size());
         of_local.push_back(mesh.F[f][k]);
       }
-      t[k] = it->second;
+      t[k] = l;
     }
     F.push_back(t);
   }
@@ -139,12 +142,17 @@ std::vector<std::vector<int>> vertex_neighbours(const std::vector<Tri>& T, std::
 
 /// Directed boundary edges (faces on the left) as successor per vertex (-1 inside).
 std::vector<int> boundary_successor(const Mesh& m) {
-  std::set<EdgeKey> directed;
+  // The directed edges sorted and unique (a vertex with two boundary edges out keeps the larger
+  // successor, the last in that order).
+  std::vector<EdgeKey> directed;
+  directed.reserve(3 * m.F.size());
   for (const Tri& t : m.F)
-    for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
+    for (int k = 0; k < 3; ++k) directed.push_back({t[k], t[(k + 1) % 3]});
+  std::sort(directed.begin(), directed.end());
+  directed.erase(std::unique(directed.begin(), directed.end()), directed.end());
   std::vector<int> next(m.V.size(), -1);
   for (const auto& [a, b] : directed)
-    if (!directed.count({b, a})) next[a] = b;
+    if (!std::binary_search(directed.begin(), directed.end(), EdgeKey{b, a})) next[a] = b;
   return next;
 }
 
@@ -174,14 +182,13 @@ bool join_loops(const Mesh& m, const std::vector<int>& next, const std::vector<c
     for (int w = v; loop_of[w] < 0; w = next[w]) loop_of[w] = loops;
     ++loops;
   }
-  std::set<EdgeKey> boundary_edges;
-  for (int v = 0; v < nv; ++v)
-    if (next[v] >= 0) boundary_edges.insert(edge_key(v, next[v]));
+  // ab is a boundary edge when the boundary walks it either way.
+  auto on_boundary = [&](int a, int b) { return next[a] == b || next[b] == a; };
   std::vector<std::vector<int>> nb(nv);
   for (const Tri& t : m.F)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      if (a < b && !boundary_edges.count({a, b})) nb[a].push_back(b), nb[b].push_back(a);
+      if (a < b && !on_boundary(a, b)) nb[a].push_back(b), nb[b].push_back(a);
     }
   std::vector<char> joined(loops, 0), blocked(nv, 0), used(nv, 0);
   if (loops > 0) joined[0] = 1;
@@ -367,11 +374,13 @@ struct DiscreteChart {
 /// would end a cut at (its nearest point on the two edges beside it: one point per vertex, each
 /// point at most one vertex).
 bool DiscreteChart::locate(const std::vector<std::vector<BoundaryPoint>>& loops) {
-  std::map<EdgeKey, EdgeKey> local_edge;  // mesh directed edge → region-mesh directed edge
+  // Mesh directed edge (packed_directed_edge_key) → region-mesh directed edge.
+  std::unordered_map<std::uint64_t, EdgeKey> local_edge;
+  local_edge.reserve(3 * region.mesh.F.size());
   for (const Tri& t : region.mesh.F)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      local_edge[{region.vertex[a], region.vertex[b]}] = {a, b};
+      local_edge[packed_directed_edge_key(region.vertex[a], region.vertex[b])] = {a, b};
     }
   for (const auto& loop : loops) {
     const int base = static_cast<int>(points.size());
@@ -384,7 +393,7 @@ bool DiscreteChart::locate(const std::vector<std::vector<BoundaryPoint>>& loops)
   std::vector<double> snap_d(region.mesh.V.size(), kInf);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const BoundaryPoint& p = points[i];
-    auto it = local_edge.find({p.a, p.b});
+    auto it = local_edge.find(packed_directed_edge_key(p.a, p.b));
     if (it == local_edge.end()) {
       failure = "a seam point's chain edge is not on the region's boundary";
       return false;
@@ -457,10 +466,12 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
   // edge (a point the smoothed seam holds a little inside the region, or beyond it over the
   // neighbour, keeps that offset in the chart, so the triangles at the boundary do not fold), or
   // at their place along the chain.
-  std::map<EdgeKey, int> face_of;  // directed disk edge → its face
+  // Directed disk edge (packed_directed_edge_key) → its face.
+  std::unordered_map<std::uint64_t, int> face_of;
+  face_of.reserve(3 * disk.F.size());
   for (std::size_t f = 0; f < disk.F.size(); ++f)
     for (int k = 0; k < 3; ++k)
-      face_of[{disk.F[f][k], disk.F[f][(k + 1) % 3]}] = static_cast<int>(f);
+      face_of[packed_directed_edge_key(disk.F[f][k], disk.F[f][(k + 1) % 3])] = static_cast<int>(f);
   auto affine = [&](const Vec3& p, int f) -> Vec2 {
     const Tri& t = disk.F[f];
     const Vec3 e1 = disk.V[t[1]] - disk.V[t[0]], e2 = disk.V[t[2]] - disk.V[t[0]],
@@ -525,7 +536,7 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
           DomainPoint p;
           p.on_chain = {(1 - t) * chart[x][0] + t * chart[y][0],
                         (1 - t) * chart[x][1] + t * chart[y][1]};
-          auto f = face_of.find({x, y});
+          auto f = face_of.find(packed_directed_edge_key(x, y));
           const Vec2 st = f == face_of.end() ? Vec2{kInf, kInf} : affine(points[sp].x, f->second);
           p.offset = std::isfinite(st[0]) && std::isfinite(st[1]) ? st : p.on_chain;
           p.st = p.offset;

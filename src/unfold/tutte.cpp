@@ -1,10 +1,10 @@
 #include "unfold/tutte.h"
 
+#include <algorithm>
 #include <cmath>
-#include <map>
 #include <numbers>
-#include <set>
 #include <utility>
+#include <vector>
 
 #include "core/errors.h"
 #include "unfold/piece.h"
@@ -30,7 +30,10 @@ void mean_value_layout(const Mesh& mesh, std::vector<Vec2>& uv, const std::vecto
   for (std::size_t v = 0; v < nv; ++v)
     if (free[v]) index[v] = n++;
   if (n == 0) return;
-  std::map<std::pair<int, int>, double> weight;  // (i, j): w_ij, i free
+  // (i, j), i free, and one term of w_ij per corner of i beside edge ij; summed per edge below
+  // in the order the corners come (stable sort), as a running sum per key would.
+  std::vector<std::pair<std::pair<int, int>, double>> terms;
+  terms.reserve(6 * mesh.F.size());
   for (const Tri& f : mesh.F)
     for (int k = 0; k < 3; ++k) {
       const int i = f[k];
@@ -38,9 +41,16 @@ void mean_value_layout(const Mesh& mesh, std::vector<Vec2>& uv, const std::vecto
       const Vec3 u = mesh.V[f[(k + 1) % 3]] - mesh.V[i], w = mesh.V[f[(k + 2) % 3]] - mesh.V[i];
       const double half = 0.5 * std::atan2(norm(cross(u, w)), dot(u, w));
       const double t = std::tan(half);
-      weight[{i, f[(k + 1) % 3]}] += t / std::max(norm(u), 1e-300);
-      weight[{i, f[(k + 2) % 3]}] += t / std::max(norm(w), 1e-300);
+      terms.push_back({{i, f[(k + 1) % 3]}, t / std::max(norm(u), 1e-300)});
+      terms.push_back({{i, f[(k + 2) % 3]}, t / std::max(norm(w), 1e-300)});
     }
+  std::stable_sort(terms.begin(), terms.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::pair<std::pair<int, int>, double>> weight;  // (i, j): w_ij, by (i, j)
+  for (const auto& [ij, term] : terms) {
+    if (weight.empty() || weight.back().first != ij) weight.push_back({ij, 0.0});
+    weight.back().second += term;
+  }
   Triplets t;
   std::vector<double> diagonal(n, 0.0), rhs(2 * static_cast<std::size_t>(n), 0.0);
   for (const auto& [ij, w0] : weight) {
