@@ -203,9 +203,9 @@ double path_length(const Piece& p, const std::vector<int>& path) {
 }
 
 /// split_paths' paths when none leaves its eight starting points: from each eighth of the
-/// boundary as a whole (every point of it a start) to a point at least `quarter` from both ends
-/// of that eighth (`at`: along the loop to each point, `position`: each vertex's point). A piece
-/// whose boundary points see no interior vertex, as the sides of narrow gores cut nearly to
+/// boundary as a whole (every point of it a start) to a point outside it, at least `quarter`
+/// from both its ends (`at`: along the loop to each point, `position`: each vertex's point). A
+/// piece whose boundary points see no interior vertex, as the sides of narrow gores cut nearly to
 /// their pole where they join their flower's core, is split from the few points that do (the
 /// cut ends at the core), across the core.
 std::vector<std::pair<double, std::vector<int>>> split_paths_from_arcs(
@@ -220,7 +220,7 @@ std::vector<std::pair<double, std::vector<int>>> split_paths_from_arcs(
     std::vector<int> sources;
     for (int i = first; i <= last; ++i) sources.push_back(loop[i].from);
     auto far_enough = [&](int v) {
-      if (position[v] < 0) return false;
+      if (position[v] < 0 || (position[v] >= first && position[v] <= last)) return false;
       const double x = at[position[v]];
       for (const int end : {first, last}) {
         const double d = std::abs(x - at[end]);
