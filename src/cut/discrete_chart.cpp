@@ -308,8 +308,8 @@ struct DomainPoint {
 
 /// Whether the chart's boundary loop crosses itself (a map can keep every triangle's orientation
 /// and still lay one part of the region over another, e.g. where the region is pinched).
-bool chart_overlaps_itself(const Mesh& m, const std::vector<Vec2>& uv) {
-  const std::vector<int> next = boundary_successor(m);
+/// `next`: the mesh's boundary_successor.
+bool chart_overlaps_itself(const std::vector<int>& next, const std::vector<Vec2>& uv) {
   int start = -1;
   for (std::size_t v = 0; v < next.size() && start < 0; ++v)
     if (next[v] >= 0) start = static_cast<int>(v);
@@ -349,6 +349,7 @@ struct DiscreteChart {
   DiskCuts cuts;
   Mesh disk;                     ///< the region mesh cut open
   std::vector<int> disk_origin;  ///< per disk vertex: region-mesh vertex
+  std::vector<int> disk_next;    ///< the disk's boundary_successor (cut_to_disk)
   std::string failure;
 
   bool locate(const std::vector<std::vector<BoundaryPoint>>& loops);
@@ -437,7 +438,8 @@ bool DiscreteChart::cut_to_disk() {
   disk.F = split.F;
   disk_origin = split.origin;
   for (int o : split.origin) disk.V.push_back(m.V[o]);
-  const std::vector<int> dnext = boundary_successor(disk);
+  disk_next = boundary_successor(disk);
+  const std::vector<int>& dnext = disk_next;
   int nb = 0, loops = 0;
   std::vector<char> seen(disk.V.size(), 0);
   for (std::size_t v = 0; v < disk.V.size(); ++v) {
@@ -486,7 +488,7 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
     return {c0[0] + b1 * (chart[t[1]][0] - c0[0]) + b2 * (chart[t[2]][0] - c0[0]),
             c0[1] + b1 * (chart[t[1]][1] - c0[1]) + b2 * (chart[t[2]][1] - c0[1])};
   };
-  const std::vector<int> next = boundary_successor(disk);
+  const std::vector<int>& next = disk_next;
   std::vector<int> prev(disk.V.size(), -1);
   int start = -1;
   for (std::size_t v = 0; v < next.size(); ++v)
@@ -920,6 +922,7 @@ PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentatio
                    {},
                    {},
                    {},
+                   {},
                    {}};
   dc.area = surface_area(dc.region.mesh);
   PieceSet failed;
@@ -954,7 +957,7 @@ PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentatio
       failed_map(attempt);
       continue;
     }
-    if (chart_overlaps_itself(dc.disk, chart)) {
+    if (chart_overlaps_itself(dc.disk_next, chart)) {
       dc.failure = "its chart lays one part of it over another";
       failed_map(attempt);
       continue;
