@@ -448,6 +448,42 @@ TEST(DiscreteChart, EveryRegionOfABumpySheetGetsADiskThatGluesToItsNeighboursExa
     EXPECT_EQ(note.find("flat-faceted"), std::string::npos) << note;
 }
 
+TEST(DiscreteChart, ARegionWhoseChartsLayItOverItselfIsChartedInPartsThatGlue) {
+  // The CGAL data set's mushroom (an open cap on a stem): one of its regions maps over itself
+  // by LSCM and by ARAP from Tutte's embedding; Tutte's embedding alone squeezed it into a piece
+  // that flattened stretched 3.4 times. Divided, each part charts by LSCM.
+  const CutRun r = run_file(std::string(QC_EXAMPLES_DIR) + "/mushroom.off");
+  int divided = 0;
+  for (int g = 0; g < static_cast<int>(r.seg.regions.size()); ++g) {
+    const PieceSet ps = discrete_chart_pieces(r.mesh, r.seg, r.net, g, CutOptions{});
+    if (count_rule(ps, "chart") == 0) continue;
+    ++divided;
+    const std::string what = "region " + std::to_string(g);
+    ASSERT_FALSE(ps.notes.empty()) << what;
+    EXPECT_NE(ps.notes.back().find("in parts"), std::string::npos) << ps.notes.back();
+    // Each division adds a piece; each dividing cut has a different piece on either side.
+    EXPECT_EQ(static_cast<int>(ps.pieces.size()),
+              1 + count_rule(ps, "chart") + count_rule(ps, "level"))
+        << what;
+    for (const CutLine& c : ps.cuts) {
+      if (c.rule != "chart") continue;
+      EXPECT_GE(c.pieces[0], 0) << what;
+      EXPECT_GE(c.pieces[1], 0) << what;
+      EXPECT_NE(c.pieces[0], c.pieces[1]) << what;
+      EXPECT_GT(c.length, 0) << what;
+    }
+    EXPECT_TRUE(glues_exactly(ps, r.net.graph, g)) << what;
+    double area = 0;
+    for (const Piece& p : ps.pieces) {
+      expect_disk(p, what);
+      for (const Tri& t : p.mesh.F)
+        area += 0.5 * norm(cross(p.mesh.V[t[1]] - p.mesh.V[t[0]], p.mesh.V[t[2]] - p.mesh.V[t[0]]));
+    }
+    EXPECT_NEAR(area, r.seg.regions[g].area, 0.1 * r.seg.regions[g].area) << what;
+  }
+  EXPECT_GE(divided, 1);
+}
+
 TEST(TriangulateDomain, RefinementStopsAtTheDeadline) {
   // A unit square with a boundary point every 0.01 (the mesher never splits the boundary).
   cgal::Domain d;

@@ -1530,13 +1530,14 @@ namespace {
 
 /// Pieces from one chart that are disks whose boundary is exactly the region's seam edges and
 /// cuts, carry no notes, are not folded (when `check_folds`), are no more than the level cuts
-/// make, and whose area is within [lo, hi] times the region's.
+/// and the cuts that divide a discrete chart (rule "chart") make, and whose area is within [lo, hi]
+/// times the region's.
 bool glue_as_disks(const PieceSet& ps, const SeamGraph& graph, int r, const Region& region,
                    double lo, double hi, bool check_folds) {
   if (ps.pieces.empty()) return false;
   double area = 0;
   int levels = 0;
-  for (const CutLine& c : ps.cuts) levels += c.rule == "level";
+  for (const CutLine& c : ps.cuts) levels += c.rule == "level" || c.rule == "chart";
   for (const Piece& p : ps.pieces) {
     if (!p.notes.empty() || (check_folds && folded(p))) return false;
     const double a = piece_area(p);

@@ -96,8 +96,9 @@ struct Piece {
 struct CutLine {
   int region = -1;
   /// "band" (opens a closed band), "gore" (ellipsoid meridian), "level" (v = const), "disk"
-  /// (joins two boundary loops); added by flattening: "split" (across a piece), "page" (across
-  /// a piece larger than the page) and "dart" (from the boundary to an interior point; both
+  /// (joins two boundary loops), "chart" (divides a region's disk whose discrete chart fails,
+  /// discrete_chart.h: a piece on each side); added by flattening: "split" (across a piece), "page"
+  /// (across a piece larger than the page) and "dart" (from the boundary to an interior point; both
   /// sides on the same piece).
   std::string rule;
   double parameter = 0;               ///< u of a band or gore cut, v of a level cut

@@ -8,6 +8,7 @@
 #include <optional>
 #include <queue>
 #include <set>
+#include <tuple>
 #include <unordered_map>
 
 #include "cgal/triangulate_domain.h"
@@ -30,6 +31,8 @@ namespace qc {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// How many times a disk whose chart fails is divided in two, at most (up to 8 parts).
+constexpr int kMostDivisions = 3;
 
 /// The point of segment ab nearest p, as the fraction along it.
 double nearest_fraction(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -166,6 +169,12 @@ struct DiskCuts {
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
       edge.emplace(edge_key(path[i], path[i + 1]), std::make_pair(id, path[i] < path[i + 1]));
     paths.push_back(std::move(path));
+  }
+  /// Drops the paths from `count` on (and their edges).
+  void truncate(std::size_t count) {
+    for (auto it = edge.begin(); it != edge.end();)
+      it = it->second.first >= static_cast<int>(count) ? edge.erase(it) : std::next(it);
+    paths.resize(std::min(count, paths.size()));
   }
 };
 
@@ -350,12 +359,38 @@ struct DiscreteChart {
   Mesh disk;                     ///< the region mesh cut open
   std::vector<int> disk_origin;  ///< per disk vertex: region-mesh vertex
   std::vector<int> disk_next;    ///< the disk's boundary_successor (cut_to_disk)
+  std::size_t divided_from = 0;  ///< cuts.paths from here on divide the disk (divide)
   std::string failure;
+
+  /// One disk to chart: the cut region, or a part of it (divide).
+  struct Part {
+    Mesh disk;
+    std::vector<int> origin;  ///< per vertex: region-mesh vertex
+    std::vector<int> next;    ///< boundary_successor
+  };
+  /// A disk's pieces, which seam points' edges they hold, and the maps that made them.
+  struct Charted {
+    PieceSet set;
+    std::vector<int> seam_edges;
+    std::string maps;
+  };
 
   bool locate(const std::vector<std::vector<BoundaryPoint>>& loops);
   bool cut_to_disk();
+  /// The current disk's pieces: by LSCM; where that fails, ARAP from Tutte's embedding; then
+  /// the disk divided in two (up to `divisions` times more) and each part charted so; last
+  /// Tutte's embedding. Empty set on failure (`failure` says why).
+  Charted chart_pieces(int divisions);
+  /// The current disk divided in two (divide), each part's chart_pieces(divisions) in one set,
+  /// the cuts' sides on the pieces that hold them; empty where a part has none.
+  Charted chart_parts(int divisions);
+  /// Cuts the current disk in two along the shortest interior mesh path between two of its
+  /// boundary vertices that end a cut at a seam point, about halfway round its boundary from
+  /// each other and as close as can be (its waist); adds the path to `cuts`.
+  bool divide(std::vector<Part>& parts);
   std::vector<DomainPoint> boundary_polygon(const std::vector<Vec2>& chart);
-  PieceSet triangulate(const std::vector<DomainPoint>& poly, const ChartLift& lift);
+  PieceSet triangulate(const std::vector<DomainPoint>& poly, const ChartLift& lift,
+                       std::vector<int>& seam_edges);
   void relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed,
                       const std::vector<std::vector<int>>& nb) const;
   void lift_onto_quadric(std::vector<Vec3>& X, const std::vector<char>& fixed,
@@ -411,6 +446,30 @@ bool DiscreteChart::locate(const std::vector<std::vector<BoundaryPoint>>& loops)
   return true;
 }
 
+/// Whether `m` (with its boundary_successor `next`) is one disk: one component, one boundary
+/// loop, Euler characteristic 1. Sets `failure` when not.
+bool is_one_disk(const Mesh& m, const std::vector<int>& next, std::string& failure) {
+  int nb = 0, loops = 0;
+  std::vector<char> seen(m.V.size(), 0);
+  for (std::size_t v = 0; v < m.V.size(); ++v) {
+    if (next[v] < 0) continue;
+    ++nb;
+    if (seen[v]) continue;
+    ++loops;
+    for (int w = static_cast<int>(v); !seen[w] && w >= 0; w = next[w]) seen[w] = 1;
+  }
+  const long long nf = static_cast<long long>(m.F.size());
+  const long long chi = static_cast<long long>(m.V.size()) - (3 * nf + nb) / 2 + nf;
+  int comps = 0;
+  triangle_components(m.F, comps);
+  if (chi != 1 || loops != 1 || comps != 1) {
+    failure = "its faces do not open to one disk (Euler characteristic " + std::to_string(chi) +
+              ", " + std::to_string(loops) + " boundary loops)";
+    return false;
+  }
+  return true;
+}
+
 /// Cuts the region mesh to a disk: a closed mesh along a tree through its corners, a mesh with
 /// several boundary loops along paths joining them.
 bool DiscreteChart::cut_to_disk() {
@@ -439,26 +498,7 @@ bool DiscreteChart::cut_to_disk() {
   disk_origin = split.origin;
   for (int o : split.origin) disk.V.push_back(m.V[o]);
   disk_next = boundary_successor(disk);
-  const std::vector<int>& dnext = disk_next;
-  int nb = 0, loops = 0;
-  std::vector<char> seen(disk.V.size(), 0);
-  for (std::size_t v = 0; v < disk.V.size(); ++v) {
-    if (dnext[v] < 0) continue;
-    ++nb;
-    if (seen[v]) continue;
-    ++loops;
-    for (int w = static_cast<int>(v); !seen[w] && w >= 0; w = dnext[w]) seen[w] = 1;
-  }
-  const long long nf = static_cast<long long>(disk.F.size());
-  const long long chi = static_cast<long long>(disk.V.size()) - (3 * nf + nb) / 2 + nf;
-  int comps = 0;
-  triangle_components(disk.F, comps);
-  if (chi != 1 || loops != 1 || comps != 1) {
-    failure = "its faces do not open to one disk (Euler characteristic " + std::to_string(chi) +
-              ", " + std::to_string(loops) + " boundary loops)";
-    return false;
-  }
-  return true;
+  return is_one_disk(disk, disk_next, failure);
 }
 
 /// The domain's boundary in the chart: the disk's boundary walked once, each chain edge replaced
@@ -709,7 +749,8 @@ bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X,
 }
 
 /// Triangulates the polygon (Mesh_2, edges measured on the mesh), lifts it, labels its boundary.
-PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const ChartLift& lift) {
+PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const ChartLift& lift,
+                                    std::vector<int>& seam_edges) {
   PieceSet out;
   const std::size_t n = poly.size();
   // The polygon's edges and what they glue to.
@@ -736,16 +777,15 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
       e.kind = p.kind, e.id = p.id, e.side = p.side;
     }
   }
-  // Every seam edge of the region must be on the polygon exactly once.
-  {
-    std::vector<int> seen(points.size(), 0);
-    for (std::size_t i = 0; i < n; ++i)
-      if (!poly[i].cut_after) ++seen[poly[i].seam_point];
-    for (int s : seen)
-      if (s != 1) {
-        failure = "its boundary polygon does not pass every seam point once";
-        return out;
-      }
+  // No seam edge twice on the polygon (each once on the parts of the region together:
+  // discrete_chart_pieces checks that).
+  seam_edges.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!poly[i].cut_after) seam_edges.push_back(poly[i].seam_point);
+  std::sort(seam_edges.begin(), seam_edges.end());
+  if (std::adjacent_find(seam_edges.begin(), seam_edges.end()) != seam_edges.end()) {
+    failure = "its boundary polygon passes a seam point twice";
+    return out;
   }
   cgal::Domain dom;
   for (std::size_t i = 0; i < n; ++i) {
@@ -841,18 +881,233 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   }
   if (chart_info(q).periodic_u) unwrap_periodic_u(piece);
   piece.cuts = boundary_cuts(piece);
+  // Every cut of the region, with this piece on the sides it has here (-1 on the others).
   for (std::size_t c = 0; c < cuts.paths.size(); ++c) {
     CutLine cl;
     cl.region = r;
-    cl.rule = "disk";
-    cl.pieces = {0, 0};
+    cl.rule = c < divided_from ? "disk" : "chart";
     for (std::size_t i = 0; i < n; ++i)
-      if (labels[i].kind == EdgeKind::cut && labels[i].id == static_cast<int>(c) &&
-          labels[i].side == 0)
-        cl.length += distance(poly[i].x, poly[(i + 1) % n].x);
+      if (labels[i].kind == EdgeKind::cut && labels[i].id == static_cast<int>(c)) {
+        cl.pieces[labels[i].side] = 0;
+        if (labels[i].side == 0) cl.length += distance(poly[i].x, poly[(i + 1) % n].x);
+      }
     out.cuts.push_back(cl);
   }
   out.pieces.push_back(std::move(piece));
+  return out;
+}
+
+bool DiscreteChart::divide(std::vector<Part>& parts) {
+  const std::vector<int>& next = disk_next;
+  std::vector<int> prev(disk.V.size(), -1), loop;
+  for (std::size_t v = 0; v < next.size(); ++v)
+    if (next[v] >= 0) prev[next[v]] = static_cast<int>(v);
+  for (std::size_t v = 0; v < next.size() && loop.empty(); ++v)
+    if (next[v] >= 0)
+      for (int w = static_cast<int>(v); loop.empty() || w != loop.front(); w = next[w])
+        loop.push_back(w);
+  auto is_cut = [&](int x, int y) {
+    return cuts.edge.count(edge_key(disk_origin[x], disk_origin[y])) > 0;
+  };
+  // Where a new cut may end: at a seam point, not on a cut.
+  std::vector<double> arc(loop.size() + 1, 0.0);
+  std::vector<std::size_t> ends;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const int x = loop[i];
+    arc[i + 1] = arc[i] + distance(disk.V[x], disk.V[next[x]]);
+    if (snap[disk_origin[x]] >= 0 && !is_cut(prev[x], x) && !is_cut(x, next[x])) ends.push_back(i);
+  }
+  const double total = arc.back();
+  // The waist: pairs 30–70 % of the boundary apart, closest first.
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (std::size_t i = 0; i < ends.size(); ++i)
+    for (std::size_t j = i + 1; j < ends.size(); ++j) {
+      const double share = (arc[ends[j]] - arc[ends[i]]) / total;
+      if (share < 0.3 || share > 0.7) continue;
+      pairs.emplace_back(distance(disk.V[loop[ends[i]]], disk.V[loop[ends[j]]]), loop[ends[i]],
+                         loop[ends[j]]);
+    }
+  const std::size_t tries = std::min<std::size_t>(8, pairs.size());
+  std::partial_sort(pairs.begin(), pairs.begin() + static_cast<std::ptrdiff_t>(tries), pairs.end());
+  const std::vector<std::vector<int>> nb = vertex_neighbours(disk.F, disk.V.size());
+  for (std::size_t k = 0; k < tries; ++k) {
+    const int a = std::get<1>(pairs[k]), b = std::get<2>(pairs[k]);
+    // Dijkstra from a to b through interior vertices.
+    std::vector<double> dist(disk.V.size(), kInf);
+    std::vector<int> from(disk.V.size(), -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    dist[a] = 0;
+    heap.push({0.0, a});
+    while (!heap.empty()) {
+      const auto [du, u] = heap.top();
+      heap.pop();
+      if (du > dist[u]) continue;
+      if (u == b) break;
+      if (u != a && next[u] >= 0) continue;  // a boundary vertex other than the ends
+      for (int w : nb[u]) {
+        if (u == a && w == b) continue;  // at least one interior vertex
+        if (w != b && next[w] >= 0) continue;
+        const double dw = du + distance(disk.V[u], disk.V[w]);
+        if (dw < dist[w]) dist[w] = dw, from[w] = u, heap.push({dw, w});
+      }
+    }
+    if (from[b] < 0) continue;
+    std::vector<int> path;
+    for (int v = b; v >= 0; v = from[v]) path.push_back(v);
+    std::reverse(path.begin(), path.end());
+    std::set<EdgeKey> on_path;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+      on_path.insert(edge_key(path[i], path[i + 1]));
+    const SplitMesh split =
+        split_along_edges(disk.F, [&](int x, int y) { return on_path.count(edge_key(x, y)) > 0; });
+    int count = 0;
+    const std::vector<int> comp = triangle_components(split.F, count);
+    if (count != 2) continue;
+    std::vector<Part> made(2);
+    std::vector<int> local(split.origin.size(), -1);
+    bool disks = true;
+    for (int c = 0; c < 2 && disks; ++c) {
+      Part& part = made[c];
+      for (std::size_t f = 0; f < split.F.size(); ++f) {
+        if (comp[f] != c) continue;
+        Tri t;
+        for (int i = 0; i < 3; ++i) {
+          const int v = split.F[f][i];
+          if (local[v] < 0) {
+            local[v] = static_cast<int>(part.disk.V.size());
+            part.disk.V.push_back(disk.V[split.origin[v]]);
+            part.origin.push_back(disk_origin[split.origin[v]]);
+          }
+          t[i] = local[v];
+        }
+        part.disk.F.push_back(t);
+      }
+      part.next = boundary_successor(part.disk);
+      disks = is_one_disk(part.disk, part.next, failure);
+    }
+    if (!disks) continue;
+    for (int& v : path) v = disk_origin[v];
+    cuts.add(std::move(path));
+    parts = std::move(made);
+    return true;
+  }
+  failure = "it has no cut that divides it in two";
+  return false;
+}
+
+DiscreteChart::Charted DiscreteChart::chart_pieces(int divisions) {
+  // LSCM first (conformal: Mesh_2's angles hold on the surface too); where it folds or lays one
+  // part of the disk over another, ARAP started from Tutte's embedding (one-to-one, but its
+  // triangles far from the mesh's shapes); where that fails too, the disk in two parts, each
+  // charted so; and last Tutte's embedding itself.
+  static const char* const kMaps[] = {"LSCM", "ARAP from Tutte", "in parts", "Tutte"};
+  std::string failures;
+  auto failed_map = [&](int attempt) {
+    failures += std::string(failures.empty() ? "" : "; ") + kMaps[attempt] + ": " + failure;
+  };
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    if (attempt == 2) {
+      if (divisions <= 0) continue;
+      Charted parts = chart_parts(divisions - 1);
+      if (!parts.set.pieces.empty()) return parts;
+      failed_map(attempt);
+      continue;
+    }
+    std::vector<Vec2> chart;
+    try {
+      chart = attempt == 0 ? lscm(disk) : tutte_embedding(disk);
+      if (attempt == 1) chart = arap(disk, chart);
+    } catch (const SolverError& e) {
+      failure = e.what();
+      failed_map(attempt);
+      continue;
+    }
+    if (!chart_is_one_to_one(disk, chart)) {
+      failure = "its chart folds";
+      failed_map(attempt);
+      continue;
+    }
+    if (chart_overlaps_itself(disk_next, chart)) {
+      failure = "its chart lays one part of it over another";
+      failed_map(attempt);
+      continue;
+    }
+    const ChartLift lift(disk, chart);
+    std::vector<DomainPoint> poly = boundary_polygon(chart);
+    if (poly.empty()) {
+      failed_map(attempt);
+      break;
+    }
+    if (!untangle(poly)) {
+      failure = "its boundary polygon crosses itself in the chart";
+      failed_map(attempt);
+      continue;
+    }
+    // Where the lifted triangles fold, the region's shape is finer than the pieces' triangles
+    // (a claw, a narrow ridge): finer triangles, down to half the region mesh's own edges.
+    const double finest = 0.5 * mean_edge_length(region.mesh);
+    const double edge_length = opt.edge_length;
+    Charted out;
+    out.set = triangulate(poly, lift, out.seam_edges);
+    for (int finer = 0; out.set.pieces.empty() && finer < 2 &&
+                        failure.find("fold") != std::string::npos && opt.edge_length / 2 >= finest;
+         ++finer) {
+      opt.edge_length /= 2;
+      out.set = triangulate(poly, lift, out.seam_edges);
+    }
+    opt.edge_length = edge_length;
+    if (!out.set.pieces.empty()) {
+      out.maps = kMaps[attempt];
+      return out;
+    }
+    failed_map(attempt);
+  }
+  failure = failures;
+  return {};
+}
+
+DiscreteChart::Charted DiscreteChart::chart_parts(int divisions) {
+  std::vector<Part> parts;
+  const std::size_t paths = cuts.paths.size();
+  if (!divide(parts)) return {};
+  Part whole{std::move(disk), std::move(disk_origin), std::move(disk_next)};
+  Charted out;
+  std::vector<std::string> maps;
+  for (Part& part : parts) {
+    disk = std::move(part.disk);
+    disk_origin = std::move(part.origin);
+    disk_next = std::move(part.next);
+    Charted one = chart_pieces(divisions);
+    if (one.set.pieces.empty()) {
+      out = {};
+      break;
+    }
+    // The parts' pieces in one set: each cut's sides on the pieces that have them.
+    const int base = static_cast<int>(out.set.pieces.size());
+    for (Piece& p : one.set.pieces) out.set.pieces.push_back(std::move(p));
+    out.set.cuts.resize(cuts.paths.size());
+    for (std::size_t c = 0; c < one.set.cuts.size(); ++c) {
+      CutLine& cl = out.set.cuts[c];
+      const CutLine& add = one.set.cuts[c];
+      cl.region = add.region;
+      cl.rule = add.rule;
+      cl.length += add.length;
+      for (int side = 0; side < 2; ++side)
+        if (add.pieces[side] >= 0) cl.pieces[side] = base + add.pieces[side];
+    }
+    out.seam_edges.insert(out.seam_edges.end(), one.seam_edges.begin(), one.seam_edges.end());
+    maps.push_back(one.maps);
+  }
+  disk = std::move(whole.disk);
+  disk_origin = std::move(whole.origin);
+  disk_next = std::move(whole.next);
+  if (out.set.pieces.empty()) {
+    cuts.truncate(paths);
+    return {};
+  }
+  out.maps = "in parts: ";
+  for (std::size_t i = 0; i < maps.size(); ++i) out.maps += (i ? ", " : "") + maps[i];
   return out;
 }
 
@@ -923,6 +1178,7 @@ PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentatio
                    {},
                    {},
                    {},
+                   {},
                    {}};
   dc.area = surface_area(dc.region.mesh);
   PieceSet failed;
@@ -934,63 +1190,20 @@ PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentatio
   if (dc.region.mesh.F.empty()) return fail("it has no faces");
   if (!dc.locate(located_loops(mesh, network.graph, r))) return fail(dc.failure);
   if (!dc.cut_to_disk()) return fail(dc.failure);
-  // LSCM first (conformal: Mesh_2's angles hold on the surface too); where it folds, ARAP started
-  // from Tutte's embedding (one-to-one, but its triangles far from the mesh's shapes), and
-  // Tutte's embedding itself where ARAP folds too.
-  static const char* const kMaps[] = {"LSCM", "ARAP from Tutte", "Tutte"};
-  std::string failures;
-  auto failed_map = [&](int attempt) {
-    failures += std::string(failures.empty() ? "" : "; ") + kMaps[attempt] + ": " + dc.failure;
-  };
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    std::vector<Vec2> chart;
-    try {
-      chart = attempt == 0 ? lscm(dc.disk) : tutte_embedding(dc.disk);
-      if (attempt == 1) chart = arap(dc.disk, chart);
-    } catch (const SolverError& e) {
-      dc.failure = e.what();
-      failed_map(attempt);
-      continue;
-    }
-    if (!chart_is_one_to_one(dc.disk, chart)) {
-      dc.failure = "its chart folds";
-      failed_map(attempt);
-      continue;
-    }
-    if (chart_overlaps_itself(dc.disk_next, chart)) {
-      dc.failure = "its chart lays one part of it over another";
-      failed_map(attempt);
-      continue;
-    }
-    const ChartLift lift(dc.disk, chart);
-    std::vector<DomainPoint> poly = dc.boundary_polygon(chart);
-    if (poly.empty()) return fail(dc.failure);
-    if (!untangle(poly)) {
-      dc.failure = "its boundary polygon crosses itself in the chart";
-      failed_map(attempt);
-      continue;
-    }
-    // Where the lifted triangles fold, the region's shape is finer than the pieces' triangles
-    // (a claw, a narrow ridge): finer triangles, down to half the region mesh's own edges.
-    const double finest = 0.5 * mean_edge_length(dc.region.mesh);
-    PieceSet ps = dc.triangulate(poly, lift);
-    for (int finer = 0;
-         ps.pieces.empty() && finer < 2 && dc.failure.find("fold") != std::string::npos &&
-         dc.opt.edge_length / 2 >= finest;
-         ++finer) {
-      dc.opt.edge_length /= 2;
-      ps = dc.triangulate(poly, lift);
-    }
-    dc.opt.edge_length = options.edge_length;
-    if (!ps.pieces.empty()) {
-      ps.notes.push_back("region " + std::to_string(r) +
-                         ": cut in a discrete chart of its own mesh faces (" + kMaps[attempt] +
-                         "), lifted onto its surface where it fits the mesh");
-      return ps;
-    }
-    failed_map(attempt);
-  }
-  return fail(failures);
+  dc.divided_from = dc.cuts.paths.size();
+  DiscreteChart::Charted charted = dc.chart_pieces(kMostDivisions);
+  if (charted.set.pieces.empty()) return fail(dc.failure);
+  // Every seam edge of the region on exactly one of its pieces' polygons.
+  std::sort(charted.seam_edges.begin(), charted.seam_edges.end());
+  for (std::size_t i = 0; i < dc.points.size(); ++i)
+    if (i >= charted.seam_edges.size() || charted.seam_edges[i] != static_cast<int>(i))
+      return fail("its boundary polygons do not pass every seam point once");
+  if (charted.seam_edges.size() != dc.points.size())
+    return fail("its boundary polygons pass a seam point twice");
+  charted.set.notes.push_back("region " + std::to_string(r) +
+                              ": cut in a discrete chart of its own mesh faces (" + charted.maps +
+                              "), lifted onto its surface where it fits the mesh");
+  return std::move(charted.set);
 }
 
 }  // namespace qc
