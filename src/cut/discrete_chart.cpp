@@ -353,21 +353,21 @@ struct DiscreteChart {
   std::vector<int> successor;                   ///< per point: the next point of its loop
   RegionMesh region;                            ///< the region's faces, pinches split
   double area = 0;                              ///< the region mesh's area
+  double mean_edge = 0;                         ///< the region mesh's mean edge length
+  std::optional<TriangleGrid> grid;             ///< over the region mesh, cell 2 · mean_edge
   std::map<EdgeKey, std::vector<int>> on_edge;  ///< region-mesh directed edge → its points, by t
   std::vector<int> snap;  ///< per region-mesh vertex: the point it may end a cut at, or -1
   DiskCuts cuts;
-  Mesh disk;                     ///< the region mesh cut open
-  std::vector<int> disk_origin;  ///< per disk vertex: region-mesh vertex
-  std::vector<int> disk_next;    ///< the disk's boundary_successor (cut_to_disk)
+  /// One disk to chart: the region mesh cut open (cut_to_disk), or a part of it (divide).
+  struct Disk {
+    Mesh mesh;
+    std::vector<int> origin;  ///< per vertex: region-mesh vertex
+    std::vector<int> next;    ///< the mesh's boundary_successor
+  };
+  Disk disk;                     ///< the disk being charted
   std::size_t divided_from = 0;  ///< cuts.paths from here on divide the disk (divide)
   std::string failure;
 
-  /// One disk to chart: the cut region, or a part of it (divide).
-  struct Part {
-    Mesh disk;
-    std::vector<int> origin;  ///< per vertex: region-mesh vertex
-    std::vector<int> next;    ///< boundary_successor
-  };
   /// A disk's pieces, which seam points' edges they hold, and the maps that made them.
   struct Charted {
     PieceSet set;
@@ -387,7 +387,7 @@ struct DiscreteChart {
   /// Cuts the current disk in two along the shortest interior mesh path between two of its
   /// boundary vertices that end a cut at a seam point, about halfway round its boundary from
   /// each other and as close as can be (its waist); adds the path to `cuts`.
-  bool divide(std::vector<Part>& parts);
+  bool divide(std::vector<Disk>& parts);
   std::vector<DomainPoint> boundary_polygon(const std::vector<Vec2>& chart);
   PieceSet triangulate(const std::vector<DomainPoint>& poly, const ChartLift& lift,
                        std::vector<int>& seam_edges);
@@ -494,11 +494,11 @@ bool DiscreteChart::cut_to_disk() {
   }
   const SplitMesh split =
       split_along_edges(m.F, [&](int a, int b) { return cuts.edge.count(edge_key(a, b)) > 0; });
-  disk.F = split.F;
-  disk_origin = split.origin;
-  for (int o : split.origin) disk.V.push_back(m.V[o]);
-  disk_next = boundary_successor(disk);
-  return is_one_disk(disk, disk_next, failure);
+  disk.mesh.F = split.F;
+  disk.origin = split.origin;
+  for (int o : split.origin) disk.mesh.V.push_back(m.V[o]);
+  disk.next = boundary_successor(disk.mesh);
+  return is_one_disk(disk.mesh, disk.next, failure);
 }
 
 /// The domain's boundary in the chart: the disk's boundary walked once, each chain edge replaced
@@ -510,14 +510,15 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
   // at their place along the chain.
   // Directed disk edge (packed_directed_edge_key) → its face.
   std::unordered_map<std::uint64_t, int> face_of;
-  face_of.reserve(3 * disk.F.size());
-  for (std::size_t f = 0; f < disk.F.size(); ++f)
+  face_of.reserve(3 * disk.mesh.F.size());
+  for (std::size_t f = 0; f < disk.mesh.F.size(); ++f)
     for (int k = 0; k < 3; ++k)
-      face_of[packed_directed_edge_key(disk.F[f][k], disk.F[f][(k + 1) % 3])] = static_cast<int>(f);
+      face_of[packed_directed_edge_key(disk.mesh.F[f][k], disk.mesh.F[f][(k + 1) % 3])] =
+          static_cast<int>(f);
   auto affine = [&](const Vec3& p, int f) -> Vec2 {
-    const Tri& t = disk.F[f];
-    const Vec3 e1 = disk.V[t[1]] - disk.V[t[0]], e2 = disk.V[t[2]] - disk.V[t[0]],
-               w = p - disk.V[t[0]];
+    const Tri& t = disk.mesh.F[f];
+    const Vec3 e1 = disk.mesh.V[t[1]] - disk.mesh.V[t[0]],
+               e2 = disk.mesh.V[t[2]] - disk.mesh.V[t[0]], w = p - disk.mesh.V[t[0]];
     // Barycentric coordinates of p's projection onto the face's plane (normal equations).
     const double a11 = dot(e1, e1), a12 = dot(e1, e2), a22 = dot(e2, e2), r1 = dot(w, e1),
                  r2 = dot(w, e2);
@@ -528,20 +529,20 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
     return {c0[0] + b1 * (chart[t[1]][0] - c0[0]) + b2 * (chart[t[2]][0] - c0[0]),
             c0[1] + b1 * (chart[t[1]][1] - c0[1]) + b2 * (chart[t[2]][1] - c0[1])};
   };
-  const std::vector<int>& next = disk_next;
-  std::vector<int> prev(disk.V.size(), -1);
+  const std::vector<int>& next = disk.next;
+  std::vector<int> prev(disk.mesh.V.size(), -1);
   int start = -1;
   for (std::size_t v = 0; v < next.size(); ++v)
     if (next[v] >= 0)
       prev[next[v]] = static_cast<int>(v), start = start < 0 ? static_cast<int>(v) : start;
   auto is_cut = [&](int x, int y) {
-    return cuts.edge.count(edge_key(disk_origin[x], disk_origin[y])) > 0;
+    return cuts.edge.count(edge_key(disk.origin[x], disk.origin[y])) > 0;
   };
   // Points that stand at a cut's end are placed there, not on their edge.
   std::set<int> at_cut_end;
   for (int x = start;;) {
     if (is_cut(prev[x], x) != is_cut(x, next[x])) {
-      const int sp = snap[disk_origin[x]];
+      const int sp = snap[disk.origin[x]];
       if (sp < 0) {
         failure = "a cut ends on the boundary where no seam point is";
         return {};
@@ -555,7 +556,7 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
   for (int x = start;;) {
     const int y = next[x];
     const bool cut_in = is_cut(prev[x], x), cut_out = is_cut(x, y);
-    const int o = disk_origin[x];
+    const int o = disk.origin[x];
     if (cut_in || cut_out) {
       DomainPoint p;
       p.st = p.on_chain = p.offset = chart[x];
@@ -570,7 +571,7 @@ std::vector<DomainPoint> DiscreteChart::boundary_polygon(const std::vector<Vec2>
       poly.push_back(p);
     }
     if (!cut_out) {
-      auto it = on_edge.find({o, disk_origin[y]});
+      auto it = on_edge.find({o, disk.origin[y]});
       if (it != on_edge.end())
         for (int sp : it->second) {
           if (at_cut_end.count(sp)) continue;
@@ -636,15 +637,14 @@ Vec3 neighbour_mean(const std::vector<Vec3>& X, const std::vector<int>& nb) {
 void DiscreteChart::relax_interior(std::vector<Vec3>& X, const std::vector<char>& fixed,
                                    const std::vector<std::vector<int>>& nb) const {
   const std::size_t nv = X.size();
-  const double mean = mean_edge_length(region.mesh);
-  const TriangleGrid grid(region.mesh, std::max(2 * mean, 1e-9));
+  const double mean = mean_edge;
   for (int round = 0; round < 3; ++round) {
     std::vector<Vec3> next = X;
     for (std::size_t v = 0; v < nv; ++v) {
       if (fixed[v] || nb[v].empty()) continue;
       const Vec3 m = neighbour_mean(X, nb[v]);
       double d = 0;
-      const int f = grid.nearest(m, 4 * opt.edge_length + 4 * mean, d);
+      const int f = grid->nearest(m, 4 * opt.edge_length + 4 * mean, d);
       if (f < 0) continue;
       const Tri& t = region.mesh.F[f];
       next[v] = closest_point_on_triangle(m, region.mesh.V[t[0]], region.mesh.V[t[1]],
@@ -734,8 +734,9 @@ bool DiscreteChart::faces_like_the_mesh(const std::vector<Vec3>& X,
     int f = -1;
     lift(c, &f);
     if (f < 0) continue;
-    const Tri& m = disk.F[f];
-    const Vec3 nm = cross(disk.V[m[1]] - disk.V[m[0]], disk.V[m[2]] - disk.V[m[0]]);
+    const Tri& m = disk.mesh.F[f];
+    const Vec3 nm =
+        cross(disk.mesh.V[m[1]] - disk.mesh.V[m[0]], disk.mesh.V[m[2]] - disk.mesh.V[m[0]]);
     const Vec3 np = cross(X[t[1]] - X[t[0]], X[t[2]] - X[t[0]]);
     ++counted;
     against += dot(nm, np) < 0;
@@ -897,9 +898,9 @@ PieceSet DiscreteChart::triangulate(const std::vector<DomainPoint>& poly, const 
   return out;
 }
 
-bool DiscreteChart::divide(std::vector<Part>& parts) {
-  const std::vector<int>& next = disk_next;
-  std::vector<int> prev(disk.V.size(), -1), loop;
+bool DiscreteChart::divide(std::vector<Disk>& parts) {
+  const std::vector<int>& next = disk.next;
+  std::vector<int> prev(disk.mesh.V.size(), -1), loop;
   for (std::size_t v = 0; v < next.size(); ++v)
     if (next[v] >= 0) prev[next[v]] = static_cast<int>(v);
   for (std::size_t v = 0; v < next.size() && loop.empty(); ++v)
@@ -907,15 +908,15 @@ bool DiscreteChart::divide(std::vector<Part>& parts) {
       for (int w = static_cast<int>(v); loop.empty() || w != loop.front(); w = next[w])
         loop.push_back(w);
   auto is_cut = [&](int x, int y) {
-    return cuts.edge.count(edge_key(disk_origin[x], disk_origin[y])) > 0;
+    return cuts.edge.count(edge_key(disk.origin[x], disk.origin[y])) > 0;
   };
   // Where a new cut may end: at a seam point, not on a cut.
   std::vector<double> arc(loop.size() + 1, 0.0);
   std::vector<std::size_t> ends;
   for (std::size_t i = 0; i < loop.size(); ++i) {
     const int x = loop[i];
-    arc[i + 1] = arc[i] + distance(disk.V[x], disk.V[next[x]]);
-    if (snap[disk_origin[x]] >= 0 && !is_cut(prev[x], x) && !is_cut(x, next[x])) ends.push_back(i);
+    arc[i + 1] = arc[i] + distance(disk.mesh.V[x], disk.mesh.V[next[x]]);
+    if (snap[disk.origin[x]] >= 0 && !is_cut(prev[x], x) && !is_cut(x, next[x])) ends.push_back(i);
   }
   const double total = arc.back();
   // The waist: pairs 30–70 % of the boundary apart, closest first.
@@ -924,17 +925,17 @@ bool DiscreteChart::divide(std::vector<Part>& parts) {
     for (std::size_t j = i + 1; j < ends.size(); ++j) {
       const double share = (arc[ends[j]] - arc[ends[i]]) / total;
       if (share < 0.3 || share > 0.7) continue;
-      pairs.emplace_back(distance(disk.V[loop[ends[i]]], disk.V[loop[ends[j]]]), loop[ends[i]],
-                         loop[ends[j]]);
+      pairs.emplace_back(distance(disk.mesh.V[loop[ends[i]]], disk.mesh.V[loop[ends[j]]]),
+                         loop[ends[i]], loop[ends[j]]);
     }
   const std::size_t tries = std::min<std::size_t>(8, pairs.size());
   std::partial_sort(pairs.begin(), pairs.begin() + static_cast<std::ptrdiff_t>(tries), pairs.end());
-  const std::vector<std::vector<int>> nb = vertex_neighbours(disk.F, disk.V.size());
+  const std::vector<std::vector<int>> nb = vertex_neighbours(disk.mesh.F, disk.mesh.V.size());
   for (std::size_t k = 0; k < tries; ++k) {
     const int a = std::get<1>(pairs[k]), b = std::get<2>(pairs[k]);
     // Dijkstra from a to b through interior vertices.
-    std::vector<double> dist(disk.V.size(), kInf);
-    std::vector<int> from(disk.V.size(), -1);
+    std::vector<double> dist(disk.mesh.V.size(), kInf);
+    std::vector<int> from(disk.mesh.V.size(), -1);
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
     dist[a] = 0;
@@ -948,7 +949,7 @@ bool DiscreteChart::divide(std::vector<Part>& parts) {
       for (int w : nb[u]) {
         if (u == a && w == b) continue;  // at least one interior vertex
         if (w != b && next[w] >= 0) continue;
-        const double dw = du + distance(disk.V[u], disk.V[w]);
+        const double dw = du + distance(disk.mesh.V[u], disk.mesh.V[w]);
         if (dw < dist[w]) dist[w] = dw, from[w] = u, heap.push({dw, w});
       }
     }
@@ -959,35 +960,35 @@ bool DiscreteChart::divide(std::vector<Part>& parts) {
     std::set<EdgeKey> on_path;
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
       on_path.insert(edge_key(path[i], path[i + 1]));
-    const SplitMesh split =
-        split_along_edges(disk.F, [&](int x, int y) { return on_path.count(edge_key(x, y)) > 0; });
+    const SplitMesh split = split_along_edges(
+        disk.mesh.F, [&](int x, int y) { return on_path.count(edge_key(x, y)) > 0; });
     int count = 0;
     const std::vector<int> comp = triangle_components(split.F, count);
     if (count != 2) continue;
-    std::vector<Part> made(2);
+    std::vector<Disk> made(2);
     std::vector<int> local(split.origin.size(), -1);
     bool disks = true;
     for (int c = 0; c < 2 && disks; ++c) {
-      Part& part = made[c];
+      Disk& part = made[c];
       for (std::size_t f = 0; f < split.F.size(); ++f) {
         if (comp[f] != c) continue;
         Tri t;
         for (int i = 0; i < 3; ++i) {
           const int v = split.F[f][i];
           if (local[v] < 0) {
-            local[v] = static_cast<int>(part.disk.V.size());
-            part.disk.V.push_back(disk.V[split.origin[v]]);
-            part.origin.push_back(disk_origin[split.origin[v]]);
+            local[v] = static_cast<int>(part.mesh.V.size());
+            part.mesh.V.push_back(disk.mesh.V[split.origin[v]]);
+            part.origin.push_back(disk.origin[split.origin[v]]);
           }
           t[i] = local[v];
         }
-        part.disk.F.push_back(t);
+        part.mesh.F.push_back(t);
       }
-      part.next = boundary_successor(part.disk);
-      disks = is_one_disk(part.disk, part.next, failure);
+      part.next = boundary_successor(part.mesh);
+      disks = is_one_disk(part.mesh, part.next, failure);
     }
     if (!disks) continue;
-    for (int& v : path) v = disk_origin[v];
+    for (int& v : path) v = disk.origin[v];
     cuts.add(std::move(path));
     parts = std::move(made);
     return true;
@@ -1016,24 +1017,24 @@ DiscreteChart::Charted DiscreteChart::chart_pieces(int divisions) {
     }
     std::vector<Vec2> chart;
     try {
-      chart = attempt == 0 ? lscm(disk) : tutte_embedding(disk);
-      if (attempt == 1) chart = arap(disk, chart);
+      chart = attempt == 0 ? lscm(disk.mesh) : tutte_embedding(disk.mesh);
+      if (attempt == 1) chart = arap(disk.mesh, chart);
     } catch (const SolverError& e) {
       failure = e.what();
       failed_map(attempt);
       continue;
     }
-    if (!chart_is_one_to_one(disk, chart)) {
+    if (!chart_is_one_to_one(disk.mesh, chart)) {
       failure = "its chart folds";
       failed_map(attempt);
       continue;
     }
-    if (chart_overlaps_itself(disk_next, chart)) {
+    if (chart_overlaps_itself(disk.next, chart)) {
       failure = "its chart lays one part of it over another";
       failed_map(attempt);
       continue;
     }
-    const ChartLift lift(disk, chart);
+    const ChartLift lift(disk.mesh, chart);
     std::vector<DomainPoint> poly = boundary_polygon(chart);
     if (poly.empty()) {
       failed_map(attempt);
@@ -1046,7 +1047,7 @@ DiscreteChart::Charted DiscreteChart::chart_pieces(int divisions) {
     }
     // Where the lifted triangles fold, the region's shape is finer than the pieces' triangles
     // (a claw, a narrow ridge): finer triangles, down to half the region mesh's own edges.
-    const double finest = 0.5 * mean_edge_length(region.mesh);
+    const double finest = 0.5 * mean_edge;
     const double edge_length = opt.edge_length;
     Charted out;
     out.set = triangulate(poly, lift, out.seam_edges);
@@ -1068,16 +1069,14 @@ DiscreteChart::Charted DiscreteChart::chart_pieces(int divisions) {
 }
 
 DiscreteChart::Charted DiscreteChart::chart_parts(int divisions) {
-  std::vector<Part> parts;
+  std::vector<Disk> parts;
   const std::size_t paths = cuts.paths.size();
   if (!divide(parts)) return {};
-  Part whole{std::move(disk), std::move(disk_origin), std::move(disk_next)};
+  Disk whole = std::move(disk);
   Charted out;
   std::vector<std::string> maps;
-  for (Part& part : parts) {
-    disk = std::move(part.disk);
-    disk_origin = std::move(part.origin);
-    disk_next = std::move(part.next);
+  for (Disk& part : parts) {
+    disk = std::move(part);
     Charted one = chart_pieces(divisions);
     if (one.set.pieces.empty()) {
       out = {};
@@ -1099,9 +1098,7 @@ DiscreteChart::Charted DiscreteChart::chart_parts(int divisions) {
     out.seam_edges.insert(out.seam_edges.end(), one.seam_edges.begin(), one.seam_edges.end());
     maps.push_back(one.maps);
   }
-  disk = std::move(whole.disk);
-  disk_origin = std::move(whole.origin);
-  disk_next = std::move(whole.next);
+  disk = std::move(whole);
   if (out.set.pieces.empty()) {
     cuts.truncate(paths);
     return {};
@@ -1172,7 +1169,7 @@ PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentatio
                    {},
                    region_mesh(mesh, reg.faces),
                    0,
-                   {},
+                   0,
                    {},
                    {},
                    {},
@@ -1190,6 +1187,8 @@ PieceSet discrete_chart_pieces(const Mesh& mesh, const Segmentation& segmentatio
   if (dc.region.mesh.F.empty()) return fail("it has no faces");
   if (!dc.locate(located_loops(mesh, network.graph, r))) return fail(dc.failure);
   if (!dc.cut_to_disk()) return fail(dc.failure);
+  dc.mean_edge = mean_edge_length(dc.region.mesh);
+  dc.grid.emplace(dc.region.mesh, std::max(2 * dc.mean_edge, 1e-9));
   dc.divided_from = dc.cuts.paths.size();
   DiscreteChart::Charted charted = dc.chart_pieces(kMostDivisions);
   if (charted.set.pieces.empty()) return fail(dc.failure);
