@@ -84,6 +84,10 @@ struct SegmentArgs {
   /// merged into a neighbour.
   double size_mm = 150;
   double min_region_mm2 = 100;
+  /// KitOptions' simplification of large meshes.
+  int simplify_above = qc::KitOptions().simplify_above;
+  int simplify_faces = qc::KitOptions().simplify_faces;
+  double simplify_error_mm = qc::KitOptions().simplify_error_mm;
 };
 
 /// Reads the input for a stage that segments it: the time limit set, the outputs checked not
@@ -164,6 +168,9 @@ struct CutArgs {
 void set_segment_options(qc::KitOptions& o, const SegmentArgs& a) {
   o.size_mm = a.size_mm;
   o.min_region_mm2 = a.min_region_mm2;
+  o.simplify_above = a.simplify_above;
+  o.simplify_faces = a.simplify_faces;
+  o.simplify_error_mm = a.simplify_error_mm;
   o.segment = a.options;
   o.auto_parts = a.auto_parts;
 }
@@ -477,6 +484,19 @@ void add_segment_options(CLI::App* cmd, SegmentArgs& a) {
   cmd->add_option("--iterations", a.options.iterations, "Lloyd iterations per relaxation, at most")
       ->capture_default_str()
       ->check(qc::cli::whole_number_in(1, 10000));
+  cmd->add_option("--simplify-above", a.simplify_above,
+                  "simplify a mesh with more faces than this before segmenting it, and make the "
+                  "kit from that; 0: never")
+      ->capture_default_str()
+      ->check(qc::cli::whole_number_in(0, 2000000000));
+  cmd->add_option("--simplify-faces", a.simplify_faces,
+                  "faces to simplify down to for --simplify-above, at the least")
+      ->capture_default_str()
+      ->check(qc::cli::whole_number_in(1000, 2000000000));
+  cmd->add_option("--simplify-error", a.simplify_error_mm,
+                  "largest RMS distance the simplification moves the surface, in mm on paper")
+      ->capture_default_str()
+      ->check(qc::cli::number_in(0, 100));
   cmd->add_option("--coarse-above", a.options.coarse_above,
                   "segment a mesh with more faces than this on a copy clustered down to "
                   "--coarse-faces faces, then refine on the mesh itself; 0: never")

@@ -7,6 +7,7 @@ add_library(quadcraft_core STATIC
   mesh/triangle_grid.cpp
   mesh/mesh_distance.cpp
   mesh/cluster_vertices.cpp
+  mesh/simplify_mesh.cpp
   io/read_obj.cpp
   io/read_error.cpp
   io/read_off.cpp
@@ -83,6 +84,7 @@ add_library(quadcraft_core STATIC
   export/assembled_model.cpp
   export/viewer_page.cpp
   kit/make_kit.cpp
+  kit/working_mesh.cpp
 )
 target_include_directories(quadcraft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The viewer page (export/viewer_page.cpp) carries its template and its script, viewer/src/viewer.js

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -252,6 +253,25 @@ RunResult run_cli(const std::string& args) {
     std::fclose(e);
   }
   return r;
+}
+
+Mesh split_in_four(const Mesh& m) {
+  Mesh out{m.V, {}};
+  std::map<std::pair<int, int>, int> mid;
+  auto midpoint = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    auto [it, added] = mid.try_emplace(key, static_cast<int>(out.V.size()));
+    if (added) out.V.push_back(0.5 * (m.V[a] + m.V[b]));
+    return it->second;
+  };
+  for (const Tri& t : m.F) {
+    const int ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+    out.F.push_back({t[0], ab, ca});
+    out.F.push_back({ab, t[1], bc});
+    out.F.push_back({ca, bc, t[2]});
+    out.F.push_back({ab, bc, ca});
+  }
+  return out;
 }
 
 }  // namespace qc::test

@@ -17,6 +17,8 @@ Mesh torus(double R, double r, int rings, int segments);
 Mesh open_cylinder(double r, double h, int rings, int segments);
 /// The axis-aligned unit cube [0,1]³ with two triangles per side.
 Mesh unit_cube();
+/// m with every face split in four at its edges' midpoints (the new faces in its plane).
+Mesh split_in_four(const Mesh& m);
 /// A spur gear's blank: `teeth` trapezoid teeth between root radius 1 and tip radius 1.1,
 /// extruded to height h; every side facet two triangles, the caps fans about their centres.
 Mesh gear_prism(int teeth, double h);

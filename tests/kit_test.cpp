@@ -8,6 +8,7 @@
 #include "fixtures.h"
 #include "io/read_mesh.h"
 #include "kit/make_kit.h"
+#include "kit/working_mesh.h"
 #include "seam_checks.h"
 
 namespace qc {
@@ -129,6 +130,87 @@ TEST(MakeKit, ACancelledJobStopsBeforeItsNextStageAndWritesNothing) {
   test::TempDir dir;
   EXPECT_THROW(write_kit(dir.path("kit"), mesh, "cylinder.off", kit, o), CancelledError);
   EXPECT_FALSE(std::filesystem::exists(dir.path("kit")));
+}
+
+TEST(MakeKit, AMeshOverTheSimplificationBoundIsMadeFromASimplifiedCopyMeasuredAgainstTheInput) {
+  test::TempDir dir;
+  const std::string path = dir.path("sphere.off");
+  // 15 360 faces, each of the sphere's 960 split in sixteen in its plane.
+  test::write_off(path, test::split_in_four(test::split_in_four(test::uv_sphere(1.0, 16, 32))));
+  const LoadedMesh mesh = read_mesh(path);
+  ASSERT_EQ(mesh.mesh.F.size(), 15360u);
+  KitOptions o;
+  o.size_mm = 100;
+  o.simplify_above = 10000;
+  o.simplify_faces = 2000;
+  Kit kit = make_kit(mesh, o);
+  ASSERT_TRUE(kit.working.has_value());
+  const std::size_t faces = kit.working->loaded.mesh.F.size();
+  EXPECT_LE(faces, 2000u);
+  EXPECT_GE(faces, 1990u);  // the planes' points go at no error: it stops at the target
+  int segmented = 0;
+  for (const Region& r : kit.segmentation.regions) segmented += static_cast<int>(r.faces.size());
+  EXPECT_EQ(segmented, static_cast<int>(faces));
+  const KitWritten w = write_kit(dir.path("kit"), mesh, path, kit, o, 0.0);
+  EXPECT_TRUE(w.failed_check.empty()) << w.failed_check;
+  const nlohmann::json report = nlohmann::json::parse(test::slurp(dir.path("kit/report.json")));
+  // "input" is the mesh read (what evaluate compares), "simplified" what the stages used.
+  EXPECT_EQ(report["input"]["faces"].get<int>(), 15360);
+  EXPECT_EQ(report["simplified"]["faces"].get<std::size_t>(), faces);
+  EXPECT_EQ(report["simplified"]["input_faces"].get<int>(), 15360);
+  EXPECT_LT(report["simplified"]["largest_error_mm"].get<double>(), 1e-4);
+  EXPECT_LT(report["coverage"]["hausdorff_relative"].get<double>(), 0.05);
+  // Not above the bound, or with the bound at 0: the mesh itself.
+  o.simplify_above = 0;
+  o.last_stage = KitStage::segment;
+  EXPECT_FALSE(make_kit(mesh, o).working.has_value());
+  o.simplify_above = 20000;
+  EXPECT_FALSE(make_kit(mesh, o).working.has_value());
+}
+
+TEST(WorkingMesh, CornersKeepTheirTextureCoordinatesAndGroupBoundariesStay) {
+  // A flat 40 × 40 grid in two groups (y below or above 0.5) whose texture is split at x = 0.5:
+  // the right half's coordinates are its points shifted by 1 in u.
+  LoadedMesh in;
+  const int n = 40;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) in.mesh.V.push_back({double(i) / n, double(j) / n, 0});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, d = a + n + 1, e = d + 1;
+      for (const Tri& t : {Tri{a, b, e}, Tri{a, e, d}}) {
+        in.mesh.F.push_back(t);
+        const double shift = i >= n / 2 ? 1.0 : 0.0;
+        std::array<Vec2, 3> uv;
+        for (int k = 0; k < 3; ++k) uv[k] = {in.mesh.V[t[k]][0] + shift, in.mesh.V[t[k]][1]};
+        in.colour.face_uv.push_back(uv);
+        in.face_group.push_back(j >= n / 2);
+      }
+    }
+  in.group_names = {"lower", "upper"};
+  SimplifyOptions o;
+  o.target_faces = 50;
+  o.max_error = 1e-9;
+  const WorkingMesh w = simplified_loaded_mesh(in, {}, o);
+  const Mesh& m = w.loaded.mesh;
+  EXPECT_LT(m.F.size(), in.mesh.F.size() / 4);
+  ASSERT_EQ(w.loaded.colour.face_uv.size(), m.F.size());
+  ASSERT_EQ(w.loaded.face_group.size(), m.F.size());
+  EXPECT_EQ(w.loaded.group_names, in.group_names);
+  for (std::size_t f = 0; f < m.F.size(); ++f) {
+    const Tri& g = in.mesh.F[w.face_of[f]];
+    const bool right = in.mesh.V[g[0]][0] + in.mesh.V[g[1]][0] + in.mesh.V[g[2]][0] > 1.5;
+    Vec3 centre{0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = m.V[m.F[f][k]];
+      centre = centre + (1.0 / 3) * p;
+      EXPECT_DOUBLE_EQ(w.loaded.colour.face_uv[f][k][0], p[0] + (right ? 1.0 : 0.0)) << f;
+      EXPECT_DOUBLE_EQ(w.loaded.colour.face_uv[f][k][1], p[1]) << f;
+    }
+    // Each face stays on its side of the seam and in its group.
+    EXPECT_EQ(centre[0] > 0.5, right) << f;
+    EXPECT_EQ(w.loaded.face_group[f], centre[1] > 0.5 ? 1 : 0) << f;
+  }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "mesh/cluster_vertices.h"
 #include "mesh/mesh_distance.h"
 #include "mesh/mesh_facts.h"
+#include "mesh/simplify_mesh.h"
 #include "mesh/triangle_grid.h"
 
 namespace qc {
@@ -230,6 +231,130 @@ TEST(ClusterVertices, TwoSheetsInOneCellStayApartAndASmallMeshStaysAsItIs) {
   EXPECT_EQ(same.mesh.F.size(), m.F.size());
   EXPECT_EQ(same.cell, 0);
   for (std::size_t t = 0; t < m.F.size(); ++t) EXPECT_EQ(same.face_of[t], static_cast<int>(t));
+}
+
+/// The least shape quality (4√3·area / sum of squared edges) of m's faces.
+double least_quality(const Mesh& m) {
+  double q = 1;
+  for (const Tri& t : m.F) {
+    const Vec3 &a = m.V[t[0]], &b = m.V[t[1]], &c = m.V[t[2]];
+    const double s = dot(b - a, b - a) + dot(c - b, c - b) + dot(a - c, a - c);
+    q = std::min(q, 2 * std::sqrt(3.0) * norm(cross(b - a, c - a)) / s);
+  }
+  return q;
+}
+
+TEST(SimplifyMesh, ASphereSplitTwiceComesBackNearItsOwnFacesAtNoErrorAndStaysClean) {
+  const Mesh base = test::uv_sphere(1.0, 24, 48);
+  const Mesh fine = test::split_in_four(test::split_in_four(base));  // 16 times the faces
+  SimplifyOptions o;
+  o.target_faces = static_cast<int>(base.F.size());
+  // No error to speak of: the quadrics' own rounding is about 10⁻⁸ of the radius.
+  o.max_error = 1e-6;
+  const SimplifiedMesh s = simplify_mesh(fine, {}, o);
+  // Not all the way: a collapse that would make a face worse than the quality bound waits
+  // for one that does not, and some such never come.
+  EXPECT_LT(s.mesh.F.size(), 1.25 * base.F.size());
+  EXPECT_GE(s.mesh.F.size(), base.F.size());
+  EXPECT_LT(s.largest_error, 1e-6);
+  EXPECT_EQ(s.collapses, static_cast<int>(fine.V.size() - s.mesh.V.size()));
+  const MeshFacts f = compute_mesh_facts(s.mesh);
+  EXPECT_EQ(f.components.size(), 1u);
+  EXPECT_EQ(f.genus_total(), 0);
+  EXPECT_TRUE(f.boundary_loops.empty());
+  EXPECT_EQ(f.adjacency.bad_edges, 0);
+  EXPECT_EQ(f.adjacency.singular_vertices, 0);
+  // Only the planes' own points were taken out: the surface is the same.
+  EXPECT_LT(sampled_hausdorff(s.mesh, fine, 0.01, 0.5), 1e-9);
+  EXPECT_LT(sampled_hausdorff(fine, s.mesh, 0.01, 0.5), 1e-9);
+  EXPECT_NEAR(compute_mesh_facts(s.mesh).area, compute_mesh_facts(fine).area, 1e-9);
+  ASSERT_EQ(s.vertex_of.size(), s.mesh.V.size());
+  ASSERT_EQ(s.face_of.size(), s.mesh.F.size());
+  for (std::size_t v = 0; v < s.mesh.V.size(); ++v) EXPECT_EQ(s.mesh.V[v], fine.V[s.vertex_of[v]]);
+  // Each face kept is an input face with some corners moved along its edges: its normal
+  // is close to that face's.
+  for (std::size_t k = 0; k < s.mesh.F.size(); ++k) {
+    const Tri& t = s.mesh.F[k];
+    const Tri& g = fine.F[s.face_of[k]];
+    const Vec3 n = cross(s.mesh.V[t[1]] - s.mesh.V[t[0]], s.mesh.V[t[2]] - s.mesh.V[t[0]]);
+    const Vec3 m = cross(fine.V[g[1]] - fine.V[g[0]], fine.V[g[2]] - fine.V[g[0]]);
+    EXPECT_GT(dot(n, m), std::cos(30 * M_PI / 180) * norm(n) * norm(m)) << k;
+  }
+}
+
+TEST(SimplifyMesh, ACurvedSurfaceKeepsWithinItsErrorBoundAndItsTopology) {
+  const Mesh fine = test::torus(1.0, 0.4, 80, 160);  // 25 600 faces
+  for (const double bound : {5e-4, 2e-3}) {
+    SimplifyOptions o;
+    o.target_faces = 500;
+    o.max_error = bound;
+    const SimplifiedMesh s = simplify_mesh(fine, {}, o);
+    // The bound, not the target, stops it; a looser bound takes more out.
+    EXPECT_GT(s.mesh.F.size(), 500u) << bound;
+    EXPECT_LT(s.mesh.F.size(), fine.F.size() / 2) << bound;
+    EXPECT_LE(s.largest_error, bound);
+    const MeshFacts f = compute_mesh_facts(s.mesh);
+    EXPECT_EQ(f.genus_total(), 1) << bound;
+    EXPECT_EQ(f.components.size(), 1u) << bound;
+    EXPECT_EQ(f.adjacency.bad_edges, 0) << bound;
+    // Corners stay on the torus; the faces between them within a few times the bound (a root
+    // mean square: the largest distance is about three times it).
+    EXPECT_LT(sampled_hausdorff(fine, s.mesh, 0.01, 0.5), 4 * bound) << bound;
+    EXPECT_GE(least_quality(s.mesh), std::min(0.2, least_quality(fine)) - 1e-12) << bound;
+  }
+  SimplifyOptions loose, tight;
+  loose.target_faces = tight.target_faces = 500;
+  loose.max_error = 2e-3;
+  tight.max_error = 5e-4;
+  EXPECT_LT(simplify_mesh(fine, {}, loose).mesh.F.size(),
+            simplify_mesh(fine, {}, tight).mesh.F.size());
+}
+
+TEST(SimplifyMesh, BordersAndLockedVerticesStayAndNothingGoesIntoAVertexLockedTwice) {
+  // A flat 60 × 60 grid: everything inside its border can go at no error.
+  Mesh m;
+  const int n = 60;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.V.push_back({double(i) / n, double(j) / n, 0});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, d = a + n + 1, e = d + 1;
+      m.F.push_back({a, b, e});
+      m.F.push_back({a, e, d});
+    }
+  std::vector<char> locked(m.V.size(), 0);
+  // A line of vertices kept across the middle, and a few that nothing may go into.
+  for (int i = 5; i < 55; ++i) locked[30 * (n + 1) + i] = 1;
+  for (int v : {10 * (n + 1) + 10, 45 * (n + 1) + 20, 20 * (n + 1) + 50}) locked[v] = 2;
+  SimplifyOptions o;
+  o.target_faces = 10;
+  o.max_error = 1e-9;
+  const SimplifiedMesh s = simplify_mesh(m, locked, o);
+  EXPECT_LT(s.mesh.F.size(), m.F.size() / 4);
+  std::vector<char> kept(m.V.size(), 0);
+  for (int v : s.vertex_of) kept[v] = 1;
+  for (std::size_t v = 0; v < m.V.size(); ++v) {
+    const bool border = m.V[v][0] == 0 || m.V[v][0] == 1 || m.V[v][1] == 0 || m.V[v][1] == 1;
+    if (border || locked[v]) {
+      EXPECT_TRUE(kept[v]) << v;
+    }
+  }
+  EXPECT_NEAR(compute_mesh_facts(s.mesh).area, 1.0, 1e-12);
+  EXPECT_EQ(compute_mesh_facts(s.mesh).adjacency.bad_edges, 0);
+  // A face at a vertex locked twice is an input face that had that vertex.
+  for (std::size_t k = 0; k < s.mesh.F.size(); ++k)
+    for (int c : s.mesh.F[k]) {
+      const int v = s.vertex_of[c];
+      if (locked[v] != 2) continue;
+      const Tri& g = m.F[s.face_of[k]];
+      EXPECT_TRUE(g[0] == v || g[1] == v || g[2] == v) << k;
+    }
+  // Nothing over the bound is made: with no error allowed on a curved surface, nothing goes.
+  SimplifyOptions none;
+  none.target_faces = 10;
+  none.max_error = 0;
+  const Mesh sphere = test::uv_sphere(1.0, 12, 24);
+  EXPECT_EQ(simplify_mesh(sphere, {}, none).collapses, 0);
 }
 
 }  // namespace

@@ -97,6 +97,20 @@ void refuse_oversized_pieces(const Layout& layout) {
   throw UsageError(buf);
 }
 
+/// report.json's "simplified": the copy the stages worked on, when the input was simplified.
+void add_simplified_report(nlohmann::ordered_json& report, const LoadedMesh& input,
+                           const Kit& kit) {
+  if (!kit.working) return;
+  const WorkingMesh& w = *kit.working;
+  report["simplified"] = {{"vertices", w.loaded.mesh.V.size()},
+                          {"faces", w.loaded.mesh.F.size()},
+                          {"input_vertices", input.mesh.V.size()},
+                          {"input_faces", input.mesh.F.size()},
+                          {"largest_error", input.normalization.length_to_input(w.largest_error)},
+                          {"largest_error_mm", w.largest_error * kit.mm_per_normalised},
+                          {"seconds", kit.simplify_seconds}};
+}
+
 /// report.json as far as make_kit knows it: the pieces, the scale, the layout, the colour.
 nlohmann::ordered_json kit_report(const LoadedMesh& mesh, const Kit& kit, const KitOptions& o) {
   nlohmann::ordered_json report = flat_pieces_report(mesh, kit.flat, kit.mm_per_normalised);
@@ -111,6 +125,7 @@ nlohmann::ordered_json kit_report(const LoadedMesh& mesh, const Kit& kit, const 
                       {"pieces_coloured", coloured},
                       {"dpi", o.colour.dpi},
                       {"bleed_mm", o.colour.bleed_mm}};
+  add_simplified_report(report, mesh, kit);
   return report;
 }
 
@@ -155,7 +170,7 @@ std::vector<FileMaker> stage_file_makers(const LoadedMesh& mesh, const std::stri
 /// Every file but report.json, in the order they are listed in the folder.
 std::vector<FileMaker> kit_file_makers(const LoadedMesh& mesh, const std::string& mesh_path,
                                        const Kit& kit, const KitOptions& o) {
-  std::vector<FileMaker> f = stage_file_makers(mesh, mesh_path, kit, KitStage::kit);
+  std::vector<FileMaker> f = stage_file_makers(kit.worked_on(mesh), mesh_path, kit, KitStage::kit);
   const FlatSet& flat = kit.flat;
   const Layout& layout = kit.layout;
   f.push_back({"pieces3d.obj", [&] { return pieces3d_obj(mesh, flat.pieces); }});
@@ -218,24 +233,56 @@ double add_coverage(nlohmann::ordered_json& report, const LoadedMesh& mesh,
   return h;
 }
 
-Kit make_kit(const LoadedMesh& mesh, const KitOptions& o) {
+namespace {
+
+/// The print scale: the model's largest extent (of the input, normalised) as size_mm.
+double mm_per_normalised_unit(const Mesh& mesh, double size_mm) {
+  Vec3 lo = mesh.V.at(0), hi = lo;
+  for (const Vec3& v : mesh.V)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+  const Vec3 ext = hi - lo;
+  return size_mm / std::max({ext[0], ext[1], ext[2], 1e-300});
+}
+
+/// The mesh the stages work on: `mesh` simplified when it has more faces than
+/// simplify_above (kit.working, and the parts carried onto it), else `mesh` itself.
+const LoadedMesh& simplify_large_mesh(const LoadedMesh& mesh, const KitOptions& o, Kit& kit) {
+  if (o.simplify_above <= 0 || static_cast<long long>(mesh.mesh.F.size()) <= o.simplify_above)
+    return mesh;
+  const auto t = Clock::now();
+  SimplifyOptions so;
+  so.target_faces = o.simplify_faces;
+  so.max_error = o.simplify_error_mm / kit.mm_per_normalised;
+  kit.working = simplified_loaded_mesh(mesh, o.segment.face_part, so);
+  if (!o.segment.face_part.empty()) {
+    std::vector<int>& part = kit.segment_options.face_part;
+    part.clear();
+    for (int f : kit.working->face_of) part.push_back(o.segment.face_part[f]);
+  }
+  kit.simplify_seconds = seconds_since(t);
+  return kit.working->loaded;
+}
+
+}  // namespace
+
+Kit make_kit(const LoadedMesh& input, const KitOptions& o) {
   Kit kit;
   Stages stages(o, kit.timings);
   CutOptions cut = o.cut;
   cut.max_strain = o.max_strain_p95;
+  auto t = Clock::now();
+  stages.start("segment");
+  // True size: the model's largest extent prints as size_mm. From the normalised extent
+  // alone, so that the pages do not depend on the input's units.
+  kit.mm_per_normalised = mm_per_normalised_unit(input.mesh, o.size_mm);
+  kit.mm_per_input_unit = kit.mm_per_normalised * input.normalization.scale;
+  kit.segment_options = o.segment;
+  const LoadedMesh& mesh = simplify_large_mesh(input, o, kit);
   if (o.last_stage >= KitStage::cut) check_triangle_budget(mesh.mesh, cut);
 
   // Segment: regions of one quadric each, none smaller on paper than min_region_mm2.
-  auto t = Clock::now();
-  stages.start("segment");
   kit.facts = compute_mesh_facts(mesh.mesh);
   std::vector<Moments> moments = face_moments(mesh.mesh);
-  // True size: the model's largest extent prints as size_mm. From the normalised extent
-  // alone, so that the pages do not depend on the input's units.
-  const Vec3 ext = kit.facts.bbox_max - kit.facts.bbox_min;
-  kit.mm_per_normalised = o.size_mm / std::max({ext[0], ext[1], ext[2], 1e-300});
-  kit.mm_per_input_unit = kit.mm_per_normalised * mesh.normalization.scale;
-  kit.segment_options = o.segment;
   kit.segment_options.min_region_area =
       o.min_region_mm2 / (kit.mm_per_normalised * kit.mm_per_normalised);
   if (o.auto_parts && kit.segment_options.face_part.empty())
@@ -279,7 +326,7 @@ Kit make_kit(const LoadedMesh& mesh, const KitOptions& o) {
     stages.time("colour", t);
   }
   kit.texture = kit_texture(kit.layout, kit.colour);
-  kit.report = kit_report(mesh, kit, o);
+  kit.report = kit_report(input, kit, o);
   return kit;
 }
 
@@ -299,11 +346,12 @@ std::vector<OutputFile> make_files(const std::vector<FileMaker>& makers) {
 KitWritten write_stage_files(const std::string& dir, const LoadedMesh& mesh,
                              const std::string& mesh_path, const Kit& kit, KitStage last) {
   const auto t = Clock::now();
-  std::vector<FileMaker> makers = stage_file_makers(mesh, mesh_path, kit, last);
+  std::vector<FileMaker> makers = stage_file_makers(kit.worked_on(mesh), mesh_path, kit, last);
   nlohmann::ordered_json report;
   double coverage = 0;
   if (last == KitStage::cut) {
     report = pieces_report(mesh, kit.pieces);
+    add_simplified_report(report, mesh, kit);
     coverage = add_coverage(report, mesh, kit.pieces);
     check_deadline("coverage");
     makers.push_back({"pieces3d.obj", [&] { return pieces3d_obj(mesh, kit.pieces); }});

@@ -7,6 +7,7 @@
 #include <array>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "export/assembled_model.h"
 #include "export/piece_raster.h"
 #include "io/read_mesh.h"
+#include "kit/working_mesh.h"
 #include "layout/layout.h"
 #include "mesh/mesh_facts.h"
 #include "seams/seams.h"
@@ -44,6 +46,13 @@ struct KitProgress {
 struct KitOptions {
   double size_mm = 150;         ///< the model's largest extent on paper; every piece at this scale
   double min_region_mm2 = 100;  ///< regions (and pieces left by cuts) smaller on paper are merged
+  /// A mesh of more faces than simplify_above (0: never) is simplified before it is segmented
+  /// (simplified_loaded_mesh), down to simplify_faces faces or until the next collapse would
+  /// move the surface by more than simplify_error_mm on paper (root mean square), and every
+  /// stage works on that; the coverage and `evaluate` measure the kit against the input.
+  int simplify_above = 200000;
+  int simplify_faces = 50000;
+  double simplify_error_mm = 0.05;
   /// segment_quadrics' options; min_region_area is set from min_region_mm2 and size_mm.
   SegmentOptions segment;
   bool auto_parts = false;  ///< parts by CGAL's shape diameter function (segment.face_part unset)
@@ -85,6 +94,9 @@ class CancelledError : public Error {
 /// A kit in memory: what every stage made, and the report so far (report.json without the
 /// coverage and the write timings, which write_kit adds).
 struct Kit {
+  /// The simplified copy the stages worked on (KitOptions::simplify_above), if there is one.
+  std::optional<WorkingMesh> working;
+  double simplify_seconds = 0;
   MeshFacts facts;
   SegmentOptions segment_options;  ///< as used (min_region_area and face_part set)
   Segmentation segmentation;
@@ -101,6 +113,11 @@ struct Kit {
   double mm_per_input_unit = 0;
   nlohmann::ordered_json report;
   nlohmann::ordered_json timings;  ///< seconds per stage so far
+
+  /// The mesh the stages worked on: the simplified copy, or `input` itself.
+  const LoadedMesh& worked_on(const LoadedMesh& input) const {
+    return working ? working->loaded : input;
+  }
 };
 
 /// Makes the kit of `mesh` (read_mesh), up to options.last_stage.
