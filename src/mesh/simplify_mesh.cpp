@@ -51,21 +51,23 @@ struct Collapse {
 };
 
 /// A binary min-heap of at most one collapse per vertex, by cost and then vertex number, whose
-/// entries are changed in place.
+/// entries are changed in place. The heap holds each entry's cost beside its vertex, so that
+/// sifting reads no other memory.
 class CollapseHeap {
  public:
   explicit CollapseHeap(std::size_t vertices) : at_(vertices, -1), entry_(vertices) {}
   bool empty() const { return heap_.empty(); }
   bool contains(int v) const { return at_[v] >= 0; }
-  int top() const { return heap_.front(); }
+  int top() const { return heap_.front().second; }
   const Collapse& entry(int v) const { return entry_[v]; }
   /// Queues v's collapse c, or changes it to c.
   void set(int v, const Collapse& c) {
     entry_[v] = c;
     if (at_[v] < 0) {
       at_[v] = static_cast<int>(heap_.size());
-      heap_.push_back(v);
+      heap_.push_back({c.cost, v});
     }
+    heap_[at_[v]].first = c.cost;
     sift_down(sift_up(at_[v]));
   }
   /// Takes v out, if it is in.
@@ -73,48 +75,48 @@ class CollapseHeap {
     const int i = at_[v];
     if (i < 0) return;
     at_[v] = -1;
-    const int last = heap_.back();
+    const Item last = heap_.back();
     heap_.pop_back();
-    if (last == v) return;
+    if (last.second == v) return;
     heap_[i] = last;
-    at_[last] = i;
+    at_[last.second] = i;
     sift_down(sift_up(i));
   }
 
  private:
-  bool less(int a, int b) const {
-    const double ca = entry_[a].cost, cb = entry_[b].cost;
-    return ca != cb ? ca < cb : a < b;
-  }
-  void place(int i, int v) {
-    heap_[i] = v;
-    at_[v] = i;
+  using Item = std::pair<double, int>;  // cost, vertex: compared in that order
+
+  void place(int i, const Item& x) {
+    heap_[i] = x;
+    at_[x.second] = i;
   }
   int sift_up(int i) {
-    const int v = heap_[i];
+    const Item x = heap_[i];
     while (i > 0) {
       const int parent = (i - 1) / 2;
-      if (!less(v, heap_[parent])) break;
+      if (!(x < heap_[parent])) break;
       place(i, heap_[parent]);
       i = parent;
     }
-    place(i, v);
+    place(i, x);
     return i;
   }
   void sift_down(int i) {
-    const int v = heap_[i], n = static_cast<int>(heap_.size());
+    const Item x = heap_[i];
+    const int n = static_cast<int>(heap_.size());
     for (;;) {
       int child = 2 * i + 1;
       if (child >= n) break;
-      if (child + 1 < n && less(heap_[child + 1], heap_[child])) ++child;
-      if (!less(heap_[child], v)) break;
+      if (child + 1 < n && heap_[child + 1] < heap_[child]) ++child;
+      if (!(heap_[child] < x)) break;
       place(i, heap_[child]);
       i = child;
     }
-    place(i, v);
+    place(i, x);
   }
 
-  std::vector<int> heap_, at_;
+  std::vector<Item> heap_;
+  std::vector<int> at_;
   std::vector<Collapse> entry_;
 };
 
@@ -215,11 +217,12 @@ class Simplifier {
     for (int f : faces_of_[v]) {
       Tri t = F_[f];
       if (t[0] == u || t[1] == u || t[2] == u) continue;
+      const Vec3 before = cross(V_[t[1]] - V_[t[0]], V_[t[2]] - V_[t[0]]);
       for (int& w : t)
         if (w == v) w = u;
       const Vec3 c = cross(V_[t[1]] - V_[t[0]], V_[t[2]] - V_[t[0]]);
       const double l = norm(c);
-      if (!(l > 0) || dot(c, normal_[f]) < cos_turn_ * l) return false;
+      if (!(l > 0) || dot(c, before) < cos_turn_ * l * norm(before)) return false;
       if (triangle_quality(V_[t[0]], V_[t[1]], V_[t[2]]) < least_quality) return false;
       // A vertex of three faces whose far side is already a face of u (a tetrahedron).
       if (nv.size() == 3)
@@ -316,10 +319,10 @@ class Simplifier {
     std::vector<int>().swap(faces_of_[v]);
     removed_[v] = 1;
     quadric_[u].add(quadric_[v]);
-    push_estimate(u);  // every collapse of u costs more now
     std::vector<int> around;
     neighbours(u, around);
     for (int w : around) update_estimate(w, v, u);
+    push_estimate(u);  // every collapse of u costs more now
   }
 
   const std::vector<Vec3>& V_;
