@@ -217,12 +217,11 @@ class Simplifier {
     for (int f : faces_of_[v]) {
       Tri t = F_[f];
       if (t[0] == u || t[1] == u || t[2] == u) continue;
-      const Vec3 before = cross(V_[t[1]] - V_[t[0]], V_[t[2]] - V_[t[0]]);
       for (int& w : t)
         if (w == v) w = u;
       const Vec3 c = cross(V_[t[1]] - V_[t[0]], V_[t[2]] - V_[t[0]]);
       const double l = norm(c);
-      if (!(l > 0) || dot(c, before) < cos_turn_ * l * norm(before)) return false;
+      if (!(l > 0) || dot(c, normal_[f]) < cos_turn_ * l) return false;
       if (triangle_quality(V_[t[0]], V_[t[1]], V_[t[2]]) < least_quality) return false;
       // A vertex of three faces whose far side is already a face of u (a tetrahedron).
       if (nv.size() == 3)

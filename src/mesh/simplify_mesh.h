@@ -20,8 +20,8 @@ struct SimplifyOptions {
   /// that vertex, measured by their planes; no collapse goes past it (0: only collapses within
   /// a plane).
   double max_error = 0;
-  /// No collapse turns a face further than this, in degrees (no fold-over).
-  double max_normal_turn_deg = 60;
+  /// No face turns further than this from the input face it was, in degrees.
+  double max_normal_turn_deg = 45;
   /// No collapse makes a face of a shape quality below this, or below the worst face it
   /// changes had before (quality 4√3·area / sum of squared edges: 1 for an equilateral
   /// triangle, 0 for a sliver).
