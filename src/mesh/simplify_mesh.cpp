@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/deadline.h"
 #include "mesh/adjacency.h"
 
 namespace qc {
@@ -155,7 +156,8 @@ class Simplifier {
 
   void run() {
     for (int v = 0; v < static_cast<int>(V_.size()); ++v) push_estimate(v);
-    while (live_faces_ > o_.target_faces && !heap_.empty()) {
+    for (long long step = 1; live_faces_ > o_.target_faces && !heap_.empty(); ++step) {
+      if (step % 65536 == 0) check_deadline("simplify");
       const int v = heap_.top();
       const Collapse c = heap_.entry(v);
       if (!c.checked) {

@@ -50,6 +50,7 @@ struct SimplifiedMesh {
 /// exists already, turns no face past max_normal_turn_deg and makes no face below
 /// min_quality. Deterministic (ties go to the vertex first along a Morton curve).
 /// \pre `mesh` as read_mesh leaves it (clean, manifold, oriented); `locked` empty or #V.
+/// \throw TimeLimitError when the time limit (set_time_limit) passes.
 /// O(F log F) time, O(F) memory.
 SimplifiedMesh simplify_mesh(const Mesh& mesh, const std::vector<char>& locked,
                              const SimplifyOptions& options);
