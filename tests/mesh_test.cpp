@@ -1,6 +1,7 @@
 // Mesh facts: adjacency, components, boundary loops, Euler characteristic and genus, sigma; the
 // triangle grid; vertex clustering.
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <numbers>
@@ -310,6 +311,44 @@ TEST(SimplifyMesh, ACurvedSurfaceKeepsWithinItsErrorBoundAndItsTopology) {
             simplify_mesh(fine, {}, tight).mesh.F.size());
 }
 
+TEST(SimplifyMesh, InBlocksFirstItKeepsTheSameBoundsAndTopologyAndDependsOnNoThreadCount) {
+  const Mesh fine = test::torus(1.0, 0.4, 80, 160);  // 25 600 faces
+  SimplifyOptions whole;
+  whole.target_faces = 5000;
+  whole.max_error = 2e-3;
+  SimplifyOptions blocks = whole;
+  blocks.parallel_above = 1000;
+  blocks.blocks = 3;
+  const SimplifiedMesh a = simplify_mesh(fine, {}, whole);
+  const SimplifiedMesh b = simplify_mesh(fine, {}, blocks);
+  // The target, not the bound, stops both.
+  EXPECT_LE(a.mesh.F.size(), 5000u);
+  EXPECT_LE(b.mesh.F.size(), 5000u);
+  EXPECT_GT(b.mesh.F.size(), 4900u);
+  EXPECT_LE(b.largest_error, 2e-3);
+  EXPECT_EQ(b.collapses, static_cast<int>(fine.V.size() - b.mesh.V.size()));
+  const MeshFacts f = compute_mesh_facts(b.mesh);
+  EXPECT_EQ(f.genus_total(), 1);
+  EXPECT_EQ(f.components.size(), 1u);
+  EXPECT_TRUE(f.boundary_loops.empty());
+  EXPECT_EQ(f.adjacency.bad_edges, 0);
+  EXPECT_EQ(f.adjacency.singular_vertices, 0);
+  EXPECT_GE(least_quality(b.mesh), std::min(0.2, least_quality(fine)) - 1e-12);
+  // As near the torus as the copy made whole (within a quarter more).
+  const double ha = sampled_hausdorff(fine, a.mesh, 0.01, 0.5);
+  const double hb = sampled_hausdorff(fine, b.mesh, 0.01, 0.5);
+  EXPECT_LT(hb, 4 * 2e-3);
+  EXPECT_LT(hb, 1.25 * ha + 1e-4);
+  for (std::size_t v = 0; v < b.mesh.V.size(); ++v) EXPECT_EQ(b.mesh.V[v], fine.V[b.vertex_of[v]]);
+  // The same copy on one thread as on all of them.
+  SimplifiedMesh one;
+  tbb::task_arena single(1);
+  single.execute([&] { one = simplify_mesh(fine, {}, blocks); });
+  EXPECT_EQ(one.mesh.F, b.mesh.F);
+  EXPECT_EQ(one.vertex_of, b.vertex_of);
+  EXPECT_EQ(one.face_of, b.face_of);
+}
+
 TEST(SimplifyMesh, BordersAndLockedVerticesStayAndNothingGoesIntoAVertexLockedTwice) {
   // A flat 60 × 60 grid: everything inside its border can go at no error.
   Mesh m;
@@ -326,29 +365,33 @@ TEST(SimplifyMesh, BordersAndLockedVerticesStayAndNothingGoesIntoAVertexLockedTw
   // A line of vertices kept across the middle, and a few that nothing may go into.
   for (int i = 5; i < 55; ++i) locked[30 * (n + 1) + i] = 1;
   for (int v : {10 * (n + 1) + 10, 45 * (n + 1) + 20, 20 * (n + 1) + 50}) locked[v] = 2;
-  SimplifyOptions o;
-  o.target_faces = 10;
-  o.max_error = 1e-9;
-  const SimplifiedMesh s = simplify_mesh(m, locked, o);
-  EXPECT_LT(s.mesh.F.size(), m.F.size() / 4);
-  std::vector<char> kept(m.V.size(), 0);
-  for (int v : s.vertex_of) kept[v] = 1;
-  for (std::size_t v = 0; v < m.V.size(); ++v) {
-    const bool border = m.V[v][0] == 0 || m.V[v][0] == 1 || m.V[v][1] == 0 || m.V[v][1] == 1;
-    if (border || locked[v]) {
-      EXPECT_TRUE(kept[v]) << v;
+  for (const long long parallel_above : {0LL, 1000LL}) {  // whole, and in blocks first
+    SCOPED_TRACE(parallel_above);
+    SimplifyOptions o;
+    o.target_faces = 10;
+    o.max_error = 1e-9;
+    o.parallel_above = parallel_above;
+    const SimplifiedMesh s = simplify_mesh(m, locked, o);
+    EXPECT_LT(s.mesh.F.size(), m.F.size() / 4);
+    std::vector<char> kept(m.V.size(), 0);
+    for (int v : s.vertex_of) kept[v] = 1;
+    for (std::size_t v = 0; v < m.V.size(); ++v) {
+      const bool border = m.V[v][0] == 0 || m.V[v][0] == 1 || m.V[v][1] == 0 || m.V[v][1] == 1;
+      if (border || locked[v]) {
+        EXPECT_TRUE(kept[v]) << v;
+      }
     }
+    EXPECT_NEAR(compute_mesh_facts(s.mesh).area, 1.0, 1e-12);
+    EXPECT_EQ(compute_mesh_facts(s.mesh).adjacency.bad_edges, 0);
+    // A face at a vertex locked twice is an input face that had that vertex.
+    for (std::size_t k = 0; k < s.mesh.F.size(); ++k)
+      for (int c : s.mesh.F[k]) {
+        const int v = s.vertex_of[c];
+        if (locked[v] != 2) continue;
+        const Tri& g = m.F[s.face_of[k]];
+        EXPECT_TRUE(g[0] == v || g[1] == v || g[2] == v) << k;
+      }
   }
-  EXPECT_NEAR(compute_mesh_facts(s.mesh).area, 1.0, 1e-12);
-  EXPECT_EQ(compute_mesh_facts(s.mesh).adjacency.bad_edges, 0);
-  // A face at a vertex locked twice is an input face that had that vertex.
-  for (std::size_t k = 0; k < s.mesh.F.size(); ++k)
-    for (int c : s.mesh.F[k]) {
-      const int v = s.vertex_of[c];
-      if (locked[v] != 2) continue;
-      const Tri& g = m.F[s.face_of[k]];
-      EXPECT_TRUE(g[0] == v || g[1] == v || g[2] == v) << k;
-    }
   // Nothing over the bound is made: with no error allowed on a curved surface, nothing goes.
   SimplifyOptions none;
   none.target_faces = 10;

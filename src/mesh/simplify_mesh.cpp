@@ -1,9 +1,12 @@
 #include "mesh/simplify_mesh.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "core/deadline.h"
 #include "mesh/adjacency.h"
@@ -124,7 +127,10 @@ class CollapseHeap {
 /// The mesh as it is simplified: faces keep their input numbers, and dead ones stay in place.
 class Simplifier {
  public:
-  Simplifier(const Mesh& mesh, const std::vector<char>& locked, const SimplifyOptions& o)
+  /// `quadric` (#V) and `normal` (#F) carry those of an earlier pass on (the vertices'
+  /// collapsed planes, the input faces' normals); empty: from `mesh` itself.
+  Simplifier(const Mesh& mesh, const std::vector<char>& locked, const SimplifyOptions& o,
+             std::vector<PlaneQuadric> quadric = {}, std::vector<Vec3> normal = {})
       : V_(mesh.V), F_(mesh.F), o_(o), heap_(mesh.V.size()) {
     const std::size_t nv = mesh.V.size(), nf = mesh.F.size();
     alive_.assign(nf, 1);
@@ -133,19 +139,21 @@ class Simplifier {
     locked_ = locked;
     locked_.resize(nv, 0);
     faces_of_.resize(nv);
+    const bool carried = !quadric.empty();
+    quadric_ = std::move(quadric);
+    normal_ = std::move(normal);
     quadric_.resize(nv);
     normal_.resize(nf);
     cos_turn_ = std::cos(o.max_normal_turn_deg * M_PI / 180);
     for (std::size_t f = 0; f < nf; ++f) {
       const Tri& t = F_[f];
+      for (int v : t) faces_of_[v].push_back(static_cast<int>(f));
+      if (carried) continue;
       const Vec3 c = cross(V_[t[1]] - V_[t[0]], V_[t[2]] - V_[t[0]]);
       const double l = norm(c);
       normal_[f] = l > 0 ? (1 / l) * c : Vec3{0, 0, 0};
       const double d = -dot(normal_[f], V_[t[0]]);
-      for (int v : t) {
-        faces_of_[v].push_back(static_cast<int>(f));
-        quadric_[v].add_plane(normal_[f], d, l / 6);
-      }
+      for (int v : t) quadric_[v].add_plane(normal_[f], d, l / 6);
     }
     const FaceAdjacency adj = build_face_adjacency(static_cast<int>(nv), mesh.F);
     for (std::size_t f = 0; f < nf; ++f)
@@ -189,6 +197,14 @@ class Simplifier {
     out.largest_error = largest_error_;
     out.collapses = collapses_;
     return out;
+  }
+
+  /// The quadric of each vertex of result(), in its order.
+  std::vector<PlaneQuadric> kept_quadrics() const {
+    std::vector<PlaneQuadric> q;
+    for (std::size_t v = 0; v < V_.size(); ++v)
+      if (!removed_[v]) q.push_back(quadric_[v]);
+    return q;
   }
 
  private:
@@ -375,6 +391,150 @@ std::vector<int> morton_order(const std::vector<Vec3>& V) {
   return order;
 }
 
+/// One part of the first pass: the faces with a corner in the vertex run [lo, hi), on the
+/// vertices they use (in ascending order), with those of faces that leave the run locked.
+struct Block {
+  int lo = 0, hi = 0;
+  Mesh mesh;
+  std::vector<char> locked;
+  std::vector<int> vertex, face;  ///< the mesh's vertex and face numbers of each of its own
+  long long inner_faces = 0;      ///< faces with every corner in the run
+};
+
+/// The part of `mesh` with vertex run [lo, hi) (`part`: each vertex's run number).
+Block block_of(const Mesh& mesh, const std::vector<char>& locked, const std::vector<int>& part,
+               int index, int lo, int hi) {
+  Block b;
+  b.lo = lo, b.hi = hi;
+  std::vector<int> local(mesh.V.size(), -1);
+  std::vector<char> spans;
+  for (std::size_t f = 0; f < mesh.F.size(); ++f) {
+    const Tri& t = mesh.F[f];
+    if (part[t[0]] != index && part[t[1]] != index && part[t[2]] != index) continue;
+    b.face.push_back(static_cast<int>(f));
+    const bool inner = part[t[0]] == index && part[t[1]] == index && part[t[2]] == index;
+    spans.push_back(!inner);
+    b.inner_faces += inner;
+    for (int v : t) local[v] = 0;
+  }
+  for (std::size_t v = 0; v < mesh.V.size(); ++v)
+    if (local[v] == 0) {
+      local[v] = static_cast<int>(b.vertex.size());
+      b.vertex.push_back(static_cast<int>(v));
+      b.mesh.V.push_back(mesh.V[v]);
+      // Vertices of the other runs are neither removed nor collapsed into.
+      b.locked.push_back(part[v] == index ? (locked.empty() ? 0 : locked[v]) : 2);
+    }
+  for (std::size_t k = 0; k < b.face.size(); ++k) {
+    const Tri& t = mesh.F[b.face[k]];
+    b.mesh.F.push_back({local[t[0]], local[t[1]], local[t[2]]});
+    // A face leaving the run stays as it is: its corners in the run are not removed.
+    if (spans[k])
+      for (int v : b.mesh.F.back()) b.locked[v] = std::max<char>(b.locked[v], 1);
+  }
+  return b;
+}
+
+/// The first pass's parts, simplified side by side, put together again with their quadrics and
+/// the normals of the input faces; `into` gets the mesh's vertex and face numbers of its own.
+struct Merged {
+  Mesh mesh;
+  std::vector<char> locked;
+  std::vector<PlaneQuadric> quadric;
+  std::vector<Vec3> normal;
+  std::vector<int> vertex, face;
+  double largest_error = 0;
+  int collapses = 0;
+};
+
+Merged simplify_in_blocks(const Mesh& mesh, const std::vector<char>& locked,
+                          const SimplifyOptions& o) {
+  const int count = std::max(2, o.blocks);
+  const int nv = static_cast<int>(mesh.V.size());
+  std::vector<int> part(mesh.V.size());
+  for (int v = 0; v < nv; ++v) part[v] = static_cast<int>(static_cast<long long>(v) * count / nv);
+  std::vector<Block> blocks(count);
+  std::vector<SimplifiedMesh> done(count);
+  std::vector<std::vector<PlaneQuadric>> quadrics(count);
+  const long long faces = static_cast<long long>(mesh.F.size());
+  tbb::parallel_for(0, count, [&](int i) {
+    const int lo = static_cast<int>(static_cast<long long>(i) * nv / count);
+    const int hi = static_cast<int>(static_cast<long long>(i + 1) * nv / count);
+    blocks[i] = block_of(mesh, locked, part, i, lo, hi);
+    const Block& b = blocks[i];
+    SimplifyOptions bo = o;
+    // Its share of the target, and the faces that leave the run, which stay.
+    bo.target_faces = static_cast<int>(static_cast<long long>(o.target_faces) * b.inner_faces /
+                                           std::max(faces, 1LL) +
+                                       (static_cast<long long>(b.mesh.F.size()) - b.inner_faces));
+    Simplifier s(b.mesh, b.locked, bo);
+    s.run();
+    done[i] = s.result();
+    quadrics[i] = s.kept_quadrics();
+  });
+  // The kept vertices of each run and the faces left, by their numbers in `mesh`.
+  Merged m;
+  std::vector<int> index(mesh.V.size(), -1);
+  std::vector<PlaneQuadric> quadric_of(mesh.V.size());
+  for (int i = 0; i < count; ++i) {
+    m.largest_error = std::max(m.largest_error, done[i].largest_error);
+    m.collapses += done[i].collapses;
+    for (std::size_t k = 0; k < done[i].vertex_of.size(); ++k) {
+      const int v = blocks[i].vertex[done[i].vertex_of[k]];
+      if (part[v] == i) index[v] = 0, quadric_of[v] = quadrics[i][k];
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+    if (index[v] == 0) {
+      index[v] = static_cast<int>(m.vertex.size());
+      m.vertex.push_back(v);
+      m.mesh.V.push_back(mesh.V[v]);
+      m.locked.push_back(locked.empty() ? 0 : locked[v]);
+      m.quadric.push_back(quadric_of[v]);
+    }
+  std::vector<std::pair<int, Tri>> kept;  // (face, its corners in `mesh`)
+  for (int i = 0; i < count; ++i)
+    for (std::size_t k = 0; k < done[i].face_of.size(); ++k) {
+      const int f = blocks[i].face[done[i].face_of[k]];
+      const Tri& t = mesh.F[f];
+      // A face that leaves a run is in two parts, unchanged: kept from its first corner's.
+      if (part[std::min({t[0], t[1], t[2]})] != i) continue;
+      Tri c = done[i].mesh.F[k];
+      for (int& v : c) v = blocks[i].vertex[done[i].vertex_of[v]];
+      kept.push_back({f, c});
+    }
+  std::sort(kept.begin(), kept.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [f, c] : kept) {
+    m.face.push_back(f);
+    m.mesh.F.push_back({index[c[0]], index[c[1]], index[c[2]]});
+    const Tri& t = mesh.F[f];
+    const Vec3 n = cross(mesh.V[t[1]] - mesh.V[t[0]], mesh.V[t[2]] - mesh.V[t[0]]);
+    const double l = norm(n);
+    m.normal.push_back(l > 0 ? (1 / l) * n : Vec3{0, 0, 0});
+  }
+  return m;
+}
+
+/// simplify_mesh on a mesh in Morton order: in blocks first where it is large, then whole.
+SimplifiedMesh simplify_ordered(const Mesh& mesh, const std::vector<char>& locked,
+                                const SimplifyOptions& o) {
+  if (o.parallel_above <= 0 || static_cast<long long>(mesh.F.size()) <= o.parallel_above) {
+    Simplifier s(mesh, locked, o);
+    s.run();
+    return s.result();
+  }
+  Merged m = simplify_in_blocks(mesh, locked, o);
+  Simplifier s(m.mesh, m.locked, o, std::move(m.quadric), std::move(m.normal));
+  s.run();
+  SimplifiedMesh out = s.result();
+  for (int& v : out.vertex_of) v = m.vertex[v];
+  for (int& f : out.face_of) f = m.face[f];
+  out.largest_error = std::max(out.largest_error, m.largest_error);
+  out.collapses += m.collapses;
+  return out;
+}
+
 }  // namespace
 
 SimplifiedMesh simplify_mesh(const Mesh& mesh, const std::vector<char>& locked,
@@ -399,9 +559,7 @@ SimplifiedMesh simplify_mesh(const Mesh& mesh, const std::vector<char>& locked,
   std::vector<char> local_locked;
   if (!locked.empty())
     for (int v : order) local_locked.push_back(locked[v]);
-  Simplifier s(local, local_locked, options);
-  s.run();
-  SimplifiedMesh out = s.result();
+  SimplifiedMesh out = simplify_ordered(local, local_locked, options);
   for (int& v : out.vertex_of) v = order[v];
   for (int& f : out.face_of) f = face_key[f].second;
   return out;

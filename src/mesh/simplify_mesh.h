@@ -26,6 +26,12 @@ struct SimplifyOptions {
   /// changes had before (quality 4√3·area / sum of squared edges: 1 for an equilateral
   /// triangle, 0 for a sliver).
   double min_quality = 0.2;
+  /// A mesh of more faces than this is simplified first in `blocks` parts at once (runs of
+  /// vertices along a Morton curve, each with the faces it touches; the vertices of faces
+  /// that span two parts kept), then whole. The result depends on neither the machine nor its
+  /// threads. 0: never.
+  long long parallel_above = 200000;
+  int blocks = 4;  ///< parts of the first pass, at least 2
 };
 
 /// A simplified mesh and how it stands to the input.
