@@ -391,6 +391,12 @@ std::vector<int> morton_order(const std::vector<Vec3>& V) {
   return order;
 }
 
+/// The first pass takes each block to this many times its share of the target, so that the
+/// last collapses are chosen over the whole mesh: with the share alone, the faces along the
+/// runs' edges were left for last and came out worse (a twentieth of the 832k armadillo's copy
+/// below quality 0.37 instead of 0.49, twice its largest error).
+constexpr long long kFirstPassShare = 2;
+
 /// One part of the first pass: the faces with a corner in the vertex run [lo, hi), on the
 /// vertices they use (in ascending order), with those of faces that leave the run locked.
 struct Block {
@@ -463,10 +469,10 @@ Merged simplify_in_blocks(const Mesh& mesh, const std::vector<char>& locked,
     blocks[i] = block_of(mesh, locked, part, i, lo, hi);
     const Block& b = blocks[i];
     SimplifyOptions bo = o;
-    // Its share of the target, and the faces that leave the run, which stay.
-    bo.target_faces = static_cast<int>(static_cast<long long>(o.target_faces) * b.inner_faces /
-                                           std::max(faces, 1LL) +
-                                       (static_cast<long long>(b.mesh.F.size()) - b.inner_faces));
+    // Twice its share of the target, and the faces that leave the run, which stay.
+    bo.target_faces =
+        static_cast<int>(kFirstPassShare * o.target_faces * b.inner_faces / std::max(faces, 1LL) +
+                         (static_cast<long long>(b.mesh.F.size()) - b.inner_faces));
     Simplifier s(b.mesh, b.locked, bo);
     s.run();
     done[i] = s.result();
