@@ -1019,23 +1019,42 @@ class FragmentMerger {
       : out_(out), pieces_(out.pieces.pieces), opt_(opt) {
     gone_.assign(pieces_.size(), 0);
     into_.assign(pieces_.size(), -1);
+    version_.assign(pieces_.size(), 0);
     for (std::size_t i = 0; i < pieces_.size(); ++i) own(static_cast<int>(i), true);
   }
 
   /// Up to three rounds (a fragment whose neighbours all refused it may fit one of them once
-  /// it has grown), then the pieces and cuts renumbered.
+  /// it has grown), then the pieces and cuts renumbered. A fragment refused is tried again only
+  /// once it or a neighbour has changed: merge is a function of them alone, and would refuse
+  /// it again.
   void run() {
+    std::map<int, std::vector<std::pair<int, int>>> refused;  // fragment -> its surroundings
     for (int round = 0, merged = 1; round < 3 && merged > 0; ++round) {
       merged = 0;
-      for (std::size_t pi = 0; pi < pieces_.size(); ++pi)
-        if (!gone_[pi] && std::min(piece_area(pieces_[pi]), flat_area(pieces_[pi], out_.flat[pi])) <
-                              opt_.min_piece_area)
-          merged += merge(static_cast<int>(pi));
+      for (std::size_t i = 0; i < pieces_.size(); ++i) {
+        const int pi = static_cast<int>(i);
+        if (gone_[pi] || std::min(piece_area(pieces_[pi]), flat_area(pieces_[pi], out_.flat[pi])) >=
+                             opt_.min_piece_area)
+          continue;
+        std::vector<std::pair<int, int>> around = surroundings(pi);
+        if (auto it = refused.find(pi); it != refused.end() && it->second == around) continue;
+        if (merge(pi))
+          ++merged;
+        else
+          refused[pi] = std::move(around);
+      }
     }
     renumber();
   }
 
  private:
+  /// The fragment and its neighbours, each with the number of times it has changed.
+  std::vector<std::pair<int, int>> surroundings(int pi) const {
+    std::vector<std::pair<int, int>> out{{pi, version_[pi]}};
+    for (int qi : neighbours(pi)) out.emplace_back(qi, version_[qi]);
+    return out;
+  }
+
   /// Records (add) or forgets piece i's boundary edges.
   void own(int i, bool add) {
     for (const auto& loop : pieces_[i].boundary)
@@ -1108,11 +1127,18 @@ class FragmentMerger {
       if (mapped) map_is_good(fp, true, opt_, fits);
       if (fits) unions.emplace_back(qi, std::move(*u));
     }
-    // Cut again: the union with the neighbour it shares the most with, and the next one.
+    // Cut again: the union with the neighbour it shares the most with, and the next one, both
+    // at once (each is a whole flattening), then taken in that order.
     if (unions.size() > kRecut) unions.resize(kRecut);
-    for (auto& [qi, u] : unions) {
+    std::vector<Result> recut(unions.size());
+    tbb::parallel_for(std::size_t(0), unions.size(), [&](std::size_t k) {
       check_deadline("unfold");
-      Result res = flatten_original(u, out_.flat[qi].original, opt_, false);
+      recut[k] =
+          flatten_original(unions[k].second, out_.flat[unions[k].first].original, opt_, false);
+    });
+    for (std::size_t r = 0; r < unions.size(); ++r) {
+      const int qi = unions[r].first;
+      Result& res = recut[r];
       for (FlatPiece& fp : res.flat) fp.splits += out_.flat[qi].splits;
       bool glues = !res.pieces.empty();
       double stretch = 0;
@@ -1156,12 +1182,13 @@ class FragmentMerger {
     pieces_[qi] = std::move(q);
     out_.flat[qi] = std::move(fq);
     own(qi, true);
+    ++version_[qi];
     gone_[pi] = 1, into_[pi] = qi;
     for (std::size_t k = 0; k < more.size(); ++k) {
       more[k].notes.push_back(note);
       pieces_.push_back(std::move(more[k]));
       out_.flat.push_back(std::move(more_flat[k]));
-      gone_.push_back(0), into_.push_back(-1);
+      gone_.push_back(0), into_.push_back(-1), version_.push_back(0);
       own(static_cast<int>(pieces_.size()) - 1, true);
     }
   }
@@ -1197,6 +1224,7 @@ class FragmentMerger {
   const FlattenOptions& opt_;
   std::vector<char> gone_;
   std::vector<int> into_;           ///< the piece a fragment was welded onto
+  std::vector<int> version_;        ///< how many times each piece has been replaced
   std::map<PointEdge, int> owner_;  ///< every boundary edge's piece, kept up to date
 };
 
