@@ -102,13 +102,20 @@ class DefectSolver {
   }
 
  private:
-  /// K_v = 2π − Σ θ at the interior vertices, in index order.
-  std::vector<double> defects(const std::vector<Vec3>& x) const {
+  /// K_v = 2π − Σ θ at the interior vertices, in index order; with `least`, also the smallest
+  /// corner of any triangle (as smallest_angle, from the same angles measured once).
+  std::vector<double> defects(const std::vector<Vec3>& x, double* least = nullptr) const {
     std::vector<double> k(n_, 2 * M_PI);
+    double m = M_PI;
     for (const Tri& t : mesh_.F)
-      for (int c = 0; c < 3; ++c)
-        if (index_[t[c]] >= 0)
-          k[index_[t[c]]] -= corner_angle(x[t[c]], x[t[(c + 1) % 3]], x[t[(c + 2) % 3]]);
+      for (int c = 0; c < 3; ++c) {
+        const int row = index_[t[c]];
+        if (row < 0 && !least) continue;
+        const double a = corner_angle(x[t[c]], x[t[(c + 1) % 3]], x[t[(c + 2) % 3]]);
+        if (row >= 0) k[row] -= a;
+        m = std::min(m, a);
+      }
+    if (least) *least = m;
     return k;
   }
 
@@ -227,8 +234,9 @@ class DefectSolver {
         if (index_[v] >= 0)
           for (int d = 0; d < dof; ++d)
             trial[v] = trial[v] + dx[dof * index_[v] + d] * basis[index_[v]][d];
-      std::vector<double> tk = defects(trial);
-      if (sum_of_squares(tk) < merit && smallest_angle(trial) >= min_angle_) {
+      double least = 0;
+      std::vector<double> tk = defects(trial, &least);
+      if (sum_of_squares(tk) < merit && least >= min_angle_) {
         x_ = std::move(trial), k_ = std::move(tk);
         mu = std::max(mu / 3, 1e-12 * scale);
         return true;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -661,44 +662,66 @@ constexpr int kStretchCutTries = 4;
 constexpr double kPartStrainGrowth = 1.25;
 constexpr double kStrainedAreaDrop = 0.85;
 
+/// One part of a cut for stretch alone, mapped as it will be made: bent where that brings it
+/// within the budget (a dart to a cone point, then the rest bent, where neither alone would
+/// do), and whether it strains little enough for the cut to help (stretch_cut_helps).
+struct MeasuredPart {
+  bool helps = false;
+  std::optional<Piece> bent;  ///< the part bent, where that was kept
+  PartMap map;
+};
+
+MeasuredPart measure_part(const Piece& piece, const Work& w, const FlatPiece& fp,
+                          const FlattenOptions& opt, const SplitBudget& budget) {
+  MeasuredPart out;
+  Work part{piece, w.original, w.splits + 1};
+  FlatPiece& m = out.map.map;
+  m.original = w.original;
+  m.splits = w.splits + 1;
+  if (!map_piece(part, opt, budget, m) || !m.quality.valid() ||
+      m.quality.boundary_error > opt.max_boundary_error)
+    return out;
+  if (opt.surface != PieceSurface::exact && over_stretch_budget(m.quality, opt) &&
+      !lies_on_its_quadric(piece)) {
+    Piece bent = piece;
+    FlatPiece bent_map = m;
+    if (bend_piece(bent, bent_map, opt, opt.surface == PieceSurface::over_budget) &&
+        !over_stretch_budget(bent_map.quality, opt))
+      out.bent = std::move(bent), m = std::move(bent_map);
+    else
+      out.map.bend_missed_budget = true;
+  }
+  const bool p95_over = fp.quality.strain_p95 > opt.max_strain_p95;
+  out.helps = p95_over ? m.quality.strain_p95 <= kPartStrainGrowth * fp.quality.strain_p95
+                       : m.quality.strain_max <= 0.9 * fp.quality.strain_max &&
+                             m.quality.strain_p95 <= opt.max_strain_p95;
+  return out;
+}
+
 /// Whether a cut made for stretch alone relieves it (its parts mapped into `maps`): where the
 /// piece strains more than max_strain_p95 at the 95th percentile, by cut_relieves_stretch;
 /// where only its largest strain is over max_strain_max, every part's is a tenth under it and
 /// none goes over max_strain_p95. A dart that does not relieve the stretch (a spike of
-/// curvature at one vertex, a dart that only moves it) is not made.
+/// curvature at one vertex, a dart that only moves it) is not made. The parts are measured at
+/// once (one TBB task each; once one fails, those not started are not measured).
 bool stretch_cut_helps(std::vector<Piece>& parts, const Work& w, const FlatPiece& fp,
                        const FlattenOptions& opt, const SplitBudget& budget,
                        std::vector<std::optional<PartMap>>& maps) {
-  const bool p95_over = fp.quality.strain_p95 > opt.max_strain_p95;
+  std::vector<MeasuredPart> measured(parts.size());
+  std::atomic<bool> refused{false};
+  tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t k) {
+    if (refused.load()) return;
+    measured[k] = measure_part(parts[k], w, fp, opt, budget);
+    if (!measured[k].helps) refused = true;
+  });
+  if (refused) return false;
   std::vector<PartStrain> strains;
   for (std::size_t k = 0; k < parts.size(); ++k) {
-    Work part{parts[k], w.original, w.splits + 1};
-    FlatPiece m;
-    m.original = w.original;
-    m.splits = w.splits + 1;
-    if (!map_piece(part, opt, budget, m) || !m.quality.valid() ||
-        m.quality.boundary_error > opt.max_boundary_error)
-      return false;
-    // A part that follows the mesh is measured as it will be made: bent where that brings it
-    // within the budget (a dart to a cone point, then the rest bent, where neither alone would do).
-    bool missed = false;
-    if (opt.surface != PieceSurface::exact && over_stretch_budget(m.quality, opt) &&
-        !lies_on_its_quadric(parts[k])) {
-      Piece bent = parts[k];
-      FlatPiece bent_map = m;
-      if (bend_piece(bent, bent_map, opt, opt.surface == PieceSurface::over_budget) &&
-          !over_stretch_budget(bent_map.quality, opt))
-        parts[k] = std::move(bent), m = std::move(bent_map);
-      else
-        missed = true;
-    }
-    const bool helps = p95_over ? m.quality.strain_p95 <= kPartStrainGrowth * fp.quality.strain_p95
-                                : m.quality.strain_max <= 0.9 * fp.quality.strain_max &&
-                                      m.quality.strain_p95 <= opt.max_strain_p95;
-    if (!helps) return false;
-    strains.push_back({piece_area(parts[k]), m.quality.strain_p95});
-    maps[k] = PartMap{std::move(m), missed};
+    if (measured[k].bent) parts[k] = std::move(*measured[k].bent);
+    strains.push_back({piece_area(parts[k]), measured[k].map.map.quality.strain_p95});
+    maps[k] = std::move(measured[k].map);
   }
+  const bool p95_over = fp.quality.strain_p95 > opt.max_strain_p95;
   return !p95_over || cut_relieves_stretch(strains, {piece_area(w.piece), fp.quality.strain_p95});
 }
 
