@@ -397,21 +397,19 @@ std::vector<int> morton_order(const std::vector<Vec3>& V) {
 /// below quality 0.37 instead of 0.49, twice its largest error).
 constexpr long long kFirstPassShare = 2;
 
-/// One part of the first pass: the faces with a corner in the vertex run [lo, hi), on the
-/// vertices they use (in ascending order), with those of faces that leave the run locked.
+/// One part of the first pass: the faces with a corner in one run of vertices, on the vertices
+/// they use (in ascending order), with those of faces that leave the run locked.
 struct Block {
-  int lo = 0, hi = 0;
   Mesh mesh;
   std::vector<char> locked;
   std::vector<int> vertex, face;  ///< the mesh's vertex and face numbers of each of its own
   long long inner_faces = 0;      ///< faces with every corner in the run
 };
 
-/// The part of `mesh` with vertex run [lo, hi) (`part`: each vertex's run number).
+/// The part of `mesh` whose run is number `index` (`part`: each vertex's run number).
 Block block_of(const Mesh& mesh, const std::vector<char>& locked, const std::vector<int>& part,
-               int index, int lo, int hi) {
+               int index) {
   Block b;
-  b.lo = lo, b.hi = hi;
   std::vector<int> local(mesh.V.size(), -1);
   std::vector<char> spans;
   for (std::size_t f = 0; f < mesh.F.size(); ++f) {
@@ -442,7 +440,7 @@ Block block_of(const Mesh& mesh, const std::vector<char>& locked, const std::vec
 }
 
 /// The first pass's parts, simplified side by side, put together again with their quadrics and
-/// the normals of the input faces; `into` gets the mesh's vertex and face numbers of its own.
+/// the normals of the input faces; `vertex` and `face` hold the input's number of each of its own.
 struct Merged {
   Mesh mesh;
   std::vector<char> locked;
@@ -464,9 +462,7 @@ Merged simplify_in_blocks(const Mesh& mesh, const std::vector<char>& locked,
   std::vector<std::vector<PlaneQuadric>> quadrics(count);
   const long long faces = static_cast<long long>(mesh.F.size());
   tbb::parallel_for(0, count, [&](int i) {
-    const int lo = static_cast<int>(static_cast<long long>(i) * nv / count);
-    const int hi = static_cast<int>(static_cast<long long>(i + 1) * nv / count);
-    blocks[i] = block_of(mesh, locked, part, i, lo, hi);
+    blocks[i] = block_of(mesh, locked, part, i);
     const Block& b = blocks[i];
     SimplifyOptions bo = o;
     // Twice its share of the target, and the faces that leave the run, which stay.
