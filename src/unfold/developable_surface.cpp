@@ -67,8 +67,9 @@ class DefectSolver {
     index_.assign(piece_.vertex_count, -1);
     for (int v = 0; v < piece_.vertex_count; ++v)
       if (piece_.boundary_index[v] < 0) index_[v] = n_++;
-    k_ = defects(x_);
-    min_angle_ = options.least_angle_share * smallest_angle(x_);
+    double least = 0;
+    k_ = defects(x_, &least);
+    min_angle_ = options.least_angle_share * least;
     smoothness_term();
   }
 
@@ -103,7 +104,7 @@ class DefectSolver {
 
  private:
   /// K_v = 2π − Σ θ at the interior vertices, in index order; with `least`, also the smallest
-  /// corner of any triangle (as smallest_angle, from the same angles measured once).
+  /// corner of any triangle (from the same angles, measured once).
   std::vector<double> defects(const std::vector<Vec3>& x, double* least = nullptr) const {
     std::vector<double> k(n_, 2 * M_PI);
     double m = M_PI;
@@ -117,14 +118,6 @@ class DefectSolver {
       }
     if (least) *least = m;
     return k;
-  }
-
-  double smallest_angle(const std::vector<Vec3>& x) const {
-    double m = M_PI;
-    for (const Tri& t : mesh_.F)
-      for (int c = 0; c < 3; ++c)
-        m = std::min(m, corner_angle(x[t[c]], x[t[(c + 1) % 3]], x[t[(c + 2) % 3]]));
-    return m;
   }
 
   bool moved_too_far() const {
