@@ -477,22 +477,22 @@ Merged simplify_in_blocks(const Mesh& mesh, const std::vector<char>& locked,
   // The kept vertices of each run and the faces left, by their numbers in `mesh`.
   Merged m;
   std::vector<int> index(mesh.V.size(), -1);
-  std::vector<PlaneQuadric> quadric_of(mesh.V.size());
+  std::vector<int> slot(mesh.V.size(), -1);  // a kept vertex's place in its block's result
   for (int i = 0; i < count; ++i) {
     m.largest_error = std::max(m.largest_error, done[i].largest_error);
     m.collapses += done[i].collapses;
     for (std::size_t k = 0; k < done[i].vertex_of.size(); ++k) {
       const int v = blocks[i].vertex[done[i].vertex_of[k]];
-      if (part[v] == i) index[v] = 0, quadric_of[v] = quadrics[i][k];
+      if (part[v] == i) slot[v] = static_cast<int>(k);
     }
   }
   for (int v = 0; v < nv; ++v)
-    if (index[v] == 0) {
+    if (slot[v] >= 0) {
       index[v] = static_cast<int>(m.vertex.size());
       m.vertex.push_back(v);
       m.mesh.V.push_back(mesh.V[v]);
       m.locked.push_back(locked.empty() ? 0 : locked[v]);
-      m.quadric.push_back(quadric_of[v]);
+      m.quadric.push_back(quadrics[part[v]][slot[v]]);
     }
   std::vector<std::pair<int, Tri>> kept;  // (face, its corners in `mesh`)
   for (int i = 0; i < count; ++i)
