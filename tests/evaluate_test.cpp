@@ -218,5 +218,40 @@ TEST(Evaluate, MissingKitFilesNameTheFile) {
   }
 }
 
+TEST(Evaluate, ABrokenPiecesObjNamesTheFileTheLineAndTheProblem) {
+  test::TempDir dir;
+  const LoadedMesh input = cube_input(dir);
+  write_cube_kit(dir.dir(), 1.0, false);
+  const std::string obj = file_text(dir.path("pieces.obj"));
+  // The first face line of the kit, and the line before it (the last vt of piece 0).
+  const std::size_t face = obj.find("\nf ") + 1;
+  const int face_line = 1 + static_cast<int>(std::count(obj.begin(), obj.begin() + face, '\n'));
+  const std::string after = obj.substr(obj.find('\n', face));
+  struct Case {
+    std::string face, problem;
+  };
+  for (const Case& c : {Case{"f 1/1 2/2 99/3", "a face refers to a vertex not defined before it"},
+                        Case{"f 1 2 3", "a face corner needs v/vt"},
+                        Case{"f 1/1 2/x 3/3", "a face corner is not v/vt"},
+                        Case{"f 1/1 2/2", "a face needs three corners"},
+                        Case{"v 1 2", "a vertex needs three numbers"}}) {
+    test::write_text(dir.path("pieces.obj"), obj.substr(0, face) + c.face + after);
+    try {
+      evaluate_kit(dir.dir(), input);
+      ADD_FAILURE() << c.face << ": no error";
+    } catch (const InputError& err) {
+      const std::string want = "pieces.obj:" + std::to_string(face_line) + ": " + c.problem;
+      EXPECT_NE(std::string(err.what()).find(want), std::string::npos) << err.what();
+    }
+  }
+  // Lines ending in CR LF read as the same kit.
+  std::string crlf;
+  for (char ch : obj) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+  test::write_text(dir.path("pieces.obj"), crlf);
+  const KitEvaluation e = evaluate_kit(dir.dir(), input);
+  EXPECT_EQ(e.glued.size(), 12u);
+  EXPECT_EQ(e.open_edges, 0);
+}
+
 }  // namespace
 }  // namespace qc

@@ -1,6 +1,7 @@
 #include "evaluate/evaluate_kit.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,11 +10,13 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string_view>
 
 #include "core/edge_key.h"
 #include "core/errors.h"
 #include "core/percentile.h"
 #include "core/polygon2d.h"
+#include "io/text_scan.h"
 #include "mesh/mesh_distance.h"
 #include "unfold/measure.h"
 
@@ -26,81 +29,87 @@ struct ObjPiece {
   std::vector<std::array<int, 3>> fv, ft;
 };
 
+/// A file's whole text. \throws InputError (the path, then `why`) if it cannot be opened
+std::string read_text(const std::string& path, const char* why = "cannot open") {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": " + why);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Renumbers `faces` (indices into `all`) to the entries of `mine`, which gets the entries of
+/// `all` they use in the order first used. `local` (one entry per element of `all`, −1) is
+/// scratch, left as it was.
+template <typename T>
+void localise(std::vector<std::array<int, 3>>& faces, const std::vector<T>& all,
+              std::vector<T>& mine, std::vector<int>& local) {
+  std::vector<int> taken;
+  for (auto& f : faces)
+    for (int& i : f) {
+      if (local[i] < 0) {
+        local[i] = static_cast<int>(mine.size());
+        mine.push_back(all[i]);
+        taken.push_back(i);
+      }
+      i = local[i];
+    }
+  for (int i : taken) local[i] = -1;
+}
+
 std::vector<ObjPiece> read_pieces_obj(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open (is this a quadcraft output folder?)");
+  const std::string text = read_text(path, "cannot open (is this a quadcraft output folder?)");
   std::vector<ObjPiece> pieces;
   std::vector<Vec3> v;
   std::vector<Vec2> vt;
-  std::string line;
-  long long lineno = 0;
-  while (std::getline(in, line)) {
-    ++lineno;
-    std::istringstream ls(line);
-    std::string tag;
-    ls >> tag;
+  io_detail::LineReader lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
     auto bad = [&](const char* what) {
-      return InputError(path + ":" + std::to_string(lineno) + ": " + what);
+      return InputError(path + ":" + std::to_string(lines.line_number()) + ": " + what);
     };
+    auto numbers = [&](double* out, int n) {
+      for (int k = 0; k < n; ++k)
+        if (!io_detail::parse_double(io_detail::next_token(line), out[k])) return false;
+      return true;
+    };
+    const std::string_view tag = io_detail::next_token(line);
     if (tag == "o") {
       pieces.emplace_back();
     } else if (tag == "v") {
-      Vec3 p;
-      if (!(ls >> p[0] >> p[1] >> p[2])) throw bad("a vertex needs three numbers");
-      v.push_back(p);
+      Vec3 q;
+      if (!numbers(q.data(), 3)) throw bad("a vertex needs three numbers");
+      v.push_back(q);
     } else if (tag == "vt") {
       Vec2 t;
-      if (!(ls >> t[0] >> t[1])) throw bad("a texture vertex needs two numbers");
+      if (!numbers(t.data(), 2)) throw bad("a texture vertex needs two numbers");
       vt.push_back(t);
     } else if (tag == "f") {
       if (pieces.empty()) throw bad("a face before the first object");
       std::array<int, 3> a{}, b{};
       for (int k = 0; k < 3; ++k) {
-        std::string w;
-        if (!(ls >> w)) throw bad("a face needs three corners");
+        const std::string_view w = io_detail::next_token(line);
+        if (w.empty()) throw bad("a face needs three corners");
         const std::size_t slash = w.find('/');
-        if (slash == std::string::npos) throw bad("a face corner needs v/vt");
-        try {
-          a[k] = std::stoi(w.substr(0, slash)) - 1;
-          b[k] = std::stoi(w.substr(slash + 1)) - 1;
-        } catch (const std::exception&) {
+        if (slash == std::string_view::npos) throw bad("a face corner needs v/vt");
+        long long iv = 0, it = 0;
+        if (!io_detail::parse_int(w.substr(0, slash), iv) ||
+            !io_detail::parse_int(w.substr(slash + 1), it))
           throw bad("a face corner is not v/vt");
-        }
-        if (a[k] < 0 || a[k] >= static_cast<int>(v.size()) || b[k] < 0 ||
-            b[k] >= static_cast<int>(vt.size()))
+        if (iv < 1 || iv > static_cast<long long>(v.size()) || it < 1 ||
+            it > static_cast<long long>(vt.size()))
           throw bad("a face refers to a vertex not defined before it");
+        a[k] = static_cast<int>(iv - 1), b[k] = static_cast<int>(it - 1);
       }
       pieces.back().fv.push_back(a);
       pieces.back().ft.push_back(b);
     }
   }
-  // Localise: each piece keeps the vertices it uses.
-  for (ObjPiece& p : pieces) {
-    std::map<int, int> lv, lt;
-    for (auto& f : p.fv)
-      for (int& i : f) {
-        auto [it, fresh] = lv.try_emplace(i, static_cast<int>(p.v.size()));
-        if (fresh) p.v.push_back(v[i]);
-        i = it->second;
-      }
-    for (auto& f : p.ft)
-      for (int& i : f) {
-        auto [it, fresh] = lt.try_emplace(i, static_cast<int>(p.vt.size()));
-        if (fresh) p.vt.push_back(vt[i]);
-        i = it->second;
-      }
-  }
   if (pieces.empty()) throw InputError(path + ": no pieces");
+  // Each piece keeps the vertices it uses.
+  std::vector<int> local_v(v.size(), -1), local_t(vt.size(), -1);
+  for (ObjPiece& p : pieces) localise(p.fv, v, p.v, local_v), localise(p.ft, vt, p.vt, local_t);
   return pieces;
-}
-
-/// A file's whole text. \throws InputError if it cannot be opened
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// The path of page `page` (1-based) of a kit: DIR/page-NN.svg.
@@ -112,13 +121,24 @@ std::string page_svg(const std::string& dir, int page) {
 
 /// The points of an SVG path's `d` as quadcraft writes it (M, L and Z with absolute
 /// coordinates).
-std::vector<Vec2> path_points(std::string d) {
-  for (char& c : d)
-    if (c == 'M' || c == 'L' || c == 'Z') c = ' ';
-  std::istringstream ps(d);
+std::vector<Vec2> path_points(std::string_view d) {
   std::vector<Vec2> points;
-  double x, y;
-  while (ps >> x >> y) points.push_back({x, y});
+  double xy[2];
+  int have = 0;
+  // Numbers run up to a blank or a command letter; a letter or anything unreadable ends
+  // the number it touches, as a stream would stop there.
+  for (std::size_t i = 0; i < d.size();) {
+    const char c = d[i];
+    if (io_detail::is_blank(c) || c == '\n' || c == 'M' || c == 'L' || c == 'Z') {
+      ++i;
+      continue;
+    }
+    const char* first = d.data() + i;
+    const auto r = std::from_chars(first + (c == '+'), d.data() + d.size(), xy[have]);
+    if (r.ec != std::errc()) break;
+    i = static_cast<std::size_t>(r.ptr - d.data());
+    if (++have == 2) points.push_back({xy[0], xy[1]}), have = 0;
+  }
   return points;
 }
 
@@ -150,7 +170,7 @@ std::vector<CutPath> read_cut_paths(const std::string& path) {
       }
     }
     const std::size_t close = s.find('"', d + 4);
-    std::vector<Vec2> poly = path_points(s.substr(d + 4, close - d - 4));
+    std::vector<Vec2> poly = path_points(std::string_view(s).substr(d + 4, close - d - 4));
     if (poly.size() >= 3)
       paths.push_back({piece.empty() ? std::to_string(paths.size()) : piece, std::move(poly)});
     at = close;
@@ -175,7 +195,8 @@ class FoldLines {
         const std::size_t d = s.find(" d=\"", at);
         if (d == std::string::npos || d > end) break;
         const std::size_t close = s.find('"', d + 4);
-        const std::vector<Vec2> line = path_points(s.substr(d + 4, close - d - 4));
+        const std::vector<Vec2> line =
+            path_points(std::string_view(s).substr(d + 4, close - d - 4));
         for (std::size_t k = 0; k + 1 < line.size(); ++k) {
           pages_[page][cell(line[k])].push_back({line[k], line[k + 1]});
           pages_[page][cell(line[k + 1])].push_back({line[k + 1], line[k]});
@@ -460,20 +481,26 @@ void match_edges(const std::vector<ObjPiece>& pieces, const std::vector<int>& pa
   std::map<Key, std::vector<Side>> edges;
   for (int i = 0; i < static_cast<int>(pieces.size()); ++i) {
     const ObjPiece& p = pieces[i];
-    std::map<std::pair<int, int>, int> count;
-    std::map<std::pair<int, int>, std::pair<int, int>> tex;
+    // The piece's boundary edges: those of one face only, in the order of their keys.
+    struct Use {
+      EdgeKey key;
+      int ta, tb;  ///< texture vertices at key.first and key.second
+    };
+    std::vector<Use> uses;
+    uses.reserve(3 * p.fv.size());
     for (std::size_t f = 0; f < p.fv.size(); ++f)
       for (int k = 0; k < 3; ++k) {
         const int a = p.fv[f][k], b = p.fv[f][(k + 1) % 3];
-        const EdgeKey key = edge_key(a, b);
-        ++count[key];
-        tex[key] = a < b ? std::make_pair(p.ft[f][k], p.ft[f][(k + 1) % 3])
-                         : std::make_pair(p.ft[f][(k + 1) % 3], p.ft[f][k]);
+        const int ta = p.ft[f][k], tb = p.ft[f][(k + 1) % 3];
+        uses.push_back(a < b ? Use{{a, b}, ta, tb} : Use{{b, a}, tb, ta});
       }
-    for (const auto& [key, c] : count) {
-      if (c != 1) continue;
-      const Vec3 &a = p.v[key.first], &b = p.v[key.second];
-      const auto [ta, tb] = tex[key];
+    std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) { return x.key < y.key; });
+    for (std::size_t u = 0; u < uses.size(); ++u) {
+      if ((u > 0 && uses[u - 1].key == uses[u].key) ||
+          (u + 1 < uses.size() && uses[u + 1].key == uses[u].key))
+        continue;
+      const Vec3 &a = p.v[uses[u].key.first], &b = p.v[uses[u].key.second];
+      const int ta = uses[u].ta, tb = uses[u].tb;
       const double paper = distance(p.vt[ta], p.vt[tb]);
       const bool tab = folds.along(page_of[i], p.vt[ta], p.vt[tb]) ||
                        folds.along(page_of[i], p.vt[tb], p.vt[ta]);
