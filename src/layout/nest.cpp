@@ -34,9 +34,9 @@ void merge_spans(std::vector<Span>& s) {
   s.resize(n);
 }
 
-/// The spans in both sorted, disjoint lists.
-std::vector<Span> intersect(const std::vector<Span>& a, const std::vector<Span>& b) {
-  std::vector<Span> out;
+/// The spans in both sorted, disjoint lists, into `out` (cleared first; neither a nor b).
+void intersect(const std::vector<Span>& a, const std::vector<Span>& b, std::vector<Span>& out) {
+  out.clear();
   std::size_t i = 0, j = 0;
   while (i < a.size() && j < b.size()) {
     const double lo = std::max(a[i].lo, b[j].lo), hi = std::min(a[i].hi, b[j].hi);
@@ -46,7 +46,6 @@ std::vector<Span> intersect(const std::vector<Span>& a, const std::vector<Span>&
     else
       ++j;
   }
-  return out;
 }
 
 /// [lo, hi] less the sorted, disjoint spans.
@@ -363,23 +362,29 @@ class Nester {
     return {page, t.angle, {-t.x0, height_ - t.height - t.y0}, true};
   }
 
+  /// Lists leftmost_x works in, kept from one call to the next.
+  struct SpanScratch {
+    std::vector<Span> allowed, fit, next;
+  };
+
   /// The x of the piece's box at page row `row` where every span of it lands in free space:
   /// the leftmost, or −1 if none.
-  double leftmost_x(const Page& page, const Turn& t, int row) const {
-    std::vector<Span> allowed{{0, width_ - t.width}};
-    std::vector<Span> fit;
+  double leftmost_x(const Page& page, const Turn& t, int row, SpanScratch& s) const {
+    s.allowed.assign(1, {0, width_ - t.width});
     for (int j : t.check_order) {
       const int r = row + j;
       if (t.widest[j] > page.widest_free[r]) return -1;
-      for (const Span& s : t.cover[j]) {
-        fit.clear();
+      for (const Span& piece : t.cover[j]) {
+        s.fit.clear();
         for (const Span& f : page.free[r])
-          if (f.hi - f.lo >= s.hi - s.lo) fit.push_back({f.lo - s.lo, f.hi - s.hi});
-        allowed = intersect(allowed, fit);
-        if (allowed.empty()) return -1;
+          if (f.hi - f.lo >= piece.hi - piece.lo)
+            s.fit.push_back({f.lo - piece.lo, f.hi - piece.hi});
+        intersect(s.allowed, s.fit, s.next);
+        std::swap(s.allowed, s.next);
+        if (s.allowed.empty()) return -1;
       }
     }
-    return allowed.front().lo;
+    return s.allowed.front().lo;
   }
 
   /// The area of the page's box around its pieces with piece i placed at `at`.
@@ -398,6 +403,7 @@ class Nester {
     const Prepared& p = prepared_[i];
     bool found = false;
     double best_box = 0;
+    SpanScratch scratch;
     for (int ti = 0; ti < static_cast<int>(p.turns.size()); ++ti) {
       const Turn& t = p.turns[ti];
       if (!t.fits || (ti < o_.rotations && ti % stride != 0)) continue;
@@ -405,7 +411,7 @@ class Nester {
       // Under the highest rule no lower row can win; under the box rule any row can.
       for (int row = top; row >= 0 && (!found || rule == SpotRule::smallest_box || row >= best.row);
            --row) {
-        const double x = leftmost_x(page, t, row);
+        const double x = leftmost_x(page, t, row, scratch);
         if (x < 0) continue;
         const Placed at{i, ti, row, x};
         const double box = rule == SpotRule::smallest_box ? box_area_with(page, at) : 0.0;
