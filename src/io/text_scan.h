@@ -1,7 +1,8 @@
 #pragma once
 /// \file text_scan.h
 /// Small, locale-independent helpers for the hand-written text readers (OBJ, OFF, ASCII STL and
-/// PLY). Internal to src/io.
+/// PLY, and evaluate's reading of a kit's pieces.obj and pages). Not part of the library's
+/// interface.
 
 #include <charconv>
 #include <cstdint>
