@@ -52,7 +52,7 @@ struct KitOptions {
   /// stage works on that; the coverage and `evaluate` measure the kit against the input.
   int simplify_above = 200000;
   int simplify_faces = 50000;
-  double simplify_error_mm = 0.2;
+  double simplify_error_mm = 0.5;
   /// segment_quadrics' options; min_region_area is set from min_region_mm2 and size_mm.
   SegmentOptions segment;
   bool auto_parts = false;  ///< parts by CGAL's shape diameter function (segment.face_part unset)
