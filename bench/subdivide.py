@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """Splits every triangle of a mesh 1 -> 4 at its edge midpoints LEVELS times (the same surface,
 4^LEVELS as many faces) and writes a binary STL: a real mesh at scan size for scripts/bench.
-Reads OFF or OBJ (faces fanned into triangles). Usage: subdivide.py IN LEVELS OUT.stl"""
-import struct, sys
+With NOISE, every vertex after the split moves by Gaussian noise of that standard deviation
+(relative to the bounding-box diagonal; seeded, so the file is the same every time), as the
+vertices of a raw scan scatter about its surface. Reads OFF or OBJ (faces fanned into
+triangles). Usage: subdivide.py IN LEVELS OUT.stl [NOISE]"""
+import math, random, struct, sys
 
 
 def read_off(path):
@@ -31,6 +34,7 @@ def read_obj(path):
 
 
 src, levels, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+noise = float(sys.argv[4]) if len(sys.argv) > 4 else 0.0
 V, F = (read_obj if src.lower().endswith(".obj") else read_off)(src)
 for _ in range(levels):
     mid = {}
@@ -48,6 +52,12 @@ for _ in range(levels):
         x, y, z = midpoint(a, b), midpoint(b, c), midpoint(c, a)
         G += [(a, x, z), (x, b, y), (z, y, c), (x, y, z)]
     F = G
+if noise > 0:
+    lo = [min(v[k] for v in V) for k in range(3)]
+    hi = [max(v[k] for v in V) for k in range(3)]
+    sigma = noise * math.dist(lo, hi)
+    rng = random.Random(11)
+    V = [tuple(c + rng.gauss(0, sigma) for c in v) for v in V]
 record = struct.Struct("<12fH")
 data = bytearray(b"\0" * 80) + struct.pack("<I", len(F))
 for a, b, c in F:
