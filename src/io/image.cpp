@@ -7,6 +7,7 @@
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "core/errors.h"
@@ -130,13 +131,19 @@ std::string encode_png(const Image& image) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGBA;
-  png_alloc_size_t size = 0;
-  if (!png_image_write_to_memory(&png, nullptr, &size, 0, image.rgba.data(), 0, nullptr))
-    throw InputError(std::string("encode_png: ") + png.message);
-  std::string out(size, '\0');
-  if (!png_image_write_to_memory(&png, out.data(), &size, 0, image.rgba.data(), 0, nullptr))
-    throw InputError(std::string("encode_png: ") + png.message);
-  out.resize(size);
+  // Into a memory stream that grows as it is written: one pass of the compressor (asking
+  // png_image_write_to_memory for the size first compresses the whole image twice).
+  char* data = nullptr;
+  std::size_t size = 0;
+  std::FILE* stream = open_memstream(&data, &size);
+  if (!stream) throw InputError("encode_png: cannot open a memory stream");
+  const bool ok = png_image_write_to_stdio(&png, stream, 0, image.rgba.data(), 0, nullptr) != 0;
+  const bool closed = std::fclose(stream) == 0;
+  std::string out;
+  if (ok && closed) out.assign(data, size);
+  std::free(data);
+  if (!ok) throw InputError(std::string("encode_png: ") + png.message);
+  if (!closed) throw InputError("encode_png: the memory stream could not be closed");
   return out;
 }
 
