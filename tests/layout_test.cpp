@@ -9,6 +9,7 @@
 #include <map>
 #include <numbers>
 
+#include "cgal/minkowski_sum.h"
 #include "cgal/polygon_boolean.h"
 #include "core/polygon2d.h"
 #include "cut/piece_split.h"
@@ -164,6 +165,25 @@ void expect_apart_on_pages(const std::vector<NestShape>& shapes, const NestResul
       EXPECT_GE(loops_distance(placed[i], placed[k]), gap - 1e-6) << i << " and " << k;
     }
   }
+}
+
+TEST(MinkowskiSum, HolesTooSmallForTheShapeAreFilledAndTheOthersShrink) {
+  // A 100 mm square with two 30 mm square holes and, after them, three 1 mm ones; summed with
+  // a 5 mm square: a 105 mm square, the big holes 25 mm, the small ones filled. (CGAL 5.5's own
+  // hole filter erased past the end of its list on holes like these: several to drop, behind
+  // the ones it keeps.)
+  auto square = [](double x, double y, double side) {
+    return std::vector<Vec2>{{x, y}, {x + side, y}, {x + side, y + side}, {x, y + side}};
+  };
+  PolygonWithHoles a;
+  a.outer = square(0, 0, 100);
+  a.holes = {square(10, 10, 30), square(60, 10, 30), square(50, 50, 1), square(60, 60, 1),
+             square(50, 80, 1)};
+  for (auto& h : a.holes) std::reverse(h.begin(), h.end());
+  const PolygonWithHoles sum = cgal::minkowski_sum(a, square(0, 0, 5));
+  EXPECT_NEAR(signed_area(sum.outer), 105.0 * 105.0, 1e-9);
+  ASSERT_EQ(sum.holes.size(), 2u);
+  for (const auto& h : sum.holes) EXPECT_NEAR(std::abs(signed_area(h)), 25.0 * 25.0, 1e-9);
 }
 
 TEST(Nest, RowCoversOfADiskAreItsChordsOverEachBand) {
