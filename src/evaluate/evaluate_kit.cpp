@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -423,12 +424,16 @@ class BorderIndex {
  public:
   BorderIndex(const Mesh& m, double tolerance)
       : tol_(tolerance), cell_(std::max(4 * tolerance, 1e-6)) {
-    std::map<std::pair<int, int>, int> count;
+    // The edges of one face only: every edge's key sorted, the keys that appear once.
+    std::vector<std::uint64_t> keys;
+    keys.reserve(3 * m.F.size());
     for (const Tri& t : m.F)
-      for (int k = 0; k < 3; ++k) ++count[edge_key(t[k], t[(k + 1) % 3])];
-    for (const auto& [k, c] : count) {
-      if (c != 1) continue;
-      const Vec3 &a = m.V[k.first], &b = m.V[k.second];
+      for (int k = 0; k < 3; ++k) keys.push_back(packed_edge_key(t[k], t[(k + 1) % 3]));
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t u = 0; u < keys.size(); ++u) {
+      if ((u > 0 && keys[u - 1] == keys[u]) || (u + 1 < keys.size() && keys[u + 1] == keys[u]))
+        continue;
+      const Vec3 &a = m.V[keys[u] >> 32], &b = m.V[keys[u] & 0xffffffffu];
       const int id = static_cast<int>(segments_.size());
       segments_.push_back({a, b});
       // Samples at most half a cell apart: every point within tol of the edge is within
