@@ -1,5 +1,8 @@
 #include "layout/layout.h"
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -7,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <numeric>
 #include <set>
 
 #include "core/deadline.h"
@@ -1099,7 +1103,9 @@ std::set<int> drop_one_sided_labels(const std::vector<std::vector<Label>*>& labe
 /// label. A few such rounds; what stays one-sided after them is left out without placing
 /// again.
 void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& out) {
-  TextMetrics metrics;
+  // One text measurer per thread (each has its own Pango font map); pieces are placed in
+  // parallel, each on its own.
+  tbb::enumerable_thread_specific<TextMetrics> metrics_of_thread;
   LabelPlacementOptions lo;
   const int np = static_cast<int>(drafts.size());
   std::vector<char> left_out(out.glue.size(), 0);  // pairs left out on both sides
@@ -1133,7 +1139,7 @@ void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& ou
       glue_of.push_back(e.glue);
     }
     std::vector<char> ok;
-    std::vector<Label> labels = place_labels(d.loops, req, metrics, lo, ok);
+    std::vector<Label> labels = place_labels(d.loops, req, metrics_of_thread.local(), lo, ok);
     d.labels.clear();
     for (std::size_t k = 0; k < labels.size(); ++k) {
       labels[k].glue = glue_of[k];
@@ -1143,8 +1149,18 @@ void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& ou
         failed.push_back(glue_of[k]);
     }
   };
+  // The pieces `which` placed at once; the pairs that failed on any of them, in the pieces'
+  // order.
+  auto place_all = [&](const std::vector<int>& which, std::vector<int>& failed) {
+    std::vector<std::vector<int>> failed_on(which.size());
+    tbb::parallel_for(std::size_t(0), which.size(),
+                      [&](std::size_t q) { place(which[q], failed_on[q]); });
+    for (const std::vector<int>& f : failed_on) failed.insert(failed.end(), f.begin(), f.end());
+  };
+  std::vector<int> all(static_cast<std::size_t>(np));
+  std::iota(all.begin(), all.end(), 0);
   std::vector<int> failed;
-  for (int i = 0; i < np; ++i) place(i, failed);
+  place_all(all, failed);
   std::sort(failed.begin(), failed.end());
   failed.erase(std::unique(failed.begin(), failed.end()), failed.end());
   if (!failed.empty()) {
@@ -1154,7 +1170,7 @@ void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& ou
       again.insert(out.glue[g].pieces[0]), again.insert(out.glue[g].pieces[1]);
     }
     std::vector<int> still;
-    for (int i : again) place(i, still);
+    place_all(std::vector<int>(again.begin(), again.end()), still);
     out.notes.push_back(std::to_string(failed.size()) +
                         " glued pairs are labelled by their number, for want of room");
   }
@@ -1164,7 +1180,7 @@ void label_pieces(std::vector<Draft>& drafts, const LayoutOptions& o, Layout& ou
     const std::set<int> touched = drop_one_sided_labels(lists, left_out);
     if (touched.empty()) break;
     std::vector<int> ignored;
-    for (int i : touched) place(i, ignored);
+    place_all(std::vector<int>(touched.begin(), touched.end()), ignored);
   }
   drop_one_sided_labels(lists, left_out);
 }
