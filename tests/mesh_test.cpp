@@ -148,6 +148,57 @@ TEST(TriangleGrid, NearestAgreesWithBruteForceNearAndFarWithAndWithoutARadius) {
   }
 }
 
+TEST(TriangleGrid, ATriangleMeetsTheBoxesItCrossesNotThoseItsBoundingBoxOnlyCovers) {
+  const Vec3 half{0.5, 0.5, 0.5};
+  // A long diagonal sliver in the plane z = 0 from (0, 0) to (10, 10.2): it crosses the unit
+  // box about (5, 5) but not the one about (8, 2), inside its bounding box.
+  const Vec3 a{0, 0, 0}, b{10, 10, 0}, c{10, 10.2, 0};
+  EXPECT_TRUE(triangle_meets_box(a, b, c, {5, 5, 0}, half));
+  EXPECT_FALSE(triangle_meets_box(a, b, c, {8, 2, 0}, half));
+  EXPECT_FALSE(triangle_meets_box(a, b, c, {5, 5, 0.6}, half));  // above its plane
+  EXPECT_TRUE(triangle_meets_box(a, b, c, {5, 5, 0.5}, half));   // touching it
+  // A tilted triangle through a box's corner region only: separated by an edge axis.
+  EXPECT_FALSE(
+      triangle_meets_box({1.2, 0, 0}, {0, 1.2, 0}, {0, 0, 1.2}, {0, 0, 0}, {0.3, 0.3, 0.3}));
+  EXPECT_TRUE(
+      triangle_meets_box({1.2, 0, 0}, {0, 1.2, 0}, {0, 0, 1.2}, {0.4, 0.4, 0.4}, {0.3, 0.3, 0.3}));
+  // A triangle without area (a segment) is kept where its bounding box meets the box.
+  EXPECT_TRUE(triangle_meets_box({-1, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 0.2, 0}, half));
+}
+
+TEST(MeshDistance, SliversAreSampledAlongTheirLengthAndFoundFromAnywhere) {
+  // A disk as a CAD export makes it: a fan of 360 slivers from its centre, and the same fan
+  // 0.25 above. Every sample, vertex or on a face, is 0.25 from the other disk; the grid finds
+  // the nearest sliver from inside a cell that dozens of them only pass by.
+  Mesh a;
+  a.V.push_back({0, 0, 0});
+  for (int k = 0; k < 360; ++k) {
+    const double t = 2 * std::numbers::pi * k / 360;
+    a.V.push_back({std::cos(t), std::sin(t), 0});
+  }
+  for (int k = 0; k < 360; ++k) a.F.push_back({0, 1 + k, 1 + (k + 1) % 360});
+  Mesh b = a;
+  for (Vec3& v : b.V) v[2] = 0.25;
+  EXPECT_NEAR(sampled_hausdorff(a, b, 0.02, 1.0), 0.25, 1e-12);
+  EXPECT_NEAR(sampled_mean_distance(a, b, 0.02, 1.0), 0.25, 1e-12);
+  // Half the upper disk gone: the lower disk's far rim is farthest, at the distance from the
+  // rim point (−1, 0, 0) to the upper half disk's edge along y = 0.
+  Mesh half;
+  half.V = b.V;
+  for (int k = 0; k < 180; ++k) half.F.push_back(b.F[k]);
+  const FarthestSample far = sampled_farthest(a, half, 0.05, 10.0);
+  double exact = 0;
+  for (const Vec3& p : a.V) {
+    double d = 1e300;
+    for (const Tri& t : half.F)
+      d = std::min(
+          d, distance(p, closest_point_on_triangle(p, half.V[t[0]], half.V[t[1]], half.V[t[2]])));
+    exact = std::max(exact, d);
+  }
+  EXPECT_GE(far.distance, exact - 1e-12);
+  EXPECT_LE(far.distance, std::hypot(1.0, 0.25) + 1e-12);
+}
+
 TEST(MeshDistance, TheFarthestSampleIsTheBruteForceOneWhateverTheSearchSkips) {
   // A torus's vertices against a coarser torus (spacing above every edge: the vertices are
   // the samples): the farthest vertex and its distance as an exhaustive search finds them,

@@ -14,9 +14,52 @@ namespace qc {
 
 namespace {
 
-/// A grid over the target with cells about twice its mean edge: a few triangles per cell.
+/// A grid over the target with cells about twice the size of its triangles — their mean edge,
+/// or where they are slivers (CAD fans, long cylinder walls) √(2 × mean area), which is about
+/// the edge of a well-shaped triangle: a few triangles per cell either way (a sliver is listed
+/// in every cell along it).
 TriangleGrid target_grid(const Mesh& to, double spacing) {
-  return TriangleGrid(to, std::max({2 * mean_edge_length(to), spacing, 1e-9}));
+  double area = 0;
+  for (const Tri& t : to.F)
+    area += 0.5 * norm(cross(to.V[t[1]] - to.V[t[0]], to.V[t[2]] - to.V[t[0]]));
+  const double size =
+      std::min(mean_edge_length(to),
+               std::sqrt(2 * area / static_cast<double>(std::max<std::size_t>(to.F.size(), 1))));
+  return TriangleGrid(to, std::max({2 * size, spacing, 1e-9}));
+}
+
+/// Calls visit(point) for sample points of triangle (a, b, c) at most `spacing` apart: rows
+/// parallel to its longest edge, √3/2 · spacing apart from that edge to the opposite corner,
+/// each row sampled from end to end at most `spacing` apart — the density of a triangular
+/// lattice of that edge, whatever the triangle's shape (a lattice along two edges would put
+/// (L/spacing)²/2 points on a sliver of length L). Every point of the triangle lies within
+/// `spacing` of a sample: its projection onto the nearer row on the longest edge's side lies on
+/// that row (the rows shorten towards the corner), within spacing/2 of a sample and √3/2 ·
+/// spacing across. Without `corners` the three corners are left out (they are the vertices). A
+/// triangle whose longest edge is at most `spacing` has no samples.
+template <typename Visit>
+void triangle_samples(const Vec3& a, const Vec3& b, const Vec3& c, double spacing, bool corners,
+                      Visit&& visit) {
+  const double ab = distance(a, b), bc = distance(b, c), ca = distance(c, a);
+  const double longest = std::max({ab, bc, ca});
+  if (!(longest > spacing)) return;
+  // p0 → p1 the longest edge, p2 the corner opposite.
+  const Vec3& p0 = ab == longest ? a : bc == longest ? b : c;
+  const Vec3& p1 = ab == longest ? b : bc == longest ? c : a;
+  const Vec3& p2 = ab == longest ? c : bc == longest ? a : b;
+  const double height = norm(cross(p1 - p0, p2 - p0)) / longest;
+  const int rows =
+      std::max(1, static_cast<int>(std::ceil(height / (0.8660254037844386 * spacing))));
+  for (int k = 0; k < rows; ++k) {
+    const double t = static_cast<double>(k) / rows;
+    const Vec3 q0 = p0 + t * (p2 - p0), q1 = p1 + t * (p2 - p1);
+    const int steps = std::max(1, static_cast<int>(std::ceil((1 - t) * longest / spacing)));
+    for (int i = 0; i <= steps; ++i) {
+      if (k == 0 && !corners && (i == 0 || i == steps)) continue;
+      visit(q0 + (static_cast<double>(i) / steps) * (q1 - q0));
+    }
+  }
+  if (corners) visit(p2);
 }
 
 }  // namespace
@@ -68,17 +111,9 @@ FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing
       farther);
   auto worst_on_face = [&](std::size_t f, Far worst) {
     const Tri& t = from.F[f];
-    const Vec3 &a = from.V[t[0]], &b = from.V[t[1]], &c = from.V[t[2]];
-    const double longest = std::max({distance(a, b), distance(b, c), distance(c, a)});
-    const int n = static_cast<int>(std::ceil(longest / spacing));
-    if (n <= 1) return worst;
-    for (int i = 0; i <= n; ++i)
-      for (int j = 0; i + j <= n; ++j) {
-        if ((i == 0 && j == 0) || (i == n) || (j == n)) continue;  // the corners are vertices
-        const double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n;
-        const Vec3 p = a + u * (b - a) + v * (c - a);
-        worst = farther(worst, Far{dist(p, worst.d), from.V.size() + f, p});
-      }
+    triangle_samples(from.V[t[0]], from.V[t[1]], from.V[t[2]], spacing, false, [&](const Vec3& p) {
+      worst = farther(worst, Far{dist(p, worst.d), from.V.size() + f, p});
+    });
     return worst;
   };
   const Far worst_faces = tbb::parallel_reduce(
@@ -107,8 +142,6 @@ double sampled_mean_distance(const Mesh& from, const Mesh& to, double spacing,
   tbb::parallel_for(std::size_t(0), from.F.size(), [&](std::size_t f) {
     const Tri& t = from.F[f];
     const Vec3 &a = from.V[t[0]], &b = from.V[t[1]], &c = from.V[t[2]];
-    const double longest = std::max({distance(a, b), distance(b, c), distance(c, a)});
-    const int n = std::max(1, static_cast<int>(std::ceil(longest / spacing)));
     double sum = 0;
     int count = 0;
     auto add = [&](const Vec3& p) {
@@ -117,15 +150,8 @@ double sampled_mean_distance(const Mesh& from, const Mesh& to, double spacing,
       sum += d;
       ++count;
     };
-    if (n == 1) {
-      add((1.0 / 3) * (a + b + c));
-    } else {
-      for (int i = 0; i <= n; ++i)
-        for (int j = 0; i + j <= n; ++j) {
-          const double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n;
-          add(a + u * (b - a) + v * (c - a));
-        }
-    }
+    triangle_samples(a, b, c, spacing, true, add);
+    if (count == 0) add((1.0 / 3) * (a + b + c));
     area[f] = 0.5 * norm(cross(b - a, c - a));
     weighted[f] = area[f] * sum / count;
   });

@@ -8,10 +8,11 @@ namespace qc {
 
 /// One-sided Hausdorff distance from `from` to `to`: the largest distance from a sample of
 /// `from` to the nearest point of `to` (exact point–triangle distances). Samples: every vertex
-/// and a triangular lattice on every face with spacing at most `spacing`, so the result is
-/// at most spacing/√3 below the true distance (distance to a mesh is 1-Lipschitz). Units of the
-/// meshes. A sample farther than `max_distance` from `to` counts as max_distance (the search stops
-/// there).
+/// and, on every face longer than `spacing`, rows along its longest edge sampled at most
+/// `spacing` apart (the density of a triangular lattice of that edge, on a sliver as on a
+/// well-shaped face), so the result is at most `spacing` below the true distance (distance to
+/// a mesh is 1-Lipschitz). Units of the meshes. A sample farther than `max_distance` from `to`
+/// counts as max_distance (the search stops there).
 double sampled_hausdorff(const Mesh& from, const Mesh& to, double spacing, double max_distance);
 
 /// Where sampled_hausdorff is attained: the sample of `from` farthest from `to`.
@@ -25,7 +26,7 @@ FarthestSample sampled_farthest(const Mesh& from, const Mesh& to, double spacing
                                 double max_distance);
 
 /// Area-weighted mean distance from `from` to `to`: on every face of `from`, the mean distance
-/// of the same lattice points (spacing at most `spacing`; the centroid for small faces),
+/// of the same samples, corners included (the centroid for faces no longer than `spacing`),
 /// weighted by the face's area. Capped at max_distance like sampled_hausdorff. Summed in face
 /// order, so the result does not depend on the thread count.
 double sampled_mean_distance(const Mesh& from, const Mesh& to, double spacing, double max_distance);

@@ -1,8 +1,10 @@
 #include "mesh/triangle_grid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/errors.h"
 
@@ -33,6 +35,36 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
     return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
   const double denom = 1 / (va + vb + vc);
   return a + (vb * denom) * ab + (vc * denom) * ac;
+}
+
+namespace {
+
+/// Whether the values' interval [min, max] misses [−r, r].
+bool apart(double p0, double p1, double p2, double r) {
+  return std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r;
+}
+
+}  // namespace
+
+bool triangle_meets_box(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& centre,
+                        const Vec3& half) {
+  const Vec3 v0 = a - centre, v1 = b - centre, v2 = c - centre;
+  for (int d = 0; d < 3; ++d)
+    if (apart(v0[d], v1[d], v2[d], half[d])) return false;
+  const std::array<Vec3, 3> edge{v1 - v0, v2 - v1, v0 - v2};
+  for (const Vec3& e : edge)
+    for (int d = 0; d < 3; ++d) {
+      // The axis e × u_d (u_d the d-th unit vector).
+      Vec3 axis{0, 0, 0};
+      const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+      axis[d1] = e[d2];
+      axis[d2] = -e[d1];
+      const double r = half[d1] * std::abs(axis[d1]) + half[d2] * std::abs(axis[d2]);
+      if (apart(dot(axis, v0), dot(axis, v1), dot(axis, v2), r)) return false;
+    }
+  const Vec3 n = cross(edge[0], edge[1]);
+  const double r = half[0] * std::abs(n[0]) + half[1] * std::abs(n[1]) + half[2] * std::abs(n[2]);
+  return std::abs(dot(n, v0)) <= r;
 }
 
 TriangleGrid::TriangleGrid(const Mesh& m, double cell) : mesh_(m), cell_(cell) {
@@ -70,29 +102,38 @@ TriangleGrid::TriangleGrid(const Mesh& m, double cell) : mesh_(m), cell_(cell) {
                       dims_[d] - 1);
   };
   start_.assign(static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]) + 1, 0);
-  // Two passes: count per cell, then fill (compressed rows).
-  for (int pass = 0; pass < 2; ++pass) {
-    std::vector<long long> fill;
-    if (pass == 1) {
-      for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-      tris_.resize(static_cast<std::size_t>(start_.back()));
-      fill.assign(start_.begin(), start_.end() - 1);
-    }
-    for (std::size_t f = 0; f < nf; ++f) {
-      const long long i0 = cell_of(box[f][0], 0), i1 = cell_of(box[f][1], 0);
-      const long long j0 = cell_of(box[f][0], 1), j1 = cell_of(box[f][1], 1);
-      const long long l0 = cell_of(box[f][0], 2), l1 = cell_of(box[f][1], 2);
-      for (long long l = l0; l <= l1; ++l)
-        for (long long j = j0; j <= j1; ++j)
-          for (long long i = i0; i <= i1; ++i) {
-            const std::size_t c = static_cast<std::size_t>((l * dims_[1] + j) * dims_[0] + i);
-            if (pass == 0)
-              ++start_[c + 1];
-            else
-              tris_[static_cast<std::size_t>(fill[c]++)] = static_cast<int>(f);
-          }
-    }
+  // The cells each triangle meets, as (cell, triangle) in triangle order; then compressed rows
+  // (a stable counting sort by cell keeps each cell's triangles in index order). A triangle
+  // within one cell needs no test.
+  const double grow =
+      1e-9 * cell_ + 1e-12 * std::max({std::abs(lo_[0]), std::abs(lo_[1]), std::abs(lo_[2]),
+                                       std::abs(hi_[0]), std::abs(hi_[1]), std::abs(hi_[2])});
+  const Vec3 half{0.5 * cell_ + grow, 0.5 * cell_ + grow, 0.5 * cell_ + grow};
+  std::vector<std::pair<std::size_t, int>> hits;
+  hits.reserve(2 * nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Tri& t = m.F[f];
+    const long long i0 = cell_of(box[f][0], 0), i1 = cell_of(box[f][1], 0);
+    const long long j0 = cell_of(box[f][0], 1), j1 = cell_of(box[f][1], 1);
+    const long long l0 = cell_of(box[f][0], 2), l1 = cell_of(box[f][1], 2);
+    const bool one_cell = i0 == i1 && j0 == j1 && l0 == l1;
+    for (long long l = l0; l <= l1; ++l)
+      for (long long j = j0; j <= j1; ++j)
+        for (long long i = i0; i <= i1; ++i) {
+          const Vec3 centre{lo_[0] + (static_cast<double>(i) + 0.5) * cell_,
+                            lo_[1] + (static_cast<double>(j) + 0.5) * cell_,
+                            lo_[2] + (static_cast<double>(l) + 0.5) * cell_};
+          if (!one_cell && !triangle_meets_box(m.V[t[0]], m.V[t[1]], m.V[t[2]], centre, half))
+            continue;
+          hits.emplace_back(static_cast<std::size_t>((l * dims_[1] + j) * dims_[0] + i),
+                            static_cast<int>(f));
+        }
   }
+  for (const auto& [c, f] : hits) ++start_[c + 1];
+  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  tris_.resize(hits.size());
+  std::vector<long long> fill(start_.begin(), start_.end() - 1);
+  for (const auto& [c, f] : hits) tris_[static_cast<std::size_t>(fill[c]++)] = f;
 }
 
 int TriangleGrid::nearest(const Vec3& p, double radius, double& dist, double enough) const {

@@ -16,10 +16,19 @@ double mean_edge_length(const Mesh& mesh);
 /// The point of triangle (a, b, c) closest to p (Ericson, Real-Time Collision Detection, §5.1.5).
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
+/// Whether triangle (a, b, c) meets the axis-aligned box of that centre and half extents
+/// (closed sets): the separating-axis test of Akenine-Möller (2001) — the box's three axes, the
+/// triangle's normal and the nine cross products of its edges with the axes. A triangle without
+/// area is tested on the axes alone and its edges' (a point or segment is kept where its box
+/// meets the box: conservative).
+bool triangle_meets_box(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& centre,
+                        const Vec3& half);
+
 /// A mesh's triangles bucketed in a uniform grid over their bounding box: each triangle is
-/// listed in every cell its bounding box meets, so long thin CAD triangles are found from
-/// anywhere along them. The cells are one flat array (the cell edge grows if the box would need
-/// more than 16 cells per triangle, at least 2²⁰ cells).
+/// listed in every cell it meets (triangle_meets_box, each cell grown by a hair so that no
+/// rounding leaves a touching triangle out), so long thin CAD triangles are found from anywhere
+/// along them and crowd no cell they only pass by. The cells are one flat array (the cell edge
+/// grows if the box would need more than 16 cells per triangle, at least 2²⁰ cells).
 class TriangleGrid {
  public:
   /// \param cell edge of a grid cell, in the mesh's units (> 0)
