@@ -3,8 +3,8 @@
 4^LEVELS as many faces) and writes a binary STL: a real mesh at scan size for scripts/bench.
 With NOISE, every vertex after the split moves by Gaussian noise of that standard deviation
 (relative to the bounding-box diagonal; seeded, so the file is the same every time), as the
-vertices of a raw scan scatter about its surface. Reads OFF or OBJ (faces fanned into
-triangles). Usage: subdivide.py IN LEVELS OUT.stl [NOISE]"""
+vertices of a raw scan scatter about its surface. Reads OFF, OBJ (faces fanned into
+triangles) or STL. Usage: subdivide.py IN LEVELS OUT.stl [NOISE]"""
 import math, random, struct, sys
 
 
@@ -33,9 +33,31 @@ def read_obj(path):
     return V, F
 
 
+def read_stl(path):
+    """ASCII or binary STL, its corners welded where they are the same point."""
+    data = open(path, "rb").read()
+    corners = []
+    if data[:5] == b"solid" and b"facet" in data[:512]:
+        corners = [tuple(map(float, l.split()[1:4])) for l in data.decode().splitlines()
+                   if l.strip().startswith("vertex")]
+    else:
+        count = struct.unpack_from("<I", data, 80)[0]
+        for i in range(count):
+            f = struct.unpack_from("<12f", data, 84 + 50 * i)
+            corners += [f[3:6], f[6:9], f[9:12]]
+    index, V = {}, []
+    for p in corners:
+        if p not in index:
+            index[p] = len(V)
+            V.append(p)
+    ids = [index[p] for p in corners]
+    return V, [tuple(ids[i:i + 3]) for i in range(0, len(ids), 3)]
+
+
 src, levels, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 noise = float(sys.argv[4]) if len(sys.argv) > 4 else 0.0
-V, F = (read_obj if src.lower().endswith(".obj") else read_off)(src)
+ext = src.lower().rsplit(".", 1)[-1]
+V, F = {"obj": read_obj, "stl": read_stl}.get(ext, read_off)(src)
 for _ in range(levels):
     mid = {}
 

@@ -14,17 +14,18 @@ namespace qc {
 
 namespace {
 
-/// A grid over the target with cells about twice the size of its triangles — their mean edge,
-/// or where they are slivers (CAD fans, long cylinder walls) √(2 × mean area), which is about
-/// the edge of a well-shaped triangle: a few triangles per cell either way (a sliver is listed
-/// in every cell along it).
+/// A grid over the target with cells about twice the size of its triangles: their mean edge,
+/// or where most are slivers (CAD fans, long cylinder walls: √(2 × mean area), about the edge
+/// of a well-shaped triangle of that area, is under half the mean edge) that size instead — a
+/// few triangles per cell either way (a sliver is listed in every cell along it).
 TriangleGrid target_grid(const Mesh& to, double spacing) {
   double area = 0;
   for (const Tri& t : to.F)
     area += 0.5 * norm(cross(to.V[t[1]] - to.V[t[0]], to.V[t[2]] - to.V[t[0]]));
-  const double size =
-      std::min(mean_edge_length(to),
-               std::sqrt(2 * area / static_cast<double>(std::max<std::size_t>(to.F.size(), 1))));
+  const double edge = mean_edge_length(to);
+  const double shape =
+      std::sqrt(2 * area / static_cast<double>(std::max<std::size_t>(to.F.size(), 1)));
+  const double size = shape < 0.5 * edge ? shape : edge;
   return TriangleGrid(to, std::max({2 * size, spacing, 1e-9}));
 }
 

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <utility>
 
 #include "core/errors.h"
 
@@ -102,38 +101,42 @@ TriangleGrid::TriangleGrid(const Mesh& m, double cell) : mesh_(m), cell_(cell) {
                       dims_[d] - 1);
   };
   start_.assign(static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]) + 1, 0);
-  // The cells each triangle meets, as (cell, triangle) in triangle order; then compressed rows
-  // (a stable counting sort by cell keeps each cell's triangles in index order). A triangle
-  // within one cell needs no test.
+  // A triangle whose bounding box spans at most two cells along every axis is listed in all of
+  // them (a few, and nearly all met); a longer one only in the cells it meets. Two passes: count
+  // per cell, then fill (compressed rows, each cell's triangles in index order).
   const double grow =
       1e-9 * cell_ + 1e-12 * std::max({std::abs(lo_[0]), std::abs(lo_[1]), std::abs(lo_[2]),
                                        std::abs(hi_[0]), std::abs(hi_[1]), std::abs(hi_[2])});
   const Vec3 half{0.5 * cell_ + grow, 0.5 * cell_ + grow, 0.5 * cell_ + grow};
-  std::vector<std::pair<std::size_t, int>> hits;
-  hits.reserve(2 * nf);
-  for (std::size_t f = 0; f < nf; ++f) {
-    const Tri& t = m.F[f];
-    const long long i0 = cell_of(box[f][0], 0), i1 = cell_of(box[f][1], 0);
-    const long long j0 = cell_of(box[f][0], 1), j1 = cell_of(box[f][1], 1);
-    const long long l0 = cell_of(box[f][0], 2), l1 = cell_of(box[f][1], 2);
-    const bool one_cell = i0 == i1 && j0 == j1 && l0 == l1;
-    for (long long l = l0; l <= l1; ++l)
-      for (long long j = j0; j <= j1; ++j)
-        for (long long i = i0; i <= i1; ++i) {
-          const Vec3 centre{lo_[0] + (static_cast<double>(i) + 0.5) * cell_,
-                            lo_[1] + (static_cast<double>(j) + 0.5) * cell_,
-                            lo_[2] + (static_cast<double>(l) + 0.5) * cell_};
-          if (!one_cell && !triangle_meets_box(m.V[t[0]], m.V[t[1]], m.V[t[2]], centre, half))
-            continue;
-          hits.emplace_back(static_cast<std::size_t>((l * dims_[1] + j) * dims_[0] + i),
-                            static_cast<int>(f));
-        }
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<long long> fill;
+    if (pass == 1) {
+      for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+      tris_.resize(static_cast<std::size_t>(start_.back()));
+      fill.assign(start_.begin(), start_.end() - 1);
+    }
+    for (std::size_t f = 0; f < nf; ++f) {
+      const Tri& t = m.F[f];
+      const long long i0 = cell_of(box[f][0], 0), i1 = cell_of(box[f][1], 0);
+      const long long j0 = cell_of(box[f][0], 1), j1 = cell_of(box[f][1], 1);
+      const long long l0 = cell_of(box[f][0], 2), l1 = cell_of(box[f][1], 2);
+      const bool long_one = i1 - i0 > 1 || j1 - j0 > 1 || l1 - l0 > 1;
+      for (long long l = l0; l <= l1; ++l)
+        for (long long j = j0; j <= j1; ++j)
+          for (long long i = i0; i <= i1; ++i) {
+            const Vec3 centre{lo_[0] + (static_cast<double>(i) + 0.5) * cell_,
+                              lo_[1] + (static_cast<double>(j) + 0.5) * cell_,
+                              lo_[2] + (static_cast<double>(l) + 0.5) * cell_};
+            if (long_one && !triangle_meets_box(m.V[t[0]], m.V[t[1]], m.V[t[2]], centre, half))
+              continue;
+            const std::size_t c = static_cast<std::size_t>((l * dims_[1] + j) * dims_[0] + i);
+            if (pass == 0)
+              ++start_[c + 1];
+            else
+              tris_[static_cast<std::size_t>(fill[c]++)] = static_cast<int>(f);
+          }
+    }
   }
-  for (const auto& [c, f] : hits) ++start_[c + 1];
-  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-  tris_.resize(hits.size());
-  std::vector<long long> fill(start_.begin(), start_.end() - 1);
-  for (const auto& [c, f] : hits) tris_[static_cast<std::size_t>(fill[c]++)] = f;
 }
 
 int TriangleGrid::nearest(const Vec3& p, double radius, double& dist, double enough) const {

@@ -25,8 +25,9 @@ bool triangle_meets_box(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
                         const Vec3& half);
 
 /// A mesh's triangles bucketed in a uniform grid over their bounding box: each triangle is
-/// listed in every cell it meets (triangle_meets_box, each cell grown by a hair so that no
-/// rounding leaves a touching triangle out), so long thin CAD triangles are found from anywhere
+/// listed in every cell of its bounding box, or where that box spans more than two cells along
+/// an axis, in every cell it meets (triangle_meets_box, each cell grown by a hair so that no
+/// rounding leaves a touching triangle out): long thin CAD triangles are found from anywhere
 /// along them and crowd no cell they only pass by. The cells are one flat array (the cell edge
 /// grows if the box would need more than 16 cells per triangle, at least 2²⁰ cells).
 class TriangleGrid {
