@@ -1295,6 +1295,35 @@ TEST(DevelopableSurface, ASphericalCapBendsFlatWithItsRimHeldAndThenUnfoldsWitho
   EXPECT_LE(after.max_boundary_error, 1e-12);
 }
 
+TEST(DevelopableSurface, RoundsPressingOnAConePointItsOutlineHoldsStopEarlyConvergingOnesDoNot) {
+  // A cone 0.6 high over the unit disk, 1 141 interior vertices (more than free rounds take):
+  // with its rim held it bends towards the disk until the angle bound refuses every step that
+  // would gain, and the steps it lets through creep on a few per cent a round. Those rounds end
+  // once two in a row show it; the defect left is the same to a few per cent, a dart's work.
+  const Mesh cone = disk_surface(20, [](double rho, double phi) {
+    return Vec3{rho * std::cos(phi), rho * std::sin(phi), 0.6 * (1 - rho)};
+  });
+  DevelopableOptions creep;
+  creep.cone_rounds = 0;
+  DevelopableReport all, stopped;
+  developable_surface(cone, creep, &all);
+  developable_surface(cone, {}, &stopped);
+  EXPECT_FALSE(all.cone);
+  EXPECT_TRUE(stopped.cone);
+  EXPECT_LT(stopped.iterations, all.iterations);  // measured: 5 rounds against 8
+  EXPECT_GT(stopped.defect, 0.01);                // a cone point remains either way
+  EXPECT_LE(stopped.defect, 1.1 * all.defect);    // measured: 0.0342 against 0.0334
+  // Caps that bend flat are not stopped, even where no free rounds would follow.
+  for (double degrees : {35.0, 60.0}) {
+    DevelopableOptions normals_only;
+    normals_only.max_free_vertices = 0;
+    DevelopableReport r;
+    developable_surface(sphere_cap(degrees), normals_only, &r);
+    EXPECT_FALSE(r.cone) << degrees;
+    EXPECT_LE(r.defect, normals_only.defect_tolerance) << degrees;
+  }
+}
+
 TEST(DevelopableSurface, GivesUpWhereItWouldMoveTooFarAndLeavesAFlatPieceAsItIs) {
   const Mesh cap = sphere_cap(35);
   DevelopableReport r;

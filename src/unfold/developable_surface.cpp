@@ -21,6 +21,12 @@ constexpr double kLeastCotangent = 1e-2;
 /// developable that way (a cone point its outline holds needs a dart).
 constexpr std::size_t kStallRounds = 6;
 
+/// A round whose least damped step lowers ‖K‖² by less than kConeGain of it and is refused only
+/// for closing a corner below the least angle shows the rounds pressing on a cone point the
+/// outline holds: the steps the angle bound lets through gain less still
+/// (DevelopableOptions::cone_rounds).
+constexpr double kConeGain = 0.1;
+
 /// Damped solves tried per round before it gives up.
 constexpr int kDampingTries = 12;
 
@@ -85,15 +91,23 @@ class DefectSolver {
     bool analyzed = false;
     double mu = -1;
     std::vector<double> merits{sum_of_squares(k_)};
+    const bool last_phase = dof == 1 && n_ > options_.max_free_vertices;
+    int cone_rounds = 0;
     for (int it = 0; it < max_rounds; ++it) {
       if (largest_defect() <= options_.defect_tolerance) return false;
       check_deadline("unfold");
       ++r.iterations;
-      if (!round(dof, solver, analyzed, mu)) return true;
+      bool at_cone = false;
+      if (!round(dof, solver, analyzed, mu, at_cone)) return true;
       merits.push_back(sum_of_squares(k_));
       if (moved_too_far()) {
         r.gave_up = true;
         return false;
+      }
+      cone_rounds = at_cone ? cone_rounds + 1 : 0;
+      if (last_phase && options_.cone_rounds > 0 && cone_rounds >= options_.cone_rounds) {
+        r.cone = true;
+        return true;
       }
       if (merits.size() > kStallRounds &&
           merits.back() > 0.9 * merits[merits.size() - 1 - kStallRounds])
@@ -190,8 +204,9 @@ class DefectSolver {
   /// One Levenberg–Marquardt round on ‖K(x)‖²: (JᵀJ + μ L ⊗ I) dx = −Jᵀ K, μ raised until the
   /// step lowers ‖K‖² and keeps every corner above min_angle_, then lowered for the next round.
   /// As μ → 0 the step is the one of least Dirichlet energy that zeroes the linearised defects.
-  /// Returns whether a step was taken.
-  bool round(int dof, unfold_detail::SpdSolver& solver, bool& analyzed, double& mu) {
+  /// Returns whether a step was taken; `at_cone`: whether the round's least damped step gained
+  /// less than kConeGain of ‖K‖² and was refused only by the angle bound.
+  bool round(int dof, unfold_detail::SpdSolver& solver, bool& analyzed, double& mu, bool& at_cone) {
     const std::vector<std::array<Vec3, 3>> basis = directions(dof);
     const auto rows = defect_jacobian(basis, dof);
     unfold_detail::Triplets jtj;
@@ -229,7 +244,11 @@ class DefectSolver {
             trial[v] = trial[v] + dx[dof * index_[v] + d] * basis[index_[v]][d];
       double least = 0;
       std::vector<double> tk = defects(trial, &least);
-      if (sum_of_squares(tk) < merit && least >= min_angle_) {
+      const double trial_merit = sum_of_squares(tk);
+      if (attempt == 0)
+        at_cone =
+            trial_merit < merit && least < min_angle_ && trial_merit > (1 - kConeGain) * merit;
+      if (trial_merit < merit && least >= min_angle_) {
         x_ = std::move(trial), k_ = std::move(tk);
         mu = std::max(mu / 3, 1e-12 * scale);
         return true;

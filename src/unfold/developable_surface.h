@@ -28,6 +28,11 @@ struct DevelopableOptions {
   /// vertices: their factorisation's fill grows fast with the piece (docs/unfold.md has the
   /// figures). 0: never.
   int max_free_vertices = 1000;
+  /// Where no free rounds follow, the rounds along the normals stop after this many rounds in a
+  /// row whose least damped step gained under a tenth of ‖K‖² and was refused only for closing
+  /// a corner below least_angle_share (the outline holds a cone point: the steps let through
+  /// only creep towards it; report `cone`). 0: never.
+  int cone_rounds = 2;
   /// Give up (stop, report `gave_up`) once a vertex has moved farther than this from the
   /// model, in the mesh's length unit: a piece its caller would refuse anyway.
   double max_displacement = std::numeric_limits<double>::infinity();
@@ -42,6 +47,9 @@ struct DevelopableReport {
   /// distance from the surface the piece was cut from (whose vertices lie on it).
   double max_displacement = 0;
   bool gave_up = false;  ///< stopped by DevelopableOptions::max_displacement
+  /// Stopped short of the tolerance where the rounds pressed on a cone point the outline holds
+  /// (a piece too large for free rounds; docs/unfold.md): the piece needs a dart, not more rounds.
+  bool cone = false;
 };
 
 /// Bends a piece into a developable surface through its outline.
