@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(quadcraft_bench io_bench.cpp quadric_bench.cpp segment_bench.cpp cgal_vsa.cpp
-               unfold_bench.cpp cgal_param.cpp kit_bench.cpp)
+               unfold_bench.cpp cgal_param.cpp kit_bench.cpp mesh_bench.cpp)
 target_link_libraries(quadcraft_bench PRIVATE quadcraft_core benchmark::benchmark assimp::assimp
                       CGAL::CGAL Eigen3::Eigen qc_warnings)
 target_compile_definitions(quadcraft_bench PRIVATE QC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

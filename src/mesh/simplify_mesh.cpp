@@ -266,9 +266,15 @@ class Simplifier {
   void push_estimate(int v) {
     if (locked_[v] || removed_[v]) return;
     neighbours(v, around_);
+    push_estimate(v, around_);
+  }
+
+  /// push_estimate with v's neighbours (`around`, as neighbours gives them) already found.
+  void push_estimate(int v, const std::vector<int>& around) {
+    if (locked_[v] || removed_[v]) return;
     heap_.erase(v);
     Collapse least{std::numeric_limits<double>::infinity(), -1, false};
-    for (int u : around_) {
+    for (int u : around) {
       const double cost = collapse_cost(v, u);
       if (cost < least.cost) least = {cost, u, false};
     }
@@ -336,10 +342,9 @@ class Simplifier {
     std::vector<int>().swap(faces_of_[v]);
     removed_[v] = 1;
     quadric_[u].add(quadric_[v]);
-    std::vector<int> around;
-    neighbours(u, around);
-    for (int w : around) update_estimate(w, v, u);
-    push_estimate(u);  // every collapse of u costs more now
+    neighbours(u, changed_);
+    for (int w : changed_) update_estimate(w, v, u);
+    push_estimate(u, changed_);  // every collapse of u costs more now
   }
 
   const std::vector<Vec3>& V_;
@@ -349,7 +354,7 @@ class Simplifier {
   std::vector<std::vector<int>> faces_of_;
   std::vector<PlaneQuadric> quadric_;
   std::vector<Vec3> normal_;
-  std::vector<int> scratch_, around_;
+  std::vector<int> scratch_, around_, changed_;
   std::vector<std::pair<double, int>> candidates_;
   CollapseHeap heap_;
   double cos_turn_ = 0;
