@@ -5,38 +5,24 @@
 #include <benchmark/benchmark.h>
 
 #include <assimp/Importer.hpp>
-#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <string>
 
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
+#include "mesh/torus_mesh.h"
 
 namespace {
 
 constexpr int kRings = 1000, kSegments = 500;  // 2 * 1000 * 500 = 1,000,000 triangles
 
-/// A torus of kRings x kSegments quads, each split in two.
+/// A torus of kRings x kSegments quads, each split in two (tube radius 0.5).
 qc::Mesh make_torus() {
-  qc::Mesh m;
-  const double pi = std::numbers::pi;
-  for (int i = 0; i < kRings; ++i)
-    for (int j = 0; j < kSegments; ++j) {
-      const double u = 2 * pi * i / kRings, v = 2 * pi * j / kSegments;
-      m.V.push_back({(2 + 0.5 * std::cos(v)) * std::cos(u), (2 + 0.5 * std::cos(v)) * std::sin(u),
-                     0.5 * std::sin(v)});
-    }
-  auto id = [](int i, int j) { return (i % kRings) * kSegments + (j % kSegments); };
-  for (int i = 0; i < kRings; ++i)
-    for (int j = 0; j < kSegments; ++j) {
-      m.F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
+  return qc::torus_mesh(
+      2, [](double, double) { return 0.5; }, kRings, kSegments);
 }
 
 template <class T>

@@ -4,33 +4,20 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "mesh/simplify_mesh.h"
+#include "mesh/torus_mesh.h"
 
 namespace {
 
 constexpr int kRings = 1000, kSegments = 500;  // 2 · 1000 · 500 = 1 000 000 triangles
 
-/// A torus (R = 2, r = 0.5) with bumps on its tube, kRings × kSegments quads split in two: a
+/// A torus (tube radius 0.5) with bumps on its tube, kRings × kSegments quads split in two: a
 /// surface whose collapses all cost something, so that their order is the heap's work.
 qc::Mesh bumpy_torus() {
-  qc::Mesh m;
-  const double pi = std::numbers::pi;
-  for (int i = 0; i < kRings; ++i)
-    for (int j = 0; j < kSegments; ++j) {
-      const double u = 2 * pi * i / kRings, v = 2 * pi * j / kSegments;
-      const double r = 0.5 + 0.04 * std::sin(9 * u) * std::sin(5 * v);
-      m.V.push_back({(2 + r * std::cos(v)) * std::cos(u), (2 + r * std::cos(v)) * std::sin(u),
-                     r * std::sin(v)});
-    }
-  auto id = [](int i, int j) { return (i % kRings) * kSegments + (j % kSegments); };
-  for (int i = 0; i < kRings; ++i)
-    for (int j = 0; j < kSegments; ++j) {
-      m.F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
+  return qc::torus_mesh(
+      2, [](double u, double v) { return 0.5 + 0.04 * std::sin(9 * u) * std::sin(5 * v); }, kRings,
+      kSegments);
 }
 
 void BM_Mesh_Simplify1MTo50k(benchmark::State& state) {

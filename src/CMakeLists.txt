@@ -8,6 +8,7 @@ add_library(quadcraft_core STATIC
   mesh/mesh_distance.cpp
   mesh/cluster_vertices.cpp
   mesh/simplify_mesh.cpp
+  mesh/torus_mesh.cpp
   io/read_obj.cpp
   io/read_error.cpp
   io/read_off.cpp

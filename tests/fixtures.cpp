@@ -16,6 +16,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mesh/torus_mesh.h"
+
 namespace qc::test {
 
 Mesh uv_sphere(double r, int rings, int segments) {
@@ -45,21 +47,8 @@ Mesh uv_sphere(double r, int rings, int segments) {
 }
 
 Mesh torus(double R, double r, int rings, int segments) {
-  Mesh m;
-  const double pi = std::numbers::pi;
-  for (int i = 0; i < rings; ++i)
-    for (int j = 0; j < segments; ++j) {
-      const double u = 2 * pi * i / rings, v = 2 * pi * j / segments;
-      m.V.push_back({(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
-                     r * std::sin(v)});
-    }
-  auto id = [&](int i, int j) { return (i % rings) * segments + (j % segments); };
-  for (int i = 0; i < rings; ++i)
-    for (int j = 0; j < segments; ++j) {
-      m.F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
+  return torus_mesh(
+      R, [r](double, double) { return r; }, rings, segments);
 }
 
 Mesh open_cylinder(double r, double h, int rings, int segments) {

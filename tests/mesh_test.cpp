@@ -12,6 +12,7 @@
 #include "mesh/mesh_distance.h"
 #include "mesh/mesh_facts.h"
 #include "mesh/simplify_mesh.h"
+#include "mesh/torus_mesh.h"
 #include "mesh/triangle_grid.h"
 
 namespace qc {
@@ -36,6 +37,31 @@ TEST(MeshFacts, TorusHasGenusOne) {
   EXPECT_EQ(f.components[0].euler, 0);
   EXPECT_EQ(f.components[0].genus, 1);
   EXPECT_EQ(f.genus_total(), 1);
+}
+
+TEST(TorusMesh, ABumpyTubeIsClosedOfGenusOneWithEveryVertexAtItsTubeRadius) {
+  const double pi = std::numbers::pi;
+  auto tube = [](double u, double v) { return 0.5 + 0.1 * std::sin(3 * u) * std::sin(2 * v); };
+  const int rings = 40, segments = 16;
+  const Mesh m = torus_mesh(2.0, tube, rings, segments);
+  ASSERT_EQ(m.V.size(), static_cast<std::size_t>(rings * segments));
+  ASSERT_EQ(m.F.size(), static_cast<std::size_t>(2 * rings * segments));
+  const MeshFacts f = compute_mesh_facts(m);
+  ASSERT_EQ(f.components.size(), 1u);
+  EXPECT_EQ(f.components[0].genus, 1);
+  EXPECT_EQ(f.boundary_loops.size(), 0u);
+  EXPECT_EQ(f.adjacency.bad_edges, 0);
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const double u = 2 * pi * i / rings, v = 2 * pi * j / segments;
+      const Vec3& p = m.V[i * segments + j];
+      const Vec3 centre{2 * std::cos(u), 2 * std::sin(u), 0};
+      EXPECT_NEAR(distance(p, centre), tube(u, v), 1e-12);
+    }
+  // Faces counter-clockwise seen from outside: the enclosed volume comes out positive.
+  double volume = 0;
+  for (const Tri& t : m.F) volume += dot(m.V[t[0]], cross(m.V[t[1]], m.V[t[2]])) / 6;
+  EXPECT_GT(volume, 0);
 }
 
 TEST(MeshFacts, OpenCylinderHasTwoBoundaryLoopsOfRightLength) {
