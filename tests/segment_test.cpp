@@ -10,6 +10,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <random>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -18,6 +20,7 @@
 #include "io/read_mesh.h"
 #include "mesh/mesh_facts.h"
 #include "quadric/intersect.h"
+#include "segment/flood_queue.h"
 #include "segment/fuzzy.h"
 #include "segment/segmentation.h"
 
@@ -83,6 +86,46 @@ void expect_connected_partition(const Segmented& s) {
 std::vector<std::string> sorted(std::vector<std::string> v) {
   std::sort(v.begin(), v.end());
   return v;
+}
+
+TEST(FloodQueue, PopsTheLeastErrorThenFaceThenRegionWhateverThePushOrder) {
+  // Errors from a few values so that ties in error and face are common; −0 among them, which
+  // must order as 0 (its bits alone would put it after every positive error).
+  const std::array<double, 6> errors = {0.0, -0.0, 1e-300, 0.25, 0.25 + 1e-17, 3.5};
+  std::mt19937 rng(7);
+  std::vector<qc::FloodQueue::Item> items;
+  for (int n = 0; n < 3000; ++n)
+    items.push_back(
+        {errors[rng() % errors.size()], static_cast<int>(rng() % 40), static_cast<int>(rng() % 5)});
+  auto less = [](const qc::FloodQueue::Item& a, const qc::FloodQueue::Item& b) {
+    return a.error != b.error ? a.error < b.error
+           : a.face != b.face ? a.face < b.face
+                              : a.region < b.region;
+  };
+  // Pushes and pops interleaved, checked against an ordered multiset of the same entries.
+  qc::FloodQueue queue;
+  std::multiset<qc::FloodQueue::Item, decltype(less)> reference(less);
+  std::size_t next = 0;
+  while (next < items.size() || !reference.empty()) {
+    const bool push = next < items.size() && (reference.empty() || rng() % 3 != 0);
+    if (push) {
+      queue.push(items[next]);
+      reference.insert(items[next++]);
+    } else {
+      const qc::FloodQueue::Item got = queue.pop();
+      const qc::FloodQueue::Item want = *reference.begin();
+      reference.erase(reference.begin());
+      ASSERT_EQ(got.error, want.error);
+      ASSERT_FALSE(std::signbit(got.error));
+      ASSERT_EQ(got.face, want.face);
+      ASSERT_EQ(got.region, want.region);
+    }
+    ASSERT_EQ(queue.size(), reference.size());
+  }
+  EXPECT_TRUE(queue.empty());
+  queue.push({2.0, 1, 1});
+  queue.clear();
+  EXPECT_TRUE(queue.empty());
 }
 
 // ------------------------------------------------------------------ CSG models

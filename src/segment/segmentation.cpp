@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -20,6 +22,7 @@
 #include "core/union_find.h"
 #include "mesh/cluster_vertices.h"
 #include "quadric/distance.h"
+#include "segment/flood_queue.h"
 #include "segment/fuzzy.h"
 
 namespace qc {
@@ -173,56 +176,6 @@ double total_error(const Context& c, const State& s) {
 }
 
 double rms_of(double mean_sq) { return std::sqrt(std::max(mean_sq, 0.0)); }
-
-/// A 4-ary min-heap of (error, face, region): half the depth of a binary heap, so half the
-/// unpredictable comparisons per operation, which is what a flood over 10⁵ faces spends its
-/// time on. Ties break by face then region, so the result does not depend on push order.
-class FloodQueue {
- public:
-  struct Item {
-    double error;
-    int face, region;
-  };
-  bool empty() const { return heap_.empty(); }
-  void clear() { heap_.clear(); }  ///< keeps the storage
-  void push(const Item& it) {
-    std::size_t i = heap_.size();
-    heap_.push_back(it);
-    while (i > 0) {
-      const std::size_t parent = (i - 1) / 4;
-      if (!less(heap_[i], heap_[parent])) break;
-      std::swap(heap_[i], heap_[parent]);
-      i = parent;
-    }
-  }
-  Item pop() {
-    const Item top = heap_.front();
-    heap_.front() = heap_.back();
-    heap_.pop_back();
-    const std::size_t n = heap_.size();
-    std::size_t i = 0;
-    for (;;) {
-      const std::size_t first = 4 * i + 1;
-      if (first >= n) break;
-      std::size_t best = first;
-      const std::size_t last = std::min(first + 4, n);
-      for (std::size_t c = first + 1; c < last; ++c)
-        if (less(heap_[c], heap_[best])) best = c;
-      if (!less(heap_[best], heap_[i])) break;
-      std::swap(heap_[i], heap_[best]);
-      i = best;
-    }
-    return top;
-  }
-
- private:
-  static bool less(const Item& a, const Item& b) {
-    return a.error != b.error ? a.error < b.error
-           : a.face != b.face ? a.face < b.face
-                              : a.region < b.region;
-  }
-  std::vector<Item> heap_;
-};
 
 /// The buffers of a flood, kept from one Lloyd iteration to the next (relax): at a million
 /// faces they are some 100 MB, which the allocator would otherwise map afresh and the kernel
