@@ -72,6 +72,7 @@ add_library(quadcraft_core STATIC
   cgal/sdf_parts.cpp
   cgal/triangulate_domain.cpp
   cgal/minkowski_sum.cpp
+  cgal/simplify_polygon.cpp
   cgal/polygon_boolean.cpp
   export/atomic_file.cpp
   export/kit_folder.cpp

@@ -11,6 +11,7 @@
 
 #include "cgal/minkowski_sum.h"
 #include "cgal/polygon_boolean.h"
+#include "cgal/simplify_polygon.h"
 #include "core/polygon2d.h"
 #include "cut/piece_split.h"
 #include "export/kit_files.h"
@@ -165,6 +166,50 @@ void expect_apart_on_pages(const std::vector<NestShape>& shapes, const NestResul
       EXPECT_GE(loops_distance(placed[i], placed[k]), gap - 1e-6) << i << " and " << k;
     }
   }
+}
+
+TEST(SimplifyPolygon, ARingOfFineCirclesKeepsFewVerticesWithinTheToleranceAndNoLoopCrosses) {
+  // A ring 0.03 wide between circles of 2 000 points, simplified within 0.05: a simplification
+  // of each loop alone could cut the outer circle's chords across the inner one.
+  PolygonWithHoles ring;
+  ring.outer = circle({1, 2}, 10, 2000);
+  ring.holes = {circle({1, 2}, 9.97, 2000)};
+  std::reverse(ring.holes[0].begin(), ring.holes[0].end());
+  const double tolerance = 0.05;
+  const PolygonWithHoles s = cgal::simplify_polygon(ring, tolerance);
+  ASSERT_EQ(s.holes.size(), 1u);
+  // A chord of a circle of radius 10 within 0.05 of it spans 2·√(2·10·0.05) = 2 units: some
+  // 31 chords round; the inner loop is held by the outer one's vertices as well.
+  EXPECT_LT(s.outer.size(), 200u);
+  EXPECT_LT(s.holes[0].size(), 400u);
+  EXPECT_GE(s.outer.size(), 28u);
+  // Every point kept is one of the input's, and every input point is within the tolerance of
+  // its simplified loop.
+  auto distance_to_loop = [](const Vec2& p, const std::vector<Vec2>& loop) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const Vec2 a = loop[k], b = loop[(k + 1) % loop.size()];
+      const Vec2 ab = b - a;
+      const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
+      best = std::min(best, distance(p, a + t * ab));
+    }
+    return best;
+  };
+  for (const auto& [in, out] : {std::pair{&ring.outer, &s.outer}, {&ring.holes[0], &s.holes[0]}}) {
+    for (const Vec2& q : *out) EXPECT_NE(std::find(in->begin(), in->end(), q), in->end());
+    for (const Vec2& q : *in) EXPECT_LE(distance_to_loop(q, *out), tolerance * (1 + 1e-9));
+  }
+  // No edge of one loop meets an edge of the other.
+  for (std::size_t i = 0; i < s.outer.size(); ++i)
+    for (std::size_t j = 0; j < s.holes[0].size(); ++j)
+      ASSERT_FALSE(segments_intersect(s.outer[i], s.outer[(i + 1) % s.outer.size()], s.holes[0][j],
+                                      s.holes[0][(j + 1) % s.holes[0].size()]))
+          << i << " " << j;
+  // A loop that crosses itself (a figure of eight) cannot be triangulated: it comes back whole.
+  PolygonWithHoles eight;
+  eight.outer = {{0, 0}, {2, 2}, {2, 0}, {0, 2}};
+  const PolygonWithHoles same = cgal::simplify_polygon(eight, 0.5);
+  EXPECT_EQ(same.outer, eight.outer);
 }
 
 TEST(MinkowskiSum, HolesTooSmallForTheShapeAreFilledAndTheOthersShrink) {

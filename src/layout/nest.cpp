@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "cgal/minkowski_sum.h"
+#include "cgal/simplify_polygon.h"
 #include "core/deadline.h"
 #include "core/polygon2d.h"
 
@@ -195,6 +196,8 @@ struct Turn {
 struct Prepared {
   double area = 0, hull_area = 0, long_side = 0;
   std::vector<PolygonWithHoles> parts;
+  /// The parts simplified within NestOptions::outline_tolerance, for their sums with the gap.
+  std::vector<PolygonWithHoles> simplified;
   std::vector<Turn> turns;
   bool fits = false;
 };
@@ -307,6 +310,8 @@ class Nester {
     Prepared p;
     p.parts = parts_of(s.loops);
     if (p.parts.empty()) return p;
+    for (const auto& part : p.parts)
+      p.simplified.push_back(cgal::simplify_polygon(part, o_.outline_tolerance));
     std::vector<Vec2> pts;
     for (const auto& part : p.parts) {
       pts.insert(pts.end(), part.outer.begin(), part.outer.end());
@@ -427,10 +432,11 @@ class Nester {
     return found;
   }
 
-  /// The piece's turn grown by the gap (Minkowski sum with an octagon around its inscribed
-  /// circle of radius gap), cut into rows from `below` rows under the piece's row 0.
+  /// The piece's turn grown by the gap (Minkowski sum of its simplified outline with an
+  /// octagon around its inscribed circle of radius gap + outline_tolerance), cut into rows
+  /// from `below` rows under the piece's row 0.
   const std::vector<std::vector<Span>>& grown(int i, int ti, int& below) {
-    below = static_cast<int>(std::ceil(o_.gap / h_)) + 1;
+    below = static_cast<int>(std::ceil((o_.gap + o_.outline_tolerance) / h_)) + 1;
     const auto key = std::make_pair(i, ti);
     // Orders are nested at the same time: one cover per piece and turn for all of them. The
     // sums are made outside the lock (Epeck is thread-safe since CGAL 5.4), so two orders
@@ -442,9 +448,11 @@ class Nester {
     }
     const Prepared& p = prepared_[i];
     const Turn& t = p.turns[ti];
-    const std::vector<Vec2> disk = octagon(o_.gap);
+    // The simplified outline lies within the tolerance of the true one, so grown by as much
+    // more it still covers the true one grown by the gap (octagon(a) ⊕ disk(b) ⊆ octagon(a + b)).
+    const std::vector<Vec2> disk = octagon(o_.gap + o_.outline_tolerance);
     std::vector<std::vector<Vec2>> loops;
-    for (const auto& part : p.parts) {
+    for (const auto& part : p.simplified) {
       const PolygonWithHoles sum = cgal::minkowski_sum(turned(part, t.angle), disk);
       loops.push_back(sum.outer);
       for (const auto& hole : sum.holes) loops.push_back(hole);

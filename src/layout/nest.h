@@ -32,6 +32,9 @@ struct NestOptions {
   /// 0: not): the finer turns fit pieces closer but their greedy choice is not always better.
   int coarse_rotations = 8;
   double row_height = 0.5;  ///< the page's rows; the finer, the tighter and the slower
+  /// The outlines are simplified within this distance (mm) before they are grown by the gap,
+  /// and grown by as much more: the gap is kept, and the sums cost less by the vertices saved.
+  double outline_tolerance = 0.05;
   /// Orders tried (largest area first, longest side first, largest hull first, each with the
   /// coarse and the fine turns, then the best one with its last page's pieces first); the best
   /// kit is kept: fewest pages, then the last page's used height the least.
