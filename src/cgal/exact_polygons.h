@@ -11,6 +11,7 @@
 
 #include <vector>
 
+#include "cgal/polygon_loops.h"
 #include "core/polygon2d.h"
 
 namespace qc::cgal {
@@ -22,13 +23,7 @@ using PolygonH = CGAL::Polygon_with_holes_2<K>;
 /// The loop without repeated consecutive points; empty if fewer than three remain or it
 /// encloses no area.
 inline Polygon to_cgal(const std::vector<Vec2>& loop, bool ccw) {
-  Polygon p;
-  for (const Vec2& v : loop) {
-    const K::Point_2 q(v[0], v[1]);
-    if (p.is_empty() || q != *(p.vertices_end() - 1)) p.push_back(q);
-  }
-  while (p.size() > 1 && *p.vertices_begin() == *(p.vertices_end() - 1))
-    p.erase(p.vertices_end() - 1);
+  Polygon p = without_repeats<Polygon>(loop);
   if (p.size() < 3 || p.area() == 0) return Polygon();
   if (p.is_counterclockwise_oriented() != ccw) p.reverse_orientation();
   return p;

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "cgal/polygon_loops.h"
+
 namespace qc::cgal {
 
 namespace {
@@ -20,16 +22,7 @@ using PolygonHI = CGAL::Polygon_with_holes_2<Ki>;
 namespace PS = CGAL::Polyline_simplification_2;
 
 /// The loop without repeated consecutive points (the triangulation would take them for one).
-PolygonI to_inexact(const std::vector<Vec2>& loop) {
-  PolygonI p;
-  for (const Vec2& v : loop) {
-    const Ki::Point_2 q(v[0], v[1]);
-    if (p.is_empty() || q != *(p.vertices_end() - 1)) p.push_back(q);
-  }
-  while (p.size() > 1 && *p.vertices_begin() == *(p.vertices_end() - 1))
-    p.erase(p.vertices_end() - 1);
-  return p;
-}
+PolygonI to_inexact(const std::vector<Vec2>& loop) { return without_repeats<PolygonI>(loop); }
 
 std::vector<Vec2> from_inexact(const PolygonI& p) {
   std::vector<Vec2> out;
