@@ -210,6 +210,26 @@ TEST(SimplifyPolygon, ARingOfFineCirclesKeepsFewVerticesWithinTheToleranceAndNoL
   eight.outer = {{0, 0}, {2, 2}, {2, 0}, {0, 2}};
   const PolygonWithHoles same = cgal::simplify_polygon(eight, 0.5);
   EXPECT_EQ(same.outer, eight.outer);
+  // A piece's outline can touch itself: a slit of no width (out along a segment and back), or
+  // two corners at one point. Either comes back covering what it covered, with no new point.
+  PolygonWithHoles slit;
+  slit.outer = {{0, 0}, {4, 0}, {4, 2}, {2.01, 2}, {2, 1}, {1.99, 2}, {0, 2}};
+  slit.outer.insert(slit.outer.begin() + 4, {2, 1.5});
+  PolygonWithHoles pinched;
+  pinched.outer = {{0, 0}, {2, 1}, {4, 0}, {4, 2}, {2, 1}, {0, 2}};
+  PolygonWithHoles zero_width;
+  zero_width.outer = {{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 1}, {2, 2}, {0, 2}};
+  // And outlines the tolerance could collapse: one of no area, one smaller than the tolerance.
+  PolygonWithHoles flat, tiny;
+  flat.outer = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
+  tiny.outer = {{0, 0}, {0.01, 0}, {0.01, 0.01}, {0.005, 0.012}, {0, 0.01}};
+  for (const PolygonWithHoles* p : {&slit, &pinched, &zero_width, &flat, &tiny}) {
+    const PolygonWithHoles r = cgal::simplify_polygon(*p, 0.05);
+    ASSERT_GE(r.outer.size(), 3u);
+    for (const Vec2& q : r.outer)
+      EXPECT_NE(std::find(p->outer.begin(), p->outer.end(), q), p->outer.end());
+    for (const Vec2& q : p->outer) EXPECT_LE(distance_to_loop(q, r.outer), 0.05 * (1 + 1e-9));
+  }
 }
 
 TEST(MinkowskiSum, HolesTooSmallForTheShapeAreFilledAndTheOthersShrink) {
