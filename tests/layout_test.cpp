@@ -109,13 +109,23 @@ std::vector<std::vector<std::vector<Vec2>>> nested_loops(const std::vector<NestS
   return out;
 }
 
+/// The distance from p to the segment uv.
+double to_segment(const Vec2& p, const Vec2& u, const Vec2& v) {
+  const Vec2 e = v - u;
+  const double t = std::clamp(dot(p - u, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
+  return length(p - (u + t * e));
+}
+
+/// The distance from p to the closed loop's edges.
+double to_loop(const Vec2& p, const std::vector<Vec2>& loop) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < loop.size(); ++k)
+    best = std::min(best, to_segment(p, loop[k], loop[(k + 1) % loop.size()]));
+  return best;
+}
+
 double segment_distance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   if (segments_intersect(a, b, c, d)) return 0;
-  auto to_segment = [](const Vec2& p, const Vec2& u, const Vec2& v) {
-    const Vec2 e = v - u;
-    const double t = std::clamp(dot(p - u, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
-    return length(p - (u + t * e));
-  };
   return std::min(
       {to_segment(a, c, d), to_segment(b, c, d), to_segment(c, a, b), to_segment(d, a, b)});
 }
@@ -185,19 +195,9 @@ TEST(SimplifyPolygon, ARingOfFineCirclesKeepsFewVerticesWithinTheToleranceAndNoL
   EXPECT_GE(s.outer.size(), 28u);
   // Every point kept is one of the input's, and every input point is within the tolerance of
   // its simplified loop.
-  auto distance_to_loop = [](const Vec2& p, const std::vector<Vec2>& loop) {
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < loop.size(); ++k) {
-      const Vec2 a = loop[k], b = loop[(k + 1) % loop.size()];
-      const Vec2 ab = b - a;
-      const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
-      best = std::min(best, distance(p, a + t * ab));
-    }
-    return best;
-  };
   for (const auto& [in, out] : {std::pair{&ring.outer, &s.outer}, {&ring.holes[0], &s.holes[0]}}) {
     for (const Vec2& q : *out) EXPECT_NE(std::find(in->begin(), in->end(), q), in->end());
-    for (const Vec2& q : *in) EXPECT_LE(distance_to_loop(q, *out), tolerance * (1 + 1e-9));
+    for (const Vec2& q : *in) EXPECT_LE(to_loop(q, *out), tolerance * (1 + 1e-9));
   }
   // No edge of one loop meets an edge of the other.
   for (std::size_t i = 0; i < s.outer.size(); ++i)
@@ -228,7 +228,7 @@ TEST(SimplifyPolygon, ARingOfFineCirclesKeepsFewVerticesWithinTheToleranceAndNoL
     ASSERT_GE(r.outer.size(), 3u);
     for (const Vec2& q : r.outer)
       EXPECT_NE(std::find(p->outer.begin(), p->outer.end(), q), p->outer.end());
-    for (const Vec2& q : p->outer) EXPECT_LE(distance_to_loop(q, r.outer), 0.05 * (1 + 1e-9));
+    for (const Vec2& q : p->outer) EXPECT_LE(to_loop(q, r.outer), 0.05 * (1 + 1e-9));
   }
 }
 
