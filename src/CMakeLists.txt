@@ -62,6 +62,7 @@ add_library(quadcraft_core STATIC
   core/polygon2d.cpp
   core/polyline.cpp
   core/deadline.cpp
+  core/number_text.cpp
   layout/text_metrics.cpp
   layout/label_placement.cpp
   layout/nest.cpp

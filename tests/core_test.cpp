@@ -2,10 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
 #include <set>
+#include <string>
 #include <unordered_set>
 
 #include "core/edge_key.h"
+#include "core/number_text.h"
 #include "core/polyline.h"
 #include "core/types.h"
 #include "core/union_find.h"
@@ -84,6 +89,64 @@ TEST(Vec2, CrossAndDistance) {
   EXPECT_EQ(cross(Vec2{2, 4}, Vec2{1, 2}), 0);
   EXPECT_DOUBLE_EQ(distance(Vec2{1, 1}, Vec2{4, 5}), 5);
   EXPECT_EQ(distance(Vec2{1, 1}, Vec2{4, 5}), distance(Vec2{4, 5}, Vec2{1, 1}));
+}
+
+TEST(NumberText, WritesWhatPrintfWritesForEveryPrecision) {
+  // Values of every kind: integers, halves that round either way, tiny and huge magnitudes,
+  // subnormals, signed zeros, infinities, NaN, and random doubles over the whole exponent range.
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                1.0,
+                                -1.0,
+                                0.5,
+                                2.5,
+                                -2.5,
+                                0.125,
+                                1e-7,
+                                1e-5,
+                                123456789.0,
+                                1e17,
+                                1e21,
+                                1e308,
+                                -1e308,
+                                5e-324,
+                                2.2250738585072014e-308,
+                                0.1,
+                                1.0 / 3,
+                                9.9999999999999995e-5,
+                                999999.5,
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN()};
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> mantissa(-1, 1);
+  std::uniform_int_distribution<int> exponent(-300, 300);
+  for (int i = 0; i < 2000; ++i)
+    values.push_back(std::ldexp(mantissa(random), exponent(random) / 10 * 10));
+  for (int i = 0; i < 2000; ++i) values.push_back(mantissa(random) * 1000);
+  char buf[400];
+  for (double x : values) {
+    for (int p = 1; p <= 17; ++p) {
+      std::snprintf(buf, sizeof buf, "%.*g", p, x);
+      std::string s;
+      append_general(s, x, p);
+      ASSERT_EQ(s, buf) << "%." << p << "g";
+    }
+    for (int p = 0; p <= 10; ++p) {
+      if (std::abs(x) > 1e30) continue;  // hundreds of integer digits: left out
+      std::snprintf(buf, sizeof buf, "%.*f", p, x);
+      std::string s = "x";
+      append_fixed(s, x, p);
+      ASSERT_EQ(s, std::string("x") + buf) << "%." << p << "f";
+    }
+  }
+  for (std::size_t n :
+       {std::size_t{0}, std::size_t{7}, std::size_t{1234567890123}, ~std::size_t{0}}) {
+    std::snprintf(buf, sizeof buf, "%zu", n);
+    std::string s;
+    append_decimal(s, n);
+    EXPECT_EQ(s, buf);
+  }
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include "core/base64.h"
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "io/image.h"
 #include "layout/text_metrics.h"
 
@@ -25,9 +26,8 @@ namespace {
 constexpr double kPtPerMm = 72.0 / 25.4;
 
 std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f", x);
-  std::string s = buf;
+  std::string s;
+  append_fixed(s, x, 4);
   if (s == "-0.0000") s = "0.0000";
   return s;
 }

@@ -1,7 +1,8 @@
 #include "export/piece_files.h"
 
-#include <cstdio>
 #include <functional>
+
+#include "core/number_text.h"
 
 namespace qc {
 namespace {
@@ -12,24 +13,30 @@ std::string pieces_as_obj(const LoadedMesh& m, const PieceSet& ps, const std::st
                           const std::function<const std::vector<Vec2>&(std::size_t)>& uv_of,
                           double uv_scale) {
   std::string out = header;
-  char buf[160];
   std::size_t base = 1;
   for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
     const Piece& p = ps.pieces[i];
     out += "o piece-" + std::to_string(i) + "\n";
     for (const Vec3& v : p.mesh.V) {
       const Vec3 q = m.normalization.to_input(v);
-      std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", q[0], q[1], q[2]);
-      out += buf;
+      out += 'v';
+      for (int k = 0; k < 3; ++k) out += ' ', append_general(out, q[k], 17);
+      out += '\n';
     }
     for (const Vec2& t : uv_of(i)) {
-      std::snprintf(buf, sizeof buf, "vt %.17g %.17g\n", uv_scale * t[0], uv_scale * t[1]);
-      out += buf;
+      out += "vt";
+      for (int k = 0; k < 2; ++k) out += ' ', append_general(out, uv_scale * t[k], 17);
+      out += '\n';
     }
     for (const Tri& t : p.mesh.F) {
-      const std::size_t a = base + t[0], b = base + t[1], c = base + t[2];
-      std::snprintf(buf, sizeof buf, "f %zu/%zu %zu/%zu %zu/%zu\n", a, a, b, b, c, c);
-      out += buf;
+      out += 'f';
+      for (int k = 0; k < 3; ++k) {
+        out += ' ';
+        append_decimal(out, base + t[k]);
+        out += '/';
+        append_decimal(out, base + t[k]);
+      }
+      out += '\n';
     }
     base += p.mesh.V.size();
   }

@@ -1,7 +1,8 @@
 #include "export/seam_files.h"
 
-#include <cstdio>
 #include <nlohmann/json.hpp>
+
+#include "core/number_text.h"
 
 namespace qc {
 
@@ -68,15 +69,15 @@ std::string seams_json(const LoadedMesh& m, const SeamGraph& g) {
 
 std::string seams_obj(const LoadedMesh& m, const SeamGraph& g) {
   std::string out = "# quadcraft seams: one polyline per seam, input units\n";
-  char buf[128];
   std::size_t base = 1;
   for (std::size_t i = 0; i < g.seams.size(); ++i) {
     const Seam& s = g.seams[i];
     out += "o seam-" + std::to_string(i) + "\n";
     for (const Vec3& p : s.points) {
       const Vec3 q = m.normalization.to_input(p);
-      std::snprintf(buf, sizeof buf, "v %.9g %.9g %.9g\n", q[0], q[1], q[2]);
-      out += buf;
+      out += 'v';
+      for (int k = 0; k < 3; ++k) out += ' ', append_general(out, q[k], 9);
+      out += '\n';
     }
     out += "l";
     for (std::size_t k = 0; k < s.points.size(); ++k) out += " " + std::to_string(base + k);
