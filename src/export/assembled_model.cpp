@@ -1,12 +1,16 @@
 #include "export/assembled_model.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <memory>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 
 namespace qc {
 namespace {
@@ -48,66 +52,92 @@ struct Camera {
   }
 };
 
-/// A depth buffer of n × n samples: depth along the view (nearer is larger) and colour.
+/// A depth buffer of n × n samples: depth along the view (nearer is larger) and colour. Left
+/// unset: the rows are cleared by the band that draws them (clear_rows).
 struct DepthBuffer {
   int n = 0;
-  std::vector<float> depth;
-  std::vector<std::array<float, 3>> colour;
+  std::unique_ptr<float[]> depth;
+  std::unique_ptr<std::array<float, 3>[]> colour;
   explicit DepthBuffer(int size)
       : n(size),
-        depth(static_cast<std::size_t>(size) * size, -std::numeric_limits<float>::infinity()),
-        colour(static_cast<std::size_t>(size) * size, {1.f, 1.f, 1.f}) {}
+        depth(new float[static_cast<std::size_t>(size) * size]),
+        colour(new std::array<float, 3>[static_cast<std::size_t>(size) * size]) {}
+  /// Rows [y0, y1) to the background: nothing drawn, white.
+  void clear_rows(int y0, int y1) {
+    const std::size_t a = static_cast<std::size_t>(y0) * n, b = static_cast<std::size_t>(y1) * n;
+    std::fill(depth.get() + a, depth.get() + b, -std::numeric_limits<float>::infinity());
+    std::fill(colour.get() + a, colour.get() + b, std::array<float, 3>{1.f, 1.f, 1.f});
+  }
 };
 
-/// Draws one piece into the buffer: each sample centre inside a triangle and nearer than what is
-/// there takes the piece's colour (its raster's at the sample's page point, else its own),
-/// times the light.
-void draw_piece(DepthBuffer& buf, const Camera& cam, double scale, const Vec2& offset,
-                const Mesh& m, const std::array<double, 3>& own, const PieceRaster* raster,
-                const std::vector<Vec2>* uv) {
-  for (const Tri& t : m.F) {
-    std::array<Vec2, 3> p;
-    std::array<double, 3> z;
+/// One triangle of a piece as the camera sees it: its corners on the buffer (samples), their
+/// depths, its light and the rows and columns of samples its box covers.
+struct ScreenTriangle {
+  std::array<Vec2, 3> p;
+  std::array<double, 3> z;
+  double area = 0;  ///< twice the signed area on the buffer, samples²
+  double light = 0;
+  int piece = 0, face = 0;
+  int x0 = 0, x1 = -1, y0 = 0, y1 = -1;
+};
+
+/// The triangles of piece `piece` that cover a sample centre's box, in face order (edge-on and
+/// degenerate ones cover none and are left out).
+void project_piece(const Camera& cam, double scale, const Vec2& offset, int n, const Mesh& m,
+                   int piece, std::vector<ScreenTriangle>& out) {
+  for (std::size_t f = 0; f < m.F.size(); ++f) {
+    const Tri& t = m.F[f];
+    ScreenTriangle s;
     for (int k = 0; k < 3; ++k) {
       const Vec3& q = m.V[t[k]];
-      p[k] = {offset[0] + scale * dot(q, cam.right), offset[1] - scale * dot(q, cam.up)};
-      z[k] = dot(q, cam.view);
+      s.p[k] = {offset[0] + scale * dot(q, cam.right), offset[1] - scale * dot(q, cam.up)};
+      s.z[k] = dot(q, cam.view);
     }
-    const double area =
-        (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
-    if (!(std::abs(area) > 1e-12)) continue;  // edge-on or degenerate: covers no sample centre
+    const auto& p = s.p;
+    s.area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
+    if (!(std::abs(s.area) > 1e-12)) continue;  // edge-on or degenerate: covers no sample centre
     const Vec3 nrm = cross(m.V[t[1]] - m.V[t[0]], m.V[t[2]] - m.V[t[0]]);
     const double len = norm(nrm);
-    const double light = 0.3 + 0.7 * (len > 0 ? std::abs(dot(nrm, cam.light)) / len : 0);
-    const int n = buf.n;
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][0], p[1][0], p[2][0]}))));
-    const int x1 =
-        std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][0], p[1][0], p[2][0]}))));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][1], p[1][1], p[2][1]}))));
-    const int y1 =
-        std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][1], p[1][1], p[2][1]}))));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        // Barycentric weights of the sample centre; inside when all three have area's sign.
-        const double sx = x + 0.5, sy = y + 0.5;
-        const double w0 =
-            ((p[1][0] - sx) * (p[2][1] - sy) - (p[2][0] - sx) * (p[1][1] - sy)) / area;
-        const double w1 =
-            ((p[2][0] - sx) * (p[0][1] - sy) - (p[0][0] - sx) * (p[2][1] - sy)) / area;
-        const double w2 = 1 - w0 - w1;
-        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-        const float d = static_cast<float>(w0 * z[0] + w1 * z[1] + w2 * z[2]);
-        const std::size_t at = static_cast<std::size_t>(y) * n + x;
-        if (d <= buf.depth[at]) continue;
-        buf.depth[at] = d;
-        std::array<double, 3> c = own;
-        if (raster) {
-          const Vec2 q = w0 * (*uv)[t[0]] + w1 * (*uv)[t[1]] + w2 * (*uv)[t[2]];
-          raster_colour(*raster, q, c);
-        }
-        for (int k = 0; k < 3; ++k) buf.colour[at][k] = static_cast<float>(light * c[k]);
-      }
+    s.light = 0.3 + 0.7 * (len > 0 ? std::abs(dot(nrm, cam.light)) / len : 0);
+    s.x0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][0], p[1][0], p[2][0]}))));
+    s.x1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][0], p[1][0], p[2][0]}))));
+    s.y0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][1], p[1][1], p[2][1]}))));
+    s.y1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][1], p[1][1], p[2][1]}))));
+    if (s.x1 < s.x0 || s.y1 < s.y0) continue;
+    s.piece = piece;
+    s.face = static_cast<int>(f);
+    out.push_back(s);
   }
+}
+
+/// Draws one triangle into rows [row0, row1) of the buffer: each sample centre inside it and
+/// nearer than what is there takes the piece's colour (its raster's at the sample's page point,
+/// else its own), times the light.
+void draw_triangle(DepthBuffer& buf, const ScreenTriangle& s, int row0, int row1,
+                   const std::array<double, 3>& own, const PieceRaster* raster,
+                   const std::vector<Vec2>* uv, const Tri& t) {
+  const auto& p = s.p;
+  const double area = s.area;
+  const int n = buf.n;
+  for (int y = std::max(s.y0, row0); y <= std::min(s.y1, row1 - 1); ++y)
+    for (int x = s.x0; x <= s.x1; ++x) {
+      // Barycentric weights of the sample centre; inside when all three have area's sign.
+      const double sx = x + 0.5, sy = y + 0.5;
+      const double w0 = ((p[1][0] - sx) * (p[2][1] - sy) - (p[2][0] - sx) * (p[1][1] - sy)) / area;
+      const double w1 = ((p[2][0] - sx) * (p[0][1] - sy) - (p[0][0] - sx) * (p[2][1] - sy)) / area;
+      const double w2 = 1 - w0 - w1;
+      if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+      const float d = static_cast<float>(w0 * s.z[0] + w1 * s.z[1] + w2 * s.z[2]);
+      const std::size_t at = static_cast<std::size_t>(y) * n + x;
+      if (d <= buf.depth[at]) continue;
+      buf.depth[at] = d;
+      std::array<double, 3> c = own;
+      if (raster) {
+        const Vec2 q = w0 * (*uv)[t[0]] + w1 * (*uv)[t[1]] + w2 * (*uv)[t[2]];
+        raster_colour(*raster, q, c);
+      }
+      for (int k = 0; k < 3; ++k) buf.colour[at][k] = static_cast<float>(s.light * c[k]);
+    }
 }
 
 /// Writes one piece's raster into its page's cell of the texture: each texture pixel the mean
@@ -219,15 +249,15 @@ std::string assembled_obj(const LoadedMesh& m, const PieceSet& ps, const std::st
   std::string out = std::string("# quadcraft: the pieces assembled, input units, ") +
                     (textured ? "with the colour printed on them" : "one colour each") +
                     "\nmtllib " + mtl_name + "\n";
-  char buf[160];
   std::size_t base = 1, vt_base = 1;
   for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
     const Piece& p = ps.pieces[i];
     out += "o piece-" + std::to_string(i) + "\nusemtl piece-" + std::to_string(i) + "\n";
     for (const Vec3& v : p.mesh.V) {
       const Vec3 q = m.normalization.to_input(v);
-      std::snprintf(buf, sizeof buf, "v %.9g %.9g %.9g\n", q[0], q[1], q[2]);
-      out += buf;
+      out += 'v';
+      for (int k = 0; k < 3; ++k) out += ' ', append_general(out, q[k], 9);
+      out += '\n';
     }
     const bool with_vt = textured && i < layout->pieces.size() &&
                          layout->pieces[i].uv.size() == p.mesh.V.size() &&
@@ -235,16 +265,18 @@ std::string assembled_obj(const LoadedMesh& m, const PieceSet& ps, const std::st
     if (with_vt)
       for (const Vec2& uv : layout->pieces[i].uv) {
         const Vec2 c = texture->coordinate(layout->pieces[i].page, uv);
-        std::snprintf(buf, sizeof buf, "vt %.7f %.7f\n", c[0], c[1]);
-        out += buf;
+        out += "vt";
+        for (int k = 0; k < 2; ++k) out += ' ', append_fixed(out, c[k], 7);
+        out += '\n';
       }
     for (const Tri& t : p.mesh.F) {
-      if (with_vt)
-        std::snprintf(buf, sizeof buf, "f %zu/%zu %zu/%zu %zu/%zu\n", base + t[0], vt_base + t[0],
-                      base + t[1], vt_base + t[1], base + t[2], vt_base + t[2]);
-      else
-        std::snprintf(buf, sizeof buf, "f %zu %zu %zu\n", base + t[0], base + t[1], base + t[2]);
-      out += buf;
+      out += 'f';
+      for (int k = 0; k < 3; ++k) {
+        out += ' ';
+        append_decimal(out, base + t[k]);
+        if (with_vt) out += '/', append_decimal(out, vt_base + t[k]);
+      }
+      out += '\n';
     }
     base += p.mesh.V.size();
     if (with_vt) vt_base += p.mesh.V.size();
@@ -292,30 +324,54 @@ std::string assembled_png(const PieceSet& ps, const AssembledPictureOptions& o,
   const double span = std::max({x1 - x0, y1 - y0, 1e-12});
   const double scale = 0.9 * buf.n / span;
   const Vec2 offset{0.5 * buf.n - scale * 0.5 * (x0 + x1), 0.5 * buf.n - scale * 0.5 * (y0 + y1)};
+  // The triangles on the buffer, pieces in order and each piece's faces in order; then bands
+  // of rows drawn side by side, each every triangle that reaches it in that order: every sample
+  // sees the triangles in the same order as one pass would show them, so the picture is the
+  // same whatever the bands.
+  std::vector<std::vector<ScreenTriangle>> per_piece(ps.pieces.size());
+  tbb::parallel_for(std::size_t(0), ps.pieces.size(), [&](std::size_t i) {
+    project_piece(cam, scale, offset, buf.n, ps.pieces[i].mesh, static_cast<int>(i), per_piece[i]);
+  });
+  std::vector<ScreenTriangle> triangles;
+  for (auto& list : per_piece) triangles.insert(triangles.end(), list.begin(), list.end());
+  per_piece.clear();
+  std::vector<char> painted(ps.pieces.size(), 0);
+  std::vector<std::array<double, 3>> own(ps.pieces.size());
   for (std::size_t i = 0; i < ps.pieces.size(); ++i) {
-    const Mesh& m = ps.pieces[i].mesh;
-    const bool painted = layout && has_raster(colour, i) && i < layout->pieces.size() &&
-                         layout->pieces[i].uv.size() == m.V.size();
-    draw_piece(buf, cam, scale, offset, m, assembled_colour(i), painted ? &colour[i] : nullptr,
-               painted ? &layout->pieces[i].uv : nullptr);
+    painted[i] = layout && has_raster(colour, i) && i < layout->pieces.size() &&
+                 layout->pieces[i].uv.size() == ps.pieces[i].mesh.V.size();
+    own[i] = assembled_colour(i);
   }
   Image picture;
   picture.width = picture.height = size_px;
   picture.rgba.assign(4ull * size_px * size_px, 255);
-  for (int y = 0; y < size_px; ++y)
-    for (int x = 0; x < size_px; ++x) {
-      std::array<double, 3> sum{0, 0, 0};
-      for (int dy = 0; dy < kSuper; ++dy)
-        for (int dx = 0; dx < kSuper; ++dx) {
-          const auto& c =
-              buf.colour[static_cast<std::size_t>(y * kSuper + dy) * buf.n + (x * kSuper + dx)];
-          for (int k = 0; k < 3; ++k) sum[k] += c[k];
-        }
-      std::uint8_t* px = &picture.rgba[4 * (static_cast<std::size_t>(y) * size_px + x)];
-      for (int k = 0; k < 3; ++k)
-        px[k] = static_cast<std::uint8_t>(
-            std::lround(255 * std::clamp(sum[k] / (kSuper * kSuper), 0.0, 1.0)));
+  constexpr int kBandRows = 32;  // rows of the picture per band
+  tbb::parallel_for(0, (size_px + kBandRows - 1) / kBandRows, [&](int band) {
+    const int out0 = band * kBandRows, out1 = std::min(size_px, out0 + kBandRows);
+    const int row0 = out0 * kSuper, row1 = out1 * kSuper;
+    buf.clear_rows(row0, row1);
+    for (const ScreenTriangle& s : triangles) {
+      if (s.y1 < row0 || s.y0 >= row1) continue;
+      const std::size_t i = static_cast<std::size_t>(s.piece);
+      draw_triangle(buf, s, row0, row1, own[i], painted[i] ? &colour[i] : nullptr,
+                    painted[i] ? &layout->pieces[i].uv : nullptr, ps.pieces[i].mesh.F[s.face]);
     }
+    // Averaged down: kSuper × kSuper samples a pixel.
+    for (int y = out0; y < out1; ++y)
+      for (int x = 0; x < size_px; ++x) {
+        std::array<double, 3> sum{0, 0, 0};
+        for (int dy = 0; dy < kSuper; ++dy)
+          for (int dx = 0; dx < kSuper; ++dx) {
+            const auto& c =
+                buf.colour[static_cast<std::size_t>(y * kSuper + dy) * buf.n + (x * kSuper + dx)];
+            for (int k = 0; k < 3; ++k) sum[k] += c[k];
+          }
+        std::uint8_t* px = &picture.rgba[4 * (static_cast<std::size_t>(y) * size_px + x)];
+        for (int k = 0; k < 3; ++k)
+          px[k] = static_cast<std::uint8_t>(
+              std::lround(255 * std::clamp(sum[k] / (kSuper * kSuper), 0.0, 1.0)));
+      }
+  });
   try {
     return encode_png(picture);
   } catch (const InputError& e) {
