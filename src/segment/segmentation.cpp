@@ -28,6 +28,33 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// The buffers of a flood, kept from one Lloyd iteration to the next and from one relaxation
+/// to the next (Context::flood_scratch): at a million faces they are some 100 MB, which the
+/// allocator would otherwise map afresh and the kernel fault in again page by page.
+struct FloodScratch {
+  static constexpr int kSlots = 4;
+  std::vector<std::array<int, kSlots>> slot_region;
+  std::vector<std::array<double, kSlots>> slot_error;
+  std::vector<double> own_error;
+  std::vector<double> queued;
+  FloodQueue queue;
+  std::vector<int> ring, band_queue;  ///< band_start's
+};
+
+/// Per-face marks of add_proxy, kept between its calls so that a call costs what its region
+/// holds, not what the mesh holds: a mark counts when it equals the number the call (or search)
+/// drew from `next`, so nothing is cleared.
+struct AddProxyScratch {
+  std::vector<long long> candidate, seen, sliver, in_patch, refused;
+  std::vector<double> old_rms;  ///< valid where `candidate` holds the call's number
+  long long next = 0;
+  void cover(std::size_t faces) {
+    if (old_rms.size() >= faces) return;
+    for (auto* v : {&candidate, &seen, &sliver, &in_patch, &refused}) v->assign(faces, -1);
+    old_rms.assign(faces, 0.0);
+  }
+};
+
 struct Context {
   const Mesh& mesh;
   const MeshFacts& facts;
@@ -44,6 +71,9 @@ struct Context {
   std::vector<int> region_history;
   double lloyd_seconds = 0;  ///< inside relax's iterations (Segmentation::lloyd_seconds)
   int lloyd_iterations = 0;
+  /// add_proxy's marks (it runs on one thread at a time; nothing else reads them).
+  mutable AddProxyScratch add_scratch;
+  FloodScratch flood_scratch;  ///< relax's
 };
 
 double face_error(const Context& c, const Quadric& q, int f) {
@@ -174,19 +204,6 @@ double total_error(const Context& c, const State& s) {
 }
 
 double rms_of(double mean_sq) { return std::sqrt(std::max(mean_sq, 0.0)); }
-
-/// The buffers of a flood, kept from one Lloyd iteration to the next (relax): at a million
-/// faces they are some 100 MB, which the allocator would otherwise map afresh and the kernel
-/// fault in again page by page at every iteration.
-struct FloodScratch {
-  static constexpr int kSlots = 4;
-  std::vector<std::array<int, kSlots>> slot_region;
-  std::vector<std::array<double, kSlots>> slot_error;
-  std::vector<double> own_error;
-  std::vector<double> queued;
-  FloodQueue queue;
-  std::vector<int> ring, band_queue;  ///< band_start's
-};
 
 /// Floods from every region's seed through one global priority queue keyed by d(t, P) / A_t:
 /// the mean squared distance of the face to the proxy (see docs/segmentation.md for why per
@@ -414,7 +431,7 @@ std::vector<int> band_start(const Context& c, const State& s, int band, FloodScr
 void relax(Context& c, State& s, int max_iter, const char* phase = "relax", int band = 0) {
   State best;
   double previous = kInf;
-  FloodScratch scratch;
+  FloodScratch& scratch = c.flood_scratch;
   for (int it = 0; it < max_iter; ++it) {
     check_deadline("segment");
     const auto t0 = std::chrono::steady_clock::now();
@@ -514,13 +531,18 @@ bool split_off(const Context& c, State& s, int ri, std::vector<int> patch) {
 bool add_proxy(const Context& c, State& s, int ri) {
   const Region& r = s.regions[ri];
   if (r.faces.size() < 2) return false;
-  std::map<int, double> old_rms;
+  AddProxyScratch& m = c.add_scratch;
+  m.cover(c.mesh.F.size());
+  // The candidates (the region's faces but its seed) and their RMS distances to the old proxy.
+  const long long call = m.next++;
+  auto candidate = [&](int f) { return m.candidate[f] == call; };
   int worst = -1;
   double worst_rms = -1;
   for (int f : r.faces) {
     if (f == r.seed) continue;  // the old region keeps its seed
     const double e = face_rms(c, r.proxy.quadric, f);
-    old_rms[f] = e;
+    m.candidate[f] = call;
+    m.old_rms[f] = e;
     if (e > worst_rms) worst_rms = e, worst = f;
   }
   if (worst < 0) return false;
@@ -530,17 +552,18 @@ bool add_proxy(const Context& c, State& s, int ri) {
   bool has_seed = false;
   double piece_area = 0;
   auto smooth_piece = [&](int from) {
+    const long long search = m.next++;
     std::vector<int> smooth{from};
-    std::set<int> seen{from};
+    m.seen[from] = search;
     has_seed = false;
     piece_area = c.facts.face_area[from];
     for (std::size_t q = 0; q < smooth.size(); ++q)
       for (int k = 0; k < 3; ++k) {
         const int g = c.facts.adjacency.across[smooth[q]][k];
-        if (g < 0 || seen.count(g) || c.sharp[smooth[q]][k]) continue;
+        if (g < 0 || m.seen[g] == search || c.sharp[smooth[q]][k]) continue;
         if (g == r.seed) has_seed = true;
-        if (!old_rms.count(g)) continue;
-        seen.insert(g);
+        if (!candidate(g)) continue;
+        m.seen[g] = search;
         smooth.push_back(g);
         piece_area += c.facts.face_area[g];
       }
@@ -558,15 +581,16 @@ bool add_proxy(const Context& c, State& s, int ri) {
   std::vector<int> smooth = smooth_piece(worst);
   if (cut_off(smooth) && piece_area < sliver_area) {
     std::vector<std::pair<double, int>> order;
-    for (const auto& [f, e] : old_rms) order.push_back({-e, f});
+    for (int f : r.faces)
+      if (candidate(f)) order.push_back({-m.old_rms[f], f});
     std::sort(order.begin(), order.end());
-    std::set<int> in_slivers(smooth.begin(), smooth.end());
+    for (int f : smooth) m.sliver[f] = call;
     worst = -1;
     for (const auto& [minus_e, f] : order) {
-      if (in_slivers.count(f)) continue;
+      if (m.sliver[f] == call) continue;
       smooth = smooth_piece(f);
       if (cut_off(smooth) && piece_area < sliver_area) {
-        in_slivers.insert(smooth.begin(), smooth.end());
+        for (int g : smooth) m.sliver[g] = call;
         continue;
       }
       worst = f, worst_rms = -minus_e;
@@ -579,32 +603,39 @@ bool add_proxy(const Context& c, State& s, int ri) {
   // Initial patch: up to 12 faces around the worst one, preferring badly fitted faces.
   const std::size_t initial = 12;
   std::vector<int> patch{worst};
-  std::map<int, char> in_patch{{worst, 1}};
+  auto in_patch = [&](int f) { return m.in_patch[f] == call; };
+  m.in_patch[worst] = call;
   for (int pass = 0; pass < 2 && patch.size() < initial; ++pass)
     for (std::size_t q = 0; q < patch.size() && patch.size() < initial; ++q)
       for (int k = 0; k < 3; ++k) {
         const int g = c.facts.adjacency.across[patch[q]][k];
-        if (g < 0 || in_patch.count(g) || !old_rms.count(g) || c.sharp[patch[q]][k]) continue;
-        if (pass == 0 && old_rms[g] < 0.5 * worst_rms) continue;
+        if (g < 0 || in_patch(g) || !candidate(g) || c.sharp[patch[q]][k]) continue;
+        if (pass == 0 && m.old_rms[g] < 0.5 * worst_rms) continue;
         if (patch.size() >= initial) break;
-        in_patch[g] = 1;
+        m.in_patch[g] = call;
         patch.push_back(g);
       }
 
-  // Grow over faces the patch's own fit explains, refitting whenever the patch has doubled.
+  // Grow over faces the patch's own fit explains, refitting whenever the patch has doubled. A
+  // face the current fit does not explain is not asked again until the next refit.
   ProxyOptions loose = c.loop_proxy;
   loose.delta_plane =
       0;  // a small patch of a curved surface is flat within δ_plane: do not stop there
   Proxy fit = fit_proxy(c.moments, patch, {}, loose);
   std::size_t fitted_size = patch.size();
+  long long fit_number = m.next++;
   for (int round = 0; round < 64; ++round) {
     bool grew = false;
     for (std::size_t q = 0; q < patch.size(); ++q)
       for (int k = 0; k < 3; ++k) {
         const int g = c.facts.adjacency.across[patch[q]][k];
-        if (g < 0 || in_patch.count(g) || !old_rms.count(g) || c.sharp[patch[q]][k]) continue;
-        if (face_rms(c, fit.quadric, g) > c.opt.max_error) continue;
-        in_patch[g] = 1;
+        if (g < 0 || in_patch(g) || !candidate(g) || c.sharp[patch[q]][k]) continue;
+        if (m.refused[g] == fit_number) continue;
+        if (face_rms(c, fit.quadric, g) > c.opt.max_error) {
+          m.refused[g] = fit_number;
+          continue;
+        }
+        m.in_patch[g] = call;
         patch.push_back(g);
         grew = true;
       }
@@ -612,6 +643,7 @@ bool add_proxy(const Context& c, State& s, int ri) {
     if (patch.size() >= 2 * fitted_size || patch.size() == r.faces.size()) {
       fit = fit_proxy(c.moments, patch, {}, loose);
       fitted_size = patch.size();
+      fit_number = m.next++;
     }
   }
   if (patch.size() >= r.faces.size()) return false;
@@ -1090,9 +1122,10 @@ Segmentation segment_quadrics(const Mesh& mesh, const MeshFacts& facts,
     throw InputError("parts: " + std::to_string(options.face_part.size()) + " labels for " +
                      std::to_string(mesh.F.size()) + " faces");
   QC_CHECK(moments.size() == mesh.F.size(), "one moment set per face");
-  Context c{
-      mesh, facts, moments, RunMoments(moments, facts.adjacency.across), options, {}, {}, {}, 0, {},
-      {},   0,     0};
+  Context c{mesh,    facts, moments, RunMoments(moments, facts.adjacency.across),
+            options, {},    {},      {},
+            0,       {},    {},      0,
+            0,       {},    {}};
   c.part = options.face_part.empty() ? std::vector<int>(mesh.F.size(), 0) : options.face_part;
   c.sharp = crease_edges(mesh, facts, options);
   c.loop_proxy = options.proxy;
