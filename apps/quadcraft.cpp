@@ -19,6 +19,7 @@
 
 #include "core/deadline.h"
 #include "core/errors.h"
+#include "core/huge_pages.h"
 #include "evaluate/evaluate_kit.h"
 #include "export/fit_report.h"
 #include "export/kit_folder.h"
@@ -649,6 +650,7 @@ bool known_command(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  qc::rerun_with_huge_pages(argv);
   qc::install_output_cleanup_handlers();
   if (!known_command(argc, argv)) return static_cast<int>(qc::ExitCode::usage);
   CLI::App app{"quadcraft: turns a triangle mesh into a papercraft kit of smooth quadric pieces"};

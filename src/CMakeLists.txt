@@ -63,6 +63,7 @@ add_library(quadcraft_core STATIC
   core/polyline.cpp
   core/deadline.cpp
   core/number_text.cpp
+  core/huge_pages.cpp
   layout/text_metrics.cpp
   layout/label_placement.cpp
   layout/nest.cpp

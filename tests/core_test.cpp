@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "core/edge_key.h"
+#include "core/huge_pages.h"
 #include "core/number_text.h"
 #include "core/polyline.h"
 #include "core/types.h"
@@ -147,6 +148,22 @@ TEST(NumberText, WritesWhatPrintfWritesForEveryPrecision) {
     append_decimal(s, n);
     EXPECT_EQ(s, buf);
   }
+}
+
+TEST(HugePages, TunablesAskForThemOnlyWhereTheKernelWaitsToBeAskedAndNobodyChoseAlready) {
+  const std::string madvise = "always [madvise] never\n";
+  EXPECT_EQ(tunables_for_huge_pages(nullptr, madvise), "glibc.malloc.hugetlb=1");
+  EXPECT_EQ(tunables_for_huge_pages("", madvise), "glibc.malloc.hugetlb=1");
+  EXPECT_EQ(tunables_for_huge_pages("glibc.malloc.arena_max=2", madvise),
+            "glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1");
+  // Chosen already (by the user, whatever the value, or by the run before): left alone.
+  EXPECT_EQ(tunables_for_huge_pages("glibc.malloc.hugetlb=0", madvise), "");
+  EXPECT_EQ(tunables_for_huge_pages("glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1", madvise),
+            "");
+  // Huge pages anyway, none at all, or no such file: nothing to ask.
+  EXPECT_EQ(tunables_for_huge_pages(nullptr, "[always] madvise never\n"), "");
+  EXPECT_EQ(tunables_for_huge_pages(nullptr, "always madvise [never]\n"), "");
+  EXPECT_EQ(tunables_for_huge_pages(nullptr, ""), "");
 }
 
 }  // namespace
