@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <numbers>
 #include <numeric>
@@ -242,6 +243,8 @@ class Nester {
         o_(o),
         rows_(static_cast<int>(std::floor(height / h_ + 1e-9))) {
     for (const NestShape& s : shapes) prepared_.push_back(prepare(s));
+    sums_.resize(prepared_.size());
+    sum_once_ = std::make_unique<std::once_flag[]>(prepared_.size());
   }
 
   const Prepared& piece(int i) const { return prepared_[i]; }
@@ -432,31 +435,40 @@ class Nester {
     return found;
   }
 
-  /// The piece's turn grown by the gap (Minkowski sum of its simplified outline with an
-  /// octagon around its inscribed circle of radius gap + outline_tolerance), cut into rows
-  /// from `below` rows under the piece's row 0.
+  /// The piece grown by the gap, unturned: the loops of the Minkowski sums of its simplified
+  /// parts with an octagon around the circle of radius gap + outline_tolerance. Made once per
+  /// piece, by the first order that places it (the others wait for it); every turn of the piece
+  /// turns these loops (the octagon turns with the piece and still holds the circle), so one
+  /// sum serves every turn.
+  const std::vector<std::vector<Vec2>>& grown_loops(int i) {
+    std::call_once(sum_once_[i], [&] {
+      // The simplified outline lies within the tolerance of the true one, so grown by as much
+      // more it still covers the true one grown by the gap (octagon(a) ⊕ disk(b) ⊆ octagon(a + b)).
+      const std::vector<Vec2> disk = octagon(o_.gap + o_.outline_tolerance);
+      for (const auto& part : prepared_[i].simplified) {
+        const PolygonWithHoles sum = cgal::minkowski_sum(part, disk);
+        sums_[i].push_back(sum.outer);
+        for (const auto& hole : sum.holes) sums_[i].push_back(hole);
+      }
+    });
+    return sums_[i];
+  }
+
+  /// The piece's turn grown by the gap (grown_loops turned), cut into rows from `below` rows
+  /// under the piece's row 0.
   const std::vector<std::vector<Span>>& grown(int i, int ti, int& below) {
     below = static_cast<int>(std::ceil((o_.gap + o_.outline_tolerance) / h_)) + 1;
     const auto key = std::make_pair(i, ti);
-    // Orders are nested at the same time: one cover per piece and turn for all of them. The
-    // sums are made outside the lock (Epeck is thread-safe since CGAL 5.4), so two orders
-    // placing different pieces grow them side by side; two growing the same piece and turn at
-    // once make the same cover, and the first one stored is kept. The map's nodes stay put.
+    // Orders are nested at the same time: one cover per piece and turn for all of them. Two
+    // orders placing the same piece and turn at once make the same cover, and the first one
+    // stored is kept. The map's nodes stay put.
     {
       const std::lock_guard<std::mutex> lock(grown_mutex_);
       if (auto it = grown_.find(key); it != grown_.end()) return it->second;
     }
-    const Prepared& p = prepared_[i];
-    const Turn& t = p.turns[ti];
-    // The simplified outline lies within the tolerance of the true one, so grown by as much
-    // more it still covers the true one grown by the gap (octagon(a) ⊕ disk(b) ⊆ octagon(a + b)).
-    const std::vector<Vec2> disk = octagon(o_.gap + o_.outline_tolerance);
+    const Turn& t = prepared_[i].turns[ti];
     std::vector<std::vector<Vec2>> loops;
-    for (const auto& part : p.simplified) {
-      const PolygonWithHoles sum = cgal::minkowski_sum(turned(part, t.angle), disk);
-      loops.push_back(sum.outer);
-      for (const auto& hole : sum.holes) loops.push_back(hole);
-    }
+    for (const auto& loop : grown_loops(i)) loops.push_back(turned(loop, t.angle));
     const int rows = static_cast<int>(t.cover.size()) + 2 * below;
     std::vector<std::vector<Span>> cover = row_covers(loops, t.y0 - below * h_, h_, rows);
     for (auto& row : cover)
@@ -496,6 +508,8 @@ class Nester {
   std::vector<Prepared> prepared_;
   std::map<std::pair<int, int>, std::vector<std::vector<Span>>> grown_;
   std::mutex grown_mutex_;
+  std::vector<std::vector<std::vector<Vec2>>> sums_;  ///< grown_loops, per piece
+  std::unique_ptr<std::once_flag[]> sum_once_;
 };
 
 /// The orders to try first: by area, by longest side, by hull area (each largest first, ties
