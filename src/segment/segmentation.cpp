@@ -260,10 +260,18 @@ std::vector<int> flood(const Context& c, const State& s, FloodScratch& scratch,
                           if (g >= 0) add(s.label[g]);
                       }
                     });
+  // An error computed here is kept in a free slot: a face is often asked again by the same
+  // region from its next neighbour.
   auto error_of = [&](int f, int i) {
-    for (int q = 0; q < kSlots; ++q)
+    int free = -1;
+    for (int q = 0; q < kSlots; ++q) {
       if (slot_region[f][q] == i) return slot_error[f][q];
-    return face_error(c, s.regions[i].proxy.quadric, f) / std::max(c.facts.face_area[f], 1e-300);
+      if (free < 0 && slot_region[f][q] < 0) free = q;
+    }
+    const double e =
+        face_error(c, s.regions[i].proxy.quadric, f) / std::max(c.facts.face_area[f], 1e-300);
+    if (free >= 0) slot_region[f][free] = i, slot_error[f][free] = e;
+    return e;
   };
 
   std::vector<int> label =
