@@ -37,7 +37,12 @@ TEST(MakeKit, RunsEveryStageInOrderAndWritesTheWholeKit) {
   const Vec3 ext = kit.facts.bbox_max - kit.facts.bbox_min;
   EXPECT_NEAR(kit.mm_per_normalised * std::max({ext[0], ext[1], ext[2]}), 100, 1e-9);
   EXPECT_EQ(kit.report["pieces"].size(), kit.flat.pieces.pieces.size());
-  EXPECT_FALSE(kit.report.contains("coverage"));  // write_kit measures it
+  // The coverage is measured beside the layout, as add_coverage measures it.
+  ASSERT_TRUE(kit.coverage.has_value());
+  nlohmann::ordered_json alone;
+  EXPECT_EQ(add_coverage(alone, mesh, kit.flat.pieces), kit.coverage->relative);
+  EXPECT_EQ(kit.report["coverage"], alone["coverage"]);
+  EXPECT_GT(kit.coverage->relative, 0);
 
   test::TempDir dir;
   const std::string out = dir.path("kit");
@@ -53,6 +58,8 @@ TEST(MakeKit, RunsEveryStageInOrderAndWritesTheWholeKit) {
   const nlohmann::json report = nlohmann::json::parse(test::slurp(out + "/report.json"));
   EXPECT_TRUE(report.contains("coverage"));
   EXPECT_LT(report["coverage"]["hausdorff_relative"].get<double>(), 0.05);
+  EXPECT_EQ(report["coverage"]["hausdorff_relative"].get<double>(), kit.coverage->relative);
+  EXPECT_EQ(w.coverage, kit.coverage->relative);
   for (const char* t :
        {"load_and_segment", "seams", "cut", "unfold", "layout", "coverage", "write", "total"})
     EXPECT_TRUE(report["timings_s"].contains(t)) << t;

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -220,17 +221,26 @@ std::vector<FileMaker> kit_file_makers(const LoadedMesh& mesh, const std::string
 
 }  // namespace
 
-double add_coverage(nlohmann::ordered_json& report, const LoadedMesh& mesh,
-                    const PieceSet& pieces) {
+KitCoverage measure_coverage(const LoadedMesh& mesh, const PieceSet& pieces) {
+  const auto t = Clock::now();
   const Mesh all = merged_pieces(pieces.pieces);
   const double to_input = sampled_hausdorff(all, mesh.mesh, 0.004, 0.2);
   const double to_pieces = sampled_hausdorff(mesh.mesh, all, 0.004, 0.2);
-  const double h = std::max(to_input, to_pieces);
-  report["coverage"] = {{"hausdorff", mesh.normalization.length_to_input(h)},
-                        {"hausdorff_relative", h},
-                        {"pieces_to_input_relative", to_input},
-                        {"input_to_pieces_relative", to_pieces}};
-  return h;
+  KitCoverage c;
+  c.relative = std::max(to_input, to_pieces);
+  c.report = {{"hausdorff", mesh.normalization.length_to_input(c.relative)},
+              {"hausdorff_relative", c.relative},
+              {"pieces_to_input_relative", to_input},
+              {"input_to_pieces_relative", to_pieces}};
+  c.seconds = seconds_since(t);
+  return c;
+}
+
+double add_coverage(nlohmann::ordered_json& report, const LoadedMesh& mesh,
+                    const PieceSet& pieces) {
+  KitCoverage c = measure_coverage(mesh, pieces);
+  report["coverage"] = std::move(c.report);
+  return c.relative;
 }
 
 namespace {
@@ -261,6 +271,21 @@ const LoadedMesh& simplify_large_mesh(const LoadedMesh& mesh, const KitOptions& 
   }
   kit.simplify_seconds = seconds_since(t);
   return kit.working->loaded;
+}
+
+/// The layout stage, and the colour stage where the options ask for it.
+void lay_out_and_colour(const LoadedMesh& mesh, const KitOptions& o, Kit& kit, Stages& stages) {
+  auto t = Clock::now();
+  stages.start("layout");
+  kit.layout = layout_pieces(kit.flat, kit.mm_per_normalised, o.layout);
+  stages.time("layout", t);
+  refuse_oversized_pieces(kit.layout);
+  // The model's colour on each piece, at the print's resolution, and as one texture.
+  if (o.texture) {
+    t = Clock::now();
+    kit.colour = colour_pieces(mesh, kit.flat.pieces, kit.layout, o.colour);
+    stages.time("colour", t);
+  }
 }
 
 }  // namespace
@@ -313,20 +338,27 @@ Kit make_kit(const LoadedMesh& input, const KitOptions& o) {
   kit.flat = flatten_pieces(pieces, flatten_options(o, kit.mm_per_normalised));
   stages.time("unfold", t);
 
-  t = Clock::now();
-  stages.start("layout");
-  kit.layout = layout_pieces(kit.flat, kit.mm_per_normalised, o.layout);
-  stages.time("layout", t);
-  refuse_oversized_pieces(kit.layout);
-
-  // The model's colour on each piece, at the print's resolution, and as one texture.
-  if (o.texture) {
-    t = Clock::now();
-    kit.colour = colour_pieces(mesh, kit.flat.pieces, kit.layout, o.colour);
-    stages.time("colour", t);
+  // The coverage check reads only the flattened pieces and the input: it runs beside the
+  // layout and the colour, which leave a core idle part of the time.
+  tbb::task_group beside;
+  KitCoverage coverage;
+  beside.run([&] {
+    check_deadline("coverage");
+    coverage = measure_coverage(input, kit.flat.pieces);
+  });
+  try {
+    lay_out_and_colour(mesh, o, kit, stages);
+  } catch (...) {
+    beside.wait();
+    throw;
   }
+  beside.wait();
+  check_deadline("coverage");
   kit.texture = kit_texture(kit.layout, kit.colour);
   kit.report = kit_report(input, kit, o);
+  kit.report["coverage"] = coverage.report;
+  kit.timings["coverage"] = coverage.seconds;
+  kit.coverage = std::move(coverage);
   return kit;
 }
 
@@ -379,20 +411,25 @@ KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::
   }
   if (o.progress) o.progress({"write", 6, 6});
   const std::vector<FileMaker> makers = kit_file_makers(mesh, mesh_path, kit, o);
-  // The coverage check (report.json only) runs beside the making of the files.
   std::vector<OutputFile> files;
-  double coverage_s = 0, coverage = 0;
-  tbb::parallel_invoke([&] { files = make_files(makers); },
-                       [&] {
-                         const auto tc = Clock::now();
-                         check_deadline("coverage");
-                         coverage = add_coverage(kit.report, mesh, kit.flat.pieces);
-                         coverage_s = seconds_since(tc);
-                         check_deadline("coverage");
-                       });
+  if (kit.coverage) {
+    files = make_files(makers);
+  } else {
+    // The coverage check (report.json only) runs beside the making of the files.
+    KitCoverage c;
+    tbb::parallel_invoke([&] { files = make_files(makers); },
+                         [&] {
+                           check_deadline("coverage");
+                           c = measure_coverage(mesh, kit.flat.pieces);
+                           check_deadline("coverage");
+                         });
+    kit.report["coverage"] = c.report;
+    kit.timings["coverage"] = c.seconds;
+    kit.coverage = std::move(c);
+  }
   check_deadline("write");
   if (o.cancelled && o.cancelled()) throw CancelledError("cancelled while writing");
-  kit.timings["coverage"] = coverage_s;
+  const double coverage = kit.coverage->relative;
   kit.timings["write"] = seconds_since(t);
   KitWritten out;
   out.coverage = coverage;

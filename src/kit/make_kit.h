@@ -93,6 +93,13 @@ class CancelledError : public Error {
 
 /// A kit in memory: what every stage made, and the report so far (report.json without the
 /// coverage and the write timings, which write_kit adds).
+/// How closely a kit's pieces cover its input (add_coverage).
+struct KitCoverage {
+  nlohmann::ordered_json report;  ///< report.json's "coverage"
+  double relative = 0;            ///< the Hausdorff distance relative to the diagonal
+  double seconds = 0;             ///< time it took
+};
+
 struct Kit {
   /// The simplified copy the stages worked on (KitOptions::simplify_above), if there is one.
   std::optional<WorkingMesh> working;
@@ -113,6 +120,9 @@ struct Kit {
   double mm_per_input_unit = 0;
   nlohmann::ordered_json report;
   nlohmann::ordered_json timings;  ///< seconds per stage so far
+  /// The coverage of make_kit's input by the flattened pieces, measured beside the layout
+  /// (report["coverage"] holds it too); empty for a kit that stopped before the layout.
+  std::optional<KitCoverage> coverage;
 
   /// The mesh the stages worked on: the simplified copy, or `input` itself.
   const LoadedMesh& worked_on(const LoadedMesh& input) const {
@@ -140,12 +150,12 @@ struct KitWritten {
 
 /// Writes every file of the kit into `dir` as one unit (write_kit_folder): the segments and
 /// seams, pieces.obj and pieces3d.obj, page-NN.svg, patterns.pdf, preview.png, the assembled
-/// model, viewer.html and report.json (with the coverage, measured beside the making of the
-/// other files). A kit that stopped early (KitOptions::last_stage) writes its stages' files
-/// (KitStage) and is not checked. `mesh_path` names the input in segments.json and the viewer's
-/// title; `seconds_so_far` is the time the job took before (reading, make_kit), for
-/// timings_s.total. \throws OutputError when the folder cannot be written, TimeLimitError,
-/// CancelledError
+/// model, viewer.html and report.json (with the coverage make_kit measured, or, for a kit
+/// without it, one measured beside the making of the other files). A kit that stopped early
+/// (KitOptions::last_stage) writes its stages' files (KitStage) and is not checked. `mesh_path`
+/// names the input in segments.json and the viewer's title; `seconds_so_far` is the time the job
+/// took before (reading, make_kit), for timings_s.total. \throws OutputError when the folder cannot
+/// be written, TimeLimitError, CancelledError
 KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::string& mesh_path,
                      Kit& kit, const KitOptions& options, double seconds_so_far = 0);
 
@@ -153,5 +163,9 @@ KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::
 /// distance sampled every 0.004 of the diagonal (searched up to 0.2 of it). Returns it
 /// relative to the diagonal.
 double add_coverage(nlohmann::ordered_json& report, const LoadedMesh& mesh, const PieceSet& pieces);
+
+/// add_coverage's figures without a report: its "coverage" object, the value it returns and
+/// the seconds it took.
+KitCoverage measure_coverage(const LoadedMesh& mesh, const PieceSet& pieces);
 
 }  // namespace qc
