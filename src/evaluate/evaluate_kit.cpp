@@ -1,13 +1,18 @@
 #include "evaluate/evaluate_kit.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -429,7 +434,7 @@ class BorderIndex {
     keys.reserve(3 * m.F.size());
     for (const Tri& t : m.F)
       for (int k = 0; k < 3; ++k) keys.push_back(packed_edge_key(t[k], t[(k + 1) % 3]));
-    std::sort(keys.begin(), keys.end());
+    tbb::parallel_sort(keys.begin(), keys.end());
     for (std::size_t u = 0; u < keys.size(); ++u) {
       if ((u > 0 && keys[u - 1] == keys[u]) || (u + 1 < keys.size() && keys[u + 1] == keys[u]))
         continue;
@@ -680,6 +685,25 @@ void count_unlabelled(const std::string& dir, const nlohmann::json& report, KitE
   for (const auto& [pair, both] : labelled) e.pairs_without_label += !both;
 }
 
+namespace {
+
+/// Runs the tasks at once (TBB); when some throw, rethrows the error of the first of them in
+/// the list, so that the error does not depend on which finished first.
+void in_parallel(const std::vector<std::function<void()>>& tasks) {
+  std::vector<std::exception_ptr> errors(tasks.size());
+  tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t i) {
+    try {
+      tasks[i]();
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
+}
+
+}  // namespace
+
 KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input,
                            const EvaluateOptions& opt) {
   namespace fs = std::filesystem;
@@ -695,17 +719,17 @@ KitEvaluation evaluate_kit(const std::string& dir, const LoadedMesh& input,
   e.pages = report.value("pages", 0);
   if (const std::string m = input_mismatch(report, input); !m.empty()) e.problems.push_back(m);
   if (opt.distances) measure_distances(pieces, input, opt, e);
-  measure_stretch_and_flips(pieces, mm, opt, e);
   std::vector<int> page_of(pieces.size(), -1);
   if (report.contains("pieces") && report["pieces"].is_array())
     for (std::size_t i = 0; i < pieces.size() && i < report["pieces"].size(); ++i)
       if (const auto& entry = report["pieces"][i];
           entry.is_object() && entry.contains("page") && entry["page"].is_number_integer())
         page_of[i] = entry["page"].get<int>() - 1;
-  match_edges(pieces, page_of, FoldLines(dir, e.pages), input, mm, opt, e);
+  // Four measures of separate figures, side by side; an error is the first one's in this order.
+  in_parallel({[&] { measure_stretch_and_flips(pieces, mm, opt, e); },
+               [&] { match_edges(pieces, page_of, FoldLines(dir, e.pages), input, mm, opt, e); },
+               [&] { count_overlaps(dir, opt, e); }, [&] { count_unlabelled(dir, report, e); }});
   e.open_share = e.boundary_length_mm > 0 ? e.open_length_mm / e.boundary_length_mm : 0.0;
-  count_overlaps(dir, opt, e);
-  count_unlabelled(dir, report, e);
   if (opt.colour && input.colour.any())
     e.colour = measure_printed_colour(dir, e.pages, centroids(pieces, page_of), input);
   if (e.svg_pages != e.pages)
