@@ -36,20 +36,6 @@ void merge_spans(std::vector<Span>& s) {
   s.resize(n);
 }
 
-/// The spans in both sorted, disjoint lists, into `out` (cleared first; neither a nor b).
-void intersect(const std::vector<Span>& a, const std::vector<Span>& b, std::vector<Span>& out) {
-  out.clear();
-  std::size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    const double lo = std::max(a[i].lo, b[j].lo), hi = std::min(a[i].hi, b[j].hi);
-    if (lo <= hi) out.push_back({lo, hi});
-    if (a[i].hi < b[j].hi)
-      ++i;
-    else
-      ++j;
-  }
-}
-
 /// [lo, hi] less the sorted, disjoint spans.
 std::vector<Span> complement(const std::vector<Span>& covered, double lo, double hi) {
   std::vector<Span> out;
@@ -100,12 +86,6 @@ std::vector<PolygonWithHoles> parts_of(const std::vector<std::vector<Vec2>>& loo
 std::vector<Vec2> turned(const std::vector<Vec2>& loop, double angle) {
   std::vector<Vec2> out(loop.size());
   for (std::size_t k = 0; k < loop.size(); ++k) out[k] = rotate(loop[k], angle);
-  return out;
-}
-
-PolygonWithHoles turned(const PolygonWithHoles& p, double angle) {
-  PolygonWithHoles out{turned(p.outer, angle), {}};
-  for (const auto& h : p.holes) out.holes.push_back(turned(h, angle));
   return out;
 }
 
@@ -372,8 +352,34 @@ class Nester {
 
   /// Lists leftmost_x works in, kept from one call to the next.
   struct SpanScratch {
-    std::vector<Span> allowed, fit, next;
+    std::vector<Span> allowed, next;
   };
+
+  /// Narrows s.allowed (the box's x so far, sorted and disjoint) to the x where `piece` (a span
+  /// of it, x from its box) lies inside one of the row's `free` spans: the free spans wide
+  /// enough, each shifted to the box x it allows — [f.lo − piece.lo, f.hi − piece.hi], sorted
+  /// and disjoint as the free spans are — intersected with s.allowed in one merge.
+  static void allow_fits(const Span& piece, const std::vector<Span>& free, SpanScratch& s) {
+    const double width = piece.hi - piece.lo;
+    const std::vector<Span>& a = s.allowed;
+    s.next.clear();
+    std::size_t i = 0, k = 0;
+    while (i < a.size() && k < free.size()) {
+      const Span& f = free[k];
+      if (!(f.hi - f.lo >= width)) {
+        ++k;
+        continue;
+      }
+      const double flo = f.lo - piece.lo, fhi = f.hi - piece.hi;
+      const double lo = std::max(a[i].lo, flo), hi = std::min(a[i].hi, fhi);
+      if (lo <= hi) s.next.push_back({lo, hi});
+      if (a[i].hi < fhi)
+        ++i;
+      else
+        ++k;
+    }
+    std::swap(s.allowed, s.next);
+  }
 
   /// The x of the piece's box at page row `row` where every span of it lands in free space:
   /// the leftmost, or −1 if none.
@@ -383,12 +389,7 @@ class Nester {
       const int r = row + j;
       if (t.widest[j] > page.widest_free[r]) return -1;
       for (const Span& piece : t.cover[j]) {
-        s.fit.clear();
-        for (const Span& f : page.free[r])
-          if (f.hi - f.lo >= piece.hi - piece.lo)
-            s.fit.push_back({f.lo - piece.lo, f.hi - piece.hi});
-        intersect(s.allowed, s.fit, s.next);
-        std::swap(s.allowed, s.next);
+        allow_fits(piece, page.free[r], s);
         if (s.allowed.empty()) return -1;
       }
     }
