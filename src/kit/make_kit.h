@@ -91,8 +91,6 @@ class CancelledError : public Error {
   ExitCode exit_code() const override { return ExitCode::time_limit; }
 };
 
-/// A kit in memory: what every stage made, and the report so far (report.json without the
-/// coverage and the write timings, which write_kit adds).
 /// How closely a kit's pieces cover its input (add_coverage).
 struct KitCoverage {
   nlohmann::ordered_json report;  ///< report.json's "coverage"
@@ -100,6 +98,8 @@ struct KitCoverage {
   double seconds = 0;             ///< time it took
 };
 
+/// A kit in memory: what every stage made, and the report so far (report.json without the
+/// write timings, which write_kit adds).
 struct Kit {
   /// The simplified copy the stages worked on (KitOptions::simplify_above), if there is one.
   std::optional<WorkingMesh> working;

@@ -446,11 +446,13 @@ class Nester {
       // The simplified outline lies within the tolerance of the true one, so grown by as much
       // more it still covers the true one grown by the gap (octagon(a) ⊕ disk(b) ⊆ octagon(a + b)).
       const std::vector<Vec2> disk = octagon(o_.gap + o_.outline_tolerance);
+      std::vector<std::vector<Vec2>> loops;
       for (const auto& part : prepared_[i].simplified) {
         const PolygonWithHoles sum = cgal::minkowski_sum(part, disk);
-        sums_[i].push_back(sum.outer);
-        for (const auto& hole : sum.holes) sums_[i].push_back(hole);
+        loops.push_back(sum.outer);
+        for (const auto& hole : sum.holes) loops.push_back(hole);
       }
+      sums_[i] = std::move(loops);  // only once whole: a call that throws is made again
     });
     return sums_[i];
   }
