@@ -1,7 +1,6 @@
 #include "kit/make_kit.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -411,22 +410,13 @@ KitWritten write_kit(const std::string& dir, const LoadedMesh& mesh, const std::
   }
   if (o.progress) o.progress({"write", 6, 6});
   const std::vector<FileMaker> makers = kit_file_makers(mesh, mesh_path, kit, o);
-  std::vector<OutputFile> files;
-  if (kit.coverage) {
-    files = make_files(makers);
-  } else {
-    // The coverage check (report.json only) runs beside the making of the files.
-    KitCoverage c;
-    tbb::parallel_invoke([&] { files = make_files(makers); },
-                         [&] {
-                           check_deadline("coverage");
-                           c = measure_coverage(mesh, kit.flat.pieces);
-                           check_deadline("coverage");
-                         });
-    kit.report["coverage"] = c.report;
-    kit.timings["coverage"] = c.seconds;
-    kit.coverage = std::move(c);
+  if (!kit.coverage) {  // a kit not made by make_kit: measured here, before the files
+    check_deadline("coverage");
+    kit.coverage = measure_coverage(mesh, kit.flat.pieces);
+    kit.report["coverage"] = kit.coverage->report;
+    kit.timings["coverage"] = kit.coverage->seconds;
   }
+  std::vector<OutputFile> files = make_files(makers);
   check_deadline("write");
   if (o.cancelled && o.cancelled()) throw CancelledError("cancelled while writing");
   const double coverage = kit.coverage->relative;

@@ -150,8 +150,8 @@ struct KitWritten {
 
 /// Writes every file of the kit into `dir` as one unit (write_kit_folder): the segments and
 /// seams, pieces.obj and pieces3d.obj, page-NN.svg, patterns.pdf, preview.png, the assembled
-/// model, viewer.html and report.json (with the coverage make_kit measured, or, for a kit
-/// without it, one measured beside the making of the other files). A kit that stopped early
+/// model, viewer.html and report.json (with the coverage make_kit measured; measured here for a
+/// kit without it). A kit that stopped early
 /// (KitOptions::last_stage) writes its stages' files (KitStage) and is not checked. `mesh_path`
 /// names the input in segments.json and the viewer's title; `seconds_so_far` is the time the job
 /// took before (reading, make_kit), for timings_s.total. \throws OutputError when the folder cannot
